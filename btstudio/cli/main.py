@@ -1,0 +1,89 @@
+"""The ``btstudio`` command: dispatches to one module per subcommand.
+
+Each command module ``btstudio.cli.cmd_<name>`` defines ``add_arguments(parser)`` and
+``run(args) -> int`` and is imported only when its command runs, so ``validate`` never
+loads Qt. Errors are one line on stderr (a traceback only with ``--debug``); exit codes
+follow FORMATS.md §3: 0 success, 1 invalid input or failed check, 2 usage error.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+import traceback
+from collections.abc import Sequence
+
+from btstudio.cli.errors import CliError
+
+COMMANDS: dict[str, str] = {
+    "validate": "check tree, species and aquarium files",
+    "trace": "run a tree for one agent with no world; print one JSON line per tick",
+    "schema": "print the JSON Schema of the tree format",
+    "sim": "run an aquarium headless and print a JSON metrics report",
+    "shot": "render the aquarium (or with --window the studio) offscreen to a PNG",
+    "bench": "run the benchmark suite",
+    "studio": "open the studio (the default when no command is given)",
+}
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse that reports usage errors in one line with exit code 2."""
+
+    def error(self, message: str) -> None:  # type: ignore[override]
+        sys.stderr.write(f"btstudio: usage error: {message}\n")
+        raise SystemExit(2)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="btstudio", description="Behaviour-tree studio for fish AI.")
+    parser.add_argument("--debug", action="store_true", help="show tracebacks on errors")
+    sub = parser.add_subparsers(dest="command", parser_class=_Parser)
+    for name, help_text in COMMANDS.items():
+        command = sub.add_parser(name, help=help_text, description=help_text)
+        command.add_argument("--debug", action="store_true", help=argparse.SUPPRESS)
+        module = _command_module(name)
+        if module is not None:
+            module.add_arguments(command)
+    return parser
+
+
+def _command_module(name: str):  # type: ignore[no-untyped-def]
+    try:
+        return importlib.import_module(f"btstudio.cli.cmd_{name}")
+    except ModuleNotFoundError as exc:
+        if exc.name == f"btstudio.cli.cmd_{name}":
+            return None
+        raise
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``btstudio`` command; returns the exit code."""
+    args_list = list(sys.argv[1:] if argv is None else argv)
+    parser = build_parser()
+    args = parser.parse_args(args_list)
+    name = args.command or "studio"
+    debug = bool(getattr(args, "debug", False))
+    module = _command_module(name)
+    if module is None:
+        sys.stderr.write(f"btstudio: '{name}' is not available in this build\n")
+        return 2
+    if args.command is None:
+        args = parser.parse_args(["studio", *args_list])
+    try:
+        return int(module.run(args))
+    except CliError as exc:
+        if debug:
+            traceback.print_exc()
+        for line in exc.lines:
+            sys.stderr.write(f"{line}\n")
+        return exc.code
+    except KeyboardInterrupt:
+        sys.stderr.write("btstudio: interrupted\n")
+        return 130
+    except Exception as exc:  # noqa: BLE001 - the one place that turns crashes into a line
+        if debug:
+            traceback.print_exc()
+        else:
+            sys.stderr.write(f"btstudio: internal error: {type(exc).__name__}: {exc}\n")
+        return 1

@@ -1,0 +1,38 @@
+"""A located problem in an input file, and the error that carries a list of them."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Problem:
+    """One problem found in a file: where it is and what was expected.
+
+    ``line`` and ``column`` are 1-based; 0 means "unknown" (e.g. a missing file).
+    """
+
+    file: str
+    line: int
+    column: int
+    message: str
+    node_id: str | None = None
+
+    def __str__(self) -> str:
+        where = f"{self.file}:{self.line}:{self.column}"
+        node = f" [node '{self.node_id}']" if self.node_id else ""
+        return f"{where}:{node} {self.message}" if node else f"{where}: {self.message}"
+
+
+class LoadError(Exception):
+    """Raised when a file cannot be loaded; holds every problem found (at least one)."""
+
+    def __init__(self, problems: list[Problem]) -> None:
+        if not problems:
+            raise ValueError("LoadError needs at least one problem")
+        self.problems = list(problems)
+        super().__init__(str(self.problems[0]))
+
+    def lines(self) -> list[str]:
+        """One line of text per problem, ready for stderr."""
+        return [str(p) for p in self.problems]
