@@ -1,39 +1,53 @@
 """Load YAML into plain Python data while remembering where every value came from.
 
 Only plain data is accepted: mappings, sequences, strings, numbers, booleans and null.
-Aliases and anchors, explicit tags (``!!python/...`` or any other), duplicate keys,
-nesting deeper than :data:`MAX_DEPTH`, files over :data:`MAX_BYTES` and invalid UTF-8 are
-refused with a located :class:`~btstudio.yamlio.problem.Problem`. Nothing in a file can
-make us construct an object or run code: scalars are built by PyYAML's *safe*
-constructor, everything else by this module.
+Aliases and anchors, explicit tags (``!!python/...`` or any other), merge keys, duplicate
+keys, several documents, nesting deeper than :data:`MAX_DEPTH`, more than
+:data:`MAX_EVENTS` YAML nodes, inputs over :data:`MAX_BYTES` and invalid UTF-8 are refused
+with a located :class:`~btstudio.yamlio.problem.Problem`.
+
+Why it is safe and fast: the file is read as a stream of parser *events* (libyaml's C
+parser when PyYAML has it, else PyYAML's pure-Python one) and this module builds the data
+itself in one pass, without recursion. Nothing in a file can make us construct an object
+or run code: the only constructors ever called are PyYAML's safe scalar constructors for
+null, bool, int, float and str. Limits are checked while streaming, so a hostile file is
+refused at the first offending event, before any data is built from it.
 """
 
 from __future__ import annotations
 
 import os
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from typing import Any
 
 import yaml
+from yaml.constructor import SafeConstructor
+from yaml.resolver import Resolver
 
 from btstudio.yamlio.problem import LoadError, Problem
 
-MAX_DEPTH = 64
+MAX_DEPTH = 128
 MAX_BYTES = 4 * 1024 * 1024
 MAX_EVENTS = 500_000
 
 Path = tuple[str | int, ...]
 
+_NULL = "tag:yaml.org,2002:null"
+_STR = "tag:yaml.org,2002:str"
+_MERGE = "tag:yaml.org,2002:merge"
+_TIMESTAMP = "tag:yaml.org,2002:timestamp"
 _PLAIN_SCALAR_TAGS = {
-    "tag:yaml.org,2002:null",
+    _NULL,
     "tag:yaml.org,2002:bool",
     "tag:yaml.org,2002:int",
     "tag:yaml.org,2002:float",
-    "tag:yaml.org,2002:str",
+    _STR,
 }
-_TIMESTAMP = "tag:yaml.org,2002:timestamp"
-_MAP = "tag:yaml.org,2002:map"
-_SEQ = "tag:yaml.org,2002:seq"
+_COLLECTION_TAGS = {None, "!", "tag:yaml.org,2002:map", "tag:yaml.org,2002:seq"}
+
+#: The event source: libyaml's C parser when available (about 10x faster).
+_PARSER_LOADER: Any = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
 @dataclass
@@ -63,11 +77,16 @@ class Located:
             probe = probe[:-1]
 
     def problem(
-        self, path: Path, message: str, node_id: str | None = None, key: bool = False
+        self,
+        path: Path,
+        message: str,
+        node_id: str | None = None,
+        key: bool = False,
+        field: str | None = None,
     ) -> Problem:
         """A :class:`Problem` located at ``path`` in this file."""
         line, column = self.where(path, key=key)
-        return Problem(self.file, line, column, message, node_id)
+        return Problem(self.file, line, column, message, node_id, field)
 
     def sub(self, path: Path) -> Located:
         """A view of the value at ``path`` whose marks are relative to it."""
@@ -84,7 +103,7 @@ def _tag(tag: str) -> str:
     return tag.replace("tag:yaml.org,2002:", "!!")
 
 
-def _mark(mark: yaml.Mark | None) -> tuple[int, int]:
+def _mark(mark: Any) -> tuple[int, int]:
     if mark is None:
         return (1, 1)
     return (mark.line + 1, mark.column + 1)
@@ -101,8 +120,11 @@ def load_located(path: str | os.PathLike[str], display_name: str | None = None) 
             )
         with open(path, "rb") as handle:
             raw = handle.read(MAX_BYTES + 1)
+    except IsADirectoryError:
+        raise LoadError([Problem(name, 0, 0, "cannot read file: it is a directory")]) from None
     except OSError as exc:
-        raise LoadError([Problem(name, 0, 0, f"cannot read file: {exc.strerror}")]) from None
+        reason = exc.strerror or str(exc)
+        raise LoadError([Problem(name, 0, 0, f"cannot read file: {reason}")]) from None
     return loads_located(raw, name)
 
 
@@ -114,7 +136,8 @@ def _decode(raw: bytes, name: str) -> str:
     except UnicodeDecodeError as exc:
         before = raw[: exc.start]
         line = before.count(b"\n") + 1
-        column = len(before) - (before.rfind(b"\n") + 1) + 1
+        line_start = before.rfind(b"\n") + 1
+        column = len(before[line_start:].decode("utf-8", errors="replace")) + 1
         bad = raw[exc.start]
         raise LoadError(
             [Problem(name, line, column, f"invalid UTF-8 byte 0x{bad:02x}; files must be UTF-8")]
@@ -122,111 +145,165 @@ def _decode(raw: bytes, name: str) -> str:
     return text.removeprefix("\ufeff")
 
 
-def _check_events(text: str, name: str) -> None:
-    """Refuse aliases, anchors, over-deep nesting and huge inputs before composing."""
-    depth = 0
-    count = 0
-    documents = 0
-    for event in yaml.parse(text, Loader=yaml.SafeLoader):
-        count += 1
-        if count > MAX_EVENTS:
-            line, col = _mark(event.start_mark)
-            raise LoadError([Problem(name, line, col, "file has too many YAML nodes")])
-        if isinstance(event, yaml.AliasEvent):
-            line, col = _mark(event.start_mark)
-            raise LoadError(
-                [Problem(name, line, col, f"YAML alias '*{event.anchor}' is not allowed")]
-            )
-        anchor = getattr(event, "anchor", None)
-        if anchor is not None:
-            line, col = _mark(event.start_mark)
-            raise LoadError(
-                [Problem(name, line, col, f"YAML anchor '&{anchor}' is not allowed")]
-            )
-        if isinstance(event, yaml.DocumentStartEvent):
-            documents += 1
-            if documents > 1:
-                line, col = _mark(event.start_mark)
-                raise LoadError(
-                    [Problem(name, line, col, "expected one YAML document, found several")]
-                )
-        if isinstance(event, yaml.MappingStartEvent | yaml.SequenceStartEvent):
-            depth += 1
-            if depth > MAX_DEPTH:
-                line, col = _mark(event.start_mark)
-                raise LoadError(
-                    [Problem(name, line, col, f"nesting deeper than {MAX_DEPTH} levels")]
-                )
-        elif isinstance(event, yaml.MappingEndEvent | yaml.SequenceEndEvent):
-            depth -= 1
+class _Frame:
+    """An open mapping or sequence while streaming: its value, path and pending key."""
+
+    __slots__ = ("value", "path", "key", "has_key")
+
+    def __init__(self, value: dict[Any, Any] | list[Any], path: Path) -> None:
+        self.value = value
+        self.path = path
+        self.key: Any = None
+        self.has_key = False
 
 
 class _Builder:
-    """Turns a composed YAML node graph into plain data plus marks."""
+    """Builds plain data plus marks from a stream of parser events, without recursion."""
 
     def __init__(self, name: str) -> None:
         self.name = name
-        self.constructor = yaml.SafeLoader("")
+        self.constructor = SafeConstructor()
+        self.resolver = Resolver()
         self.result = Located(None, name)
+        self.stack: list[_Frame] = []
+        self.events = 0
+        self.documents = 0
+        self.done = False
 
-    def fail(self, node: yaml.Node, message: str) -> LoadError:
-        line, col = _mark(node.start_mark)
+    def fail(self, mark: Any, message: str) -> LoadError:
+        line, col = _mark(mark)
         return LoadError([Problem(self.name, line, col, message)])
 
-    def build(self, node: yaml.Node, path: Path) -> Any:
-        self.result.marks[path] = _mark(node.start_mark)
-        if isinstance(node, yaml.ScalarNode):
-            return self.scalar(node)
-        if isinstance(node, yaml.SequenceNode):
-            if node.tag != _SEQ:
-                raise self.fail(node, f"tag '{_tag(node.tag)}' is not allowed (plain YAML data only)")
-            return [self.build(item, (*path, i)) for i, item in enumerate(node.value)]
-        if isinstance(node, yaml.MappingNode):
-            if node.tag != _MAP:
-                raise self.fail(node, f"tag '{_tag(node.tag)}' is not allowed (plain YAML data only)")
-            out: dict[Any, Any] = {}
-            for key_node, value_node in node.value:
-                if not isinstance(key_node, yaml.ScalarNode):
-                    raise self.fail(key_node, "mapping keys must be plain scalars")
-                if key_node.tag == "tag:yaml.org,2002:merge":
-                    raise self.fail(key_node, "YAML merge keys '<<' are not allowed")
-                key = self.scalar(key_node)
-                if isinstance(key, list | dict):
-                    raise self.fail(key_node, "mapping keys must be plain scalars")
-                if key in out:
-                    raise self.fail(key_node, f"duplicate key '{key}'")
-                self.result.key_marks[(*path, key)] = _mark(key_node.start_mark)
-                out[key] = self.build(value_node, (*path, key))
-            return out
-        raise self.fail(node, "unsupported YAML node")  # pragma: no cover - yaml has 3 kinds
+    def run(self, events: Iterator[Any]) -> Located:
+        for event in events:
+            self.events += 1
+            if self.events > MAX_EVENTS:
+                raise self.fail(event.start_mark, f"file has more than {MAX_EVENTS} YAML nodes")
+            self.feed(event)
+        if not self.done:
+            self.result.marks.setdefault((), (1, 1))
+        return self.result
 
-    def scalar(self, node: yaml.ScalarNode) -> Any:
-        if node.tag == _TIMESTAMP:
-            return node.value  # keep dates as text: no format here needs datetime objects
-        if node.tag not in _PLAIN_SCALAR_TAGS:
-            raise self.fail(node, f"tag '{_tag(node.tag)}' is not allowed (plain YAML data only)")
-        return self.constructor.construct_object(node, deep=True)
+    def feed(self, event: Any) -> None:
+        if isinstance(event, yaml.AliasEvent):
+            raise self.fail(event.start_mark, f"YAML alias '*{event.anchor}' is not allowed")
+        anchor = getattr(event, "anchor", None)
+        if anchor is not None:
+            raise self.fail(event.start_mark, f"YAML anchor '&{anchor}' is not allowed")
+        if isinstance(event, yaml.DocumentStartEvent):
+            self.documents += 1
+            if self.documents > 1:
+                raise self.fail(event.start_mark, "expected one YAML document, found several")
+        elif isinstance(event, yaml.ScalarEvent):
+            self.scalar(event)
+        elif isinstance(event, yaml.MappingStartEvent | yaml.SequenceStartEvent):
+            self.open(event)
+        elif isinstance(event, yaml.MappingEndEvent | yaml.SequenceEndEvent):
+            frame = self.stack.pop()
+            self.place(frame.value)
+
+    def child_path(self, mark: Any, is_scalar: bool) -> Path | None:
+        """Path of the value about to be placed, or None when it is a mapping key."""
+        if not self.stack:
+            return ()
+        top = self.stack[-1]
+        if isinstance(top.value, list):
+            return (*top.path, len(top.value))
+        if not top.has_key:
+            if not is_scalar:
+                raise self.fail(mark, "mapping keys must be plain scalars")
+            return None
+        return (*top.path, top.key)
+
+    def open(self, event: Any) -> None:
+        if event.tag not in _COLLECTION_TAGS:
+            raise self.fail(
+                event.start_mark, f"tag '{_tag(event.tag)}' is not allowed (plain YAML data only)"
+            )
+        if len(self.stack) >= MAX_DEPTH:
+            raise self.fail(event.start_mark, f"nesting deeper than {MAX_DEPTH} levels")
+        path = self.child_path(event.start_mark, is_scalar=False)
+        assert path is not None
+        self.result.marks[path] = _mark(event.start_mark)
+        value: dict[Any, Any] | list[Any] = (
+            {} if isinstance(event, yaml.MappingStartEvent) else []
+        )
+        self.stack.append(_Frame(value, path))
+
+    def scalar(self, event: Any) -> None:
+        tag = event.tag
+        if tag is None or tag == "!":
+            tag = self.resolver.resolve(yaml.ScalarNode, event.value, event.implicit)
+        path = self.child_path(event.start_mark, is_scalar=True)
+        if tag == _MERGE:
+            raise self.fail(event.start_mark, "YAML merge keys '<<' are not allowed")
+        if tag == _TIMESTAMP:
+            value: Any = event.value  # keep dates as text: no format here needs datetime
+        elif tag in _PLAIN_SCALAR_TAGS:
+            node = yaml.ScalarNode(tag, event.value, event.start_mark, event.end_mark)
+            value = SafeConstructor.yaml_constructors[tag](self.constructor, node)
+        else:
+            raise self.fail(
+                event.start_mark, f"tag '{_tag(tag)}' is not allowed (plain YAML data only)"
+            )
+        if path is None:
+            top = self.stack[-1]
+            assert isinstance(top.value, dict)
+            if value in top.value:
+                first, _ = self.result.key_marks.get((*top.path, value), (0, 0))
+                raise self.fail(
+                    event.start_mark, f"duplicate key '{value}' (first given on line {first})"
+                )
+            top.key = value
+            top.has_key = True
+            self.result.key_marks[(*top.path, value)] = _mark(event.start_mark)
+            return
+        self.result.marks[path] = _mark(event.start_mark)
+        self.place(value)
+
+    def place(self, value: Any) -> None:
+        """Store a finished value in its parent (or as the document's data)."""
+        if not self.stack:
+            self.result.data = value
+            self.done = True
+            return
+        top = self.stack[-1]
+        if isinstance(top.value, list):
+            top.value.append(value)
+        else:
+            top.value[top.key] = value
+            top.key = None
+            top.has_key = False
+
+
+def _yaml_message(exc: yaml.MarkedYAMLError, text: str) -> str:
+    """PyYAML's / libyaml's error text, naming the offending character where it helps."""
+    what = exc.problem or exc.context or "invalid YAML"
+    if exc.context and exc.problem:
+        what = f"{exc.problem} ({exc.context})"
+    if "maximum nesting depth" in what:
+        return f"nesting deeper than {MAX_DEPTH} levels"
+    mark = exc.problem_mark
+    if mark is not None and "cannot start any token" in what:
+        lines = text.split("\n")
+        if mark.line < len(lines) and mark.column < len(lines[mark.line]):
+            char = lines[mark.line][mark.column]
+            if char == "\t":
+                return "tab character found; YAML indentation must use spaces"
+            what = f"character {char!r} cannot start any token"
+    return f"invalid YAML: {what}"
 
 
 def loads_located(source: bytes | str, name: str = "<string>") -> Located:
     """Safely parse YAML text or bytes; raise :class:`LoadError` with located problems."""
-    text = _decode(source, name) if isinstance(source, bytes) else source
+    text = _decode(source, name) if isinstance(source, bytes) else source.removeprefix("\ufeff")
     if len(text) > MAX_BYTES:
         raise LoadError([Problem(name, 0, 0, f"input over {MAX_BYTES} bytes is not accepted")])
+    builder = _Builder(name)
     try:
-        _check_events(text, name)
-        node = yaml.compose(text, Loader=yaml.SafeLoader)
+        return builder.run(yaml.parse(text, Loader=_PARSER_LOADER))
     except yaml.MarkedYAMLError as exc:
-        mark = exc.problem_mark or exc.context_mark
-        line, col = _mark(mark)
-        what = exc.problem or exc.context or "invalid YAML"
-        if exc.context and exc.problem:
-            what = f"{exc.problem} ({exc.context})"
-        raise LoadError([Problem(name, line, col, f"invalid YAML: {what}")]) from None
+        line, col = _mark(exc.problem_mark or exc.context_mark)
+        raise LoadError([Problem(name, line, col, _yaml_message(exc, text))]) from None
     except yaml.YAMLError as exc:
         raise LoadError([Problem(name, 1, 1, f"invalid YAML: {exc}")]) from None
-    builder = _Builder(name)
-    if node is None:
-        return Located(None, name, {(): (1, 1)})
-    builder.result.data = builder.build(node, ())
-    return builder.result

@@ -9,7 +9,10 @@ from dataclasses import dataclass
 class Problem:
     """One problem found in a file: where it is and what was expected.
 
-    ``line`` and ``column`` are 1-based; 0 means "unknown" (e.g. a missing file).
+    ``line`` and ``column`` are 1-based; 0 means "unknown" (e.g. a missing file or an
+    in-memory tree). ``node_id`` names the tree node the problem belongs to, so the editor
+    can select it; ``field`` names the part of the node or file (``"type"``, ``"children"``,
+    ``"params.count"``, ``"steering.calm"``), so the inspector can highlight it.
     """
 
     file: str
@@ -17,6 +20,7 @@ class Problem:
     column: int
     message: str
     node_id: str | None = None
+    field: str | None = None
 
     def __str__(self) -> str:
         where = f"{self.file}:{self.line}:{self.column}"
