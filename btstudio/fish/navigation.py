@@ -1,0 +1,245 @@
+"""Getting to rest places: an occupancy grid of the tank and a flow field per goal.
+
+The thesis left path finding to rest places open (SEED-NOTES §6). Steering alone gets a
+fish stuck in dead ends among decoration: seeking a place behind a rock drives it into
+the rock, obstacle avoidance pushes it back, and it oscillates. Here:
+
+1. :class:`NavGrid` voxelises the tank (cells of ``cell`` metres). A cell is *free* when
+   its centre keeps ``clearance`` from every obstacle sphere and from the walls, bottom
+   and surface. Free cells are linked to their 26 neighbours (edge length = centre
+   distance; a diagonal move is allowed only when the axis-aligned cells it cuts past
+   are free too, so paths never squeeze through a blocked corner).
+2. :meth:`NavGrid.flow_field` runs Dijkstra (scipy's csgraph) from the goal's cell over
+   that graph: the geodesic distance to the goal from every free cell. A geodesic
+   distance field has no local minima other than the goal, so a fish that always heads
+   for the neighbouring cell with the smallest distance cannot get trapped in a dead
+   end. Each cell stores the unit direction toward that best neighbour; cells that are
+   blocked (a fish pushed inside the clearance margin) point toward the nearest free
+   cell, so a fish that strayed there first gets out.
+3. :class:`Navigator` caches one field per rest place and rebuilds the grid and its
+   fields whenever the tank layout (the obstacle spheres) changes.
+
+Fish query a field with :meth:`FlowField.lookup` — one vectorised gather per step —
+and steer toward ``position + direction × lookahead``.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from dataclasses import dataclass, field
+from itertools import product
+
+import numpy as np
+from scipy import ndimage, sparse
+from scipy.sparse import csgraph
+
+_OFFSETS = np.array(
+    [o for o in product((-1, 0, 1), repeat=3) if o != (0, 0, 0)], dtype=np.int64
+)
+
+
+def _partial_steps(off: np.ndarray) -> list[np.ndarray]:
+    """The offsets strictly between 0 and a diagonal ``off`` (each axis 0 or off's)."""
+    axes = np.nonzero(off)[0]
+    steps = []
+    for mask in product((0, 1), repeat=len(axes)):
+        if 0 < sum(mask) < len(axes):
+            sub = np.zeros(3, dtype=np.int64)
+            for axis, use in zip(axes, mask, strict=True):
+                sub[axis] = off[axis] * use
+            steps.append(sub)
+    return steps
+
+
+@dataclass
+class FlowField:
+    """Geodesic distance to one goal and the direction to follow, per grid cell."""
+
+    grid: NavGrid
+    goal: np.ndarray  # (3,) metres
+    distance: np.ndarray  # (nx, ny, nz) metres along free cells; inf where unreachable
+    direction: np.ndarray  # (nx, ny, nz, 3) unit vectors (zero at the goal cell)
+
+    def lookup(self, positions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(direction, remaining distance) for each position (shape (n, 3) → (n, 3), (n,))."""
+        ijk = self.grid.cell_of(positions)
+        i, j, k = ijk[:, 0], ijk[:, 1], ijk[:, 2]
+        return self.direction[i, j, k], self.distance[i, j, k]
+
+    def reachable(self, positions: np.ndarray) -> np.ndarray:
+        """True where the goal can be reached from ``positions``."""
+        return np.isfinite(self.lookup(positions)[1])
+
+
+@dataclass
+class NavGrid:
+    """Free/blocked cells of a box tank with spherical obstacles."""
+
+    size: np.ndarray  # (3,) tank width, height, depth
+    cell: float
+    free: np.ndarray  # (nx, ny, nz) bool
+    _graph: sparse.csr_matrix | None = field(default=None, repr=False)
+    _escape: np.ndarray | None = field(default=None, repr=False)
+
+    @classmethod
+    def build(
+        cls,
+        size: np.ndarray,
+        centres: np.ndarray,
+        radii: np.ndarray,
+        clearance: float = 0.015,
+        cell: float = 0.025,
+    ) -> NavGrid:
+        """Voxelise a tank of ``size`` around obstacle spheres (``centres``, ``radii``)."""
+        size = np.asarray(size, dtype=float)
+        shape = np.maximum(1, np.round(size / cell).astype(int))
+        axes = [(np.arange(n) + 0.5) * (s / n) for n, s in zip(shape, size, strict=True)]
+        gx, gy, gz = np.meshgrid(*axes, indexing="ij")
+        points = np.stack([gx, gy, gz], axis=-1)
+        wall = min(clearance, 0.49 * float(cell))
+        free = np.all((points > wall) & (points < size - wall), axis=-1)
+        for centre, radius in zip(np.asarray(centres).reshape(-1, 3), np.asarray(radii),
+                                  strict=True):
+            d2 = np.sum((points - centre) ** 2, axis=-1)
+            free &= d2 > (radius + clearance) ** 2
+        return cls(size, float(cell), free)
+
+    @property
+    def shape(self) -> tuple[int, int, int]:
+        nx, ny, nz = self.free.shape
+        return (nx, ny, nz)
+
+    @property
+    def cell_size(self) -> np.ndarray:
+        return self.size / np.asarray(self.shape)
+
+    def cell_of(self, positions: np.ndarray) -> np.ndarray:
+        """Grid index (n, 3) of each position, clamped into the grid."""
+        ijk = np.floor(np.asarray(positions) / self.cell_size).astype(np.int64)
+        return np.clip(ijk, 0, np.asarray(self.shape) - 1)
+
+    def centre_of(self, ijk: np.ndarray) -> np.ndarray:
+        return (np.asarray(ijk) + 0.5) * self.cell_size
+
+    def _edges(self) -> sparse.csr_matrix:
+        if self._graph is not None:
+            return self._graph
+        shape = np.asarray(self.shape)
+        n = int(np.prod(shape))
+        free = self.free
+        idx = np.arange(n).reshape(self.shape)
+        rows: list[np.ndarray] = []
+        cols: list[np.ndarray] = []
+        weights: list[np.ndarray] = []
+        step = self.cell_size
+        for off in _OFFSETS:
+            src = tuple(slice(max(0, -o), s - max(0, o)) for o, s in zip(off, shape, strict=True))
+            dst = tuple(slice(max(0, o), s - max(0, -o)) for o, s in zip(off, shape, strict=True))
+            ok = free[src] & free[dst]
+            if np.count_nonzero(off) > 1:  # diagonal: the cells it cuts past must be free
+                for sub in _partial_steps(off):
+                    mid = tuple(
+                        slice(ss.start + p, ss.stop + p) for p, ss in zip(sub, src, strict=True)
+                    )
+                    ok &= free[mid]
+            rows.append(idx[src][ok])
+            cols.append(idx[dst][ok])
+            weights.append(np.full(int(ok.sum()), float(np.linalg.norm(off * step))))
+        graph = sparse.csr_matrix(
+            (np.concatenate(weights), (np.concatenate(rows), np.concatenate(cols))), shape=(n, n)
+        )
+        self._graph = graph
+        return graph
+
+    def _escape_targets(self) -> np.ndarray:
+        """For every cell, the index (3,) of the nearest free cell (itself when free)."""
+        if self._escape is None:
+            if self.free.any():
+                _, inds = ndimage.distance_transform_edt(
+                    ~self.free, sampling=self.cell_size, return_indices=True
+                )
+                self._escape = np.moveaxis(inds, 0, -1)
+            else:
+                self._escape = np.indices(self.shape).transpose(1, 2, 3, 0)
+        return self._escape
+
+    def nearest_free(self, point: np.ndarray) -> np.ndarray:
+        """The grid index of the free cell nearest to ``point``."""
+        ijk = self.cell_of(np.asarray(point, dtype=float).reshape(1, 3))[0]
+        return self._escape_targets()[tuple(ijk)]
+
+    def flow_field(self, goal: np.ndarray) -> FlowField:
+        """Distances and directions toward ``goal`` (a point in metres)."""
+        goal = np.asarray(goal, dtype=float)
+        start = self.nearest_free(goal)
+        shape = self.shape
+        flat_start = int(np.ravel_multi_index(tuple(start), shape))
+        dist = csgraph.dijkstra(self._edges(), directed=False, indices=flat_start)
+        dist = dist.reshape(shape)
+        dist[~self.free] = np.inf
+        direction = np.zeros((*shape, 3))
+        best = dist.copy()
+        best_off = np.zeros((*shape, 3))
+        padded = np.pad(dist, 1, constant_values=np.inf)
+        nx, ny, nz = shape
+        for off in _OFFSETS:
+            neigh = padded[1 + off[0]: 1 + off[0] + nx, 1 + off[1]: 1 + off[1] + ny,
+                           1 + off[2]: 1 + off[2] + nz]
+            better = neigh < best
+            best = np.where(better, neigh, best)
+            best_off[better] = off
+        vec = best_off * self.cell_size
+        norm = np.linalg.norm(vec, axis=-1, keepdims=True)
+        np.divide(vec, norm, out=direction, where=norm > 0)
+        # blocked cells: head for the nearest free cell (and take its remaining distance)
+        blocked = ~self.free
+        if blocked.any() and self.free.any():
+            esc = self._escape_targets()[blocked]
+            here = np.argwhere(blocked)
+            vec = (esc - here) * self.cell_size
+            norm = np.linalg.norm(vec, axis=-1, keepdims=True)
+            direction[blocked] = np.where(norm > 0, vec / np.maximum(norm, 1e-12), 0.0)
+            dist[blocked] = dist[esc[:, 0], esc[:, 1], esc[:, 2]] + norm[:, 0]
+        return FlowField(self, goal, dist, direction)
+
+
+def layout_key(size: np.ndarray, centres: np.ndarray, radii: np.ndarray) -> str:
+    """A digest of the tank layout: fields are rebuilt when it changes."""
+    h = hashlib.sha1()
+    for arr in (size, centres, radii):
+        h.update(np.ascontiguousarray(np.asarray(arr, dtype=float)).tobytes())
+    return h.hexdigest()
+
+
+class Navigator:
+    """Flow fields toward goals (rest places), rebuilt when the layout changes."""
+
+    def __init__(self, clearance: float = 0.015, cell: float = 0.025) -> None:
+        self.clearance = clearance
+        self.cell = cell
+        self.grid: NavGrid | None = None
+        self._key = ""
+        self._fields: dict[tuple[float, float, float], FlowField] = {}
+        self.rebuilds = 0
+
+    def update_layout(self, size: np.ndarray, centres: np.ndarray, radii: np.ndarray) -> bool:
+        """Rebuild the grid if the layout differs from the last one; True if rebuilt."""
+        key = layout_key(size, centres, radii)
+        if key == self._key and self.grid is not None:
+            return False
+        self.grid = NavGrid.build(size, centres, radii, self.clearance, self.cell)
+        self._key = key
+        self._fields.clear()
+        self.rebuilds += 1
+        return True
+
+    def field_to(self, goal: np.ndarray) -> FlowField:
+        """The (cached) flow field toward ``goal``."""
+        if self.grid is None:
+            raise RuntimeError("Navigator.update_layout must be called first")
+        key = tuple(round(float(c), 6) for c in np.asarray(goal).reshape(3))
+        found = self._fields.get(key)  # type: ignore[arg-type]
+        if found is None:
+            found = self.grid.flow_field(np.asarray(goal, dtype=float))
+            self._fields[key] = found  # type: ignore[index]
+        return found

@@ -1,0 +1,83 @@
+"""Hunger, stress and fatigue per fish: levels in [0, 1] that rise and fall over time.
+
+One :class:`Needs` holds three arrays over all fish and advances them once per step
+(vectorised; rates come from :class:`~btstudio.fish.traits.Traits`):
+
+* **hunger** rises at ``needs.hunger_rate`` per second; eating a pellet removes
+  ``needs.pellet_satiation`` (:meth:`eat`).
+* **stress** rises with the perceived threat ``θ`` (a tap nearby, a chasing rival):
+  ``stress += stress_gain · θ · dt``, and decays exponentially
+  (``stress *= exp(-stress_decay · dt)``) — so it falls back once the threat is gone.
+  High stress amplifies perceived threat in the panic check (jumpier fish).
+* **fatigue** follows the species' activity schedule over the day/night cycle: while
+  active and awake it rises slowly (``fatigue_rate``, more at speed); outside the active
+  hours an awake fish gets sleepy fast (``sleepiness_rate``); a resting fish recovers at
+  ``recovery_rate``. So every fish is tired at its rest time and rested again by its
+  active time, and long active spells also call for short rests.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from btstudio.fish.traits import Traits
+
+
+class Needs:
+    """The three need levels of every fish, plus whether each fish is resting now."""
+
+    def __init__(self, count: int, rng: np.random.Generator | None = None) -> None:
+        rng = rng or np.random.default_rng(0)
+        self.hunger = rng.uniform(0.1, 0.4, count)
+        self.stress = np.zeros(count)
+        self.fatigue = rng.uniform(0.0, 0.2, count)
+        self.resting = np.zeros(count, dtype=bool)
+
+    def __len__(self) -> int:
+        return int(self.hunger.shape[0])
+
+    def resize(self, count: int) -> None:
+        """Grow (new fish start moderately hungry, calm and rested) or shrink the arrays."""
+        old = len(self)
+        for name, fill in (("hunger", 0.3), ("stress", 0.0), ("fatigue", 0.1)):
+            arr = getattr(self, name)
+            setattr(self, name, np.concatenate([arr[:count], np.full(max(0, count - old), fill)]))
+        self.resting = np.concatenate(
+            [self.resting[:count], np.zeros(max(0, count - old), dtype=bool)]
+        )
+
+    def step(
+        self,
+        dt: float,
+        traits: Traits,
+        active: np.ndarray,
+        threat: np.ndarray,
+        speed_fraction: np.ndarray,
+    ) -> None:
+        """Advance all levels by ``dt`` seconds.
+
+        ``active``: fish inside their species' active hours; ``threat``: perceived threat
+        in [0, 1] per fish this step; ``speed_fraction``: speed / max speed per fish.
+        """
+        self.hunger += traits["needs.hunger_rate"] * dt
+        self.stress += traits["needs.stress_gain"] * threat * dt
+        self.stress *= np.exp(-traits["needs.stress_decay"] * dt)
+        awake_rate = np.where(
+            active,
+            traits["needs.fatigue_rate"] * (0.5 + np.clip(speed_fraction, 0.0, 2.0)),
+            traits["needs.sleepiness_rate"],
+        )
+        self.fatigue += np.where(self.resting, -traits["needs.recovery_rate"], awake_rate) * dt
+        np.clip(self.hunger, 0.0, 1.0, out=self.hunger)
+        np.clip(self.stress, 0.0, 1.0, out=self.stress)
+        np.clip(self.fatigue, 0.0, 1.0, out=self.fatigue)
+
+    def eat(self, fish: np.ndarray, traits: Traits) -> None:
+        """Each fish in ``fish`` ate one pellet: its hunger drops by its satiation."""
+        fish = np.asarray(fish, dtype=np.int64)
+        np.subtract.at(self.hunger, fish, traits["needs.pellet_satiation"][fish])
+        np.clip(self.hunger, 0.0, 1.0, out=self.hunger)
+
+    def add_stress(self, fish: np.ndarray, amount: np.ndarray | float) -> None:
+        """A sudden fright: raise stress at once (taps add their strength)."""
+        self.stress[fish] = np.clip(self.stress[fish] + amount, 0.0, 1.0)
