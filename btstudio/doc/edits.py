@@ -1,0 +1,176 @@
+"""Editing operations as a designer thinks of them, each built as one undoable command.
+
+These turn a selection and a target into commands from :mod:`btstudio.doc.commands`
+(or raise :class:`~btstudio.doc.document.EditError` saying why not), so the canvas,
+the menus and the tests share exactly one implementation of every gesture.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from typing import Any
+
+from btstudio.doc import clipboard
+from btstudio.doc.commands import (
+    AddNode,
+    Command,
+    Macro,
+    MoveNode,
+    RemoveNode,
+    SetParam,
+    SetProfile,
+    SetUi,
+    WrapNodes,
+)
+from btstudio.doc.document import EditError, TreeDocument
+from btstudio.doc.tree_data import NodeData
+from btstudio.registry import NodeSpec, ParamType
+
+
+def new_node(doc: TreeDocument, type_name: str, taken: Iterable[str] = ()) -> NodeData:
+    """A node of ``type_name`` with a fresh id and its required parameters pre-filled."""
+    spec = doc.registry.get(type_name)
+    return NodeData(id=doc.id_for_type(type_name, taken), type=type_name,
+                    params=starter_params(doc, spec))
+
+
+def starter_params(doc: TreeDocument, spec: NodeSpec) -> dict[str, Any]:
+    """Values for required parameters so a new node is valid where that is possible."""
+    params: dict[str, Any] = {}
+    for p in spec.params:
+        if not p.required:
+            continue
+        if p.type is ParamType.PROFILE and doc.profile_names():
+            params[p.name] = doc.profile_names()[0]
+        elif p.type in (ParamType.STATUS,) and p.choices:
+            params[p.name] = p.choices[0]
+        elif p.type is ParamType.STATUS_LIST:
+            params[p.name] = ["SUCCESS"]
+        elif p.type is ParamType.ENUM and p.choices:
+            params[p.name] = p.choices[0]
+        elif p.type is ParamType.INT:
+            params[p.name] = int(p.minimum) if p.minimum is not None else 1
+        elif p.type in (ParamType.FLOAT, ParamType.DURATION):
+            params[p.name] = float(p.minimum) if p.minimum is not None else 1.0
+        elif p.type is ParamType.BOOL:
+            params[p.name] = False
+    return params
+
+
+def add_child(
+    doc: TreeDocument, parent_id: str, type_name: str, index: int | None = None
+) -> Command:
+    """Add a new node of ``type_name`` under ``parent_id`` (at ``index``, default last)."""
+    if not doc.can_add_child(parent_id):
+        spec = doc.spec(parent_id)
+        what = spec.children.describe() if spec else "no children"
+        raise EditError(f"'{parent_id}' takes {what}")
+    return AddNode(parent_id, new_node(doc, type_name), index)
+
+
+def delete(doc: TreeDocument, node_ids: Iterable[str]) -> Command:
+    """Delete the selected subtrees (the root is kept)."""
+    ids = [i for i in clipboard.top_level(doc, node_ids) if i != doc.root.id]
+    if not ids:
+        raise EditError("the root cannot be deleted")
+    commands: list[Command] = [RemoveNode(i) for i in reversed(ids)]
+    return commands[0] if len(commands) == 1 else Macro(f"delete {len(ids)} nodes", commands)
+
+
+def paste(doc: TreeDocument, nodes: Sequence[NodeData], parent_id: str,
+          index: int | None = None) -> tuple[Command, list[str]]:
+    """Insert copies of ``nodes`` with fresh ids; returns the command and the new top ids."""
+    fresh = clipboard.with_fresh_ids(doc, nodes)
+    limit = doc.max_children(parent_id)
+    if limit is not None and len(doc.node(parent_id).children) + len(fresh) > limit:
+        raise EditError(f"'{parent_id}' has no room for {len(fresh)} more child(ren)")
+    start = len(doc.node(parent_id).children) if index is None else index
+    commands: list[Command] = [AddNode(parent_id, n, start + k) for k, n in enumerate(fresh)]
+    text = f"paste {len(fresh)} node" + ("s" if len(fresh) != 1 else "")
+    return Macro(text, commands), [n.id for n in fresh]
+
+
+def paste_target(doc: TreeDocument, selected: str | None) -> tuple[str, int | None]:
+    """Where a paste goes: into the selected node if it takes children, else after it."""
+    if selected is None or selected not in doc:
+        return doc.root.id, None
+    if doc.max_children(selected) != 0 and doc.can_add_child(selected):
+        return selected, None
+    parent = doc.parent_id(selected)
+    if parent is None:
+        return selected, None
+    return parent, doc.index_of(selected) + 1
+
+
+def move(doc: TreeDocument, node_ids: Sequence[str], parent_id: str, index: int | None) -> Command:
+    """Reparent/reorder the selected subtrees under ``parent_id`` at ``index`` (one step)."""
+    ids = clipboard.top_level(doc, node_ids)
+    if any(doc.is_ancestor(i, parent_id) for i in ids):
+        raise EditError("a node cannot be moved into its own subtree")
+    if doc.root.id in ids:
+        raise EditError("the root cannot be moved")
+    children = doc.children_ids(parent_id)
+    incoming = [i for i in ids if i not in children]
+    limit = doc.max_children(parent_id)
+    if limit is not None and len(children) + len(incoming) > limit:
+        raise EditError(f"'{parent_id}' has no room for more children")
+    # Index counted in the list without the moved nodes.
+    target = len(children) if index is None else index
+    target -= sum(1 for i in ids if i in children and children.index(i) < target)
+    commands: list[Command] = []
+    for k, node_id in enumerate(ids):
+        commands.append(MoveNode(node_id, parent_id, target + k))
+    commands.extend(SetUi(i, "pos", present=False) for i in ids if "pos" in doc.node(i).ui)
+    return commands[0] if len(commands) == 1 else Macro(f"move {len(ids)} nodes", commands)
+
+
+def wrap(doc: TreeDocument, node_ids: Sequence[str], wrapper_type: str) -> tuple[Command, str]:
+    """Wrap sibling subtrees in a new node of ``wrapper_type``; returns command and its id."""
+    spec = doc.registry.get(wrapper_type)
+    if spec.children.maximum == 0:
+        raise EditError(f"{wrapper_type} is a leaf and cannot wrap nodes")
+    wrapper = new_node(doc, wrapper_type)
+    return WrapNodes(clipboard.top_level(doc, node_ids), wrapper), wrapper.id
+
+
+def clear_positions(doc: TreeDocument) -> Command | None:
+    """Drop every manual position so the whole tree follows the automatic layout."""
+    commands: list[Command] = [
+        SetUi(n.id, "pos", present=False) for n in doc.nodes() if "pos" in n.ui
+    ]
+    return Macro("automatic layout", commands) if commands else None
+
+
+def rename_profile(doc: TreeDocument, old: str, new: str) -> Command:
+    """Rename a steering profile and every node parameter that refers to it."""
+    if new in doc.tree.steering:
+        raise EditError(f"a profile named '{new}' already exists")
+    if not new.strip():
+        raise EditError("a profile needs a name")
+    profile = doc.tree.steering[old]
+    names = doc.profile_names()
+    index = names.index(old)
+
+    class _Rename(Command):
+        text = f"rename profile {old}"
+
+        def do(self, d: TreeDocument) -> None:
+            d.apply_profile(old, None)
+            d.apply_profile(new, profile, index)
+
+        def undo(self, d: TreeDocument) -> None:
+            d.apply_profile(new, None)
+            d.apply_profile(old, profile, index)
+
+    commands: list[Command] = [_Rename()]
+    for node_id in doc.profile_users(old):
+        spec = doc.spec(node_id)
+        assert spec is not None
+        for p in spec.params:
+            if p.type is ParamType.PROFILE and doc.node(node_id).params.get(p.name) == old:
+                commands.append(SetParam(node_id, p.name, new))
+    return Macro(f"rename profile {old} to {new}", commands)
+
+
+def remove_profile(doc: TreeDocument, name: str) -> Command:
+    return SetProfile(name, None)
