@@ -1,0 +1,29 @@
+btstudio: species/1
+name: neon_tetra
+display_name: Neon tetra
+description: >-
+  Small schooling characin of the upper and middle water. Swims in tight, parallel
+  schools, rests among plants at night with a common heading, and is quick to panic.
+tree: community_fish
+physics: {body_length: 0.035, mass: 0.0006, max_speed: 0.16, max_force: 0.00072, radius: 0.007}
+depth_band: [40, 90]
+schedule: {active: [7.5, 20.5]}
+rest: {kind: plants}
+needs:
+  hunger_rate: 0.004
+  pellet_satiation: 0.3
+  stress_gain: 2.5
+  stress_decay: 0.1
+  fatigue_rate: 0.002
+  sleepiness_rate: 0.05
+  recovery_rate: 0.02
+  tired_threshold: 0.75
+  rested_threshold: 0.2
+feeding: {interest_radius: 0.7, min_hunger: 0.25, radius_exponent: 1.5, bite_distance: 0.6,
+          school_leave_hunger: 0.6}
+panic: {threshold: 0.25, stress_sensitivity: 1.2, reach: 0.45, safe_distance: 0.4}
+schooling: {schools: true, lost_radius: 0.22, min_neighbours: 1, rest_aligned: true}
+rivalry: {territorial: false, rival_radius: 0.05, strength: 0.3, aggression: 0.1}
+spine: {segments: 7, strouhal: 0.3, tail_amplitude: 0.22, stiffness: 0.15}
+fins: {}
+appearance: {plan: tetra}

@@ -1,0 +1,29 @@
+btstudio: species/1
+name: ram_cichlid
+display_name: Ram cichlid
+description: >-
+  Territorial dwarf cichlid of the lower and middle water. Chases rivals of its own kind
+  off with feint attacks and short pursuits, unless it is tired or the weaker one.
+tree: community_fish
+physics: {body_length: 0.06, mass: 0.004, max_speed: 0.14, max_force: 0.004, radius: 0.014}
+depth_band: [10, 50]
+schedule: {active: [7, 21]}
+rest: {kind: shade}
+needs:
+  hunger_rate: 0.004
+  pellet_satiation: 0.25
+  stress_gain: 1.2
+  stress_decay: 0.08
+  fatigue_rate: 0.002
+  sleepiness_rate: 0.05
+  recovery_rate: 0.015
+  tired_threshold: 0.7
+  rested_threshold: 0.2
+feeding: {interest_radius: 0.8, min_hunger: 0.2, radius_exponent: 1.5, bite_distance: 0.5}
+panic: {threshold: 0.3, stress_sensitivity: 0.8, reach: 0.4, safe_distance: 0.35}
+schooling: {schools: false}
+rivalry: {territorial: true, rival_radius: 0.18, strength: 1.0, strength_spread: 0.35,
+          aggression: 0.4, max_fatigue: 0.6}
+spine: {segments: 7, strouhal: 0.3, tail_amplitude: 0.2, stiffness: 0.25}
+fins: {}
+appearance: {plan: cichlid}
