@@ -1,7 +1,8 @@
 """Specs of the built-in node types of FORMATS.md §2 (parameters, arity, docs).
 
 The runtime classes are attached as each spec's ``factory`` by
-:func:`btstudio.bt.register_builtins`; this module is data only, so the validator and the
+:func:`btstudio.bt.register_builtins`; this module is data only (plus the safe check of
+Breakpoint conditions), so the validator and the
 editor read exactly what the runtime implements.
 """
 
@@ -10,6 +11,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
+from btstudio.bt.expression import check_expression
 from btstudio.registry import REQUIRED, NodeKind, NodeSpec, ParamSpec, ParamType
 
 COMPOSITES = "Composites"
@@ -47,6 +49,16 @@ def _threshold_fits_children(
             )
         ]
     return []
+
+
+def _condition_is_safe(
+    params: Mapping[str, Any], child_count: int
+) -> list[tuple[str | None, str]]:
+    text = params.get("condition")
+    if text is None:
+        return []
+    error = check_expression(text)
+    return [("condition", error)] if error else []
 
 
 BUILTIN_SPECS: tuple[NodeSpec, ...] = (
@@ -199,6 +211,7 @@ BUILTIN_SPECS: tuple[NodeSpec, ...] = (
             ),
         ),
         key_params=("enabled", "condition"),
+        check=_condition_is_safe,
     ),
     NodeSpec(
         "Log",
@@ -236,5 +249,6 @@ BUILTIN_SPECS: tuple[NodeSpec, ...] = (
             ),
         ),
         key_params=("statuses", "by"),
+        extra={"world_free": True},
     ),
 )

@@ -1,0 +1,159 @@
+"""The built-in decorators of FORMATS.md §2 (one child each), vectorised over agents.
+
+ERROR always passes through a built-in decorator unchanged: it is a failure with side
+effects that must be handled explicitly, not retried or masked.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from btstudio.bt.agent_state import IntArray, StateField
+from btstudio.bt.context import LogRecord, TickContext
+from btstudio.bt.events import Event, EventKind
+from btstudio.bt.expression import compile_expression, evaluate_for_agents
+from btstudio.bt.node import Node, TickGen
+from btstudio.bt.status import FAILED, RUNNING, STATUS_DTYPE, SUCCESS, Status
+
+TIME_EPSILON = 1e-9  # simulation times are sums of dt: compare with a tolerance
+
+
+class Decorator(Node):
+    """A node with exactly one child, ``self.child``."""
+
+    def setup(self) -> None:
+        self.child = self.children[0]
+
+
+class ForceStatus(Decorator):
+    """When the child finishes (SUCCESS or FAILED) report ``status``; RUNNING passes."""
+
+    def setup(self) -> None:
+        super().setup()
+        self.forced = np.int8(Status.parse(self.params["status"]))
+
+    def update(self, ctx: TickContext, agents: IntArray, starting: np.ndarray | None) -> TickGen:
+        st = yield from self.child.tick(ctx, agents)
+        return np.where((st == SUCCESS) | (st == FAILED), self.forced, st).astype(STATUS_DTYPE)
+
+
+class FailAsRunning(Decorator):
+    """A FAILED child is reported as RUNNING (it starts again next tick)."""
+
+    def update(self, ctx: TickContext, agents: IntArray, starting: np.ndarray | None) -> TickGen:
+        st = yield from self.child.tick(ctx, agents)
+        return np.where(st == FAILED, RUNNING, st).astype(STATUS_DTYPE)
+
+
+class Retry(Decorator):
+    """A failing child is restarted next tick (reporting RUNNING) until ``attempts``
+    failures in total since this node started; then FAILED."""
+
+    STATE = (StateField("failures", np.int64, 0),)
+
+    def setup(self) -> None:
+        super().setup()
+        self.attempts = int(self.params["attempts"])
+
+    def update(self, ctx: TickContext, agents: IntArray, starting: np.ndarray | None) -> TickGen:
+        failures = ctx.state.fields[self.index]["failures"]
+        st = yield from self.child.tick(ctx, agents)
+        failed = st == FAILED
+        if failed.any():
+            who = agents[failed]
+            failures[who] += 1
+            st = st.copy()
+            st[failed] = np.where(failures[who] >= self.attempts, FAILED, RUNNING)
+        return st
+
+
+class Cooldown(Decorator):
+    """After the child finishes, FAILED without ticking it for ``period`` seconds of
+    simulation time (an abort does not start the cooldown)."""
+
+    STATE = (StateField("ready_at", np.float64, -np.inf, reset_on_start=False),)
+
+    def setup(self) -> None:
+        super().setup()
+        self.period = float(self.params["period"])
+
+    def update(self, ctx: TickContext, agents: IntArray, starting: np.ndarray | None) -> TickGen:
+        ready_at = ctx.state.fields[self.index]["ready_at"]
+        allowed = ctx.time >= ready_at[agents] - TIME_EPSILON
+        out = np.full(len(agents), FAILED, dtype=STATUS_DTYPE)
+        if allowed.any():
+            who = agents[allowed]
+            st = yield from self.child.tick(ctx, who)
+            out[allowed] = st
+            ready_at[who[st != RUNNING]] = ctx.time + self.period
+        return out
+
+
+class Limit(Decorator):
+    """At most ``max_running`` agents of the population may have the child RUNNING.
+
+    Agents already running the child keep their slot; free slots go to the other
+    agents in index order. A slot freed during a tick is available from the next tick.
+    """
+
+    def setup(self) -> None:
+        super().setup()
+        self.max_running = int(self.params["max_running"])
+
+    def update(self, ctx: TickContext, agents: IntArray, starting: np.ndarray | None) -> TickGen:
+        child_running = ctx.state.running[self.child.index]
+        allowed = child_running[agents].copy()
+        free = self.max_running - int(np.count_nonzero(child_running))
+        if free > 0:
+            newcomers = np.flatnonzero(~allowed)[:free]
+            allowed[newcomers] = True
+        out = np.full(len(agents), FAILED, dtype=STATUS_DTYPE)
+        if allowed.any():
+            out[allowed] = yield from self.child.tick(ctx, agents[allowed])
+        return out
+
+
+class Breakpoint(Decorator):
+    """Reports a BREAKPOINT event (a debugger pauses there) before ticking the child,
+    for the agents where it is enabled and ``condition`` holds; else transparent."""
+
+    def setup(self) -> None:
+        super().setup()
+        self.enabled = bool(self.params.get("enabled", True))
+        text = self.params.get("condition")
+        self.condition = compile_expression(text) if text else None
+
+    def hits(self, ctx: TickContext, agents: IntArray) -> IntArray:
+        """The agents for which this breakpoint fires now."""
+        if not self.enabled:
+            return agents[:0]
+        if self.condition is None:
+            return agents
+        previous = ctx.previous_status
+        status = (
+            previous[self.child.index, agents]
+            if previous is not None and previous.shape[1] == ctx.state.count
+            else np.zeros(len(agents), dtype=STATUS_DTYPE)
+        )
+        env = {"agent": agents, "time": ctx.time, "tick": ctx.tick, "dt": ctx.dt, "status": status}
+        return agents[evaluate_for_agents(self.condition, env, len(agents))]
+
+    def update(self, ctx: TickContext, agents: IntArray, starting: np.ndarray | None) -> TickGen:
+        if ctx.debugging:
+            hit = self.hits(ctx, agents)
+            if len(hit):
+                yield Event(EventKind.BREAKPOINT, self, hit)
+        return (yield from self.child.tick(ctx, agents))
+
+
+class Log(Decorator):
+    """Records the child's status for each agent to ``ctx.log``; otherwise transparent."""
+
+    def setup(self) -> None:
+        super().setup()
+        self.level = str(self.params.get("level", "info"))
+
+    def update(self, ctx: TickContext, agents: IntArray, starting: np.ndarray | None) -> TickGen:
+        st = yield from self.child.tick(ctx, agents)
+        ctx.log.append(LogRecord(ctx.tick, ctx.time, self.id, self.level, agents.copy(), st.copy()))
+        return st

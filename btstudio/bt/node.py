@@ -1,0 +1,111 @@
+"""The runtime node: one instance per tree node, shared by every agent of the tree.
+
+``tick(ctx, agents)`` and ``abort(ctx, agents)`` are generators (they yield
+:class:`~btstudio.bt.events.Event` objects while someone listens) whose return value is
+the array of statuses, one per agent in ``agents``. Subclasses implement
+:meth:`Node.update`, also a generator, and declare their per-agent fields in ``STATE``.
+The base class owns the bookkeeping every node shares: the RUNNING flags, starting
+(reset of ``reset_on_start`` fields), the per-tick summary arrays and the events.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Generator, Mapping
+from typing import Any, ClassVar
+
+import numpy as np
+
+from btstudio.bt.agent_state import IntArray, StateField
+from btstudio.bt.context import TickContext
+from btstudio.bt.events import Event, EventKind
+from btstudio.bt.status import RUNNING, StatusArray
+
+TickGen = Generator[Event, None, StatusArray]
+AbortGen = Generator[Event, None, None]
+EMPTY_AGENTS: IntArray = np.zeros(0, dtype=np.intp)
+
+
+class Node:
+    """Base of every runtime node (composites, decorators and the leaf wrapper)."""
+
+    STATE: ClassVar[tuple[StateField, ...]] = ()
+
+    def __init__(
+        self,
+        node_id: str,
+        type_name: str,
+        params: Mapping[str, Any],
+        children: tuple[Node, ...] = (),
+        name: str | None = None,
+    ) -> None:
+        self.id = node_id
+        self.type_name = type_name
+        self.name = name or node_id
+        self.params = dict(params)
+        self.children = tuple(children)
+        self.index = -1  # position in the tree's preorder list, set by Tree
+        self.parent: Node | None = None
+        self.setup()
+
+    def setup(self) -> None:
+        """Read ``self.params`` / ``self.children`` into attributes (called by __init__)."""
+
+    def __repr__(self) -> str:
+        return f"<{self.type_name} {self.id!r}>"
+
+    # -- the shared bookkeeping ------------------------------------------------------
+    def tick(self, ctx: TickContext, agents: IntArray) -> TickGen:
+        """Tick this node for ``agents``; yields events, returns their statuses."""
+        if ctx.listening:
+            yield Event(EventKind.ENTERED, self, agents)
+        row = ctx.state.running[self.index]
+        was_running = row[agents]
+        starting = None
+        if not was_running.all():
+            starting = ~was_running
+            if self.STATE:
+                ctx.state.reset_on_start(self.index, agents[starting])
+        statuses = yield from self.update(ctx, agents, starting)
+        row[agents] = statuses == RUNNING
+        ctx.node_status[self.index, agents] = statuses
+        if ctx.listening:
+            yield Event(EventKind.RETURNED, self, agents, statuses)
+        return statuses
+
+    def abort(self, ctx: TickContext, agents: IntArray) -> AbortGen:
+        """Abort the agents of ``agents`` for which this node is RUNNING (others: no-op).
+
+        RUNNING descendants are aborted first, then :meth:`on_abort` runs.
+        """
+        row = ctx.state.running[self.index]
+        mask = row[agents]
+        if not mask.any():
+            return
+        hit = agents[mask]
+        for child in self.children:
+            yield from child.abort(ctx, hit)
+        self.on_abort(ctx, hit)
+        row[hit] = False
+        ctx.aborted[self.index, hit] = True
+        if ctx.listening:
+            yield Event(EventKind.ABORTED, self, hit)
+
+    # -- what subclasses write ---------------------------------------------------------
+    def update(
+        self, ctx: TickContext, agents: IntArray, starting: np.ndarray | None
+    ) -> TickGen:
+        """Compute the statuses of ``agents``; ``starting`` masks those that start now
+        (``None``: nobody starts). Tick children with ``yield from child.tick(...)``."""
+        raise NotImplementedError
+        yield  # pragma: no cover - makes this a generator
+
+    def on_abort(self, ctx: TickContext, agents: IntArray) -> None:
+        """Called for agents aborted while RUNNING (after their descendants)."""
+
+    def walk(self) -> list[Node]:
+        """This node and its descendants in preorder."""
+        out = [self]
+        for child in self.children:
+            out.extend(child.walk())
+        return out
+
