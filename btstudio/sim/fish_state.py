@@ -1,0 +1,102 @@
+"""Fish state as a structure of arrays: one row per fish, read by every layer.
+
+All vectors are in the tank frame of :mod:`btstudio.sim.tank` (metres, y up, front glass
+at z = depth). ``forward`` is the unit heading (the fish faces its velocity; it keeps its
+last heading when it stops). ``provenance`` is the position provenance vector
+``prov_k = a * D + (1 - a) * prov_(k-1)`` of the latest displacements ``D``: it points
+the way the fish has been going lately (thesis 5.5.2.1). ``wander`` is the point on the
+unit wander sphere of each fish. ``corner_turn`` is the corner-escape decision
+(+1 turn left / counter-clockwise seen from above, -1 right, 0 none), kept until the turn
+is done. Per-behaviour force accumulators live in ``steer_acc[behaviour_slot]``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from btstudio.sim.species_params import SpeciesPhysics
+from btstudio.sim.vecmath import FloatArray, IntArray
+
+
+@dataclass
+class FishState:
+    """Per-fish arrays; ``n`` fish, indices are stable for the life of a world."""
+
+    position: FloatArray
+    velocity: FloatArray
+    forward: FloatArray
+    mass: FloatArray
+    max_speed: FloatArray
+    max_force: FloatArray
+    radius: FloatArray
+    body_length: FloatArray
+    species: IntArray  # index into World.species
+    band_low: FloatArray  # comfort band, fraction of tank height
+    band_high: FloatArray
+    provenance: FloatArray
+    wander: FloatArray
+    corner_turn: IntArray
+    steer_acc: dict[str, FloatArray] = field(default_factory=dict)
+
+    @property
+    def n(self) -> int:
+        return int(self.position.shape[0])
+
+    @property
+    def speed(self) -> FloatArray:
+        return np.sqrt(np.einsum("ij,ij->i", self.velocity, self.velocity))
+
+    @classmethod
+    def create(
+        cls,
+        species_index: IntArray,
+        species: list[SpeciesPhysics],
+        position: FloatArray,
+        velocity: FloatArray,
+        wander: FloatArray,
+    ) -> FishState:
+        """Fish of the given species (by index into ``species``) at ``position``."""
+        idx = np.asarray(species_index, dtype=np.int64)
+
+        def col(name: str) -> FloatArray:
+            table = np.array([getattr(s, name) for s in species], dtype=float)
+            return table[idx] if len(species) else np.zeros(len(idx))
+
+        speed = np.sqrt(np.einsum("ij,ij->i", velocity, velocity))
+        forward = np.where(
+            speed[:, None] > 1e-9, velocity / np.maximum(speed, 1e-9)[:, None], [1.0, 0.0, 0.0]
+        )
+        n = len(idx)
+        return cls(
+            position=np.array(position, dtype=float),
+            velocity=np.array(velocity, dtype=float),
+            forward=forward,
+            mass=col("mass"),
+            max_speed=col("max_speed"),
+            max_force=col("max_force"),
+            radius=col("radius"),
+            body_length=col("body_length"),
+            species=idx,
+            band_low=col("band_low"),
+            band_high=col("band_high"),
+            provenance=forward * 1e-3,
+            wander=np.array(wander, dtype=float),
+            corner_turn=np.zeros(n, dtype=np.int64),
+        )
+
+    def accumulator(self, slot: str) -> FloatArray:
+        """The force accumulator array of behaviour ``slot`` (created as zeros)."""
+        acc = self.steer_acc.get(slot)
+        if acc is None:
+            acc = np.zeros((self.n, 3))
+            self.steer_acc[slot] = acc
+        return acc
+
+    def copy(self) -> FishState:
+        """A deep copy (for snapshots and determinism checks)."""
+        fields = {k: np.array(v, copy=True) for k, v in vars(self).items() if k != "steer_acc"}
+        out = FishState(**fields)
+        out.steer_acc = {k: v.copy() for k, v in self.steer_acc.items()}
+        return out

@@ -1,0 +1,183 @@
+"""The radar: one spatial-index pass per step for neighbours, obstacles and food.
+
+Each step :meth:`Radar.scan` finds, for every fish, its ``max_neighbours`` nearest other
+fish within ``radius`` (the largest radius any flocking behaviour in use needs). Steering
+behaviours then filter these per behaviour by their own radius and field of view, so one
+index pass serves separation, cohesion, alignment and swarming alike. Capping the
+neighbour count keeps the cost per fish bounded in dense schools (real schooling fish
+attend to a handful of nearest neighbours too).
+
+Two interchangeable index methods give the same neighbour sets: ``"kdtree"`` (scipy's
+``cKDTree``) and ``"grid"`` (a uniform grid with cells of the radius, all numpy). The
+benchmark ``sim.radar`` measures both; ``kdtree`` is the default because it was faster
+at every size measured. The radar runs every step - there is no refresh interval - so
+panic-relevant perception is never delayed.
+
+Results use a sentinel for "no neighbour": index ``n`` (the fish count) and distance
+``inf``; arrays indexed with it should have one padding row appended
+(:func:`padded`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from btstudio.sim.decoration import Obstacles
+from btstudio.sim.food import FoodPellets
+from btstudio.sim.vecmath import FloatArray, IntArray
+
+METHODS = ("kdtree", "grid")
+
+
+@dataclass
+class NeighbourScan:
+    """``index[i, j]``: j-th nearest neighbour of fish i (sentinel ``n``), ``distance``."""
+
+    index: IntArray
+    distance: FloatArray
+    radius: float
+
+    @property
+    def valid(self) -> np.ndarray:
+        return np.isfinite(self.distance)
+
+
+def padded(values: FloatArray, fill: float = 0.0) -> FloatArray:
+    """``values`` with one extra row of ``fill`` so sentinel indices can be gathered."""
+    pad = np.full((1, *values.shape[1:]), fill, dtype=values.dtype)
+    return np.concatenate([values, pad], axis=0)
+
+
+def _empty_scan(n: int, k: int, radius: float) -> NeighbourScan:
+    return NeighbourScan(np.full((n, k), n, dtype=np.int64), np.full((n, k), np.inf), radius)
+
+
+def kdtree_neighbours(positions: FloatArray, radius: float, k: int) -> NeighbourScan:
+    """The ``k`` nearest other fish within ``radius`` using ``cKDTree``."""
+    n = len(positions)
+    if n < 2 or radius <= 0 or k <= 0:
+        return _empty_scan(n, max(k, 0), radius)
+    kk = min(k + 1, n)
+    tree = cKDTree(positions)
+    dist, idx = tree.query(positions, k=kk, distance_upper_bound=radius)
+    dist = np.asarray(dist, dtype=float).reshape(n, kk)
+    idx = np.asarray(idx, dtype=np.int64).reshape(n, kk)
+    self_hit = idx == np.arange(n)[:, None]
+    dist[self_hit] = np.inf
+    idx[self_hit] = n
+    order = np.argsort(dist, axis=1, kind="stable")[:, :k]
+    dist = np.take_along_axis(dist, order, axis=1)
+    idx = np.take_along_axis(idx, order, axis=1)
+    if dist.shape[1] < k:
+        extra = k - dist.shape[1]
+        dist = np.pad(dist, ((0, 0), (0, extra)), constant_values=np.inf)
+        idx = np.pad(idx, ((0, 0), (0, extra)), constant_values=n)
+    return NeighbourScan(idx, dist, radius)
+
+
+def grid_neighbours(positions: FloatArray, radius: float, k: int) -> NeighbourScan:
+    """The ``k`` nearest other fish within ``radius`` using a uniform grid (numpy only)."""
+    n = len(positions)
+    if n < 2 or radius <= 0 or k <= 0:
+        return _empty_scan(n, max(k, 0), radius)
+    lo = positions.min(axis=0)
+    cell = np.floor((positions - lo) / radius).astype(np.int64)
+    dims = cell.max(axis=0) + 3
+    cell += 1  # one empty layer around, so neighbour cells never wrap
+    key = (cell[:, 0] * dims[1] + cell[:, 1]) * dims[2] + cell[:, 2]
+    order = np.argsort(key, kind="stable")
+    sorted_keys = key[order]
+    offs = np.array([(a, b, c) for a in (-1, 0, 1) for b in (-1, 0, 1) for c in (-1, 0, 1)])
+    off_key = (offs[:, 0] * dims[1] + offs[:, 1]) * dims[2] + offs[:, 2]
+    probe = key[:, None] + off_key[None, :]
+    start = np.searchsorted(sorted_keys, probe, side="left")
+    stop = np.searchsorted(sorted_keys, probe, side="right")
+    counts = (stop - start).ravel()
+    total = int(counts.sum())
+    fish = np.repeat(np.arange(n), 27)
+    who = np.repeat(fish, counts)
+    run_start = np.repeat(start.ravel(), counts)
+    first = np.repeat(np.cumsum(counts) - counts, counts)
+    cand = order[run_start + (np.arange(total) - first)]
+    diff = positions[cand] - positions[who]
+    d = np.sqrt(np.einsum("ij,ij->i", diff, diff))
+    keep = (d < radius) & (cand != who)
+    who, cand, d = who[keep], cand[keep], d[keep]
+    srt = np.lexsort((cand, d, who))
+    who, cand, d = who[srt], cand[srt], d[srt]
+    begin = np.searchsorted(who, np.arange(n), side="left")
+    rank = np.arange(len(who)) - begin[who]
+    sel = rank < k
+    scan = _empty_scan(n, k, radius)
+    scan.index[who[sel], rank[sel]] = cand[sel]
+    scan.distance[who[sel], rank[sel]] = d[sel]
+    return scan
+
+
+class Radar:
+    """The per-step perception pass (see the module docstring)."""
+
+    def __init__(self, max_neighbours: int = 12, method: str = "kdtree",
+                 max_obstacles: int = 8) -> None:
+        if method not in METHODS:
+            raise ValueError(f"radar method must be one of {', '.join(METHODS)}")
+        self.max_neighbours = max_neighbours
+        self.method = method
+        self.max_obstacles = max_obstacles
+        self._obstacle_tree: cKDTree | None = None
+        self._obstacle_key: int | None = None
+
+    def neighbours(self, positions: FloatArray, radius: float) -> NeighbourScan:
+        """Nearest neighbours of every fish within ``radius`` (one index pass)."""
+        if self.method == "grid":
+            return grid_neighbours(positions, radius, self.max_neighbours)
+        return kdtree_neighbours(positions, radius, self.max_neighbours)
+
+    def obstacles_near(
+        self, positions: FloatArray, obstacles: Obstacles, reach: float
+    ) -> tuple[IntArray, FloatArray]:
+        """Candidate obstacle spheres whose centre is within ``reach + max sphere radius``.
+
+        Returns ``(index, centre_distance)`` of shape ``(n, k)`` with sentinel
+        ``len(obstacles)`` / ``inf``; the nearest ``max_obstacles`` centres are kept.
+        The obstacle index is built once per obstacle set (decoration is static).
+        """
+        n, m = len(positions), len(obstacles)
+        k = min(self.max_obstacles, m)
+        if m == 0 or n == 0:
+            return np.full((n, 0), m, dtype=np.int64), np.full((n, 0), np.inf)
+        if self._obstacle_key != id(obstacles) or self._obstacle_tree is None:
+            self._obstacle_tree = cKDTree(obstacles.centres)
+            self._obstacle_key = id(obstacles)
+        dist, idx = self._obstacle_tree.query(
+            positions, k=k, distance_upper_bound=reach + obstacles.max_radius
+        )
+        return (
+            np.asarray(idx, dtype=np.int64).reshape(n, k),
+            np.asarray(dist, dtype=float).reshape(n, k),
+        )
+
+    @staticmethod
+    def nearest_food(
+        positions: FloatArray, food: FoodPellets, radius: float | FloatArray
+    ) -> tuple[IntArray, FloatArray]:
+        """Nearest living pellet of each fish within ``radius`` (scalar or per fish).
+
+        Returns ``(pellet_index, distance)``; ``-1`` / ``inf`` where none is in range.
+        """
+        n = len(positions)
+        alive = food.alive_indices()
+        if n == 0 or alive.size == 0:
+            return np.full(n, -1, dtype=np.int64), np.full(n, np.inf)
+        r = np.broadcast_to(np.asarray(radius, dtype=float), (n,))
+        tree = cKDTree(food.position[alive])
+        dist, idx = tree.query(positions, k=1, distance_upper_bound=float(r.max()))
+        dist = np.asarray(dist, dtype=float).reshape(n)
+        idx = np.asarray(idx, dtype=np.int64).reshape(n)
+        hit = np.isfinite(dist) & (dist <= r)
+        out = np.full(n, -1, dtype=np.int64)
+        out[hit] = alive[idx[hit]]
+        return out, np.where(hit, dist, np.inf)

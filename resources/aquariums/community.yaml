@@ -1,0 +1,66 @@
+btstudio: aquarium/1
+name: community
+description: >-
+  A planted 1.2 m community tank: a tetra school in the upper and middle water, kuhli
+  loaches on the bottom, nocturnal bristlenose plecos, a pair of territorial rams and
+  dwarf gouramis near the surface. Rocks with a crevice on the left, a root across the
+  middle, plant thickets along the back wall. Front glass at z = depth (0.45 m).
+seed: 7
+dt: 0.0333333333
+tank: {width: 1.2, height: 0.5, depth: 0.45}
+clock: {day_length: 1440, start_hour: 9}
+decoration:
+  - id: rock_left
+    kind: rock
+    spheres:
+      - {at: [0.22, 0.03, 0.16], radius: 0.08}
+      - {at: [0.33, 0.02, 0.13], radius: 0.06}
+      - {at: [0.26, 0.10, 0.12], radius: 0.045}
+  - id: rock_pebble
+    kind: rock
+    spheres:
+      - {at: [0.92, 0.015, 0.30], radius: 0.04}
+  - id: root_middle
+    kind: root
+    spheres:
+      - {at: [0.48, 0.03, 0.12], radius: 0.03}
+      - {at: [0.53, 0.06, 0.15], radius: 0.026}
+      - {at: [0.58, 0.09, 0.18], radius: 0.024}
+      - {at: [0.63, 0.12, 0.20], radius: 0.022}
+      - {at: [0.68, 0.15, 0.21], radius: 0.02}
+  - id: plants_back_left
+    kind: plant
+    spheres:
+      - {at: [0.08, 0.05, 0.06], radius: 0.045}
+      - {at: [0.08, 0.13, 0.06], radius: 0.04}
+      - {at: [0.09, 0.21, 0.07], radius: 0.035}
+      - {at: [0.09, 0.28, 0.07], radius: 0.03}
+  - id: plants_back_right
+    kind: plant
+    spheres:
+      - {at: [1.06, 0.05, 0.07], radius: 0.05}
+      - {at: [1.06, 0.14, 0.07], radius: 0.045}
+      - {at: [1.05, 0.23, 0.08], radius: 0.04}
+      - {at: [1.05, 0.31, 0.08], radius: 0.035}
+      - {at: [1.04, 0.38, 0.08], radius: 0.03}
+  - id: plants_back_middle
+    kind: plant
+    spheres:
+      - {at: [0.82, 0.04, 0.06], radius: 0.035}
+      - {at: [0.82, 0.11, 0.06], radius: 0.03}
+      - {at: [0.83, 0.17, 0.06], radius: 0.025}
+rest_places:
+  - {id: crevice_rock, kind: crevice, at: [0.28, 0.015, 0.24], radius: 0.03}
+  - {id: crevice_root, kind: crevice, at: [0.52, 0.012, 0.20], radius: 0.03}
+  - {id: thicket_left, kind: plants, at: [0.14, 0.18, 0.10], radius: 0.05}
+  - {id: thicket_right, kind: plants, at: [1.00, 0.25, 0.12], radius: 0.05}
+  - {id: sand_front, kind: bottom, at: [0.70, 0.01, 0.36], radius: 0.08}
+  - {id: sand_right, kind: bottom, at: [1.00, 0.01, 0.22], radius: 0.06}
+  - {id: shade_root, kind: shade, at: [0.62, 0.05, 0.26], radius: 0.05}
+  - {id: surface_right, kind: surface, at: [0.95, 0.47, 0.20], radius: 0.08}
+population:
+  - {species: neon_tetra, count: 20}
+  - {species: kuhli_loach, count: 6}
+  - {species: bristlenose_pleco, count: 2}
+  - {species: ram_cichlid, count: 4}
+  - {species: dwarf_gourami, count: 3}
