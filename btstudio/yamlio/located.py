@@ -44,6 +44,7 @@ _PLAIN_SCALAR_TAGS = {
     "tag:yaml.org,2002:float",
     _STR,
 }
+_RAW_TAGS = {_NULL, "tag:yaml.org,2002:bool"}
 _COLLECTION_TAGS = {None, "!", "tag:yaml.org,2002:map", "tag:yaml.org,2002:seq"}
 
 #: The event source: libyaml's C parser when available (about 10x faster).
@@ -56,13 +57,16 @@ class Located:
 
     ``marks[path]`` is the 1-based ``(line, column)`` of the value at ``path`` (a tuple
     of mapping keys and sequence indices); ``key_marks[path]`` the position of the key
-    that holds it. :meth:`where` falls back to the nearest enclosing value.
+    that holds it. :meth:`where` falls back to the nearest enclosing value. ``raw[path]``
+    is the source text of plain scalars YAML read as a boolean or null (``yes``, ``off``,
+    ``~``), so messages can say "put it in quotes" when text was meant.
     """
 
     data: Any
     file: str
     marks: dict[Path, tuple[int, int]] = field(default_factory=dict)
     key_marks: dict[Path, tuple[int, int]] = field(default_factory=dict)
+    raw: dict[Path, str] = field(default_factory=dict)
 
     def where(self, path: Path, key: bool = False) -> tuple[int, int]:
         """Source position of ``path`` (of its key when ``key``), else of its parent."""
@@ -96,7 +100,21 @@ class Located:
             value = value[step]
         marks = {p[n:]: m for p, m in self.marks.items() if p[:n] == tuple(path)}
         keys = {p[n:]: m for p, m in self.key_marks.items() if p[:n] == tuple(path)}
-        return Located(value, self.file, marks, keys)
+        raw = {p[n:]: t for p, t in self.raw.items() if p[:n] == tuple(path)}
+        return Located(value, self.file, marks, keys, raw)
+
+    def as_written(self, path: Path) -> str:
+        """How the value at ``path`` reads to a person: its source text for YAML's
+        implicit booleans and nulls (``yes``, ``~``), else its ``repr``."""
+        if path in self.raw:
+            return self.raw[path]
+        value: Any = self.data
+        try:
+            for step in path:
+                value = value[step]
+        except (KeyError, IndexError, TypeError):
+            return "?"
+        return repr(value)
 
 
 def _tag(tag: str) -> str:
@@ -259,6 +277,8 @@ class _Builder:
             self.result.key_marks[(*top.path, value)] = _mark(event.start_mark)
             return
         self.result.marks[path] = _mark(event.start_mark)
+        if tag in _RAW_TAGS and event.tag is None:
+            self.result.raw[path] = event.value or "(empty)"
         self.place(value)
 
     def place(self, value: Any) -> None:

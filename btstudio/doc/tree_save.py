@@ -1,0 +1,147 @@
+"""Writing tree files: one canonical, readable YAML text per tree.
+
+Key order (fixed, so diffs stay small):
+
+- top level: ``btstudio``, ``name``, ``description``, ``root``, ``steering``, then the
+  ``x-`` keys in the order they are held;
+- node: ``id``, ``type``, ``name``, ``params``, ``ui``, ``x-`` keys, then ``children``
+  last, so a node's own data always sits above its subtree.
+
+Empty optional parts (no name, no params, no ui, no children) are left out. Mappings are
+written in block style with two-space indents; short lists of plain values in flow style
+(``statuses: [RUNNING, SUCCESS]``); multi-line text as a literal block (``|``). Strings
+that any YAML reader could take for something else (``yes``, ``1.0``, ``null``, ``1e3``,
+``0o17``, ``y``) are quoted. Parameters, ``ui`` and ``steering`` keep their own key order.
+Writing is deterministic, so load -> save of a saved file is byte-identical.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+from typing import Any
+
+import yaml
+
+from btstudio.doc.tree_data import FORMAT_TAG, NodeData, TreeData
+from btstudio.yamlio import atomic_write_text
+
+WIDTH = 100
+FLOW_LIST_WIDTH = 72
+
+# Plain scalars that a YAML 1.1 or 1.2 reader (PyYAML, ruamel, editors) would not read
+# as text. PyYAML already quotes what *it* would misread; these cover the other readers.
+_NOT_TEXT = re.compile(
+    r"""(?x)
+    ~ | null | Null | NULL
+    | y | Y | yes | Yes | YES | n | N | no | No | NO
+    | true | True | TRUE | false | False | FALSE | on | On | ON | off | Off | OFF
+    | [-+]? [0-9][0-9_]* (:[0-5]?[0-9])*
+    | 0o[0-7_]+ | 0x[0-9a-fA-F_]+ | 0b[01_]+
+    | [-+]? ( \.[0-9_]+ | [0-9][0-9_]* (\.[0-9_]*)? ) ([eE][-+]?[0-9]+)?
+    | [-+]? \. (inf|Inf|INF) | \. (nan|NaN|NAN)
+    """
+)
+
+
+class _Dumper(yaml.SafeDumper):
+    """Safe dumper: no aliases, indented block sequences, our string and list styles."""
+
+    def ignore_aliases(self, data: Any) -> bool:
+        return True
+
+    def increase_indent(self, flow: bool = False, indentless: bool = False) -> None:
+        super().increase_indent(flow, False)
+
+
+def _is_plain(value: Any) -> bool:
+    return value is None or isinstance(value, bool | int | float) or (
+        isinstance(value, str) and "\n" not in value
+    )
+
+
+def _represent_str(dumper: yaml.SafeDumper, data: str) -> yaml.ScalarNode:
+    tag = "tag:yaml.org,2002:str"
+    if "\n" in data and data.strip() and not any(line.endswith(" ") for line in data.split("\n")):
+        return dumper.represent_scalar(tag, data, style="|")
+    if _NOT_TEXT.fullmatch(data):
+        return dumper.represent_scalar(tag, data, style="'")
+    return dumper.represent_scalar(tag, data)
+
+
+def _represent_list(dumper: yaml.SafeDumper, data: list[Any] | tuple[Any, ...]) -> yaml.Node:
+    items = list(data)
+    flow = bool(items) and all(_is_plain(v) for v in items) and (
+        sum(len(str(v)) + 2 for v in items) <= FLOW_LIST_WIDTH
+    )
+    if not items:
+        flow = True
+    return dumper.represent_sequence("tag:yaml.org,2002:seq", items, flow_style=flow)
+
+
+def _represent_dict(dumper: yaml.SafeDumper, data: dict[Any, Any]) -> yaml.Node:
+    return dumper.represent_mapping("tag:yaml.org,2002:map", data.items(), flow_style=not data)
+
+
+_Dumper.add_representer(str, _represent_str)
+_Dumper.add_representer(list, _represent_list)
+_Dumper.add_representer(tuple, _represent_list)
+_Dumper.add_representer(dict, _represent_dict)
+
+
+def node_to_data(node: NodeData) -> dict[str, Any]:
+    """A node as plain data in the saved key order."""
+    out: dict[str, Any] = {"id": node.id, "type": node.type}
+    if node.name is not None:
+        out["name"] = node.name
+    if node.params:
+        out["params"] = dict(node.params)
+    if node.ui:
+        out["ui"] = dict(node.ui)
+    for key, value in node.extras.items():
+        out[key] = value
+    if node.children:
+        out["children"] = [node_to_data(child) for child in node.children]
+    return out
+
+
+def tree_to_data(tree: TreeData) -> dict[str, Any]:
+    """A tree as plain data in the saved key order."""
+    out: dict[str, Any] = {"btstudio": FORMAT_TAG, "name": tree.name}
+    if tree.description is not None:
+        out["description"] = tree.description
+    out["root"] = node_to_data(tree.root)
+    if tree.steering:
+        out["steering"] = tree.steering
+    for key, value in tree.extras.items():
+        out[key] = value
+    return out
+
+
+def dump_tree(tree: TreeData) -> str:
+    """The tree file text of ``tree`` (deterministic; see the module doc for the layout).
+
+    Raises ``ValueError`` when a value is not plain data (text, number, boolean, null,
+    list, mapping) and so could not be read back.
+    """
+    try:
+        text = yaml.dump(
+            tree_to_data(tree),
+            Dumper=_Dumper,
+            sort_keys=False,
+            default_flow_style=False,
+            allow_unicode=True,
+            width=WIDTH,
+            indent=2,
+        )
+    except yaml.representer.RepresenterError as exc:
+        raise ValueError(
+            f"cannot save {exc.args[1]!r}: only text, numbers, booleans, null, lists and "
+            "mappings can be saved"
+        ) from None
+    return text
+
+
+def save_tree(path: str | os.PathLike[str], tree: TreeData) -> None:
+    """Write ``tree`` to ``path`` atomically (a crash never leaves half a file)."""
+    atomic_write_text(path, dump_tree(tree))

@@ -1,0 +1,197 @@
+"""Checks of a tree against the node registry: ids, types, arity, parameters, steering.
+
+One set of checks serves both the file loader (problems located at ``file:line:col``)
+and the editor's live validation panel (problems located by node id). Where a problem
+is reported is decided by a :class:`Locator`, so the two can never drift apart.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable
+
+from btstudio.doc.tree_data import NodeData, TreeData
+from btstudio.doc.tree_steering import check_steering_data
+from btstudio.registry import ParamType, Registry
+from btstudio.yamlio import Problem
+
+ID_PATTERN = re.compile(r"[A-Za-z_][A-Za-z0-9_.-]*")
+
+#: A field of a node or of the file, as a path of keys: ``("params", "count")``.
+Field = tuple[str | int, ...]
+
+
+class Locator:
+    """Turns (node, field) into a :class:`Problem`; this base places it by node id only.
+
+    ``file`` is what :class:`Problem` names as its file (for in-memory trees a label such
+    as ``<tree>``); line and column are 0 ("unknown"), ``node_id`` is set so the editor
+    can select the node, and ``field`` (``"params.count"``) so the inspector can
+    highlight the parameter.
+    """
+
+    def __init__(self, file: str = "<tree>") -> None:
+        self.file = file
+        self.problems: list[Problem] = []
+
+    def position(self, node: NodeData | None, field: Field, key: bool) -> tuple[int, int]:
+        return (0, 0)
+
+    def report(
+        self, node: NodeData | None, field: Field, message: str, key: bool = False
+    ) -> None:
+        """Record one problem of ``node`` (``None``: the tree itself) at ``field``."""
+        line, column = self.position(node, field, key)
+        node_id = node.id if node is not None and valid_id(node.id) else None
+        name = ".".join(str(part) for part in field) or None
+        self.problems.append(Problem(self.file, line, column, message, node_id, name))
+
+
+def valid_id(node_id: object) -> bool:
+    """Whether ``node_id`` is a well-formed node id (FORMATS.md §1)."""
+    return isinstance(node_id, str) and ID_PATTERN.fullmatch(node_id) is not None
+
+
+def id_problem(node_id: str) -> str:
+    """The message for a malformed id string."""
+    return (
+        f"node id {node_id!r} is not valid: use letters, digits, '_', '.' or '-', "
+        "starting with a letter or '_'"
+    )
+
+
+def _expression_checker() -> Callable[[str], str | None] | None:
+    """``btstudio.bt.expression.check_expression`` when the runtime provides it."""
+    try:
+        from btstudio.bt import expression
+    except ImportError:
+        return None
+    check = getattr(expression, "check_expression", None)
+    return check if callable(check) else None
+
+
+def check_nodes(
+    tree: TreeData,
+    registry: Registry,
+    locator: Locator,
+    skip: frozenset[tuple[int, str]] | set[tuple[int, str]] = frozenset(),
+) -> None:
+    """Check every node's id, type, arity and parameters.
+
+    ``skip`` holds ``(id(node), part)`` pairs, ``part`` one of ``id``, ``type``,
+    ``params``, ``children``: parts the loader has already reported as malformed (e.g.
+    missing, or not text), so they are neither checked nor reported twice.
+    """
+    first_seen: dict[str, NodeData] = {}
+    check_expression = _expression_checker()
+    for node in tree.nodes():
+        if (id(node), "id") not in skip:
+            _check_id(node, first_seen, locator)
+        if (id(node), "type") in skip:
+            continue
+        if not isinstance(node.type, str) or not node.type:
+            locator.report(node, ("type",), "'type' must name a registered node type")
+            continue
+        if node.type not in registry:
+            hint = registry.suggest(node.type)
+            more = f"; did you mean '{hint}'?" if hint else ""
+            locator.report(node, ("type",), f"unknown node type '{node.type}'{more}")
+            continue
+        _check_spec(
+            node,
+            registry,
+            locator,
+            check_expression,
+            check_arity=(id(node), "children") not in skip,
+            check_params=(id(node), "params") not in skip,
+        )
+
+
+def _check_id(node: NodeData, first_seen: dict[str, NodeData], locator: Locator) -> None:
+    if not isinstance(node.id, str):
+        locator.report(node, ("id",), f"node id must be text, got {node.id!r}")
+        return
+    if not valid_id(node.id):
+        locator.report(node, ("id",), id_problem(node.id))
+        return
+    first = first_seen.get(node.id)
+    if first is None:
+        first_seen[node.id] = node
+        return
+    line, column = locator.position(first, ("id",), False)
+    where = f"first used at line {line}, column {column}" if line else "used by another node"
+    locator.report(node, ("id",), f"duplicate node id '{node.id}'; {where}")
+
+
+def _check_spec(
+    node: NodeData,
+    registry: Registry,
+    locator: Locator,
+    check_expression: Callable[[str], str | None] | None,
+    check_arity: bool = True,
+    check_params: bool = True,
+) -> None:
+    spec = registry.get(node.type)
+    count = len(node.children)
+    arity = spec.children
+    if check_arity and not arity.accepts(count):
+        has = "none" if count == 0 else str(count)
+        field: Field = ("children",) if count else ()
+        locator.report(
+            node, field, f"{spec.type_name} takes {arity.describe()}, has {has}", key=True
+        )
+    if not check_params or not isinstance(node.params, dict):
+        return
+    cross = check_arity and arity.accepts(count)
+    _, problems = spec.check_params(node.params, count if cross else None)
+    for param, message in problems:
+        if param is None:
+            locator.report(node, ("params",), message)
+        elif param in node.params and spec.param(param) is None:
+            locator.report(node, ("params", param), message, key=True)
+        else:
+            locator.report(node, ("params", param), message)
+    if check_expression is None:
+        return
+    failed = {param for param, _ in problems}
+    for pspec in spec.params:
+        value = node.params.get(pspec.name)
+        if pspec.type is ParamType.EXPRESSION and isinstance(value, str) and value.strip():
+            if pspec.name in failed:
+                continue
+            error = check_expression(value)
+            if error:
+                locator.report(node, ("params", pspec.name), error)
+
+
+def check_tree_fields(tree: TreeData, locator: Locator) -> None:
+    """Checks of the tree-level fields that an in-memory tree can get wrong."""
+    if not isinstance(tree.name, str) or not tree.name.strip():
+        locator.report(None, ("name",), "the tree needs a 'name' (text)")
+    if tree.description is not None and not isinstance(tree.description, str):
+        locator.report(None, ("description",), "'description' must be text")
+    for node in tree.nodes():
+        if node.name is not None and not isinstance(node.name, str):
+            locator.report(node, ("name",), f"'name' must be text, got {node.name!r}")
+        if not isinstance(node.params, dict):
+            locator.report(node, ("params",), "'params' must be a mapping of name: value")
+        if not isinstance(node.ui, dict):
+            locator.report(node, ("ui",), "'ui' must be a mapping (editor data)")
+        for key in node.extras:
+            if not (isinstance(key, str) and key.startswith("x-")):
+                locator.report(node, (key,), f"extra key {key!r} must start with 'x-'")
+
+
+def validate_tree(
+    tree: TreeData, registry: Registry, file: str = "<tree>"
+) -> list[Problem]:
+    """Every problem of an in-memory tree, each with ``node_id`` and ``field`` set.
+
+    Runs the same checks as loading a file (ids, types, arity, parameters and their
+    cross-checks, condition expressions, steering section); line and column are 0.
+    """
+    locator = Locator(file)
+    check_tree_fields(tree, locator)
+    check_nodes(tree, registry, locator)
+    locator.problems.extend(check_steering_data(tree.steering, file))
+    return locator.problems
