@@ -14,7 +14,13 @@
 
 from __future__ import annotations
 
-from btstudio.doc.tree_load import load_tree, loads_tree, read_located_tree, read_tree
+from btstudio.doc.tree_load import (
+    load_tree,
+    loads_tree,
+    read_located_tree,
+    read_tree,
+    validate_tree_file,
+)
 from btstudio.doc.tree_save import dump_tree, save_tree, tree_to_data
 from btstudio.doc.tree_schema import SCHEMA_PATH, schema_text, shipped_tree_schema, tree_schema
 from btstudio.doc.tree_validate import ID_PATTERN, valid_id, validate_tree
@@ -34,4 +40,5 @@ __all__ = [
     "tree_to_data",
     "valid_id",
     "validate_tree",
+    "validate_tree_file",
 ]

@@ -240,3 +240,8 @@ def load_tree(path: str | os.PathLike[str], registry: Registry) -> TreeData:
     if problems or tree is None:
         raise LoadError(problems or [Problem(os.fspath(path), 1, 1, "not a tree file")])
     return tree
+
+
+def validate_tree_file(path: str | os.PathLike[str], registry: Registry) -> list[Problem]:
+    """Every problem of the tree file at ``path`` (``btstudio validate``'s ``tree/1``)."""
+    return read_tree(path, registry)[1]

@@ -1,0 +1,109 @@
+"""``btstudio validate FILE...``: check tree, species and aquarium files.
+
+Each file is dispatched on its ``btstudio:`` format tag through :data:`FORMATS`; every
+problem is printed to stdout as ``file:line:col: message`` (one line each) and, when
+there are any, a one-line summary goes to stderr. Exit 0 when all files are valid, 1
+otherwise, 2 on a usage error. A directory stands for the ``*.yaml``/``*.yml`` files in
+it. Files are only read, never modified.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import os
+import sys
+from collections.abc import Callable
+from pathlib import Path
+
+from btstudio.engine.node_types import make_registry
+from btstudio.registry import Registry
+from btstudio.yamlio import LoadError, Problem, load_located
+
+#: Format tag -> ``"module:function"`` with ``function(path, registry) -> list[Problem]``.
+#: Adding a format is one line here; the module is imported only when a file needs it.
+FORMATS: dict[str, str] = {
+    "tree/1": "btstudio.doc.tree_file:validate_tree_file",
+}
+
+Validator = Callable[[str, Registry], list[Problem]]
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "files", metavar="FILE", nargs="+", help="files (or folders of *.yaml files) to check"
+    )
+
+
+def _validator(tag: str) -> Validator:
+    module_name, _, function = FORMATS[tag].partition(":")
+    found: Validator = getattr(importlib.import_module(module_name), function)
+    return found
+
+
+def format_tag_problem(path: str) -> tuple[str | None, list[Problem]]:
+    """The file's format tag, or the located problem that stops us from knowing it."""
+    try:
+        located = load_located(path)
+    except LoadError as exc:
+        return None, exc.problems
+    known = ", ".join(sorted(FORMATS))
+    data = located.data
+    if not isinstance(data, dict) or "btstudio" not in data:
+        what = "file" if isinstance(data, dict) else "file is not a mapping; it"
+        return None, [
+            located.problem((), f"{what} has no 'btstudio:' format tag (known formats: {known})")
+        ]
+    tag = data["btstudio"]
+    if tag not in FORMATS:
+        return None, [
+            located.problem(
+                ("btstudio",),
+                f"unknown format tag {located.as_written(('btstudio',))} (known formats: {known})",
+            )
+        ]
+    return str(tag), []
+
+
+def validate_file(path: str, registry: Registry) -> list[Problem]:
+    """Every problem of one file, whatever its format."""
+    tag, problems = format_tag_problem(path)
+    if tag is None:
+        return problems
+    return _validator(tag)(path, registry)
+
+
+def expand(paths: list[str]) -> list[str]:
+    """Files as given; a directory becomes its YAML files, sorted."""
+    out: list[str] = []
+    for given in paths:
+        if os.path.isdir(given):
+            found = sorted(
+                p for p in Path(given).iterdir() if p.suffix in (".yaml", ".yml") and p.is_file()
+            )
+            out.extend(os.path.join(given, p.name) for p in found)
+        else:
+            out.append(given)
+    return out
+
+
+def run(args: argparse.Namespace) -> int:
+    registry = make_registry()
+    files = expand(list(args.files))
+    total = 0
+    bad_files = 0
+    for path in files:
+        problems = validate_file(path, registry)
+        for problem in problems:
+            sys.stdout.write(f"{problem}\n")
+        total += len(problems)
+        bad_files += bool(problems)
+    sys.stdout.flush()
+    if total:
+        noun = "problem" if total == 1 else "problems"
+        sys.stderr.write(
+            f"btstudio validate: {total} {noun} in {bad_files} of {len(files)} "
+            f"file{'s' if len(files) != 1 else ''}\n"
+        )
+        return 1
+    return 0
