@@ -1,0 +1,182 @@
+"""Fish conditions: one vectorised test per leaf over the fish that reach it.
+
+Conditions that *find* something (food worth going for, a rival) also remember it in
+the fish world (``food_target``, ``rival``), so the actions after them act on it; a
+guard that re-checks every tick thereby also switches to better food that came into
+view.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from btstudio.bt.agent_state import IntArray
+from btstudio.bt.context import TickContext
+from btstudio.bt.leaves import condition
+from btstudio.fish.leaves.base import CONDITIONS, world_of
+from btstudio.registry import ParamSpec, ParamType
+
+F = ParamType.FLOAT
+
+
+@condition(
+    "IsPanicking", CONDITIONS,
+    "Succeeds when the perceived threat (a tap, a chasing rival) exceeds the panic threshold.",
+    (ParamSpec("sensitivity", F, "multiplier on the perceived threat (1 = the species')",
+               1.0, 0.0, 10.0),),
+    key_params=("sensitivity",),
+)
+def is_panicking(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any:
+    """threat x (1 + stress_sensitivity x stress) x sensitivity > panic.threshold:
+    stressed fish are jumpier and panic at weaker threats."""
+    base, f = world_of(ctx, agents)
+    t = base.traits
+    felt = base.threats.level[f] * (1.0 + t["panic.stress_sensitivity"][f] * base.needs.stress[f])
+    return felt * params["sensitivity"] > t["panic.threshold"][f]
+
+
+@condition(
+    "IsFoodInterestingEnough", CONDITIONS,
+    "Succeeds when a pellet lies within the fish's food-interest radius (hunger vs distance); "
+    "remembers the nearest such pellet as the food target.",
+    (ParamSpec("radius_scale", F, "multiplier on the species' interest radius", 1.0, 0.0, 10.0),),
+    key_params=("radius_scale",),
+)
+def is_food_interesting(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any:
+    """The interest radius is ``feeding.interest_radius x span^radius_exponent`` where span
+    is how far hunger is above ``feeding.min_hunger`` (0 = sated, 1 = starving): a sated
+    fish ignores food that a hungry one would cross the tank for. A schooling fish stays
+    with its school (radius capped at ``schooling.lost_radius``) unless it is very hungry
+    (``feeding.school_leave_hunger``). Re-checked each tick, it also picks up nearer food."""
+    base, f = world_of(ctx, agents)
+    dist, pellet = base.food_nearest(f)
+    ok = (pellet >= 0) & (dist <= base.interest_radius(f) * params["radius_scale"])
+    base.food_target[f] = np.where(ok, pellet, -1)
+    return ok
+
+
+@condition(
+    "IsHungry", CONDITIONS, "Succeeds when hunger is above a threshold.",
+    (ParamSpec("threshold", F, "hunger level (0..1)", 0.5, 0.0, 1.0),),
+    key_params=("threshold",),
+)
+def is_hungry(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any:
+    base, f = world_of(ctx, agents)
+    return base.needs.hunger[f] > params["threshold"]
+
+
+@condition(
+    "IsTired", CONDITIONS,
+    "Succeeds when fatigue is above the species' tired threshold (or the given one).",
+    (ParamSpec("threshold", F, "fatigue level; none: the species' tired_threshold", None,
+               0.0, 1.0),),
+    key_params=("threshold",),
+)
+def is_tired(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any:
+    base, f = world_of(ctx, agents)
+    limit = params["threshold"]
+    if limit is None:
+        limit = base.traits["needs.tired_threshold"][f]
+    return base.needs.fatigue[f] > limit
+
+
+@condition(
+    "IsRestTime", CONDITIONS,
+    "Succeeds outside the species' active hours (by day for nocturnal species).",
+)
+def is_rest_time(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any:
+    base, f = world_of(ctx, agents)
+    return ~base.active(f)
+
+
+@condition(
+    "IsRivalTooClose", CONDITIONS,
+    "Succeeds when the fish is territorial and a fish of its species is within its rival "
+    "radius; remembers that rival.",
+    (ParamSpec("radius_scale", F, "multiplier on the species' rival radius", 1.0, 0.0, 10.0),),
+    key_params=("radius_scale",),
+)
+def is_rival_too_close(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any:
+    base, f = world_of(ctx, agents)
+    t = base.traits
+    dist, other = base.perception.nearest_mates(f, 1)
+    close = t.flag("rivalry.territorial")[f] & (
+        dist[:, 0] < t["rivalry.rival_radius"][f] * params["radius_scale"]
+    )
+    base.rival[f] = np.where(close, other[:, 0], -1)
+    return close
+
+
+@condition(
+    "IsStrongerThanRival", CONDITIONS,
+    "Succeeds when the fish's fighting strength (less fatigue) beats its rival's.",
+    (ParamSpec("margin", F, "how much stronger it must be (fraction)", 0.0, 0.0, 10.0),),
+    key_params=("margin",),
+)
+def is_stronger(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any:
+    """Effective strength = strength x (1 - fatigue / 2); the rival found by
+    IsRivalTooClose is compared."""
+    base, f = world_of(ctx, agents)
+    rival = base.rival[f]
+    has = rival >= 0
+    r = np.where(has, rival, 0)
+    eff = base.strength * (1.0 - 0.5 * base.needs.fatigue)
+    return has & (eff[f] > eff[r] * (1.0 + params["margin"]))
+
+
+@condition(
+    "IsFitToFight", CONDITIONS,
+    "Succeeds unless the fish is too tired or too stressed to fight (tired fish avoid fights).",
+    (ParamSpec("max_stress", F, "stress above which it avoids fights", 0.6, 0.0, 1.0),),
+    key_params=("max_stress",),
+)
+def is_fit_to_fight(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any:
+    base, f = world_of(ctx, agents)
+    needs = base.needs
+    return (needs.fatigue[f] <= base.traits["rivalry.max_fatigue"][f]) & (
+        needs.stress[f] <= params["max_stress"]
+    )
+
+
+@condition(
+    "HasLostSchool", CONDITIONS,
+    "Succeeds for a schooling fish with fewer than its species' min_neighbours school mates "
+    "within lost_radius.",
+    (ParamSpec("radius_scale", F, "multiplier on the species' lost radius", 1.0, 0.0, 10.0),),
+    key_params=("radius_scale",),
+)
+def has_lost_school(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any:
+    base, f = world_of(ctx, agents)
+    t = base.traits
+    need = t["schooling.min_neighbours"][f]
+    k = int(need.max()) if need.size else 1
+    near = base.perception.mates_within(f, t["schooling.lost_radius"][f] * params["radius_scale"], k)
+    return t.flag("schooling.schools")[f] & (near < need)
+
+
+@condition("IsSchooling", CONDITIONS, "Succeeds for fish of a schooling species.")
+def is_schooling(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any:
+    base, f = world_of(ctx, agents)
+    return base.traits.flag("schooling.schools")[f]
+
+
+@condition(
+    "IsOutsideDepthBand", CONDITIONS,
+    "Succeeds when the fish is outside its species' depth band by more than a margin.",
+    (ParamSpec("margin", F, "tolerance in percent of the tank height", 3.0, 0.0, 100.0),),
+    key_params=("margin",),
+)
+def is_outside_band(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any:
+    base, f = world_of(ctx, agents)
+    h = base.sim.tank.height
+    y = base.sim.fish.position[f, 1] / h
+    m = params["margin"] / 100.0
+    return (y < base.traits["band.low"][f] - m) | (y > base.traits["band.high"][f] + m)
+
+
+CONDITION_LEAVES = (
+    is_panicking, is_food_interesting, is_hungry, is_tired, is_rest_time, is_rival_too_close,
+    is_stronger, is_fit_to_fight, has_lost_school, is_schooling, is_outside_band,
+)

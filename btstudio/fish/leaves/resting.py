@@ -1,0 +1,149 @@
+"""Fish actions for resting: find the way to a rest place of the species' kind, rest there.
+
+GoToRestPlace follows the navigator's flow field (:mod:`btstudio.fish.navigation`) so a
+fish reaches places hidden behind decoration instead of pushing into the rock in front
+of them; Rest holds the fish at its spot, slowly, level (the profile's balance) and —
+for schooling species — aligned with its resting school mates (the profile's alignment).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from btstudio.bt.agent_state import IntArray, StateField
+from btstudio.bt.context import TickContext
+from btstudio.bt.leaves import leaf_spec
+from btstudio.bt.status import FAILED, RUNNING, SUCCESS
+from btstudio.fish.fish_world import FishWorld
+from btstudio.fish.leaves.base import ACTIONS, FishAction, profile_param, speed_param, world_of
+from btstudio.registry import NodeKind, ParamSpec, ParamType
+
+F = ParamType.FLOAT
+
+
+def choose_rest_places(ctx: TickContext, leaf: Any, agents: IntArray, base: FishWorld,
+                       fish: np.ndarray) -> None:
+    """Give each fish a rest place of its species' kind and a spot (rest point) in it.
+
+    Schooling fish of one species share the place nearest their school's centre (they
+    rest together); others take the place nearest to themselves. A fish that already
+    holds a place of the right kind keeps it. The spot is a seeded random point within
+    60 % of the place's radius, so fish do not pile onto one point.
+    """
+    pos = base.sim.fish.position
+    species = base.sim.fish.species
+    schools = base.traits.flag("schooling.schools")
+    for s in np.unique(species[fish]):
+        rows = np.flatnonzero(species[fish] == s)
+        kind = base.species[int(s)].rest_kind
+        places = base.rest_places_of(kind)
+        f = fish[rows]
+        if not places.size:
+            base.rest_place[f] = -1
+            continue
+        keep = np.isin(base.rest_place[f], places)
+        fresh = f[~keep]
+        if not fresh.size:
+            continue
+        centres = base.rest_place_position(places)
+        if schools[fresh[0]]:
+            mates = np.flatnonzero(species == s)
+            centre = pos[mates].mean(axis=0)
+            held = base.rest_place[mates]
+            held = held[np.isin(held, places)]
+            if held.size:
+                choice = np.full(fresh.size, np.bincount(held).argmax())
+            else:
+                choice = np.full(fresh.size, places[np.argmin(
+                    np.linalg.norm(centres - centre, axis=1))])
+        else:
+            d = np.linalg.norm(pos[fresh][:, None, :] - centres[None, :, :], axis=2)
+            choice = places[np.argmin(d, axis=1)]
+        base.rest_place[fresh] = choice
+    placed = fish[base.rest_place[fish] >= 0]
+    if placed.size:
+        sub = agents[base.rest_place[fish] >= 0]
+        u = np.stack([ctx.agent_uniform(leaf.node, sub, stream) for stream in range(3)], axis=1)
+        radius = base.rest_place_radius(base.rest_place[placed]) * 0.6
+        angle = 2 * np.pi * u[:, 0]
+        r = radius * np.sqrt(u[:, 1])
+        offset = np.stack([r * np.cos(angle), (u[:, 2] - 0.5) * 0.3 * radius,
+                           r * np.sin(angle)], axis=1)
+        point = base.rest_place_position(base.rest_place[placed]) + offset
+        base.rest_point[placed] = base.sim.tank.clamp_inside(
+            point, base.sim.fish.radius[placed] + 0.005
+        )
+
+
+@leaf_spec(
+    "GoToRestPlace", NodeKind.ACTION, ACTIONS,
+    "Finds the way to a rest place of the species' kind, around decoration.",
+    "Switches to `profile` and follows the navigation flow field toward the chosen rest "
+    "place (a geodesic distance field over the tank layout: no dead ends), seeking "
+    "`lookahead` metres along it; seeks the spot itself once close. Succeeds on "
+    "arrival; fails when the tank has no rest place of that kind.",
+    (profile_param("go_rest"), speed_param(0.8),
+     ParamSpec("lookahead", F, "how far along the flow field to aim (m)", 0.06, 0.0, 1.0),
+     ParamSpec("arrive", F, "arrival distance from the spot (m)", 0.03, 0.0, 1.0)),
+    key_params=("profile",),
+)
+class GoToRestPlace(FishAction):
+    STATE = (StateField("draws", np.int64, 0, reset_on_start=False),)
+
+    def begin(self, ctx: TickContext, agents: IntArray, base: FishWorld, fish: np.ndarray) -> None:
+        choose_rest_places(ctx, self, agents, base, fish)
+
+    def update(self, ctx: TickContext, agents: IntArray) -> Any:
+        base, f = world_of(ctx, agents)
+        place = base.rest_place[f]
+        has = place >= 0
+        pos = base.sim.fish.position[f]
+        spot = base.rest_point[f]
+        target = spot.copy()
+        left = np.linalg.norm(pos - np.where(has[:, None], spot, pos), axis=1)
+        far = has & (left > 2.5 * base.navigator.cell)
+        for p in np.unique(place[far]):
+            rows = np.flatnonzero(far & (place == p))
+            direction, _ = base.flow_field(int(p)).lookup(pos[rows])
+            target[rows] = pos[rows] + direction * self.params["lookahead"]
+        intents = base.sim.intents
+        intents.seek_target[f[has]] = target[has]
+        slow = np.clip(left / 0.15, 0.35, 1.0)
+        intents.speed_factor[f] = self.params["speed"] * slow
+        arrived = has & (left <= self.params["arrive"])
+        return np.where(~has, FAILED, np.where(arrived, SUCCESS, RUNNING))
+
+
+@leaf_spec(
+    "Rest", NodeKind.ACTION, ACTIONS,
+    "Rests at its spot, levelled, aligned with resting school mates, until rested.",
+    "Marks the fish as resting (fatigue recovers) and switches to `profile` (balance to "
+    "level the body, alignment, a slow hold on the rest spot). Runs while it is the "
+    "species' rest time or fatigue is above its rested threshold; then succeeds.",
+    (profile_param("rest"), speed_param(0.12)),
+    key_params=("profile",),
+)
+class Rest(FishAction):
+    def begin(self, ctx: TickContext, agents: IntArray, base: FishWorld, fish: np.ndarray) -> None:
+        base.needs.resting[fish] = True
+        missing = np.isnan(base.rest_point[fish, 0])
+        base.rest_point[fish[missing]] = base.sim.fish.position[fish[missing]]
+
+    def update(self, ctx: TickContext, agents: IntArray) -> Any:
+        base, f = world_of(ctx, agents)
+        pos = base.sim.fish.position[f]
+        spot = base.rest_point[f].copy()
+        level = np.abs(spot[:, 1] - pos[:, 1]) < 0.02
+        spot[level, 1] = pos[level, 1]  # close enough in height: hold a level course
+        base.sim.intents.seek_target[f] = spot
+        rested = base.needs.fatigue[f] <= base.traits["needs.rested_threshold"][f]
+        return np.where(rested & base.active(f), SUCCESS, RUNNING)
+
+    def on_stop(self, ctx: TickContext, agents: IntArray) -> None:
+        base, f = world_of(ctx, agents)
+        base.needs.resting[f] = False
+
+
+RESTING_LEAVES = (GoToRestPlace, Rest)

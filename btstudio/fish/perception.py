@@ -1,0 +1,96 @@
+"""What fish perceive of each other and of the food, computed once per step on demand.
+
+Leaves ask for the nearest school mates / rivals (fish of the same species) and the
+nearest food pellet of the fish they tick. The answers come from one spatial index per
+species (scipy's cKDTree), built lazily the first time a step asks and reused by every
+leaf of that step — O(n log n) per step instead of O(n²), and nothing is computed for
+questions nobody asks. :meth:`Perception.invalidate` starts a new step.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+IntArray = np.ndarray
+
+
+class Perception:
+    """Per-step caches over fish positions (``positions`` is read at first use)."""
+
+    def __init__(self, species_index: np.ndarray) -> None:
+        self.species_index = np.asarray(species_index, dtype=np.int64)
+        self._members = [
+            np.flatnonzero(self.species_index == s)
+            for s in range(int(self.species_index.max()) + 1 if self.species_index.size else 0)
+        ]
+        self._trees: dict[int, cKDTree | None] = {}
+        self._positions: np.ndarray = np.zeros((0, 3))
+
+    def invalidate(self, positions: np.ndarray) -> None:
+        """A new step: forget the indices, remember the positions they will be built from."""
+        self._trees.clear()
+        self._positions = positions
+
+    def _tree(self, species: int) -> cKDTree | None:
+        if species not in self._trees:
+            members = self._members[species]
+            self._trees[species] = cKDTree(self._positions[members]) if members.size > 1 else None
+        return self._trees[species]
+
+    def nearest_mates(self, fish: IntArray, k: int = 1) -> tuple[np.ndarray, np.ndarray]:
+        """Distances and fish indices of the ``k`` nearest other fish of the same species.
+
+        Shapes (len(fish), k); missing neighbours have distance ``inf`` and index -1.
+        """
+        fish = np.asarray(fish, dtype=np.int64)
+        dist = np.full((fish.size, k), np.inf)
+        idx = np.full((fish.size, k), -1, dtype=np.int64)
+        if not fish.size:
+            return dist, idx
+        species = self.species_index[fish]
+        for s in np.unique(species):
+            rows = np.flatnonzero(species == s)
+            tree = self._tree(int(s))
+            if tree is None:
+                continue
+            members = self._members[int(s)]
+            kk = min(k + 1, members.size)
+            d, j = tree.query(self._positions[fish[rows]], k=kk)
+            d = d.reshape(rows.size, kk)
+            j = j.reshape(rows.size, kk)
+            other = members[j]
+            mine = other == fish[rows][:, None]
+            # drop self (the first hit, normally) and keep the k nearest others
+            order = np.argsort(mine, axis=1, kind="stable")
+            d = np.take_along_axis(d, order, axis=1)[:, :k]
+            other = np.take_along_axis(other, order, axis=1)[:, :k]
+            self_left = np.take_along_axis(mine, order, axis=1)[:, :k]
+            d[self_left] = np.inf
+            other[self_left] = -1
+            dist[rows, : d.shape[1]] = d
+            idx[rows, : other.shape[1]] = other
+        return dist, idx
+
+    def mates_within(self, fish: IntArray, radius: np.ndarray, k: int) -> np.ndarray:
+        """How many (up to ``k``) same-species fish lie within ``radius`` of each fish."""
+        dist, _ = self.nearest_mates(fish, k)
+        return np.sum(dist < np.asarray(radius)[:, None], axis=1)
+
+
+def nearest_food(
+    positions: np.ndarray, food_positions: np.ndarray, alive: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Distance and index of the nearest living pellet for each position (inf / -1 if none)."""
+    n = positions.shape[0]
+    live = np.flatnonzero(alive)
+    if not live.size or not n:
+        return np.full(n, np.inf), np.full(n, -1, dtype=np.int64)
+    pellets = food_positions[live]
+    if live.size > 64:
+        d, j = cKDTree(pellets).query(positions, k=1)
+        return np.asarray(d, dtype=float), live[np.asarray(j, dtype=np.int64)]
+    diff = positions[:, None, :] - pellets[None, :, :]
+    d2 = np.einsum("ijk,ijk->ij", diff, diff)
+    j = np.argmin(d2, axis=1)
+    return np.sqrt(d2[np.arange(n), j]), live[j]
