@@ -7,7 +7,7 @@ from typing import Any
 from btstudio.bt import Tree, TreeRunner
 from btstudio.bt.trace import TraceRecorder
 from btstudio.doc.tree_data import NodeData
-from btstudio.engine.node_types import make_registry
+from btstudio.bt import register_builtins
 from btstudio.registry import Registry
 
 Tick = tuple[str, list[tuple[str, str]], list[str]]
@@ -24,6 +24,13 @@ def M(node_id: str, *statuses: str, by: str = "run") -> NodeData:  # noqa: N802
     if by != "run":
         params["by"] = by
     return NodeData(node_id, "Mock", params=params)
+
+
+def make_registry() -> Registry:
+    """Only the built-in node types (the bt layer's own tests need nothing else)."""
+    registry = Registry()
+    register_builtins(registry)
+    return registry
 
 
 def build(root: NodeData, registry: Registry | None = None) -> Tree:
