@@ -1,0 +1,261 @@
+"""The animation entry point: per-fish spine, path and fin state, one update per frame.
+
+One :class:`Locomotion` serves all fish of one species (one spine layout: segment count
+and bone fractions are species constants; body length varies per fish). Each frame::
+
+    pose = loco.update(positions, velocities, forwards, dt)   # arrays (fish, 3)
+
+1. the speed (smoothed) sets the tail-beat frequency and amplitude (:mod:`.gait`);
+2. the lateral wave advances - spring/mass chain (default), travelling-sine reference,
+   or none (``path`` mode) - per fish (:meth:`set_mode`);
+3. the head's path gets new support points and is smoothed (:mod:`.path_buffer`,
+   :mod:`.path_smoothing`);
+4. the wave, blended by a percentage that drops in tight turns, is laid onto the path
+   and the curve bender places the joints (:mod:`.curve_bender`), then the stiffness
+   flattens the joint angles;
+5. segment frames and fin angles follow.
+
+Positions are the snout (joint 0); metres and seconds, y up unless ``up`` is given.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from btstudio.anim.curve_bender import bend, stiffen, vertex_frames
+from btstudio.anim.fins import FinAngles, FinOscillators, FinParams
+from btstudio.anim.gait import SpringTuning, beat_frequency, tail_amplitude
+from btstudio.anim.path_buffer import PathBuffer
+from btstudio.anim.path_smoothing import subdivide
+from btstudio.anim.segment_frames import segment_frames
+from btstudio.anim.sine_spine import sine_offsets
+from btstudio.anim.spine_params import MODES, SpineParams
+from btstudio.anim.spring_spine import SpringSpine
+
+WORLD_UP = np.array([0.0, 1.0, 0.0])
+BLEND_TIME = 0.25  # seconds: time constant of the turn-dependent blend
+TRIM_MARGIN = 4  # support points kept beyond the tail's section
+
+
+@dataclass
+class Pose:
+    """One frame of animation output for every fish of a :class:`Locomotion`."""
+
+    joints: np.ndarray  # (fish, S+1, 3), snout first
+    forward: np.ndarray  # (fish, S, 3) per segment, toward the head
+    side: np.ndarray  # (fish, S, 3) fish's right
+    up: np.ndarray  # (fish, S, 3)
+    fins: FinAngles
+    frequency: np.ndarray  # (fish,) tail-beat frequency, Hz
+    amplitude: np.ndarray  # (fish,) target peak-to-peak tail excursion, metres
+    blend: np.ndarray  # (fish,) share of the lateral wave applied, 0..1
+
+
+@dataclass
+class LocomotionDebug:
+    """What the overlays draw for one fish (all in world coordinates)."""
+
+    support_points: np.ndarray  # (n, 3): head, then stored points newest first
+    support_count: int
+    path: np.ndarray  # (m, 3) the polyline the spheres were intersected with
+    sphere_centres: np.ndarray  # (S, 3) joints before stiffening, head first
+    sphere_radii: np.ndarray  # (S,) bone lengths
+    lateral_offsets: np.ndarray  # (S,) applied offsets of joints 1..S, metres
+    joints: np.ndarray  # (S+1, 3) final joints
+    blend: float
+    frequency: float
+    mode: str
+
+
+def _as_rows(value: np.ndarray | None, n: int, default: np.ndarray) -> np.ndarray:
+    if value is None:
+        return np.broadcast_to(default, (n, 3))
+    out = np.asarray(value, dtype=float)
+    return np.broadcast_to(out, (n, 3)) if out.ndim == 1 else out
+
+
+class Locomotion:
+    """Animation state of the fish of one species, vectorised over fish and segments."""
+
+    def __init__(
+        self,
+        spine: SpineParams,
+        fins: FinParams,
+        rng: np.random.Generator,
+        body_lengths: np.ndarray | None = None,
+        positions: np.ndarray | None = None,
+        forwards: np.ndarray | None = None,
+    ) -> None:
+        self.spine = spine
+        self.fin_params = fins
+        self.rng = rng
+        self.tuning = SpringTuning.from_params(spine)
+        self.segments = spine.segments
+        fractions = spine.bone_array
+        spacing_frac = 0.5 * float(fractions.min())
+        self.capacity = int(math.ceil(1.7 / spacing_frac)) + 8
+        eff = spacing_frac / (2.0 if spine.smoothing else 1.0)
+        self.window = int(math.ceil(1.6 * float(fractions.max()) / eff)) + 2
+        self._spacing_frac = spacing_frac
+        self.body_length = np.zeros(0)
+        self.bones = np.zeros((0, self.segments))
+        self.speed = np.zeros(0)
+        self.blend = np.zeros(0)
+        self.turn = np.zeros(0)
+        self.mode = np.zeros(0, dtype=np.int64)
+        self.spring = SpringSpine(self.tuning, self.segments)
+        self.paths = PathBuffer(self.capacity)
+        self.fins = FinOscillators(fins)
+        self._last: dict[str, np.ndarray] = {}
+        if body_lengths is not None:
+            n = len(body_lengths)
+            pos = np.zeros((n, 3)) if positions is None else positions
+            fwd = np.tile([1.0, 0.0, 0.0], (n, 1)) if forwards is None else forwards
+            self.add_fish(body_lengths, pos, fwd)
+
+    @property
+    def theta(self) -> np.ndarray:
+        """Drive phase per fish (radians): the tail-beat clock every wave model uses."""
+        return self.spring.phase
+
+    @property
+    def n_fish(self) -> int:
+        return int(self.body_length.shape[0])
+
+    def add_fish(
+        self, body_lengths: np.ndarray, positions: np.ndarray, forwards: np.ndarray
+    ) -> np.ndarray:
+        """Append fish lying straight behind ``positions`` along ``-forwards``; their indices."""
+        lengths = np.asarray(body_lengths, dtype=float).reshape(-1)
+        n = lengths.shape[0]
+        pos = np.asarray(positions, dtype=float).reshape(n, 3)
+        fwd = np.asarray(forwards, dtype=float).reshape(n, 3)
+        fwd = fwd / np.linalg.norm(fwd, axis=1, keepdims=True)
+        start = self.n_fish
+        self.body_length = np.concatenate([self.body_length, lengths])
+        self.bones = np.concatenate([self.bones, lengths[:, None] * self.spine.bone_array[None]])
+        self.speed = np.concatenate([self.speed, np.zeros(n)])
+        self.blend = np.concatenate([self.blend, np.full(n, self.spine.blend / 100.0)])
+        self.turn = np.concatenate([self.turn, np.zeros(n)])
+        self.mode = np.concatenate([self.mode, np.full(n, MODES.index(self.spine.mode))])
+        self.spring.add(self.rng.uniform(0.0, 2 * math.pi, n))
+        self.paths.add(pos, fwd, self._spacing_frac * lengths)
+        self.fins.add(self.rng.uniform(0.0, 2 * math.pi, n))
+        self._last = {}
+        return np.arange(start, start + n)
+
+    def remove_fish(self, indices: np.ndarray) -> None:
+        """Delete fish ``indices``; later fish move down, keeping their order."""
+        keep = np.ones(self.n_fish, dtype=bool)
+        keep[np.asarray(indices, dtype=np.int64)] = False
+        for name in ("body_length", "bones", "speed", "blend", "turn", "mode"):
+            setattr(self, name, getattr(self, name)[keep])
+        self.spring.remove(keep)
+        self.paths.remove(keep)
+        self.fins.remove(keep)
+        self._last = {}
+
+    def reset(self, indices: np.ndarray, positions: np.ndarray, forwards: np.ndarray) -> None:
+        """Teleport fish: straight body behind ``positions``, spine at rest."""
+        idx = np.asarray(indices, dtype=np.int64)
+        fwd = np.asarray(forwards, dtype=float).reshape(len(idx), 3)
+        fwd = fwd / np.linalg.norm(fwd, axis=1, keepdims=True)
+        self.paths.reseed(idx, np.asarray(positions, dtype=float).reshape(len(idx), 3), fwd)
+        self.spring.rest(idx)
+
+    def set_mode(self, indices: np.ndarray | slice, mode: str) -> None:
+        """Choose the lateral wave model (``spring``, ``sine`` or ``path``) of fish."""
+        if mode not in MODES:
+            raise ValueError(f"mode must be one of {', '.join(MODES)}, got {mode!r}")
+        self.mode[indices] = MODES.index(mode)
+
+    def _offsets(self, half_tail: np.ndarray) -> np.ndarray:
+        spring_on = self.mode == 0
+        if spring_on.all():
+            return self.spring.z
+        out = np.zeros((self.n_fish, self.segments))
+        out[spring_on] = self.spring.z[spring_on]
+        sine_on = self.mode == 1
+        if sine_on.any():
+            out[sine_on] = sine_offsets(
+                self.tuning, self.segments, self.theta[sine_on], half_tail[sine_on],
+                self.spine.tail_gain,
+            )
+        return out
+
+    def _turn_factor(self) -> np.ndarray:
+        p = self.spine
+        span = p.turn_blend_end - p.turn_blend_start
+        drop = np.clip((np.degrees(self.turn) - p.turn_blend_start) / span, 0.0, 1.0)
+        return 1.0 - drop * (1.0 - p.turn_blend_min / 100.0)
+
+    def update(
+        self,
+        positions: np.ndarray,
+        velocities: np.ndarray,
+        forwards: np.ndarray,
+        dt: float,
+        up: np.ndarray | None = None,
+    ) -> Pose:
+        """Advance every fish by ``dt`` seconds and return its pose."""
+        n = self.n_fish
+        pos = np.asarray(positions, dtype=float)
+        fwd = np.asarray(forwards, dtype=float)
+        ups = _as_rows(up, n, WORLD_UP)
+        p = self.spine
+        speed_now = np.sqrt(np.einsum("ij,ij->i", velocities, velocities))
+        alpha = 1.0 if p.speed_smoothing <= 0 else 1.0 - math.exp(-dt / p.speed_smoothing)
+        self.speed += alpha * (speed_now - self.speed)
+        u = self.speed / self.body_length
+        freq = beat_frequency(p, u)
+        half_tail = 0.5 * tail_amplitude(p, u) * self.body_length
+        dtheta = 2.0 * math.pi * freq * dt
+        self.spring.advance(dtheta, half_tail * self.tuning.drive_scale)
+        beta = 1.0 - math.exp(-dt / BLEND_TIME)
+        self.blend += beta * (p.blend / 100.0 * self._turn_factor() - self.blend)
+        offsets = self._offsets(half_tail) * self.blend[:, None]
+
+        self.paths.push(pos)
+        raw, raw_count = self.paths.logical(pos)
+        path, count = subdivide(raw, raw_count) if p.smoothing else (raw, raw_count)
+        tangents, sides = vertex_frames(path, count, fwd, ups)
+        centre, sections = bend(path, count, sides, offsets, self.bones, fwd, self.window)
+        rows = np.arange(n)
+        tail_tangent = tangents[rows, sections[:, -1]]
+        cos_turn = np.clip(np.einsum("ij,ij->i", tangents[:, 0], tail_tangent), -1.0, 1.0)
+        self.turn = np.arccos(cos_turn)
+        tail_raw = sections[:, -1] // 2 if p.smoothing else sections[:, -1]
+        self.paths.trim(tail_raw + 2 + TRIM_MARGIN)
+        joints = stiffen(centre, self.bones, p.stiffness)
+        seg_fwd, seg_side, seg_up = segment_frames(joints, ups)
+        lag = np.where(self.mode == 0, self.segments, self.segments - 1) * self.tuning.stage_lag
+        fins = self.fins.update(u, self.theta - lag, dt)
+        self._last = {
+            "raw": raw, "raw_count": raw_count, "path": path, "count": count,
+            "centre": centre, "offsets": offsets, "joints": joints, "freq": freq,
+        }
+        return Pose(joints, seg_fwd, seg_side, seg_up, fins, freq, 2.0 * half_tail,
+                    self.blend.copy())
+
+    def debug(self, fish: int) -> LocomotionDebug:
+        """Overlay data of fish ``fish`` from the last :meth:`update`."""
+        if not self._last:
+            raise RuntimeError("debug() needs an update() first")
+        last = self._last
+        rc = int(last["raw_count"][fish])
+        pc = int(last["count"][fish])
+        return LocomotionDebug(
+            support_points=last["raw"][fish, :rc].copy(),
+            support_count=rc,
+            path=last["path"][fish, :pc].copy(),
+            sphere_centres=last["centre"][fish, :-1].copy(),
+            sphere_radii=self.bones[fish].copy(),
+            lateral_offsets=last["offsets"][fish].copy(),
+            joints=last["joints"][fish].copy(),
+            blend=float(self.blend[fish]),
+            frequency=float(last["freq"][fish]),
+            mode=MODES[int(self.mode[fish])],
+        )

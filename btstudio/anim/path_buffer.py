@@ -1,0 +1,97 @@
+"""Support points of the path each fish's snout travelled, in one ring buffer per fish.
+
+Thesis §4.4.1: the first support point is always the current head position; the others
+are laid down along the travelled distance at a fixed spacing (half the shortest bone)
+and points beyond the tail are dropped. Here every fish has ``capacity`` slots in a
+(fish, capacity, 3) ring; ``newest`` is the slot of the latest stored point and ``count``
+how many are in use. :meth:`logical` returns the path head-first as a dense array.
+
+A new fish (or one that was teleported) gets a straight "virtual past" behind it
+along ``-forward``: that is the graceful start from rest - the body lies straight and
+the curve bender has a path to follow from the first frame, with no switch-over jump
+when the fish starts to move.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+class PathBuffer:
+    """Ring buffers of travelled-path support points for ``n`` fish."""
+
+    def __init__(self, capacity: int) -> None:
+        self.capacity = capacity
+        self.ring = np.zeros((0, capacity, 3))
+        self.newest = np.zeros(0, dtype=np.int64)
+        self.count = np.zeros(0, dtype=np.int64)
+        self.spacing = np.zeros(0)
+
+    def add(self, heads: np.ndarray, forwards: np.ndarray, spacing: np.ndarray) -> None:
+        """Append fish with straight virtual pasts behind ``heads`` (n, 3)."""
+        n = heads.shape[0]
+        self.ring = np.concatenate([self.ring, np.zeros((n, self.capacity, 3))])
+        self.newest = np.concatenate([self.newest, np.zeros(n, dtype=np.int64)])
+        self.count = np.concatenate([self.count, np.zeros(n, dtype=np.int64)])
+        self.spacing = np.concatenate([self.spacing, spacing])
+        self.reseed(np.arange(self.ring.shape[0] - n, self.ring.shape[0]), heads, forwards)
+
+    def reseed(self, idx: np.ndarray, heads: np.ndarray, forwards: np.ndarray) -> None:
+        """Replace the paths of fish ``idx`` by straight lines behind ``heads``."""
+        # slot s holds the point m = capacity - s behind the head (newest in the last slot)
+        back = (self.capacity - np.arange(self.capacity))[None, :, None].astype(float)
+        step = self.spacing[idx][:, None, None]
+        self.ring[idx] = heads[:, None, :] - forwards[:, None, :] * back * step
+        self.newest[idx] = self.capacity - 1
+        self.count[idx] = self.capacity
+
+    def remove(self, keep: np.ndarray) -> None:
+        self.ring = self.ring[keep]
+        self.newest = self.newest[keep]
+        self.count = self.count[keep]
+        self.spacing = self.spacing[keep]
+
+    def push(self, heads: np.ndarray) -> None:
+        """Store support points on the way from the newest point to ``heads``.
+
+        Points go every ``spacing`` along the straight line between them, so a fast fish
+        that moved several spacings in one frame gets all of them.
+        """
+        n = heads.shape[0]
+        if n == 0:
+            return
+        rows = np.arange(n)
+        last = self.ring[rows, self.newest]
+        delta = heads - last
+        dist = np.sqrt(np.einsum("ij,ij->i", delta, delta))
+        inserts = np.minimum(np.floor(dist / self.spacing), self.capacity).astype(np.int64)
+        most = int(inserts.max())
+        if most == 0:
+            return
+        m = np.arange(1, most + 1)
+        mask = m[None, :] <= inserts[:, None]
+        frac = (m[None, :] * self.spacing[:, None]) / np.maximum(dist, 1e-300)[:, None]
+        points = last[:, None, :] + frac[:, :, None] * delta[:, None, :]
+        slots = (self.newest[:, None] + m[None, :]) % self.capacity
+        fish = np.broadcast_to(rows[:, None], mask.shape)
+        self.ring[fish[mask], slots[mask]] = points[mask]
+        self.newest = (self.newest + inserts) % self.capacity
+        self.count = np.minimum(self.count + inserts, self.capacity)
+
+    def logical(self, heads: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The path head-first: points (fish, capacity + 1, 3) and vertex counts (fish,).
+
+        Vertex 0 is the head; vertices ``1..count`` are the stored points, newest first.
+        Entries past a fish's count repeat stale (finite) data and must be masked.
+        """
+        k = np.arange(self.capacity)
+        slots = (self.newest[:, None] - k[None, :]) % self.capacity
+        rows = np.arange(heads.shape[0])[:, None]
+        path = np.empty((heads.shape[0], self.capacity + 1, 3))
+        path[:, 0] = heads
+        path[:, 1:] = self.ring[rows, slots]
+        return path, self.count + 1
+
+    def trim(self, keep_vertices: np.ndarray) -> None:
+        """Drop support points beyond ``keep_vertices`` (per fish, counting the head)."""
+        self.count = np.clip(keep_vertices - 1, 1, self.count)
