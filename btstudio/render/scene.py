@@ -1,0 +1,119 @@
+"""Turning a :class:`FrameInput` into the batches the GL layer uploads, frame by frame.
+
+:class:`SceneBuilder` keeps what does not change (the static scenery, the fish batch's
+colours and indices) and rebuilds it only when the aquarium or the fish set changes;
+``version`` numbers tell the GL layer when to re-upload those parts.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from btstudio.render.fish_mesh import FishBatch, build_rest_mesh
+from btstudio.render.frame import FrameInput
+from btstudio.render.lighting import Lighting, lighting
+from btstudio.render.mesh import Mesh
+from btstudio.render.overlays import LineSet, OverlaySelection, build_overlays
+from btstudio.render.scenery import PlantField, build_static, food_mesh, glass_edges, glass_panes
+
+Array = np.ndarray
+
+GLASS_EDGE = (0.80, 0.92, 0.95, 0.55)
+
+
+@dataclass
+class SceneGeometry:
+    """Everything to draw this frame; ``*_version`` changes when that part must re-upload."""
+
+    static: Mesh
+    static_version: int
+    glass: Mesh
+    edges: LineSet
+    plants: Mesh
+    fish_positions: Array
+    fish_normals: Array
+    fish_colours: Array
+    fish_indices: Array
+    fish_version: int
+    food: Mesh
+    overlays: LineSet
+    labels: list[tuple[Array, str, tuple[float, float, float]]] = field(default_factory=list)
+    lighting: Lighting = field(default_factory=lambda: lighting(1.0))
+    time: float = 0.0
+    water_y: float = 0.5
+
+
+class SceneBuilder:
+    """Caches the per-aquarium geometry and builds each frame's :class:`SceneGeometry`."""
+
+    def __init__(self) -> None:
+        self._static_key: object = None
+        self._static: Mesh = Mesh.empty()
+        self._glass: Mesh = Mesh.empty()
+        self._edges = LineSet.empty()
+        self._plants: PlantField | None = None
+        self.static_version = 0
+        self._fish_key: object = None
+        self._batch: FishBatch | None = None
+        self.fish_version = 0
+
+    def _refresh_static(self, frame: FrameInput) -> None:
+        key = (frame.tank, tuple((d.id, d.kind, d.centres.tobytes(), d.radii.tobytes())
+                                 for d in frame.decorations))
+        if key == self._static_key:
+            return
+        self._static_key = key
+        self._static = build_static(frame.tank, frame.decorations)
+        self._plants = PlantField(frame.tank, frame.decorations)
+        self._glass = glass_panes(frame.tank)
+        edges = glass_edges(frame.tank)
+        self._edges = LineSet(edges, np.tile(np.array(GLASS_EDGE, np.float32), (len(edges), 1)))
+        self.static_version += 1
+
+    def _refresh_fish(self, frame: FrameInput) -> FishBatch:
+        fish = frame.fish
+        key = (tuple(s.shape for s in frame.species), fish.species.tobytes(), fish.joints.shape[1])
+        if key != self._fish_key or self._batch is None:
+            meshes = [build_rest_mesh(s.shape) for s in frame.species]
+            self._batch = FishBatch(meshes, fish.species, fish.joints.shape[1])
+            self._fish_key = key
+            self.fish_version += 1
+        return self._batch
+
+    @property
+    def batch(self) -> FishBatch | None:
+        """The current fish batch (for tests and picking)."""
+        return self._batch
+
+    def build(self, frame: FrameInput, selection: OverlaySelection | None = None) -> SceneGeometry:
+        """Geometry of one frame; overlays as chosen by ``selection`` (None = none)."""
+        self._refresh_static(frame)
+        batch = self._refresh_fish(frame)
+        if frame.fish.count:
+            positions, normals = batch.skin(frame.fish.joints, frame.fish.frames, frame.fish.fin_angles)
+        else:
+            positions = normals = np.zeros((0, 3), np.float32)
+        overlays, labels = LineSet.empty(), []
+        if selection is not None and selection.enabled:
+            overlays, labels = build_overlays(frame, selection)
+        plants = self._plants.at(frame.time) if self._plants is not None else Mesh.empty()
+        return SceneGeometry(
+            static=self._static,
+            static_version=self.static_version,
+            glass=self._glass,
+            edges=self._edges,
+            plants=plants,
+            fish_positions=positions,
+            fish_normals=normals,
+            fish_colours=batch.colours,
+            fish_indices=batch.indices,
+            fish_version=self.fish_version,
+            food=food_mesh(frame.food),
+            overlays=overlays,
+            labels=labels,
+            lighting=lighting(frame.light),
+            time=frame.time,
+            water_y=frame.tank.size[1] * frame.tank.water_level,
+        )

@@ -1,0 +1,148 @@
+"""Draws a :class:`SceneGeometry` with plain OpenGL 3.3 into the current framebuffer.
+
+One draw call per batch: background, static scenery, plants, all fish, food, glass edges,
+glass panes (translucent), overlays (always on top). Static batches are uploaded only when
+their version changes; fish vertices and overlays every frame.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from OpenGL import GL as gl
+
+from btstudio.render.camera import Camera
+from btstudio.render.scene import SceneGeometry
+from btstudio.ui.gl.buffers import LineBuffer, MeshBuffer
+from btstudio.ui.gl.shaders import (
+    BACKGROUND_FRAGMENT,
+    BACKGROUND_VERTEX,
+    LINE_FRAGMENT,
+    LINE_VERTEX,
+    LIT_FRAGMENT,
+    LIT_VERTEX,
+    Program,
+)
+
+
+class AquariumRenderer:
+    """GL resources of the aquarium; create and use it while its context is current."""
+
+    def __init__(self) -> None:
+        self.lit = Program(LIT_VERTEX, LIT_FRAGMENT)
+        self.lines = Program(LINE_VERTEX, LINE_FRAGMENT)
+        self.background = Program(BACKGROUND_VERTEX, BACKGROUND_FRAGMENT)
+        self.empty_vao = int(gl.glGenVertexArrays(1))
+        self.static, self.plants, self.fish = MeshBuffer(), MeshBuffer(), MeshBuffer()
+        self.food, self.glass = MeshBuffer(), MeshBuffer()
+        self.edges, self.overlays = LineBuffer(), LineBuffer()
+        self._static_version = -1
+        self._fish_version = -1
+        try:
+            gl.glLineWidth(1.6)
+            self.line_width = 1.6
+        except gl.GLError:  # core profiles may refuse wide lines
+            self.line_width = 1.0
+
+    def upload(self, geo: SceneGeometry) -> None:
+        """Send this frame's changed data to the GPU."""
+        if geo.static_version != self._static_version:
+            s = geo.static
+            self.static.upload(s.positions, s.normals, s.colours, s.indices)
+            g = geo.glass
+            self.glass.upload(g.positions, g.normals, g.colours, g.indices)
+            self.edges.upload(geo.edges.segments, geo.edges.colours)
+            self._static_version = geo.static_version
+        if geo.fish_version != self._fish_version:
+            self.fish.upload(colours=geo.fish_colours, indices=geo.fish_indices)
+            self._fish_version = geo.fish_version
+        self.fish.upload(positions=geo.fish_positions, normals=geo.fish_normals)
+        p = geo.plants
+        self.plants.upload(p.positions, p.normals, p.colours, p.indices)
+        f = geo.food
+        self.food.upload(f.positions, f.normals, f.colours, f.indices)
+        self.overlays.upload(geo.overlays.segments, geo.overlays.colours)
+
+    def render(self, geo: SceneGeometry, camera: Camera, width: int, height: int,
+               framebuffer: int = 0) -> None:
+        """Upload and draw one frame into ``framebuffer`` (0 = default, or the widget's FBO)."""
+        self.upload(geo)
+        gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, framebuffer)
+        gl.glViewport(0, 0, width, height)
+        light = geo.lighting
+        gl.glDisable(gl.GL_CULL_FACE)
+        gl.glClearColor(*(float(c) for c in light.background), 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+
+        gl.glDisable(gl.GL_DEPTH_TEST)
+        gl.glDepthMask(gl.GL_FALSE)
+        self.background.use()
+        self.background.set_vec3("u_top", light.background * 1.6)
+        self.background.set_vec3("u_bottom", light.background * 0.45)
+        gl.glBindVertexArray(self.empty_vao)
+        gl.glDrawArrays(gl.GL_TRIANGLES, 0, 3)
+        gl.glBindVertexArray(0)
+
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glDepthFunc(gl.GL_LESS)
+        gl.glDepthMask(gl.GL_TRUE)
+        gl.glDisable(gl.GL_BLEND)
+        view_projection = camera.view_projection(width, height)
+        eye = camera.eye()
+        self.lit.use()
+        self.lit.set_matrix("u_view_projection", view_projection)
+        self.lit.set_vec3("u_eye", eye)
+        self.lit.set_vec3("u_light_dir", light.direction)
+        self.lit.set_vec3("u_key", light.key)
+        self.lit.set_vec3("u_ambient", light.ambient)
+        self.lit.set_vec3("u_fog", light.fog)
+        self.lit.set_float("u_fog_density", light.fog_density)
+        self.lit.set_float("u_fog_start", max(camera.distance * 0.55, 0.0))
+        self.lit.set_float("u_water_y", geo.water_y)
+        self.lit.set_float("u_time", geo.time)
+        self.lit.set_float("u_alpha", 1.0)
+        self.lit.set_float("u_caustics", light.caustics)
+        self.lit.set_float("u_specular", 0.05)
+        self.static.draw()
+        self.plants.draw()
+        self.lit.set_float("u_caustics", light.caustics * 0.5)
+        self.lit.set_float("u_specular", 0.45)
+        self.fish.draw()
+        self.food.draw()
+
+        gl.glEnable(gl.GL_BLEND)
+        gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+        gl.glDepthMask(gl.GL_FALSE)
+        self.lit.set_float("u_caustics", 0.0)
+        self.lit.set_float("u_specular", 0.6)
+        self.lit.set_float("u_alpha", 0.10)
+        self.glass.draw()
+
+        self.lines.use()
+        self.lines.set_matrix("u_view_projection", view_projection)
+        if self.line_width != 1.0:
+            gl.glLineWidth(self.line_width)
+        self.edges.draw()
+        gl.glDisable(gl.GL_DEPTH_TEST)
+        self.overlays.draw()
+        gl.glDepthMask(gl.GL_TRUE)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glDisable(gl.GL_BLEND)
+        gl.glUseProgram(0)
+
+    def delete(self) -> None:
+        for item in (self.static, self.plants, self.fish, self.food, self.glass, self.edges, self.overlays):
+            item.delete()
+        for program in (self.lit, self.lines, self.background):
+            program.delete()
+        gl.glDeleteVertexArrays(1, [self.empty_vao])
+
+
+def clear_errors() -> list[int]:
+    """Drain and return pending GL errors (for diagnostics in tests)."""
+    errors = []
+    while (err := gl.glGetError()) != gl.GL_NO_ERROR:
+        errors.append(int(err))
+    return errors
+
+
+__all__ = ["AquariumRenderer", "clear_errors", "np"]
