@@ -24,6 +24,7 @@ from btstudio.yamlio import LoadError, Problem, load_located
 #: Adding a format is one line here; the module is imported only when a file needs it.
 FORMATS: dict[str, str] = {
     "tree/1": "btstudio.doc.tree_file:validate_tree_file",
+    "species/1": "btstudio.engine.species_check:check_species_file",
 }
 
 Validator = Callable[[str, Registry], list[Problem]]

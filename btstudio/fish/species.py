@@ -23,8 +23,10 @@ A species file describes one kind of fish as plain data::
 Every section key is declared below as a :class:`~btstudio.registry.ParamSpec` (type,
 default, range, doc), so the loader, the docs and any editor read the same truth.
 Units: metres, seconds, kilograms, newtons; rates are per second of simulation time.
-``spine``/``fins``/``appearance`` are kept as located sub-documents here: the fish layer
-sits below ``render`` and hands them to their parsers (see :mod:`btstudio.fish.species_check`).
+``spine``/``fins`` are parsed by the animation layer's own parsers
+(:class:`~btstudio.anim.spine_params.SpineParams`, :class:`~btstudio.anim.fins.FinParams`);
+``appearance`` stays plain data here because ``render`` sits above ``fish``: the engine's
+:mod:`btstudio.engine.species_check` has the renderer check it.
 """
 
 from __future__ import annotations
@@ -34,6 +36,8 @@ from dataclasses import dataclass, field
 from pathlib import Path as FsPath
 from typing import Any
 
+from btstudio.anim.fins import FinParams
+from btstudio.anim.spine_params import SpineParams
 from btstudio.fish.fields import read_pair, read_section, value_at
 from btstudio.registry import REQUIRED, ParamSpec, ParamType
 from btstudio.yamlio import LoadError, Located, Problem, load_located
@@ -123,8 +127,8 @@ class Species:
     panic: dict[str, Any]
     schooling: dict[str, Any]
     rivalry: dict[str, Any]
-    spine: dict[str, Any] = field(default_factory=dict)
-    fins: dict[str, Any] = field(default_factory=dict)
+    spine: SpineParams = field(default_factory=SpineParams)
+    fins: FinParams = field(default_factory=FinParams)
     appearance: dict[str, Any] = field(default_factory=dict)
     source: str = "<built-in>"
 
@@ -225,13 +229,14 @@ def parse_species(located: Located) -> tuple[Species | None, list[Problem]]:
                 ("needs",), "needs: 'rested_threshold' must not exceed 'tired_threshold'"
             )
         )
-    extra: dict[str, dict[str, Any]] = {}
-    for key in ("spine", "fins", "appearance"):
-        raw = value_at(located, (key,))
-        if raw is not None and not isinstance(raw, dict):
-            problems.append(located.problem((key,), f"'{key}' must be a mapping"))
-            raw = None
-        extra[key] = raw or {}
+    spine, p = SpineParams.from_mapping(located, ("spine",))
+    problems += p
+    fins, p = FinParams.from_mapping(located, ("fins",))
+    problems += p
+    appearance = value_at(located, ("appearance",))
+    if appearance is not None and not isinstance(appearance, dict):
+        problems.append(located.problem(("appearance",), "'appearance' must be a mapping"))
+        appearance = None
     if problems or name is None or band is None or hours is None:
         return None, problems
     species = Species(
@@ -248,9 +253,9 @@ def parse_species(located: Located) -> tuple[Species | None, list[Problem]]:
         panic=sections["panic"],
         schooling=sections["schooling"],
         rivalry=sections["rivalry"],
-        spine=extra["spine"],
-        fins=extra["fins"],
-        appearance=extra["appearance"],
+        spine=spine,
+        fins=fins,
+        appearance=appearance or {},
         source=located.file,
     )
     return species, []
