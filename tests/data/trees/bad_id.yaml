@@ -1,0 +1,3 @@
+btstudio: tree/1
+name: bad_id
+root: {id: 9lives, type: Mock, params: {statuses: [SUCCESS]}}

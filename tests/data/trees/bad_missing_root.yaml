@@ -1,0 +1,2 @@
+btstudio: tree/1
+name: bad_missing_root

@@ -1,0 +1,3 @@
+btstudio: tree/1
+name: minimal
+root: {id: only, type: Mock, params: {statuses: [SUCCESS]}}
