@@ -40,18 +40,18 @@ _COMPARE: dict[type[ast.cmpop], Callable[[Any, Any], Any]] = {
     ast.GtE: operator.ge,
 }
 _DESCRIBE = {
-    ast.Call: "function calls",
-    ast.Attribute: "attribute access",
-    ast.Subscript: "indexing",
-    ast.Lambda: "lambdas",
-    ast.BinOp: "arithmetic",
-    ast.IfExp: "if-expressions",
-    ast.NamedExpr: "assignments",
-    ast.List: "lists",
-    ast.Tuple: "tuples",
-    ast.Dict: "dicts",
-    ast.Set: "sets",
-    ast.JoinedStr: "f-strings",
+    ast.Call: "function calls are",
+    ast.Attribute: "attribute access is",
+    ast.Subscript: "indexing is",
+    ast.Lambda: "lambdas are",
+    ast.BinOp: "arithmetic is",
+    ast.IfExp: "if-expressions are",
+    ast.NamedExpr: "assignments are",
+    ast.List: "lists are",
+    ast.Tuple: "tuples are",
+    ast.Dict: "dicts are",
+    ast.Set: "sets are",
+    ast.JoinedStr: "f-strings are",
 }
 
 Evaluator = Callable[[Mapping[str, Any]], Any]
@@ -124,8 +124,8 @@ def _compile(node: ast.AST) -> Evaluator:
             literal = _status_literal(value)
             return lambda env: literal
         raise _fail(node, f"constant {value!r} is not allowed")
-    what = _DESCRIBE.get(type(node), f"'{type(node).__name__}' expressions")
-    raise _fail(node, f"{what} are not allowed in a condition")
+    what = _DESCRIBE.get(type(node), f"'{type(node).__name__}' expressions are")
+    raise _fail(node, f"{what} not allowed in a condition")
 
 
 def compile_expression(text: str) -> Evaluator:
@@ -156,7 +156,10 @@ def check_expression(text: str) -> str | None:
     try:
         compile_expression(text)
     except ExpressionError as exc:
-        return f"condition {text!r}: {exc}" if isinstance(text, str) else str(exc)
+        if not isinstance(text, str):
+            return str(exc)
+        shown = text if len(text) <= 40 else text[:37] + "..."
+        return f"condition {shown!r}: {exc}"
     return None
 
 
