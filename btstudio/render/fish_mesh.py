@@ -311,50 +311,47 @@ def body_radius(shape: FishShape, joint_count: int) -> Array:
 
 
 class FishBatch:
-    """All fish of a scene as one vertex/index buffer, skinned in one pass per species.
+    """All fish of a scene as one vertex/index buffer, skinned in one pass per group.
 
-    Vertices are grouped by species and stored vertex-major inside each group (row v of
-    a group holds vertex v of every fish of that species), so skinning writes straight
-    into the batch with one matrix product per species and the GL side draws all fish
-    with a single indexed draw call. Rebuild the batch when the fish set changes.
+    Vertices are grouped (one group per species/spine layout) and stored vertex-major
+    inside each group (row v holds vertex v of every fish of the group), so skinning
+    writes straight into the batch with one matrix product per group and the GL side
+    draws all fish with a single indexed draw call. Rebuild when the fish set changes.
     """
 
-    def __init__(self, meshes: list[RestMesh], species: Array, joint_count: int) -> None:
-        self.species = np.asarray(species, int)
-        self.joint_count = joint_count
-        self.groups: list[tuple[int, Array, SkinMatrices, int]] = []  # species, fish, matrices, base
+    def __init__(self, meshes: list[RestMesh], groups: list[tuple[int, Array, int]]) -> None:
+        """``groups``: (species index, global fish indices, joint count) per group."""
+        self.meshes = meshes
+        self.groups: list[tuple[int, Array, SkinMatrices, int]] = []  # species, fish, mats, base
         colours, indices = [], []
         base = 0
-        for s, mesh in enumerate(meshes):
-            fish = np.nonzero(self.species == s)[0]
-            if len(fish) == 0:
-                continue
+        for s, fish, joint_count in groups:
+            mesh = meshes[s]
             n = len(fish)
-            self.groups.append((s, fish, SkinMatrices.build(mesh, joint_count), base))
+            if n == 0:
+                continue
+            self.groups.append((s, np.asarray(fish), SkinMatrices.build(mesh, joint_count), base))
             colours.append(np.repeat(mesh.colour.astype(np.float32), n, axis=0))
             tri = mesh.triangles.astype(np.int64)
             local = tri[None, :, :] * n + np.arange(n)[:, None, None]
             indices.append((local + base).reshape(-1))
             base += mesh.vertex_count * n
-        self.meshes = meshes
         self.vertex_count = base
         self.colours = np.concatenate(colours) if colours else np.zeros((0, 3), np.float32)
         self.indices = (np.concatenate(indices) if indices else np.zeros(0)).astype(np.uint32)
         self.positions = np.zeros((base, 3), np.float32)
         self.normals = np.zeros((base, 3), np.float32)
 
-    def skin(self, joints: Array, frames: tuple[Array, Array, Array] | None = None,
-             fin_angles: Array | None = None) -> tuple[Array, Array]:
-        """Skin every fish; returns the batch's (N, 3) positions and normals (reused buffers)."""
-        joints = np.asarray(joints, float)
-        for s, fish, matrices, base in self.groups:
-            sub_frames = None if frames is None else tuple(np.asarray(a)[fish] for a in frames)
-            x_pos, x_norm = spine_stack(joints[fish], sub_frames)  # type: ignore[arg-type]
+    def skin(self, joints: list[Array], frames: list[tuple[Array, Array, Array] | None],
+             fin_angles: list[Array | None]) -> tuple[Array, Array]:
+        """Skin every group (arguments in group order); the batch's (N, 3) positions/normals."""
+        for (s, fish, matrices, base), j, fr, fa in zip(self.groups, joints, frames, fin_angles,
+                                                      strict=True):
+            x_pos, x_norm = spine_stack(j, fr)
             n = self.meshes[s].vertex_count * len(fish)
             pos = self.positions[base : base + n].reshape(-1, len(fish) * 3)
             nrm = self.normals[base : base + n].reshape(-1, len(fish) * 3)
-            angles = None if fin_angles is None else np.asarray(fin_angles)[fish]
-            skin_into(matrices, x_pos, x_norm, angles, pos, nrm)
+            skin_into(matrices, x_pos, x_norm, fa, pos, nrm)
         return self.positions, self.normals
 
     def fish_vertices(self, index: int) -> Array:

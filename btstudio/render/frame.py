@@ -23,7 +23,7 @@ class TankView:
     size: tuple[float, float, float] = (1.2, 0.5, 0.45)
     front_sign: float = 1.0
     sand_depth: float = 0.035  # mean sand height above the glass bottom
-    water_level: float = 0.97  # surface height as a fraction of the tank height
+    water_level: float = 1.0  # surface height as a fraction of the tank height
 
 
 @dataclass(frozen=True)
@@ -55,21 +55,59 @@ class SpeciesLook:
 
 
 @dataclass
-class FishFrame:
-    """The pose of every fish this frame."""
+class FishGroup:
+    """Fish of one species sharing a spine layout (joint count)."""
 
-    joints: Array  # (F, J, 3), snout first
-    species: Array  # (F,) index into FrameInput.species
-    frames: tuple[Array, Array, Array] | None = None  # per-segment forward/side/up (F, J-1, 3)
-    fin_angles: Array | None = None  # (F, 4): pectoral L, pectoral R, dorsal, caudal (rad)
+    species: int  # index into FrameInput.species
+    fish: Array  # (n,) global fish indices
+    joints: Array  # (n, J, 3), snout first
+    frames: tuple[Array, Array, Array] | None = None  # per-segment forward/side/up (n, J-1, 3)
+    fin_angles: Array | None = None  # (n, 4): pectoral L, pectoral R, dorsal, caudal (rad)
+
+
+@dataclass
+class FishFrame:
+    """The pose of every fish this frame, grouped by species (joint counts may differ)."""
+
+    groups: list[FishGroup] = field(default_factory=list)
 
     @property
     def count(self) -> int:
-        return int(self.joints.shape[0])
+        return int(sum(len(g.fish) for g in self.groups))
+
+    @property
+    def species(self) -> Array:
+        """Species index per global fish index (F,)."""
+        out = np.zeros(self.count, int)
+        for g in self.groups:
+            out[g.fish] = g.species
+        return out
+
+    def heads(self) -> Array:
+        """Snout position per fish (F, 3)."""
+        out = np.zeros((self.count, 3))
+        for g in self.groups:
+            out[g.fish] = g.joints[:, 0]
+        return out
+
+    def joints_of(self, index: int) -> Array:
+        """Joints (J, 3) of fish ``index``."""
+        for g in self.groups:
+            hit = np.nonzero(g.fish == index)[0]
+            if len(hit):
+                return g.joints[int(hit[0])]
+        raise IndexError(index)
 
     @classmethod
-    def empty(cls, joint_count: int = 8) -> FishFrame:
-        return cls(np.zeros((0, joint_count, 3)), np.zeros(0, int))
+    def single_group(cls, joints: Array, species: Array, fin_angles: Array | None = None) -> FishFrame:
+        """Group fish given as one (F, J, 3) array by species (for tools and tests)."""
+        species = np.asarray(species, int)
+        groups = []
+        for s in np.unique(species):
+            idx = np.nonzero(species == s)[0]
+            groups.append(FishGroup(int(s), idx, np.asarray(joints)[idx], None,
+                                    None if fin_angles is None else np.asarray(fin_angles)[idx]))
+        return cls(groups)
 
 
 @dataclass
@@ -81,7 +119,7 @@ class FrameInput:
     decorations: list[Decoration] = field(default_factory=list)
     rest_places: list[RestPlace] = field(default_factory=list)
     species: list[SpeciesLook] = field(default_factory=list)
-    fish: FishFrame = field(default_factory=FishFrame.empty)
+    fish: FishFrame = field(default_factory=FishFrame)
     food: Array = field(default_factory=lambda: np.zeros((0, 3)))
     light: float = 1.0  # 0 = night, 1 = full day
     overlays: OverlayData | None = None

@@ -73,11 +73,12 @@ class SceneBuilder:
         self.static_version += 1
 
     def _refresh_fish(self, frame: FrameInput) -> FishBatch:
-        fish = frame.fish
-        key = (tuple(s.shape for s in frame.species), fish.species.tobytes(), fish.joints.shape[1])
+        groups = [(g.species, g.fish, g.joints.shape[1]) for g in frame.fish.groups]
+        key = (tuple(s.shape for s in frame.species),
+               tuple((s, f.tobytes(), j) for s, f, j in groups))
         if key != self._fish_key or self._batch is None:
             meshes = [build_rest_mesh(s.shape) for s in frame.species]
-            self._batch = FishBatch(meshes, fish.species, fish.joints.shape[1])
+            self._batch = FishBatch(meshes, groups)
             self._fish_key = key
             self.fish_version += 1
         return self._batch
@@ -92,7 +93,9 @@ class SceneBuilder:
         self._refresh_static(frame)
         batch = self._refresh_fish(frame)
         if frame.fish.count:
-            positions, normals = batch.skin(frame.fish.joints, frame.fish.frames, frame.fish.fin_angles)
+            g = frame.fish.groups
+            positions, normals = batch.skin([x.joints for x in g], [x.frames for x in g],
+                                            [x.fin_angles for x in g])
         else:
             positions = normals = np.zeros((0, 3), np.float32)
         overlays, labels = LineSet.empty(), []
