@@ -112,23 +112,29 @@ class Camera:
         )
 
 
-def preset(name: str, tank_size: Array, front_sign: float = 1.0) -> Camera:
+def _fit_distance(width: float, height: float, fov_y: float, aspect: float, margin: float) -> float:
+    """Distance at which a width×height rectangle fills the view (with ``margin``)."""
+    t = math.tan(math.radians(fov_y) / 2)
+    return margin * max(height / (2 * t), width / (2 * t * aspect))
+
+
+def preset(name: str, tank_size: Array, front_sign: float = 1.0, aspect: float = 16 / 9) -> Camera:
     """Camera presets framing the whole tank: ``front``, ``top``, ``side``, ``three_quarter``.
 
     ``front_sign`` is +1 when the front glass is the z = depth side, -1 when it is z = 0.
     """
-    size = np.asarray(tank_size, float)
-    centre = size / 2.0
-    fit = max(size[0], size[1] * 1.9) * 1.12
+    w, h, d = (float(v) for v in np.asarray(tank_size, float))
+    centre = np.array([w, h, d]) / 2.0
     base_yaw = 0.0 if front_sign > 0 else 180.0
+    fov = 45.0
     if name == "front":
-        return Camera(centre, base_yaw, 4.0, fit + size[2] / 2)
+        return Camera(centre, base_yaw, 3.0, _fit_distance(w, h, fov, aspect, 1.1) + d / 2)
     if name == "top":
-        return Camera(centre, base_yaw, 90.0, max(size[0], size[2] * 1.9) * 1.25 + size[1])
+        return Camera(centre, base_yaw, 90.0, _fit_distance(w, d, fov, aspect, 1.12) + h / 2)
     if name == "side":
-        return Camera(centre, base_yaw + 90.0, 4.0, max(size[2], size[1] * 1.9) * 1.3 + size[0] / 2)
+        return Camera(centre, base_yaw + 90.0, 3.0, _fit_distance(d, h, fov, aspect, 1.3) + w / 2)
     if name == "three_quarter":
-        return Camera(centre, base_yaw + 28.0, 16.0, fit * 1.05 + size[2] / 2)
+        return Camera(centre, base_yaw + 30.0, 18.0, _fit_distance(w, h, fov, aspect, 1.25) + d)
     raise ValueError(f"unknown camera preset {name!r}; expected front, top, side or three_quarter")
 
 

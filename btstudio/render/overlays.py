@@ -141,12 +141,17 @@ def crosses(points: Array, size: float | Array) -> Array:
 
 def radar(o: OverlayData, idx: Array) -> LineSet:
     """Per flocking behaviour: the cone rim, its horizontal/vertical FOV arcs and edges."""
-    fwd, side, up = frames_of(o.forward[idx])
-    pos = o.position[idx]
+    fwd_all, side_all, up_all = frames_of(o.forward[idx])
+    pos_all = o.position[idx]
     sets = []
     for k, (name, (radius, fov)) in enumerate(sorted(o.radar.items())):
         colour = (*RADAR_COLOURS.get(name, PALETTE[k % len(PALETTE)]), 0.9)
-        r, phi = np.asarray(radius)[idx], np.radians(np.asarray(fov)[idx])
+        r, phi = np.asarray(radius, float)[idx], np.radians(np.asarray(fov, float)[idx])
+        ok = np.isfinite(r) & np.isfinite(phi) & (r > 0)
+        if not ok.any():
+            continue
+        r, phi = r[ok], np.minimum(phi[ok], np.pi)
+        pos, fwd, side, up = pos_all[ok], fwd_all[ok], side_all[ok], up_all[ok]
         segs = [_arcs(pos, fwd, side, r, phi), _arcs(pos, fwd, up, r, phi)]
         rim_centre = pos + (r * np.cos(phi))[:, None] * fwd
         segs.append(circles(rim_centre, side, up, r * np.sin(phi), 24))
