@@ -1,0 +1,63 @@
+"""Starting the studio: the QApplication, the theme, the default tree, recovery."""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from PySide6.QtWidgets import QApplication
+
+from btstudio.ui import theme
+from btstudio.ui.main_window import APPLICATION, ORGANISATION, MainWindow
+
+DEFAULT_TREE = "community_fish.yaml"
+
+
+def application() -> QApplication:
+    """The one QApplication (created on first use) with the studio's theme."""
+    app = QApplication.instance()
+    if not isinstance(app, QApplication):
+        app = QApplication(sys.argv[:1])
+        app.setOrganizationName(ORGANISATION)
+        app.setApplicationName(APPLICATION)
+        theme.apply_dark_palette(app)
+    return app
+
+
+def default_tree(trees_dir: Path) -> Path | None:
+    """``trees/community_fish.yaml``, else the first tree in ``trees/``, else None."""
+    preferred = trees_dir / DEFAULT_TREE
+    if preferred.is_file():
+        return preferred
+    found = sorted(trees_dir.glob("*.yaml")) if trees_dir.is_dir() else []
+    return found[0] if found else None
+
+
+def find_trees_dir() -> Path:
+    """``trees/`` in the working directory, else the one beside the package sources."""
+    here = Path.cwd() / "trees"
+    if here.is_dir():
+        return here
+    return Path(__file__).resolve().parents[2] / "trees"
+
+
+def build_window(paths: Sequence[str | Path] = ()) -> MainWindow:
+    """The main window with ``paths`` open (default tree, or a new document)."""
+    application()
+    window = MainWindow()
+    opened = [window.open_file(p) for p in paths]
+    if not any(opened):
+        tree = default_tree(find_trees_dir())
+        if tree is None or window.open_file(tree) is None:
+            window.new_document()
+    return window
+
+
+def run_studio(paths: Sequence[str | Path] = ()) -> int:
+    """Open the studio and run the event loop; returns the exit code."""
+    app = application()
+    window = build_window(paths)
+    window.show()
+    window.offer_recovery()
+    return int(app.exec())

@@ -1,0 +1,1 @@
+"""The tree canvas: a QGraphicsScene that follows a TreeDocument, and its view."""

@@ -1,0 +1,207 @@
+"""One node on the canvas: a card coloured by kind with type, name and key params."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from PySide6.QtCore import QPointF, QRectF, Qt
+from PySide6.QtGui import QBrush, QColor, QFont, QFontMetricsF, QPainter, QPainterPath, QPen
+from PySide6.QtWidgets import QGraphicsItem, QStyleOptionGraphicsItem, QWidget
+
+from btstudio.doc.tree_data import NodeData
+from btstudio.registry import NodeSpec
+from btstudio.ui import theme
+
+HEADER_H = 20.0
+LINE_H = 15.0
+PAD = 8.0
+MIN_W = 120.0
+MAX_W = 260.0
+
+
+def format_value(value: Any) -> str:
+    """Short text of a parameter value for the card."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, float):
+        return f"{value:g}"
+    if isinstance(value, list):
+        return "[" + ", ".join(format_value(v) for v in value) + "]"
+    return str(value)
+
+
+class NodeItem(QGraphicsItem):
+    """A selectable card; its size follows its text (the layout asks :attr:`size`)."""
+
+    _fonts: tuple[QFont, QFont, QFont] | None = None
+
+    def __init__(self, node: NodeData, spec: NodeSpec | None):
+        super().__init__()
+        self.node_id = node.id
+        self.setFlag(QGraphicsItem.GraphicsItemFlag.ItemIsSelectable, True)
+        self.setAcceptHoverEvents(True)
+        self.setZValue(1.0)
+        self.problems: list[str] = []
+        self.status: str | None = None
+        self.order: int | None = None
+        self.hidden_count = 0
+        self.drop_highlight = False
+        self._rect = QRectF(0, 0, MIN_W, HEADER_H + LINE_H + PAD)
+        self.update_from(node, spec)
+
+    @classmethod
+    def fonts(cls) -> tuple[QFont, QFont, QFont]:
+        if cls._fonts is None:
+            cls._fonts = (theme.ui_font(8.0, bold=True), theme.ui_font(9.5, bold=True),
+                          theme.ui_font(8.0))
+        return cls._fonts
+
+    # ------------------------------------------------------------------ content
+    def update_from(self, node: NodeData, spec: NodeSpec | None) -> None:
+        """Take the node's current texts; recompute the size."""
+        self.node_id = node.id
+        self.kind = spec.kind if spec is not None else None
+        self.type_text = node.type
+        self.title = node.display_name
+        self.lines: list[str] = []
+        if spec is not None:
+            values = spec.defaults() | node.params
+            for name in spec.key_params:
+                value = values.get(name)
+                if value is not None:
+                    self.lines.append(f"{name}: {format_value(value)}")
+        self.collapsed = bool(node.ui.get("collapsed")) and bool(node.children)
+        self.hidden_count = sum(1 for _ in node.walk()) - 1 if self.collapsed else 0
+        self.comment = str(node.ui.get("comment") or "")
+        head, title, small = self.fonts()
+        widths = [QFontMetricsF(head).horizontalAdvance(f"\u25a6  {self.type_text}    00")
+                  + 2 * PAD + 8,
+                  QFontMetricsF(title).horizontalAdvance(self.title) + 2 * PAD + 12]
+        widths += [QFontMetricsF(small).horizontalAdvance(ln) + 2 * PAD + 12 for ln in self.lines]
+        width = min(MAX_W, max(MIN_W, *widths))
+        height = HEADER_H + PAD / 2 + LINE_H + 2 + LINE_H * len(self.lines) + PAD / 2
+        if self.collapsed:
+            height += 10
+        self.prepareGeometryChange()
+        self._rect = QRectF(0, 0, round(width), round(height))
+        self.setToolTip(self._tooltip(node, spec))
+        self.update()
+
+    def _tooltip(self, node: NodeData, spec: NodeSpec | None) -> str:
+        head = f"<b>{node.display_name}</b> &nbsp;<i>{node.type}</i> &nbsp;(id {node.id})"
+        doc = spec.doc if spec is not None else "unknown node type"
+        extra = "".join(f"<br><span style='color:#ef5350'>{p}</span>" for p in self.problems)
+        note = f"<br><i>{self.comment}</i>" if self.comment else ""
+        return f"{head}<br>{doc}{note}{extra}"
+
+    @property
+    def size(self) -> tuple[float, float]:
+        return (self._rect.width(), self._rect.height())
+
+    def set_problems(self, problems: list[str], node: NodeData, spec: NodeSpec | None) -> None:
+        if problems != self.problems:
+            self.problems = problems
+            self.setToolTip(self._tooltip(node, spec))
+            self.update()
+
+    def set_status(self, status: str | None) -> None:
+        if status != self.status:
+            self.status = status
+            self.update()
+
+    def set_drop_highlight(self, on: bool) -> None:
+        if on != self.drop_highlight:
+            self.drop_highlight = on
+            self.update()
+
+    # ------------------------------------------------------------------ geometry
+    def boundingRect(self) -> QRectF:  # noqa: N802 - Qt API
+        return self._rect.adjusted(-4, -4, 4, 4)
+
+    def shape(self) -> QPainterPath:
+        path = QPainterPath()
+        path.addRoundedRect(self._rect, 6, 6)
+        return path
+
+    def top_anchor(self) -> QPointF:
+        return self.pos() + QPointF(self._rect.width() / 2, 0)
+
+    def bottom_anchor(self) -> QPointF:
+        return self.pos() + QPointF(self._rect.width() / 2, self._rect.height())
+
+    def left_anchor(self) -> QPointF:
+        return self.pos() + QPointF(0, self._rect.height() / 2)
+
+    def right_anchor(self) -> QPointF:
+        return self.pos() + QPointF(self._rect.width(), self._rect.height() / 2)
+
+    # ------------------------------------------------------------------ drawing
+    def paint(self, painter: QPainter, option: QStyleOptionGraphicsItem,
+              widget: QWidget | None = None) -> None:
+        rect = self._rect
+        colour = theme.kind_colour(self.kind)
+        painter.setRenderHint(QPainter.RenderHint.Antialiasing, True)
+        body = theme.NODE_BODY_SELECTED if self.isSelected() else theme.NODE_BODY
+        painter.setPen(Qt.PenStyle.NoPen)
+        painter.setBrush(QBrush(body))
+        painter.drawRoundedRect(rect, 6, 6)
+        header = QPainterPath()
+        header.addRoundedRect(QRectF(0, 0, rect.width(), HEADER_H + 6), 6, 6)
+        clip = QPainterPath()
+        clip.addRect(QRectF(0, 0, rect.width(), HEADER_H))
+        painter.setBrush(QBrush(colour.darker(115)))
+        painter.drawPath(header.intersected(clip))
+        if self.status in theme.STATUS_COLOURS:
+            painter.setBrush(QBrush(theme.STATUS_COLOURS[self.status]))
+            painter.drawRoundedRect(QRectF(0, HEADER_H, 5, rect.height() - HEADER_H), 2, 2)
+        head, title, small = self.fonts()
+        painter.setPen(QPen(QColor("#ffffff")))
+        painter.setFont(head)
+        glyph = theme.KIND_GLYPHS.get(self.kind, "!")
+        painter.drawText(QRectF(PAD, 0, rect.width() - 2 * PAD, HEADER_H),
+                         Qt.AlignmentFlag.AlignVCenter | Qt.AlignmentFlag.AlignLeft,
+                         f"{glyph}  {self.type_text}")
+        if self.order is not None:
+            painter.drawText(QRectF(PAD, 0, rect.width() - 2 * PAD, HEADER_H),
+                             Qt.AlignmentFlag.AlignVCenter | Qt.AlignmentFlag.AlignRight,
+                             str(self.order))
+        y = HEADER_H + PAD / 2
+        painter.setPen(QPen(theme.TEXT))
+        painter.setFont(title)
+        elide = QFontMetricsF(title).elidedText(self.title, Qt.TextElideMode.ElideRight,
+                                                rect.width() - 2 * PAD)
+        painter.drawText(QRectF(PAD, y, rect.width() - 2 * PAD, LINE_H + 2),
+                         Qt.AlignmentFlag.AlignVCenter, elide)
+        y += LINE_H + 2
+        painter.setFont(small)
+        painter.setPen(QPen(theme.TEXT_DIM))
+        metrics = QFontMetricsF(small)
+        for line in self.lines:
+            text = metrics.elidedText(line, Qt.TextElideMode.ElideRight, rect.width() - 2 * PAD)
+            painter.drawText(QRectF(PAD, y, rect.width() - 2 * PAD, LINE_H),
+                             Qt.AlignmentFlag.AlignVCenter, text)
+            y += LINE_H
+        if self.collapsed:
+            painter.setPen(QPen(colour.lighter(130)))
+            painter.drawText(QRectF(0, rect.height() - 14, rect.width(), 12),
+                             Qt.AlignmentFlag.AlignCenter, f"\u25bc +{self.hidden_count}")
+        # Outline: selection > drop target > problem > kind.
+        painter.setBrush(Qt.BrushStyle.NoBrush)
+        if self.isSelected():
+            pen = QPen(theme.SELECTION, 2.5)
+        elif self.drop_highlight:
+            pen = QPen(theme.DROP, 2.5)
+        elif self.problems:
+            pen = QPen(theme.ERROR, 2.0, Qt.PenStyle.DashLine)
+        else:
+            pen = QPen(colour, 1.2)
+        painter.setPen(pen)
+        painter.drawRoundedRect(rect, 6, 6)
+        if self.problems:
+            painter.setPen(Qt.PenStyle.NoPen)
+            painter.setBrush(QBrush(theme.ERROR))
+            badge = QRectF(rect.width() - 9, -7, 16, 16)
+            painter.drawEllipse(badge)
+            painter.setPen(QPen(QColor("#ffffff")))
+            painter.setFont(head)
+            painter.drawText(badge, Qt.AlignmentFlag.AlignCenter, "!")

@@ -1,0 +1,454 @@
+"""The studio's main window: tree tabs in the centre, panels docked around them.
+
+Docks (palette, inspector, steering table, problems, plus whatever others add with
+:meth:`MainWindow.add_dock`, such as the aquarium and the debugger) remember their
+layout through QSettings. Files open in tabs; a file that fails to load opens nothing
+and its located errors are shown; closing asks about unsaved changes; unsaved work is
+autosaved to recovery files and offered back after a crash.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+from typing import Any
+
+from PySide6.QtCore import QByteArray, QMimeData, QSettings, QStandardPaths, Qt, QTimer
+from PySide6.QtGui import QCloseEvent, QGuiApplication
+from PySide6.QtWidgets import (
+    QDockWidget,
+    QFileDialog,
+    QLabel,
+    QMainWindow,
+    QMessageBox,
+    QTabWidget,
+    QWidget,
+)
+
+from btstudio.doc import clipboard
+from btstudio.doc.document import TreeDocument
+from btstudio.doc.layout import Orientation
+from btstudio.doc.recovery import RecoveryStore
+from btstudio.doc.tree_file import load_tree, loads_tree
+from btstudio.engine.node_types import make_registry
+from btstudio.registry import Registry
+from btstudio.ui.editor_tab import EditorTab
+from btstudio.ui.inspector import Inspector
+from btstudio.ui.menus import build_menus
+from btstudio.ui.palette import Palette
+from btstudio.ui.steering_editor import SteeringEditor
+from btstudio.ui.validation_panel import ValidationPanel
+from btstudio.yamlio import LoadError
+
+ORGANISATION = "btstudio"
+APPLICATION = "btstudio"
+MAX_RECENT = 10
+AUTOSAVE_MS = 30_000
+Area = Qt.DockWidgetArea
+
+
+def default_recovery_dir() -> Path:
+    base = QStandardPaths.writableLocation(QStandardPaths.StandardLocation.AppDataLocation)
+    return Path(base or Path.home() / ".btstudio") / "recovery"
+
+
+class MainWindow(QMainWindow):
+    """The studio window. ``settings`` and ``recovery_dir`` are injectable for tests."""
+
+    def __init__(self, registry: Registry | None = None, settings: QSettings | None = None,
+                 recovery_dir: str | Path | None = None, autosave_ms: int = AUTOSAVE_MS):
+        super().__init__()
+        self.registry = registry or make_registry()
+        self.settings = settings or QSettings(ORGANISATION, APPLICATION)
+        self.recovery = RecoveryStore(recovery_dir or default_recovery_dir())
+        self.actions: dict[str, Any] = {}
+        self.docks: dict[str, QDockWidget] = {}
+        self.last_load_errors: list[str] = []
+        self._layout_restored = False
+        self._default_state: QByteArray | None = None
+        saved = str(self.settings.value("view/orientation", Orientation.TOP_DOWN.value))
+        self.orientation = Orientation(saved) if saved in ("top_down", "left_right") \
+            else Orientation.TOP_DOWN
+        self.setObjectName("btstudio.main")
+        self.setDockNestingEnabled(True)
+        self.tabs = QTabWidget()
+        self.tabs.setDocumentMode(True)
+        self.tabs.setTabsClosable(True)
+        self.tabs.setMovable(True)
+        self.tabs.tabCloseRequested.connect(self.close_tab)
+        self.tabs.currentChanged.connect(self._tab_switched)
+        self.setCentralWidget(self.tabs)
+        self.palette = Palette(self.registry)
+        self.inspector = Inspector()
+        self.steering = SteeringEditor()
+        self.problems = ValidationPanel()
+        self.add_dock(self.palette, "Palette", Area.LeftDockWidgetArea, "dock.palette")
+        self.add_dock(self.inspector, "Inspector", Area.RightDockWidgetArea, "dock.inspector")
+        self.add_dock(self.steering, "Steering", Area.RightDockWidgetArea, "dock.steering")
+        self.add_dock(self.problems, "Problems", Area.BottomDockWidgetArea, "dock.problems")
+        self.tabifyDockWidget(self.docks["dock.inspector"], self.docks["dock.steering"])
+        self.docks["dock.inspector"].raise_()
+        build_menus(self)
+        for dock in self.docks.values():
+            self.docks_menu.addAction(dock.toggleViewAction())
+        self.palette.add_requested.connect(lambda t: self.on_tab("add_node", t))
+        self.problems.node_clicked.connect(lambda i: self.on_tab("select_node", i))
+        self.steering.select_node.connect(lambda i: self.on_tab("select_node", i))
+        self.steering.message.connect(self.show_message)
+        self.status = QLabel()
+        self.statusBar().addPermanentWidget(self.status)
+        self._refresh_recent()
+        self.resize(1600, 1000)
+        self.resizeDocks([self.docks["dock.palette"], self.docks["dock.inspector"]], [230, 340],
+                         Qt.Orientation.Horizontal)
+        self.resizeDocks([self.docks["dock.problems"]], [140], Qt.Orientation.Vertical)
+        self._default_state = self.saveState()
+        self.autosave_timer = QTimer(self)
+        self.autosave_timer.setInterval(autosave_ms)
+        self.autosave_timer.timeout.connect(self.autosave)
+        self.autosave_timer.start()
+        self._update_title()
+
+    # ------------------------------------------------------------------ docks
+    def add_dock(self, widget: QWidget, title: str, area: Area = Area.RightDockWidgetArea,
+                 name: str | None = None) -> QDockWidget:
+        """Dock ``widget`` (e.g. the aquarium view or debugger); its place is remembered."""
+        dock = QDockWidget(title, self)
+        dock.setObjectName(name or f"dock.{title.lower().replace(' ', '_')}")
+        dock.setWidget(widget)
+        dock.setFeatures(QDockWidget.DockWidgetFeature.DockWidgetMovable
+                         | QDockWidget.DockWidgetFeature.DockWidgetFloatable
+                         | QDockWidget.DockWidgetFeature.DockWidgetClosable)
+        self.addDockWidget(area, dock)
+        self.docks[dock.objectName()] = dock
+        if hasattr(self, "docks_menu"):
+            self.docks_menu.addAction(dock.toggleViewAction())
+        if self._layout_restored:
+            self.restoreState(self._saved_state())
+        return dock
+
+    def _saved_state(self) -> QByteArray:
+        value = self.settings.value("window/state")
+        return value if isinstance(value, QByteArray) else QByteArray()
+
+    def restore_layout(self) -> None:
+        """Apply the remembered geometry and dock layout (called when first shown)."""
+        geometry = self.settings.value("window/geometry")
+        if isinstance(geometry, QByteArray) and not geometry.isEmpty():
+            self.restoreGeometry(geometry)
+        state = self._saved_state()
+        if not state.isEmpty():
+            self.restoreState(state)
+        self._layout_restored = True
+
+    def save_layout(self) -> None:
+        self.settings.setValue("window/geometry", self.saveGeometry())
+        self.settings.setValue("window/state", self.saveState())
+        self.settings.setValue("view/orientation", self.orientation.value)
+        self.settings.sync()
+
+    def reset_layout(self) -> None:
+        if self._default_state is not None:
+            self.restoreState(self._default_state)
+
+    def showEvent(self, event) -> None:  # type: ignore[no-untyped-def]  # noqa: N802
+        if not self._layout_restored:
+            self.restore_layout()
+        super().showEvent(event)
+
+    # ------------------------------------------------------------------ tabs
+    def tab(self, index: int | None = None) -> EditorTab | None:
+        widget = self.tabs.currentWidget() if index is None else self.tabs.widget(index)
+        return widget if isinstance(widget, EditorTab) else None
+
+    def all_tabs(self) -> list[EditorTab]:
+        return [t for i in range(self.tabs.count()) if (t := self.tab(i)) is not None]
+
+    def on_tab(self, method: str, *args: Any) -> Any:
+        """Call an editing method of the current tab (menus, shortcuts, panels)."""
+        tab = self.tab()
+        return getattr(tab, method)(*args) if tab is not None else None
+
+    def on_view(self, method: str, *args: Any) -> Any:
+        tab = self.tab()
+        return getattr(tab.view, method)(*args) if tab is not None else None
+
+    def add_document(self, doc: TreeDocument) -> EditorTab:
+        tab = EditorTab(doc, self.orientation)
+        tab.selection_changed.connect(lambda ids, t=tab: self._selection(t, ids))
+        tab.problems_changed.connect(lambda probs, t=tab: self._problems(t, probs))
+        tab.state_changed.connect(lambda t=tab: self._tab_state(t))
+        tab.message.connect(self.show_message)
+        index = self.tabs.addTab(tab, doc.title)
+        self.tabs.setCurrentIndex(index)
+        self._tab_state(tab)
+        return tab
+
+    def _tab_switched(self, _index: int) -> None:
+        tab = self.tab()
+        self.inspector.bind(tab.doc if tab else None, tab.push if tab else None)
+        self.steering.bind(tab.doc if tab else None, tab.push if tab else None)
+        if tab is not None:
+            self.inspector.show_nodes(tab.selected())
+            self.inspector.set_problems(tab.problems)
+            self.problems.set_problems(tab.problems)
+        else:
+            self.problems.set_problems([])
+        self._update_title()
+
+    def _selection(self, tab: EditorTab, ids: list[str]) -> None:
+        if tab is self.tab():
+            self.inspector.show_nodes(ids)
+
+    def _problems(self, tab: EditorTab, problems: list) -> None:  # type: ignore[type-arg]
+        if tab is self.tab():
+            self.problems.set_problems(problems)
+            self.inspector.set_problems(problems)
+
+    def _tab_state(self, tab: EditorTab) -> None:
+        index = self.tabs.indexOf(tab)
+        if index >= 0:
+            self.tabs.setTabText(index, tab.title + ("*" if tab.dirty else ""))
+            self.tabs.setTabToolTip(index, str(tab.doc.path or "not saved yet"))
+        if tab is self.tab():
+            self._update_title()
+
+    def _update_title(self) -> None:
+        tab = self.tab()
+        undo, redo = self.actions.get("undo"), self.actions.get("redo")
+        if tab is None:
+            self.setWindowTitle("btstudio")
+        else:
+            self.setWindowTitle(f"{tab.title}{'*' if tab.dirty else ''} — btstudio")
+        if undo is not None and redo is not None:
+            undo.setEnabled(bool(tab and tab.stack.can_undo()))
+            redo.setEnabled(bool(tab and tab.stack.can_redo()))
+            undo.setText(f"&Undo {tab.stack.undo_text()}" if tab and tab.stack.can_undo()
+                         else "&Undo")
+            redo.setText(f"&Redo {tab.stack.redo_text()}" if tab and tab.stack.can_redo()
+                         else "&Redo")
+
+    def show_message(self, text: str) -> None:
+        self.statusBar().showMessage(text, 6000)
+
+    # ------------------------------------------------------------------ files
+    def new_document(self) -> EditorTab:
+        taken = {t.doc.tree.name for t in self.all_tabs()}
+        name, n = "untitled", 1
+        while name in taken:
+            n += 1
+            name = f"untitled_{n}"
+        return self.add_document(TreeDocument.new(self.registry, name))
+
+    def open_file(self, path: str | Path) -> EditorTab | None:
+        """Open a tree file in a tab (or switch to it). Errors: nothing opens, errors shown."""
+        path = Path(path)
+        for tab in self.all_tabs():
+            if tab.doc.path is not None and tab.doc.path.resolve() == path.resolve():
+                self.tabs.setCurrentWidget(tab)
+                return tab
+        try:
+            tree = load_tree(path, self.registry)
+        except LoadError as exc:
+            self.last_load_errors = exc.lines()
+            self.show_message(f"could not open {path.name}: {len(exc.problems)} problem(s)")
+            QMessageBox.critical(self, f"Cannot open {path.name}",
+                                 f"{path.name} was not opened:\n\n" + "\n".join(exc.lines()))
+            return None
+        self.last_load_errors = []
+        self._add_recent(path)
+        return self.add_document(TreeDocument(tree, self.registry, path))
+
+    def open_dialog(self) -> None:
+        start = str(self._recent()[0].parent) if self._recent() else str(Path.cwd())
+        path, _ = QFileDialog.getOpenFileName(self, "Open tree", start, "Tree files (*.yaml)")
+        if path:
+            self.open_file(path)
+
+    def save_tab(self, tab: EditorTab, path: str | Path | None = None) -> bool:
+        if path is None and tab.doc.path is None:
+            return self.save_as_dialog(tab)
+        try:
+            saved = tab.save(path)
+        except OSError as exc:
+            QMessageBox.critical(self, "Save failed", f"{exc}")
+            return False
+        self.recovery.discard(self._recovery_key(tab))
+        self._add_recent(saved)
+        self.show_message(f"saved {saved}")
+        self._tab_state(tab)
+        return True
+
+    def save_current(self) -> bool:
+        tab = self.tab()
+        return self.save_tab(tab) if tab is not None else False
+
+    def save_as_dialog(self, tab: EditorTab | None = None) -> bool:
+        tab = tab or self.tab()
+        if tab is None:
+            return False
+        start = str(tab.doc.path or Path.cwd() / f"{tab.doc.tree.name}.yaml")
+        path, _ = QFileDialog.getSaveFileName(self, "Save tree as", start, "Tree files (*.yaml)")
+        if not path:
+            return False
+        old_key = self._recovery_key(tab)
+        ok = self.save_tab(tab, path)
+        if ok:
+            self.recovery.discard(old_key)
+        return ok
+
+    # ------------------------------------------------------------------ closing
+    def confirm_close(self, tab: EditorTab) -> bool:
+        """Ask about unsaved changes; True when the tab may close."""
+        if not tab.dirty:
+            return True
+        self.tabs.setCurrentWidget(tab)
+        answer = QMessageBox.question(
+            self, "Unsaved changes", f"Save the changes to {tab.title} before closing?",
+            QMessageBox.StandardButton.Save | QMessageBox.StandardButton.Discard
+            | QMessageBox.StandardButton.Cancel, QMessageBox.StandardButton.Save)
+        if answer == QMessageBox.StandardButton.Save:
+            return self.save_tab(tab)
+        return answer == QMessageBox.StandardButton.Discard
+
+    def close_tab(self, index: int) -> bool:
+        tab = self.tab(index)
+        if tab is None or not self.confirm_close(tab):
+            return False
+        self.recovery.discard(self._recovery_key(tab))
+        self.tabs.removeTab(self.tabs.indexOf(tab))
+        tab.close_document()
+        tab.deleteLater()
+        return True
+
+    def close_current_tab(self) -> bool:
+        return self.close_tab(self.tabs.currentIndex()) if self.tab() else False
+
+    def closeEvent(self, event: QCloseEvent) -> None:  # noqa: N802 - Qt API
+        for tab in self.all_tabs():
+            if not self.confirm_close(tab):
+                event.ignore()
+                return
+        for tab in self.all_tabs():
+            self.recovery.discard(self._recovery_key(tab))
+        self.autosave_timer.stop()
+        self.save_layout()
+        for tab in self.all_tabs():
+            tab.close_document()
+        event.accept()
+
+    # ------------------------------------------------------------------ recovery
+    def _recovery_key(self, tab: EditorTab) -> str:
+        return RecoveryStore.key_for(tab.doc.path, f"{id(tab.doc)}:{tab.doc.tree.name}")
+
+    def autosave(self) -> int:
+        """Write every unsaved tab to its recovery file; returns how many were written."""
+        written = 0
+        for tab in self.all_tabs():
+            key = self._recovery_key(tab)
+            if tab.dirty:
+                self.recovery.write(key, tab.doc.path, tab.title, tab.text())
+                written += 1
+            else:
+                self.recovery.discard(key)
+        return written
+
+    def offer_recovery(self) -> list[EditorTab]:
+        """Offer back what a crash left in the recovery folder; opens what is accepted."""
+        opened = []
+        for entry in self.recovery.entries():
+            when = time.strftime("%Y-%m-%d %H:%M", time.localtime(entry.saved_at))
+            answer = QMessageBox.question(
+                self, "Recover unsaved work",
+                f"btstudio closed with unsaved changes to {entry.title} (autosaved {when}).\n"
+                "Recover them?",
+                QMessageBox.StandardButton.Yes | QMessageBox.StandardButton.No,
+                QMessageBox.StandardButton.Yes)
+            if answer != QMessageBox.StandardButton.Yes:
+                self.recovery.discard(entry.key)
+                continue
+            try:
+                tree = loads_tree(entry.text(), self.registry, str(entry.text_path))
+            except LoadError as exc:
+                QMessageBox.critical(self, "Recovery failed", "\n".join(exc.lines()))
+                continue
+            tab = self.add_document(TreeDocument(tree, self.registry, entry.original))
+            tab.stack.set_dirty()
+            self.recovery.discard(entry.key)
+            self.autosave()
+            opened.append(tab)
+        return opened
+
+    # ------------------------------------------------------------------ recent files
+    def _recent(self) -> list[Path]:
+        value = self.settings.value("files/recent", [])
+        items = [value] if isinstance(value, str) else list(value or [])
+        return [Path(p) for p in items if p]
+
+    def _add_recent(self, path: Path) -> None:
+        items = [str(path.resolve())] + [str(p) for p in self._recent()
+                                         if str(p) != str(path.resolve())]
+        self.settings.setValue("files/recent", items[:MAX_RECENT])
+        self._refresh_recent()
+
+    def recent_files(self) -> list[Path]:
+        return self._recent()
+
+    def _refresh_recent(self) -> None:
+        if not hasattr(self, "recent_menu"):
+            return
+        self.recent_menu.clear()
+        for path in self._recent():
+            action = self.recent_menu.addAction(path.name)
+            action.setToolTip(str(path))
+            action.triggered.connect(lambda _c=False, p=path: self.open_file(p))
+        self.recent_menu.setEnabled(bool(self._recent()))
+
+    # ------------------------------------------------------------------ clipboard
+    def copy(self) -> str | None:
+        tab = self.tab()
+        text = tab.copy_text() if tab else None
+        if text is not None:
+            mime = QMimeData()
+            mime.setData(clipboard.MIME_TYPE, text.encode("utf-8"))
+            mime.setText(text)
+            QGuiApplication.clipboard().setMimeData(mime)
+        return text
+
+    def cut(self) -> None:
+        if self.copy() is not None:
+            self.on_tab("delete_selected")
+
+    def paste(self) -> list[str]:
+        mime = QGuiApplication.clipboard().mimeData()
+        if mime is None:
+            return []
+        if mime.hasFormat(clipboard.MIME_TYPE):
+            text = bytes(mime.data(clipboard.MIME_TYPE).data()).decode("utf-8")
+        else:
+            text = mime.text()
+        return self.on_tab("paste_text", text) or []
+
+    # ------------------------------------------------------------------ misc
+    def set_orientation(self, orientation: Orientation) -> None:
+        self.orientation = orientation
+        for tab in self.all_tabs():
+            tab.set_orientation(orientation)
+        self.actions["top_down"].setChecked(orientation is Orientation.TOP_DOWN)
+        self.actions["left_right"].setChecked(orientation is Orientation.LEFT_RIGHT)
+
+    def focus_find(self) -> None:
+        self.find_box.setFocus()
+        self.find_box.selectAll()
+
+    def focus_rename(self) -> None:
+        self.docks["dock.inspector"].show()
+        self.docks["dock.inspector"].raise_()
+        if self.inspector.id_edit is not None:
+            self.inspector.id_edit.setFocus()
+            self.inspector.id_edit.selectAll()
+
+    def about(self) -> None:
+        QMessageBox.about(self, "About btstudio",
+                          "btstudio — author fish behaviour as behaviour trees and watch it "
+                          "live in a 3D aquarium.")

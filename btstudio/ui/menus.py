@@ -1,0 +1,130 @@
+"""Menus, toolbar and shortcuts of the main window (the usual ones of editors)."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from PySide6.QtCore import Qt
+from PySide6.QtGui import QAction, QActionGroup, QKeySequence
+from PySide6.QtWidgets import QLineEdit, QMenu, QToolBar
+
+from btstudio.doc.layout import Orientation
+from btstudio.registry import NodeKind
+
+if TYPE_CHECKING:
+    from btstudio.ui.main_window import MainWindow
+
+Std = QKeySequence.StandardKey
+
+
+def _action(window: MainWindow, name: str, text: str, slot, shortcut=None, tip: str = "") -> QAction:  # type: ignore[no-untyped-def]  # noqa: E501
+    action = QAction(text, window)
+    action.setObjectName(name)
+    if shortcut is not None:
+        if isinstance(shortcut, list):
+            action.setShortcuts(shortcut)
+        else:
+            action.setShortcut(shortcut)
+    if tip:
+        action.setToolTip(tip)
+        action.setStatusTip(tip)
+    action.triggered.connect(lambda _checked=False: slot())
+    window.actions[name] = action
+    window.addAction(action)
+    return action
+
+
+def build_menus(w: MainWindow) -> None:
+    """Create every action (``w.actions[name]``), the menu bar and the toolbar."""
+    bar = w.menuBar()
+    file_menu = bar.addMenu("&File")
+    file_menu.addAction(_action(w, "new", "&New Tree", w.new_document, Std.New))
+    file_menu.addAction(_action(w, "open", "&Open…", w.open_dialog, Std.Open))
+    w.recent_menu = QMenu("Open &Recent", w)
+    file_menu.addMenu(w.recent_menu)
+    file_menu.addSeparator()
+    file_menu.addAction(_action(w, "save", "&Save", w.save_current, Std.Save))
+    file_menu.addAction(_action(w, "save_as", "Save &As…", w.save_as_dialog, Std.SaveAs))
+    file_menu.addSeparator()
+    file_menu.addAction(_action(w, "close_tab", "&Close Tab", w.close_current_tab, Std.Close))
+    file_menu.addAction(_action(w, "quit", "&Quit", w.close, Std.Quit))
+
+    edit = bar.addMenu("&Edit")
+    edit.addAction(_action(w, "undo", "&Undo", lambda: w.on_tab("undo"), Std.Undo))
+    edit.addAction(_action(w, "redo", "&Redo", lambda: w.on_tab("redo"),
+                           [QKeySequence(Std.Redo), QKeySequence("Ctrl+Y")]))
+    edit.addSeparator()
+    edit.addAction(_action(w, "cut", "Cu&t", w.cut, Std.Cut))
+    edit.addAction(_action(w, "copy", "&Copy", w.copy, Std.Copy))
+    edit.addAction(_action(w, "paste", "&Paste", w.paste, Std.Paste))
+    edit.addAction(_action(w, "duplicate", "D&uplicate", lambda: w.on_tab("duplicate_selected"),
+                           QKeySequence("Ctrl+D")))
+    edit.addAction(_action(w, "delete", "&Delete", lambda: w.on_tab("delete_selected"),
+                           [QKeySequence(Std.Delete), QKeySequence("Backspace")]))
+    edit.addAction(_action(w, "select_all", "Select &All", lambda: w.on_tab("select_all"),
+                           Std.SelectAll))
+    edit.addSeparator()
+    edit.addAction(_action(w, "rename", "Re&name…", w.focus_rename, QKeySequence("F2")))
+    wrap = QMenu("&Wrap In", w)
+    for spec in w.registry:
+        if spec.kind in (NodeKind.COMPOSITE, NodeKind.DECORATOR):
+            wrap.addAction(_action(w, f"wrap_{spec.type_name}", spec.type_name,
+                                   lambda t=spec.type_name: w.on_tab("wrap_selected", t)))
+    w.actions["wrap_Sequence"].setShortcut(QKeySequence("Ctrl+G"))
+    edit.addMenu(wrap)
+    edit.addAction(_action(w, "move_earlier", "Move &Earlier", lambda: w.on_tab(
+        "move_selected", -1), [QKeySequence("Alt+Left"), QKeySequence("Alt+Up")]))
+    edit.addAction(_action(w, "move_later", "Move &Later", lambda: w.on_tab(
+        "move_selected", 1), [QKeySequence("Alt+Right"), QKeySequence("Alt+Down")]))
+
+    view = bar.addMenu("&View")
+    view.addAction(_action(w, "fit", "&Fit Tree", lambda: w.on_view("fit"),
+                           [QKeySequence("F"), QKeySequence("Ctrl+0")]))
+    view.addAction(_action(w, "zoom_in", "Zoom &In", lambda: w.on_view("zoom_by", 1.25),
+                           [QKeySequence(Std.ZoomIn), QKeySequence("Ctrl+=")]))
+    view.addAction(_action(w, "zoom_out", "Zoom &Out", lambda: w.on_view("zoom_by", 0.8),
+                           Std.ZoomOut))
+    view.addAction(_action(w, "zoom_reset", "&Actual Size", lambda: w.on_view("set_zoom", 1.0),
+                           QKeySequence("Ctrl+1")))
+    view.addSeparator()
+    group = QActionGroup(w)
+    for name, text, orient in (("top_down", "Top-Down Layout", Orientation.TOP_DOWN),
+                               ("left_right", "Left-Right Layout", Orientation.LEFT_RIGHT)):
+        act = _action(w, name, text, lambda o=orient: w.set_orientation(o))
+        act.setIconText(text.removesuffix(" Layout"))
+        act.setCheckable(True)
+        act.setChecked(orient is w.orientation)
+        group.addAction(act)
+        view.addAction(act)
+    view.addAction(_action(w, "auto_layout", "Automatic Layout", lambda: w.on_tab("auto_layout"),
+                           QKeySequence("Ctrl+L"), "clear manual positions and re-lay out"))
+    view.addSeparator()
+    view.addAction(_action(w, "collapse", "Collapse / Expand", lambda: w.on_tab(
+        "toggle_collapse"), QKeySequence("Ctrl+E")))
+    view.addAction(_action(w, "expand_all", "Expand All", lambda: w.on_tab("expand_all"),
+                           QKeySequence("Ctrl+Shift+E")))
+    view.addAction(_action(w, "find", "&Find Node…", w.focus_find, Std.Find))
+    view.addSeparator()
+    w.docks_menu = view.addMenu("&Panels")
+    view.addAction(_action(w, "reset_layout", "Reset Panel Layout", w.reset_layout))
+
+    help_menu = bar.addMenu("&Help")
+    help_menu.addAction(_action(w, "about", "&About btstudio", w.about))
+
+    tools = QToolBar("Main", w)
+    tools.setObjectName("toolbar.main")
+    tools.setToolButtonStyle(Qt.ToolButtonStyle.ToolButtonTextOnly)
+    for name in ("new", "open", "save", None, "undo", "redo", None, "fit", "auto_layout",
+                 "top_down", "left_right", None):
+        if name is None:
+            tools.addSeparator()
+        else:
+            tools.addAction(w.actions[name])
+    w.find_box = QLineEdit()
+    w.find_box.setObjectName("findBox")
+    w.find_box.setPlaceholderText("Find node (id, name, type) — Enter: next")
+    w.find_box.setClearButtonEnabled(True)
+    w.find_box.setMaximumWidth(320)
+    w.find_box.returnPressed.connect(lambda: w.on_tab("find", w.find_box.text()))
+    tools.addWidget(w.find_box)
+    w.addToolBar(tools)

@@ -1,0 +1,186 @@
+"""The priority table of one steering profile as a Qt model (drag to reorder).
+
+Rows are the profile's behaviours, highest priority first. The model reads the
+document's plain profile data and turns every edit (a cell, a row drag) into a new
+profile pushed as one :class:`~btstudio.doc.commands.SetProfile` command.
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+import math
+from collections.abc import Callable
+from typing import Any
+
+from PySide6.QtCore import (
+    QAbstractTableModel,
+    QMimeData,
+    QModelIndex,
+    QPersistentModelIndex,
+    Qt,
+    Signal,
+)
+
+from btstudio.steering.catalogue import BEHAVIOURS
+
+ROW_MIME = "application/x-btstudio-steering-row"
+COLUMNS = ("#", "behaviour", "weight", "accumulator", "probability", "parameters")
+FIELD_RULES: dict[str, tuple[float, float, bool]] = {
+    # name: (minimum, maximum, minimum excluded)
+    "weight": (0.0, 100.0, False),
+    "accumulator": (0.0, 1.0, True),
+    "probability": (0.0, 1.0, False),
+}
+
+Index = QModelIndex | QPersistentModelIndex
+
+
+def entry_value(entry: dict[str, Any], key: str) -> float:
+    """An entry's weight/accumulator/probability (the catalogue default when absent)."""
+    if key in entry:
+        return float(entry[key])
+    spec = BEHAVIOURS.get(str(entry.get("type")))
+    return float(getattr(spec, key, 1.0)) if spec is not None else 1.0
+
+
+def check_field(key: str, text: Any) -> float:
+    """Parse and range-check a table cell; raises ValueError with the reason."""
+    try:
+        value = float(text)
+    except (TypeError, ValueError):
+        raise ValueError(f"'{key}' must be a number, got {text!r}") from None
+    low, high, open_low = FIELD_RULES[key]
+    if not math.isfinite(value) or value > high or value < low or (open_low and value == low):
+        bound = f"in ({low:g}, {high:g}]" if open_low else f"in [{low:g}, {high:g}]"
+        raise ValueError(f"'{key}' must be {bound}, got {text}")
+    return value
+
+
+def param_summary(entry: dict[str, Any]) -> str:
+    keys = [k for k in entry if k not in ("type", *FIELD_RULES)]
+    return ", ".join(f"{k}={entry[k]:g}" if isinstance(entry[k], float) else f"{k}={entry[k]}"
+                     for k in keys)
+
+
+class SteeringTableModel(QAbstractTableModel):
+    """Rows of ``profile['behaviours']``; ``apply(new_profile)`` pushes the change."""
+
+    refused = Signal(str)
+
+    def __init__(self, apply: Callable[[dict[str, Any]], None]):
+        super().__init__()
+        self.apply = apply
+        self.profile: dict[str, Any] = {}
+
+    def set_profile(self, profile: dict[str, Any] | None) -> None:
+        self.beginResetModel()
+        self.profile = copy.deepcopy(profile) if isinstance(profile, dict) else {}
+        self.endResetModel()
+
+    @property
+    def rows(self) -> list[dict[str, Any]]:
+        rows = self.profile.get("behaviours")
+        return rows if isinstance(rows, list) else []
+
+    def order(self) -> list[str]:
+        return [str(r.get("type")) for r in self.rows]
+
+    # ------------------------------------------------------------------ Qt model
+    def rowCount(self, parent: Index = QModelIndex()) -> int:  # noqa: N802, B008
+        return 0 if parent.isValid() else len(self.rows)
+
+    def columnCount(self, parent: Index = QModelIndex()) -> int:  # noqa: N802, B008
+        return len(COLUMNS)
+
+    def headerData(self, section: int, orientation: Qt.Orientation,  # noqa: N802
+                   role: int = Qt.ItemDataRole.DisplayRole) -> Any:
+        if orientation == Qt.Orientation.Horizontal and role == Qt.ItemDataRole.DisplayRole:
+            return COLUMNS[section]
+        return None
+
+    def data(self, index: Index, role: int = Qt.ItemDataRole.DisplayRole) -> Any:
+        if not index.isValid() or index.row() >= len(self.rows):
+            return None
+        entry = self.rows[index.row()]
+        column = COLUMNS[index.column()]
+        if role in (Qt.ItemDataRole.DisplayRole, Qt.ItemDataRole.EditRole):
+            if column == "#":
+                return index.row() + 1
+            if column == "behaviour":
+                return str(entry.get("type"))
+            if column in FIELD_RULES:
+                value = entry_value(entry, column)
+                return f"{value:g}" if role == Qt.ItemDataRole.DisplayRole else value
+            return param_summary(entry)
+        if role == Qt.ItemDataRole.ToolTipRole and column == "behaviour":
+            spec = BEHAVIOURS.get(str(entry.get("type")))
+            return spec.doc if spec is not None else "unknown steering behaviour"
+        if role == Qt.ItemDataRole.TextAlignmentRole and column in ("#", *FIELD_RULES):
+            return int(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
+        return None
+
+    def flags(self, index: Index) -> Qt.ItemFlag:
+        base = Qt.ItemFlag.ItemIsDropEnabled
+        if not index.isValid():
+            return base
+        flags = (Qt.ItemFlag.ItemIsEnabled | Qt.ItemFlag.ItemIsSelectable
+                 | Qt.ItemFlag.ItemIsDragEnabled)
+        if COLUMNS[index.column()] in FIELD_RULES:
+            flags |= Qt.ItemFlag.ItemIsEditable
+        return flags
+
+    def setData(self, index: Index, value: Any,  # noqa: N802 - Qt API
+                role: int = Qt.ItemDataRole.EditRole) -> bool:
+        column = COLUMNS[index.column()]
+        if role != Qt.ItemDataRole.EditRole or column not in FIELD_RULES:
+            return False
+        try:
+            number = check_field(column, value)
+        except ValueError as exc:
+            self.refused.emit(str(exc))
+            return False
+        profile = copy.deepcopy(self.profile)
+        profile["behaviours"][index.row()][column] = number
+        self.apply(profile)
+        return True
+
+    # ------------------------------------------------------------------ drag reorder
+    def supportedDropActions(self) -> Qt.DropAction:  # noqa: N802 - Qt API
+        return Qt.DropAction.MoveAction
+
+    def supportedDragActions(self) -> Qt.DropAction:  # noqa: N802 - Qt API
+        return Qt.DropAction.MoveAction
+
+    def mimeTypes(self) -> list[str]:  # noqa: N802 - Qt API
+        return [ROW_MIME]
+
+    def mimeData(self, indexes: list[QModelIndex]) -> QMimeData:  # type: ignore[override]  # noqa: N802
+        rows = sorted({i.row() for i in indexes if i.isValid()})
+        mime = QMimeData()
+        mime.setData(ROW_MIME, json.dumps(rows).encode("utf-8"))
+        return mime
+
+    def dropMimeData(self, data: QMimeData, action: Qt.DropAction, row: int,  # noqa: N802
+                     column: int, parent: Index) -> bool:
+        if action != Qt.DropAction.MoveAction or not data.hasFormat(ROW_MIME):
+            return False
+        rows = json.loads(bytes(data.data(ROW_MIME).data()).decode("utf-8"))
+        if not rows:
+            return False
+        if row < 0:
+            row = parent.row() if parent.isValid() else len(self.rows)
+        self.move_rows(rows, row)
+        return False  # we reordered ourselves; the view must not remove the source rows
+
+    def move_rows(self, rows: list[int], before: int) -> None:
+        """Move the given rows so they sit before row ``before`` (one undo step)."""
+        moving = [self.rows[r] for r in rows]
+        staying = [e for k, e in enumerate(self.rows) if k not in rows]
+        before -= sum(1 for r in rows if r < before)
+        new_rows = staying[:before] + moving + staying[before:]
+        if new_rows == self.rows:
+            return
+        profile = copy.deepcopy(self.profile)
+        profile["behaviours"] = copy.deepcopy(new_rows)
+        self.apply(profile)
