@@ -96,7 +96,7 @@ def _tank(ck: Checker) -> Tank | None:
             dims[key] = ck.number(("tank", key), f"tank {key}", 0.0, 100.0, exclusive_min=True)
     if len(dims) != 3 or any(v is None for v in dims.values()):
         return None
-    return Tank(width=dims["width"] or 0.0, height=dims["height"] or 0.0, depth=dims["depth"] or 0.0)
+    return Tank(dims["width"] or 0.0, dims["height"] or 0.0, dims["depth"] or 0.0)
 
 
 def _clock(ck: Checker) -> ClockSettings | None:

@@ -13,6 +13,7 @@ is done. Per-behaviour force accumulators live in ``steer_acc[behaviour_slot]``.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -96,7 +97,9 @@ class FishState:
 
     def copy(self) -> FishState:
         """A deep copy (for snapshots and determinism checks)."""
-        fields = {k: np.array(v, copy=True) for k, v in vars(self).items() if k != "steer_acc"}
+        fields: dict[str, Any] = {
+            k: np.array(v, copy=True) for k, v in vars(self).items() if k != "steer_acc"
+        }
         out = FishState(**fields)
         out.steer_acc = {k: v.copy() for k, v in self.steer_acc.items()}
         return out

@@ -1,0 +1,28 @@
+"""Steering behaviours, profiles and combiners, vectorised over all fish (no Qt).
+
+Entry points: :class:`~btstudio.steering.system.SteeringSystem` (forces and stepping),
+:data:`~btstudio.steering.catalogue.BEHAVIOURS` (parameters as data for the editor),
+:class:`~btstudio.steering.profile.SteeringProfile` and
+:func:`~btstudio.steering.profile_file.parse_profiles` (the ``steering:`` file section),
+:func:`~btstudio.steering.defaults.default_profiles`.
+"""
+
+from btstudio.steering.catalogue import BEHAVIOURS, BehaviourSpec
+from btstudio.steering.debug import StepDebug
+from btstudio.steering.defaults import default_profiles
+from btstudio.steering.profile import COMBINERS, BehaviourEntry, SteeringProfile
+from btstudio.steering.profile_file import parse_profiles, profiles_to_data
+from btstudio.steering.system import SteeringSystem
+
+__all__ = [
+    "BEHAVIOURS",
+    "COMBINERS",
+    "BehaviourEntry",
+    "BehaviourSpec",
+    "SteeringProfile",
+    "SteeringSystem",
+    "StepDebug",
+    "default_profiles",
+    "parse_profiles",
+    "profiles_to_data",
+]
