@@ -14,6 +14,7 @@ import sys
 from btstudio.bt import BuildError
 from btstudio.bt.trace import trace_lines
 from btstudio.cli.errors import CliError
+from btstudio.doc.tree_file import load_tree
 from btstudio.engine.node_types import make_registry
 from btstudio.yamlio import LoadError
 
@@ -52,18 +53,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seed", type=_int, default=0, help="random seed (0)")
 
 
-def _load(path: str):  # type: ignore[no-untyped-def]
-    try:
-        from btstudio.doc.tree_file import load_tree  # type: ignore[import-not-found]
-    except ModuleNotFoundError:
-        from btstudio.doc.tree_load import load_tree
-    return load_tree(path, make_registry())
-
-
 def run(args: argparse.Namespace) -> int:
     registry = make_registry()
     try:
-        tree = _load(args.tree)
+        tree = load_tree(args.tree, registry)
     except LoadError as exc:
         raise CliError(exc.lines(), 1) from None
     try:
