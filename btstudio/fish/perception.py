@@ -26,11 +26,22 @@ class Perception:
         ]
         self._trees: dict[int, cKDTree | None] = {}
         self._positions: np.ndarray = np.zeros((0, 3))
+        self._all: tuple[int, np.ndarray, np.ndarray] | None = None
 
     def invalidate(self, positions: np.ndarray) -> None:
         """A new step: forget the indices, remember the positions they will be built from."""
         self._trees.clear()
+        self._all = None
         self._positions = positions
+
+    def nearest_mates_all(self, k: int) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`nearest_mates` for every fish, computed once per step (for >= ``k``)."""
+        if self._all is None or self._all[0] < k:
+            kk = max(k, 2)
+            d, j = self._query(np.arange(self.species_index.size), kk)
+            self._all = (kk, d, j)
+        _, d, j = self._all
+        return d[:, :k], j[:, :k]
 
     def _tree(self, species: int) -> cKDTree | None:
         if species not in self._trees:
@@ -42,7 +53,13 @@ class Perception:
         """Distances and fish indices of the ``k`` nearest other fish of the same species.
 
         Shapes (len(fish), k); missing neighbours have distance ``inf`` and index -1.
+        All fish are answered in one query per species per step (cached).
         """
+        d, j = self.nearest_mates_all(k)
+        fish = np.asarray(fish, dtype=np.int64)
+        return d[fish], j[fish]
+
+    def _query(self, fish: IntArray, k: int) -> tuple[np.ndarray, np.ndarray]:
         fish = np.asarray(fish, dtype=np.int64)
         dist = np.full((fish.size, k), np.inf)
         idx = np.full((fish.size, k), -1, dtype=np.int64)

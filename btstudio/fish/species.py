@@ -40,10 +40,11 @@ from btstudio.anim.fins import FinParams
 from btstudio.anim.spine_params import SpineParams
 from btstudio.fish.fields import read_pair, read_section, value_at
 from btstudio.registry import REQUIRED, ParamSpec, ParamType
+from btstudio.sim.decoration import REST_KINDS
+from btstudio.sim.species_params import SpeciesPhysics
 from btstudio.yamlio import LoadError, Located, Problem, load_located
 
 FORMAT_TAG = "species/1"
-REST_KINDS = ("bottom", "plants", "crevice", "shade")
 _NAME = re.compile(r"^[a-z_][a-z0-9_]*$")
 
 F = ParamType.FLOAT
@@ -293,3 +294,35 @@ def load_species_dir(folder: str | FsPath) -> dict[str, Species]:
     if problems:
         raise LoadError(problems)
     return out
+
+
+def species_physics(species: Species) -> SpeciesPhysics:
+    """The simulation's physical parameters of ``species`` (filled from its file).
+
+    The default steering profile (used before a tree switches one) follows the species'
+    way of life: ``school`` for schooling fish, ``territorial``, ``bottom`` for bottom
+    dwellers (band top at most 30 %), else ``roam``.
+    """
+    p = species.physics
+    if species.schooling["schools"]:
+        profile = "school"
+    elif species.rivalry["territorial"]:
+        profile = "territorial"
+    elif species.depth_band[1] <= 0.3:
+        profile = "bottom"
+    else:
+        profile = "roam"
+    return SpeciesPhysics(
+        name=species.name,
+        body_length=float(p["body_length"]),
+        radius=species.radius,
+        mass=float(p["mass"]),
+        max_speed=float(p["max_speed"]),
+        max_force=float(p["max_force"]),
+        band_low=species.depth_band[0],
+        band_high=species.depth_band[1],
+        default_profile=profile,
+        rest_kind=species.rest_kind,
+        nocturnal=not species.is_active_hour(12.0),
+        schooling=bool(species.schooling["schools"]),
+    )

@@ -1,0 +1,275 @@
+"""The engine session: world + one shared tree per tree file + steering + animation.
+
+A :class:`Session` advances the aquarium in fixed steps of ``dt``::
+
+    session = Session.from_files("resources/aquariums/community.yaml", seed=3)
+    session.drop_food([0.6, 0.45, 0.2])        # user events, recorded with their tick
+    session.tap_glass([0.3, 0.25, 0.45], strength=1.5)
+    for _ in range(300):
+        session.step()                          # trees -> steering -> physics -> needs -> anim
+    session.world.fish.position                 # arrays for the view
+    session.pose_of_species(0)                  # animation pose (joints, frames, fins)
+    session.action_of(fish)                     # id of the leaf a fish is running
+    session.fish_world.needs.hunger             # hunger / stress / fatigue arrays
+
+One step (ARCHITECTURE.md "Intents, then physics"): pending user events are applied;
+the fish world refreshes perception (threats felt now, fresh spatial caches); every
+tree ticks all its fish (leaves write intents: steering profile, targets, speed
+factor); the steering system computes each fish's force from its profile; the world
+integrates and moves food and clock; needs advance; locomotion follows the new
+positions. Randomness comes from the world's one seeded generator and the trees'
+seeded per-agent streams: the same seed and events give the same run.
+
+A leaf that raises returns ERROR for that fish only (the bt runtime isolates it); the
+errors are collected in :attr:`Session.errors` and the simulation goes on.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from pathlib import Path
+
+import numpy as np
+
+from btstudio.anim.locomotion import Locomotion, Pose
+from btstudio.bt.context import LeafError
+from btstudio.doc.tree_data import TreeData
+from btstudio.engine.session_stats import SessionStats
+from btstudio.engine.tree_slot import TreeSlot
+from btstudio.engine.user_events import UserEvent
+from btstudio.fish.fish_world import FishWorld
+from btstudio.fish.species import Species, species_physics
+from btstudio.registry import Registry
+from btstudio.sim.aquarium import Aquarium
+from btstudio.sim.world import World
+from btstudio.steering.debug import StepDebug
+from btstudio.steering.defaults import default_profiles
+from btstudio.steering.system import SteeringSystem
+
+DEFAULT_TREE = "community_fish"
+
+
+class Session:
+    """A running aquarium (see the module docstring)."""
+
+    def __init__(
+        self,
+        aquarium: Aquarium,
+        species: Mapping[str, Species],
+        trees: Mapping[str, TreeData],
+        *,
+        registry: Registry | None = None,
+        seed: int | None = None,
+        fish_count: int | None = None,
+        tree_for: Mapping[str, str] | None = None,
+        default_tree: str = DEFAULT_TREE,
+        events: Iterable[UserEvent] = (),
+        animate: bool = True,
+    ) -> None:
+        if registry is None:
+            from btstudio.engine.node_types import make_registry
+
+            registry = make_registry()
+        self.registry = registry
+        self.aquarium = aquarium
+        self.seed = aquarium.seed if seed is None else int(seed)
+        physics = {name: species_physics(sp) for name, sp in species.items()}
+        self.world = World.from_aquarium(aquarium, self.seed, fish_count, physics)
+        self.species = [species[s.name] for s in self.world.species]
+        self.fish_world = FishWorld(self.world, self.species, self.world.rng)
+        self.steering = SteeringSystem(default_profiles())
+        self.world.intents.profile[:] = [
+            self.steering.index_of(self.world.species[s].default_profile)
+            for s in self.world.fish.species
+        ]
+        self.trees: dict[str, TreeSlot] = {}
+        self.tree_of_species: list[str] = []
+        overrides = dict(tree_for or {})
+        for sp in self.species:
+            name = overrides.get(sp.name) or sp.tree or default_tree
+            if name not in trees:
+                raise KeyError(f"species '{sp.name}' runs tree '{name}', which is not loaded")
+            self.tree_of_species.append(name)
+        for name in dict.fromkeys(self.tree_of_species):
+            members = [i for i, t in enumerate(self.tree_of_species) if t == name]
+            fish = np.flatnonzero(np.isin(self.world.fish.species, members))
+            self.trees[name] = TreeSlot(trees[name], registry, fish, self.fish_world,
+                                        self.steering, self.seed)
+        self.pending: list[UserEvent] = sorted(events, key=lambda e: e.tick)
+        self.events: list[UserEvent] = []  # everything that happened, for replay
+        self.errors: list[tuple[str, LeafError]] = []
+        self.stats = SessionStats(self)
+        self.last_debug: StepDebug | None = None
+        self.animate = animate
+        self.locomotion: list[Locomotion] = []
+        self.poses: list[Pose | None] = []
+        if animate:
+            self._build_locomotion()
+
+    # -- construction from files ----------------------------------------------------
+
+    @classmethod
+    def from_files(
+        cls,
+        aquarium_path: str | Path | None = None,
+        *,
+        species_dir: str | Path | None = None,
+        trees_dir: str | Path | None = None,
+        tree_path: str | Path | None = None,
+        **kwargs: object,
+    ) -> Session:
+        """Load aquarium, species and tree files (defaults: the project's own)."""
+        from btstudio.engine.loading import load_session_inputs
+
+        aquarium, species, trees, tree_for = load_session_inputs(
+            aquarium_path, species_dir, trees_dir, tree_path
+        )
+        if tree_for:
+            kwargs.setdefault("tree_for", tree_for)
+        return cls(aquarium, species, trees, **kwargs)  # type: ignore[arg-type]
+
+    def _build_locomotion(self) -> None:
+        f = self.world.fish
+        for s, sp in enumerate(self.species):
+            rows = np.flatnonzero(f.species == s)
+            self.locomotion.append(Locomotion(
+                sp.spine, sp.fins, self.world.rng, body_lengths=f.body_length[rows],
+                positions=self.snouts(rows), forwards=f.forward[rows],
+            ))
+            self.poses.append(None)
+
+    # -- user events ------------------------------------------------------------------
+
+    @property
+    def tick(self) -> int:
+        """Steps done so far."""
+        return self.world.clock.tick
+
+    @property
+    def time(self) -> float:
+        return self.world.clock.time
+
+    def drop_food(self, point: Iterable[float], count: int = 5) -> None:
+        """Drop ``count`` pellets at ``point`` now (they sink from there)."""
+        p = tuple(float(c) for c in point)
+        self._apply(UserEvent(self.tick, "drop_food", (p[0], p[1], p[2]), count=int(count)))
+
+    def tap_glass(self, point: Iterable[float], strength: float = 1.0) -> None:
+        """Knock on the glass at ``point``: fish within reach flee from the next tick on."""
+        p = tuple(float(c) for c in point)
+        self._apply(UserEvent(self.tick, "tap", (p[0], p[1], p[2]), strength=float(strength)))
+
+    def _apply(self, event: UserEvent) -> None:
+        if event.type == "drop_food":
+            self.world.drop_food(list(event.point), event.count)
+        elif event.type == "tap":
+            self.fish_world.threats.tap(self.time, event.point, event.strength)
+        else:  # pragma: no cover - UserEvent types are checked when parsed
+            raise ValueError(f"unknown event type {event.type!r}")
+        self.events.append(event)
+
+    # -- stepping -----------------------------------------------------------------------
+
+    def step(self, debug: bool = False) -> StepDebug | None:
+        """Advance one fixed step; with ``debug`` also keep the steering debug record."""
+        while self.pending and self.pending[0].tick <= self.tick:
+            self._apply(self.pending.pop(0))
+        fw = self.fish_world
+        fw.begin_step()
+        dt = self.world.dt
+        for name, slot in self.trees.items():
+            before = len(slot.runner.ctx.errors)
+            summary = slot.tick(dt)
+            if len(slot.runner.ctx.errors) > before:
+                self.errors.extend((name, e) for e in slot.runner.ctx.errors[before:])
+                del slot.runner.ctx.errors[:]
+            self.stats.record(slot, summary)
+        force, record = self.steering.forces(self.world, debug)
+        self.world.integrate(force)
+        self.world.advance()
+        fw.end_step()
+        self.last_debug = record
+        if self.animate:
+            self._animate()
+        return record
+
+    def run(self, seconds: float) -> None:
+        """Step for ``seconds`` of simulated time."""
+        for _ in range(int(round(seconds / self.world.dt))):
+            self.step()
+
+    def snouts(self, rows: np.ndarray) -> np.ndarray:
+        """Snout positions (joint 0 of the spine) of the fish ``rows``."""
+        f = self.world.fish
+        return f.position[rows] + f.forward[rows] * (0.5 * f.body_length[rows])[:, None]
+
+    def _animate(self) -> None:
+        f = self.world.fish
+        for s, loco in enumerate(self.locomotion):
+            rows = np.flatnonzero(f.species == s)
+            if rows.size:
+                self.poses[s] = loco.update(self.snouts(rows), f.velocity[rows], f.forward[rows],
+                                            self.world.dt)
+
+    # -- what the view reads ----------------------------------------------------------
+
+    def pose_of_species(self, species: int) -> Pose | None:
+        """The latest animation pose of the fish of species ``species`` (world order)."""
+        return self.poses[species] if self.poses else None
+
+    def slot_of_fish(self, fish: int) -> tuple[TreeSlot, int]:
+        """The tree slot a fish runs and its agent index there."""
+        for slot in self.trees.values():
+            hit = np.flatnonzero(slot.fish == fish)
+            if hit.size:
+                return slot, int(hit[0])
+        raise IndexError(f"no fish {fish}")
+
+    def action_of(self, fish: int) -> str | None:
+        """Id of the leaf the fish is running (or ran last tick), ``None`` before any tick."""
+        slot, agent = self.slot_of_fish(fish)
+        return slot_action(slot, agent)
+
+    def actions(self) -> list[str | None]:
+        """:meth:`action_of` for every fish."""
+        out: list[str | None] = [None] * self.world.fish.n
+        for slot in self.trees.values():
+            for agent, fish in enumerate(slot.fish.tolist()):
+                out[fish] = slot_action(slot, agent)
+        return out
+
+    def needs_of(self, fish: int) -> dict[str, float]:
+        n = self.fish_world.needs
+        return {"hunger": float(n.hunger[fish]), "stress": float(n.stress[fish]),
+                "fatigue": float(n.fatigue[fish])}
+
+    # -- hot reload ---------------------------------------------------------------------
+
+    def reload_tree(self, data: TreeData) -> list[str]:
+        """Swap in an edited tree by name, keeping per-agent state by node id.
+
+        Returns the ids of nodes that vanished (their agents were reset).
+        """
+        slot = self.trees.get(data.name)
+        if slot is None:
+            raise KeyError(f"no tree '{data.name}' runs in this session "
+                           f"(running: {', '.join(self.trees)})")
+        vanished = slot.reload(data)
+        self.stats.tree_changed(slot)
+        return vanished
+
+
+def slot_action(slot: TreeSlot, agent: int) -> str | None:
+    """The running leaf of ``agent`` in ``slot``, else the last leaf it visited."""
+    tree = slot.tree
+    running = slot.runner.state.running[:, agent]
+    leaves = [n for n in tree.nodes if not n.children]
+    for node in reversed(leaves):
+        if running[node.index]:
+            return node.id
+    summary = slot.runner.last_summary
+    if summary is None:
+        return None
+    column = summary.node_status[:, agent]
+    visited = [n for n in leaves if column[n.index]]
+    return visited[-1].id if visited else None

@@ -1,0 +1,66 @@
+"""Per-species behaviour statistics of a session (what ``btstudio sim`` reports).
+
+``branches``: for each species, the share of fish-ticks spent in each top-level branch
+of its tree's root (the branch whose status was SUCCESS or RUNNING that tick; ``none``
+when the root failed). Counts of ``food_eaten``, ``flee_events``, ``chases`` and
+``feints`` come from the fish world's counters.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from btstudio.bt.status import RUNNING, SUCCESS
+
+if TYPE_CHECKING:
+    from btstudio.engine.session import Session
+    from btstudio.engine.tree_slot import TreeSlot
+
+
+class SessionStats:
+    """Accumulates branch shares per species over the steps of a session."""
+
+    def __init__(self, session: Session) -> None:
+        self.session = session
+        self.branch_ticks: dict[int, dict[str, int]] = {
+            s: {} for s in range(len(session.species))
+        }
+        self._rows: dict[str, tuple[list[str], np.ndarray]] = {}
+        for slot in session.trees.values():
+            self.tree_changed(slot)
+
+    def tree_changed(self, slot: TreeSlot) -> None:
+        """Remember the branch rows of a (re)built tree."""
+        nodes = slot.branch_nodes()
+        self._rows[slot.name] = ([n.id for n in nodes],
+                                 np.array([n.index for n in nodes], dtype=np.intp))
+
+    def record(self, slot: TreeSlot, summary: Any) -> None:
+        """Count which branch each of the slot's fish was in this tick."""
+        names, rows = self._rows[slot.name]
+        status = summary.node_status[rows][:, summary.agents]
+        active = (status == SUCCESS) | (status == RUNNING)
+        which = np.where(active.any(axis=0), np.argmax(active, axis=0), len(names))
+        species = self.session.world.fish.species[slot.fish[summary.agents]]
+        labels = [*names, "none"]
+        counts = np.zeros((len(self.session.species), len(labels)), dtype=np.int64)
+        np.add.at(counts, (species, which), 1)
+        for s, row in enumerate(counts):
+            target = self.branch_ticks[s]
+            for label, c in zip(labels, row.tolist(), strict=True):
+                if c:
+                    target[label] = target.get(label, 0) + c
+
+    def branches(self, species: int) -> dict[str, float]:
+        """Share of fish-ticks per top-level branch for ``species`` (sums to 1)."""
+        counts = self.branch_ticks[species]
+        total = sum(counts.values())
+        return {k: round(v / total, 6) for k, v in sorted(counts.items())} if total else {}
+
+    def counts(self, species: int) -> dict[str, int]:
+        """food_eaten, flee_events, chases, feints summed over the species' fish."""
+        fw = self.session.fish_world
+        mask = self.session.world.fish.species == species
+        return {name: int(arr[mask].sum()) for name, arr in fw.counters.items()}

@@ -1,0 +1,108 @@
+"""User events — drop food, tap the glass — recorded with their tick for replay.
+
+The studio's tools and ``btstudio sim --events FILE`` both go through these. An events
+file is a YAML (or JSON, which is YAML) list::
+
+    - {time: 5.0, type: drop_food, point: [0.6, 0.45, 0.2]}          # count: 5 pellets
+    - {time: 12.0, type: tap, point: [0.3, 0.25, 0.45], strength: 1.5}
+
+``time`` is in simulated seconds (the event happens before the first step at or after
+it), ``point`` in tank metres; ``strength`` (tap, default 1) and ``count`` (drop_food,
+default 5) are optional. Errors are located (``file:line:col: message``).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass
+
+from btstudio.yamlio import LoadError, Located, Problem, load_located
+
+EVENT_TYPES = ("drop_food", "tap")
+_KEYS = ("time", "type", "point", "strength", "count")
+
+
+@dataclass(frozen=True)
+class UserEvent:
+    """One user action; ``tick`` = steps done when it happened (applied before the next)."""
+
+    tick: int
+    type: str
+    point: tuple[float, float, float]
+    strength: float = 1.0
+    count: int = 5
+
+    def to_dict(self, dt: float) -> dict[str, object]:
+        out: dict[str, object] = {"time": round(self.tick * dt, 9), "type": self.type,
+                                  "point": list(self.point)}
+        if self.type == "tap":
+            out["strength"] = self.strength
+        else:
+            out["count"] = self.count
+        return out
+
+
+def _number(value: object) -> bool:
+    return isinstance(value, int | float) and not isinstance(value, bool) and math.isfinite(
+        float(value)
+    )
+
+
+def parse_events(located: Located, dt: float) -> tuple[list[UserEvent], list[Problem]]:
+    """Events of a loaded events document, sorted by tick (stable), and problems."""
+    data = located.data
+    if not isinstance(data, list):
+        return [], [located.problem((), "an events file must be a list of events")]
+    events: list[UserEvent] = []
+    problems: list[Problem] = []
+    for i, raw in enumerate(data):
+        here = (i,)
+        if not isinstance(raw, dict):
+            problems.append(located.problem(here, "an event must be a mapping"))
+            continue
+        bad = [k for k in raw if k not in _KEYS]
+        for key in bad:
+            problems.append(located.problem(
+                (*here, key), f"unknown event key '{key}' (expected: {', '.join(_KEYS)})",
+                key=True))
+        kind = raw.get("type")
+        if kind not in EVENT_TYPES:
+            problems.append(located.problem(
+                (*here, "type") if "type" in raw else here,
+                f"event type must be one of {', '.join(EVENT_TYPES)}, got {kind!r}"))
+            continue
+        time = raw.get("time")
+        if not _number(time) or float(time) < 0:  # type: ignore[arg-type]
+            problems.append(located.problem(
+                (*here, "time") if "time" in raw else here,
+                "event 'time' must be a number of seconds >= 0"))
+            continue
+        point = raw.get("point")
+        if not (isinstance(point, list) and len(point) == 3 and all(_number(v) for v in point)):
+            problems.append(located.problem(
+                (*here, "point") if "point" in raw else here,
+                "event 'point' must be [x, y, z] in metres"))
+            continue
+        strength = raw.get("strength", 1.0)
+        if not _number(strength) or not float(strength) > 0:
+            problems.append(located.problem((*here, "strength"), "'strength' must be > 0"))
+            continue
+        count = raw.get("count", 5)
+        if isinstance(count, bool) or not isinstance(count, int) or not 1 <= count <= 1000:
+            problems.append(located.problem((*here, "count"), "'count' must be 1 .. 1000"))
+            continue
+        tick = int(math.ceil(float(time) / dt - 1e-9))  # type: ignore[arg-type]
+        events.append(UserEvent(tick, str(kind), (float(point[0]), float(point[1]),
+                                                  float(point[2])), float(strength), count))
+    events.sort(key=lambda e: e.tick)
+    return events, problems
+
+
+def load_events(path: str | os.PathLike[str], dt: float) -> list[UserEvent]:
+    """Read an events file; raise :class:`LoadError` with located problems."""
+    located = load_located(path)
+    events, problems = parse_events(located, dt)
+    if problems:
+        raise LoadError(problems)
+    return events
