@@ -4,10 +4,9 @@ from __future__ import annotations
 
 from typing import Any
 
-from btstudio.bt import Tree, TreeRunner
+from btstudio.bt import Tree, TreeRunner, register_builtins
 from btstudio.bt.trace import TraceRecorder
 from btstudio.doc.tree_data import NodeData
-from btstudio.bt import register_builtins
 from btstudio.registry import Registry
 
 Tick = tuple[str, list[tuple[str, str]], list[str]]
