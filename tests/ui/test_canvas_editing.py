@@ -1,0 +1,217 @@
+"""Editing on the canvas with mouse, drops and shortcuts; asserts on document and items."""
+
+from __future__ import annotations
+
+from PySide6.QtCore import Qt
+from PySide6.QtTest import QTest
+
+from helpers import click, drag, drop_type, node_point, scene_to_view
+
+
+def keys(window, sequence: str) -> None:  # type: ignore[no-untyped-def]
+    """Type a key sequence into the canvas (shortcuts resolve in the window)."""
+    from PySide6.QtGui import QKeySequence
+
+    tab = window.tab()
+    tab.view.setFocus()
+    combo = QKeySequence(sequence)[0]
+    QTest.keyClick(tab.view, combo.key(), combo.keyboardModifiers())
+
+
+def test_palette_drop_onto_node_adds_child_and_undo(window) -> None:  # type: ignore[no-untyped-def]
+    tab = window.tab()
+    assert drop_type(tab, "Wait" if "Wait" in tab.doc.registry else "Pause",
+                     node_point(tab, "flee"))
+    new_id = tab.doc.children_ids("flee")[-1]
+    assert tab.doc.node(new_id).type in ("Wait", "Pause")
+    assert new_id in tab.scene.items_by_id and tab.scene.items_by_id[new_id].isVisible()
+    assert tab.selected() == [new_id]
+    keys(window, "Ctrl+Z")
+    assert tab.doc.children_ids("flee") == ["scared", "run"]
+    assert new_id not in tab.scene.items_by_id
+    keys(window, "Ctrl+Shift+Z")
+    assert tab.doc.children_ids("flee")[-1] == new_id
+
+
+def test_palette_drop_between_children_inserts(window) -> None:  # type: ignore[no-untyped-def]
+    tab = window.tab()
+    rects = tab.scene.layout.rects
+    flee, retry = rects["flee"], rects["retry"]
+    gap_x = (flee[0] + flee[2] + retry[0]) / 2
+    assert drop_type(tab, "Sequence", scene_to_view(tab, gap_x, flee[1] + flee[3] / 2))
+    ids = tab.doc.children_ids("root")
+    assert ids[0] == "flee" and ids[2] == "retry" and tab.doc.node(ids[1]).type == "Sequence"
+
+
+def test_drop_on_leaf_inserts_as_sibling_and_nowhere_is_refused(window) -> None:  # type: ignore[no-untyped-def]
+    tab = window.tab()
+    assert drop_type(tab, "Mock", node_point(tab, "scared", fx=0.1))
+    assert tab.doc.children_ids("flee")[1:] == ["scared", "run"]
+    assert not drop_type(tab, "Mock", scene_to_view(tab, 5000, 5000))
+    assert len(tab.stack) == 1
+
+
+def test_drag_node_onto_another_reparents_in_one_step(window) -> None:  # type: ignore[no-untyped-def]
+    tab = window.tab()
+    drag(tab, node_point(tab, "idle"), node_point(tab, "flee"))
+    assert tab.doc.parent_id("idle") == "flee"
+    assert tab.doc.children_ids("flee") == ["scared", "run", "idle"]
+    assert len(tab.stack) == 1
+    x, y, *_ = tab.scene.layout.rects["idle"]
+    assert tab.scene.items_by_id["idle"].pos().x() == x
+    keys(window, "Ctrl+Z")
+    assert tab.doc.children_ids("root") == ["flee", "retry", "idle"]
+
+
+def test_drag_reorders_among_siblings(window) -> None:  # type: ignore[no-untyped-def]
+    tab = window.tab()
+    drag(tab, node_point(tab, "idle"), node_point(tab, "flee", fx=0.02))
+    # onto a composite means "last child", so drop into the gap left of 'flee' instead
+    tab.stack.undo()
+    rects = tab.scene.layout.rects
+    flee = rects["flee"]
+    drag(tab, node_point(tab, "idle"), scene_to_view(tab, flee[0] - 20, flee[1] + flee[3] / 2))
+    assert tab.doc.children_ids("root") == ["idle", "flee", "retry"]
+
+
+def test_drag_to_empty_space_sets_manual_position(window) -> None:  # type: ignore[no-untyped-def]
+    tab = window.tab()
+    before = tab.scene.layout.rects["idle"]
+    start = node_point(tab, "idle")
+    end = start + scene_to_view(tab, 300, 400) - scene_to_view(tab, 0, 0)
+    drag(tab, start, end)
+    pos = tab.doc.node("idle").ui["pos"]
+    assert abs(pos[0] - (before[0] + 300)) <= 2 and abs(pos[1] - (before[1] + 400)) <= 2
+    assert tab.scene.items_by_id["idle"].pos().x() == pos[0]
+    assert len(tab.stack) == 1
+    keys(window, "Ctrl+L")
+    assert "pos" not in tab.doc.node("idle").ui
+
+
+def test_reorder_with_shortcuts(window) -> None:  # type: ignore[no-untyped-def]
+    tab = window.tab()
+    click(tab, node_point(tab, "idle"))
+    assert tab.selected() == ["idle"]
+    keys(window, "Alt+Left")
+    assert tab.doc.children_ids("root") == ["flee", "idle", "retry"]
+    keys(window, "Alt+Left")
+    assert tab.doc.children_ids("root") == ["idle", "flee", "retry"]
+    keys(window, "Ctrl+Z")
+    assert tab.doc.children_ids("root") == ["flee", "idle", "retry"]
+    assert tab.scene.items_by_id["idle"].order == 2
+
+
+def test_wrap_two_siblings_in_sequence(window) -> None:  # type: ignore[no-untyped-def]
+    tab = window.tab()
+    click(tab, node_point(tab, "retry"))
+    click(tab, node_point(tab, "idle"), Qt.KeyboardModifier.ControlModifier)
+    assert tab.selected() == ["retry", "idle"]
+    keys(window, "Ctrl+G")
+    wrapper = tab.doc.children_ids("root")[1]
+    assert tab.doc.node(wrapper).type == "Sequence"
+    assert tab.doc.children_ids(wrapper) == ["retry", "idle"]
+    keys(window, "Ctrl+Z")
+    assert tab.doc.children_ids("root") == ["flee", "retry", "idle"]
+    assert wrapper not in tab.scene.items_by_id
+
+
+def test_wrap_in_decorator_from_menu(window) -> None:  # type: ignore[no-untyped-def]
+    tab = window.tab()
+    click(tab, node_point(tab, "idle"))
+    window.actions["wrap_Cooldown"].trigger()
+    wrapper = tab.doc.parent_id("idle")
+    assert tab.doc.node(wrapper).type == "Cooldown" and tab.doc.parent_id(wrapper) == "root"
+
+
+def test_rubber_band_selects_and_delete_key_removes(window) -> None:  # type: ignore[no-untyped-def]
+    tab = window.tab()
+    r1, r2 = tab.scene.layout.rects["scared"], tab.scene.layout.rects["run"]
+    start = scene_to_view(tab, r1[0] - 10, r1[1] - 10)
+    end = scene_to_view(tab, r2[0] + r2[2] / 2, r2[1] + r2[3] + 10)
+    drag(tab, start, end)
+    assert tab.selected() == ["scared", "run"]
+    keys(window, "Delete")
+    assert tab.doc.children_ids("flee") == []
+    assert "scared" not in tab.scene.items_by_id
+    keys(window, "Ctrl+Z")
+    assert tab.doc.children_ids("flee") == ["scared", "run"]
+    keys(window, "Ctrl+Y")
+    assert tab.doc.children_ids("flee") == []
+
+
+def test_root_is_never_deleted(window) -> None:  # type: ignore[no-untyped-def]
+    tab = window.tab()
+    click(tab, node_point(tab, "root"))
+    keys(window, "Delete")
+    assert tab.doc.root.id == "root" and len(tab.doc) == 7
+
+
+def test_copy_paste_across_tabs_gets_unique_ids(window, tree_file, tmp_path) -> None:  # type: ignore[no-untyped-def]
+    first = window.tab()
+    click(first, node_point(first, "flee"))
+    keys(window, "Ctrl+C")
+    click(first, node_point(first, "root"))
+    keys(window, "Ctrl+V")
+    pasted = first.doc.children_ids("root")[-1]
+    assert pasted == "flee_2" and first.doc.children_ids(pasted) == ["scared_2", "run_2"]
+    ids = [n.id for n in first.doc.nodes()]
+    assert len(ids) == len(set(ids))
+    second = window.new_document()
+    assert window.tab() is second
+    click(second, node_point(second, "root"))
+    keys(window, "Ctrl+V")
+    assert second.doc.children_ids("root") == ["flee"]
+    assert second.doc.children_ids("flee") == ["scared", "run"]
+    assert second.selected() == ["flee"]
+    click(second, node_point(second, "root"))
+    keys(window, "Ctrl+V")
+    assert second.doc.children_ids("root") == ["flee", "flee_2"]
+    keys(window, "Ctrl+Z")
+    assert second.doc.children_ids("root") == ["flee"]
+
+
+def test_cut_and_duplicate(window) -> None:  # type: ignore[no-untyped-def]
+    tab = window.tab()
+    click(tab, node_point(tab, "idle"))
+    keys(window, "Ctrl+D")
+    assert tab.doc.children_ids("root") == ["flee", "retry", "idle", "idle_2"]
+    click(tab, node_point(tab, "retry"))
+    keys(window, "Ctrl+X")
+    assert "retry" not in tab.doc and "try_it" not in tab.doc
+    click(tab, node_point(tab, "flee"))
+    keys(window, "Ctrl+V")
+    assert tab.doc.children_ids("flee")[-1] == "retry"
+    assert tab.doc.children_ids("retry") == ["try_it"]
+
+
+def test_collapse_hides_subtree_and_search_reveals(window) -> None:  # type: ignore[no-untyped-def]
+    tab = window.tab()
+    click(tab, node_point(tab, "flee"))
+    keys(window, "Ctrl+E")
+    assert tab.doc.node("flee").ui["collapsed"] is True
+    assert not tab.scene.items_by_id["scared"].isVisible()
+    assert tab.scene.items_by_id["flee"].hidden_count == 2
+    window.find_box.setText("run")
+    QTest.keyClick(window.find_box, Qt.Key.Key_Return)
+    assert tab.selected() == ["run"]
+    assert tab.scene.items_by_id["run"].isVisible()
+    assert "collapsed" not in tab.doc.node("flee").ui
+
+
+def test_search_by_type_cycles_through_matches(window) -> None:  # type: ignore[no-untyped-def]
+    tab = window.tab()
+    hits = [tab.find("mock") for _ in range(5)]
+    assert hits == ["scared", "run", "try_it", "idle", "scared"]
+
+
+def test_left_right_layout_and_zoom_fit(window) -> None:  # type: ignore[no-untyped-def]
+    tab = window.tab()
+    window.actions["left_right"].trigger()
+    rects = tab.scene.layout.rects
+    assert rects["flee"][0] > rects["root"][0] + rects["root"][2]
+    assert tab.scene.items_by_id["flee"].pos().x() == rects["flee"][0]
+    tab.view.set_zoom(3.0)
+    window.actions["fit"].trigger()
+    assert tab.view.zoom <= 1.2
+    visible = tab.view.mapToScene(tab.view.viewport().rect()).boundingRect()
+    assert visible.contains(tab.scene.items_by_id["try_it"].sceneBoundingRect())
