@@ -24,7 +24,7 @@ BODY, CAUDAL, PECT_L, PECT_R, DORSAL, ANAL = range(6)
 _FIN_ANGLE = {CAUDAL: (3, 1.0), PECT_L: (0, 1.0), PECT_R: (1, -1.0), DORSAL: (2, 1.0), ANAL: (2, -1.0)}
 _ROTATE_ABOUT_UP = {CAUDAL}  # others rotate about the forward axis (side/up plane)
 RINGS = 16
-AROUND = 12
+AROUND = 16
 
 
 @dataclass

@@ -115,7 +115,7 @@ PLANS: dict[str, FishShape] = {
         height=0.27, width=0.11, hump=0.38,
         back=(0.55, 0.45, 0.30), belly=(0.92, 0.90, 0.85), fins=(0.85, 0.80, 0.70),
         patches=(
-            Patch((0.10, 0.55, 1.00), (0.12, 0.70), (0.08, 0.40)),
+            Patch((0.10, 0.55, 1.00), (0.12, 0.72), (0.12, 0.55)),
             Patch((0.95, 0.12, 0.10), (0.45, 1.00), (-0.75, 0.08)),
         ),
         caudal=FinShape(length=0.30, spread=0.30, fork=0.45),
@@ -169,6 +169,6 @@ PLANS: dict[str, FishShape] = {
     "livebearer": FishShape(
         height=0.33, width=0.13, hump=0.42,
         back=(0.95, 0.40, 0.12), belly=(1.0, 0.75, 0.45), fins=(0.95, 0.55, 0.25),
-        caudal=FinShape(length=0.42, spread=0.40, fork=0.0),
+        caudal=FinShape(length=0.32, spread=0.27, fork=0.0),
     ),
 }

@@ -89,7 +89,8 @@ def _root(deco: Decoration) -> Mesh:
     m = tube(line, rad, WOOD, sides=9)
     streak = 0.85 + 0.2 * np.sin(np.arange(m.vertex_count) * 1.7)[:, None]
     m.colours = np.clip(WOOD * streak, 0, 1).astype(np.float32)
-    return m
+    caps = [sphere(line[0], float(rad[0]), WOOD * 0.9, 1), sphere(line[-1], float(rad[-1]), WOOD * 0.9, 1)]
+    return merge([m, *caps])
 
 
 def decoration_mesh(decorations: list[Decoration]) -> Mesh:

@@ -1,0 +1,108 @@
+"""``btstudio shot OUT.png``: render the aquarium offscreen to a PNG (no display needed).
+
+Runs the aquarium for ``--seconds`` of simulated time at its fixed step, then draws one
+frame on a headless EGL context (Mesa's surfaceless platform), with the chosen debug
+overlays, from a camera preset or following a fish. ``--window`` renders the whole studio
+window instead (through the editor's ``btstudio.ui.window_shot.render_window``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+from pathlib import Path
+
+from btstudio.cli.errors import CliError
+
+VIEWS = ("front", "top", "side", "three_quarter")
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("out", metavar="OUT.png", help="where to write the PNG")
+    parser.add_argument("--aquarium", metavar="FILE", help="aquarium file (default: community)")
+    parser.add_argument("--tree", metavar="FILE", help="behaviour tree the fish run")
+    parser.add_argument("--seconds", type=float, default=3.0, metavar="S",
+                        help="simulated seconds before the shot (default 3)")
+    parser.add_argument("--seed", type=int, default=None, metavar="K", help="random seed")
+    parser.add_argument("--overlays", default="", metavar="LIST",
+                        help="comma list of overlays, or 'all' (radar, feelers, avoidance, bender, "
+                             "forces, velocity, depth, provenance, target, labels, rest)")
+    parser.add_argument("--follow", type=int, default=None, metavar="FISH",
+                        help="follow fish number FISH (overlays then show that fish only)")
+    parser.add_argument("--size", default="1280x720", metavar="WxH", help="image size")
+    parser.add_argument("--view", default="front", choices=VIEWS, help="camera preset")
+    parser.add_argument("--window", action="store_true", help="render the whole studio window")
+
+
+def _size(text: str) -> tuple[int, int]:
+    match = re.fullmatch(r"(\d+)[xX](\d+)", text.strip())
+    if not match:
+        raise CliError(f"btstudio shot: --size {text!r}: expected WxH, e.g. 1280x720", 2)
+    w, h = int(match.group(1)), int(match.group(2))
+    if not (16 <= w <= 8192 and 16 <= h <= 8192):
+        raise CliError(f"btstudio shot: --size {text}: width and height must be 16..8192", 2)
+    return w, h
+
+
+def _check_file(option: str, value: str | None) -> None:
+    if value is not None and not Path(value).is_file():
+        raise CliError(f"{value}: no such file (given as {option})", 1)
+
+
+def run(args: argparse.Namespace) -> int:
+    size = _size(args.size)
+    _check_file("--aquarium", args.aquarium)
+    _check_file("--tree", args.tree)
+    if not args.out.lower().endswith(".png"):
+        raise CliError(f"btstudio shot: {args.out}: the output must be a .png file", 2)
+    if args.seconds < 0 or args.seconds > 24 * 3600:
+        raise CliError("btstudio shot: --seconds must be between 0 and 86400", 2)
+    if args.window:
+        from btstudio.ui.window_shot import render_window
+
+        render_window(args.out, tree_path=args.tree, size=size)
+        return 0
+    from btstudio.render.overlays import OverlaySelection
+
+    try:
+        overlays = OverlaySelection.parse(args.overlays)
+    except ValueError as exc:
+        raise CliError(f"btstudio shot: --overlays: {exc}", 2) from exc
+    if args.tree is not None:
+        _check_tree(args.tree)
+    from btstudio.ui.gl.platform import PlatformError, use_egl
+
+    try:
+        use_egl()  # before anything imports OpenGL
+    except PlatformError as exc:
+        raise CliError(f"btstudio shot: {exc}", 1) from exc
+    from btstudio.sim.aquarium_file import load_aquarium
+    from btstudio.yamlio import LoadError
+
+    if args.aquarium is not None:
+        try:
+            load_aquarium(Path(args.aquarium))
+        except LoadError as exc:
+            raise CliError([str(p) for p in exc.problems] or [str(exc)], 1) from exc
+    from btstudio.ui.aquarium.offscreen import shot
+    from btstudio.ui.gl.egl_context import EglError
+
+    try:
+        shot(args.out, args.aquarium, args.seconds, args.seed, overlays, args.follow, size, args.view)
+    except EglError as exc:
+        raise CliError(f"btstudio shot: no headless OpenGL: {exc}", 1) from exc
+    except ValueError as exc:
+        raise CliError(f"btstudio shot: {exc}", 2) from exc
+    return 0
+
+
+def _check_tree(path: str) -> None:
+    """Refuse a broken tree file with its located errors."""
+    from btstudio.doc.tree_load import load_tree
+    from btstudio.engine.node_types import make_registry
+    from btstudio.yamlio import LoadError
+
+    try:
+        load_tree(path, make_registry())
+    except LoadError as exc:
+        raise CliError([str(p) for p in exc.problems] or [str(exc)], 1) from exc

@@ -1,0 +1,99 @@
+"""Headless rendering of the aquarium to an image (``btstudio shot`` and the GL tests).
+
+Call :func:`btstudio.ui.gl.platform.use_egl` before importing this module in a fresh
+process: it imports OpenGL, and PyOpenGL fixes its platform at first import.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from btstudio.render.camera import Camera, preset, project
+from btstudio.render.frame import FrameInput
+from btstudio.render.overlays import OverlaySelection
+from btstudio.render.png import write_png
+from btstudio.render.scene import SceneBuilder, SceneGeometry
+from btstudio.ui.aquarium.follow import follow_camera
+from btstudio.ui.aquarium.live_world import LiveAquarium
+from btstudio.ui.gl.egl_context import HeadlessContext
+from btstudio.ui.gl.renderer import AquariumRenderer
+
+
+@dataclass
+class ShotResult:
+    """The rendered image and what a test needs to check it against the scene."""
+
+    image: np.ndarray  # (H, W, 3) uint8
+    camera: Camera
+    frame: FrameInput
+    geometry: SceneGeometry
+    labels: list[tuple[float, float, str]] = field(default_factory=list)  # pixel x, y, text
+
+
+class OffscreenRenderer:
+    """An EGL context + renderer + scene builder of a fixed size; render many frames."""
+
+    def __init__(self, width: int = 1280, height: int = 720, samples: int = 4) -> None:
+        self.width, self.height = width, height
+        self.context = HeadlessContext(width, height, samples)
+        self.renderer = AquariumRenderer()
+        self.builder = SceneBuilder()
+
+    def render(self, frame: FrameInput, camera: Camera, selection: OverlaySelection | None = None,
+               read: bool = True) -> ShotResult:
+        geometry = self.builder.build(frame, selection)
+        self.renderer.render(geometry, camera, self.width, self.height, self.context.framebuffer.fbo)
+        image = self.context.read_rgb() if read else np.zeros((0, 0, 3), np.uint8)
+        labels = []
+        if geometry.labels:
+            vp = camera.view_projection(self.width, self.height)
+            anchors = np.array([a for a, _, _ in geometry.labels])
+            px, _ = project(anchors, vp, self.width, self.height)
+            labels = [(float(x), float(y), text) for (x, y), (_, text, _) in
+                      zip(px, geometry.labels, strict=True) if np.isfinite(x)]
+        return ShotResult(image, camera, frame, geometry, labels)
+
+    def close(self) -> None:
+        self.renderer.delete()
+        self.context.close()
+
+
+def shot(
+    out: str | Path | None,
+    aquarium: str | Path | None = None,
+    seconds: float = 3.0,
+    seed: int | None = None,
+    overlays: frozenset[str] = frozenset(),
+    follow: int | None = None,
+    size: tuple[int, int] = (1280, 720),
+    view: str = "front",
+    source: LiveAquarium | None = None,
+) -> ShotResult:
+    """Run the aquarium for ``seconds`` and render one frame (written to ``out`` if given)."""
+    live = source or LiveAquarium(aquarium, seed=seed)
+    live.run(seconds)
+    width, height = size
+    if follow is not None and not 0 <= follow < live.world.fish.n:
+        raise ValueError(f"--follow {follow}: there are {live.world.fish.n} fish (0..{live.world.fish.n - 1})")
+    scope = "selected" if follow is not None else "all"
+    selection = OverlaySelection(overlays, scope=scope) if overlays else None
+    frame = live.frame(selection, selected=follow)
+    if follow is not None:
+        camera = follow_camera(frame.fish.joints_of(follow), None, tank_size=live.tank_size)
+    else:
+        camera = preset(view, live.tank_size, aspect=width / height)
+    renderer = OffscreenRenderer(width, height)
+    try:
+        result = renderer.render(frame, camera, selection)
+    finally:
+        renderer.close()
+    if result.labels:
+        from btstudio.ui.aquarium.labels import draw_labels_on_image
+
+        result.image = draw_labels_on_image(result.image, result.labels)
+    if out is not None:
+        write_png(out, result.image)
+    return result
