@@ -162,14 +162,14 @@ class TreeDocument:
         return list(self.tree.steering)
 
     def profile_users(self, profile: str) -> list[str]:
-        """Ids of nodes whose profile-typed parameter names ``profile`` (tree order)."""
+        """Ids of nodes whose profile parameter (given or default) names ``profile``."""
         users = []
         for node in self.nodes():
             spec = self.registry.get(node.type) if node.type in self.registry else None
             if spec is None:
                 continue
             for p in spec.params:
-                if p.type is ParamType.PROFILE and node.params.get(p.name) == profile:
+                if p.type is ParamType.PROFILE and node.params.get(p.name, p.default) == profile:
                     users.append(node.id)
                     break
         return users

@@ -167,7 +167,7 @@ def rename_profile(doc: TreeDocument, old: str, new: str) -> Command:
         spec = doc.spec(node_id)
         assert spec is not None
         for p in spec.params:
-            if p.type is ParamType.PROFILE and doc.node(node_id).params.get(p.name) == old:
+            if p.type is ParamType.PROFILE and doc.node(node_id).params.get(p.name, p.default) == old:
                 commands.append(SetParam(node_id, p.name, new))
     return Macro(f"rename profile {old} to {new}", commands)
 

@@ -323,7 +323,9 @@ class SteeringEditor(QWidget):
         if not name or name in self.doc.tree.steering:
             self._refused(f"a profile needs a new, unique name (got {name!r})")
             return False
-        self.push(SetProfile(name, {"combiner": "running_sum", "behaviours": []}))
+        first = next(iter(BEHAVIOURS.values()))  # highest default priority (containment)
+        row = {"type": first.name, "weight": first.weight, "accumulator": first.accumulator}
+        self.push(SetProfile(name, {"combiner": "running_sum", "behaviours": [row]}))
         self.show_profile(name)
         return True
 
