@@ -122,30 +122,29 @@ steering:
     behaviours:
       - {type: containment, weight: 1.0, accumulator: 0.6}
       - {type: obstacle_avoidance, weight: 1.0, accumulator: 0.9}
-      - {type: flee, weight: 2.0, accumulator: 1.0}
+      - {type: flee, weight: 3.0, accumulator: 1.0}
       - {type: separation, weight: 0.5, accumulator: 0.3, radius: 0.03, fov_deg: 300}
   feed:
     doc: go straight for the pellet, arriving gently
     behaviours:
       - {type: containment, weight: 1.0, accumulator: 0.5}
       - {type: obstacle_avoidance, weight: 1.0, accumulator: 0.8}
-      - {type: seek, weight: 1.5, accumulator: 1.0, slowing_radius: 0.03}
+      - {type: seek, weight: 2.5, accumulator: 1.0, slowing_radius: 0.02}
       - {type: separation, weight: 0.4, accumulator: 0.3, radius: 0.025, fov_deg: 300}
   go_rest:
     doc: follow the navigation field to the rest place
     behaviours:
       - {type: containment, weight: 1.0, accumulator: 0.5}
       - {type: obstacle_avoidance, weight: 0.8, accumulator: 0.8}
-      - {type: seek, weight: 1.2, accumulator: 0.8, slowing_radius: 0.05}
+      - {type: seek, weight: 2.5, accumulator: 0.8, slowing_radius: 0.03}
       - {type: separation, weight: 0.5, accumulator: 0.3, radius: 0.03, fov_deg: 300}
-      - {type: balance, weight: 0.3, accumulator: 0.5}
   rest:
     doc: hold the rest spot slowly, body level, heading aligned with resting mates
     behaviours:
       - {type: containment, weight: 1.0, accumulator: 0.5}
       - {type: obstacle_avoidance, weight: 1.0, accumulator: 0.8}
       - {type: separation, weight: 0.6, accumulator: 0.3, radius: 0.025, fov_deg: 300}
-      - {type: seek, weight: 0.5, accumulator: 0.5, slowing_radius: 0.04}
+      - {type: seek, weight: 1.0, accumulator: 0.5, slowing_radius: 0.04}
       - {type: alignment, weight: 1.0, accumulator: 0.3, radius: 0.15, fov_deg: 360}
       - {type: balance, weight: 1.5, accumulator: 0.5, gain: 2.0}
   pause:
@@ -159,20 +158,20 @@ steering:
     behaviours:
       - {type: containment, weight: 1.0, accumulator: 0.6}
       - {type: obstacle_avoidance, weight: 1.0, accumulator: 0.9}
-      - {type: pursuit, weight: 1.5, accumulator: 1.0}
+      - {type: pursuit, weight: 2.5, accumulator: 1.0}
       - {type: level, weight: 0.4, accumulator: 0.3}
   feint:
     doc: a short raw dash at the rival
     behaviours:
       - {type: containment, weight: 1.0, accumulator: 0.6}
       - {type: obstacle_avoidance, weight: 1.0, accumulator: 0.9}
-      - {type: pursuit, weight: 2.0, accumulator: 1.0, max_prediction: 0.5}
+      - {type: pursuit, weight: 3.0, accumulator: 1.0, max_prediction: 0.5}
   evade:
     doc: keep away from the stronger rival
     behaviours:
       - {type: containment, weight: 1.0, accumulator: 0.6}
       - {type: obstacle_avoidance, weight: 1.0, accumulator: 0.9}
-      - {type: evade, weight: 1.5, accumulator: 1.0}
+      - {type: evade, weight: 2.5, accumulator: 1.0}
       - {type: level, weight: 0.5, accumulator: 0.3}
   wait:
     doc: stop and wait for the school, level, in the band

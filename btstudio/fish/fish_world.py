@@ -46,7 +46,8 @@ class FishWorld:
         self.needs = Needs(n, rng)
         self.threats = Threats(n)
         self.navigator = navigator or Navigator(clearance=0.02)
-        self.perception = Perception(sim.fish.species)
+        social = [bool(sp.schooling["schools"] or sp.rivalry["territorial"]) for sp in species]
+        self.perception = Perception(sim.fish.species, np.asarray(social, dtype=bool))
         spread = self.traits["rivalry.strength_spread"]
         self.strength = self.traits["rivalry.strength"] * (1.0 + spread * rng.uniform(-1, 1, n))
         self.food_target = np.full(n, -1, dtype=np.int64)

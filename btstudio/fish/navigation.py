@@ -96,8 +96,7 @@ class NavGrid:
         axes = [(np.arange(n) + 0.5) * (s / n) for n, s in zip(shape, size, strict=True)]
         gx, gy, gz = np.meshgrid(*axes, indexing="ij")
         points = np.stack([gx, gy, gz], axis=-1)
-        wall = min(clearance, 0.49 * float(cell))
-        free = np.all((points > wall) & (points < size - wall), axis=-1)
+        free = np.all((points > clearance) & (points < size - clearance), axis=-1)
         for centre, radius in zip(np.asarray(centres).reshape(-1, 3), np.asarray(radii),
                                   strict=True):
             d2 = np.sum((points - centre) ** 2, axis=-1)

@@ -18,8 +18,11 @@ IntArray = np.ndarray
 class Perception:
     """Per-step caches over fish positions (``positions`` is read at first use)."""
 
-    def __init__(self, species_index: np.ndarray) -> None:
+    def __init__(self, species_index: np.ndarray, social: np.ndarray | None = None) -> None:
+        """``social[s]``: whether species ``s`` cares about its mates (schools or fights);
+        the others are never queried (their answer is "nobody near")."""
         self.species_index = np.asarray(species_index, dtype=np.int64)
+        self.social = None if social is None else np.asarray(social, dtype=bool)
         self._members = [
             np.flatnonzero(self.species_index == s)
             for s in range(int(self.species_index.max()) + 1 if self.species_index.size else 0)
@@ -38,7 +41,12 @@ class Perception:
         """:meth:`nearest_mates` for every fish, computed once per step (for >= ``k``)."""
         if self._all is None or self._all[0] < k:
             kk = max(k, 2)
-            d, j = self._query(np.arange(self.species_index.size), kk)
+            fish = np.arange(self.species_index.size)
+            if self.social is not None:
+                fish = fish[self.social[self.species_index]]
+            d = np.full((self.species_index.size, kk), np.inf)
+            j = np.full((self.species_index.size, kk), -1, dtype=np.int64)
+            d[fish], j[fish] = self._query(fish, kk)
             self._all = (kk, d, j)
         _, d, j = self._all
         return d[:, :k], j[:, :k]

@@ -109,11 +109,39 @@ class GoToRestPlace(FishAction):
             direction, _ = base.flow_field(int(p)).lookup(pos[rows])
             target[rows] = pos[rows] + direction * self.params["lookahead"]
         intents = base.sim.intents
+        target = base.sim.tank.clamp_inside(target, base.sim.fish.radius[f] + 0.002)
         intents.seek_target[f[has]] = target[has]
         slow = np.clip(left / 0.15, 0.35, 1.0)
         intents.speed_factor[f] = self.params["speed"] * slow
         arrived = has & (left <= self.params["arrive"])
         return np.where(~has, FAILED, np.where(arrived, SUCCESS, RUNNING))
+
+
+def rest_headings(base: FishWorld, fish: np.ndarray) -> np.ndarray:
+    """The level heading each resting fish holds: for schooling species the mean heading
+    of the mates resting at the same place (so the school rests aligned), else its own."""
+    fwd = base.sim.fish.forward[fish].copy()
+    fwd[:, 1] = 0.0
+    schools = base.traits.flag("schooling.schools")[fish] & base.traits.flag(
+        "schooling.rest_aligned")[fish]
+    if schools.any():
+        all_fwd = base.sim.fish.forward.copy()
+        all_fwd[:, 1] = 0.0
+        resting = base.needs.resting
+        species = base.sim.fish.species
+        for place in np.unique(base.rest_place[fish[schools]]):
+            if place < 0:
+                continue
+            rows = np.flatnonzero(schools & (base.rest_place[fish] == place))
+            for s in np.unique(species[fish[rows]]):
+                mates = resting & (base.rest_place == place) & (species == s)
+                mean = all_fwd[mates].sum(axis=0)
+                if np.linalg.norm(mean) > 1e-9:
+                    sel = rows[species[fish[rows]] == s]
+                    fwd[sel] = mean
+    norm = np.linalg.norm(fwd, axis=1, keepdims=True)
+    fallback = np.array([1.0, 0.0, 0.0])
+    return np.where(norm > 1e-9, fwd / np.maximum(norm, 1e-12), fallback)
 
 
 @leaf_spec(
@@ -122,7 +150,7 @@ class GoToRestPlace(FishAction):
     "Marks the fish as resting (fatigue recovers) and switches to `profile` (balance to "
     "level the body, alignment, a slow hold on the rest spot). Runs while it is the "
     "species' rest time or fatigue is above its rested threshold; then succeeds.",
-    (profile_param("rest"), speed_param(0.12)),
+    (profile_param("rest"), speed_param(0.1)),
     key_params=("profile",),
 )
 class Rest(FishAction):
@@ -133,11 +161,18 @@ class Rest(FishAction):
 
     def update(self, ctx: TickContext, agents: IntArray) -> Any:
         base, f = world_of(ctx, agents)
-        pos = base.sim.fish.position[f]
+        fish = base.sim.fish
+        pos = fish.position[f]
         spot = base.rest_point[f].copy()
-        level = np.abs(spot[:, 1] - pos[:, 1]) < 0.02
-        spot[level, 1] = pos[level, 1]  # close enough in height: hold a level course
-        base.sim.intents.seek_target[f] = spot
+        heading = rest_headings(base, f)
+        away = np.linalg.norm((pos - spot)[:, [0, 2]], axis=1)
+        radius = np.maximum(base.rest_place_radius(np.maximum(base.rest_place[f], 0)) * 0.6,
+                            fish.body_length[f])
+        radius = np.where(base.rest_place[f] >= 0, radius, fish.body_length[f])
+        # inside the spot: creep along the (shared) level heading; outside: back to the spot
+        target = np.where((away < radius)[:, None], pos + heading * 0.02, spot)
+        target[:, 1] = np.where(np.abs(spot[:, 1] - pos[:, 1]) < 0.02, pos[:, 1], spot[:, 1])
+        base.sim.intents.seek_target[f] = target
         rested = base.needs.fatigue[f] <= base.traits["needs.rested_threshold"][f]
         return np.where(rested & base.active(f), SUCCESS, RUNNING)
 
