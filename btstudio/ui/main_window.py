@@ -29,7 +29,7 @@ from btstudio.doc import clipboard
 from btstudio.doc.document import TreeDocument
 from btstudio.doc.layout import Orientation
 from btstudio.doc.recovery import RecoveryStore
-from btstudio.doc.tree_file import load_tree, loads_tree
+from btstudio.doc.tree_file import read_located_tree, read_tree
 from btstudio.engine.node_types import make_registry
 from btstudio.registry import Registry
 from btstudio.ui.editor_tab import EditorTab
@@ -38,7 +38,7 @@ from btstudio.ui.menus import build_menus
 from btstudio.ui.palette import Palette
 from btstudio.ui.steering_editor import SteeringEditor
 from btstudio.ui.validation_panel import ValidationPanel
-from btstudio.yamlio import LoadError
+from btstudio.yamlio import LoadError, loads_located
 
 ORGANISATION = "btstudio"
 APPLICATION = "btstudio"
@@ -241,20 +241,33 @@ class MainWindow(QMainWindow):
         return self.add_document(TreeDocument.new(self.registry, name))
 
     def open_file(self, path: str | Path) -> EditorTab | None:
-        """Open a tree file in a tab (or switch to it). Errors: nothing opens, errors shown."""
+        """Open a tree file in a tab (or switch to it).
+
+        A file that does not load opens nothing and its located errors are shown. When
+        the file could still be read as a tree (e.g. a work-in-progress save with an
+        empty sequence), the designer may choose to open it anyway and fix it.
+        """
         path = Path(path)
         for tab in self.all_tabs():
             if tab.doc.path is not None and tab.doc.path.resolve() == path.resolve():
                 self.tabs.setCurrentWidget(tab)
                 return tab
-        try:
-            tree = load_tree(path, self.registry)
-        except LoadError as exc:
-            self.last_load_errors = exc.lines()
-            self.show_message(f"could not open {path.name}: {len(exc.problems)} problem(s)")
-            QMessageBox.critical(self, f"Cannot open {path.name}",
-                                 f"{path.name} was not opened:\n\n" + "\n".join(exc.lines()))
-            return None
+        tree, problems = read_tree(path, self.registry)
+        if problems or tree is None:
+            self.last_load_errors = [str(p) for p in problems] or [f"{path}:1:1: not a tree"]
+            self.show_message(f"could not open {path.name}: {len(problems)} problem(s)")
+            listing = "\n".join(self.last_load_errors[:30])
+            if tree is None:
+                QMessageBox.critical(self, f"Cannot open {path.name}",
+                                     f"{path.name} was not opened:\n\n{listing}")
+                return None
+            answer = QMessageBox.question(
+                self, f"Cannot open {path.name}",
+                f"{path.name} has problems:\n\n{listing}\n\nOpen it anyway to fix them?",
+                QMessageBox.StandardButton.Open | QMessageBox.StandardButton.Cancel,
+                QMessageBox.StandardButton.Cancel)
+            if answer != QMessageBox.StandardButton.Open:
+                return None
         self.last_load_errors = []
         self._add_recent(path)
         return self.add_document(TreeDocument(tree, self.registry, path))
@@ -368,9 +381,15 @@ class MainWindow(QMainWindow):
                 self.recovery.discard(entry.key)
                 continue
             try:
-                tree = loads_tree(entry.text(), self.registry, str(entry.text_path))
+                located = loads_located(entry.text(), str(entry.text_path))
             except LoadError as exc:
                 QMessageBox.critical(self, "Recovery failed", "\n".join(exc.lines()))
+                self.recovery.discard(entry.key)
+                continue
+            tree, _problems = read_located_tree(located, self.registry)  # shown live
+            if tree is None:
+                QMessageBox.critical(self, "Recovery failed", f"{entry.title}: not a tree")
+                self.recovery.discard(entry.key)
                 continue
             tab = self.add_document(TreeDocument(tree, self.registry, entry.original))
             tab.stack.set_dirty()
