@@ -1,0 +1,91 @@
+"""The main window: palette from the registry, docks remembered, add_dock, the shot."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from PySide6.QtCore import Qt
+from PySide6.QtGui import QColor, QImage
+from PySide6.QtWidgets import QLabel
+
+from btstudio.engine.node_types import make_registry
+from btstudio.ui import app as studio_app
+from btstudio.ui.palette import TYPE_ROLE
+from btstudio.ui.window_shot import render_window
+
+Area = Qt.DockWidgetArea
+
+
+def test_palette_lists_every_registered_type_by_category(make_window) -> None:  # type: ignore[no-untyped-def]
+    window = make_window()
+    registry = make_registry()
+    palette = window.palette
+    assert set(palette.items) == set(registry.names())
+    tree = palette.tree
+    groups = [tree.topLevelItem(i).text(0) for i in range(tree.topLevelItemCount())]
+    assert groups == list(registry.categories())
+    item = palette.items["Retry"]
+    assert item.parent().text(0) == "Decorators/Control"
+    assert registry.get("Retry").doc in item.toolTip(0) and "attempts" in item.toolTip(0)
+    palette.search.setText("cooldown")
+    assert palette.visible_types() == ["Cooldown"]
+    palette.search.setText("")
+    assert len(palette.visible_types()) == len(registry)
+    mime = tree.mimeData([item])
+    assert bytes(mime.data("application/x-btstudio-node-type").data()) == b"Retry"
+
+
+def test_palette_double_click_adds_to_selection(window) -> None:  # type: ignore[no-untyped-def]
+    tab = window.tab()
+    tab.select(["flee"])
+    window.palette.tree.itemActivated.emit(window.palette.items["Mock"], 0)
+    new_id = tab.doc.children_ids("flee")[-1]
+    assert tab.doc.node(new_id).type == "Mock" and tab.selected() == [new_id]
+
+
+def test_dock_layout_is_remembered(make_window) -> None:  # type: ignore[no-untyped-def]
+    first = make_window()
+    dock = first.docks["dock.palette"]
+    assert first.dockWidgetArea(dock) == Area.LeftDockWidgetArea
+    first.addDockWidget(Area.RightDockWidgetArea, dock)
+    first.docks["dock.problems"].hide()
+    first.close()
+    second = make_window()
+    assert second.dockWidgetArea(second.docks["dock.palette"]) == Area.RightDockWidgetArea
+    assert not second.docks["dock.problems"].isVisible()
+    second.actions["reset_layout"].trigger()
+    assert second.dockWidgetArea(second.docks["dock.palette"]) == Area.LeftDockWidgetArea
+
+
+def test_add_dock_for_other_panels(make_window) -> None:  # type: ignore[no-untyped-def]
+    window = make_window()
+    dock = window.add_dock(QLabel("fish"), "Aquarium", Area.RightDockWidgetArea, "dock.aquarium")
+    assert window.docks["dock.aquarium"] is dock and dock.widget().text() == "fish"
+    assert dock.toggleViewAction() in window.docks_menu.actions()
+    window.addDockWidget(Area.BottomDockWidgetArea, dock)
+    window.close()
+    again = make_window()
+    late = again.add_dock(QLabel("fish"), "Aquarium", Area.RightDockWidgetArea, "dock.aquarium")
+    assert again.dockWidgetArea(late) == Area.BottomDockWidgetArea
+
+
+def test_render_window_writes_the_studio(tmp_path, tree_file) -> None:  # type: ignore[no-untyped-def]
+    out = tmp_path / "shot" / "studio.png"
+    render_window(out, tree_file, size=(1200, 800))
+    image = QImage(str(out))
+    assert (image.width(), image.height()) == (1200, 800)
+    colours = {QColor(image.pixel(x, y)).name() for x in range(0, 1200, 7)
+               for y in range(0, 800, 7)}
+    assert "#1e2127" in colours  # canvas background
+    kinds = {"#3f7fd9", "#9c6ade", "#36a86f"}  # composite, decorator, action headers
+    darker = {QColor(c).darker(115).name() for c in kinds}
+    assert darker <= colours
+
+
+def test_default_tree_choice(tmp_path: Path) -> None:
+    assert studio_app.default_tree(tmp_path) is None
+    (tmp_path / "b.yaml").write_text("x")
+    (tmp_path / "a.yaml").write_text("x")
+    assert studio_app.default_tree(tmp_path) == tmp_path / "a.yaml"
+    (tmp_path / "community_fish.yaml").write_text("x")
+    assert studio_app.default_tree(tmp_path) == tmp_path / "community_fish.yaml"
