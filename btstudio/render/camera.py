@@ -134,7 +134,7 @@ def preset(name: str, tank_size: Array, front_sign: float = 1.0, aspect: float =
     if name == "side":
         return Camera(centre, base_yaw + 90.0, 3.0, _fit_distance(d, h, fov, aspect, 1.3) + w / 2)
     if name == "three_quarter":
-        return Camera(centre, base_yaw + 30.0, 18.0, _fit_distance(w, h, fov, aspect, 1.25) + d)
+        return Camera(centre, base_yaw + 30.0, 18.0, _fit_distance(w, h, fov, aspect, 1.4) + d)
     raise ValueError(f"unknown camera preset {name!r}; expected front, top, side or three_quarter")
 
 

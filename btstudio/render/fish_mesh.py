@@ -205,42 +205,53 @@ def spine_weights(t: Array, joint_count: int) -> Array:
 
 @dataclass
 class SkinMatrices:
-    """A rest mesh folded into matrices for a given joint count (see :func:`skin_into`).
+    """A rest mesh folded into two matrices for a given joint count (see :func:`skin_into`).
 
-    Positions are ``P0 @ X`` plus, for each fin group, ``cos(a)·P1 @ X + sin(a)·P2 @ X``
-    where X stacks the joints and the length-scaled joint frames; normals likewise with N*.
+    With X the stacked joints and length-scaled joint frames, ``pos @ X`` yields, for the
+    V vertices, their positions with fins at rest, then for the Vf fin vertices the
+    cosine and sine parts of their rotation: ``p_fin = p0 + cos(a)·P1 + sin(a)·P2``.
+    Normals likewise from ``norm``. One matrix product per group keeps BLAS calls few.
     """
 
-    p0: Array  # (V, 4J) float32
-    n0: Array  # (V, 3J)
-    fins: list[tuple[int, int, int, float, Array, Array, Array, Array]]  # lo, hi, col, sign, P1..N2
+    pos: Array  # (V + 2·Vf, 4J) float32
+    norm: Array  # (V + 2·Vf, 3J)
+    vertex_count: int
+    fin_rows: Array  # (Vf,) vertex index of each fin row
+    fin_column: Array  # (Vf,) fin-angle column (0..3)
+    fin_sign: Array  # (Vf,) +1/-1
 
     @classmethod
     def build(cls, mesh: RestMesh, joint_count: int) -> SkinMatrices:
         w = spine_weights(mesh.t, joint_count)
         c0, n0 = mesh.offset.copy(), mesh.normal.copy()
-        fins = []
+        p1s, p2s, m1s, m2s, rows, cols, signs = [], [], [], [], [], [], []
         for group, (column, sign) in _FIN_ANGLE.items():
             idx = np.nonzero(mesh.group == group)[0]
             if len(idx) == 0:
                 continue
             i, j = (0, 1) if group in _ROTATE_ABOUT_UP else (1, 2)
             rel = mesh.offset[idx] - mesh.pivot[idx]
-            c1, c2 = np.zeros((len(idx), 3)), np.zeros((len(idx), 3))
+            nn = mesh.normal[idx]
+            c1, c2, m1, m2 = (np.zeros((len(idx), 3)) for _ in range(4))
             c1[:, i], c1[:, j] = rel[:, i], rel[:, j]
             c2[:, i], c2[:, j] = -rel[:, j], rel[:, i]
-            m1, m2 = np.zeros((len(idx), 3)), np.zeros((len(idx), 3))
-            nn = mesh.normal[idx]
             m1[:, i], m1[:, j] = nn[:, i], nn[:, j]
             m2[:, i], m2[:, j] = -nn[:, j], nn[:, i]
             c0[idx, i], c0[idx, j] = mesh.pivot[idx, i], mesh.pivot[idx, j]
             n0[idx, i], n0[idx, j] = 0.0, 0.0
             wi = w[idx]
-            fins.append((int(idx[0]), int(idx[-1]) + 1, column, sign,
-                         _pos_matrix(wi, c1, with_centre=False), _pos_matrix(wi, c2, with_centre=False),
-                         _norm_matrix(wi, m1), _norm_matrix(wi, m2)))
-            assert idx[-1] - idx[0] + 1 == len(idx), "fin vertices must be contiguous"
-        return cls(_pos_matrix(w, c0), _norm_matrix(w, n0), fins)
+            p1s.append(_pos_matrix(wi, c1, with_centre=False))
+            p2s.append(_pos_matrix(wi, c2, with_centre=False))
+            m1s.append(_norm_matrix(wi, m1))
+            m2s.append(_norm_matrix(wi, m2))
+            rows.append(idx)
+            cols.append(np.full(len(idx), column))
+            signs.append(np.full(len(idx), sign))
+        pos = np.vstack([_pos_matrix(w, c0), *p1s, *p2s]).astype(np.float32)
+        norm = np.vstack([_norm_matrix(w, n0), *m1s, *m2s]).astype(np.float32)
+        cat = (lambda a, dtype: np.concatenate(a).astype(dtype) if a else np.zeros(0, dtype))
+        return cls(pos, norm, mesh.vertex_count, cat(rows, np.int64), cat(cols, np.int64),
+                   cat(signs, np.float32))
 
 
 def _pos_matrix(w: Array, offset: Array, with_centre: bool = True) -> Array:
@@ -269,16 +280,22 @@ def spine_stack(joints: Array, frames: tuple[Array, Array, Array] | None = None)
 def skin_into(matrices: SkinMatrices, x_pos: Array, x_norm: Array, fin_angles: Array | None,
               out_pos: Array, out_norm: Array) -> None:
     """Skin into vertex-major buffers ``out_* (V, F·3)``: row v holds vertex v of every fish."""
-    np.matmul(matrices.p0, x_pos, out=out_pos)
-    np.matmul(matrices.n0, x_norm, out=out_norm)
+    v, vf = matrices.vertex_count, len(matrices.fin_rows)
+    res_pos = matrices.pos @ x_pos
+    res_norm = matrices.norm @ x_norm
+    out_pos[:] = res_pos[:v]
+    out_norm[:] = res_norm[:v]
+    if vf == 0:
+        return
     fish = x_pos.shape[1] // 3
-    angles = np.zeros((fish, 4)) if fin_angles is None else np.asarray(fin_angles, float)
-    for lo, hi, column, sign, p1, p2, m1, m2 in matrices.fins:
-        a = sign * angles[:, column]
-        cos = np.repeat(np.cos(a), 3).astype(np.float32)
-        sin = np.repeat(np.sin(a), 3).astype(np.float32)
-        out_pos[lo:hi] += cos * (p1 @ x_pos) + sin * (p2 @ x_pos)
-        out_norm[lo:hi] += cos * (m1 @ x_norm) + sin * (m2 @ x_norm)
+    angles = (np.zeros((fish, 4), np.float32) if fin_angles is None
+              else np.asarray(fin_angles, np.float32))
+    a = matrices.fin_sign[:, None] * angles[:, matrices.fin_column].T  # (Vf, F)
+    cos = np.repeat(np.cos(a), 3, axis=1)
+    sin = np.repeat(np.sin(a), 3, axis=1)
+    rows = matrices.fin_rows
+    out_pos[rows] = res_pos[rows] + cos * res_pos[v : v + vf] + sin * res_pos[v + vf :]
+    out_norm[rows] = res_norm[rows] + cos * res_norm[v : v + vf] + sin * res_norm[v + vf :]
 
 
 def skin(

@@ -95,14 +95,25 @@ class OverlaySelection:
         return frozenset(chosen)
 
 
+def cross(a: Array, b: Array) -> Array:
+    """Row-wise cross product of (N, 3) arrays (np.cross is slow for many small calls)."""
+    a = np.asarray(a, float)
+    b = np.broadcast_to(np.asarray(b, float), a.shape)
+    out = np.empty(a.shape)
+    out[..., 0] = a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1]
+    out[..., 1] = a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2]
+    out[..., 2] = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+    return out
+
+
 def frames_of(forward: Array) -> tuple[Array, Array, Array]:
     """Unit forward, side and up per row (side horizontal unless heading is vertical)."""
     fwd = forward / np.maximum(np.linalg.norm(forward, axis=1, keepdims=True), 1e-12)
-    side = np.cross(fwd, _UP)
+    side = cross(fwd, _UP)
     bad = np.linalg.norm(side, axis=1) < 1e-6
     side[bad] = (1.0, 0.0, 0.0)
     side /= np.linalg.norm(side, axis=1, keepdims=True)
-    return fwd, side, np.cross(side, fwd)
+    return fwd, side, cross(side, fwd)
 
 
 def circles(centres: Array, a: Array, b: Array, radius: Array, segments: int = 24,

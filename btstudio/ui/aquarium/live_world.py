@@ -185,13 +185,22 @@ class LiveAquarium:
         overlays = None
         if selection is not None and selection.enabled:
             if self.last_debug is None or self.last_debug.n != self.world.fish.n:
-                self.last_debug = self.steering.forces(self.world, debug=True)[1]
+                self.last_debug = self._debug_without_side_effects()
             species = self.world.fish.species
             wanted = selection.fish_indices(species, selected)
             bender = self._bender(wanted) if "bender" in selection.enabled else None
             labels = self._labels() if "labels" in selection.enabled else None
             overlays = overlay_data(self.world, self.last_debug, bender, labels)
         return frame_input(self.world, self.looks, self.poses, overlays, selected, self._scenery)
+
+    def _debug_without_side_effects(self) -> StepDebug | None:
+        """The debug record of the current state, leaving the run exactly as it was."""
+        fish = self.world.fish.copy()
+        rng_state = self.world.rng.bit_generator.state
+        record = self.steering.forces(self.world, debug=True)[1]
+        self.world.fish = fish
+        self.world.rng.bit_generator.state = rng_state
+        return record
 
     def _bender(self, wanted: np.ndarray) -> dict[int, LocomotionDebug]:
         out = {}

@@ -11,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
+from btstudio.render.blas import blas_threads
 from btstudio.render.camera import Camera, preset, project
 from btstudio.render.frame import FrameInput
 from btstudio.render.overlays import OverlaySelection
@@ -73,6 +74,13 @@ def shot(
     source: LiveAquarium | None = None,
 ) -> ShotResult:
     """Run the aquarium for ``seconds`` and render one frame (written to ``out`` if given)."""
+    with blas_threads(1):
+        return _shot(out, aquarium, seconds, seed, overlays, follow, size, view, source)
+
+
+def _shot(out: str | Path | None, aquarium: str | Path | None, seconds: float, seed: int | None,
+          overlays: frozenset[str], follow: int | None, size: tuple[int, int], view: str,
+          source: LiveAquarium | None) -> ShotResult:
     live = source or LiveAquarium(aquarium, seed=seed)
     live.run(seconds)
     width, height = size

@@ -110,7 +110,8 @@ class AquariumRenderer:
         self.food.draw()
 
         gl.glEnable(gl.GL_BLEND)
-        gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+        # keep destination alpha at 1: the widget composites its framebuffer with alpha
+        gl.glBlendFuncSeparate(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA, gl.GL_ZERO, gl.GL_ONE)
         gl.glDepthMask(gl.GL_FALSE)
         self.lit.set_float("u_caustics", 0.0)
         self.lit.set_float("u_specular", 0.6)

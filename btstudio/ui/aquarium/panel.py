@@ -1,0 +1,149 @@
+"""The aquarium panel: the 3D view plus its toolbar, ready to dock into the main window.
+
+Toolbar: play/pause, single step, speed, tools (select / feed / tap), camera presets and
+follow, overlay toggles, the overlay scope (selected fish / its species / all), and the
+frame-rate readout. :func:`install` docks the panel into the studio's ``MainWindow`` and
+forwards fish selection to the tree canvas when the window offers a hook for it.
+"""
+
+from __future__ import annotations
+
+from PySide6.QtCore import Qt
+from PySide6.QtGui import QAction, QActionGroup, QKeySequence
+from PySide6.QtWidgets import QComboBox, QLabel, QMenu, QToolBar, QToolButton, QVBoxLayout, QWidget
+
+from btstudio.render.camera import PRESETS
+from btstudio.render.overlay_data import OVERLAYS
+from btstudio.ui.aquarium.live_world import LiveAquarium
+from btstudio.ui.aquarium.view import TOOLS, AquariumView
+
+SPEEDS = (0.25, 0.5, 1.0, 2.0, 4.0, 8.0)
+OVERLAY_TITLES = {
+    "radar": "Radar cones", "feelers": "Containment feelers", "avoidance": "Avoidance cylinder + threat",
+    "bender": "Curve bender (points, path, spheres)", "forces": "Steering forces",
+    "velocity": "Velocity", "depth": "Depth band", "provenance": "Provenance vector",
+    "target": "Current target", "labels": "Labels (action, needs)", "rest": "Rest places",
+}
+
+
+class AquariumPanel(QWidget):
+    """The view with its toolbar (see the module docstring)."""
+
+    def __init__(self, source: LiveAquarium | None = None, parent=None) -> None:  # type: ignore[no-untyped-def]
+        super().__init__(parent)
+        self.view = AquariumView(source, self)
+        self.toolbar = QToolBar("Aquarium", self)
+        self.toolbar.setToolButtonStyle(Qt.ToolButtonStyle.ToolButtonTextOnly)
+        self.actions_by_name: dict[str, QAction] = {}
+        self._build_toolbar()
+        self.status = QLabel("", self)
+        self.status.setStyleSheet("color: #9ab; padding: 1px 6px;")
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(0, 0, 0, 0)
+        layout.setSpacing(0)
+        layout.addWidget(self.toolbar)
+        layout.addWidget(self.view, 1)
+        layout.addWidget(self.status)
+        self.view.fishSelected.connect(self._on_selected)
+
+    def _action(self, name: str, text: str, slot, checkable: bool = False,  # type: ignore[no-untyped-def]
+                shortcut: str | None = None, tip: str | None = None) -> QAction:
+        action = QAction(text, self)
+        action.setCheckable(checkable)
+        if shortcut:
+            action.setShortcut(QKeySequence(shortcut))
+            action.setShortcutContext(Qt.ShortcutContext.WidgetWithChildrenShortcut)
+        if tip:
+            action.setToolTip(tip)
+        action.triggered.connect(slot)
+        self.actions_by_name[name] = action
+        return action
+
+    def _build_toolbar(self) -> None:
+        tb, view = self.toolbar, self.view
+        play = self._action("play", "Pause", self._toggle_play, shortcut="Space", tip="Play / pause")
+        tb.addAction(play)
+        tb.addAction(self._action("step", "Step", view.step_once, shortcut=".", tip="One simulation step"))
+        self.speed = QComboBox(self)
+        for s in SPEEDS:
+            self.speed.addItem(f"×{s:g}", s)
+        self.speed.setCurrentIndex(SPEEDS.index(1.0))
+        self.speed.currentIndexChanged.connect(lambda i: view.set_speed(SPEEDS[i]))
+        self.speed.setToolTip("Simulation speed")
+        tb.addWidget(self.speed)
+        tb.addSeparator()
+        group = QActionGroup(self)
+        for tool, text, tip in (("select", "Select", "Click a fish to select it"),
+                                ("feed", "Feed", "Click to drop food on the surface"),
+                                ("tap", "Tap", "Click the glass to knock (Shift hard, Ctrl gentle)")):
+            action = self._action(f"tool.{tool}", text, lambda _=False, t=tool: view.set_tool(t),
+                                  checkable=True, tip=tip)
+            group.addAction(action)
+            tb.addAction(action)
+        self.actions_by_name["tool.select"].setChecked(True)
+        tb.addSeparator()
+        camera = QMenu("Camera", self)
+        for name in PRESETS:
+            camera.addAction(self._action(f"camera.{name}", name.replace("_", " ").title(),
+                                          lambda _=False, n=name: view.set_preset(n)))
+        follow = self._action("follow", "Follow selected", lambda on: view.follow(on), checkable=True,
+                              shortcut="F")
+        camera.addSeparator()
+        camera.addAction(follow)
+        tb.addWidget(self._menu_button("Camera", camera))
+        overlays = QMenu("Overlays", self)
+        for name in OVERLAYS:
+            overlays.addAction(self._action(f"overlay.{name}", OVERLAY_TITLES.get(name, name),
+                                            lambda on, n=name: view.set_overlay(n, on), checkable=True))
+        tb.addWidget(self._menu_button("Overlays", overlays))
+        self.scope = QComboBox(self)
+        self.scope.addItems(["Selected fish", "Its species", "All fish"])
+        self.scope.currentIndexChanged.connect(
+            lambda i: view.set_scope(("selected", "species", "all")[i]))
+        self.scope.setToolTip("Which fish the overlays show")
+        tb.addWidget(self.scope)
+        tb.addSeparator()
+        tb.addAction(self._action("fps", "FPS", self._toggle_fps, checkable=True,
+                                  tip="Show frame rate and time split"))
+        assert set(TOOLS) == {"select", "feed", "tap"}
+
+    def _menu_button(self, text: str, menu: QMenu) -> QToolButton:
+        button = QToolButton(self)
+        button.setText(text)
+        button.setMenu(menu)
+        button.setPopupMode(QToolButton.ToolButtonPopupMode.InstantPopup)
+        return button
+
+    def _toggle_play(self) -> None:
+        if self.view.clock.playing:
+            self.view.pause()
+            self.actions_by_name["play"].setText("Play")
+        else:
+            self.view.play()
+            self.actions_by_name["play"].setText("Pause")
+
+    def _toggle_fps(self, on: bool) -> None:
+        self.view.show_fps = on
+        self.view.update()
+
+    def _on_selected(self, index: int) -> None:
+        if index < 0:
+            self.status.setText("")
+            return
+        world = self.view.source.world
+        name = world.species_names()[int(world.fish.species[index])]
+        self.status.setText(f"Selected fish #{index} ({name})")
+
+
+def install(window, source: LiveAquarium | None = None) -> AquariumPanel:  # type: ignore[no-untyped-def]
+    """Dock an aquarium panel into the studio's main window and wire fish selection.
+
+    Selection goes to ``window.select_fish(index)`` when the window offers it (the tree
+    canvas then highlights the fish's running node).
+    """
+    panel = AquariumPanel(source)
+    window.add_dock(panel, "Aquarium", Qt.DockWidgetArea.RightDockWidgetArea)
+    hook = getattr(window, "select_fish", None)
+    if callable(hook):
+        panel.view.fishSelected.connect(lambda i: hook(None if i < 0 else i))
+    return panel

@@ -1,0 +1,281 @@
+"""The live 3D aquarium view: a QOpenGLWidget running the simulation and drawing it.
+
+The same :class:`~btstudio.ui.gl.renderer.AquariumRenderer` as ``btstudio shot`` draws
+into the widget's framebuffer. A timer repaints at ~60 Hz; each paint runs as many fixed
+simulation steps as the elapsed wall time × speed asks for (:class:`SimClock`, with a
+per-frame budget so the editor stays responsive), builds the frame's geometry and draws.
+
+Mouse: left-drag orbits, right- or middle-drag pans, wheel zooms; a left *click* uses the
+current tool — ``select`` (ray-picks the fish under the cursor), ``feed`` (drops food on
+the surface above the click) or ``tap`` (knocks on the glass where clicked; Shift = hard,
+Ctrl = gentle). Tools go through the source's user-event API, so they are recorded.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+from PySide6.QtCore import QPointF, Qt, QTimer, Signal
+from PySide6.QtGui import QColor, QMouseEvent, QPainter, QSurfaceFormat, QWheelEvent
+from PySide6.QtOpenGLWidgets import QOpenGLWidget
+
+from btstudio.render.blas import blas_threads
+from btstudio.render.camera import Camera, pixel_ray, preset, project
+from btstudio.render.overlays import OverlaySelection
+from btstudio.render.picking import feed_point, pick_fish, ray_tank
+from btstudio.render.scene import SceneBuilder
+from btstudio.ui.aquarium.clock import SimClock
+from btstudio.ui.aquarium.follow import follow_camera
+from btstudio.ui.aquarium.labels import paint_labels
+from btstudio.ui.aquarium.live_world import LiveAquarium
+
+TOOLS = ("select", "feed", "tap")
+CLICK_PIXELS = 4
+STEP_BUDGET_S = 0.035
+
+
+def gl_format() -> QSurfaceFormat:
+    """OpenGL 3.3 core, depth buffer, 4× multisampling."""
+    fmt = QSurfaceFormat()
+    fmt.setVersion(3, 3)
+    fmt.setProfile(QSurfaceFormat.OpenGLContextProfile.CoreProfile)
+    fmt.setDepthBufferSize(24)
+    fmt.setSamples(4)
+    return fmt
+
+
+class AquariumView(QOpenGLWidget):
+    """The aquarium widget (see the module docstring)."""
+
+    fishSelected = Signal(int)  # -1 = selection cleared
+    foodDropped = Signal(float, float, float)
+    glassTapped = Signal(float, float, float, float)
+    statsChanged = Signal(str)
+
+    def __init__(self, source: LiveAquarium | None = None, parent=None) -> None:  # type: ignore[no-untyped-def]
+        super().__init__(parent)
+        self.setFormat(gl_format())
+        self.setMinimumSize(320, 200)
+        self.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
+        self.source = source or LiveAquarium()
+        self.clock = SimClock(self.source.dt)
+        self.camera: Camera = preset("front", self.source.tank_size)
+        self.tool = "select"
+        self.selected: int | None = None
+        self.following = False
+        self.overlays: set[str] = set()
+        self.scope = "selected"
+        self.scope_species: int | None = None
+        self.show_fps = False
+        self.builder = SceneBuilder()
+        self.renderer = None
+        self.frame_times: list[float] = []
+        self.last_split = (0.0, 0.0, 0.0)  # sim, geometry, GL seconds of the last frame
+        self._last_paint: float | None = None
+        self._press: QPointF | None = None
+        self._last_mouse: QPointF | None = None
+        self._dragged = False
+        self._labels: list[tuple[float, float, str]] = []
+        self.timer = QTimer(self)
+        self.timer.setInterval(16)
+        self.timer.timeout.connect(self.update)
+
+    # -- controls -------------------------------------------------------------------
+    def play(self) -> None:
+        self.clock.playing = True
+        self.timer.start()
+
+    def pause(self) -> None:
+        self.clock.playing = False
+
+    def set_speed(self, speed: float) -> None:
+        self.clock.speed = float(np.clip(speed, 0.05, 16.0))
+
+    def step_once(self) -> None:
+        """Advance exactly one simulation step (while paused, for stepping through)."""
+        self.source.step(debug=bool(self.overlays))
+        self.update()
+
+    def set_tool(self, tool: str) -> None:
+        if tool not in TOOLS:
+            raise ValueError(f"unknown tool {tool!r}")
+        self.tool = tool
+
+    def set_overlay(self, name: str, on: bool) -> None:
+        (self.overlays.add if on else self.overlays.discard)(name)
+        self.update()
+
+    def set_scope(self, scope: str, species: int | None = None) -> None:
+        self.scope, self.scope_species = scope, species
+        self.update()
+
+    def set_preset(self, name: str) -> None:
+        self.following = False
+        self.camera = preset(name, self.source.tank_size, aspect=self.width() / max(self.height(), 1))
+        self.update()
+
+    def follow(self, on: bool = True) -> None:
+        self.following = on and self.selected is not None
+        self.update()
+
+    def select(self, index: int | None) -> None:
+        self.selected = index
+        if index is None:
+            self.following = False
+        self.fishSelected.emit(-1 if index is None else int(index))
+        self.update()
+
+    def selection(self) -> OverlaySelection:
+        return OverlaySelection(frozenset(self.overlays), self.scope, self.scope_species)
+
+    # -- GL --------------------------------------------------------------------------
+    def initializeGL(self) -> None:
+        from btstudio.ui.gl.renderer import AquariumRenderer
+
+        self.renderer = AquariumRenderer()
+        self.timer.start()
+
+    def paintGL(self) -> None:
+        if self.renderer is None:
+            return
+        with blas_threads(1):  # many small products: one BLAS thread is faster (render.blas)
+            self._paint()
+
+    def _paint(self) -> None:
+        assert self.renderer is not None
+        now = time.perf_counter()
+        wall = 0.0 if self._last_paint is None else now - self._last_paint
+        self._last_paint = now
+        t0 = time.perf_counter()
+        steps = self.clock.steps_for(wall)
+        debug = bool(self.overlays)
+        for _ in range(steps):
+            self.source.step(debug=debug)
+            if time.perf_counter() - t0 > STEP_BUDGET_S:  # keep the editor responsive
+                self.clock.drop_backlog()
+                break
+        t1 = time.perf_counter()
+        frame = self.source.frame(self.selection() if self.overlays else None, self.selected)
+        if self.following and self.selected is not None:
+            self.camera = follow_camera(frame.fish.joints_of(self.selected), self.camera, 0.2,
+                                        self.source.tank_size)
+        geo = self.builder.build(frame, self.selection() if self.overlays else None)
+        t2 = time.perf_counter()
+        ratio = self.devicePixelRatioF()
+        w, h = int(self.width() * ratio), int(self.height() * ratio)
+        self.renderer.render(geo, self.camera, w, h, int(self.defaultFramebufferObject()))
+        t3 = time.perf_counter()
+        self.last_split = (t1 - t0, t2 - t1, t3 - t2)
+        self.frame_times = (self.frame_times + [now])[-60:]
+        self._labels = []
+        if geo.labels:
+            vp = self.camera.view_projection(self.width(), self.height())
+            px, _ = project(np.array([a for a, _, _ in geo.labels]), vp, self.width(), self.height())
+            self._labels = [(float(x), float(y), t) for (x, y), (_, t, _) in zip(px, geo.labels, strict=True)
+                            if np.isfinite(x)]
+        if self._labels or self.show_fps:
+            painter = QPainter(self)
+            if self._labels:
+                paint_labels(painter, self._labels)
+            if self.show_fps:
+                painter.setPen(QColor(230, 240, 245))
+                painter.drawText(10, 18, self.stats_text())
+            painter.end()
+
+    def fps(self) -> float:
+        if len(self.frame_times) < 2:
+            return 0.0
+        span = self.frame_times[-1] - self.frame_times[0]
+        return (len(self.frame_times) - 1) / span if span > 0 else 0.0
+
+    def stats_text(self) -> str:
+        sim, geo, gl_ = (1000 * v for v in self.last_split)
+        state = "playing" if self.clock.playing else "paused"
+        return (f"{self.fps():.0f} fps  sim {sim:.1f} ms  geometry {geo:.1f} ms  GL {gl_:.1f} ms  "
+                f"t={self.source.time:.1f}s ×{self.clock.speed:g} {state}")
+
+    # -- mouse ---------------------------------------------------------------------------
+    def mousePressEvent(self, event: QMouseEvent) -> None:
+        self._press = self._last_mouse = event.position()
+        self._dragged = False
+
+    def mouseMoveEvent(self, event: QMouseEvent) -> None:
+        if self._last_mouse is None:
+            return
+        pos = event.position()
+        dx, dy = pos.x() - self._last_mouse.x(), pos.y() - self._last_mouse.y()
+        if self._press is not None and (abs(pos.x() - self._press.x()) + abs(pos.y() - self._press.y())
+                                        > CLICK_PIXELS):
+            self._dragged = True
+        self._last_mouse = pos
+        if not self._dragged:
+            return
+        buttons = event.buttons()
+        if buttons & Qt.MouseButton.LeftButton:
+            self.following = False
+            self.camera.orbit(-0.4 * dx, 0.3 * dy)
+        elif buttons & (Qt.MouseButton.RightButton | Qt.MouseButton.MiddleButton):
+            self.following = False
+            self.camera.pan(dx, dy, self.height())
+        self.update()
+
+    def mouseReleaseEvent(self, event: QMouseEvent) -> None:
+        if event.button() == Qt.MouseButton.LeftButton and not self._dragged:
+            self.click(event.position().x(), event.position().y(), event.modifiers())
+        self._press = self._last_mouse = None
+
+    def wheelEvent(self, event: QWheelEvent) -> None:
+        steps = event.angleDelta().y() / 120.0
+        self.camera.zoom(0.88**steps)
+        self.update()
+
+    # -- tools -----------------------------------------------------------------------------
+    def click(self, x: float, y: float, modifiers=Qt.KeyboardModifier.NoModifier) -> object:  # type: ignore[no-untyped-def]
+        """Apply the current tool at widget pixel (x, y); returns what it did (for tests)."""
+        origin, direction = pixel_ray(self.camera, x, y, self.width(), self.height())
+        if self.tool == "select":
+            frame = self.source.frame(None, self.selected)
+            best: tuple[float, int] | None = None
+            radii = self.source.fish_radii()
+            for g in frame.fish.groups:
+                hit = pick_fish(origin, direction, g.joints, radii[g.fish])
+                if hit is not None:
+                    centre = g.joints[hit].mean(axis=0)
+                    dist = float(np.linalg.norm(centre - origin))
+                    if best is None or dist < best[0]:
+                        best = (dist, int(g.fish[hit]))
+            self.select(None if best is None else best[1])
+            return self.selected
+        if self.tool == "feed":
+            point = feed_point(origin, direction, self.source.tank_size)
+            if point is not None:
+                self.source.drop_food(point)
+                self.foodDropped.emit(*map(float, point))
+            return point
+        hit = ray_tank(origin, direction, self.source.tank_size)
+        if hit is None:
+            return None
+        strength = 1.0
+        if modifiers & Qt.KeyboardModifier.ShiftModifier:
+            strength = 2.0
+        elif modifiers & Qt.KeyboardModifier.ControlModifier:
+            strength = 0.4
+        self.source.tap_glass(hit.point, strength)
+        self.glassTapped.emit(*map(float, hit.point), strength)
+        return hit.point, strength
+
+    def keyPressEvent(self, event) -> None:  # type: ignore[no-untyped-def]
+        key = event.key()
+        if key == Qt.Key.Key_Space:
+            (self.pause if self.clock.playing else self.play)()
+        elif key == Qt.Key.Key_F:
+            self.follow(not self.following)
+        elif key == Qt.Key.Key_Period:
+            self.step_once()
+        else:
+            super().keyPressEvent(event)
+
+    def closeEvent(self, event) -> None:  # type: ignore[no-untyped-def]
+        self.timer.stop()
+        super().closeEvent(event)
