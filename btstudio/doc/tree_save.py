@@ -11,7 +11,9 @@ Empty optional parts (no name, no params, no ui, no children) are left out. Mapp
 written in block style with two-space indents; short lists of plain values in flow style
 (``statuses: [RUNNING, SUCCESS]``); multi-line text as a literal block (``|``). Strings
 that any YAML reader could take for something else (``yes``, ``1.0``, ``null``, ``1e3``,
-``0o17``, ``y``) are quoted. Parameters, ``ui`` and ``steering`` keep their own key order.
+``0o17``) are quoted; the single letters ``y``/``n`` are left plain (no current YAML
+reader takes them for booleans, and ``ui`` positions use ``x``/``y`` keys). Parameters,
+``ui`` and ``steering`` keep their own key order.
 Writing is deterministic, so load -> save of a saved file is byte-identical.
 """
 
@@ -34,7 +36,7 @@ FLOW_LIST_WIDTH = 72
 _NOT_TEXT = re.compile(
     r"""(?x)
     ~ | null | Null | NULL
-    | y | Y | yes | Yes | YES | n | N | no | No | NO
+    | yes | Yes | YES | no | No | NO
     | true | True | TRUE | false | False | FALSE | on | On | ON | off | Off | OFF
     | [-+]? [0-9][0-9_]* (:[0-5]?[0-9])*
     | 0o[0-7_]+ | 0x[0-9a-fA-F_]+ | 0b[01_]+
@@ -60,10 +62,18 @@ def _is_plain(value: Any) -> bool:
     )
 
 
+_ODD_BREAKS = ("\r", "\x85", "\u2028", "\u2029")
+
+
 def _represent_str(dumper: yaml.SafeDumper, data: str) -> yaml.ScalarNode:
     tag = "tag:yaml.org,2002:str"
-    if "\n" in data and data.strip() and not any(line.endswith(" ") for line in data.split("\n")):
+    odd = any(ch in data for ch in _ODD_BREAKS)
+    if "\n" in data and data.strip() and not odd and not any(
+        line.endswith(" ") for line in data.split("\n")
+    ):
         return dumper.represent_scalar(tag, data, style="|")
+    if "\n" in data or odd:
+        return dumper.represent_scalar(tag, data, style='"')
     if _NOT_TEXT.fullmatch(data):
         return dumper.represent_scalar(tag, data, style="'")
     return dumper.represent_scalar(tag, data)
@@ -90,16 +100,17 @@ _Dumper.add_representer(dict, _represent_dict)
 
 
 def node_to_data(node: NodeData) -> dict[str, Any]:
-    """A node as plain data in the saved key order."""
+    """A node as plain data in the saved key order (values not yet copied)."""
     out: dict[str, Any] = {"id": node.id, "type": node.type}
     if node.name is not None:
         out["name"] = node.name
+    where = f"node '{node.id}'"
     if node.params:
-        out["params"] = dict(node.params)
+        out["params"] = plain_copy(node.params, f"{where} params")
     if node.ui:
-        out["ui"] = dict(node.ui)
+        out["ui"] = plain_copy(node.ui, f"{where} ui")
     for key, value in node.extras.items():
-        out[key] = value
+        out[key] = plain_copy(value, f"{where} {key}")
     if node.children:
         out["children"] = [node_to_data(child) for child in node.children]
     return out
@@ -118,15 +129,45 @@ def tree_to_data(tree: TreeData) -> dict[str, Any]:
     return out
 
 
+_PLAIN_HINT = "only text, numbers, booleans, null, lists and mappings can be saved"
+
+
+def plain_copy(value: Any, where: str) -> Any:
+    """``value`` as exactly-typed plain data (tuples become lists, ``int``/``float``/``str``
+    subclasses their base type); ``ValueError`` naming ``where`` for anything else."""
+    if value is None or type(value) in (bool, int, float, str):
+        return value
+    if isinstance(value, bool):
+        return bool(value)
+    if isinstance(value, int):
+        return int(value)
+    if isinstance(value, float):
+        return float(value)
+    if isinstance(value, str):
+        return str(value)
+    if isinstance(value, list | tuple):
+        return [plain_copy(v, f"{where}[{i}]") for i, v in enumerate(value)]
+    if isinstance(value, dict):
+        out = {}
+        for key, item in value.items():
+            if not (key is None or isinstance(key, bool | int | float | str)):
+                raise ValueError(f"cannot save key {key!r} at {where}: keys must be text or "
+                                 "numbers")
+            out[plain_copy(key, where)] = plain_copy(item, f"{where}.{key}")
+        return out
+    raise ValueError(f"cannot save {value!r} at {where}: {_PLAIN_HINT}")
+
+
 def dump_tree(tree: TreeData) -> str:
     """The tree file text of ``tree`` (deterministic; see the module doc for the layout).
 
     Raises ``ValueError`` when a value is not plain data (text, number, boolean, null,
     list, mapping) and so could not be read back.
     """
+    data = plain_copy(tree_to_data(tree), "the tree")
     try:
         text = yaml.dump(
-            tree_to_data(tree),
+            data,
             Dumper=_Dumper,
             sort_keys=False,
             default_flow_style=False,
@@ -136,9 +177,7 @@ def dump_tree(tree: TreeData) -> str:
         )
     except yaml.representer.RepresenterError as exc:
         raise ValueError(
-            f"cannot save {exc.args[1]!r}: only text, numbers, booleans, null, lists and "
-            "mappings can be saved"
-        ) from None
+f"cannot save {exc.args[1]!r}: {_PLAIN_HINT}") from None
     return text
 
 
