@@ -139,20 +139,19 @@ steering:
       - {type: seek, weight: 2.5, accumulator: 0.8, slowing_radius: 0.03}
       - {type: separation, weight: 0.5, accumulator: 0.3, radius: 0.03, fov_deg: 300}
   rest:
-    doc: hold the rest spot slowly, body level, heading aligned with resting mates
+    doc: creep on the rest spot along a level heading shared with resting mates (Rest sets it)
     behaviours:
       - {type: containment, weight: 1.0, accumulator: 0.5}
       - {type: obstacle_avoidance, weight: 1.0, accumulator: 0.8}
       - {type: separation, weight: 0.6, accumulator: 0.3, radius: 0.025, fov_deg: 300}
       - {type: seek, weight: 1.0, accumulator: 0.5, slowing_radius: 0.04}
-      - {type: alignment, weight: 1.0, accumulator: 0.3, radius: 0.15, fov_deg: 360}
-      - {type: balance, weight: 1.5, accumulator: 0.5, gain: 2.0}
+      - {type: alignment, weight: 0.5, accumulator: 0.3, radius: 0.15, fov_deg: 360}
   pause:
     doc: hang still (the action's low speed factor lets drag stop the fish)
     behaviours:
       - {type: containment, weight: 1.0, accumulator: 0.5}
       - {type: obstacle_avoidance, weight: 1.0, accumulator: 0.8}
-      - {type: balance, weight: 1.0, accumulator: 0.5}
+      - {type: balance, weight: 0.3, accumulator: 0.5}
   chase:
     doc: pursue the rival
     behaviours:
@@ -179,7 +178,7 @@ steering:
       - {type: containment, weight: 1.0, accumulator: 0.5}
       - {type: obstacle_avoidance, weight: 1.0, accumulator: 0.8}
       - {type: level, weight: 0.5, accumulator: 0.3}
-      - {type: balance, weight: 1.0, accumulator: 0.5}
+      - {type: balance, weight: 0.3, accumulator: 0.5}
   depth:
     doc: swim back into the species' depth band
     behaviours:
