@@ -13,9 +13,11 @@ from btstudio.anim.spine_params import SpineParams
 DT = 1.0 / 60.0
 
 
-def make(n: int = 1, length: float = 0.05, seed: int = 0, **spine: object) -> Locomotion:
-    """A Locomotion of ``n`` fish of ``length`` metres at the origin, facing +x."""
-    lengths = np.full(n, length)
+def make(
+    n: int = 1, length: float | np.ndarray = 0.05, seed: int = 0, **spine: object
+) -> Locomotion:
+    """A Locomotion of ``n`` fish of ``length`` metres (scalar or per fish), facing +x."""
+    lengths = np.broadcast_to(np.asarray(length, dtype=float), (n,)).copy()
     pos = np.zeros((n, 3))
     pos[:, 2] = np.arange(n) * 0.2
     fwd = np.tile([1.0, 0.0, 0.0], (n, 1))
