@@ -22,7 +22,7 @@ import numpy as np
 
 from btstudio.sim.aquarium import Aquarium, scaled_counts
 from btstudio.sim.clock import Clock
-from btstudio.sim.decoration import Obstacles, RestPlace
+from btstudio.sim.decoration import Decoration, Obstacles, RestPlace
 from btstudio.sim.fish_state import FishState
 from btstudio.sim.food import FoodPellets
 from btstudio.sim.intents import Intents
@@ -112,6 +112,40 @@ class World:
             aquarium.tank, obstacles, fish, species, rng, aquarium.dt,
             rest_places=aquarium.rest_places, clock=clock,
         )
+
+    @classmethod
+    def from_arrays(
+        cls,
+        positions: FloatArray | list[list[float]],
+        velocities: FloatArray | list[list[float]] | None = None,
+        species: SpeciesPhysics | Sequence[SpeciesPhysics] | None = None,
+        species_index: IntArray | list[int] | None = None,
+        tank: Tank | None = None,
+        decorations: Sequence[Decoration] = (),
+        seed: int = 0,
+        dt: float = 1.0 / 30.0,
+    ) -> World:
+        """A world with fish exactly where given (tests, tools, scripted scenes).
+
+        ``species`` defaults to the built-in neon tetra; ``species_index`` picks one per fish.
+        Wander points start along each fish's heading.
+        """
+        pos = np.asarray(positions, dtype=float).reshape(-1, 3)
+        n = len(pos)
+        vel = np.zeros((n, 3)) if velocities is None else np.asarray(velocities, float)
+        vel = vel.reshape(n, 3)
+        if species is None:
+            table: list[SpeciesPhysics] = [BUILTIN_SPECIES["neon_tetra"]]
+        elif isinstance(species, SpeciesPhysics):
+            table = [species]
+        else:
+            table = list(species)
+        index = (np.zeros(n, dtype=np.int64) if species_index is None
+                 else np.asarray(species_index, dtype=np.int64))
+        fish = FishState.create(index, table, pos, vel, np.zeros((n, 3)))
+        fish.wander = fish.forward.copy()
+        return cls(tank or Tank(), Obstacles.from_decorations(decorations), fish, table,
+                   np.random.default_rng(seed), dt)
 
     # --- stepping ------------------------------------------------------------------
 

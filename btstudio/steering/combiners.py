@@ -50,20 +50,29 @@ def weighted_sum(ctx: SteerContext, idx: IntArray, profile: SteeringProfile,
 def running_sum(ctx: SteerContext, idx: IntArray, profile: SteeringProfile,
                 limit: FloatArray) -> FloatArray:
     total = np.zeros((len(idx), 3))
-    active = np.arange(len(idx))
+    active: IntArray | None = None  # None: every fish of the group is still active
     for entry in profile.behaviours:
-        if active.size == 0:
+        sub = idx if active is None else idx[active]
+        if sub.size == 0:
             break
-        add = evaluate(ctx, idx[active], entry) * entry.weight
-        remaining = limit[active] - lengths(total[active])
+        add = evaluate(ctx, sub, entry)
+        if entry.weight != 1.0:
+            add = add * entry.weight
+        if active is None:
+            remaining = limit - lengths(total)
+        else:
+            remaining = limit[active] - lengths(total[active])
         size = lengths(add)
         fits = size < remaining
-        total[active[fits]] += add[fits]
+        if active is None and fits.all():
+            total += add
+            continue
+        rows = np.arange(len(idx)) if active is None else active
+        total[rows[fits]] += add[fits]
         over = ~fits
-        if over.any():
-            rows = active[over]
-            total[rows] += normalized(add[over]) * np.maximum(remaining[over], 0.0)[:, None]
-        active = active[fits]
+        scale = np.maximum(remaining[over], 0.0) / np.maximum(size[over], 1e-300)
+        total[rows[over]] += add[over] * scale[:, None]
+        active = rows[fits]
     return total
 
 

@@ -1,23 +1,30 @@
 """Containment with the corner escape of thesis 5.5.2.
 
 **Walls.** A feeler of length ``L = feeler_length + look_ahead * speed`` points ahead.
-The walls are inset by the fish's radius (``r .. size - r`` on each axis). Per axis the
-penetration is ``max(tip beyond the inset wall, body beyond the wall inset by another
-feeler_length / 2)`` - the body term catches a fish sliding sideways along the glass.
-The force is ``max_force * gain * penetration / L`` along the inward wall normal.
+The walls are inset by the fish's radius (``r .. size - r`` on each axis). Per axis and
+side the push ratio is ``max(tip_penetration / L, body_penetration / b)``: the feeler
+tip beyond the inset wall, or the body centre closer than ``b = feeler_length / 2`` to
+it (this catches a fish sliding fast along the glass at a shallow angle, whose feeler
+barely touches; at the inset wall itself the ratio is 1). The force is
+``max_force * gain * ratio`` along the inward wall normal.
 
 **Corners.** A fish within ``corner_zone`` of an x wall and a z wall at once is in a
 corner. The first time (``fish.corner_turn == 0``) it decides from its provenance vector
-which way to turn: if ``|prov.x| > |prov.z|`` it came along the x axis, so it must leave
-along z (away from the z wall), else along x (away from the x wall). The turn is the sense
-that rotates its recent travel direction toward that escape direction (+1 = left, i.e.
-counter-clockwise seen from above, -1 = right), so a fish circling the tank keeps circling
-the same way - the thesis's table of four corners, derived instead of tabulated. The
-decision is kept without re-deciding while the feeler still penetrates a side wall; the
-horizontal wall forces are then replaced by ``turn * left(forward) * max_force * gain *
-penetration / L``, perpendicular to the heading (plus the body term, so a fish pressed
-into the glass is still pushed off). Leaving the corner zone, or a free feeler, ends the
-turn. Bottom and surface always act along their normals.
+which way to turn, so that it keeps the sense in which it has been circling the tank:
+the turn is the sign of the provenance vector's angular momentum about the tank's
+vertical centre axis, ``sign(d.z * prov.x - d.x * prov.z)`` with ``d = p - centre``
+(+1 = left, i.e. counter-clockwise seen from above; -1 = right). Where the thesis's
+table applies cleanly (the fish came straight along one wall, ``|prov.x| >> |prov.z|``
+or the reverse) this gives the same answer as the table; where the fish's recent path
+mixes both walls (short walls, or a corner reached soon after the last one) the
+table's "larger component" test picks the wrong wall and turns the fish back, while the
+angular momentum still reads the circling sense correctly. The decision is kept without
+re-deciding while the feeler still penetrates a side wall. The horizontal wall force
+is then replaced by ``turn * left(forward) * max_force * gain * ratio`` - perpendicular
+to the heading, with ``ratio`` the larger of the side walls' tip ratio and body ratio -
+plus the braking part of the wall force (its component against the heading), so a fast
+fish slows while it turns instead of hitting the glass. Leaving the corner zone, or a free feeler, ends the turn. Bottom and
+surface always act along their normals.
 """
 
 from __future__ import annotations
@@ -31,71 +38,66 @@ from btstudio.steering.profile import BehaviourEntry
 
 def containment(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry) -> FloatArray:
     world = ctx.world
-    size = world.tank.size
+    centre = world.tank.centre
     p = ctx.position[idx]
     f = ctx.forward[idx]
-    r = ctx.radius[idx][:, None]
+    r = ctx.radius[idx]
     mf = ctx.max_force[idx]
     base = float(entry.param("feeler_length"))
-    length = base + float(entry.param("look_ahead")) * ctx.speed[idx]
-    tip = p + f * length[:, None]
-    lo = r
-    hi = size[None, :] - r
-    body_margin = base * 0.5
-    pen_lo = np.maximum(np.maximum(lo - tip, 0.0), np.maximum(lo + body_margin - p, 0.0))
-    pen_hi = np.maximum(np.maximum(tip - hi, 0.0), np.maximum(p - (hi - body_margin), 0.0))
-    gain = mf * float(entry.param("gain")) / length
-    push = (pen_lo - pen_hi) * gain[:, None]
+    length = np.maximum(base + float(entry.param("look_ahead")) * ctx.speed[idx], 1e-6)
+    body_margin = max(base * 0.5, 1e-6)
+    half = centre[None, :] - r[:, None]  # inset half-size per fish and axis
+    q = p - centre  # position relative to the tank centre
+    q_tip = q + f * length[:, None]
+    tip = np.maximum(np.abs(q_tip) - half, 0.0) * np.sign(q_tip) / length[:, None]
+    body = np.maximum(np.abs(q) - (half - body_margin), 0.0) * np.sign(q) / body_margin
+    gain = mf * float(entry.param("gain"))
+    ratio = np.where(np.abs(tip) >= np.abs(body), tip, body)
+    push = ratio * -gain[:, None]
     if bool(entry.param("corner_escape")):
-        push = _corner_escape(ctx, idx, entry, p, f, lo, hi, tip, gain, push, body_margin)
+        push = _corner_escape(ctx, idx, entry, q, f, half, tip, body, gain, push)
     if ctx.debug is not None:
-        ctx.debug.feeler_tip[idx] = tip
-        ctx.debug.feeler_penetration[idx] = np.maximum(pen_lo, pen_hi).max(axis=1)
+        ctx.debug.feeler_tip[idx] = q_tip + centre
+        ctx.debug.feeler_penetration[idx] = (np.abs(tip) * length[:, None]).max(axis=1)
         ctx.debug.corner_turn[idx] = world.fish.corner_turn[idx]
     return push
 
 
 def _corner_escape(
-    ctx: SteerContext, idx: IntArray, entry: BehaviourEntry, p: FloatArray, f: FloatArray,
-    lo: FloatArray, hi: FloatArray, tip: FloatArray, gain: FloatArray, push: FloatArray,
-    body_margin: float,
+    ctx: SteerContext, idx: IntArray, entry: BehaviourEntry, q: FloatArray, f: FloatArray,
+    half: FloatArray, tip: FloatArray, body: FloatArray, gain: FloatArray, push: FloatArray,
 ) -> FloatArray:
+    """Replace the horizontal wall force of fish in a corner by the kept turn (+ braking)."""
     fish = ctx.world.fish
     zone = float(entry.param("corner_zone"))
-    near_lo = p - lo < zone
-    near_hi = hi - p < zone
-    near_x = near_lo[:, 0] | near_hi[:, 0]
-    near_z = near_lo[:, 2] | near_hi[:, 2]
-    in_corner = near_x & near_z
-    tip_pen = np.maximum(np.maximum(lo - tip, 0.0), np.maximum(tip - hi, 0.0))
-    side_pen = np.maximum(tip_pen[:, 0], tip_pen[:, 2])
+    depth = np.abs(q) - (half - zone)
+    in_corner = (depth[:, 0] > 0.0) & (depth[:, 2] > 0.0)
     turn = fish.corner_turn[idx]
-    active = in_corner & (side_pen > 0.0)
+    if not in_corner.any() and not turn.any():
+        return push
+    side_tip = np.maximum(np.abs(tip[:, 0]), np.abs(tip[:, 2]))
+    active = in_corner & (side_tip > 0.0)
     turn = np.where(active, turn, 0)
     new = active & (turn == 0)
     if new.any():
         rows = np.flatnonzero(new)
-        prov = fish.provenance[idx[rows]]
-        # outward normal signs of the corner's two walls
-        nx = np.where(near_lo[rows, 0], -1.0, 1.0)
-        nz = np.where(near_lo[rows, 2], -1.0, 1.0)
-        along_x = np.abs(prov[:, 0]) > np.abs(prov[:, 2])
-        escape = np.zeros((rows.size, 3))
-        escape[:, 2] = np.where(along_x, -nz, 0.0)
-        escape[:, 0] = np.where(along_x, 0.0, -nx)
-        travel = prov.copy()
-        travel[:, 1] = 0.0
-        still = np.einsum("ij,ij->i", travel, travel) < 1e-18
-        travel[still] = f[rows][still]
-        sense = np.einsum("ij,ij->i", left_of(travel), escape)
+        prov = fish.provenance[idx[rows]].copy()
+        still = np.abs(prov[:, 0]) + np.abs(prov[:, 2]) < 1e-15
+        prov[still] = f[rows][still]
+        d = q[rows]
+        sense = d[:, 2] * prov[:, 0] - d[:, 0] * prov[:, 2]
         turn[rows] = np.where(sense >= 0.0, 1, -1)
     fish.corner_turn[idx] = turn
     rows = np.flatnonzero(turn != 0)
     if rows.size:
-        body_lo = np.maximum(lo[rows] + body_margin - p[rows], 0.0)
-        body_hi = np.maximum(p[rows] - (hi[rows] - body_margin), 0.0)
-        body = (body_lo - body_hi) * gain[rows][:, None]
-        steer = left_of(f[rows]) * (turn[rows] * gain[rows] * side_pen[rows])[:, None]
-        push[rows, 0] = steer[:, 0] + body[:, 0]
-        push[rows, 2] = steer[:, 2] + body[:, 2]
+        side_body = np.maximum(np.abs(body[rows, 0]), np.abs(body[rows, 2]))
+        ratio = np.maximum(side_tip[rows], side_body)
+        heading = f[rows]
+        steer = left_of(heading) * (turn[rows] * gain[rows] * ratio)[:, None]
+        normal = push[rows].copy()
+        normal[:, 1] = 0.0
+        along = np.minimum(np.einsum("ij,ij->i", normal, heading), 0.0)
+        brake = heading * along[:, None]
+        push[rows, 0] = steer[:, 0] + brake[:, 0]
+        push[rows, 2] = steer[:, 2] + brake[:, 2]
     return push
