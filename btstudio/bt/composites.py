@@ -4,6 +4,10 @@ Each composite walks its children in order, ticking each child once with exactly
 agents that reach it this tick (an index array), so a tick costs O(visited nodes) numpy
 operations whatever the population size. ERROR from a child ends the composite at once
 with ERROR for that agent, and RUNNING children the agent leaves behind are aborted.
+
+The loops keep ``pos`` (positions into ``agents`` still going, in order) and an
+``alive`` mask; they use the status lookup tables and ``count_nonzero`` rather than
+ufunc comparisons, which keeps small populations (one agent in ``trace``) cheap.
 """
 
 from __future__ import annotations
@@ -13,49 +17,121 @@ import numpy as np
 from btstudio.bt.agent_state import IntArray, StateField
 from btstudio.bt.context import TickContext
 from btstudio.bt.node import AbortGen, Node, TickGen
-from btstudio.bt.status import ERROR, FAILED, RUNNING, STATUS_DTYPE, SUCCESS
+from btstudio.bt.status import (
+    ERROR,
+    FAILED,
+    IS_ERROR,
+    IS_FAILED,
+    IS_RUNNING,
+    NOT_FAILED,
+    NOT_SUCCESS,
+    RUNNING,
+    SUCCESS,
+    filled,
+)
+
+
+_TRUE = np.ones(1, dtype=bool)
+_FALSE = np.zeros(1, dtype=bool)
+_TRUE.flags.writeable = False
+_FALSE.flags.writeable = False
+
+
+def _all_true(n: int) -> np.ndarray:
+    mask = np.empty(n, dtype=bool)
+    mask.fill(True)
+    return mask
+
+
+def _bounds(values: np.ndarray) -> tuple[int, int]:
+    if len(values) == 1:
+        v = int(values[0])
+        return v, v
+    return int(values.min()), int(values.max())
 
 
 def _abort_left_behind(
     node: Node, ctx: TickContext, agents: IntArray, previous: np.ndarray, now: np.ndarray
 ) -> AbortGen:
     """Abort ``children[previous]`` for agents whose running child changed to ``now``."""
-    lost = (previous >= 0) & (previous != now)
-    if not lost.any():
+    changed = previous != now
+    if not np.count_nonzero(changed):
         return
-    for k in np.unique(previous[lost]):
-        yield from node.children[int(k)].abort(ctx, agents[lost & (previous == k)])
+    groups = set(previous[changed].tolist())
+    for k in sorted(groups):
+        if k < 0:
+            continue
+        sel = changed if len(groups) == 1 else changed & (previous == k)
+        yield from node.children[k].abort(ctx, agents[sel])
+
+
+def _run_in_order(
+    node: Node,
+    ctx: TickContext,
+    agents: IntArray,
+    start_at: np.ndarray,
+    stop_table: np.ndarray,
+    out: np.ndarray,
+    running_at: np.ndarray | None,
+) -> TickGen:
+    """Tick children in order; agent *i* joins at child ``start_at[i]`` and leaves at the
+    first status in ``stop_table`` (recorded in ``out``; child index of a RUNNING stop in
+    ``running_at``). Returns the mask of agents that never stopped."""
+    n = len(agents)
+    if n == 1:  # the same rules, scalar (checked against the vector path by the tests)
+        for k in range(int(start_at[0]), len(node.children)):
+            st = yield from node.children[k].tick(ctx, agents)
+            status = int(st[0])
+            if stop_table[status]:
+                out[0] = status
+                if running_at is not None and status == RUNNING:
+                    running_at[0] = k
+                return _FALSE
+        return _TRUE
+    alive = _all_true(n)
+    pos = np.arange(n)
+    low, high = _bounds(start_at)
+    for k, child in enumerate(node.children):
+        if k < low:
+            continue
+        reach = pos if k >= high else pos[start_at[pos] <= k]
+        if len(reach) == 0:
+            continue
+        st = yield from child.tick(ctx, agents[reach])
+        stop = stop_table[st]
+        if np.count_nonzero(stop):
+            stopped = reach[stop]
+            out[stopped] = st[stop]
+            alive[stopped] = False
+            if running_at is not None:
+                running = IS_RUNNING[st]
+                if np.count_nonzero(running):
+                    running_at[reach[running]] = k
+            pos = pos[alive[pos]]
+            if len(pos) == 0:
+                break
+    return alive
 
 
 class Sequence(Node):
     """Children in order; RUNNING returns at once and resumes there; FAILED at once."""
 
-    STATE = (StateField("current", np.int32, 0),)
+    STATE = (StateField("current", np.intp, 0),)
 
     def update(self, ctx: TickContext, agents: IntArray, starting: np.ndarray | None) -> TickGen:
         current = ctx.state.fields[self.index]["current"]
         cur = current[agents]
-        out = np.full(len(agents), SUCCESS, dtype=STATUS_DTYPE)
-        open_ = np.ones(len(agents), dtype=bool)
-        for k, child in enumerate(self.children):
-            pos = np.flatnonzero(open_ & (cur <= k))
-            if len(pos) == 0:
-                if not open_.any():
-                    break
-                continue
-            st = yield from child.tick(ctx, agents[pos])
-            done = st != SUCCESS
-            if done.any():
-                out[pos[done]] = st[done]
-                open_[pos[done]] = False
-                current[agents[pos[st == RUNNING]]] = k
+        out = filled(len(agents), SUCCESS)
+        running_at = cur.copy()
+        yield from _run_in_order(self, ctx, agents, cur, NOT_SUCCESS, out, running_at)
+        current[agents] = running_at
         return out
 
 
 class Loop(Node):
     """A Sequence that starts over after its last child; SUCCESS after ``count`` rounds."""
 
-    STATE = (StateField("current", np.int32, 0), StateField("rounds", np.int64, 0))
+    STATE = (StateField("current", np.intp, 0), StateField("rounds", np.int64, 0))
 
     def setup(self) -> None:
         self.count: int | None = self.params.get("count")
@@ -64,33 +140,24 @@ class Loop(Node):
         fields = ctx.state.fields[self.index]
         current, rounds = fields["current"], fields["rounds"]
         cur = current[agents]
-        out = np.full(len(agents), RUNNING, dtype=STATUS_DTYPE)
-        open_ = np.ones(len(agents), dtype=bool)
-        for k, child in enumerate(self.children):
-            pos = np.flatnonzero(open_ & (cur <= k))
-            if len(pos) == 0:
-                if not open_.any():
-                    break
-                continue
-            st = yield from child.tick(ctx, agents[pos])
-            done = st != SUCCESS
-            if done.any():
-                out[pos[done]] = st[done]
-                open_[pos[done]] = False
-                current[agents[pos[st == RUNNING]]] = k
-        if open_.any():  # a full round completed
-            looped = agents[open_]
-            rounds[looped] += 1
-            current[looped] = 0
+        out = filled(len(agents), RUNNING)
+        running_at = cur.copy()
+        alive = yield from _run_in_order(self, ctx, agents, cur, NOT_SUCCESS, out, running_at)
+        if np.count_nonzero(alive):  # a full round completed
+            running_at[alive] = 0
+            looped = agents[alive]
+            done = rounds[looped] + 1
+            rounds[looped] = done
             if self.count is not None:
-                out[open_] = np.where(rounds[looped] >= self.count, SUCCESS, RUNNING)
+                out[alive] = np.where(done >= self.count, SUCCESS, RUNNING)
+        current[agents] = running_at
         return out
 
 
 class PrioritySelector(Node):
     """Children in order until one succeeds or runs; ``resume`` or ``reevaluate`` mode."""
 
-    STATE = (StateField("running_child", np.int32, -1),)
+    STATE = (StateField("running_child", np.intp, -1),)
 
     def setup(self) -> None:
         self.resume = self.params.get("mode", "reevaluate") == "resume"
@@ -98,22 +165,11 @@ class PrioritySelector(Node):
     def update(self, ctx: TickContext, agents: IntArray, starting: np.ndarray | None) -> TickGen:
         running_child = ctx.state.fields[self.index]["running_child"]
         previous = running_child[agents]
-        out = np.full(len(agents), FAILED, dtype=STATUS_DTYPE)
-        now = np.full(len(agents), -1, dtype=np.int32)
-        open_ = np.ones(len(agents), dtype=bool)
-        for k, child in enumerate(self.children):
-            reach = (open_ & (previous <= k)) if self.resume else open_
-            pos = np.flatnonzero(reach)
-            if len(pos) == 0:
-                if not open_.any():
-                    break
-                continue
-            st = yield from child.tick(ctx, agents[pos])
-            done = st != FAILED
-            if done.any():
-                out[pos[done]] = st[done]
-                open_[pos[done]] = False
-                now[pos[st == RUNNING]] = k
+        n = len(agents)
+        out = filled(n, FAILED)
+        now = filled(n, -1)
+        start_at = np.maximum(previous, 0) if self.resume else np.zeros(n, dtype=np.intp)
+        yield from _run_in_order(self, ctx, agents, start_at, NOT_FAILED, out, now)
         yield from _abort_left_behind(self, ctx, agents, previous, now)
         running_child[agents] = now
         return out
@@ -124,7 +180,7 @@ class RandomSelector(Node):
     status; a RUNNING pick is ticked again directly until it finishes."""
 
     STATE = (
-        StateField("pick", np.int32, -1),
+        StateField("pick", np.intp, -1),
         StateField("draws", np.int64, 0, reset_on_start=False),
     )
 
@@ -140,11 +196,14 @@ class RandomSelector(Node):
             chosen = np.searchsorted(self.cumulative, u, side="right")
             pick[fresh] = np.minimum(chosen, len(self.children) - 1)
         picked = pick[agents]
-        out = np.empty(len(agents), dtype=STATUS_DTYPE)
-        for k, child in enumerate(self.children):
+        low, high = _bounds(picked)
+        if low == high:
+            return (yield from self.children[low].tick(ctx, agents))
+        out = np.empty(len(agents), dtype=np.intp)
+        for k in range(low, high + 1):
             sel = picked == k
-            if sel.any():
-                out[sel] = yield from child.tick(ctx, agents[sel])
+            if np.count_nonzero(sel):
+                out[sel] = yield from self.children[k].tick(ctx, agents[sel])
         return out
 
 
@@ -156,30 +215,41 @@ class Concurrent(Node):
 
     def update(self, ctx: TickContext, agents: IntArray, starting: np.ndarray | None) -> TickGen:
         n = len(agents)
-        failures = np.zeros(n, dtype=np.int32)
+        failures = np.zeros(n, dtype=np.intp) if self.threshold > 1 else None
         any_running = np.zeros(n, dtype=bool)
-        out = np.full(n, SUCCESS, dtype=STATUS_DTYPE)
-        open_ = np.ones(n, dtype=bool)
+        out = filled(n, SUCCESS)
+        alive = _all_true(n)
+        pos = np.arange(n)
+        closed = False
         for child in self.children:
-            pos = np.flatnonzero(open_)
-            if len(pos) == 0:
-                break
             st = yield from child.tick(ctx, agents[pos])
-            err = st == ERROR
-            if err.any():
+            shrink = False
+            err = IS_ERROR[st]
+            if np.count_nonzero(err):
                 out[pos[err]] = ERROR
-                open_[pos[err]] = False
-            failed = pos[st == FAILED]
-            if len(failed):
-                failures[failed] += 1
-                over = failed[failures[failed] >= self.threshold]
-                out[over] = FAILED
-                open_[over] = False
-            any_running[pos[st == RUNNING]] = True
-        closed = ~open_
-        if closed.any():
-            left = agents[closed]
+                alive[pos[err]] = False
+                shrink = True
+            failed = IS_FAILED[st]
+            if np.count_nonzero(failed):
+                who = pos[failed]
+                if failures is not None:
+                    failures[who] += 1
+                    who = who[failures[who] >= self.threshold]
+                if len(who):
+                    out[who] = FAILED
+                    alive[who] = False
+                    shrink = True
+            running = IS_RUNNING[st]
+            if np.count_nonzero(running):
+                any_running[pos[running]] = True
+            if shrink:
+                closed = True
+                pos = pos[alive[pos]]
+                if len(pos) == 0:
+                    break
+        if closed:
+            left = agents[~alive]
             for child in self.children:
                 yield from child.abort(ctx, left)
-        out[open_ & any_running] = RUNNING
+        out[pos[any_running[pos]]] = RUNNING
         return out

@@ -32,7 +32,7 @@ class LogRecord:
     node_id: str
     level: str
     agents: IntArray
-    statuses: npt.NDArray[np.int8]
+    statuses: npt.NDArray[np.intp]
 
 
 @dataclass(frozen=True)
@@ -61,8 +61,8 @@ class TickContext:
     errors: list[LeafError] = field(default_factory=list)
     listening: bool = False  # someone consumes events: materialise them
     debugging: bool = False  # a debugger drives the tick: Breakpoint nodes report
-    node_status: npt.NDArray[np.int8] = field(
-        default_factory=lambda: np.zeros((0, 0), dtype=np.int8)
+    node_status: npt.NDArray[np.intp] = field(
+        default_factory=lambda: np.zeros((0, 0), dtype=np.intp)
     )
     aborted: npt.NDArray[np.bool_] = field(default_factory=lambda: np.zeros((0, 0), dtype=bool))
     previous_status: npt.NDArray[np.int8] | None = None

@@ -13,7 +13,7 @@ from btstudio.bt.context import LogRecord, TickContext
 from btstudio.bt.events import Event, EventKind
 from btstudio.bt.expression import compile_expression, evaluate_for_agents
 from btstudio.bt.node import Node, TickGen
-from btstudio.bt.status import FAILED, RUNNING, STATUS_DTYPE, SUCCESS, Status
+from btstudio.bt.status import FAILED, FINISHED, IS_FAILED, RUNNING, Status, filled, mapping
 
 TIME_EPSILON = 1e-9  # simulation times are sums of dt: compare with a tolerance
 
@@ -30,19 +30,22 @@ class ForceStatus(Decorator):
 
     def setup(self) -> None:
         super().setup()
-        self.forced = np.int8(Status.parse(self.params["status"]))
+        forced = Status.parse(self.params["status"])
+        self.table = mapping(SUCCESS=forced, FAILED=forced)
 
     def update(self, ctx: TickContext, agents: IntArray, starting: np.ndarray | None) -> TickGen:
         st = yield from self.child.tick(ctx, agents)
-        return np.where((st == SUCCESS) | (st == FAILED), self.forced, st).astype(STATUS_DTYPE)
+        return self.table[st]
 
 
 class FailAsRunning(Decorator):
     """A FAILED child is reported as RUNNING (it starts again next tick)."""
 
+    TABLE = mapping(FAILED=Status.RUNNING)
+
     def update(self, ctx: TickContext, agents: IntArray, starting: np.ndarray | None) -> TickGen:
         st = yield from self.child.tick(ctx, agents)
-        return np.where(st == FAILED, RUNNING, st).astype(STATUS_DTYPE)
+        return self.TABLE[st]
 
 
 class Retry(Decorator):
@@ -58,8 +61,8 @@ class Retry(Decorator):
     def update(self, ctx: TickContext, agents: IntArray, starting: np.ndarray | None) -> TickGen:
         failures = ctx.state.fields[self.index]["failures"]
         st = yield from self.child.tick(ctx, agents)
-        failed = st == FAILED
-        if failed.any():
+        failed = IS_FAILED[st]
+        if np.count_nonzero(failed):
             who = agents[failed]
             failures[who] += 1
             st = st.copy()
@@ -79,13 +82,20 @@ class Cooldown(Decorator):
 
     def update(self, ctx: TickContext, agents: IntArray, starting: np.ndarray | None) -> TickGen:
         ready_at = ctx.state.fields[self.index]["ready_at"]
-        allowed = ctx.time >= ready_at[agents] - TIME_EPSILON
-        out = np.full(len(agents), FAILED, dtype=STATUS_DTYPE)
-        if allowed.any():
+        allowed = ready_at[agents] <= ctx.time
+        count = np.count_nonzero(allowed)
+        if count == len(agents):
+            st = yield from self.child.tick(ctx, agents)
+            finished = FINISHED[st]
+            if np.count_nonzero(finished):
+                ready_at[agents[finished]] = ctx.time + self.period - TIME_EPSILON
+            return st
+        out = filled(len(agents), FAILED)
+        if count:
             who = agents[allowed]
             st = yield from self.child.tick(ctx, who)
             out[allowed] = st
-            ready_at[who[st != RUNNING]] = ctx.time + self.period
+            ready_at[who[FINISHED[st]]] = ctx.time + self.period - TIME_EPSILON
         return out
 
 
@@ -107,8 +117,10 @@ class Limit(Decorator):
         if free > 0:
             newcomers = np.flatnonzero(~allowed)[:free]
             allowed[newcomers] = True
-        out = np.full(len(agents), FAILED, dtype=STATUS_DTYPE)
-        if allowed.any():
+        if np.count_nonzero(allowed) == len(agents):
+            return (yield from self.child.tick(ctx, agents))
+        out = filled(len(agents), FAILED)
+        if np.count_nonzero(allowed):
             out[allowed] = yield from self.child.tick(ctx, agents[allowed])
         return out
 
@@ -133,7 +145,7 @@ class Breakpoint(Decorator):
         status = (
             previous[self.child.index, agents]
             if previous is not None and previous.shape[1] == ctx.state.count
-            else np.zeros(len(agents), dtype=STATUS_DTYPE)
+            else np.zeros(len(agents), dtype=np.intp)
         )
         env = {"agent": agents, "time": ctx.time, "tick": ctx.tick, "dt": ctx.dt, "status": status}
         return agents[evaluate_for_agents(self.condition, env, len(agents))]

@@ -31,11 +31,12 @@ from btstudio.bt.node import Node, TickGen
 from btstudio.bt.status import (
     ERROR,
     FAILED,
-    RUNNING,
+    IS_RUNNING,
     STATUS_DTYPE,
     Status,
     StatusArray,
     as_statuses,
+    filled,
 )
 from btstudio.registry import NodeKind, NodeSpec, ParamSpec, Registry
 
@@ -45,6 +46,9 @@ class Leaf:
 
     STATE: ClassVar[tuple[StateField, ...]] = ()
     SPEC: ClassVar[NodeSpec | None] = None  # set by leaf_spec / condition
+    # True only for leaves whose update always returns a valid intp status array of the
+    # right length (skips the normalisation; the built-in Mock)
+    TRUSTED_OUTPUT: ClassVar[bool] = False
 
     def __init__(self, params: Mapping[str, Any]) -> None:
         self.params = dict(params)
@@ -119,6 +123,10 @@ class LeafNode(Node):
         super().__init__(node_id, type_name, leaf.params, (), name)
         self.STATE = leaf.STATE  # type: ignore[misc]  # per-instance: the leaf's fields
         leaf.node = self
+        kind = type(leaf)
+        # skip hooks a leaf does not override (the common case for conditions)
+        self._has_start = kind.on_start is not Leaf.on_start
+        self._has_stop = kind.on_stop is not Leaf.on_stop
 
     def record_error(self, ctx: TickContext, agent: int, hook: str, exc: BaseException) -> None:
         """Keep an isolated exception for the UI / log (message and innermost frame)."""
@@ -143,13 +151,17 @@ class LeafNode(Node):
         return failed
 
     def _statuses(self, ctx: TickContext, agents: IntArray) -> StatusArray:
+        leaf = self.leaf
         try:
-            return as_statuses(self.leaf.update(ctx, agents), len(agents))
+            result = leaf.update(ctx, agents)
+            if leaf.TRUSTED_OUTPUT:
+                return result  # type: ignore[no-any-return]
+            return as_statuses(result, len(agents))
         except Exception:  # noqa: BLE001
             out = np.empty(len(agents), dtype=STATUS_DTYPE)
             for i in range(len(agents)):
                 try:
-                    out[i] = as_statuses(self.leaf.update(ctx, agents[i : i + 1]), 1)[0]
+                    out[i] = as_statuses(leaf.update(ctx, agents[i : i + 1]), 1)[0]
                 except Exception as exc:  # noqa: BLE001
                     self.record_error(ctx, int(agents[i]), "update", exc)
                     out[i] = ERROR
@@ -158,27 +170,29 @@ class LeafNode(Node):
     def tick(self, ctx: TickContext, agents: IntArray) -> TickGen:
         if ctx.listening:
             yield Event(EventKind.ENTERED, self, agents)
-        row = ctx.state.running[self.index]
+        index = self.index
+        row = ctx.state.running[index]
         was_running = row[agents]
-        if was_running.all():
+        if np.count_nonzero(was_running) == len(agents):
             statuses = self._statuses(ctx, agents)
         else:
-            starting = agents[~was_running]
+            starting = ~was_running
+            fresh = agents[starting]
             if self.STATE:
-                ctx.state.reset_on_start(self.index, starting)
-            broken = self._guarded(ctx, "on_start", starting)
-            if broken.any():
+                ctx.state.reset_on_start(index, fresh)
+            broken = self._guarded(ctx, "on_start", fresh) if self._has_start else None
+            if broken is not None and np.count_nonzero(broken):
                 ok = np.ones(len(agents), dtype=bool)
-                ok[np.flatnonzero(~was_running)[broken]] = False
-                statuses = np.full(len(agents), ERROR, dtype=STATUS_DTYPE)
+                ok[np.nonzero(starting)[0][broken]] = False
+                statuses = filled(len(agents), ERROR)
                 statuses[ok] = self._statuses(ctx, agents[ok])
             else:
                 statuses = self._statuses(ctx, agents)
-        finished = statuses != RUNNING
-        row[agents] = ~finished
-        if finished.any():
-            self._guarded(ctx, "on_stop", agents[finished])
-        ctx.node_status[self.index, agents] = statuses
+        running = IS_RUNNING[statuses]
+        row[agents] = running
+        if self._has_stop and np.count_nonzero(running) != len(agents):
+            self._guarded(ctx, "on_stop", agents[~running])
+        ctx.node_status[index][agents] = statuses
         if ctx.listening:
             yield Event(EventKind.RETURNED, self, agents, statuses)
         return statuses
@@ -191,7 +205,8 @@ class Mock(Leaf):
     """``statuses[i]``: i counts ticks since this leaf started (``by: run``) or since the
     agent's run began (``by: tick``); the last entry repeats."""
 
-    STATE = (StateField("count", np.int64, 0),)
+    STATE = (StateField("count", np.intp, 0),)
+    TRUSTED_OUTPUT = True
 
     def setup(self) -> None:
         self.sequence = np.array(
@@ -199,15 +214,17 @@ class Mock(Leaf):
         )
         self.by_tick = self.params.get("by", "run") == "tick"
         self.last = len(self.sequence) - 1
+        # counter -> next counter, saturating at the last entry (no ufunc per tick)
+        self.advance = np.minimum(np.arange(len(self.sequence)) + 1, self.last)
 
     def update(self, ctx: TickContext, agents: IntArray) -> Any:
         if self.by_tick:
-            i = ctx.state.ticks[agents] - 1
-        else:
-            count = self.memory(ctx)["count"]
-            i = count[agents]
-            count[agents] = i + 1
-        return self.sequence[np.minimum(i, self.last)]
+            ticks = ctx.state.ticks[agents]
+            return self.sequence[np.minimum(ticks - 1, self.last)]
+        count = self.memory(ctx)["count"]
+        i = count[agents]
+        count[agents] = self.advance[i]
+        return self.sequence[i]
 
 
 class Unavailable(Leaf):

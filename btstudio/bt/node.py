@@ -18,7 +18,7 @@ import numpy as np
 from btstudio.bt.agent_state import IntArray, StateField
 from btstudio.bt.context import TickContext
 from btstudio.bt.events import Event, EventKind
-from btstudio.bt.status import RUNNING, StatusArray
+from btstudio.bt.status import IS_RUNNING, StatusArray
 
 TickGen = Generator[Event, None, StatusArray]
 AbortGen = Generator[Event, None, None]
@@ -58,16 +58,17 @@ class Node:
         """Tick this node for ``agents``; yields events, returns their statuses."""
         if ctx.listening:
             yield Event(EventKind.ENTERED, self, agents)
-        row = ctx.state.running[self.index]
+        index = self.index
+        row = ctx.state.running[index]
         was_running = row[agents]
         starting = None
-        if not was_running.all():
+        if np.count_nonzero(was_running) != len(agents):
             starting = ~was_running
             if self.STATE:
-                ctx.state.reset_on_start(self.index, agents[starting])
+                ctx.state.reset_on_start(index, agents[starting])
         statuses = yield from self.update(ctx, agents, starting)
-        row[agents] = statuses == RUNNING
-        ctx.node_status[self.index, agents] = statuses
+        row[agents] = IS_RUNNING[statuses]
+        ctx.node_status[index][agents] = statuses
         if ctx.listening:
             yield Event(EventKind.RETURNED, self, agents, statuses)
         return statuses
@@ -79,7 +80,7 @@ class Node:
         """
         row = ctx.state.running[self.index]
         mask = row[agents]
-        if not mask.any():
+        if not np.count_nonzero(mask):
             return
         hit = agents[mask]
         for child in self.children:

@@ -23,7 +23,7 @@ import numpy as np
 from btstudio.bt.agent_state import AgentState, IntArray
 from btstudio.bt.context import TickContext
 from btstudio.bt.events import Event
-from btstudio.bt.status import NOT_VISITED, Status, StatusArray, status_name
+from btstudio.bt.status import NOT_VISITED, SUMMARY_DTYPE, Status, StatusArray, status_name
 from btstudio.bt.tree import Tree
 
 Observer = Callable[[Event], None]
@@ -159,7 +159,7 @@ class TreeRunner:
             )
         ctx.tick, ctx.time, ctx.dt = self.tick_count, self.time, dt
         shape = (len(self.tree.nodes), self.state.count)
-        ctx.node_status = np.zeros(shape, dtype=np.int8)
+        ctx.node_status = np.zeros(shape, dtype=np.intp)
         ctx.aborted = np.zeros(shape, dtype=bool)
 
     def _run(
@@ -178,13 +178,13 @@ class TreeRunner:
             if len(idx):
                 statuses = yield from self.tree.root.tick(ctx, idx)
             else:
-                statuses = np.zeros(0, dtype=np.int8)
+                statuses = np.zeros(0, dtype=np.intp)
         finally:
             self._in_tick = False
             self.ctx.listening = False
         summary = TickSummary(
             self.tree, self.tick_count, self.time, dt, idx, statuses,
-            self.ctx.node_status, self.ctx.aborted,
+            self.ctx.node_status.astype(SUMMARY_DTYPE), self.ctx.aborted,
         )
         self.last_summary = summary
         return summary

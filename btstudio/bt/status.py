@@ -1,8 +1,13 @@
 """Node statuses (FORMATS.md §2) and their compact array encoding.
 
-Statuses travel through the population tick as ``int8`` numpy arrays, one entry per
-agent; :data:`NOT_VISITED` (0) marks "this node was not ticked for that agent" in the
-per-tick summaries, so a freshly zeroed array means "nothing visited".
+Statuses travel through the population tick as integer numpy arrays (``intp``, so they
+can index the lookup tables below without a cast), one entry per agent;
+:data:`NOT_VISITED` (0) marks "this node was not ticked for that agent" in the per-tick
+summaries (stored as ``int8``), so a zeroed array means "nothing visited".
+
+The ``IS_*`` / ``NOT_*`` tables turn a status array into a boolean mask with one fancy
+index (``IS_RUNNING[statuses]``), much cheaper than a ufunc comparison for the small
+arrays of small populations.
 """
 
 from __future__ import annotations
@@ -29,13 +34,41 @@ class Status(IntEnum):
 
 
 NOT_VISITED = 0
-STATUS_DTYPE = np.int8
-SUCCESS = np.int8(Status.SUCCESS)
-FAILED = np.int8(Status.FAILED)
-RUNNING = np.int8(Status.RUNNING)
-ERROR = np.int8(Status.ERROR)
+STATUS_DTYPE = np.intp
+SUMMARY_DTYPE = np.int8
+SUCCESS = np.intp(Status.SUCCESS)
+FAILED = np.intp(Status.FAILED)
+RUNNING = np.intp(Status.RUNNING)
+ERROR = np.intp(Status.ERROR)
 
-StatusArray = npt.NDArray[np.int8]
+StatusArray = npt.NDArray[np.intp]
+
+
+def _table(*members: Status) -> npt.NDArray[np.bool_]:
+    table = np.zeros(len(Status) + 1, dtype=bool)
+    for member in members:
+        table[int(member)] = True
+    table.flags.writeable = False
+    return table
+
+
+IS_SUCCESS = _table(Status.SUCCESS)
+IS_FAILED = _table(Status.FAILED)
+IS_RUNNING = _table(Status.RUNNING)
+IS_ERROR = _table(Status.ERROR)
+NOT_SUCCESS = _table(Status.FAILED, Status.RUNNING, Status.ERROR)
+NOT_FAILED = _table(Status.SUCCESS, Status.RUNNING, Status.ERROR)
+FINISHED = _table(Status.SUCCESS, Status.FAILED, Status.ERROR)
+
+
+def mapping(**changes: Status) -> npt.NDArray[np.intp]:
+    """A table mapping each status to itself except ``changes`` (``FAILED=RUNNING``)."""
+    table = np.arange(len(Status) + 1, dtype=STATUS_DTYPE)
+    for name, target in changes.items():
+        table[int(Status.parse(name))] = int(target)
+    table.flags.writeable = False
+    return table
+
 
 _NAMES = {int(s): s.name for s in Status}
 _NAMES[NOT_VISITED] = "NONE"
@@ -48,7 +81,9 @@ def status_name(value: int) -> str:
 
 def filled(count: int, status: int) -> StatusArray:
     """An array of ``count`` copies of ``status``."""
-    return np.full(count, status, dtype=STATUS_DTYPE)
+    out = np.empty(count, dtype=STATUS_DTYPE)
+    out.fill(status)
+    return out
 
 
 def as_statuses(result: Any, count: int) -> StatusArray:
@@ -56,19 +91,24 @@ def as_statuses(result: Any, count: int) -> StatusArray:
 
     Accepts a :class:`Status` (or its int) for every agent, a boolean array (a
     condition: True is SUCCESS, False is FAILED) or an array of encoded statuses.
+    Raises ``ValueError`` for anything else (wrong length, not a status).
     """
-    if isinstance(result, Status | int | np.integer) and not isinstance(result, bool | np.bool_):
+    if isinstance(result, int | np.integer) and not isinstance(result, bool | np.bool_):
+        if not 1 <= int(result) <= 4:
+            raise ValueError(f"a leaf returned {result!r}, which is not a status")
         return filled(count, int(result))
     arr = np.asarray(result)
     if arr.dtype == np.bool_:
-        out = np.where(arr, SUCCESS, FAILED).astype(STATUS_DTYPE, copy=False)
-    else:
+        out = np.where(arr, SUCCESS, FAILED)
+    elif arr.dtype.kind in "iu":
         out = arr.astype(STATUS_DTYPE, copy=False)
+        if count and (out.min() < 1 or out.max() > 4):
+            raise ValueError("a leaf returned a value that is not a status")
+    else:
+        raise ValueError(f"a leaf returned {arr.dtype} values, not statuses")
     if out.shape != (count,):
         if out.ndim == 0:
             return filled(count, int(out))
         raise ValueError(f"a leaf returned {out.shape[0] if out.ndim else 0} statuses for "
                          f"{count} agents")
-    if count and (out.min() < Status.SUCCESS or out.max() > Status.ERROR):
-        raise ValueError("a leaf returned a value that is not a status")
     return out
