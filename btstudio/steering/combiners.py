@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from btstudio.sim.vecmath import FloatArray, IntArray, lengths, normalized, truncated
+from btstudio.sim.vecmath import FloatArray, IntArray, lengths, truncated
 from btstudio.steering.behaviours import IMPLEMENTATIONS
 from btstudio.steering.context import SteerContext
 from btstudio.steering.profile import BehaviourEntry, SteeringProfile

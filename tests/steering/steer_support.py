@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from btstudio.sim import Decoration, Sphere, SpeciesPhysics, Tank, World
+from btstudio.sim import Decoration, SpeciesPhysics, Sphere, Tank, World
 from btstudio.sim.radar import Radar
 from btstudio.steering.context import SteerContext
 from btstudio.steering.debug import StepDebug

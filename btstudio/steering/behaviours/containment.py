@@ -23,8 +23,8 @@ re-deciding while the feeler still penetrates a side wall. The horizontal wall f
 is then replaced by ``turn * left(forward) * max_force * gain * ratio`` - perpendicular
 to the heading, with ``ratio`` the larger of the side walls' tip ratio and body ratio -
 plus the braking part of the wall force (its component against the heading), so a fast
-fish slows while it turns instead of hitting the glass. Leaving the corner zone, or a free feeler, ends the turn. Bottom and
-surface always act along their normals.
+fish slows while it turns instead of hitting the glass. Leaving the corner zone, or a
+free feeler, ends the turn. Bottom and surface always act along their normals.
 """
 
 from __future__ import annotations
