@@ -48,6 +48,9 @@ class AgentState:
         self.fields: list[dict[str, np.ndarray]] = [
             {f.name: np.zeros(0, dtype=f.dtype) for f in node.STATE} for node in tree.nodes
         ]
+        self._resets = [
+            tuple((f.name, f.fill) for f in node.STATE if f.reset_on_start) for node in tree.nodes
+        ]
         self._next_uid = 0
         self.add(count, uids)
 
@@ -104,6 +107,5 @@ class AgentState:
     def reset_on_start(self, node_index: int, agents: IntArray) -> None:
         """Restore the ``reset_on_start`` fields of one node for starting agents."""
         arrays = self.fields[node_index]
-        for f in self.tree.nodes[node_index].STATE:
-            if f.reset_on_start:
-                arrays[f.name][agents] = f.fill
+        for name, fill in self._resets[node_index]:
+            arrays[name][agents] = fill

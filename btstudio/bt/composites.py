@@ -27,9 +27,9 @@ from btstudio.bt.status import (
     NOT_SUCCESS,
     RUNNING,
     SUCCESS,
+    count_true,
     filled,
 )
-
 
 _TRUE = np.ones(1, dtype=bool)
 _FALSE = np.zeros(1, dtype=bool)
@@ -55,7 +55,7 @@ def _abort_left_behind(
 ) -> AbortGen:
     """Abort ``children[previous]`` for agents whose running child changed to ``now``."""
     changed = previous != now
-    if not np.count_nonzero(changed):
+    if not count_true(changed):
         return
     groups = set(previous[changed].tolist())
     for k in sorted(groups):
@@ -99,13 +99,13 @@ def _run_in_order(
             continue
         st = yield from child.tick(ctx, agents[reach])
         stop = stop_table[st]
-        if np.count_nonzero(stop):
+        if count_true(stop):
             stopped = reach[stop]
             out[stopped] = st[stop]
             alive[stopped] = False
             if running_at is not None:
                 running = IS_RUNNING[st]
-                if np.count_nonzero(running):
+                if count_true(running):
                     running_at[reach[running]] = k
             pos = pos[alive[pos]]
             if len(pos) == 0:
@@ -143,7 +143,7 @@ class Loop(Node):
         out = filled(len(agents), RUNNING)
         running_at = cur.copy()
         alive = yield from _run_in_order(self, ctx, agents, cur, NOT_SUCCESS, out, running_at)
-        if np.count_nonzero(alive):  # a full round completed
+        if count_true(alive):  # a full round completed
             running_at[alive] = 0
             looped = agents[alive]
             done = rounds[looped] + 1
@@ -202,7 +202,7 @@ class RandomSelector(Node):
         out = np.empty(len(agents), dtype=np.intp)
         for k in range(low, high + 1):
             sel = picked == k
-            if np.count_nonzero(sel):
+            if count_true(sel):
                 out[sel] = yield from self.children[k].tick(ctx, agents[sel])
         return out
 
@@ -225,12 +225,12 @@ class Concurrent(Node):
             st = yield from child.tick(ctx, agents[pos])
             shrink = False
             err = IS_ERROR[st]
-            if np.count_nonzero(err):
+            if count_true(err):
                 out[pos[err]] = ERROR
                 alive[pos[err]] = False
                 shrink = True
             failed = IS_FAILED[st]
-            if np.count_nonzero(failed):
+            if count_true(failed):
                 who = pos[failed]
                 if failures is not None:
                     failures[who] += 1
@@ -240,7 +240,7 @@ class Concurrent(Node):
                     alive[who] = False
                     shrink = True
             running = IS_RUNNING[st]
-            if np.count_nonzero(running):
+            if count_true(running):
                 any_running[pos[running]] = True
             if shrink:
                 closed = True

@@ -13,7 +13,16 @@ from btstudio.bt.context import LogRecord, TickContext
 from btstudio.bt.events import Event, EventKind
 from btstudio.bt.expression import compile_expression, evaluate_for_agents
 from btstudio.bt.node import Node, TickGen
-from btstudio.bt.status import FAILED, FINISHED, IS_FAILED, RUNNING, Status, filled, mapping
+from btstudio.bt.status import (
+    FAILED,
+    FINISHED,
+    IS_FAILED,
+    RUNNING,
+    Status,
+    count_true,
+    filled,
+    mapping,
+)
 
 TIME_EPSILON = 1e-9  # simulation times are sums of dt: compare with a tolerance
 
@@ -62,7 +71,7 @@ class Retry(Decorator):
         failures = ctx.state.fields[self.index]["failures"]
         st = yield from self.child.tick(ctx, agents)
         failed = IS_FAILED[st]
-        if np.count_nonzero(failed):
+        if count_true(failed):
             who = agents[failed]
             failures[who] += 1
             st = st.copy()
@@ -83,11 +92,11 @@ class Cooldown(Decorator):
     def update(self, ctx: TickContext, agents: IntArray, starting: np.ndarray | None) -> TickGen:
         ready_at = ctx.state.fields[self.index]["ready_at"]
         allowed = ready_at[agents] <= ctx.time
-        count = np.count_nonzero(allowed)
+        count = count_true(allowed)
         if count == len(agents):
             st = yield from self.child.tick(ctx, agents)
             finished = FINISHED[st]
-            if np.count_nonzero(finished):
+            if count_true(finished):
                 ready_at[agents[finished]] = ctx.time + self.period - TIME_EPSILON
             return st
         out = filled(len(agents), FAILED)
@@ -113,14 +122,14 @@ class Limit(Decorator):
     def update(self, ctx: TickContext, agents: IntArray, starting: np.ndarray | None) -> TickGen:
         child_running = ctx.state.running[self.child.index]
         allowed = child_running[agents].copy()
-        free = self.max_running - int(np.count_nonzero(child_running))
+        free = self.max_running - int(count_true(child_running))
         if free > 0:
             newcomers = np.flatnonzero(~allowed)[:free]
             allowed[newcomers] = True
-        if np.count_nonzero(allowed) == len(agents):
+        if count_true(allowed) == len(agents):
             return (yield from self.child.tick(ctx, agents))
         out = filled(len(agents), FAILED)
-        if np.count_nonzero(allowed):
+        if count_true(allowed):
             out[allowed] = yield from self.child.tick(ctx, agents[allowed])
         return out
 

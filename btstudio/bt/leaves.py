@@ -36,6 +36,7 @@ from btstudio.bt.status import (
     Status,
     StatusArray,
     as_statuses,
+    count_true,
     filled,
 )
 from btstudio.registry import NodeKind, NodeSpec, ParamSpec, Registry
@@ -155,7 +156,7 @@ class LeafNode(Node):
         try:
             result = leaf.update(ctx, agents)
             if leaf.TRUSTED_OUTPUT:
-                return result  # type: ignore[no-any-return]
+                return result
             return as_statuses(result, len(agents))
         except Exception:  # noqa: BLE001
             out = np.empty(len(agents), dtype=STATUS_DTYPE)
@@ -173,7 +174,7 @@ class LeafNode(Node):
         index = self.index
         row = ctx.state.running[index]
         was_running = row[agents]
-        if np.count_nonzero(was_running) == len(agents):
+        if count_true(was_running) == len(agents):
             statuses = self._statuses(ctx, agents)
         else:
             starting = ~was_running
@@ -181,7 +182,7 @@ class LeafNode(Node):
             if self.STATE:
                 ctx.state.reset_on_start(index, fresh)
             broken = self._guarded(ctx, "on_start", fresh) if self._has_start else None
-            if broken is not None and np.count_nonzero(broken):
+            if broken is not None and count_true(broken):
                 ok = np.ones(len(agents), dtype=bool)
                 ok[np.nonzero(starting)[0][broken]] = False
                 statuses = filled(len(agents), ERROR)
@@ -190,7 +191,7 @@ class LeafNode(Node):
                 statuses = self._statuses(ctx, agents)
         running = IS_RUNNING[statuses]
         row[agents] = running
-        if self._has_stop and np.count_nonzero(running) != len(agents):
+        if self._has_stop and count_true(running) != len(agents):
             self._guarded(ctx, "on_stop", agents[~running])
         ctx.node_status[index][agents] = statuses
         if ctx.listening:

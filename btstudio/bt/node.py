@@ -18,7 +18,7 @@ import numpy as np
 from btstudio.bt.agent_state import IntArray, StateField
 from btstudio.bt.context import TickContext
 from btstudio.bt.events import Event, EventKind
-from btstudio.bt.status import IS_RUNNING, StatusArray
+from btstudio.bt.status import IS_RUNNING, StatusArray, count_true
 
 TickGen = Generator[Event, None, StatusArray]
 AbortGen = Generator[Event, None, None]
@@ -62,7 +62,7 @@ class Node:
         row = ctx.state.running[index]
         was_running = row[agents]
         starting = None
-        if np.count_nonzero(was_running) != len(agents):
+        if count_true(was_running) != len(agents):
             starting = ~was_running
             if self.STATE:
                 ctx.state.reset_on_start(index, agents[starting])
@@ -80,7 +80,7 @@ class Node:
         """
         row = ctx.state.running[self.index]
         mask = row[agents]
-        if not np.count_nonzero(mask):
+        if not count_true(mask):
             return
         hit = agents[mask]
         for child in self.children:

@@ -43,6 +43,11 @@ ERROR = np.intp(Status.ERROR)
 
 StatusArray = npt.NDArray[np.intp]
 
+try:  # numpy's C count_nonzero without the Python-level dispatch wrapper (hot path)
+    from numpy._core._multiarray_umath import count_nonzero as count_true
+except ImportError:  # pragma: no cover - other numpy layouts
+    count_true = np.count_nonzero
+
 
 def _table(*members: Status) -> npt.NDArray[np.bool_]:
     table = np.zeros(len(Status) + 1, dtype=bool)
@@ -79,7 +84,7 @@ def status_name(value: int) -> str:
     return _NAMES[int(value)]
 
 
-def filled(count: int, status: int) -> StatusArray:
+def filled(count: int, status: int | np.integer[Any]) -> StatusArray:
     """An array of ``count`` copies of ``status``."""
     out = np.empty(count, dtype=STATUS_DTYPE)
     out.fill(status)
