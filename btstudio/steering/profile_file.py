@@ -151,9 +151,9 @@ def _entry(
             continue
         if key not in names:
             hint = _did_you_mean(str(key), names)
-            allowed = ", ".join(names) or "none"
+            allowed = hint or f" (parameters: {', '.join(names) or 'none'})"
             out.append(located.problem((*path, key), f"unknown parameter '{key}' for "
-                                       f"'{kind}'{hint} (parameters: {allowed})", key=True))
+                                       f"'{kind}'{allowed}", key=True))
             continue
         try:
             params[key] = spec.param(key).check(value)
