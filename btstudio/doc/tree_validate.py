@@ -136,9 +136,9 @@ def _check_spec(
     arity = spec.children
     if check_arity and not arity.accepts(count):
         has = "none" if count == 0 else str(count)
-        field: Field = ("children",) if count else ()
         locator.report(
-            node, field, f"{spec.type_name} takes {arity.describe()}, has {has}", key=True
+            node, ("children",), f"{spec.type_name} takes {arity.describe()}, has {has}",
+            key=True,
         )
     if not check_params or not isinstance(node.params, dict):
         return

@@ -175,7 +175,7 @@ def test_wrong_arity_for_each_kind() -> None:
         "      children: [{id: c, type: Mock, params: {statuses: [SUCCESS]}}]\n"
     )
     assert problems(source) == [
-        "t.yaml:7:7: [node 'empty'] PrioritySelector takes 1 or more children, has none",
+        "t.yaml:7:43: [node 'empty'] PrioritySelector takes 1 or more children, has none",
         "t.yaml:10:7: [node 'deco'] Log takes exactly 1 child, has 2",
         "t.yaml:13:7: [node 'lonely'] FailAsRunning takes exactly 1 child, has none",
         "t.yaml:17:7: [node 'leaf'] Mock takes no children, has 1",

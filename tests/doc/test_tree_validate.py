@@ -50,7 +50,7 @@ def test_problems_name_node_and_field() -> None:
                 "type"),
         Problem("t.yaml", 0, 0, "'weights' needs one entry per child (1), got 2", "pick",
                 "params.weights"),
-        Problem("t.yaml", 0, 0, "Log takes exactly 1 child, has none", "deco", None),
+        Problem("t.yaml", 0, 0, "Log takes exactly 1 child, has none", "deco", "children"),
     ]
 
 
