@@ -166,8 +166,9 @@ def rename_profile(doc: TreeDocument, old: str, new: str) -> Command:
     for node_id in doc.profile_users(old):
         spec = doc.spec(node_id)
         assert spec is not None
+        params = doc.node(node_id).params
         for p in spec.params:
-            if p.type is ParamType.PROFILE and doc.node(node_id).params.get(p.name, p.default) == old:
+            if p.type is ParamType.PROFILE and params.get(p.name, p.default) == old:
                 commands.append(SetParam(node_id, p.name, new))
     return Macro(f"rename profile {old} to {new}", commands)
 

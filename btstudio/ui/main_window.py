@@ -9,7 +9,6 @@ autosaved to recovery files and offered back after a crash.
 
 from __future__ import annotations
 
-import time
 from pathlib import Path
 from typing import Any
 
@@ -17,9 +16,9 @@ from PySide6.QtCore import QByteArray, QMimeData, QSettings, QStandardPaths, Qt,
 from PySide6.QtGui import QCloseEvent, QGuiApplication
 from PySide6.QtWidgets import (
     QDockWidget,
-    QFileDialog,
     QLabel,
-    QMainWindow,
+    QLineEdit,
+    QMenu,
     QMessageBox,
     QTabWidget,
     QWidget,
@@ -29,7 +28,6 @@ from btstudio.doc import clipboard
 from btstudio.doc.document import TreeDocument
 from btstudio.doc.layout import Orientation
 from btstudio.doc.recovery import RecoveryStore
-from btstudio.doc.tree_file import read_located_tree, read_tree
 from btstudio.engine.node_types import make_registry
 from btstudio.registry import Registry
 from btstudio.ui.editor_tab import EditorTab
@@ -38,11 +36,10 @@ from btstudio.ui.menus import build_menus
 from btstudio.ui.palette import Palette
 from btstudio.ui.steering_editor import SteeringEditor
 from btstudio.ui.validation_panel import ValidationPanel
-from btstudio.yamlio import LoadError, loads_located
+from btstudio.ui.window_files import WindowFiles
 
 ORGANISATION = "btstudio"
 APPLICATION = "btstudio"
-MAX_RECENT = 10
 AUTOSAVE_MS = 30_000
 Area = Qt.DockWidgetArea
 
@@ -52,8 +49,11 @@ def default_recovery_dir() -> Path:
     return Path(base or Path.home() / ".btstudio") / "recovery"
 
 
-class MainWindow(QMainWindow):
+class MainWindow(WindowFiles):
     """The studio window. ``settings`` and ``recovery_dir`` are injectable for tests."""
+
+    docks_menu: QMenu
+    find_box: QLineEdit
 
     def __init__(self, registry: Registry | None = None, settings: QSettings | None = None,
                  recovery_dir: str | Path | None = None, autosave_ms: int = AUTOSAVE_MS):
@@ -61,7 +61,7 @@ class MainWindow(QMainWindow):
         self.registry = registry or make_registry()
         self.settings = settings or QSettings(ORGANISATION, APPLICATION)
         self.recovery = RecoveryStore(recovery_dir or default_recovery_dir())
-        self.actions: dict[str, Any] = {}
+        self.action_map: dict[str, Any] = {}
         self.docks: dict[str, QDockWidget] = {}
         self.last_load_errors: list[str] = []
         self._layout_restored = False
@@ -78,11 +78,11 @@ class MainWindow(QMainWindow):
         self.tabs.tabCloseRequested.connect(self.close_tab)
         self.tabs.currentChanged.connect(self._tab_switched)
         self.setCentralWidget(self.tabs)
-        self.palette = Palette(self.registry)
+        self.node_palette = Palette(self.registry)
         self.inspector = Inspector()
         self.steering = SteeringEditor()
         self.problems = ValidationPanel()
-        self.add_dock(self.palette, "Palette", Area.LeftDockWidgetArea, "dock.palette")
+        self.add_dock(self.node_palette, "Palette", Area.LeftDockWidgetArea, "dock.palette")
         self.add_dock(self.inspector, "Inspector", Area.RightDockWidgetArea, "dock.inspector")
         self.add_dock(self.steering, "Steering", Area.RightDockWidgetArea, "dock.steering")
         self.add_dock(self.problems, "Problems", Area.BottomDockWidgetArea, "dock.problems")
@@ -91,7 +91,7 @@ class MainWindow(QMainWindow):
         build_menus(self)
         for dock in self.docks.values():
             self.docks_menu.addAction(dock.toggleViewAction())
-        self.palette.add_requested.connect(lambda t: self.on_tab("add_node", t))
+        self.node_palette.add_requested.connect(lambda t: self.on_tab("add_node", t))
         self.problems.node_clicked.connect(lambda i: self.on_tab("select_node", i))
         self.steering.select_node.connect(lambda i: self.on_tab("select_node", i))
         self.steering.message.connect(self.show_message)
@@ -215,7 +215,7 @@ class MainWindow(QMainWindow):
 
     def _update_title(self) -> None:
         tab = self.tab()
-        undo, redo = self.actions.get("undo"), self.actions.get("redo")
+        undo, redo = self.action_map.get("undo"), self.action_map.get("redo")
         if tab is None:
             self.setWindowTitle("btstudio")
         else:
@@ -231,112 +231,6 @@ class MainWindow(QMainWindow):
     def show_message(self, text: str) -> None:
         self.statusBar().showMessage(text, 6000)
 
-    # ------------------------------------------------------------------ files
-    def new_document(self) -> EditorTab:
-        taken = {t.doc.tree.name for t in self.all_tabs()}
-        name, n = "untitled", 1
-        while name in taken:
-            n += 1
-            name = f"untitled_{n}"
-        return self.add_document(TreeDocument.new(self.registry, name))
-
-    def open_file(self, path: str | Path) -> EditorTab | None:
-        """Open a tree file in a tab (or switch to it).
-
-        A file that does not load opens nothing and its located errors are shown. When
-        the file could still be read as a tree (e.g. a work-in-progress save with an
-        empty sequence), the designer may choose to open it anyway and fix it.
-        """
-        path = Path(path)
-        for tab in self.all_tabs():
-            if tab.doc.path is not None and tab.doc.path.resolve() == path.resolve():
-                self.tabs.setCurrentWidget(tab)
-                return tab
-        tree, problems = read_tree(path, self.registry)
-        if problems or tree is None:
-            self.last_load_errors = [str(p) for p in problems] or [f"{path}:1:1: not a tree"]
-            self.show_message(f"could not open {path.name}: {len(problems)} problem(s)")
-            listing = "\n".join(self.last_load_errors[:30])
-            if tree is None:
-                QMessageBox.critical(self, f"Cannot open {path.name}",
-                                     f"{path.name} was not opened:\n\n{listing}")
-                return None
-            answer = QMessageBox.question(
-                self, f"Cannot open {path.name}",
-                f"{path.name} has problems:\n\n{listing}\n\nOpen it anyway to fix them?",
-                QMessageBox.StandardButton.Open | QMessageBox.StandardButton.Cancel,
-                QMessageBox.StandardButton.Cancel)
-            if answer != QMessageBox.StandardButton.Open:
-                return None
-        self.last_load_errors = []
-        self._add_recent(path)
-        return self.add_document(TreeDocument(tree, self.registry, path))
-
-    def open_dialog(self) -> None:
-        start = str(self._recent()[0].parent) if self._recent() else str(Path.cwd())
-        path, _ = QFileDialog.getOpenFileName(self, "Open tree", start, "Tree files (*.yaml)")
-        if path:
-            self.open_file(path)
-
-    def save_tab(self, tab: EditorTab, path: str | Path | None = None) -> bool:
-        if path is None and tab.doc.path is None:
-            return self.save_as_dialog(tab)
-        try:
-            saved = tab.save(path)
-        except OSError as exc:
-            QMessageBox.critical(self, "Save failed", f"{exc}")
-            return False
-        self.recovery.discard(self._recovery_key(tab))
-        self._add_recent(saved)
-        self.show_message(f"saved {saved}")
-        self._tab_state(tab)
-        return True
-
-    def save_current(self) -> bool:
-        tab = self.tab()
-        return self.save_tab(tab) if tab is not None else False
-
-    def save_as_dialog(self, tab: EditorTab | None = None) -> bool:
-        tab = tab or self.tab()
-        if tab is None:
-            return False
-        start = str(tab.doc.path or Path.cwd() / f"{tab.doc.tree.name}.yaml")
-        path, _ = QFileDialog.getSaveFileName(self, "Save tree as", start, "Tree files (*.yaml)")
-        if not path:
-            return False
-        old_key = self._recovery_key(tab)
-        ok = self.save_tab(tab, path)
-        if ok:
-            self.recovery.discard(old_key)
-        return ok
-
-    # ------------------------------------------------------------------ closing
-    def confirm_close(self, tab: EditorTab) -> bool:
-        """Ask about unsaved changes; True when the tab may close."""
-        if not tab.dirty:
-            return True
-        self.tabs.setCurrentWidget(tab)
-        answer = QMessageBox.question(
-            self, "Unsaved changes", f"Save the changes to {tab.title} before closing?",
-            QMessageBox.StandardButton.Save | QMessageBox.StandardButton.Discard
-            | QMessageBox.StandardButton.Cancel, QMessageBox.StandardButton.Save)
-        if answer == QMessageBox.StandardButton.Save:
-            return self.save_tab(tab)
-        return answer == QMessageBox.StandardButton.Discard
-
-    def close_tab(self, index: int) -> bool:
-        tab = self.tab(index)
-        if tab is None or not self.confirm_close(tab):
-            return False
-        self.recovery.discard(self._recovery_key(tab))
-        self.tabs.removeTab(self.tabs.indexOf(tab))
-        tab.close_document()
-        tab.deleteLater()
-        return True
-
-    def close_current_tab(self) -> bool:
-        return self.close_tab(self.tabs.currentIndex()) if self.tab() else False
-
     def closeEvent(self, event: QCloseEvent) -> None:  # noqa: N802 - Qt API
         for tab in self.all_tabs():
             if not self.confirm_close(tab):
@@ -350,78 +244,6 @@ class MainWindow(QMainWindow):
             tab.close_document()
         event.accept()
 
-    # ------------------------------------------------------------------ recovery
-    def _recovery_key(self, tab: EditorTab) -> str:
-        return RecoveryStore.key_for(tab.doc.path, f"{id(tab.doc)}:{tab.doc.tree.name}")
-
-    def autosave(self) -> int:
-        """Write every unsaved tab to its recovery file; returns how many were written."""
-        written = 0
-        for tab in self.all_tabs():
-            key = self._recovery_key(tab)
-            if tab.dirty:
-                self.recovery.write(key, tab.doc.path, tab.title, tab.text())
-                written += 1
-            else:
-                self.recovery.discard(key)
-        return written
-
-    def offer_recovery(self) -> list[EditorTab]:
-        """Offer back what a crash left in the recovery folder; opens what is accepted."""
-        opened = []
-        for entry in self.recovery.entries():
-            when = time.strftime("%Y-%m-%d %H:%M", time.localtime(entry.saved_at))
-            answer = QMessageBox.question(
-                self, "Recover unsaved work",
-                f"btstudio closed with unsaved changes to {entry.title} (autosaved {when}).\n"
-                "Recover them?",
-                QMessageBox.StandardButton.Yes | QMessageBox.StandardButton.No,
-                QMessageBox.StandardButton.Yes)
-            if answer != QMessageBox.StandardButton.Yes:
-                self.recovery.discard(entry.key)
-                continue
-            try:
-                located = loads_located(entry.text(), str(entry.text_path))
-            except LoadError as exc:
-                QMessageBox.critical(self, "Recovery failed", "\n".join(exc.lines()))
-                self.recovery.discard(entry.key)
-                continue
-            tree, _problems = read_located_tree(located, self.registry)  # shown live
-            if tree is None:
-                QMessageBox.critical(self, "Recovery failed", f"{entry.title}: not a tree")
-                self.recovery.discard(entry.key)
-                continue
-            tab = self.add_document(TreeDocument(tree, self.registry, entry.original))
-            tab.stack.set_dirty()
-            self.recovery.discard(entry.key)
-            self.autosave()
-            opened.append(tab)
-        return opened
-
-    # ------------------------------------------------------------------ recent files
-    def _recent(self) -> list[Path]:
-        value = self.settings.value("files/recent", [])
-        items = [value] if isinstance(value, str) else list(value or [])
-        return [Path(p) for p in items if p]
-
-    def _add_recent(self, path: Path) -> None:
-        items = [str(path.resolve())] + [str(p) for p in self._recent()
-                                         if str(p) != str(path.resolve())]
-        self.settings.setValue("files/recent", items[:MAX_RECENT])
-        self._refresh_recent()
-
-    def recent_files(self) -> list[Path]:
-        return self._recent()
-
-    def _refresh_recent(self) -> None:
-        if not hasattr(self, "recent_menu"):
-            return
-        self.recent_menu.clear()
-        for path in self._recent():
-            action = self.recent_menu.addAction(path.name)
-            action.setToolTip(str(path))
-            action.triggered.connect(lambda _c=False, p=path: self.open_file(p))
-        self.recent_menu.setEnabled(bool(self._recent()))
 
     # ------------------------------------------------------------------ clipboard
     def copy(self) -> str | None:
@@ -453,8 +275,8 @@ class MainWindow(QMainWindow):
         self.orientation = orientation
         for tab in self.all_tabs():
             tab.set_orientation(orientation)
-        self.actions["top_down"].setChecked(orientation is Orientation.TOP_DOWN)
-        self.actions["left_right"].setChecked(orientation is Orientation.LEFT_RIGHT)
+        self.action_map["top_down"].setChecked(orientation is Orientation.TOP_DOWN)
+        self.action_map["left_right"].setChecked(orientation is Orientation.LEFT_RIGHT)
 
     def focus_find(self) -> None:
         self.find_box.setFocus()

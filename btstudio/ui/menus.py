@@ -29,13 +29,13 @@ def _action(window: MainWindow, name: str, text: str, slot, shortcut=None, tip: 
         action.setToolTip(tip)
         action.setStatusTip(tip)
     action.triggered.connect(lambda _checked=False: slot())
-    window.actions[name] = action
+    window.action_map[name] = action
     window.addAction(action)
     return action
 
 
 def build_menus(w: MainWindow) -> None:
-    """Create every action (``w.actions[name]``), the menu bar and the toolbar."""
+    """Create every action (``w.action_map[name]``), the menu bar and the toolbar."""
     bar = w.menuBar()
     file_menu = bar.addMenu("&File")
     file_menu.addAction(_action(w, "new", "&New Tree", w.new_document, Std.New))
@@ -70,7 +70,7 @@ def build_menus(w: MainWindow) -> None:
         if spec.kind in (NodeKind.COMPOSITE, NodeKind.DECORATOR):
             wrap.addAction(_action(w, f"wrap_{spec.type_name}", spec.type_name,
                                    lambda t=spec.type_name: w.on_tab("wrap_selected", t)))
-    w.actions["wrap_Sequence"].setShortcut(QKeySequence("Ctrl+G"))
+    w.action_map["wrap_Sequence"].setShortcut(QKeySequence("Ctrl+G"))
     edit.addMenu(wrap)
     edit.addAction(_action(w, "move_earlier", "Move &Earlier", lambda: w.on_tab(
         "move_selected", -1), [QKeySequence("Alt+Left"), QKeySequence("Alt+Up")]))
@@ -119,7 +119,7 @@ def build_menus(w: MainWindow) -> None:
         if name is None:
             tools.addSeparator()
         else:
-            tools.addAction(w.actions[name])
+            tools.addAction(w.action_map[name])
     w.find_box = QLineEdit()
     w.find_box.setObjectName("findBox")
     w.find_box.setPlaceholderText("Find node (id, name, type) — Enter: next")

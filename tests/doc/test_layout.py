@@ -89,3 +89,46 @@ def test_deep_wide_tree_lays_out_without_overlap() -> None:
         row.sort()
         for left, right in itertools.pairwise(row):
             assert right[0] - (left[0] + left[2]) >= 24 - 1e-9
+
+
+def test_cache_gives_the_same_layout_after_edits() -> None:
+    from btstudio.doc.layout import LayoutCache
+
+    root = tree()
+    widths = {n.id: 60.0 + 10 * len(n.id) for n in root.walk()}
+
+    def sized(node: NodeData) -> tuple[float, float]:
+        return (widths.setdefault(node.id, 70.0), 40.0)
+
+    def ancestors_of(node_id: str) -> list[str]:
+        chain: list[str] = []
+
+        def walk(node: NodeData, path: list[str]) -> bool:
+            if node.id == node_id:
+                chain.extend([node.id, *reversed(path)])
+                return True
+            return any(walk(c, [*path, node.id]) for c in node.children)
+
+        walk(root, [])
+        return chain
+
+    cache = LayoutCache()
+    assert tidy_layout(root, sized, cache=cache).rects == tidy_layout(root, sized).rects
+    widths["a2"] = 300.0  # a card grew
+    cache.invalidate(ancestors_of("a2"))
+    assert tidy_layout(root, sized, cache=cache).rects == tidy_layout(root, sized).rects
+    root.children[2].children.append(NodeData("c2", "M"))  # a child added
+    cache.invalidate(ancestors_of("c"))
+    assert tidy_layout(root, sized, cache=cache).rects == tidy_layout(root, sized).rects
+    root.children[0].ui["collapsed"] = True
+    cache.invalidate(ancestors_of("a"))
+    widths["a3"] = 500.0  # changed while hidden
+    cache.invalidate(ancestors_of("a3"))
+    assert tidy_layout(root, sized, cache=cache).rects == tidy_layout(root, sized).rects
+    root.children[0].ui.pop("collapsed")
+    cache.invalidate(ancestors_of("a"))
+    fresh = tidy_layout(root, sized).rects
+    assert tidy_layout(root, sized, cache=cache).rects == fresh
+    assert fresh["a3"][2] == 500.0
+    assert tidy_layout(root, sized, Orientation.LEFT_RIGHT, cache=cache).rects == tidy_layout(
+        root, sized, Orientation.LEFT_RIGHT).rects

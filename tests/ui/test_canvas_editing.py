@@ -2,10 +2,9 @@
 
 from __future__ import annotations
 
+from helpers import click, drag, drop_type, node_point, scene_to_view
 from PySide6.QtCore import Qt
 from PySide6.QtTest import QTest
-
-from helpers import click, drag, drop_type, node_point, scene_to_view
 
 
 def keys(window, sequence: str) -> None:  # type: ignore[no-untyped-def]
@@ -118,7 +117,7 @@ def test_wrap_two_siblings_in_sequence(window) -> None:  # type: ignore[no-untyp
 def test_wrap_in_decorator_from_menu(window) -> None:  # type: ignore[no-untyped-def]
     tab = window.tab()
     click(tab, node_point(tab, "idle"))
-    window.actions["wrap_Cooldown"].trigger()
+    window.action_map["wrap_Cooldown"].trigger()
     wrapper = tab.doc.parent_id("idle")
     assert tab.doc.node(wrapper).type == "Cooldown" and tab.doc.parent_id(wrapper) == "root"
 
@@ -206,12 +205,38 @@ def test_search_by_type_cycles_through_matches(window) -> None:  # type: ignore[
 
 def test_left_right_layout_and_zoom_fit(window) -> None:  # type: ignore[no-untyped-def]
     tab = window.tab()
-    window.actions["left_right"].trigger()
+    window.action_map["left_right"].trigger()
     rects = tab.scene.layout.rects
     assert rects["flee"][0] > rects["root"][0] + rects["root"][2]
     assert tab.scene.items_by_id["flee"].pos().x() == rects["flee"][0]
     tab.view.set_zoom(3.0)
-    window.actions["fit"].trigger()
+    window.action_map["fit"].trigger()
     assert tab.view.zoom <= 1.2
     visible = tab.view.mapToScene(tab.view.viewport().rect()).boundingRect()
     assert visible.contains(tab.scene.items_by_id["try_it"].sceneBoundingRect())
+
+
+def test_incremental_layout_matches_a_fresh_layout(window) -> None:  # type: ignore[no-untyped-def]
+    from btstudio.doc.commands import RenameNode, SetName, SetParam
+    from btstudio.doc.layout import tidy_layout
+
+    tab = window.tab()
+    items = tab.scene.items_by_id
+
+    def fresh() -> dict:  # type: ignore[type-arg]
+        return tidy_layout(tab.doc.root, lambda n: items[n.id].size, tab.scene.orientation).rects
+
+    steps = [
+        lambda: tab.push(SetName("scared", "A much longer display name here")),
+        lambda: tab.push(SetParam("idle", "statuses", ["RUNNING", "SUCCESS", "FAILED"])),
+        lambda: drag(tab, node_point(tab, "idle"), node_point(tab, "flee")),
+        lambda: tab.push(RenameNode("run", "sprint")),
+        lambda: (tab.select(["flee"]), tab.toggle_collapse()),
+        lambda: tab.push(SetName("sprint", "x" * 40)),  # hidden while collapsed
+        lambda: (tab.select(["flee"]), tab.toggle_collapse()),
+        lambda: tab.wrap_selected("Log"),
+        tab.undo, tab.undo, tab.redo,
+    ]
+    for step in steps:
+        step()
+        assert tab.scene.layout.rects == fresh()

@@ -4,12 +4,12 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from helpers import drop_type, node_point
 from PySide6.QtWidgets import QMessageBox
 
 from btstudio.doc.commands import SetParam
 from btstudio.doc.tree_file import dump_tree, load_tree
 from btstudio.engine.node_types import make_registry
-from helpers import drop_type, node_point
 
 Button = QMessageBox.StandardButton
 
@@ -24,7 +24,7 @@ def test_save_and_reopen_gives_identical_document_and_bytes(window, tree_file, t
     tab.doc.node("idle").ui["comment"] = "kept"  # ui data travels through the file
     out = tmp_path / "saved.yaml"
     dialogs.save_path = str(out)
-    window.actions["save_as"].trigger()
+    window.action_map["save_as"].trigger()
     assert out.is_file() and tab.doc.path == out and not tab.dirty
     saved = out.read_bytes()
     assert saved == tab.text().encode("utf-8")
@@ -36,7 +36,7 @@ def test_save_and_reopen_gives_identical_document_and_bytes(window, tree_file, t
     window.close_current_tab()
     tab2 = window.open_file(out)
     assert tab2 is not None and [n.id for n in tab2.doc.nodes()] == [n.id for n in reloaded.nodes()]
-    window.actions["save"].trigger()
+    window.action_map["save"].trigger()
     assert out.read_bytes() == saved
     assert not list(tmp_path.glob(".saved.yaml.*.tmp"))  # atomic write left nothing behind
 
@@ -47,10 +47,10 @@ def test_title_shows_file_and_unsaved_mark(window) -> None:  # type: ignore[no-u
     tab.push(SetParam("retry", "attempts", 3))
     assert window.windowTitle() == "sample.yaml* — btstudio"
     assert window.tabs.tabText(0) == "sample.yaml*"
-    assert window.actions["undo"].text() == "&Undo set attempts of retry"
+    assert window.action_map["undo"].text() == "&Undo set attempts of retry"
     tab.undo()
     assert window.windowTitle() == "sample.yaml — btstudio"
-    assert not window.actions["undo"].isEnabled() and window.actions["redo"].isEnabled()
+    assert not window.action_map["undo"].isEnabled() and window.action_map["redo"].isEnabled()
 
 
 def test_broken_file_opens_nothing_and_shows_errors(make_window, tmp_path, dialogs) -> None:  # type: ignore[no-untyped-def]

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from helpers import click, node_point
 from PySide6.QtCore import Qt
 from PySide6.QtTest import QTest
 from PySide6.QtWidgets import QCheckBox, QComboBox, QLineEdit
@@ -9,7 +10,6 @@ from PySide6.QtWidgets import QCheckBox, QComboBox, QLineEdit
 from btstudio.doc.commands import AddNode
 from btstudio.doc.tree_data import NodeData
 from btstudio.ui.param_editors import BoolParamEditor, ComboParamEditor, TextParamEditor
-from helpers import click, node_point
 
 
 def type_into(edit: QLineEdit, text: str) -> None:

@@ -10,7 +10,6 @@ from PySide6.QtWidgets import QLabel
 
 from btstudio.engine.node_types import make_registry
 from btstudio.ui import app as studio_app
-from btstudio.ui.palette import TYPE_ROLE
 from btstudio.ui.window_shot import render_window
 
 Area = Qt.DockWidgetArea
@@ -19,7 +18,7 @@ Area = Qt.DockWidgetArea
 def test_palette_lists_every_registered_type_by_category(make_window) -> None:  # type: ignore[no-untyped-def]
     window = make_window()
     registry = make_registry()
-    palette = window.palette
+    palette = window.node_palette
     assert set(palette.items) == set(registry.names())
     tree = palette.tree
     groups = [tree.topLevelItem(i).text(0) for i in range(tree.topLevelItemCount())]
@@ -38,7 +37,7 @@ def test_palette_lists_every_registered_type_by_category(make_window) -> None:  
 def test_palette_double_click_adds_to_selection(window) -> None:  # type: ignore[no-untyped-def]
     tab = window.tab()
     tab.select(["flee"])
-    window.palette.tree.itemActivated.emit(window.palette.items["Mock"], 0)
+    window.node_palette.tree.itemActivated.emit(window.node_palette.items["Mock"], 0)
     new_id = tab.doc.children_ids("flee")[-1]
     assert tab.doc.node(new_id).type == "Mock" and tab.selected() == [new_id]
 
@@ -53,7 +52,7 @@ def test_dock_layout_is_remembered(make_window) -> None:  # type: ignore[no-unty
     second = make_window()
     assert second.dockWidgetArea(second.docks["dock.palette"]) == Area.RightDockWidgetArea
     assert not second.docks["dock.problems"].isVisible()
-    second.actions["reset_layout"].trigger()
+    second.action_map["reset_layout"].trigger()
     assert second.dockWidgetArea(second.docks["dock.palette"]) == Area.LeftDockWidgetArea
 
 

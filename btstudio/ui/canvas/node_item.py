@@ -17,6 +17,7 @@ LINE_H = 15.0
 PAD = 8.0
 MIN_W = 120.0
 MAX_W = 260.0
+LOD_TEXT = 0.35  # below this zoom, cards are drawn without text
 
 
 def format_value(value: Any) -> str:
@@ -34,6 +35,7 @@ class NodeItem(QGraphicsItem):
     """A selectable card; its size follows its text (the layout asks :attr:`size`)."""
 
     _fonts: tuple[QFont, QFont, QFont] | None = None
+    _metrics: tuple[QFontMetricsF, QFontMetricsF, QFontMetricsF] | None = None
 
     def __init__(self, node: NodeData, spec: NodeSpec | None):
         super().__init__()
@@ -54,7 +56,29 @@ class NodeItem(QGraphicsItem):
         if cls._fonts is None:
             cls._fonts = (theme.ui_font(8.0, bold=True), theme.ui_font(9.5, bold=True),
                           theme.ui_font(8.0))
+            cls._metrics = tuple(QFontMetricsF(f) for f in cls._fonts)  # type: ignore[assignment]
         return cls._fonts
+
+    _widths: dict[tuple[int, str], float] = {}
+
+    @classmethod
+    def text_width(cls, font: int, text: str) -> float:
+        """Width of ``text`` in font 0 (header), 1 (title) or 2 (params), memoised:
+        type names and parameter lines repeat across a tree."""
+        key = (font, text)
+        width = cls._widths.get(key)
+        if width is None:
+            if len(cls._widths) > 20_000:
+                cls._widths.clear()
+            width = cls.metrics()[font].horizontalAdvance(text)
+            cls._widths[key] = width
+        return width
+
+    @classmethod
+    def metrics(cls) -> tuple[QFontMetricsF, QFontMetricsF, QFontMetricsF]:
+        cls.fonts()
+        assert cls._metrics is not None
+        return cls._metrics
 
     # ------------------------------------------------------------------ content
     def update_from(self, node: NodeData, spec: NodeSpec | None) -> None:
@@ -73,19 +97,27 @@ class NodeItem(QGraphicsItem):
         self.collapsed = bool(node.ui.get("collapsed")) and bool(node.children)
         self.hidden_count = sum(1 for _ in node.walk()) - 1 if self.collapsed else 0
         self.comment = str(node.ui.get("comment") or "")
-        head, title, small = self.fonts()
-        widths = [QFontMetricsF(head).horizontalAdvance(f"\u25a6  {self.type_text}    00")
-                  + 2 * PAD + 8,
-                  QFontMetricsF(title).horizontalAdvance(self.title) + 2 * PAD + 12]
-        widths += [QFontMetricsF(small).horizontalAdvance(ln) + 2 * PAD + 12 for ln in self.lines]
+        advance = self.text_width
+        widths = [advance(0, f"\u25a6  {self.type_text}    00") + 2 * PAD + 8,
+                  advance(1, self.title) + 2 * PAD + 12]
+        widths += [advance(2, ln) + 2 * PAD + 12 for ln in self.lines]
         width = min(MAX_W, max(MIN_W, *widths))
         height = HEADER_H + PAD / 2 + LINE_H + 2 + LINE_H * len(self.lines) + PAD / 2
         if self.collapsed:
             height += 10
-        self.prepareGeometryChange()
-        self._rect = QRectF(0, 0, round(width), round(height))
-        self.setToolTip(self._tooltip(node, spec))
+        rect = QRectF(0, 0, round(width), round(height))
+        if rect != self._rect:
+            self.prepareGeometryChange()
+            self._rect = rect
+        self._node, self._spec = node, spec
+        self._tip_stale = True
         self.update()
+
+    def hoverEnterEvent(self, event) -> None:  # type: ignore[no-untyped-def]  # noqa: N802
+        if self._tip_stale:  # tooltips are built on demand: opening 500 nodes stays fast
+            self.setToolTip(self._tooltip(self._node, self._spec))
+            self._tip_stale = False
+        super().hoverEnterEvent(event)
 
     def _tooltip(self, node: NodeData, spec: NodeSpec | None) -> str:
         head = f"<b>{node.display_name}</b> &nbsp;<i>{node.type}</i> &nbsp;(id {node.id})"
@@ -101,7 +133,7 @@ class NodeItem(QGraphicsItem):
     def set_problems(self, problems: list[str], node: NodeData, spec: NodeSpec | None) -> None:
         if problems != self.problems:
             self.problems = problems
-            self.setToolTip(self._tooltip(node, spec))
+            self._tip_stale = True
             self.update()
 
     def set_status(self, status: str | None) -> None:
@@ -136,12 +168,31 @@ class NodeItem(QGraphicsItem):
         return self.pos() + QPointF(self._rect.width(), self._rect.height() / 2)
 
     # ------------------------------------------------------------------ drawing
+    def _paint_overview(self, painter: QPainter, colour: QColor, body: QColor) -> None:
+        """Zoomed far out text is unreadable: draw the card as coloured blocks only."""
+        rect = self._rect
+        painter.setPen(Qt.PenStyle.NoPen)
+        painter.fillRect(rect, body)
+        painter.fillRect(QRectF(0, 0, rect.width(), HEADER_H), colour.darker(115))
+        if self.status in theme.STATUS_COLOURS:
+            painter.fillRect(QRectF(0, HEADER_H, 6, rect.height() - HEADER_H),
+                             theme.STATUS_COLOURS[self.status])
+        outline = (theme.SELECTION if self.isSelected() else theme.DROP if self.drop_highlight
+                   else theme.ERROR if self.problems else None)
+        if outline is not None:
+            painter.setPen(QPen(outline, 4.0))
+            painter.setBrush(Qt.BrushStyle.NoBrush)
+            painter.drawRect(rect)
+
     def paint(self, painter: QPainter, option: QStyleOptionGraphicsItem,
               widget: QWidget | None = None) -> None:
         rect = self._rect
         colour = theme.kind_colour(self.kind)
-        painter.setRenderHint(QPainter.RenderHint.Antialiasing, True)
         body = theme.NODE_BODY_SELECTED if self.isSelected() else theme.NODE_BODY
+        if option.levelOfDetailFromTransform(painter.worldTransform()) < LOD_TEXT:
+            self._paint_overview(painter, colour, body)
+            return
+        painter.setRenderHint(QPainter.RenderHint.Antialiasing, True)
         painter.setPen(Qt.PenStyle.NoPen)
         painter.setBrush(QBrush(body))
         painter.drawRoundedRect(rect, 6, 6)
@@ -168,14 +219,15 @@ class NodeItem(QGraphicsItem):
         y = HEADER_H + PAD / 2
         painter.setPen(QPen(theme.TEXT))
         painter.setFont(title)
-        elide = QFontMetricsF(title).elidedText(self.title, Qt.TextElideMode.ElideRight,
+        m_head, m_title, m_small = self.metrics()
+        elide = m_title.elidedText(self.title, Qt.TextElideMode.ElideRight,
                                                 rect.width() - 2 * PAD)
         painter.drawText(QRectF(PAD, y, rect.width() - 2 * PAD, LINE_H + 2),
                          Qt.AlignmentFlag.AlignVCenter, elide)
         y += LINE_H + 2
         painter.setFont(small)
         painter.setPen(QPen(theme.TEXT_DIM))
-        metrics = QFontMetricsF(small)
+        metrics = m_small
         for line in self.lines:
             text = metrics.elidedText(line, Qt.TextElideMode.ElideRight, rect.width() - 2 * PAD)
             painter.drawText(QRectF(PAD, y, rect.width() - 2 * PAD, LINE_H),

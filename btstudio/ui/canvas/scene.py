@@ -7,37 +7,54 @@ that moves cards whose rectangles changed and redraws the edge layer.
 
 from __future__ import annotations
 
-from PySide6.QtCore import QPointF, QRectF, Qt, Signal
-from PySide6.QtGui import QBrush, QPainter, QPainterPath, QPen
+from PySide6.QtCore import QLineF, QPointF, QRectF, Qt, Signal
+from PySide6.QtGui import QBrush, QPainter, QPen
 from PySide6.QtWidgets import QGraphicsItem, QGraphicsScene, QStyleOptionGraphicsItem, QWidget
 
 from btstudio.doc import events as ev
 from btstudio.doc.document import TreeDocument
-from btstudio.doc.layout import LayoutResult, Orientation, tidy_layout
+from btstudio.doc.layout import (
+    LayoutCache,
+    LayoutResult,
+    Orientation,
+    is_collapsed,
+    tidy_layout,
+)
 from btstudio.doc.tree_data import NodeData
 from btstudio.ui import theme
 from btstudio.ui.canvas.node_item import NodeItem
 
 
 class EdgeLayer(QGraphicsItem):
-    """All parent→child connections as one path (elbow lines, like Groot2)."""
+    """All parent→child connections as elbow lines (like Groot2), drawn in one call."""
 
     def __init__(self) -> None:
         super().__init__()
-        self.path = QPainterPath()
+        self.segments: list[tuple[float, float, float, float]] = []
+        self._lines: list[QLineF] | None = None
+        self._bounds = QRectF()
         self.setZValue(0.0)
         self.indicator: tuple[QPointF, QPointF] | None = None
 
-    def set_path(self, path: QPainterPath) -> None:
+    def set_segments(self, segments: list[tuple[float, float, float, float]]) -> None:
         self.prepareGeometryChange()
-        self.path = path
+        self.segments = segments
+        self._lines = None
+        if segments:
+            xs = [v for s in segments for v in (s[0], s[2])]
+            ys = [v for s in segments for v in (s[1], s[3])]
+            self._bounds = QRectF(min(xs), min(ys), max(xs) - min(xs), max(ys) - min(ys))
+        else:
+            self._bounds = QRectF()
+        self.update()
 
     def set_indicator(self, line: tuple[QPointF, QPointF] | None) -> None:
         self.prepareGeometryChange()
         self.indicator = line
+        self.update()
 
     def boundingRect(self) -> QRectF:  # noqa: N802 - Qt API
-        rect = self.path.boundingRect().adjusted(-4, -4, 4, 4)
+        rect = self._bounds.adjusted(-4, -4, 4, 4)
         if self.indicator is not None:
             a, b = self.indicator
             rect = rect.united(QRectF(a, b).normalized().adjusted(-6, -6, 6, 6))
@@ -45,14 +62,14 @@ class EdgeLayer(QGraphicsItem):
 
     def paint(self, painter: QPainter, option: QStyleOptionGraphicsItem,
               widget: QWidget | None = None) -> None:
-        painter.setRenderHint(QPainter.RenderHint.Antialiasing, True)
+        if self._lines is None:
+            self._lines = [QLineF(*s) for s in self.segments]
         painter.setPen(QPen(theme.EDGE, 1.6))
-        painter.setBrush(Qt.BrushStyle.NoBrush)
-        painter.drawPath(self.path)
+        painter.drawLines(self._lines)
         if self.indicator is not None:
+            painter.setRenderHint(QPainter.RenderHint.Antialiasing, True)
             painter.setPen(QPen(theme.DROP, 4.0, Qt.PenStyle.SolidLine, Qt.PenCapStyle.RoundCap))
             painter.drawLine(*self.indicator)
-            painter.setBrush(QBrush(theme.DROP))
 
 
 class TreeScene(QGraphicsScene):
@@ -65,6 +82,8 @@ class TreeScene(QGraphicsScene):
         self.doc = doc
         self.orientation = orientation
         self.items_by_id: dict[str, NodeItem] = {}
+        self._placed: dict[str, tuple[float, float]] = {}
+        self.layout_cache = LayoutCache()
         self.layout = LayoutResult()
         self.edges = EdgeLayer()
         self.addItem(self.edges)
@@ -88,7 +107,9 @@ class TreeScene(QGraphicsScene):
             self.addItem(item)
 
     def _remove_ids(self, ids: tuple[str, ...] | list[str]) -> None:
+        self.layout_cache.forget(ids)
         for node_id in ids:
+            self._placed.pop(node_id, None)
             item = self.items_by_id.pop(node_id, None)
             if item is not None:
                 self.removeItem(item)
@@ -96,10 +117,17 @@ class TreeScene(QGraphicsScene):
     def rebuild(self) -> None:
         """Drop every card and make them again (the slow path; also the bench baseline)."""
         self._remove_ids(list(self.items_by_id))
+        self.layout_cache.clear()
         self._add_subtree(self.doc.root)
         self.relayout()
 
+    def _invalidate(self, node_id: str) -> None:
+        """The node's size or children changed: its and its ancestors' contours."""
+        if node_id in self.doc:
+            self.layout_cache.invalidate([node_id, *self.doc.ancestors(node_id)])
+
     def refresh_node(self, node_id: str) -> None:
+        self._invalidate(node_id)
         if node_id in self.items_by_id and node_id in self.doc:
             node = self.doc.node(node_id)
             self.items_by_id[node_id].update_from(node, self._spec(node))
@@ -115,6 +143,7 @@ class TreeScene(QGraphicsScene):
             self.refresh_node(event.old_parent)
             self.refresh_node(event.new_parent)
         elif isinstance(event, ev.RootReplaced):
+            self.layout_cache.clear()
             missing = [n for n in self.doc.nodes() if n.id not in self.items_by_id]
             gone = [i for i in self.items_by_id if i not in self.doc]
             self._remove_ids(gone)
@@ -125,6 +154,8 @@ class TreeScene(QGraphicsScene):
         elif isinstance(event, ev.NodeRenamed):
             item = self.items_by_id.pop(event.old_id)
             self.items_by_id[event.new_id] = item
+            self._placed.pop(event.old_id, None)
+            self.layout_cache.forget([event.old_id])
             self.refresh_node(event.new_id)
         elif isinstance(event, ev.ParamChanged | ev.NameChanged | ev.UiChanged):
             self.refresh_node(event.node_id)
@@ -146,60 +177,88 @@ class TreeScene(QGraphicsScene):
     def relayout(self) -> None:
         """Place every card by the tidy layout and redraw the edges."""
         items = self.items_by_id
-        self.layout = tidy_layout(self.doc.root, lambda n: items[n.id].size, self.orientation)
-        for node_id, (x, y, _w, _h) in self.layout.rects.items():
+        self.layout = tidy_layout(self.doc.root, lambda n: items[n.id].size, self.orientation,
+                                  cache=self.layout_cache)
+        placed = self._placed
+        for node_id, rect in self.layout.rects.items():
             item = items[node_id]
-            if item.pos().x() != x or item.pos().y() != y:
-                item.setPos(x, y)
+            xy = (rect[0], rect[1])
+            if placed.get(node_id) != xy:
+                item.setPos(*xy)
+                placed[node_id] = xy
             if not item.isVisible():
                 item.setVisible(True)
         for node_id in self.layout.hidden:
-            items[node_id].setVisible(False)
-            items[node_id].setSelected(False)
+            item = items[node_id]
+            if item.isVisible():
+                item.setVisible(False)
+                item.setSelected(False)
+            placed.pop(node_id, None)
         self._update_orders()
         self.update_edges()
         self.layout_changed.emit()
 
+    def forget_positions(self, ids) -> None:  # type: ignore[no-untyped-def]
+        """Cards moved by hand (a drag) are placed again by the next relayout."""
+        for node_id in ids:
+            self._placed.pop(node_id, None)
+
     def _update_orders(self) -> None:
+        items = self.items_by_id
         for node in self.doc.nodes():
-            many = len(node.children) > 1
-            for k, child in enumerate(node.children):
-                item = self.items_by_id[child.id]
+            kids = node.children
+            many = len(kids) > 1
+            for k, child in enumerate(kids):
+                item = items[child.id]
                 order = k + 1 if many else None
                 if item.order != order:
                     item.order = order
                     item.update()
 
-    def update_edges(self, offsets: dict[str, QPointF] | None = None) -> None:
-        """Redraw edges; ``offsets`` shifts dragged cards' anchors during a drag."""
-        path = QPainterPath()
+    def update_edges(self, live: set[str] | frozenset[str] = frozenset()) -> None:
+        """Recompute the edge lines from the layout; ``live`` ids (being dragged) are
+        taken from their cards' current positions instead."""
+        rects = dict(self.layout.rects)
+        for node_id in live:
+            item = self.items_by_id.get(node_id)
+            if item is not None and node_id in rects:
+                pos = item.pos()
+                r = rects[node_id]
+                rects[node_id] = (pos.x(), pos.y(), r[2], r[3])
         top_down = self.orientation is Orientation.TOP_DOWN
-        rects = self.layout.rects
-        for node in self.doc.nodes():
-            if node.id not in rects or not node.children or node.id in self.layout.hidden:
+        segments: list[tuple[float, float, float, float]] = []
+        add = segments.append
+        stack = [self.doc.root]
+        while stack:
+            node = stack.pop()
+            kids = node.children
+            if not kids or node.id not in rects or is_collapsed(node):
                 continue
-            if self.items_by_id[node.id].collapsed:
-                continue
-            parent = self.items_by_id[node.id]
-            start = parent.bottom_anchor() if top_down else parent.right_anchor()
-            for child in node.children:
-                if child.id not in rects:
+            stack.extend(kids)
+            px, py, pw, ph = rects[node.id]
+            if top_down:
+                sx, sy = px + pw / 2, py + ph
+                ends = [(r[0] + r[2] / 2, r[1]) for c in kids if (r := rects.get(c.id))]
+                if not ends:
                     continue
-                item = self.items_by_id[child.id]
-                end = item.top_anchor() if top_down else item.left_anchor()
-                if top_down:
-                    mid = (start.y() + end.y()) / 2 if end.y() > start.y() else start.y() + 14
-                    path.moveTo(start)
-                    path.lineTo(start.x(), mid)
-                    path.lineTo(end.x(), mid)
-                    path.lineTo(end)
-                else:
-                    mid = (start.x() + end.x()) / 2 if end.x() > start.x() else start.x() + 14
-                    path.moveTo(start)
-                    path.lineTo(mid, start.y())
-                    path.lineTo(mid, end.y())
-                    path.lineTo(end)
-        self.edges.set_path(path)
+                mid = sy + max(14.0, (min(e[1] for e in ends) - sy) / 2)
+                add((sx, sy, sx, mid))
+                xs = [e[0] for e in ends] + [sx]
+                add((min(xs), mid, max(xs), mid))
+                for ex, ey in ends:
+                    add((ex, mid, ex, ey))
+            else:
+                sx, sy = px + pw, py + ph / 2
+                ends = [(r[0], r[1] + r[3] / 2) for c in kids if (r := rects.get(c.id))]
+                if not ends:
+                    continue
+                mid = sx + max(14.0, (min(e[0] for e in ends) - sx) / 2)
+                add((sx, sy, mid, sy))
+                ys = [e[1] for e in ends] + [sy]
+                add((mid, min(ys), mid, max(ys)))
+                for ex, ey in ends:
+                    add((mid, ey, ex, ey))
+        self.edges.set_segments(segments)
 
     # ------------------------------------------------------------------ selection
     def selected_ids(self) -> list[str]:

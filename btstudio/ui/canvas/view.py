@@ -217,7 +217,7 @@ class TreeView(QGraphicsView):
     def _drag_to(self, delta: QPointF, scene_pos: QPointF) -> None:
         for node_id, pos in self._drag_start.items():
             self.tree_scene.items_by_id[node_id].setPos(pos + delta)
-        self.tree_scene.update_edges()
+        self.tree_scene.update_edges(live=self._excluded())
         target = self._target_at(scene_pos, self._excluded(), len(self._dragging or []))
         self._show_target(target)
 
@@ -238,6 +238,7 @@ class TreeView(QGraphicsView):
         )
 
     def _end_visuals(self) -> None:
+        self.tree_scene.forget_positions(self._drag_start)
         for node_id in self._drag_start:
             item = self.tree_scene.items_by_id.get(node_id)
             if item is not None:

@@ -1,0 +1,235 @@
+"""File handling of the main window: open, save, close prompts, recovery, recent files.
+
+A mixin of :class:`~btstudio.ui.main_window.MainWindow`, kept apart so each module
+stays one concept. Dialogs go through QMessageBox / QFileDialog static calls, which the
+tests patch so that no modal dialog ever blocks a run.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from PySide6.QtWidgets import QFileDialog, QMainWindow, QMessageBox
+
+from btstudio.doc.document import TreeDocument
+from btstudio.doc.recovery import RecoveryStore
+from btstudio.doc.tree_file import read_located_tree, read_tree
+from btstudio.ui.editor_tab import EditorTab
+from btstudio.yamlio import LoadError, loads_located
+
+if TYPE_CHECKING:
+    from PySide6.QtCore import QSettings
+    from PySide6.QtWidgets import QMenu, QTabWidget
+
+    from btstudio.registry import Registry
+
+MAX_RECENT = 10
+
+
+class WindowFiles(QMainWindow):
+    """Open/save/close/recovery/recent-file behaviour of the studio window."""
+
+    registry: Registry
+    settings: QSettings
+    recovery: RecoveryStore
+    tabs: QTabWidget
+    recent_menu: QMenu
+    last_load_errors: list[str]
+
+    # provided by MainWindow
+    def tab(self, index: int | None = None) -> EditorTab | None:
+        raise NotImplementedError
+
+    def all_tabs(self) -> list[EditorTab]:
+        raise NotImplementedError
+
+    def add_document(self, doc: TreeDocument) -> EditorTab:
+        raise NotImplementedError
+
+    def show_message(self, text: str) -> None:
+        raise NotImplementedError
+
+    def _tab_state(self, tab: EditorTab) -> None:
+        raise NotImplementedError
+
+    # ------------------------------------------------------------------ files
+    def new_document(self) -> EditorTab:
+        taken = {t.doc.tree.name for t in self.all_tabs()}
+        name, n = "untitled", 1
+        while name in taken:
+            n += 1
+            name = f"untitled_{n}"
+        return self.add_document(TreeDocument.new(self.registry, name))
+
+    def open_file(self, path: str | Path) -> EditorTab | None:
+        """Open a tree file in a tab (or switch to it).
+
+        A file that does not load opens nothing and its located errors are shown. When
+        the file could still be read as a tree (e.g. a work-in-progress save with an
+        empty sequence), the designer may choose to open it anyway and fix it.
+        """
+        path = Path(path)
+        for tab in self.all_tabs():
+            if tab.doc.path is not None and tab.doc.path.resolve() == path.resolve():
+                self.tabs.setCurrentWidget(tab)
+                return tab
+        tree, problems = read_tree(path, self.registry)
+        if problems or tree is None:
+            self.last_load_errors = [str(p) for p in problems] or [f"{path}:1:1: not a tree"]
+            self.show_message(f"could not open {path.name}: {len(problems)} problem(s)")
+            listing = "\n".join(self.last_load_errors[:30])
+            if tree is None:
+                QMessageBox.critical(self, f"Cannot open {path.name}",
+                                     f"{path.name} was not opened:\n\n{listing}")
+                return None
+            answer = QMessageBox.question(
+                self, f"Cannot open {path.name}",
+                f"{path.name} has problems:\n\n{listing}\n\nOpen it anyway to fix them?",
+                QMessageBox.StandardButton.Open | QMessageBox.StandardButton.Cancel,
+                QMessageBox.StandardButton.Cancel)
+            if answer != QMessageBox.StandardButton.Open:
+                return None
+        self.last_load_errors = []
+        self._add_recent(path)
+        return self.add_document(TreeDocument(tree, self.registry, path))
+
+    def open_dialog(self) -> None:
+        start = str(self._recent()[0].parent) if self._recent() else str(Path.cwd())
+        path, _ = QFileDialog.getOpenFileName(self, "Open tree", start, "Tree files (*.yaml)")
+        if path:
+            self.open_file(path)
+
+    def save_tab(self, tab: EditorTab, path: str | Path | None = None) -> bool:
+        if path is None and tab.doc.path is None:
+            return self.save_as_dialog(tab)
+        try:
+            saved = tab.save(path)
+        except OSError as exc:
+            QMessageBox.critical(self, "Save failed", f"{exc}")
+            return False
+        self.recovery.discard(self._recovery_key(tab))
+        self._add_recent(saved)
+        self.show_message(f"saved {saved}")
+        self._tab_state(tab)
+        return True
+
+    def save_current(self) -> bool:
+        tab = self.tab()
+        return self.save_tab(tab) if tab is not None else False
+
+    def save_as_dialog(self, tab: EditorTab | None = None) -> bool:
+        tab = tab or self.tab()
+        if tab is None:
+            return False
+        start = str(tab.doc.path or Path.cwd() / f"{tab.doc.tree.name}.yaml")
+        path, _ = QFileDialog.getSaveFileName(self, "Save tree as", start, "Tree files (*.yaml)")
+        if not path:
+            return False
+        old_key = self._recovery_key(tab)
+        ok = self.save_tab(tab, path)
+        if ok:
+            self.recovery.discard(old_key)
+        return ok
+
+    # ------------------------------------------------------------------ closing
+    def confirm_close(self, tab: EditorTab) -> bool:
+        """Ask about unsaved changes; True when the tab may close."""
+        if not tab.dirty:
+            return True
+        self.tabs.setCurrentWidget(tab)
+        answer = QMessageBox.question(
+            self, "Unsaved changes", f"Save the changes to {tab.title} before closing?",
+            QMessageBox.StandardButton.Save | QMessageBox.StandardButton.Discard
+            | QMessageBox.StandardButton.Cancel, QMessageBox.StandardButton.Save)
+        if answer == QMessageBox.StandardButton.Save:
+            return self.save_tab(tab)
+        return answer == QMessageBox.StandardButton.Discard
+
+    def close_tab(self, index: int) -> bool:
+        tab = self.tab(index)
+        if tab is None or not self.confirm_close(tab):
+            return False
+        self.recovery.discard(self._recovery_key(tab))
+        self.tabs.removeTab(self.tabs.indexOf(tab))
+        tab.close_document()
+        tab.deleteLater()
+        return True
+
+    def close_current_tab(self) -> bool:
+        return self.close_tab(self.tabs.currentIndex()) if self.tab() else False
+
+    # ------------------------------------------------------------------ recovery
+    def _recovery_key(self, tab: EditorTab) -> str:
+        return RecoveryStore.key_for(tab.doc.path, f"{id(tab.doc)}:{tab.doc.tree.name}")
+
+    def autosave(self) -> int:
+        """Write every unsaved tab to its recovery file; returns how many were written."""
+        written = 0
+        for tab in self.all_tabs():
+            key = self._recovery_key(tab)
+            if tab.dirty:
+                self.recovery.write(key, tab.doc.path, tab.title, tab.text())
+                written += 1
+            else:
+                self.recovery.discard(key)
+        return written
+
+    def offer_recovery(self) -> list[EditorTab]:
+        """Offer back what a crash left in the recovery folder; opens what is accepted."""
+        opened = []
+        for entry in self.recovery.entries():
+            when = time.strftime("%Y-%m-%d %H:%M", time.localtime(entry.saved_at))
+            answer = QMessageBox.question(
+                self, "Recover unsaved work",
+                f"btstudio closed with unsaved changes to {entry.title} (autosaved {when}).\n"
+                "Recover them?",
+                QMessageBox.StandardButton.Yes | QMessageBox.StandardButton.No,
+                QMessageBox.StandardButton.Yes)
+            if answer != QMessageBox.StandardButton.Yes:
+                self.recovery.discard(entry.key)
+                continue
+            try:
+                located = loads_located(entry.text(), str(entry.text_path))
+            except LoadError as exc:
+                QMessageBox.critical(self, "Recovery failed", "\n".join(exc.lines()))
+                self.recovery.discard(entry.key)
+                continue
+            tree, _problems = read_located_tree(located, self.registry)  # shown live
+            if tree is None:
+                QMessageBox.critical(self, "Recovery failed", f"{entry.title}: not a tree")
+                self.recovery.discard(entry.key)
+                continue
+            tab = self.add_document(TreeDocument(tree, self.registry, entry.original))
+            tab.stack.set_dirty()
+            self.recovery.discard(entry.key)
+            self.autosave()
+            opened.append(tab)
+        return opened
+
+    # ------------------------------------------------------------------ recent files
+    def _recent(self) -> list[Path]:
+        value = self.settings.value("files/recent", [])
+        items = [value] if isinstance(value, str) else list(value or [])
+        return [Path(p) for p in items if p]
+
+    def _add_recent(self, path: Path) -> None:
+        items = [str(path.resolve())] + [str(p) for p in self._recent()
+                                         if str(p) != str(path.resolve())]
+        self.settings.setValue("files/recent", items[:MAX_RECENT])
+        self._refresh_recent()
+
+    def recent_files(self) -> list[Path]:
+        return self._recent()
+
+    def _refresh_recent(self) -> None:
+        if not hasattr(self, "recent_menu"):
+            return
+        self.recent_menu.clear()
+        for path in self._recent():
+            action = self.recent_menu.addAction(path.name)
+            action.setToolTip(str(path))
+            action.triggered.connect(lambda _c=False, p=path: self.open_file(p))
+        self.recent_menu.setEnabled(bool(self._recent()))
+
