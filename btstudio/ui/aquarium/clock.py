@@ -30,7 +30,7 @@ class SimClock:
         if not self.playing:
             return 0
         self._accumulated += wall_seconds * self.speed
-        steps = int(self._accumulated / self.dt)
+        steps = int(self._accumulated / self.dt + 1e-9)  # 0.25 + 0.25 ... must not lose a step
         if steps > self.max_steps_per_frame:
             steps = self.max_steps_per_frame
             self._accumulated = 0.0

@@ -1,0 +1,142 @@
+"""The aquarium widget under Xvfb (GLX): it draws, and its tools act through the source."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from PySide6.QtCore import QPoint, Qt
+from PySide6.QtGui import QImage
+from PySide6.QtTest import QTest
+
+from btstudio.render.camera import project
+from btstudio.ui.aquarium.live_world import LiveAquarium
+from btstudio.ui.aquarium.panel import AquariumPanel
+
+W, H = 800, 450
+
+
+@pytest.fixture
+def panel(qtbot):  # type: ignore[no-untyped-def]
+    p = AquariumPanel(LiveAquarium(seed=4))
+    qtbot.addWidget(p)
+    p.view.setFixedSize(W, H)
+    p.show()
+    qtbot.waitExposed(p)
+    p.view.pause()  # the tests drive time themselves
+    p.view.set_preset("front")
+    qtbot.waitUntil(lambda: p.view.renderer is not None, timeout=10000)
+    return p
+
+
+def _pixel(view, point: np.ndarray) -> QPoint:  # type: ignore[no-untyped-def]
+    px, _ = project(np.asarray(point)[None], view.camera.view_projection(view.width(), view.height()),
+                    view.width(), view.height())
+    return QPoint(int(round(px[0, 0])), int(round(px[0, 1])))
+
+
+def test_view_draws_the_aquarium(panel) -> None:  # type: ignore[no-untyped-def]
+    image = panel.view.grabFramebuffer().convertToFormat(QImage.Format.Format_RGB888)
+    arr = np.frombuffer(image.constBits(), np.uint8, count=image.sizeInBytes())
+    arr = arr.reshape(image.height(), image.bytesPerLine())[:, : image.width() * 3]
+    assert arr.std() > 20
+    tank_bottom = _pixel(panel.view, np.array([0.6, 0.03, 0.42]))
+    y, x = tank_bottom.y(), tank_bottom.x()
+    r, g, b = arr[y, 3 * x: 3 * x + 3].astype(int)
+    assert r > b and g > b  # sand
+
+
+def test_click_selects_the_fish_under_the_cursor(panel, qtbot) -> None:  # type: ignore[no-untyped-def]
+    view = panel.view
+    world = view.source.world
+    frame = view.source.frame()
+    order = np.argsort(-world.fish.position[:, 2])  # nearest the front glass first
+    for index in order[:5]:
+        joints = frame.fish.joints_of(int(index))
+        point = _pixel(view, joints[len(joints) // 3])
+        with qtbot.waitSignal(view.fishSelected, timeout=2000) as blocker:
+            QTest.mouseClick(view, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, point)
+        if blocker.args[0] == int(index):
+            break
+    else:
+        pytest.fail("no fish was selected by clicking on it")
+    assert view.selected == int(index)
+    assert "Selected fish" in panel.status.text()
+    empty = _pixel(view, np.array([0.6, 0.49, 0.0]))  # top back edge, no fish
+    QTest.mouseClick(view, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier,
+                     QPoint(5, 5))
+    assert view.selected is None and empty is not None
+
+
+def test_feed_drops_food_where_clicked(panel) -> None:  # type: ignore[no-untyped-def]
+    view = panel.view
+    view.set_preset("top")
+    view.set_tool("feed")
+    target = np.array([0.35, 0.5, 0.15])
+    QTest.mouseClick(view, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, _pixel(view, target))
+    view.step_once()
+    food = view.source.world.food
+    assert food.alive_count > 0
+    xz = food.position[food.alive][:, [0, 2]]
+    assert np.linalg.norm(xz.mean(axis=0) - target[[0, 2]]) < 0.02
+    assert view.source.events[-1].kind == "food"
+
+
+def test_tap_on_the_glass_makes_near_fish_flee(panel) -> None:  # type: ignore[no-untyped-def]
+    view = panel.view
+    source = view.source
+    view.set_tool("tap")
+    fish = int(np.argmax(source.world.fish.position[:, 2]))
+    glass = source.world.fish.position[fish].copy()
+    glass[2] = source.world.tank.depth
+    calm = LiveAquarium(seed=4)
+    QTest.mouseClick(view, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.ShiftModifier, _pixel(view, glass))
+    event = source.events[-1] if source.events else None
+    view.step_once()
+    event = source.events[-1]
+    assert event.kind == "tap" and event.strength == 2.0
+    hit = np.asarray(event.point)
+    assert hit[2] == pytest.approx(source.world.tank.depth)
+    assert np.linalg.norm(hit[:2] - glass[:2]) < 0.01
+    near = np.linalg.norm(calm.world.fish.position - hit, axis=1) < 0.3
+    for _ in range(30):
+        source.step()
+    calm.run(31 * calm.dt)
+    away_tap = np.linalg.norm(source.world.fish.position[near] - hit, axis=1).mean()
+    away_calm = np.linalg.norm(calm.world.fish.position[near] - hit, axis=1).mean()
+    assert away_tap > away_calm + 0.03
+
+
+def test_camera_orbit_zoom_and_follow(panel, qtbot) -> None:  # type: ignore[no-untyped-def]
+    view = panel.view
+    yaw, distance = view.camera.yaw, view.camera.distance
+    QTest.mousePress(view, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, QPoint(400, 200))
+    for x in range(405, 480, 5):
+        QTest.mouseMove(view, QPoint(x, 210))
+    QTest.mouseRelease(view, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, QPoint(480, 210))
+    assert view.camera.yaw != yaw and view.selected is None  # a drag orbits, it does not click
+    view.camera.zoom(0.5)
+    assert view.camera.distance == pytest.approx(distance * 0.5)
+    view.select(3)
+    view.follow(True)
+    view.update()
+    qtbot.waitUntil(lambda: np.linalg.norm(view.camera.target - view.source.frame().fish.joints_of(3)[0])
+                    < 0.1, timeout=5000)
+
+
+def test_overlays_toggle_and_play_pause(panel, qtbot) -> None:  # type: ignore[no-untyped-def]
+    view = panel.view
+    view.select(0)
+    panel.actions_by_name["overlay.velocity"].trigger()
+    assert view.overlays == {"velocity"}
+    view.update()
+    qtbot.waitUntil(lambda: view.builder.batch is not None, timeout=5000)
+    geo = view.builder.build(view.source.frame(view.selection(), 0), view.selection())
+    assert len(geo.overlays) > 0
+    panel.actions_by_name["play"].trigger()
+    assert view.clock.playing
+    t = view.source.time
+    qtbot.waitUntil(lambda: view.source.time > t, timeout=10000)
+    panel.actions_by_name["play"].trigger()
+    assert not view.clock.playing
+    panel.actions_by_name["fps"].trigger()
+    assert view.show_fps and "fps" in view.stats_text()
