@@ -55,7 +55,7 @@ class RecoveryStore:
 
     def entries(self) -> list[RecoveryEntry]:
         """Every complete recovery file, oldest first (broken notes are skipped)."""
-        out = []
+        out: list[RecoveryEntry] = []
         if not self.folder.is_dir():
             return out
         for note_path in sorted(self.folder.glob("*.json")):

@@ -251,7 +251,7 @@ class EditorTab(QWidget):
         self.view.fit()
 
     # ------------------------------------------------------------------ search
-    def find(self, text: str) -> str | None:
+    def find_next(self, text: str) -> str | None:
         """Select and show the next node whose id, name or type contains ``text``."""
         if text != self._find_text:
             self._find_text = text

@@ -40,6 +40,9 @@ class Inspector(QScrollArea):
         self.node_id: str | None = None
         self.editors: dict[str, ParamEditor] = {}
         self.problems: list[Problem] = []
+        self.id_edit: QLineEdit | None = None
+        self.name_edit: QLineEdit | None = None
+        self.comment_edit: QLineEdit | None = None
         self._build_empty("Select a node to inspect it.")
 
     # ------------------------------------------------------------------ binding
@@ -83,7 +86,7 @@ class Inspector(QScrollArea):
         label.setStyleSheet(f"color: {theme.TEXT_DIM.name()};")
         layout.addWidget(label)
         layout.addStretch(1)
-        self.id_edit = self.name_edit = self.comment_edit = None  # type: ignore[assignment]
+        self.id_edit = self.name_edit = self.comment_edit = None
 
     def _build_node(self) -> None:
         assert self.doc is not None and self.node_id is not None
@@ -104,21 +107,22 @@ class Inspector(QScrollArea):
         form = QFormLayout()
         form.setLabelAlignment(Qt.AlignmentFlag.AlignRight)
         form.setFieldGrowthPolicy(QFormLayout.FieldGrowthPolicy.AllNonFixedFieldsGrow)
-        self.id_edit = QLineEdit(node.id)
+        id_edit = QLineEdit(node.id)
         self.id_error = QLabel()
         self.id_error.setStyleSheet("color: #ef5350;")
         self.id_error.hide()
-        self.id_edit.editingFinished.connect(self._rename)
-        self.name_edit = QLineEdit(node.name or "")
-        self.name_edit.setPlaceholderText(node.id)
-        self.name_edit.editingFinished.connect(self._set_name)
-        self.comment_edit = QLineEdit(str(node.ui.get("comment") or ""))
-        self.comment_edit.setPlaceholderText("note for designers")
-        self.comment_edit.editingFinished.connect(self._set_comment)
-        form.addRow("id", self.id_edit)
+        id_edit.editingFinished.connect(self._rename)
+        name_edit = QLineEdit(node.name or "")
+        name_edit.setPlaceholderText(node.id)
+        name_edit.editingFinished.connect(self._set_name)
+        comment_edit = QLineEdit(str(node.ui.get("comment") or ""))
+        comment_edit.setPlaceholderText("note for designers")
+        comment_edit.editingFinished.connect(self._set_comment)
+        form.addRow("id", id_edit)
         form.addRow("", self.id_error)
-        form.addRow("name", self.name_edit)
-        form.addRow("comment", self.comment_edit)
+        form.addRow("name", name_edit)
+        form.addRow("comment", comment_edit)
+        self.id_edit, self.name_edit, self.comment_edit = id_edit, name_edit, comment_edit
         layout.addLayout(form)
         self.editors = {}
         if spec is not None and spec.params:

@@ -151,7 +151,7 @@ class MainWindow(WindowFiles):
         if self._default_state is not None:
             self.restoreState(self._default_state)
 
-    def showEvent(self, event) -> None:  # type: ignore[no-untyped-def]  # noqa: N802
+    def showEvent(self, event) -> None:  # noqa: N802
         if not self._layout_restored:
             self.restore_layout()
         super().showEvent(event)
@@ -200,7 +200,7 @@ class MainWindow(WindowFiles):
         if tab is self.tab():
             self.inspector.show_nodes(ids)
 
-    def _problems(self, tab: EditorTab, problems: list) -> None:  # type: ignore[type-arg]
+    def _problems(self, tab: EditorTab, problems: list) -> None:
         if tab is self.tab():
             self.problems.set_problems(problems)
             self.inspector.set_problems(problems)

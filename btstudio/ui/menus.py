@@ -17,7 +17,7 @@ if TYPE_CHECKING:
 Std = QKeySequence.StandardKey
 
 
-def _action(window: MainWindow, name: str, text: str, slot, shortcut=None, tip: str = "") -> QAction:  # type: ignore[no-untyped-def]  # noqa: E501
+def _action(window: MainWindow, name: str, text: str, slot, shortcut=None, tip: str = "") -> QAction:  # noqa: E501
     action = QAction(text, window)
     action.setObjectName(name)
     if shortcut is not None:
@@ -114,17 +114,18 @@ def build_menus(w: MainWindow) -> None:
     tools = QToolBar("Main", w)
     tools.setObjectName("toolbar.main")
     tools.setToolButtonStyle(Qt.ToolButtonStyle.ToolButtonTextOnly)
-    for name in ("new", "open", "save", None, "undo", "redo", None, "fit", "auto_layout",
-                 "top_down", "left_right", None):
-        if name is None:
+    names: tuple[str | None, ...] = ("new", "open", "save", None, "undo", "redo", None, "fit",
+                                     "auto_layout", "top_down", "left_right", None)
+    for entry in names:
+        if entry is None:
             tools.addSeparator()
         else:
-            tools.addAction(w.action_map[name])
+            tools.addAction(w.action_map[entry])
     w.find_box = QLineEdit()
     w.find_box.setObjectName("findBox")
     w.find_box.setPlaceholderText("Find node (id, name, type) — Enter: next")
     w.find_box.setClearButtonEnabled(True)
     w.find_box.setMaximumWidth(320)
-    w.find_box.returnPressed.connect(lambda: w.on_tab("find", w.find_box.text()))
+    w.find_box.returnPressed.connect(lambda: w.on_tab("find_next", w.find_box.text()))
     tools.addWidget(w.find_box)
     w.addToolBar(tools)

@@ -120,9 +120,11 @@ class Palette(QWidget):
         needle = text.strip().lower()
         for i in range(self.tree.topLevelItemCount()):
             group = self.tree.topLevelItem(i)
+            assert group is not None
             shown = 0
             for k in range(group.childCount()):
                 item = group.child(k)
+                assert item is not None
                 spec = self.registry.get(item.data(0, TYPE_ROLE))
                 hay = f"{spec.type_name} {spec.category} {spec.doc}".lower()
                 hit = not needle or needle in hay
@@ -132,7 +134,7 @@ class Palette(QWidget):
 
     def visible_types(self) -> list[str]:
         return [name for name, item in self.items.items()
-                if not item.isHidden() and not item.parent().isHidden()]
+                if not item.isHidden() and not (item.parent() or item).isHidden()]
 
     def _activated(self, item: QTreeWidgetItem, _column: int) -> None:
         type_name = item.data(0, TYPE_ROLE)

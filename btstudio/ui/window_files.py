@@ -211,7 +211,8 @@ class WindowFiles(QMainWindow):
     # ------------------------------------------------------------------ recent files
     def _recent(self) -> list[Path]:
         value = self.settings.value("files/recent", [])
-        items = [value] if isinstance(value, str) else list(value or [])
+        items = [value] if isinstance(value, str) else list(value or []) \
+            if isinstance(value, list | tuple) else []
         return [Path(p) for p in items if p]
 
     def _add_recent(self, path: Path) -> None:

@@ -199,7 +199,7 @@ def test_collapse_hides_subtree_and_search_reveals(window) -> None:  # type: ign
 
 def test_search_by_type_cycles_through_matches(window) -> None:  # type: ignore[no-untyped-def]
     tab = window.tab()
-    hits = [tab.find("mock") for _ in range(5)]
+    hits = [tab.find_next("mock") for _ in range(5)]
     assert hits == ["scared", "run", "try_it", "idle", "scared"]
 
 

@@ -113,7 +113,7 @@ class NodeItem(QGraphicsItem):
         self._tip_stale = True
         self.update()
 
-    def hoverEnterEvent(self, event) -> None:  # type: ignore[no-untyped-def]  # noqa: N802
+    def hoverEnterEvent(self, event) -> None:  # noqa: N802
         if self._tip_stale:  # tooltips are built on demand: opening 500 nodes stays fast
             self.setToolTip(self._tooltip(self._node, self._spec))
             self._tip_stale = False

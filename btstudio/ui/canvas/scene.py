@@ -96,7 +96,7 @@ class TreeScene(QGraphicsScene):
         self.doc.events.disconnect(self._on_event)
 
     # ------------------------------------------------------------------ items
-    def _spec(self, node: NodeData):  # type: ignore[no-untyped-def]
+    def _spec(self, node: NodeData):
         reg = self.doc.registry
         return reg.get(node.type) if node.type in reg else None
 
@@ -198,7 +198,7 @@ class TreeScene(QGraphicsScene):
         self.update_edges()
         self.layout_changed.emit()
 
-    def forget_positions(self, ids) -> None:  # type: ignore[no-untyped-def]
+    def forget_positions(self, ids) -> None:
         """Cards moved by hand (a drag) are placed again by the next relayout."""
         for node_id in ids:
             self._placed.pop(node_id, None)
@@ -238,7 +238,7 @@ class TreeScene(QGraphicsScene):
             px, py, pw, ph = rects[node.id]
             if top_down:
                 sx, sy = px + pw / 2, py + ph
-                ends = [(r[0] + r[2] / 2, r[1]) for c in kids if (r := rects.get(c.id))]
+                ends = [(q[0] + q[2] / 2, q[1]) for c in kids if (q := rects.get(c.id))]
                 if not ends:
                     continue
                 mid = sy + max(14.0, (min(e[1] for e in ends) - sy) / 2)
@@ -249,7 +249,7 @@ class TreeScene(QGraphicsScene):
                     add((ex, mid, ex, ey))
             else:
                 sx, sy = px + pw, py + ph / 2
-                ends = [(r[0], r[1] + r[3] / 2) for c in kids if (r := rects.get(c.id))]
+                ends = [(q[0], q[1] + q[3] / 2) for c in kids if (q := rects.get(c.id))]
                 if not ends:
                     continue
                 mid = sx + max(14.0, (min(e[0] for e in ends) - sx) / 2)

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from PySide6.QtCore import QPoint, QPointF, QRectF, Qt, Signal
+from PySide6.QtCore import QPoint, QPointF, QRect, QRectF, Qt, Signal
 from PySide6.QtGui import (
     QDragEnterEvent,
     QDragMoveEvent,
@@ -100,7 +100,8 @@ class TreeView(QGraphicsView):
         if steps:
             self.zoom_by(1.15 ** steps)
 
-    def drawBackground(self, painter: QPainter, rect: QRectF) -> None:  # noqa: N802
+    def drawBackground(self, painter: QPainter, rect: QRectF | QRect) -> None:  # noqa: N802
+        rect = QRectF(rect)
         painter.fillRect(rect, theme.BACKGROUND)
         if self.zoom < 0.35:
             return
@@ -117,7 +118,7 @@ class TreeView(QGraphicsView):
                 painter.drawLine(QPointF(rect.left(), y), QPointF(rect.right(), y))
                 y += step
 
-    def showEvent(self, event) -> None:  # type: ignore[no-untyped-def]  # noqa: N802
+    def showEvent(self, event) -> None:  # noqa: N802
         super().showEvent(event)
         if not self._fitted:
             self._fitted = True
@@ -295,7 +296,7 @@ class TreeView(QGraphicsView):
         else:
             super().dragMoveEvent(event)
 
-    def dragLeaveEvent(self, event) -> None:  # type: ignore[no-untyped-def]  # noqa: N802
+    def dragLeaveEvent(self, event) -> None:  # noqa: N802
         self._show_target(None)
         super().dragLeaveEvent(event)
 
