@@ -1,0 +1,100 @@
+"""Simulation benchmarks: one full step per fish, and the radar's two index methods.
+
+``sim.step.N`` times one full step (radar + every behaviour of the tetra's default
+``school`` profile + running-sum combiner + integration) for N fish, in microseconds per
+fish-step, against :class:`btstudio.steering.reference_oo.OOSimulation` - the same
+behaviours written per fish in plain object-oriented Python with an all-pairs radar -
+run in the same process on a copy of the same world. The tank grows with N so the
+stocking density stays that of a well-stocked tank (100 small fish per 1.2 x 0.5 x
+0.45 m tank), with decoration spheres in proportion; the baseline is only run up to
+500 fish (it is O(N^2): at 5,000 fish one of its steps takes tens of seconds).
+
+``sim.radar.N`` times the neighbour scan alone with ``cKDTree`` (value) against the
+uniform grid (baseline), which is how the default method was chosen.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Iterator
+
+import numpy as np
+
+from btstudio.bench.harness import BenchContext, Record, benchmark
+from btstudio.sim import BUILTIN_SPECIES, Decoration, Sphere, Tank, World
+from btstudio.sim.radar import grid_neighbours, kdtree_neighbours
+from btstudio.steering import SteeringSystem, default_profiles
+from btstudio.steering.reference_oo import OOSimulation
+
+DENSITY = 100 / (1.2 * 0.5 * 0.45)  # fish per cubic metre
+SPHERES_PER_M3 = 20 / (1.2 * 0.5 * 0.45)
+
+
+def bench_world(n: int, seed: int = 0) -> World:
+    """``n`` tetras in a tank scaled to the benchmark density, with scattered rocks."""
+    scale = (n / (DENSITY * 1.2 * 0.5 * 0.45)) ** (1 / 3)
+    tank = Tank(1.2 * scale, 0.5 * scale, 0.45 * scale)
+    rng = np.random.default_rng(seed)
+    m = max(1, int(round(SPHERES_PER_M3 * tank.volume)))
+    centres = rng.random((m, 3)) * tank.size
+    centres[:, 1] *= 0.3  # decoration sits low
+    radii = rng.uniform(0.02, 0.06, m)
+    decos = [Decoration(f"rock{i}", "rock", (Sphere(tuple(c), float(r)),))
+             for i, (c, r) in enumerate(zip(centres.tolist(), radii.tolist(), strict=True))]
+    species = BUILTIN_SPECIES["neon_tetra"]
+    pos = rng.random((n, 3)) * (tank.size - 0.04) + 0.02
+    heading = rng.normal(size=(n, 3))
+    heading[:, 1] *= 0.2
+    heading /= np.linalg.norm(heading, axis=1, keepdims=True)
+    world = World.from_arrays(pos, heading * species.max_speed * 0.5, species, tank=tank,
+                              decorations=decos, seed=seed)
+    world.fish.wander[:] = heading
+    return world
+
+
+def _ours(n: int, steps: int) -> tuple[World, SteeringSystem]:
+    world = bench_world(n)
+    system = SteeringSystem(default_profiles())
+    world.intents.profile[:] = system.index_of("school")
+    for _ in range(steps):  # settle: accumulators and schools form
+        system.step(world)
+    return world, system
+
+
+@benchmark("sim.step")
+def bench_step(ctx: BenchContext) -> Iterator[Record]:
+    sizes = (50, 500, 5000) if ctx.quick else (50, 500, 5000, 20000)
+    for n in sizes:
+        world, system = _ours(n, 3)
+        steps = max(1, min(20, 20000 // n))
+        ours = ctx.median_seconds(lambda s=system, w=world, k=steps: [s.step(w) for _ in
+                                                                       range(k)])
+        ours_us = ours / (steps * n) * 1e6
+        base_us = None
+        if n <= 500:
+            reference = OOSimulation(bench_world(n), default_profiles()["school"])
+            reps = 3 if n > 50 else 10
+            reference.step()
+            samples = []
+            for _ in range(3 if ctx.quick else 5):
+                start = time.perf_counter()
+                for _ in range(reps):
+                    reference.step()
+                samples.append((time.perf_counter() - start) / reps)
+            base_us = float(np.median(samples)) / n * 1e6
+        goal = {500: ">= 50x baseline", 5000: "<= 10 us/fish-step"}.get(n)
+        yield Record(
+            name=f"sim.step.{n}", value=ours_us, unit="us/fish-step",
+            baseline="per-fish OO, all-pairs radar" if base_us else None,
+            baseline_value=base_us, ratio=(base_us / ours_us) if base_us else None, goal=goal,
+        )
+
+
+@benchmark("sim.radar")
+def bench_radar(ctx: BenchContext) -> Iterator[Record]:
+    for n in (500, 5000) if ctx.quick else (500, 5000, 20000):
+        pos = bench_world(n).fish.position
+        kd = ctx.median_seconds(lambda p=pos: kdtree_neighbours(p, 0.25, 12))
+        grid = ctx.median_seconds(lambda p=pos: grid_neighbours(p, 0.25, 12))
+        yield Record(f"sim.radar.{n}", kd / n * 1e6, "us/fish", baseline="uniform grid",
+                     baseline_value=grid / n * 1e6, ratio=grid / kd)

@@ -1,0 +1,168 @@
+"""A headless simulation run and its metrics report (behind ``btstudio sim``).
+
+Every fish swims under its species' default steering profile (until behaviour trees
+drive fish). Per tick the run counts, over all fish:
+
+* ``nan_count`` - fish-ticks with a non-finite position or velocity;
+* ``outside_tank`` - fish-ticks with the body sphere poking through glass, bottom or surface;
+* ``obstacle_penetrations`` - fish-ticks with the body sphere inside an obstacle sphere;
+* ``max_corner_stuck_s`` - the longest time any fish stayed continuously in a corner
+  zone (body within one body length of an x wall and a z wall at once);
+
+and per species: ``count``; ``polarization`` - the mean over ticks of ``|sum v_hat| / N``
+over the species' fish; ``nnd_body_lengths`` - the mean nearest-neighbour distance
+within the species in body lengths (sampled every ``nnd_every`` ticks);
+``depth_band_share`` - the share of fish-ticks inside the species' depth band.
+
+``wall_s`` is the wall time of the whole loop; ``ticks_per_s`` and
+``us_per_fish_tick`` time the simulation steps alone (without the metrics). Everything
+except these three is a pure function of the inputs: same seed, same report.
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from btstudio.sim.radar import Radar, padded
+from btstudio.sim.world import World
+from btstudio.steering.profile import SteeringProfile
+from btstudio.steering.system import SteeringSystem
+
+
+def assign_default_profiles(world: World, system: SteeringSystem) -> None:
+    """Set each fish's profile intent to its species' default (``roam`` if unknown)."""
+    names = system.names()
+    fallback = "roam" if "roam" in names else names[0]
+    table = np.array([
+        system.index_of(s.default_profile if s.default_profile in names else fallback)
+        for s in world.species
+    ], dtype=np.int64)
+    if world.fish.n:
+        world.intents.profile = table[world.fish.species]
+
+
+class _Metrics:
+    """Running counters of the report (see the module docstring)."""
+
+    def __init__(self, world: World, nnd_every: int) -> None:
+        self.world = world
+        n_species = len(world.species)
+        self.nnd_every = nnd_every
+        self.nan = 0
+        self.outside = 0
+        self.penetrations = 0
+        self.streak = np.zeros(world.fish.n, dtype=np.int64)
+        self.longest = 0
+        self.pol_sum = np.zeros(n_species)
+        self.pol_n = np.zeros(n_species)
+        self.nnd_sum = np.zeros(n_species)
+        self.nnd_n = np.zeros(n_species)
+        self.band_in = np.zeros(n_species)
+        self.band_n = np.zeros(n_species)
+        self.ticks = 0
+        self.radar = Radar()
+
+    def sample(self) -> None:
+        w = self.world
+        f = w.fish
+        n = f.n
+        self.ticks += 1
+        if n == 0:
+            return
+        finite = np.isfinite(f.position).all(axis=1) & np.isfinite(f.velocity).all(axis=1)
+        self.nan += int(n - finite.sum())
+        pos = np.where(finite[:, None], f.position, w.tank.centre)
+        size = w.tank.size
+        r = f.radius[:, None]
+        self.outside += int(np.any((pos - r < 0.0) | (pos + r > size), axis=1).sum())
+        obstacles = w.obstacles
+        if len(obstacles):
+            cand, _ = self.radar.obstacles_near(pos, obstacles, float(f.radius.max()))
+            centres = padded(obstacles.centres, 1e9)[cand]
+            radii = padded(obstacles.radii, 0.0)[cand]
+            d = np.linalg.norm(centres - pos[:, None, :], axis=2)
+            self.penetrations += int(np.any(d < radii + f.radius[:, None], axis=1).sum())
+        half = w.tank.centre[None, :] - f.radius[:, None]
+        depth = np.abs(pos - w.tank.centre) - (half - f.body_length[:, None])
+        corner = (depth[:, 0] > 0.0) & (depth[:, 2] > 0.0)
+        self.streak = np.where(corner, self.streak + 1, 0)
+        self.longest = max(self.longest, int(self.streak.max()))
+        y = pos[:, 1] / w.tank.height
+        inside = (y >= f.band_low) & (y <= f.band_high)
+        speed = np.linalg.norm(f.velocity, axis=1)
+        unit = f.velocity / np.maximum(speed, 1e-12)[:, None]
+        for k in range(len(w.species)):
+            mask = (f.species == k) & finite
+            count = int(mask.sum())
+            if count == 0:
+                continue
+            self.band_in[k] += float(inside[mask].sum())
+            self.band_n[k] += count
+            self.pol_sum[k] += float(np.linalg.norm(unit[mask].sum(axis=0))) / count
+            self.pol_n[k] += 1
+            if count > 1 and (self.ticks - 1) % self.nnd_every == 0:
+                sub = pos[mask]
+                dist, _ = cKDTree(sub).query(sub, k=2)
+                self.nnd_sum[k] += float(dist[:, 1].mean()) / w.species[k].body_length
+                self.nnd_n[k] += 1
+
+    def species_report(self) -> dict[str, Any]:
+        w = self.world
+        out: dict[str, Any] = {}
+        for k, s in enumerate(w.species):
+            count = int((w.fish.species == k).sum())
+            out[s.name] = {
+                "count": count,
+                "polarization": _mean(self.pol_sum[k], self.pol_n[k]),
+                "nnd_body_lengths": _mean(self.nnd_sum[k], self.nnd_n[k]),
+                "depth_band_share": _mean(self.band_in[k], self.band_n[k]),
+            }
+        return out
+
+
+def _mean(total: float, count: float) -> float | None:
+    return round(float(total / count), 6) if count else None
+
+
+def run_headless(
+    world: World,
+    seconds: float,
+    profiles: dict[str, SteeringProfile],
+    seed: int,
+    radar_method: str = "kdtree",
+    nnd_every: int = 10,
+) -> dict[str, Any]:
+    """Run ``world`` for ``seconds`` under the species' default profiles; the report."""
+    system = SteeringSystem(profiles, Radar(method=radar_method))
+    assign_default_profiles(world, system)
+    ticks = int(round(seconds / world.dt))
+    metrics = _Metrics(world, max(1, nnd_every))
+    step_time = 0.0
+    start = time.perf_counter()
+    for _ in range(ticks):
+        t0 = time.perf_counter()
+        system.step(world)
+        step_time += time.perf_counter() - t0
+        metrics.sample()
+    wall = time.perf_counter() - start
+    n = world.fish.n
+    return {
+        "aquarium": None,
+        "seed": seed,
+        "seconds": seconds,
+        "ticks": ticks,
+        "dt": world.dt,
+        "fish": n,
+        "wall_s": round(wall, 4),
+        "ticks_per_s": round(ticks / step_time, 2) if step_time > 0 else None,
+        "us_per_fish_tick": round(step_time / (ticks * n) * 1e6, 3) if ticks and n else None,
+        "nan_count": metrics.nan,
+        "outside_tank": metrics.outside,
+        "obstacle_penetrations": metrics.penetrations,
+        "max_corner_stuck_s": round(metrics.longest * world.dt, 4),
+        "species": metrics.species_report(),
+    }
