@@ -7,6 +7,7 @@ is reported is decided by a :class:`Locator`, so the two can never drift apart.
 
 from __future__ import annotations
 
+import difflib
 import re
 from collections.abc import Callable
 
@@ -70,6 +71,31 @@ def _expression_checker() -> Callable[[str], str | None] | None:
     return check if callable(check) else None
 
 
+def known_profiles(tree: TreeData) -> set[str] | None:
+    """Profile names a PROFILE parameter may use: the tree's ``steering:`` section plus the
+    steering layer's built-in profiles; ``None`` when the built-ins are unknown."""
+    try:
+        from btstudio.steering import defaults
+    except ImportError:
+        return None
+    builtin = getattr(defaults, "default_profiles", None)
+    if not callable(builtin):
+        return None
+    names = set(builtin())
+    if isinstance(tree.steering, dict):
+        names.update(name for name in tree.steering if isinstance(name, str))
+    return names
+
+
+def _profile_problem(value: str, known: set[str]) -> str:
+    hint = difflib.get_close_matches(value, sorted(known), n=1, cutoff=0.6)
+    more = f"; did you mean '{hint[0]}'?" if hint else ""
+    return (
+        f"steering profile '{value}' is not defined in the tree's 'steering:' section nor "
+        f"built in{more}"
+    )
+
+
 def check_nodes(
     tree: TreeData,
     registry: Registry,
@@ -84,6 +110,7 @@ def check_nodes(
     """
     first_seen: dict[str, NodeData] = {}
     check_expression = _expression_checker()
+    profiles = known_profiles(tree)
     for node in tree.nodes():
         if (id(node), "id") not in skip:
             _check_id(node, first_seen, locator)
@@ -102,6 +129,7 @@ def check_nodes(
             registry,
             locator,
             check_expression,
+            profiles,
             check_arity=(id(node), "children") not in skip,
             check_params=(id(node), "params") not in skip,
         )
@@ -128,6 +156,7 @@ def _check_spec(
     registry: Registry,
     locator: Locator,
     check_expression: Callable[[str], str | None] | None,
+    profiles: set[str] | None,
     check_arity: bool = True,
     check_params: bool = True,
 ) -> None:
@@ -151,17 +180,17 @@ def _check_spec(
             locator.report(node, ("params", param), message, key=True)
         else:
             locator.report(node, ("params", param), message)
-    if check_expression is None:
-        return
     failed = {param for param, _ in problems}
     for pspec in spec.params:
         value = node.params.get(pspec.name)
-        if pspec.type is ParamType.EXPRESSION and isinstance(value, str) and value.strip():
-            if pspec.name in failed:
-                continue
+        if pspec.name in failed or not isinstance(value, str) or not value.strip():
+            continue
+        if pspec.type is ParamType.EXPRESSION and check_expression is not None:
             error = check_expression(value)
             if error:
                 locator.report(node, ("params", pspec.name), error)
+        elif pspec.type is ParamType.PROFILE and profiles is not None and value not in profiles:
+            locator.report(node, ("params", pspec.name), _profile_problem(value, profiles))
 
 
 def check_tree_fields(tree: TreeData, locator: Locator) -> None:

@@ -35,10 +35,11 @@ def _errors(validator: jsonschema.Draft202012Validator, data: Any) -> list[str]:
 
 def test_shipped_schema_is_the_generated_one() -> None:
     generated = tree_schema(REGISTRY)
-    assert shipped_tree_schema() == generated
     assert SCHEMA_PATH.read_text(encoding="utf-8") == schema_text(generated), (
-        "refresh it: btstudio schema --output btstudio/doc/tree_schema.json"
+        "the node registry changed: refresh the shipped schema with "
+        "`btstudio schema --output btstudio/doc/tree_schema.json`"
     )
+    assert shipped_tree_schema() == generated
 
 
 def test_schema_text_is_sorted_and_indented() -> None:

@@ -102,3 +102,42 @@ def test_read_tree_returns_tree_and_problems_for_the_editor() -> None:
     tree, problems = read_tree(ROOT / "tests" / "data" / "trees" / "bad_missing_root.yaml",
                                REGISTRY)
     assert tree is None and len(problems) == 1
+
+
+def _swim_registry():  # type: ignore[no-untyped-def]
+    from btstudio.bt import register_builtins
+    from btstudio.registry import NodeKind, NodeSpec, ParamSpec, ParamType, Registry
+
+    registry = Registry()
+    register_builtins(registry)
+    registry.register(NodeSpec("Swim", NodeKind.ACTION, "Test", "swims",
+                               params=(ParamSpec("profile", ParamType.PROFILE, "p", "school"),)))
+    return registry
+
+
+def test_profile_params_must_name_a_defined_profile() -> None:
+    from btstudio.doc.tree_file import loads_tree
+    from btstudio.yamlio import LoadError
+
+    registry = _swim_registry()
+    source = (
+        "btstudio: tree/1\nname: t\nroot:\n  id: root\n  type: Sequence\n  children:\n"
+        "    - {id: a, type: Swim, params: {profile: cruise}}\n"
+        "    - {id: b, type: Swim, params: {profile: school}}\n"
+        "    - {id: c, type: Swim}\n"
+        "    - {id: d, type: Swim, params: {profile: crusie}}\n"
+        "steering:\n  cruise:\n    behaviours: [{type: wander}]\n"
+    )
+    try:
+        loads_tree(source, registry, "t.yaml")
+    except LoadError as exc:
+        assert exc.lines() == [
+            "t.yaml:10:45: [node 'd'] steering profile 'crusie' is not defined in the tree's "
+            "'steering:' section nor built in; did you mean 'cruise'?"
+        ]
+    else:
+        raise AssertionError("a typo in a profile name must not load")
+    tree = TreeData(name="t", root=NodeData("a", "Swim", params={"profile": "nope"}))
+    (problem,) = validate_tree(tree, registry)
+    assert (problem.node_id, problem.field) == ("a", "params.profile")
+    assert problem.message.startswith("steering profile 'nope' is not defined")
