@@ -151,6 +151,7 @@ steering:
     behaviours:
       - {type: containment, weight: 1.0, accumulator: 0.5}
       - {type: obstacle_avoidance, weight: 1.0, accumulator: 0.8}
+      - {type: level, weight: 0.5, accumulator: 0.3}
       - {type: balance, weight: 0.3, accumulator: 0.5}
   chase:
     doc: pursue the rival
@@ -180,12 +181,14 @@ steering:
       - {type: level, weight: 0.5, accumulator: 0.3}
       - {type: balance, weight: 0.3, accumulator: 0.5}
   depth:
-    doc: swim back into the species' depth band
+    doc: swim back into the species' depth band, keeping in step with neighbours
     behaviours:
       - {type: containment, weight: 1.0, accumulator: 0.5}
       - {type: obstacle_avoidance, weight: 1.0, accumulator: 0.8}
-      - {type: seek, weight: 1.0, accumulator: 0.6}
-      - {type: separation, weight: 0.5, accumulator: 0.3, radius: 0.03, fov_deg: 300}
+      - {type: separation, weight: 1.0, accumulator: 0.3, radius: 0.035, fov_deg: 300}
+      - {type: seek, weight: 0.6, accumulator: 0.6}
+      - {type: alignment, weight: 1.0, accumulator: 0.3, radius: 0.15, fov_deg: 300}
+      - {type: cohesion, weight: 0.4, accumulator: 0.2, radius: 0.3, fov_deg: 300}
   school:
     doc: tight parallel school (separation small, cohesion large, alignment tuned)
     behaviours:
@@ -195,12 +198,12 @@ steering:
       - {type: alignment, weight: 1.0, accumulator: 0.3, radius: 0.15, fov_deg: 300}
       - {type: cohesion, weight: 0.6, accumulator: 0.2, radius: 0.3, fov_deg: 300}
       - {type: level, weight: 0.6, accumulator: 0.3}
-      - {type: wander, weight: 0.25, accumulator: 0.5, vertical: 0.1}
+      - {type: wander, weight: 0.8, accumulator: 0.5, rate: 0.05, vertical: 0.05}
   wander:
     doc: roam the tank, in the band, apart from others
     behaviours:
       - {type: containment, weight: 1.0, accumulator: 0.5}
       - {type: obstacle_avoidance, weight: 1.0, accumulator: 0.8}
       - {type: separation, weight: 0.8, accumulator: 0.3, radius: 0.04, fov_deg: 300}
-      - {type: level, weight: 0.6, accumulator: 0.3}
-      - {type: wander, weight: 0.5, accumulator: 0.5, vertical: 0.2, provenance_bias: 0.3}
+      - {type: level, weight: 1.0, accumulator: 0.4, falloff: 0.03}
+      - {type: wander, weight: 0.5, accumulator: 0.5, vertical: 0.15, provenance_bias: 0.3}

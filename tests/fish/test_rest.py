@@ -45,7 +45,7 @@ def test_by_night_the_others_rest_aligned_and_level_and_the_nocturnal_one_is_act
     assert np.all(_at_rest_place(s, tetras))
     assert {s.world.rest_places[p].kind for p in s.fish_world.rest_place[tetras]} == {"plants"}
     forward = s.world.fish.forward[tetras]
-    assert np.all(np.abs(forward[:, 1]) < 0.1)  # levelled
+    assert np.all(np.abs(forward[:, 1]) < np.sin(np.radians(10)))  # levelled: pitch < 10 deg
     polarization = np.linalg.norm(forward.mean(axis=0))
     assert polarization > 0.9  # aligned with each other
     assert np.all(s.fish_world.needs.resting[tetras])

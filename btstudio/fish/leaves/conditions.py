@@ -165,7 +165,7 @@ def is_schooling(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> 
 @condition(
     "IsOutsideDepthBand", CONDITIONS,
     "Succeeds when the fish is outside its species' depth band by more than a margin.",
-    (ParamSpec("margin", F, "tolerance in percent of the tank height", 3.0, 0.0, 100.0),),
+    (ParamSpec("margin", F, "tolerance in percent of the tank height", 0.0, 0.0, 100.0),),
     key_params=("margin",),
 )
 def is_outside_band(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any:

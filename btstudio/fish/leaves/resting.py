@@ -150,7 +150,7 @@ def rest_headings(base: FishWorld, fish: np.ndarray) -> np.ndarray:
     "Marks the fish as resting (fatigue recovers) and switches to `profile` (balance to "
     "level the body, alignment, a slow hold on the rest spot). Runs while it is the "
     "species' rest time or fatigue is above its rested threshold; then succeeds.",
-    (profile_param("rest"), speed_param(0.1)),
+    (profile_param("rest"), speed_param(0.06)),
     key_params=("profile",),
 )
 class Rest(FishAction):
@@ -170,8 +170,9 @@ class Rest(FishAction):
                             fish.body_length[f])
         radius = np.where(base.rest_place[f] >= 0, radius, fish.body_length[f])
         # inside the spot: creep along the (shared) level heading; outside: back to the spot
-        target = np.where((away < radius)[:, None], pos + heading * 0.02, spot)
-        target[:, 1] = np.where(np.abs(spot[:, 1] - pos[:, 1]) < 0.02, pos[:, 1], spot[:, 1])
+        target = np.where((away < radius)[:, None], pos + heading * 0.05, spot)
+        # height: only a gentle correction, so the body stays level (|tilt| < ~4 degrees)
+        target[:, 1] = pos[:, 1] + np.clip(spot[:, 1] - pos[:, 1], -0.003, 0.003)
         base.sim.intents.seek_target[f] = target
         rested = base.needs.fatigue[f] <= base.traits["needs.rested_threshold"][f]
         return np.where(rested & base.active(f), SUCCESS, RUNNING)
