@@ -113,13 +113,13 @@ PLANS: dict[str, FishShape] = {
     # slim schooling fish of the upper/middle water, iridescent lateral stripe
     "tetra": FishShape(
         height=0.27, width=0.11, hump=0.38,
-        back=(0.55, 0.45, 0.30), belly=(0.92, 0.90, 0.85), fins=(0.85, 0.80, 0.70),
+        back=(0.55, 0.45, 0.30), belly=(0.92, 0.90, 0.85), fins=(0.62, 0.60, 0.55),
         patches=(
             Patch((0.10, 0.55, 1.00), (0.12, 0.72), (0.12, 0.55)),
             Patch((0.95, 0.12, 0.10), (0.45, 1.00), (-0.75, 0.08)),
         ),
-        caudal=FinShape(length=0.30, spread=0.30, fork=0.45),
-        dorsal=FinShape(start=0.42, end=0.56, height=0.14),
+        caudal=FinShape(length=0.26, spread=0.25, fork=0.45),
+        dorsal=FinShape(start=0.42, end=0.56, height=0.12),
     ),
     # bottom loach: long, low, flat belly, dark bars on orange
     "loach": FishShape(

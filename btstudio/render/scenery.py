@@ -48,6 +48,28 @@ def sand_mesh(tank: TankView, nx: int = 96, nz: int = 40) -> Mesh:
                 tris.reshape(-1).astype(np.uint32))
 
 
+def sand_skirt(tank: TankView, n: int = 96) -> Mesh:
+    """The sand's cut faces against the four glass panes (seen through the glass)."""
+    w, _, d = tank.size
+    parts = []
+    for axis_pts, normal in (
+        (np.stack([np.linspace(0, w, n), np.full(n, d)], 1), (0.0, 0.0, 1.0)),
+        (np.stack([np.linspace(0, w, n), np.zeros(n)], 1), (0.0, 0.0, -1.0)),
+        (np.stack([np.zeros(n), np.linspace(0, d, n)], 1), (-1.0, 0.0, 0.0)),
+        (np.stack([np.full(n, w), np.linspace(0, d, n)], 1), (1.0, 0.0, 0.0)),
+    ):
+        x, z = axis_pts[:, 0], axis_pts[:, 1]
+        top = sand_height(x, z, tank)
+        pos = np.concatenate([np.stack([x, np.zeros(n), z], 1), np.stack([x, top, z], 1)])
+        layers = 0.75 + 0.12 * np.sin(np.concatenate([np.zeros(n), top]) * 400)[:, None]
+        cols = np.clip(SAND[None] * layers * np.array([1.0, 0.95, 0.9]), 0, 1)
+        i = np.arange(n - 1)
+        tris = np.stack([np.stack([i, i + 1, i + n], 1), np.stack([i + 1, i + n + 1, i + n], 1)], 1)
+        parts.append(Mesh(pos.astype(np.float32), np.tile(np.array(normal, np.float32), (2 * n, 1)),
+                          cols.astype(np.float32), tris.reshape(-1).astype(np.uint32)))
+    return merge(parts)
+
+
 def back_wall_mesh(tank: TankView) -> Mesh:
     """A dark-green backdrop just behind the back glass, darker toward the bottom."""
     w, h, d = tank.size
@@ -105,7 +127,7 @@ def decoration_mesh(decorations: list[Decoration]) -> Mesh:
 
 def build_static(tank: TankView, decorations: list[Decoration]) -> Mesh:
     """Everything opaque that never moves, as one batch."""
-    return merge([back_wall_mesh(tank), sand_mesh(tank), decoration_mesh(decorations)])
+    return merge([back_wall_mesh(tank), sand_mesh(tank), sand_skirt(tank), decoration_mesh(decorations)])
 
 
 class PlantField:
@@ -200,14 +222,15 @@ def glass_edges(tank: TankView) -> Array:
 
 
 def glass_panes(tank: TankView) -> Mesh:
-    """The water volume's faces (except the bottom) for a translucent tint pass."""
+    """The front glass and the water surface, for a translucent tint/sheen pass.
+
+    (Side and back panes would add full-screen overdraw for little visible effect; the
+    back wall and the glass edges already read as the tank.)
+    """
     w, h, d = tank.size
     wl = h * tank.water_level
     quads = {
         "surface": ([[0, wl, 0], [w, wl, 0], [w, wl, d], [0, wl, d]], (0, 1, 0)),
-        "left": ([[0, 0, 0], [0, 0, d], [0, h, d], [0, h, 0]], (-1, 0, 0)),
-        "right": ([[w, 0, 0], [w, h, 0], [w, h, d], [w, 0, d]], (1, 0, 0)),
-        "back": ([[0, 0, 0], [0, h, 0], [w, h, 0], [w, 0, 0]], (0, 0, -1)),
         "front": ([[0, 0, d], [w, 0, d], [w, h, d], [0, h, d]], (0, 0, 1)),
     }
     parts = []

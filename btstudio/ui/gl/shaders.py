@@ -6,26 +6,12 @@ from OpenGL import GL as gl
 
 LIT_VERTEX = """
 #version 330 core
+// Lighting, caustics and fog are evaluated per vertex (Gouraud): on software OpenGL the
+// fragment stage dominates, and the meshes are dense enough for smooth results.
 layout(location = 0) in vec3 a_pos;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec3 a_colour;
 uniform mat4 u_view_projection;
-out vec3 v_pos;
-out vec3 v_normal;
-out vec3 v_colour;
-void main() {
-    v_pos = a_pos;
-    v_normal = a_normal;
-    v_colour = a_colour;
-    gl_Position = u_view_projection * vec4(a_pos, 1.0);
-}
-"""
-
-LIT_FRAGMENT = """
-#version 330 core
-in vec3 v_pos;
-in vec3 v_normal;
-in vec3 v_colour;
 uniform vec3 u_eye;
 uniform vec3 u_light_dir;
 uniform vec3 u_key;
@@ -37,25 +23,36 @@ uniform float u_water_y;
 uniform float u_time;
 uniform float u_caustics;
 uniform float u_specular;
-uniform float u_alpha;
-out vec4 frag;
+out vec3 v_colour;
 void main() {
-    vec3 n = normalize(v_normal);
-    vec3 to_eye = normalize(u_eye - v_pos);
+    vec3 n = normalize(a_normal);
+    vec3 to_eye = normalize(u_eye - a_pos);
     if (dot(n, to_eye) < 0.0) n = -n;              // two-sided: fins, plant blades
-    float depth = clamp((u_water_y - v_pos.y) / max(u_water_y, 1e-3), 0.0, 1.0);
+    float depth = clamp((u_water_y - a_pos.y) / max(u_water_y, 1e-3), 0.0, 1.0);
     vec3 key = u_key * mix(1.0, 0.55, depth);       // light fades with water depth
     float diffuse = max(dot(n, u_light_dir), 0.0) * 0.85 + 0.15;
     vec3 h = normalize(u_light_dir + to_eye);
-    float spec = pow(max(dot(n, h), 0.0), 48.0) * u_specular;
-    float c = sin(v_pos.x * 47.0 + u_time * 1.3 + sin(v_pos.z * 31.0 + u_time * 0.6))
-            * sin(v_pos.z * 43.0 - u_time * 1.1 + sin(v_pos.x * 29.0));
-    float caustic = pow(max(c, 0.0), 4.0) * u_caustics * max(n.y, 0.0);
-    vec3 colour = v_colour * (u_ambient + key * diffuse) + key * (spec + caustic);
-    float dist = max(length(u_eye - v_pos) - u_fog_start, 0.0);
+    float spec = pow(max(dot(n, h), 0.0), 32.0) * u_specular;
+    float caustic = 0.0;
+    if (u_caustics > 0.0) {
+        float c = sin(a_pos.x * 47.0 + u_time * 1.3 + sin(a_pos.z * 31.0 + u_time * 0.6))
+                * sin(a_pos.z * 43.0 - u_time * 1.1 + sin(a_pos.x * 29.0));
+        caustic = pow(max(c, 0.0), 4.0) * u_caustics * max(n.y, 0.0);
+    }
+    vec3 colour = a_colour * (u_ambient + key * diffuse) + key * (spec + caustic);
+    float dist = max(length(u_eye - a_pos) - u_fog_start, 0.0);
     float fog = 1.0 - exp(-u_fog_density * dist);
-    frag = vec4(mix(colour, u_fog, clamp(fog, 0.0, 0.85)), u_alpha);
+    v_colour = mix(colour, u_fog, clamp(fog, 0.0, 0.85));
+    gl_Position = u_view_projection * vec4(a_pos, 1.0);
 }
+"""
+
+LIT_FRAGMENT = """
+#version 330 core
+in vec3 v_colour;
+uniform float u_alpha;
+out vec4 frag;
+void main() { frag = vec4(v_colour, u_alpha); }
 """
 
 LINE_VERTEX = """

@@ -1,0 +1,82 @@
+"""Benchmarks of the aquarium view (records ``ui.aquarium.*``).
+
+* ``ui.aquarium.fps.<N>.<off|all>`` — frames per second of the view's real loop at
+  1280×720 on this machine's OpenGL (headless EGL; the same renderer the widget uses),
+  with N fish, overlays off or all on for all fish; the simulation runs at real-time speed
+  under the view's per-frame step budget. Baseline: the same frames with the fish drawn
+  by one draw call per fish instead of one per batch. Extra records give the share of
+  frame time in simulation, geometry and GL, and the render-only frame rate.
+* ``ui.aquarium.skin_us_per_fish.<N>`` — skinning all fish in one batch vs a per-fish
+  loop of the same maths (baseline).
+
+The GL part runs in a subprocess (:mod:`btstudio.ui.aquarium.frame_bench`) because
+PyOpenGL fixes its platform at first import.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from collections.abc import Iterator
+
+import numpy as np
+
+from btstudio.bench.harness import BenchContext, Record, benchmark
+from btstudio.render.blas import blas_threads
+from btstudio.render.fish_mesh import FishBatch, build_rest_mesh, skin
+from btstudio.render.fish_shape import PLANS
+
+
+def _frame_bench(fish: int, overlays: str, frames: int) -> dict[str, float] | None:
+    cmd = [sys.executable, "-m", "btstudio.ui.aquarium.frame_bench", "--fish", str(fish),
+           "--overlays", overlays, "--frames", str(frames), "--samples", "0"]
+    result = subprocess.run(cmd, capture_output=True, text=True, timeout=1800)
+    if result.returncode != 0:
+        sys.stderr.write(f"ui.aquarium: frame bench failed: {result.stderr.strip()[-400:]}\n")
+        return None
+    return json.loads(result.stdout.strip().splitlines()[-1])
+
+
+@benchmark("ui.aquarium.fps")
+def bench_fps(ctx: BenchContext) -> Iterator[Record]:
+    sizes = (50, 200) if ctx.quick else (50, 200, 1000)
+    for fish in sizes:
+        for overlays in ("off", "all"):
+            frames = 4 if ctx.quick or fish >= 1000 else 10
+            r = _frame_bench(fish, overlays, frames)
+            if r is None:
+                continue
+            name = f"ui.aquarium.fps.{fish}.{overlays}"
+            baseline_fps = 1000.0 / (r["frame_ms"] - r["gl_ms"] + r["per_fish_gl_ms"])
+            goal = ">= 30 fps" if fish == 50 and overlays == "all" else None
+            yield Record(name, r["fps"], "fps", "per-fish draws", baseline_fps,
+                         r["fps"] / baseline_fps, goal)
+            yield Record(f"{name}.render_only", r["render_fps"], "fps")
+            for part in ("sim", "geometry", "gl"):
+                yield Record(f"{name}.share.{part}", 100.0 * r[f"{part}_share"], "% of frame")
+            yield Record(f"{name}.realtime", r["realtime_ratio"], "sim s / wall s")
+
+
+def _joints(n: int, joints: int = 8) -> np.ndarray:
+    rng = np.random.default_rng(0)
+    base = rng.uniform(0.1, 0.4, (n, 1, 3))
+    s = np.linspace(0, 0.04, joints)[None, :, None]
+    wave = 0.004 * np.sin(np.linspace(0, 3, joints))[None, :, None] * np.array([0, 0, 1.0])
+    return base - s * np.array([1.0, 0, 0]) + wave
+
+
+@benchmark("ui.aquarium.skin")
+def bench_skin(ctx: BenchContext) -> Iterator[Record]:
+    mesh = build_rest_mesh(PLANS["tetra"])
+    for n in (50, 1000) if ctx.quick else (50, 200, 1000):
+        joints = _joints(n)
+        batch = FishBatch([mesh], [(0, np.arange(n), joints.shape[1])])
+        angles = np.zeros((n, 4))
+        with blas_threads(1):
+            ours = ctx.median_seconds(lambda b=batch, j=joints, a=angles: b.skin([j], [None], [a]))
+            base = ctx.median_seconds(
+                lambda j=joints, a=angles: [skin(mesh, j[i : i + 1], None, a[i : i + 1]) for i in range(len(j))],
+                repeats=3)
+        yield Record(f"ui.aquarium.skin_us_per_fish.{n}", 1e6 * ours / n, "us/fish", "per-fish loop",
+                     1e6 * base / n, base / ours)

@@ -1,0 +1,116 @@
+"""Frame-rate measurement of the aquarium view's loop on headless EGL (run as a subprocess).
+
+``python -m btstudio.ui.aquarium.frame_bench --fish N --overlays off|all`` prints one JSON
+object: frames per second of the view's real loop at 1280×720 (fixed-step simulation at
+real-time speed with the view's per-frame step budget, geometry, GL with ``glFinish``),
+the share of frame time in simulation / geometry / GL, and the same frames drawn the naive
+way (one draw call per fish) as the baseline. It runs in its own process because PyOpenGL
+fixes its platform (EGL here) at first import.
+"""
+
+from __future__ import annotations
+
+import argparse
+import ctypes
+import json
+import statistics
+import sys
+import time
+
+from btstudio.ui.gl.platform import use_egl
+
+use_egl()
+
+import numpy as np  # noqa: E402
+from OpenGL import GL as gl  # noqa: E402
+
+from btstudio.render.blas import blas_threads  # noqa: E402
+from btstudio.render.camera import preset  # noqa: E402
+from btstudio.render.overlay_data import OVERLAYS  # noqa: E402
+from btstudio.render.overlays import OverlaySelection  # noqa: E402
+from btstudio.ui.aquarium.clock import SimClock  # noqa: E402
+from btstudio.ui.aquarium.live_world import LiveAquarium  # noqa: E402
+from btstudio.ui.aquarium.offscreen import OffscreenRenderer  # noqa: E402
+from btstudio.ui.aquarium.view import STEP_BUDGET_S  # noqa: E402
+
+
+def _per_fish_draw(renderer: OffscreenRenderer) -> None:
+    """Baseline: draw the fish batch with one glDrawElements per fish (what batching avoids)."""
+    batch = renderer.builder.batch
+    if batch is None:
+        return
+    buf = renderer.renderer.fish
+    gl.glBindVertexArray(buf.vao)
+    offset = 0
+    for s, fish, _, _ in batch.groups:
+        per = len(batch.meshes[s].triangles) * 3
+        for _ in range(len(fish)):
+            gl.glDrawElements(gl.GL_TRIANGLES, per, gl.GL_UNSIGNED_INT, ctypes.c_void_p(4 * offset))
+            offset += per
+    gl.glBindVertexArray(0)
+
+
+def measure(fish: int, overlays: bool, frames: int, samples: int) -> dict[str, float]:
+    live = LiveAquarium(seed=1, fish_count=fish)
+    renderer = OffscreenRenderer(1280, 720, samples)
+    camera = preset("three_quarter", live.tank_size)
+    selection = OverlaySelection(frozenset(OVERLAYS), "all") if overlays else None
+    clock = SimClock(live.dt)
+    split = {"sim": [], "geometry": [], "gl": [], "frame": [], "baseline_gl": []}
+    last = time.perf_counter()
+    with blas_threads(1):
+        for i in range(frames + 2):
+            t0 = time.perf_counter()
+            steps = max(clock.steps_for(t0 - last), 1 if i == 0 else 0)
+            last = t0
+            for _ in range(steps):
+                live.step(debug=overlays)
+                if time.perf_counter() - t0 > STEP_BUDGET_S:
+                    clock.drop_backlog()
+                    break
+            t1 = time.perf_counter()
+            frame = live.frame(selection, 0)
+            geometry = renderer.builder.build(frame, selection)
+            t2 = time.perf_counter()
+            renderer.renderer.render(geometry, camera, 1280, 720, renderer.context.framebuffer.fbo)
+            gl.glFinish()
+            t3 = time.perf_counter()
+            renderer.renderer.render(geometry, camera, 1280, 720, renderer.context.framebuffer.fbo)
+            _per_fish_draw(renderer)  # same frame again plus per-fish fish draws
+            gl.glFinish()
+            t4 = time.perf_counter()
+            if i >= 2:  # warm-up frames excluded
+                split["sim"].append(t1 - t0)
+                split["geometry"].append(t2 - t1)
+                split["gl"].append(t3 - t2)
+                split["frame"].append(t3 - t0)
+                split["baseline_gl"].append(t4 - t3 - (t3 - t2))
+    renderer.close()
+    med = {k: statistics.median(v) for k, v in split.items()}
+    total = sum(split["frame"])
+    per_fish_gl = med["gl"] + max(med["baseline_gl"], 0.0)
+    return {
+        "fish": fish, "overlays": overlays, "fps": 1.0 / med["frame"],
+        "frame_ms": 1000 * med["frame"],
+        "sim_share": sum(split["sim"]) / total, "geometry_share": sum(split["geometry"]) / total,
+        "gl_share": sum(split["gl"]) / total,
+        "render_fps": 1.0 / (med["geometry"] + med["gl"]),
+        "gl_ms": 1000 * med["gl"], "per_fish_gl_ms": 1000 * per_fish_gl,
+        "realtime_ratio": clock.simulated / max(clock.wall, 1e-9),
+    }
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--fish", type=int, default=50)
+    parser.add_argument("--overlays", choices=("off", "all"), default="off")
+    parser.add_argument("--frames", type=int, default=12)
+    parser.add_argument("--samples", type=int, default=4)
+    args = parser.parse_args(argv)
+    result = measure(args.fish, args.overlays == "all", args.frames, args.samples)
+    sys.stdout.write(json.dumps(result) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
