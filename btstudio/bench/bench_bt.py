@@ -14,6 +14,8 @@ from __future__ import annotations
 from collections.abc import Iterator
 from typing import Any
 
+import numpy as np
+
 from btstudio.bench.harness import BenchContext, Record, benchmark
 from btstudio.bt import Tree, TreeRunner, register_builtins
 from btstudio.doc.tree_data import NodeData
@@ -94,7 +96,7 @@ def _py_trees_factory() -> Any:
     by_name = {"SUCCESS": common.Status.SUCCESS, "FAILED": common.Status.FAILURE,
                "RUNNING": common.Status.RUNNING}
 
-    class ScriptedLeaf(py_trees.behaviour.Behaviour):  # type: ignore[misc]
+    class ScriptedLeaf(py_trees.behaviour.Behaviour):
         """Mock: statuses by ticks since initialise (run) or since the first tick."""
 
         def __init__(self, name: str, statuses: list[str], by: str, clock: list[int]):
@@ -146,10 +148,43 @@ class PyTreesPopulation:
         build = _py_trees_factory()
         self.trees = [build() for _ in range(agents)]
 
-    def tick(self) -> None:
-        for root, clock in self.trees:
+    def tick(self, only: np.ndarray | None = None) -> None:
+        trees = self.trees if only is None else [self.trees[i] for i in only]
+        for root, clock in trees:
             clock[0] += 1
             root.tick_once()
+
+
+def check_equivalence(ticks: int = 100) -> None:
+    """Both trees must behave alike: same root status and same set of RUNNING nodes each
+    tick for one agent (raises AssertionError otherwise), so the race is fair."""
+    import py_trees
+
+    runner, population = TreeRunner(build_ours(), 1), PyTreesPopulation(1)
+    names = {"SUCCESS": "SUCCESS", "FAILURE": "FAILED", "RUNNING": "RUNNING"}
+    root = population.trees[0][0]
+    for tick in range(1, ticks + 1):
+        summary = runner.tick(0.1)
+        population.tick()
+        status = summary.status_of(0)
+        ours = {n.id for n in runner.tree.nodes if runner.state.running[n.index, 0]}
+        theirs = {b.name for b in root.iterate() if b.status == py_trees.common.Status.RUNNING}
+        if status is None or status.name != names[root.status.name] or ours != theirs:
+            raise AssertionError(f"py_trees baseline diverges at tick {tick}: {ours ^ theirs}")
+
+
+def _warm_up(runner: TreeRunner, population: PyTreesPopulation, diverse: bool) -> None:
+    """Tick both 20 times; ``diverse`` ticks a seeded random 60 % of the agents each
+    time, so agents end up in different branches and phases (a real population)."""
+    rng = np.random.default_rng(1)
+    for _ in range(20):
+        if diverse:
+            chosen = np.flatnonzero(rng.random(runner.agent_count) < 0.6)
+            runner.tick(0.1, agents=chosen)
+            population.tick(chosen[chosen < len(population.trees)])
+        else:
+            runner.tick(0.1)
+            population.tick()
 
 
 SIZES = (1, 100, 1_000, 10_000)
@@ -165,30 +200,39 @@ def _goal(agents: int) -> str | None:
     return None
 
 
+def _measure(ctx: BenchContext, agents: int, diverse: bool) -> Record:
+    sample = min(agents, BASELINE_CAP)
+    runner = TreeRunner(build_ours(), agents)
+    population = PyTreesPopulation(sample)
+    _warm_up(runner, population, diverse)
+    ours = ctx.median_seconds(lambda: runner.tick(0.1), number=_number(agents))
+    theirs = ctx.median_seconds(population.tick, number=_number(sample)) * agents / sample
+    kind = "tick_diverse" if diverse else "tick"
+    return Record(
+        name=f"bt.{kind}.agents_{agents}",
+        value=agents / ours,
+        unit="agent-ticks/s",
+        baseline="py_trees" + ("" if sample == agents else f" (rate of {sample} trees)"),
+        baseline_value=agents / theirs,
+        ratio=theirs / ours,
+        goal=None if diverse else _goal(agents),
+    )
+
+
 @benchmark("bt.tick")
 def bench_tick(ctx: BenchContext) -> Iterator[Record]:
-    """Agent-ticks per second of the 30-node tree for 1 .. 10,000 agents."""
-    tree = build_ours()
-    assert _count(TREE) == len(tree.nodes) == 30
+    """Agent-ticks per second of the 30-node tree for 1 .. 10,000 agents in lockstep."""
+    assert _count(TREE) == len(build_ours().nodes) == 30
+    check_equivalence()
     for agents in QUICK_SIZES if ctx.quick else SIZES:
-        runner = TreeRunner(tree, agents)
-        for _ in range(20):  # into the steady state of the scripts
-            runner.tick(0.1)
-        ours = ctx.median_seconds(lambda r=runner: r.tick(0.1), number=_number(agents))
-        sample = min(agents, BASELINE_CAP)
-        population = PyTreesPopulation(sample)
-        for _ in range(20):
-            population.tick()
-        theirs = ctx.median_seconds(population.tick, number=_number(sample)) * agents / sample
-        yield Record(
-            name=f"bt.tick.agents_{agents}",
-            value=agents / ours,
-            unit="agent-ticks/s",
-            baseline="py_trees" + ("" if sample == agents else f" (rate of {sample} trees)"),
-            baseline_value=agents / theirs,
-            ratio=theirs / ours,
-            goal=_goal(agents),
-        )
+        yield _measure(ctx, agents, diverse=False)
+
+
+@benchmark("bt.tick_diverse")
+def bench_tick_diverse(ctx: BenchContext) -> Iterator[Record]:
+    """The same with agents spread over branches and phases (staggered warm-up)."""
+    for agents in (1_000,) if ctx.quick else (100, 1_000, 10_000):
+        yield _measure(ctx, agents, diverse=True)
 
 
 def _number(agents: int) -> int:

@@ -61,7 +61,7 @@ class TickContext:
     errors: list[LeafError] = field(default_factory=list)
     listening: bool = False  # someone consumes events: materialise them
     debugging: bool = False  # a debugger drives the tick: Breakpoint nodes report
-    node_status: npt.NDArray[np.intp] = field(
+    node_status: np.ndarray = field(  # intp for small populations, int8 for large
         default_factory=lambda: np.zeros((0, 0), dtype=np.intp)
     )
     aborted: npt.NDArray[np.bool_] = field(default_factory=lambda: np.zeros((0, 0), dtype=bool))

@@ -269,7 +269,7 @@ def leaf_spec(
     return attach
 
 
-ConditionFn = Callable[[TickContext, IntArray, Mapping[str, Any]], Any]
+ConditionFn = Callable[[TickContext, IntArray, dict[str, Any]], Any]
 
 
 def condition(

@@ -27,6 +27,7 @@ from btstudio.bt.status import NOT_VISITED, SUMMARY_DTYPE, Status, StatusArray, 
 from btstudio.bt.tree import Tree
 
 Observer = Callable[[Event], None]
+SMALL_POPULATION = 64
 
 
 @dataclass
@@ -159,7 +160,10 @@ class TreeRunner:
             )
         ctx.tick, ctx.time, ctx.dt = self.tick_count, self.time, dt
         shape = (len(self.tree.nodes), self.state.count)
-        ctx.node_status = np.zeros(shape, dtype=np.intp)
+        # small populations: intp rows take intp statuses without a cast; large ones: int8
+        # (a quarter of the memory to clear, the cast is amortised over many agents)
+        dtype = np.intp if self.state.count <= SMALL_POPULATION else SUMMARY_DTYPE
+        ctx.node_status = np.zeros(shape, dtype=dtype)
         ctx.aborted = np.zeros(shape, dtype=bool)
 
     def _run(
@@ -174,7 +178,10 @@ class TreeRunner:
             self._prepare(dt, idx, advance=True)
             ctx = self.ctx
             ctx.listening, ctx.debugging = listening, debugging
-            self.state.ticks[idx] += 1
+            if len(idx) == self.state.count:
+                self.state.ticks += 1
+            else:
+                self.state.ticks[idx] += 1
             if len(idx):
                 statuses = yield from self.tree.root.tick(ctx, idx)
             else:
@@ -184,7 +191,7 @@ class TreeRunner:
             self.ctx.listening = False
         summary = TickSummary(
             self.tree, self.tick_count, self.time, dt, idx, statuses,
-            self.ctx.node_status.astype(SUMMARY_DTYPE), self.ctx.aborted,
+            self.ctx.node_status.astype(SUMMARY_DTYPE, copy=False), self.ctx.aborted,
         )
         self.last_summary = summary
         return summary

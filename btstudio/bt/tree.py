@@ -21,13 +21,22 @@ from btstudio.registry import Registry
 
 
 class NodeLike(Protocol):
-    """What the builder reads from a node of tree data."""
+    """What the builder reads from a node of tree data (read-only)."""
 
-    id: str
-    type: str
-    name: str | None
-    params: Mapping[str, Any]
-    children: Sequence[Any]
+    @property
+    def id(self) -> str: ...
+
+    @property
+    def type(self) -> str: ...
+
+    @property
+    def name(self) -> str | None: ...
+
+    @property
+    def params(self) -> Mapping[str, Any]: ...
+
+    @property
+    def children(self) -> Sequence[Any]: ...
 
 
 @dataclass(frozen=True)
