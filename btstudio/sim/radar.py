@@ -61,16 +61,24 @@ def kdtree_neighbours(positions: FloatArray, radius: float, k: int) -> Neighbour
     if n < 2 or radius <= 0 or k <= 0:
         return _empty_scan(n, max(k, 0), radius)
     kk = min(k + 1, n)
-    tree = cKDTree(positions)
+    # an unbalanced, non-compacted tree builds ~2x faster and queries as fast here
+    tree = cKDTree(positions, balanced_tree=False, compact_nodes=False)
     dist, idx = tree.query(positions, k=kk, distance_upper_bound=radius)
     dist = np.asarray(dist, dtype=float).reshape(n, kk)
     idx = np.asarray(idx, dtype=np.int64).reshape(n, kk)
-    self_hit = idx == np.arange(n)[:, None]
-    dist[self_hit] = np.inf
-    idx[self_hit] = n
-    order = np.argsort(dist, axis=1, kind="stable")[:, :k]
-    dist = np.take_along_axis(dist, order, axis=1)
-    idx = np.take_along_axis(idx, order, axis=1)
+    # cKDTree returns each row sorted by distance, normally with the fish itself first;
+    # drop that column. Rows where the fish is not first (coincident fish) or absent
+    # (more than k coincident fish) are repaired so the kept k columns exclude it.
+    me = np.arange(n)
+    self_hit = idx == me[:, None]
+    odd = np.flatnonzero(~self_hit[:, 0])
+    if odd.size:
+        hit = self_hit[odd]
+        col = np.where(hit.any(axis=1), hit.argmax(axis=1), kk - 1)
+        idx[odd, col] = idx[odd, 0]
+        dist[odd, col] = dist[odd, 0]
+    idx = idx[:, 1:]
+    dist = dist[:, 1:]
     if dist.shape[1] < k:
         extra = k - dist.shape[1]
         dist = np.pad(dist, ((0, 0), (0, extra)), constant_values=np.inf)

@@ -40,8 +40,8 @@ def obstacle_avoidance(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry) 
         return out
     cand = ctx.obstacle_index[idx]  # (k, c)
     valid = cand < m
-    centres = padded(obstacles.centres, 1e9)[cand]
-    radii = padded(obstacles.radii, 0.0)[cand]
+    centres = np.take(padded(obstacles.centres, 1e9), cand, axis=0)
+    radii = np.take(padded(obstacles.radii, 0.0), cand)
     p = ctx.position[idx]
     f = ctx.forward[idx]
     r = ctx.radius[idx]

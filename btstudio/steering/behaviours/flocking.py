@@ -31,20 +31,11 @@ def neighbours_in_view(
     ``offset[i, j] = p_k - p_i`` for the j-th radar neighbour k of fish ``idx[i]``; ``mask``
     marks the ones inside this behaviour's radius and field of view.
     """
-    scan = ctx.scan
-    if scan is None or scan.index.shape[1] == 0:
-        k = 0
-        return (np.zeros((len(idx), k), dtype=np.int64), np.zeros((len(idx), k, 3)),
-                np.zeros((len(idx), k)), np.zeros((len(idx), k), dtype=bool))
-    nb = scan.index[idx]
-    dist = scan.distance[idx]
-    offset = ctx.padded_position()[nb] - ctx.position[idx][:, None, :]
+    nb, offset, dist, cos_view = ctx.neighbour_geometry(idx)
     mask = dist < radius
     if fov_deg < 360.0:
         cos_half = math.cos(math.radians(fov_deg) / 2.0)
-        ahead = np.einsum("ijk,ik->ij", offset, ctx.forward[idx])
-        safe = np.where(mask, dist, 1.0)
-        mask &= (ahead >= cos_half * safe) | (safe <= 1e-12)
+        mask &= (cos_view >= cos_half) | (dist <= 1e-12)
     return nb, offset, dist, mask
 
 
@@ -75,7 +66,7 @@ def alignment(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry) -> FloatA
     count = mask.sum(axis=1)
     if nb.shape[1] == 0:
         return np.zeros((len(idx), 3))
-    heading = np.einsum("ij,ijk->ik", mask.astype(float), ctx.padded_forward()[nb])
+    heading = np.einsum("ij,ijk->ik", mask.astype(float), ctx.neighbour_forward(idx))
     mean = heading / np.maximum(count, 1)[:, None]
     out = (mean - ctx.forward[idx]) * ctx.max_force[idx][:, None]
     out[count == 0] = 0.0
