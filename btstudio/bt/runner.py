@@ -21,7 +21,7 @@ from typing import Any
 import numpy as np
 
 from btstudio.bt.agent_state import AgentState, IntArray
-from btstudio.bt.context import TickContext
+from btstudio.bt.context import LeafError, LogRecord, TickContext
 from btstudio.bt.events import Event
 from btstudio.bt.status import NOT_VISITED, SUMMARY_DTYPE, Status, StatusArray, status_name
 from btstudio.bt.tree import Tree
@@ -114,6 +114,16 @@ class TreeRunner:
             for _ in self.tree.root.abort(self.ctx, idx):
                 pass
         self.state.reset(idx)
+
+    def drain_log(self) -> list[LogRecord]:
+        """The Log nodes' records since the last call (the runner forgets them)."""
+        records, self.ctx.log = self.ctx.log, []
+        return records
+
+    def drain_errors(self) -> list[LeafError]:
+        """Leaf exceptions (turned into ERROR) since the last call."""
+        errors, self.ctx.errors = self.ctx.errors, []
+        return errors
 
     # -- ticking -----------------------------------------------------------------------
     def tick(self, dt: float = 0.1, agents: Sequence[int] | IntArray | None = None) -> TickSummary:
