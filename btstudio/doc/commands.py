@@ -336,3 +336,52 @@ class SetMeta(Command):
 
     def undo(self, doc: TreeDocument) -> None:
         doc.apply_meta(self.field, self._old)
+
+
+class UnwrapNode(Command):
+    """Remove a node but keep its children, which take its place (in order).
+
+    The inverse of :class:`WrapNodes`; unwrapping the root needs exactly one child,
+    which becomes the new root.
+    """
+
+    def __init__(self, node_id: str):
+        self.node_id = node_id
+        self.text = f"unwrap {node_id}"
+        self._parent: str | None = None
+        self._index = 0
+        self._kids: list[str] = []
+        self._shell: NodeData | None = None
+
+    def do(self, doc: TreeDocument) -> None:
+        node = doc.node(self.node_id)
+        parent = doc.parent_id(self.node_id)
+        self._kids = [c.id for c in node.children]
+        if parent is None:
+            if len(self._kids) != 1:
+                raise EditError("the root can only be unwrapped when it has exactly one child")
+            child = node.children[0]
+            node.children = []
+            self._shell = node
+            doc.apply_replace_root(child)
+            self._parent = None
+            return
+        limit = doc.max_children(parent)
+        if limit is not None and len(doc.node(parent).children) - 1 + len(self._kids) > limit:
+            raise EditError(f"'{parent}' has no room for the children of '{self.node_id}'")
+        self._parent, self._index = parent, doc.index_of(self.node_id)
+        for k, kid in enumerate(self._kids):
+            doc.apply_move(kid, parent, self._index + 1 + k)
+        _, _, self._shell = doc.apply_remove(self.node_id)
+
+    def undo(self, doc: TreeDocument) -> None:
+        assert self._shell is not None
+        shell = copy.deepcopy(self._shell)
+        shell.children = []
+        if self._parent is None:
+            shell.children = [doc.root]
+            doc.apply_replace_root(shell)
+            return
+        doc.apply_insert(self._parent, self._index, shell)
+        for k, kid in enumerate(self._kids):
+            doc.apply_move(kid, shell.id, k)

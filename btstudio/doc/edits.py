@@ -20,6 +20,7 @@ from btstudio.doc.commands import (
     SetParam,
     SetProfile,
     SetUi,
+    UnwrapNode,
     WrapNodes,
 )
 from btstudio.doc.document import EditError, TreeDocument
@@ -175,3 +176,27 @@ def rename_profile(doc: TreeDocument, old: str, new: str) -> Command:
 
 def remove_profile(doc: TreeDocument, name: str) -> Command:
     return SetProfile(name, None)
+
+
+def unwrap(doc: TreeDocument, node_ids: Sequence[str]) -> Command:
+    """Remove the selected node, keeping its children in its place."""
+    ids = clipboard.top_level(doc, node_ids)
+    if len(ids) != 1:
+        raise EditError("select one node to unwrap")
+    if not doc.node(ids[0]).children:
+        raise EditError(f"'{ids[0]}' has no children to keep; use delete")
+    return UnwrapNode(ids[0])
+
+
+def toggle_breakpoint(doc: TreeDocument, node_id: str) -> tuple[Command, str]:
+    """Wrap ``node_id`` in a Breakpoint decorator, or remove the one directly above it.
+
+    Returns the command and the id to select afterwards (like F9 in Unreal's editor).
+    """
+    parent = doc.parent_id(node_id)
+    if parent is not None and doc.node(parent).type == "Breakpoint":
+        return UnwrapNode(parent), node_id
+    if doc.node(node_id).type == "Breakpoint" and doc.node(node_id).children:
+        return UnwrapNode(node_id), doc.node(node_id).children[0].id
+    command, _wrapper = wrap(doc, [node_id], "Breakpoint")
+    return command, node_id

@@ -52,6 +52,7 @@ class EditorTab(QWidget):
         self._validate_timer.timeout.connect(self.revalidate)
         self.scene.selectionChanged.connect(self._selection_changed)
         self.view.message.connect(self.message)
+        self.view.navigate = self.navigate
         self.stack.on_change(self.state_changed.emit)
         doc.events.connect(self._on_event)
         self.revalidate()
@@ -205,6 +206,59 @@ class EditorTab(QWidget):
             self.select([wrapper_id])
             return wrapper_id
         return None
+
+    def unwrap_selected(self) -> bool:
+        sel = self.selected()
+        try:
+            command = edits.unwrap(self.doc, sel)
+        except EditError as exc:
+            self.message.emit(str(exc))
+            return False
+        kids = self.doc.children_ids(sel[0])
+        if self.push(command):
+            self.select(kids)
+            return True
+        return False
+
+    def toggle_breakpoint(self) -> bool:
+        """F9: wrap the selected node in a Breakpoint decorator, or remove it again."""
+        sel = clipboard.top_level(self.doc, self.selected())
+        if len(sel) != 1:
+            self.message.emit("select one node to toggle its breakpoint")
+            return False
+        try:
+            command, keep = edits.toggle_breakpoint(self.doc, sel[0])
+        except EditError as exc:
+            self.message.emit(str(exc))
+            return False
+        if self.push(command):
+            self.select([keep])
+            return True
+        return False
+
+    def navigate(self, step: str) -> str | None:
+        """Move the selection: ``parent``, ``child``, ``previous`` or ``next`` sibling."""
+        sel = self.selected()
+        if not sel:
+            self.select([self.doc.root.id])
+            return self.doc.root.id
+        current = sel[-1]
+        target: str | None = None
+        parent = self.doc.parent_id(current)
+        if step == "parent":
+            target = parent
+        elif step == "child":
+            node = self.doc.node(current)
+            target = node.children[0].id if node.children and not node.ui.get("collapsed") \
+                else None
+        elif parent is not None:
+            siblings = self.doc.children_ids(parent)
+            k = siblings.index(current) + (1 if step == "next" else -1)
+            target = siblings[k] if 0 <= k < len(siblings) else None
+        if target is not None:
+            self.select([target], jump=False)
+            self.view.ensureVisible(self.scene.items_by_id[target], 40, 40)
+        return target
 
     def move_selected(self, delta: int) -> bool:
         sel = clipboard.top_level(self.doc, self.selected())

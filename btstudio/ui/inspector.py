@@ -10,22 +10,36 @@ from collections.abc import Callable
 from typing import Any
 
 from PySide6.QtCore import Qt
+from PySide6.QtGui import QFocusEvent
 from PySide6.QtWidgets import (
     QFormLayout,
     QFrame,
     QLabel,
     QLineEdit,
+    QPlainTextEdit,
     QScrollArea,
     QVBoxLayout,
     QWidget,
 )
 
 from btstudio.doc import events as ev
-from btstudio.doc.commands import Command, RenameNode, SetName, SetParam, SetUi
+from btstudio.doc.commands import Command, RenameNode, SetMeta, SetName, SetParam, SetUi
 from btstudio.doc.document import ID_PATTERN, EditError, TreeDocument
 from btstudio.ui import theme
 from btstudio.ui.param_editors import ParamEditor, make_editor
 from btstudio.yamlio import Problem
+
+
+class _CommitTextEdit(QPlainTextEdit):
+    """A multi-line field that commits when it loses focus (like a line edit's Enter)."""
+
+    def __init__(self, text: str, commit: Callable[[str], None]):
+        super().__init__(text)
+        self._commit = commit
+
+    def focusOutEvent(self, event: QFocusEvent) -> None:  # noqa: N802 - Qt API
+        self._commit(self.toPlainText())
+        super().focusOutEvent(event)
 
 
 class Inspector(QScrollArea):
@@ -55,9 +69,12 @@ class Inspector(QScrollArea):
         self.show_nodes([])
 
     def show_nodes(self, ids: list[str]) -> None:
-        if self.doc is None or not ids:
+        if self.doc is None:
             self.node_id = None
-            self._build_empty("Select a node to inspect it.")
+            self._build_empty("Open a tree to inspect it.")
+        elif not ids:
+            self.node_id = None
+            self._build_tree_page()
         elif len(ids) > 1:
             self.node_id = None
             self._build_empty(f"{len(ids)} nodes selected.")
@@ -87,6 +104,54 @@ class Inspector(QScrollArea):
         layout.addWidget(label)
         layout.addStretch(1)
         self.id_edit = self.name_edit = self.comment_edit = None
+
+    def _build_tree_page(self) -> None:
+        """Nothing selected: the tree's own name and description, and a summary."""
+        assert self.doc is not None
+        doc = self.doc
+        self.editors = {}
+        self.id_edit = self.name_edit = self.comment_edit = None
+        _body, layout = self._container()
+        layout.addWidget(QLabel(f"<span style='font-size:13pt'><b>{doc.title}</b></span>"
+                                "<br><span style='color:#9aa3b2'>tree</span>"))
+        form = QFormLayout()
+        form.setFieldGrowthPolicy(QFormLayout.FieldGrowthPolicy.AllNonFixedFieldsGrow)
+        self.tree_name = QLineEdit(doc.tree.name)
+        self.tree_name.editingFinished.connect(self._set_tree_name)
+        self.tree_description = _CommitTextEdit(doc.tree.description or "", self._set_description)
+        self.tree_description.setPlaceholderText("what this tree makes the fish do")
+        self.tree_description.setMaximumHeight(90)
+        form.addRow("name", self.tree_name)
+        form.addRow("description", self.tree_description)
+        layout.addLayout(form)
+        kinds: dict[str, int] = {}
+        for node in doc.nodes():
+            spec = doc.spec(node.id)
+            kind = spec.kind.value if spec else "unknown"
+            kinds[kind] = kinds.get(kind, 0) + 1
+        summary = ", ".join(f"{n} {k}" for k, n in sorted(kinds.items()))
+        info = QLabel(f"{len(doc)} nodes ({summary})<br>{len(doc.profile_names())} steering "
+                      "profile(s)<br><br>Select a node to edit it.")
+        info.setObjectName("inspectorEmpty")
+        info.setStyleSheet(f"color: {theme.TEXT_DIM.name()};")
+        info.setWordWrap(True)
+        layout.addWidget(info)
+        layout.addStretch(1)
+
+    def _set_tree_name(self) -> None:
+        if self.doc is None or self.push is None:
+            return
+        name = self.tree_name.text().strip()
+        if not name:
+            self.tree_name.setText(self.doc.tree.name)
+        elif name != self.doc.tree.name:
+            self.push(SetMeta("name", name))
+
+    def _set_description(self, text: str) -> None:
+        if self.doc is not None and self.push is not None:
+            value = text.strip() or None
+            if value != self.doc.tree.description:
+                self.push(SetMeta("description", value))
 
     def _build_node(self) -> None:
         assert self.doc is not None and self.node_id is not None
@@ -211,7 +276,11 @@ class Inspector(QScrollArea):
 
     # ------------------------------------------------------------------ events
     def _on_event(self, event: ev.DocEvent) -> None:
-        if self.doc is None or self.node_id is None:
+        if self.doc is None:
+            return
+        if self.node_id is None:
+            if isinstance(event, ev.MetaChanged):
+                self._build_tree_page()
             return
         if isinstance(event, ev.NodeRenamed) and event.old_id == self.node_id:
             self.node_id = event.new_id

@@ -32,7 +32,7 @@ from btstudio.engine.node_types import make_registry
 from btstudio.registry import Registry
 from btstudio.ui.editor_tab import EditorTab
 from btstudio.ui.inspector import Inspector
-from btstudio.ui.menus import build_menus
+from btstudio.ui.menus import build_context_menu, build_menus
 from btstudio.ui.palette import Palette
 from btstudio.ui.steering_editor import SteeringEditor
 from btstudio.ui.validation_panel import ValidationPanel
@@ -53,6 +53,7 @@ class MainWindow(WindowFiles):
     """The studio window. ``settings`` and ``recovery_dir`` are injectable for tests."""
 
     docks_menu: QMenu
+    wrap_menu: QMenu
     find_box: QLineEdit
 
     def __init__(self, registry: Registry | None = None, settings: QSettings | None = None,
@@ -179,6 +180,7 @@ class MainWindow(WindowFiles):
         tab.problems_changed.connect(lambda probs, t=tab: self._problems(t, probs))
         tab.state_changed.connect(lambda t=tab: self._tab_state(t))
         tab.message.connect(self.show_message)
+        tab.view.context_menu = lambda node_id: build_context_menu(self, node_id)
         index = self.tabs.addTab(tab, doc.title)
         self.tabs.setCurrentIndex(index)
         self._tab_state(tab)

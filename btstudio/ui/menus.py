@@ -72,6 +72,11 @@ def build_menus(w: MainWindow) -> None:
                                    lambda t=spec.type_name: w.on_tab("wrap_selected", t)))
     w.action_map["wrap_Sequence"].setShortcut(QKeySequence("Ctrl+G"))
     edit.addMenu(wrap)
+    w.wrap_menu = wrap
+    edit.addAction(_action(w, "unwrap", "Un&wrap (keep children)", lambda: w.on_tab(
+        "unwrap_selected"), QKeySequence("Ctrl+Shift+G")))
+    edit.addAction(_action(w, "toggle_breakpoint", "Toggle &Breakpoint", lambda: w.on_tab(
+        "toggle_breakpoint"), QKeySequence("F9")))
     edit.addAction(_action(w, "move_earlier", "Move &Earlier", lambda: w.on_tab(
         "move_selected", -1), [QKeySequence("Alt+Left"), QKeySequence("Alt+Up")]))
     edit.addAction(_action(w, "move_later", "Move &Later", lambda: w.on_tab(
@@ -111,6 +116,8 @@ def build_menus(w: MainWindow) -> None:
     help_menu = bar.addMenu("&Help")
     help_menu.addAction(_action(w, "about", "&About btstudio", w.about))
 
+    w.action_map["undo"].setIconText("Undo")
+    w.action_map["redo"].setIconText("Redo")
     tools = QToolBar("Main", w)
     tools.setObjectName("toolbar.main")
     tools.setToolButtonStyle(Qt.ToolButtonStyle.ToolButtonTextOnly)
@@ -129,3 +136,31 @@ def build_menus(w: MainWindow) -> None:
     w.find_box.returnPressed.connect(lambda: w.on_tab("find_next", w.find_box.text()))
     tools.addWidget(w.find_box)
     w.addToolBar(tools)
+
+
+def build_context_menu(w: MainWindow, node_id: str | None) -> QMenu:
+    """Right-click menu of the canvas: add/wrap/edit on a node, paste/layout elsewhere."""
+    menu = QMenu(w)
+    acts = w.action_map
+    if node_id is not None:
+        add = menu.addMenu("Add Child")
+        for category, specs in w.registry.categories().items():
+            sub = add.addMenu(category)
+            for spec in specs:
+                action = sub.addAction(spec.type_name)
+                action.setToolTip(spec.doc)
+                action.triggered.connect(lambda _c=False, t=spec.type_name: w.on_tab("add_node", t))
+        menu.addMenu(w.wrap_menu)
+        for name in ("unwrap", "toggle_breakpoint", "collapse", None, "cut", "copy", "paste",
+                     "duplicate", "delete", None, "rename", "move_earlier", "move_later"):
+            if name is None:
+                menu.addSeparator()
+            else:
+                menu.addAction(acts[name])
+    else:
+        for name in ("paste", None, "fit", "auto_layout", "expand_all", "select_all"):
+            if name is None:
+                menu.addSeparator()
+            else:
+                menu.addAction(acts[name])
+    return menu

@@ -26,6 +26,14 @@ from btstudio.steering.catalogue import BEHAVIOURS
 
 ROW_MIME = "application/x-btstudio-steering-row"
 COLUMNS = ("#", "behaviour", "weight", "accumulator", "probability", "parameters")
+HEADERS = {"accumulator": "accum.", "probability": "prob.", "parameters": "params"}
+HEADER_TIPS = {
+    "#": "priority: 1 is evaluated first",
+    "weight": "scales the behaviour's force (>= 0)",
+    "accumulator": "force low-pass per step, (0, 1]; 1 = raw force",
+    "probability": "chance the behaviour is evaluated (dithering combiner), [0, 1]",
+    "parameters": "the behaviour's own parameters (edit them below)",
+}
 FIELD_RULES: dict[str, tuple[float, float, bool]] = {
     # name: (minimum, maximum, minimum excluded)
     "weight": (0.0, 100.0, False),
@@ -96,7 +104,9 @@ class SteeringTableModel(QAbstractTableModel):
     def headerData(self, section: int, orientation: Qt.Orientation,  # noqa: N802
                    role: int = Qt.ItemDataRole.DisplayRole) -> Any:
         if orientation == Qt.Orientation.Horizontal and role == Qt.ItemDataRole.DisplayRole:
-            return COLUMNS[section]
+            return HEADERS.get(COLUMNS[section], COLUMNS[section])
+        if orientation == Qt.Orientation.Horizontal and role == Qt.ItemDataRole.ToolTipRole:
+            return HEADER_TIPS.get(COLUMNS[section])
         return None
 
     def data(self, index: Index, role: int = Qt.ItemDataRole.DisplayRole) -> Any:

@@ -262,3 +262,36 @@ def test_find_nodes_and_unique_ids(doc: TreeDocument) -> None:
     assert doc.unique_id("flee") == "flee_2"
     assert doc.id_for_type("PrioritySelector") == "priority_selector"
     assert edits.new_node(doc, "Retry").params == {"attempts": 1}
+
+
+def test_unwrap_keeps_children_in_place(doc: TreeDocument) -> None:
+    roundtrip(doc, edits.unwrap(doc, ["flee"]))
+    assert doc.children_ids("root") == ["m1", "m2", "retry", "idle"] and "flee" not in doc
+    doc = make_doc()
+    stack = CommandStack(doc)
+    stack.push(WrapNodes(["flee"], NodeData("lg", "Log")))
+    with pytest.raises(EditError, match="no room"):  # a decorator takes one child, not two
+        stack.push(edits.unwrap(doc, ["flee"]))
+    assert doc.children_ids("lg") == ["flee"]
+    stack.undo()
+    with pytest.raises(EditError, match="exactly one child"):
+        stack.push(edits.unwrap(doc, ["root"]))
+    stack.push(WrapNodes(["root"], NodeData("top", "Log")))
+    stack.push(edits.unwrap(doc, ["top"]))
+    assert doc.root.id == "root"
+    stack.undo()
+    assert doc.root.id == "top" and doc.children_ids("top") == ["root"]
+
+
+def test_toggle_breakpoint_wraps_and_unwraps(doc: TreeDocument) -> None:
+    stack = CommandStack(doc)
+    command, select = edits.toggle_breakpoint(doc, "idle")
+    stack.push(command)
+    bp = doc.parent_id("idle")
+    assert bp is not None and doc.node(bp).type == "Breakpoint" and select == "idle"
+    assert doc.parent_id(bp) == "root" and doc.index_of(bp) == 2
+    command, _ = edits.toggle_breakpoint(doc, "idle")
+    stack.push(command)
+    assert doc.parent_id("idle") == "root" and bp not in doc
+    stack.undo()
+    assert doc.parent_id("idle") == bp

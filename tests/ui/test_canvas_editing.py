@@ -240,3 +240,47 @@ def test_incremental_layout_matches_a_fresh_layout(window) -> None:  # type: ign
     for step in steps:
         step()
         assert tab.scene.layout.rects == fresh()
+
+
+def test_arrow_keys_walk_the_tree(window) -> None:  # type: ignore[no-untyped-def]
+    tab = window.tab()
+    click(tab, node_point(tab, "root"))
+    for key, expected in ((Qt.Key.Key_Down, "flee"), (Qt.Key.Key_Right, "retry"),
+                          (Qt.Key.Key_Down, "try_it"), (Qt.Key.Key_Up, "retry"),
+                          (Qt.Key.Key_Left, "flee"), (Qt.Key.Key_Left, "flee")):
+        QTest.keyClick(tab.view, key)
+        assert tab.selected() == [expected]
+
+
+def test_f9_toggles_a_breakpoint_and_unwrap(window) -> None:  # type: ignore[no-untyped-def]
+    tab = window.tab()
+    click(tab, node_point(tab, "idle"))
+    keys(window, "F9")
+    bp = tab.doc.parent_id("idle")
+    assert tab.doc.node(bp).type == "Breakpoint" and tab.selected() == ["idle"]
+    keys(window, "F9")
+    assert tab.doc.parent_id("idle") == "root" and bp not in tab.doc
+    click(tab, node_point(tab, "flee"))
+    keys(window, "Ctrl+Shift+G")
+    assert tab.doc.children_ids("root") == ["scared", "run", "retry", "idle"]
+    assert tab.selected() == ["scared", "run"]
+    keys(window, "Ctrl+Z")
+    assert tab.doc.children_ids("root") == ["flee", "retry", "idle"]
+
+
+def test_context_menu_offers_node_and_canvas_actions(window) -> None:  # type: ignore[no-untyped-def]
+    from btstudio.ui.menus import build_context_menu
+
+    tab = window.tab()
+    menu = build_context_menu(window, "flee")
+    titles = [a.text() for a in menu.actions()]
+    assert titles[0] == "Add Child" and "&Wrap In" in titles and "Toggle &Breakpoint" in titles
+    add = menu.actions()[0].menu()
+    categories = [a.text() for a in add.actions()]
+    assert categories == list(tab.doc.registry.categories())
+    composites = add.actions()[0].menu()
+    tab.select(["flee"])
+    next(a for a in composites.actions() if a.text() == "Loop").trigger()
+    assert tab.doc.node(tab.doc.children_ids("flee")[-1]).type == "Loop"
+    empty = [a.text() for a in build_context_menu(window, None).actions() if a.text()]
+    assert empty[:2] == ["&Paste", "&Fit Tree"]

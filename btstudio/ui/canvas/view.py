@@ -10,6 +10,7 @@ from collections.abc import Callable
 
 from PySide6.QtCore import QPoint, QPointF, QRect, QRectF, Qt, Signal
 from PySide6.QtGui import (
+    QContextMenuEvent,
     QDragEnterEvent,
     QDragMoveEvent,
     QDropEvent,
@@ -19,11 +20,12 @@ from PySide6.QtGui import (
     QPen,
     QWheelEvent,
 )
-from PySide6.QtWidgets import QGraphicsView
+from PySide6.QtWidgets import QGraphicsView, QMenu
 
 from btstudio.doc import edits
 from btstudio.doc.commands import Command, Macro, SetUi
 from btstudio.doc.document import EditError
+from btstudio.doc.layout import Orientation
 from btstudio.ui import theme
 from btstudio.ui.canvas.drop import DropTarget, find_drop_target
 from btstudio.ui.canvas.node_item import NodeItem
@@ -58,6 +60,8 @@ class TreeView(QGraphicsView):
         self._drag_start: dict[str, QPointF] = {}
         self._highlight: NodeItem | None = None
         self._fitted = False
+        self.navigate: Callable[[str], object] | None = None  # arrow keys (set by the tab)
+        self.context_menu: Callable[[str | None], QMenu | None] | None = None
 
     # ------------------------------------------------------------------ zoom / pan
     @property
@@ -188,7 +192,33 @@ class TreeView(QGraphicsView):
         if event.key() == Qt.Key.Key_Escape and self._dragging is not None:
             self._cancel_drag()
             return
+        step = self._arrow_step(event)
+        if step is not None and self.navigate is not None:
+            self.navigate(step)
+            return
         super().keyPressEvent(event)
+
+    def _arrow_step(self, event: QKeyEvent) -> str | None:
+        if event.modifiers() & ~Qt.KeyboardModifier.KeypadModifier:
+            return None
+        top_down = self.tree_scene.orientation is Orientation.TOP_DOWN
+        keys = {
+            Qt.Key.Key_Up: "parent" if top_down else "previous",
+            Qt.Key.Key_Down: "child" if top_down else "next",
+            Qt.Key.Key_Left: "previous" if top_down else "parent",
+            Qt.Key.Key_Right: "next" if top_down else "child",
+        }
+        return keys.get(Qt.Key(event.key()))
+
+    def contextMenuEvent(self, event: QContextMenuEvent) -> None:  # noqa: N802 - Qt API
+        if self.context_menu is None:
+            return
+        item = self.tree_scene.node_at(self.mapToScene(event.pos()))
+        if item is not None and not item.isSelected():
+            self.tree_scene.select_ids([item.node_id])
+        menu = self.context_menu(item.node_id if item is not None else None)
+        if menu is not None:
+            menu.exec(event.globalPos())
 
     def keyReleaseEvent(self, event: QKeyEvent) -> None:  # noqa: N802 - Qt API
         if event.key() == Qt.Key.Key_Space and not event.isAutoRepeat():
