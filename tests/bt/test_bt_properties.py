@@ -1,8 +1,9 @@
 """Property: N agents ticked together get exactly the trace each gets alone.
 
 Random trees of built-in composites and decorators (no Limit: it couples agents on
-purpose) over Mock leaves (by run / by tick) and a leaf whose script depends on the
-agent's uid, so agents really diverge; each agent is ticked on its own random schedule.
+purpose) over Mock leaves (by run / by tick), a leaf whose script depends on the
+agent's uid, so agents really diverge, and a leaf that raises for some agents (ERROR
+must stay with those agents); each agent is ticked on its own random schedule.
 Also checks that the summary arrays give the same visited order as the event stream.
 """
 
@@ -40,14 +41,33 @@ class UidMock(Leaf):
         return self.script[i]
 
 
+@leaf_spec(
+    "Flaky", NodeKind.ACTION, "Test", "Raises for some (uid, tick) pairs, else RUNNING/SUCCESS",
+    params=(ParamSpec("period", ParamType.INT, "raise when (uid + n) % period == 0"),),
+    world_free=True,
+)
+class Flaky(Leaf):
+    STATE = (StateField("n", np.int64, 0),)
+
+    def update(self, ctx, agents):  # type: ignore[no-untyped-def]
+        n = self.memory(ctx)["n"]
+        key = ctx.agent_uids[agents].astype(np.int64) + n[agents]
+        if (key % self.params["period"] == 0).any():
+            raise RuntimeError("flaky")  # before any write: the retry is clean
+        n[agents] += 1
+        return np.where(key % 2 == 0, Status.SUCCESS, Status.RUNNING)
+
+
 REGISTRY = make_registry()
 register_leaf(REGISTRY, UidMock)
+register_leaf(REGISTRY, Flaky)
 
 status_lists = st.lists(st.sampled_from(STATUSES), min_size=1, max_size=4)
 leaf = st.one_of(
     st.builds(lambda s, by: ("Mock", {"statuses": s, "by": by}, []), status_lists,
               st.sampled_from(["run", "tick"])),
     st.builds(lambda s: ("UidMock", {"statuses": s}, []), status_lists),
+    st.builds(lambda p: ("Flaky", {"period": p}, []), st.integers(2, 5)),
 )
 
 
@@ -122,3 +142,5 @@ def test_agents_together_equal_agents_alone(
             assert got[t].aborted_ids(a) == mine.aborted_ids(0), (a, t)
             assert got[t].status_of(a) == mine.status_of(0)
         assert (together.state.running[:, a] == alone.state.running[:, 0]).all()
+        mine_errors = [(e.tick, e.node_id) for e in alone.ctx.errors]
+        assert [(e.tick, e.node_id) for e in together.ctx.errors if e.agent == a] == mine_errors
