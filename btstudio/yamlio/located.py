@@ -325,5 +325,14 @@ def loads_located(source: bytes | str, name: str = "<string>") -> Located:
     except yaml.MarkedYAMLError as exc:
         line, col = _mark(exc.problem_mark or exc.context_mark)
         raise LoadError([Problem(name, line, col, _yaml_message(exc, text))]) from None
+    except yaml.reader.ReaderError as exc:
+        before = text[: exc.position]
+        line = before.count("\n") + 1
+        column = exc.position - (before.rfind("\n") + 1) + 1
+        code = exc.character if isinstance(exc.character, int) else ord(str(exc.character)[:1])
+        raise LoadError(
+            [Problem(name, line, column, f"invalid YAML: character U+{code:04X} is not allowed")]
+        ) from None
     except yaml.YAMLError as exc:
-        raise LoadError([Problem(name, 1, 1, f"invalid YAML: {exc}")]) from None
+        message = " ".join(str(exc).split())
+        raise LoadError([Problem(name, 1, 1, f"invalid YAML: {message}")]) from None

@@ -53,6 +53,8 @@ def test_non_ascii_columns_count_characters() -> None:
         ("--- a\n--- b\n", "f.yaml:2:1: expected one YAML document, found several"),
         ("\tfoo: 1\n", "f.yaml:1:1: tab character found; YAML indentation must use spaces"),
         ("a: @x\n", "f.yaml:1:4: invalid YAML: character '@' cannot start any token"),
+        ("a: 1\nb: x\x07y\n", "f.yaml:2:5: invalid YAML: character U+0007 is not allowed"),
+        ("\x00", "f.yaml:1:1: invalid YAML: character U+0000 is not allowed"),
     ],
 )
 def test_refusals_are_located(source: str, expected: str) -> None:
