@@ -237,3 +237,34 @@ def bench_tick_diverse(ctx: BenchContext) -> Iterator[Record]:
 
 def _number(agents: int) -> int:
     return max(1, 200 // max(1, agents // 10))
+
+
+@benchmark("bt.observed")
+def bench_observed(ctx: BenchContext) -> Iterator[Record]:
+    """What listening costs: a tick with an observer (events materialised) vs without."""
+    for agents in (1, 1_000):
+        plain = TreeRunner(build_ours(), agents)
+        watched = TreeRunner(build_ours(), agents)
+        seen: list[object] = []
+        watched.observers.append(seen.append)
+        for _ in range(20):
+            plain.tick(0.1)
+            watched.tick(0.1)
+
+        def observed(runner: TreeRunner = watched, events: list[object] = seen) -> None:
+            events.clear()
+            runner.tick(0.1)
+
+        def unobserved(runner: TreeRunner = plain) -> None:
+            runner.tick(0.1)
+
+        base = ctx.median_seconds(unobserved, number=_number(agents))
+        ours = ctx.median_seconds(observed, number=_number(agents))
+        yield Record(
+            name=f"bt.observed.agents_{agents}",
+            value=agents / ours,
+            unit="agent-ticks/s",
+            baseline="same tick unobserved",
+            baseline_value=agents / base,
+            ratio=base / ours,
+        )
