@@ -59,6 +59,19 @@ class FlowField:
     goal: np.ndarray  # (3,) metres
     distance: np.ndarray  # (nx, ny, nz) metres along free cells; inf where unreachable
     direction: np.ndarray  # (nx, ny, nz, 3) unit vectors (zero at the goal cell)
+    next_cell: np.ndarray  # (nx, ny, nz, 3) grid index of the cell to go to next
+
+    def waypoint(self, positions: np.ndarray, steps: int = 1) -> np.ndarray:
+        """The centre of the cell ``steps`` moves ahead on the path from each position.
+
+        Moving from cell centre to cell centre never cuts past a blocked cell (the grid
+        only links cells whose in-between cells are free), so a fish seeking the next
+        waypoint follows the path exactly instead of ping-ponging at corners.
+        """
+        ijk = self.grid.cell_of(positions)
+        for _ in range(max(1, steps)):
+            ijk = self.next_cell[ijk[:, 0], ijk[:, 1], ijk[:, 2]]
+        return self.grid.centre_of(ijk)
 
     def lookup(self, positions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(direction, remaining distance) for each position (shape (n, 3) → (n, 3), (n,))."""
@@ -150,6 +163,22 @@ class NavGrid:
         self._graph = graph
         return graph
 
+    def _move_ok(self, off: np.ndarray) -> np.ndarray:
+        """For every cell: may a path step by ``off`` from it (target and cut-past cells
+        free)? Same rule as the graph's edges."""
+        padded = np.pad(self.free, 1, constant_values=False)
+        nx, ny, nz = self.shape
+
+        def shifted(o: np.ndarray) -> np.ndarray:
+            return padded[1 + o[0]: 1 + o[0] + nx, 1 + o[1]: 1 + o[1] + ny,
+                          1 + o[2]: 1 + o[2] + nz]
+
+        ok = shifted(off).copy()
+        if np.count_nonzero(off) > 1:
+            for sub in _partial_steps(off):
+                ok &= shifted(sub)
+        return ok
+
     def _escape_targets(self) -> np.ndarray:
         """For every cell, the index (3,) of the nearest free cell (itself when free)."""
         if self._escape is None:
@@ -184,7 +213,7 @@ class NavGrid:
         for off in _OFFSETS:
             neigh = padded[1 + off[0]: 1 + off[0] + nx, 1 + off[1]: 1 + off[1] + ny,
                            1 + off[2]: 1 + off[2] + nz]
-            better = neigh < best
+            better = (neigh < best) & self._move_ok(off)
             best = np.where(better, neigh, best)
             best_off[better] = off
         vec = best_off * self.cell_size
@@ -199,7 +228,10 @@ class NavGrid:
             norm = np.linalg.norm(vec, axis=-1, keepdims=True)
             direction[blocked] = np.where(norm > 0, vec / np.maximum(norm, 1e-12), 0.0)
             dist[blocked] = dist[esc[:, 0], esc[:, 1], esc[:, 2]] + norm[:, 0]
-        return FlowField(self, goal, dist, direction)
+        next_cell = np.indices(shape).transpose(1, 2, 3, 0) + best_off.astype(np.int64)
+        if blocked.any() and self.free.any():
+            next_cell[blocked] = self._escape_targets()[blocked]
+        return FlowField(self, goal, dist, direction, next_cell)
 
 
 def layout_key(size: np.ndarray, centres: np.ndarray, radii: np.ndarray) -> str:

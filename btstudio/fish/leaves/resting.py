@@ -81,11 +81,11 @@ def choose_rest_places(ctx: TickContext, leaf: Any, agents: IntArray, base: Fish
     "GoToRestPlace", NodeKind.ACTION, ACTIONS,
     "Finds the way to a rest place of the species' kind, around decoration.",
     "Switches to `profile` and follows the navigation flow field toward the chosen rest "
-    "place (a geodesic distance field over the tank layout: no dead ends), seeking "
-    "`lookahead` metres along it; seeks the spot itself once close. Succeeds on "
+    "place (a geodesic distance field over the tank layout: no dead ends), seeking the "
+    "waypoint about `lookahead` metres ahead on its path; seeks the spot itself once close. Succeeds on "
     "arrival; fails when the tank has no rest place of that kind.",
     (profile_param("go_rest"), speed_param(0.8),
-     ParamSpec("lookahead", F, "how far along the flow field to aim (m)", 0.06, 0.0, 1.0),
+     ParamSpec("lookahead", F, "how far along the path to aim (m, in grid cells)", 0.05, 0.0, 1.0),
      ParamSpec("arrive", F, "arrival distance from the spot (m)", 0.03, 0.0, 1.0)),
     key_params=("profile",),
 )
@@ -104,10 +104,10 @@ class GoToRestPlace(FishAction):
         target = spot.copy()
         left = np.linalg.norm(pos - np.where(has[:, None], spot, pos), axis=1)
         far = has & (left > 2.5 * base.navigator.cell)
+        steps = max(1, int(round(self.params["lookahead"] / base.navigator.cell)))
         for p in np.unique(place[far]):
             rows = np.flatnonzero(far & (place == p))
-            direction, _ = base.flow_field(int(p)).lookup(pos[rows])
-            target[rows] = pos[rows] + direction * self.params["lookahead"]
+            target[rows] = base.flow_field(int(p)).waypoint(pos[rows], steps)
         intents = base.sim.intents
         target = base.sim.tank.clamp_inside(target, base.sim.fish.radius[f] + 0.002)
         intents.seek_target[f[has]] = target[has]
