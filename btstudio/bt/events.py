@@ -8,7 +8,6 @@ the unobserved tick pays one boolean test per node.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from enum import StrEnum
 from typing import TYPE_CHECKING
 
@@ -30,17 +29,30 @@ class EventKind(StrEnum):
     BREAKPOINT = "breakpoint"  # a Breakpoint node was reached while a debugger is attached
 
 
-@dataclass(frozen=True)
 class Event:
     """One event of a tick, for the agents in ``agents`` (indices into the population).
 
     ``statuses`` is aligned with ``agents`` for RETURNED events and ``None`` otherwise.
+    A plain slotted class: cheap to create, as the event stream is built on the hot path
+    whenever someone listens. Treat it as read-only.
     """
 
-    kind: EventKind
-    node: Node
-    agents: npt.NDArray[np.intp]
-    statuses: StatusArray | None = None
+    __slots__ = ("agents", "kind", "node", "statuses")
+
+    def __init__(
+        self,
+        kind: EventKind,
+        node: Node,
+        agents: npt.NDArray[np.intp],
+        statuses: StatusArray | None = None,
+    ) -> None:
+        self.kind = kind
+        self.node = node
+        self.agents = agents
+        self.statuses = statuses
+
+    def __repr__(self) -> str:
+        return f"Event({self.kind.value}, {self.node.id!r}, agents={self.agents.tolist()})"
 
     @property
     def node_id(self) -> str:
