@@ -72,61 +72,73 @@ class _TreeReader:
         return text
 
     def read(self) -> TreeData | None:
+        """The tree (``None`` when there is no usable root); problems go to ``self.loc``."""
         data = self.located.data
-        loc = self.loc
-        if data is None:
-            loc.report(None, (), f"empty file; a tree file starts with 'btstudio: {FORMAT_TAG}'")
-            return None
-        if not isinstance(data, dict):
-            loc.report(None, (), f"expected a mapping with 'btstudio', 'name' and 'root', "
-                                 f"got {_kind(data)}")
-            return None
-        if "btstudio" not in data:
-            loc.report(None, (), f"missing format tag 'btstudio: {FORMAT_TAG}' (the first line "
-                                 "of a tree file)")
-        elif data["btstudio"] != FORMAT_TAG:
-            loc.report(None, ("btstudio",), f"unsupported format tag "
-                                            f"{self.shown(('btstudio',))}; expected '{FORMAT_TAG}'")
+        if not self.header_ok(data):
             return None
         for key in data:
             if key not in TOP_KEYS and not (isinstance(key, str) and key.startswith("x-")):
-                loc.report(None, (key,), _unknown_key(key, TOP_KEYS, "at the top level"), key=True)
-        name = data.get("name")
-        if "name" not in data:
-            loc.report(None, (), "missing required key 'name' (the tree's name)")
-        elif not isinstance(name, str) or not name.strip():
-            loc.report(None, ("name",), f"'name' must be text, got {self.shown(('name',))}")
-        description = data.get("description")
-        if description is not None and not isinstance(description, str):
-            loc.report(None, ("description",), f"'description' must be text, got "
-                                               f"{self.shown(('description',))}")
-            description = None
-        root_value = data.get("root")
+                self.report_top((key,), _unknown_key(key, TOP_KEYS, "at the top level"), key=True)
+        name = self.text_field(data, "name", required="the tree's name")
+        description = self.text_field(data, "description")
         root: NodeData | None = None
         if "root" not in data:
-            loc.report(None, (), "missing required key 'root' (the root node)")
-        elif not isinstance(root_value, dict):
-            loc.report(None, ("root",), "'root' must be a node (a mapping with 'id' and "
-                                        f"'type'), got {_kind(root_value)}")
+            self.report_top((), "missing required key 'root' (the root node)")
+        elif not isinstance(data["root"], dict):
+            self.report_top(("root",), "'root' must be a node (a mapping with 'id' and 'type'), "
+                                       f"got {_kind(data['root'])}")
         else:
-            root = self.node(root_value, ("root",))
-        steering = data.get("steering")
-        if steering is None:
-            steering = {}
-        loc.problems.extend(check_steering(self.located, ("steering",)) if "steering" in data
-                            else [])
-        extras = {k: v for k, v in data.items() if isinstance(k, str) and k.startswith("x-")}
+            root = self.node(data["root"], ("root",))
+        if "steering" in data:
+            self.loc.problems.extend(check_steering(self.located, ("steering",)))
         if root is None:
             return None
+        steering = data.get("steering")
         tree = TreeData(
-            name=name if isinstance(name, str) else "",
+            name=name or "",
             root=root,
             description=description,
             steering=steering if isinstance(steering, dict) else {},
-            extras=extras,
+            extras={k: v for k, v in data.items() if isinstance(k, str) and k.startswith("x-")},
         )
-        check_nodes(tree, self.registry, loc, self.skip)
+        check_nodes(tree, self.registry, self.loc, self.skip)
         return tree
+
+    def report_top(self, field: Field, message: str, key: bool = False) -> None:
+        self.loc.report(None, field, message, key=key)
+
+    def header_ok(self, data: Any) -> bool:
+        """A mapping whose format tag is ours (a missing tag is reported, not fatal)."""
+        if data is None:
+            self.report_top((), f"empty file; a tree file starts with 'btstudio: {FORMAT_TAG}'")
+            return False
+        if not isinstance(data, dict):
+            self.report_top((), f"expected a mapping with 'btstudio', 'name' and 'root', "
+                                f"got {_kind(data)}")
+            return False
+        if "btstudio" not in data:
+            self.report_top((), f"missing format tag 'btstudio: {FORMAT_TAG}' (the first line "
+                                "of a tree file)")
+        elif data["btstudio"] != FORMAT_TAG:
+            shown = self.shown(("btstudio",))
+            self.report_top(("btstudio",), f"unsupported format tag {shown}; expected "
+                                           f"'{FORMAT_TAG}'")
+            return False
+        return True
+
+    def text_field(self, data: dict[Any, Any], key: str, required: str = "") -> str | None:
+        """An optional (or, with ``required``, mandatory) top-level text field."""
+        if key not in data:
+            if required:
+                self.report_top((), f"missing required key '{key}' ({required})")
+            return None
+        value = data[key]
+        if value is None and not required:
+            return None
+        if not isinstance(value, str) or (required and not value.strip()):
+            self.report_top((key,), f"'{key}' must be text, got {self.shown((key,))}")
+            return None
+        return value
 
     def node(self, value: dict[Any, Any], path: Path) -> NodeData:
         """Build one node (and its subtree) from a mapping, reporting what is malformed."""
