@@ -222,16 +222,15 @@ def glass_edges(tank: TankView) -> Array:
 
 
 def glass_panes(tank: TankView) -> Mesh:
-    """The front glass and the water surface, for a translucent tint/sheen pass.
+    """The water surface, for a translucent sheen pass.
 
-    (Side and back panes would add full-screen overdraw for little visible effect; the
-    back wall and the glass edges already read as the tank.)
+    Glass panes are not filled: on software OpenGL each pane is a near-full-screen blended
+    pass (~15 ms at 1280×720); the water fog tints the scene and the edges read as glass.
     """
     w, h, d = tank.size
     wl = h * tank.water_level
     quads = {
         "surface": ([[0, wl, 0], [w, wl, 0], [w, wl, d], [0, wl, d]], (0, 1, 0)),
-        "front": ([[0, 0, d], [w, 0, d], [w, h, d], [0, h, d]], (0, 0, 1)),
     }
     parts = []
     for name, (pts, n) in quads.items():

@@ -53,6 +53,7 @@ def _per_fish_draw(renderer: OffscreenRenderer) -> None:
 def measure(fish: int, overlays: bool, frames: int, samples: int) -> dict[str, float]:
     live = LiveAquarium(seed=1, fish_count=fish)
     renderer = OffscreenRenderer(1280, 720, samples)
+    renderer.renderer.gradient = False  # as the view does on software OpenGL
     camera = preset("three_quarter", live.tank_size)
     selection = OverlaySelection(frozenset(OVERLAYS), "all") if overlays else None
     clock = SimClock(live.dt)

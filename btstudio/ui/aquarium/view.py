@@ -13,6 +13,7 @@ Ctrl = gentle). Tools go through the source's user-event API, so they are record
 
 from __future__ import annotations
 
+import os
 import time
 
 import numpy as np
@@ -36,13 +37,29 @@ STEP_BUDGET_S = 0.035
 
 
 def gl_format() -> QSurfaceFormat:
-    """OpenGL 3.3 core, depth buffer, 4× multisampling."""
+    """OpenGL 3.3 core with a depth buffer; multisampling from ``BTSTUDIO_MSAA`` (default 0).
+
+    Multisampling doubles the fill cost on software OpenGL (llvmpipe), which is what this
+    view must run on; set ``BTSTUDIO_MSAA=4`` on a GPU for smoother edges.
+    """
     fmt = QSurfaceFormat()
     fmt.setVersion(3, 3)
     fmt.setProfile(QSurfaceFormat.OpenGLContextProfile.CoreProfile)
     fmt.setDepthBufferSize(24)
-    fmt.setSamples(4)
+    try:
+        samples = int(os.environ.get("BTSTUDIO_MSAA", "0"))
+    except ValueError:
+        samples = 0
+    fmt.setSamples(max(0, min(samples, 16)))
     return fmt
+
+
+def is_software_gl() -> bool:
+    """Whether the current context renders in software (llvmpipe, softpipe, swrast)."""
+    from OpenGL import GL as gl
+
+    name = (gl.glGetString(gl.GL_RENDERER) or b"").decode(errors="replace").lower()
+    return any(k in name for k in ("llvmpipe", "softpipe", "swrast", "software"))
 
 
 class AquariumView(QOpenGLWidget):
@@ -133,7 +150,8 @@ class AquariumView(QOpenGLWidget):
     def initializeGL(self) -> None:
         from btstudio.ui.gl.renderer import AquariumRenderer
 
-        self.renderer = AquariumRenderer()
+        # the backdrop gradient is one more full-screen pass: skip it on software GL
+        self.renderer = AquariumRenderer(gradient=not is_software_gl())
         self.timer.start()
 
     def paintGL(self) -> None:

@@ -27,7 +27,8 @@ from btstudio.ui.gl.shaders import (
 class AquariumRenderer:
     """GL resources of the aquarium; create and use it while its context is current."""
 
-    def __init__(self) -> None:
+    def __init__(self, gradient: bool = True) -> None:
+        """``gradient``: draw the backdrop gradient (one extra full-screen pass)."""
         self.lit = Program(LIT_VERTEX, LIT_FRAGMENT)
         self.lines = Program(LINE_VERTEX, LINE_FRAGMENT)
         self.background = Program(BACKGROUND_VERTEX, BACKGROUND_FRAGMENT)
@@ -36,6 +37,7 @@ class AquariumRenderer:
         self.food, self.glass = MeshBuffer(), MeshBuffer()
         self.edges, self.overlays = LineBuffer(), LineBuffer()
         self._static_version = -1
+        self.gradient = gradient
         self._fish_version = -1
         try:
             gl.glLineWidth(1.6)
@@ -73,14 +75,15 @@ class AquariumRenderer:
         gl.glClearColor(*(float(c) for c in light.background), 1.0)
         gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
 
-        gl.glDisable(gl.GL_DEPTH_TEST)
-        gl.glDepthMask(gl.GL_FALSE)
-        self.background.use()
-        self.background.set_vec3("u_top", light.background * 1.6)
-        self.background.set_vec3("u_bottom", light.background * 0.45)
-        gl.glBindVertexArray(self.empty_vao)
-        gl.glDrawArrays(gl.GL_TRIANGLES, 0, 3)
-        gl.glBindVertexArray(0)
+        if self.gradient:  # a full-screen pass: ~15 ms at 1280×720 on llvmpipe, so optional
+            gl.glDisable(gl.GL_DEPTH_TEST)
+            gl.glDepthMask(gl.GL_FALSE)
+            self.background.use()
+            self.background.set_vec3("u_top", light.background * 1.6)
+            self.background.set_vec3("u_bottom", light.background * 0.45)
+            gl.glBindVertexArray(self.empty_vao)
+            gl.glDrawArrays(gl.GL_TRIANGLES, 0, 3)
+            gl.glBindVertexArray(0)
 
         gl.glEnable(gl.GL_DEPTH_TEST)
         gl.glDepthFunc(gl.GL_LESS)
@@ -100,14 +103,15 @@ class AquariumRenderer:
         self.lit.set_float("u_water_y", geo.water_y)
         self.lit.set_float("u_time", geo.time)
         self.lit.set_float("u_alpha", 1.0)
-        self.lit.set_float("u_caustics", light.caustics)
-        self.lit.set_float("u_specular", 0.05)
-        self.static.draw()
-        self.plants.draw()
+        # fish first: they are in front of most scenery, so early depth tests skip work
         self.lit.set_float("u_caustics", light.caustics * 0.5)
         self.lit.set_float("u_specular", 0.45)
         self.fish.draw()
         self.food.draw()
+        self.lit.set_float("u_caustics", light.caustics)
+        self.lit.set_float("u_specular", 0.05)
+        self.plants.draw()
+        self.static.draw()
 
         gl.glEnable(gl.GL_BLEND)
         # keep destination alpha at 1: the widget composites its framebuffer with alpha
