@@ -88,6 +88,12 @@ class Inspector(QScrollArea):
 
     # ------------------------------------------------------------------ building
     def _container(self) -> tuple[QWidget, QVBoxLayout]:
+        """A fresh page. The old one is deleted later, never inside its own event handler
+        (a commit on focus-out rebuilds the page while the editor is still running)."""
+        old = self.takeWidget()
+        if old is not None:
+            old.hide()
+            old.deleteLater()
         body = QWidget()
         layout = QVBoxLayout(body)
         layout.setContentsMargins(8, 8, 8, 8)

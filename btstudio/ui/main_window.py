@@ -12,7 +12,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from PySide6.QtCore import QByteArray, QMimeData, QSettings, QStandardPaths, Qt, QTimer
+from PySide6.QtCore import QByteArray, QMimeData, QSettings, QStandardPaths, Qt, QTimer, Signal
 from PySide6.QtGui import QCloseEvent, QGuiApplication
 from PySide6.QtWidgets import (
     QDockWidget,
@@ -55,6 +55,7 @@ class MainWindow(WindowFiles):
     docks_menu: QMenu
     wrap_menu: QMenu
     find_box: QLineEdit
+    current_tab_changed = Signal(object)  # the EditorTab now shown, or None (debugger, engine)
 
     def __init__(self, registry: Registry | None = None, settings: QSettings | None = None,
                  recovery_dir: str | Path | None = None, autosave_ms: int = AUTOSAVE_MS):
@@ -162,6 +163,11 @@ class MainWindow(WindowFiles):
         widget = self.tabs.currentWidget() if index is None else self.tabs.widget(index)
         return widget if isinstance(widget, EditorTab) else None
 
+    def current_document(self) -> TreeDocument | None:
+        """The document of the tab in front (what the debugger and hot reload follow)."""
+        tab = self.tab()
+        return tab.doc if tab is not None else None
+
     def all_tabs(self) -> list[EditorTab]:
         return [t for i in range(self.tabs.count()) if (t := self.tab(i)) is not None]
 
@@ -197,6 +203,7 @@ class MainWindow(WindowFiles):
         else:
             self.problems.set_problems([])
         self._update_title()
+        self.current_tab_changed.emit(tab)
 
     def _selection(self, tab: EditorTab, ids: list[str]) -> None:
         if tab is self.tab():

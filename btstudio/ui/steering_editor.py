@@ -280,7 +280,12 @@ class SteeringEditor(QWidget):
 
     def _show_params(self) -> None:
         while self.params_box.rowCount():
-            self.params_box.removeRow(0)
+            row = self.params_box.takeRow(0)  # delete later: an editor may be mid-commit
+            for part in (row.labelItem, row.fieldItem):
+                widget = part.widget() if part is not None else None
+                if widget is not None:
+                    widget.hide()
+                    widget.deleteLater()
         self.param_editors = {}
         row = self.selected_row()
         if row < 0 or row >= self.model.rowCount():
