@@ -66,6 +66,11 @@ def _fov(default: float) -> ParamSpec:
               0.0, 360.0)
 
 
+def _kin(default: bool) -> ParamSpec:
+    return ParamSpec("same_species", B, "only fish of the own species count as neighbours",
+                     default=default)
+
+
 _SPECS = (
     BehaviourSpec(
         "containment",
@@ -130,19 +135,19 @@ _SPECS = (
         "separation",
         "Keeps distance from neighbours in radius and field of view: "
         "sum of (p - p_k) / |p - p_k|^2.",
-        (_radius(0.05), _fov(300.0)),
+        (_radius(0.05), _fov(300.0), _kin(False)),
         weight=1.0, accumulator=0.3, rank=4, uses_neighbours=True, category="flocking",
     ),
     BehaviourSpec(
         "cohesion",
         "Steers toward the mean position of neighbours in radius and field of view.",
-        (_radius(0.2), _fov(270.0)),
+        (_radius(0.2), _fov(270.0), _kin(True)),
         weight=0.5, accumulator=0.2, rank=5, uses_neighbours=True, category="flocking",
     ),
     BehaviourSpec(
         "alignment",
         "Steers the heading toward the mean heading of neighbours in radius and field of view.",
-        (_radius(0.12), _fov(240.0)),
+        (_radius(0.12), _fov(240.0), _kin(True)),
         weight=0.6, accumulator=0.2, rank=6, uses_neighbours=True, category="flocking",
     ),
     BehaviourSpec(
@@ -150,7 +155,7 @@ _SPECS = (
         "Lennard-Jones school model: F(r) = -n A / r^(n+1) + m B / r^(m+1) along each pair "
         "(r in units of 'scale'; repulsive close in, attractive farther out). Jittery.",
         (
-            _radius(0.15), _fov(360.0),
+            _radius(0.15), _fov(360.0), _kin(True),
             _p("scale", "distance unit of r (m); equilibrium at (mB/nA)^(1/(m-n)) units",
                0.04, 1e-4, 5.0),
             _p("a", "attraction strength A", 1.0, 0.0, 1e3),

@@ -39,6 +39,7 @@ class SteerContext:
     _fwd_pad: FloatArray | None = None
     _geometry: tuple[IntArray, FloatArray, FloatArray, FloatArray] | None = None
     _nb_forward: FloatArray | None = None
+    _nb_kin: np.ndarray | None = None
 
     @classmethod
     def build(cls, world: World, scan: NeighbourScan | None, obstacle_index: IntArray,
@@ -98,4 +99,13 @@ class SteerContext:
             nb, _, _, _ = self.neighbour_geometry(np.arange(self.n))
             self._nb_forward = np.take(self.padded_forward(), nb, axis=0)
         return self._nb_forward if len(idx) == self.n else self._nb_forward[idx]
+
+    def neighbour_same_species(self, idx: IntArray) -> np.ndarray:
+        """True where a radar neighbour of fish ``idx`` is of the fish's own species."""
+        if self._nb_kin is None:
+            nb, _, _, _ = self.neighbour_geometry(np.arange(self.n))
+            species = self.world.fish.species
+            padded_species = np.concatenate([species, [-1]])
+            self._nb_kin = np.take(padded_species, nb) == species[:, None]
+        return self._nb_kin if len(idx) == self.n else self._nb_kin[idx]
 

@@ -1,8 +1,10 @@
 """Built-in steering profiles: each species' default and the action profiles.
 
 The species defaults (``school``, ``roam``, ``bottom``, ``territorial``) all carry the
-thesis's default priority order - containment, obstacle avoidance, separation,
-cohesion, alignment, level, wander - with species-typical weights and radii; ``btstudio
+behaviours of the thesis's default priority order - containment, obstacle avoidance,
+separation, cohesion, alignment, level, wander - with species-typical weights and radii
+(``bottom`` ranks level right after the safety behaviours, so that a crowd of loaches
+cannot spend the force budget before the depth band is kept); ``btstudio
 sim`` swims every fish under its species' default until trees drive them. The action
 profiles (``seek``, ``arrive``, ``flee``, ``pursue``, ``rest``, ``pause``) are what action
 leaves switch to; tree and species files may override any of them by name.
@@ -40,12 +42,12 @@ def default_profiles() -> dict[str, SteeringProfile]:
         ), doc="unhurried solitary roaming"),
         SteeringProfile("bottom", (
             *_safety(),
-            E("separation", weight=1.0, radius=0.06, fov_deg=300.0),
+            E("level", weight=1.0, falloff=0.02),  # before flocking: the band comes first
+            E("separation", weight=0.8, radius=0.05, fov_deg=300.0),
             E("cohesion", weight=0.1, radius=0.2, fov_deg=240.0),
             E("alignment", weight=0.05, radius=0.08, fov_deg=180.0),
-            E("level", weight=0.8, falloff=0.03),
-            E("wander", weight=0.5, rate=0.15, vertical=0.05),
-        ), doc="bottom dweller foraging over the sand"),
+            E("wander", weight=0.5, rate=0.15, vertical=0.0),
+        ), doc="bottom dweller foraging over the sand; keeping low outranks flocking"),
         SteeringProfile("territorial", (
             *_safety(),
             E("separation", weight=1.2, radius=0.12, fov_deg=300.0),

@@ -7,7 +7,7 @@ drive fish). Per tick the run counts, over all fish:
 * ``outside_tank`` - fish-ticks with the body sphere poking through glass, bottom or surface;
 * ``obstacle_penetrations`` - fish-ticks with the body sphere inside an obstacle sphere;
 * ``max_corner_stuck_s`` - the longest time any fish stayed continuously in a corner
-  zone (body within one body length of an x wall and a z wall at once);
+  zone (body within half a body length of an x wall and a z wall at once);
 
 and per species: ``count``; ``polarization`` - the mean over ticks of ``|sum v_hat| / N``
 over the species' fish; ``nnd_body_lengths`` - the mean nearest-neighbour distance
@@ -87,7 +87,7 @@ class _Metrics:
             d = np.linalg.norm(centres - pos[:, None, :], axis=2)
             self.penetrations += int(np.any(d < radii + f.radius[:, None], axis=1).sum())
         half = w.tank.centre[None, :] - f.radius[:, None]
-        depth = np.abs(pos - w.tank.centre) - (half - f.body_length[:, None])
+        depth = np.abs(pos - w.tank.centre) - (half - 0.5 * f.body_length[:, None])
         corner = (depth[:, 0] > 0.0) & (depth[:, 2] > 0.0)
         self.streak = np.where(corner, self.streak + 1, 0)
         self.longest = max(self.longest, int(self.streak.max()))
