@@ -172,3 +172,8 @@ PLANS: dict[str, FishShape] = {
         caudal=FinShape(length=0.32, spread=0.27, fork=0.0),
     ),
 }
+
+
+from btstudio.render.appearance_check import check_appearance  # noqa: E402  (re-export)
+
+__all__ = ["PLANS", "FinShape", "FishShape", "Patch", "check_appearance"]
