@@ -25,6 +25,7 @@ from btstudio.yamlio import LoadError, Problem, load_located
 FORMATS: dict[str, str] = {
     "tree/1": "btstudio.doc.tree_file:validate_tree_file",
     "species/1": "btstudio.engine.species_check:check_species_file",
+    "aquarium/1": "btstudio.sim.aquarium_file:check_aquarium_file",
 }
 
 Validator = Callable[[str, Registry], list[Problem]]

@@ -153,3 +153,9 @@ def test_real_process_exit_codes_and_no_traceback(tmp_path: Path) -> None:
     assert "Traceback" not in result.stderr
     result = subprocess.run([*command, "validate"], capture_output=True, text=True, timeout=120)
     assert result.returncode == 2
+
+
+def test_every_shipped_file_is_valid(capsys: pytest.CaptureFixture[str]) -> None:
+    folders = [ROOT / "trees", ROOT / "species", ROOT / "resources" / "aquariums"]
+    code, out, err = _run(capsys, *[str(f) for f in folders if f.is_dir()])
+    assert (code, out, err) == (0, "", "")
