@@ -35,9 +35,8 @@ def render_window(out_path: str | Path, tree_path: str | Path | None = None,
         for _ in range(5):
             app.processEvents()
         if tab is not None:
-            tab.view.fit()
-            if tab.doc.root.children:
-                tab.select([tab.doc.root.children[0].id])
+            tab.view.fit_readable()
+            tab.select([tab.doc.root.id])
         for _ in range(5):
             app.processEvents()
         image = window.grab()

@@ -86,6 +86,23 @@ class TreeView(QGraphicsView):
             self.set_zoom(1.2)
         self.centerOn(rect.center())
 
+    def fit_readable(self, min_zoom: float = 0.6) -> None:
+        """Fit the tree, but never below ``min_zoom``: a big tree opens at a readable
+        size with its root at the top, as Groot2 and Unreal open large graphs."""
+        self.fit()
+        if self.zoom >= min_zoom:
+            return
+        self.set_zoom(min_zoom)
+        root = self.tree_scene.items_by_id.get(self.tree_scene.doc.root.id)
+        if root is None:
+            return
+        box = root.sceneBoundingRect()
+        visible = self.mapToScene(self.viewport().rect()).boundingRect()
+        if self.tree_scene.orientation is Orientation.TOP_DOWN:
+            self.centerOn(box.center().x(), box.top() - 30 + visible.height() / 2)
+        else:
+            self.centerOn(box.left() - 30 + visible.width() / 2, box.center().y())
+
     def jump_to(self, node_id: str) -> None:
         item = self.tree_scene.items_by_id.get(node_id)
         if item is not None:
@@ -126,7 +143,7 @@ class TreeView(QGraphicsView):
         super().showEvent(event)
         if not self._fitted:
             self._fitted = True
-            self.fit()
+            self.fit_readable()
 
     # ------------------------------------------------------------------ mouse
     def mousePressEvent(self, event: QMouseEvent) -> None:  # noqa: N802 - Qt API
