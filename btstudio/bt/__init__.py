@@ -21,7 +21,9 @@ from btstudio.bt.expression import check_expression, compile_expression
 from btstudio.bt.leaves import AgentLeaf, Leaf, condition, leaf_spec, register_leaf
 from btstudio.bt.node import Node
 from btstudio.bt.runner import TickSummary, TreeRunner
+from btstudio.bt.snapshot import RunnerSnapshot
 from btstudio.bt.status import NOT_VISITED, Status, status_name
+from btstudio.bt.timeline import Timeline
 from btstudio.bt.tree import BuildError, BuildProblem, NodeLike, Tree
 from btstudio.registry import Registry
 
@@ -62,11 +64,13 @@ __all__ = [
     "LogRecord",
     "Node",
     "NodeLike",
+    "RunnerSnapshot",
     "StateField",
     "Status",
     "StopPoint",
     "TickContext",
     "TickSummary",
+    "Timeline",
     "Tree",
     "TreeRunner",
     "check_expression",

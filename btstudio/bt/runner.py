@@ -23,6 +23,7 @@ import numpy as np
 from btstudio.bt.agent_state import AgentState, IntArray
 from btstudio.bt.context import LeafError, LogRecord, TickContext
 from btstudio.bt.events import Event
+from btstudio.bt.snapshot import RunnerSnapshot
 from btstudio.bt.status import NOT_VISITED, SUMMARY_DTYPE, Status, StatusArray, status_name
 from btstudio.bt.tree import Tree
 
@@ -82,6 +83,8 @@ class TreeRunner:
             state=self.state, rng=np.random.default_rng(seed), seed=seed, world=world
         )
         self.observers: list[Observer] = []
+        # called with each finished tick's summary (recorders, timelines, statistics)
+        self.tick_listeners: list[Callable[[TickSummary], None]] = []
         self.time = 0.0
         self.tick_count = 0
         self.last_summary: TickSummary | None = None
@@ -114,6 +117,21 @@ class TreeRunner:
             for _ in self.tree.root.abort(self.ctx, idx):
                 pass
         self.state.reset(idx)
+
+    def snapshot(self) -> RunnerSnapshot:
+        """A copy of everything that evolves when ticking (not the world): see
+        :mod:`btstudio.bt.snapshot`."""
+        self._not_in_tick("take a snapshot")
+        return RunnerSnapshot.take(self)
+
+    def restore(self, snapshot: RunnerSnapshot) -> None:
+        """Return to ``snapshot``: the same ticks then give the same run again."""
+        self._not_in_tick("restore a snapshot")
+        snapshot.restore(self)
+
+    def running_path(self, agent: int) -> list[str]:
+        """Ids of the nodes RUNNING for ``agent`` (preorder: the active branch)."""
+        return [self.tree.nodes[i].id for i in np.flatnonzero(self.state.running[:, agent])]
 
     def drain_log(self) -> list[LogRecord]:
         """The Log nodes' records since the last call (the runner forgets them)."""
@@ -204,4 +222,6 @@ class TreeRunner:
             self.ctx.node_status.astype(SUMMARY_DTYPE, copy=False), self.ctx.aborted,
         )
         self.last_summary = summary
+        for listener in self.tick_listeners:
+            listener(summary)
         return summary
