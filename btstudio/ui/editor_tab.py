@@ -304,6 +304,10 @@ class EditorTab(QWidget):
         self.scene.set_orientation(orientation)
         self.view.fit()
 
+    def set_statuses(self, statuses: dict[str, str | None]) -> None:
+        """Colour the cards by run status (SUCCESS/RUNNING/FAILED/ERROR), for the debugger."""
+        self.scene.set_statuses(statuses)
+
     # ------------------------------------------------------------------ search
     def find_next(self, text: str) -> str | None:
         """Select and show the next node whose id, name or type contains ``text``."""

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from helpers import click, drag, drop_type, node_point, scene_to_view
-from PySide6.QtCore import Qt
+from PySide6.QtCore import QPointF, Qt
 from PySide6.QtTest import QTest
 
 
@@ -284,3 +284,43 @@ def test_context_menu_offers_node_and_canvas_actions(window) -> None:  # type: i
     assert tab.doc.node(tab.doc.children_ids("flee")[-1]).type == "Loop"
     empty = [a.text() for a in build_context_menu(window, None).actions() if a.text()]
     assert empty[:2] == ["&Paste", "&Fit Tree"]
+
+
+def test_middle_drag_pans_and_wheel_zooms(window) -> None:  # type: ignore[no-untyped-def]
+    from PySide6.QtCore import QPoint, QPointF
+    from PySide6.QtGui import QWheelEvent
+
+    tab = window.tab()
+    view = tab.view
+    view.ensure_scene_rect()
+    before = view.mapToScene(QPoint(0, 0))
+    viewport = view.viewport()
+    QTest.mousePress(viewport, Qt.MouseButton.MiddleButton, Qt.KeyboardModifier.NoModifier,
+                     QPoint(300, 300))
+    QTest.mouseMove(viewport, QPoint(340, 320))
+    QTest.mouseMove(viewport, QPoint(380, 340))
+    QTest.mouseRelease(viewport, Qt.MouseButton.MiddleButton, Qt.KeyboardModifier.NoModifier,
+                       QPoint(380, 340))
+    after = view.mapToScene(QPoint(0, 0))
+    assert round((before.x() - after.x()) * view.zoom) == 80
+    assert round((before.y() - after.y()) * view.zoom) == 40
+    assert len(tab.stack) == 0 and tab.selected() == []
+    zoom = view.zoom
+    wheel = QWheelEvent(QPointF(200, 200), QPointF(view.mapToGlobal(QPoint(200, 200))),
+                        QPoint(0, 0), QPoint(0, 120), Qt.MouseButton.NoButton,
+                        Qt.KeyboardModifier.NoModifier, Qt.ScrollPhase.NoScrollPhase, False)
+    view.wheelEvent(wheel)
+    assert abs(view.zoom / zoom - 1.15) < 1e-6
+
+
+def test_debugger_statuses_colour_cards(window) -> None:  # type: ignore[no-untyped-def]
+    tab = window.tab()
+    tab.set_statuses({"root": "RUNNING", "flee": "FAILED"})
+    items = tab.scene.items_by_id
+    assert (items["root"].status, items["flee"].status, items["idle"].status) == (
+        "RUNNING", "FAILED", None)
+    image = tab.view.grab().toImage()
+    point = tab.view.mapFromScene(items["flee"].scenePos()) + QPointF(2, 30).toPoint()
+    assert image.pixelColor(point).name() == "#e5534b"
+    tab.set_statuses({})
+    assert items["root"].status is None
