@@ -8,6 +8,15 @@ project's ``species/`` folder when present, else the built-in table), ``--radar`
 (``kdtree`` or ``grid``). The report fields are documented in
 :mod:`btstudio.steering.headless`; the same inputs give the same report except
 ``wall_s``, ``ticks_per_s`` and ``us_per_fish_tick``.
+
+By default the fish run their behaviour trees through the engine session (each species
+its file's ``tree:``, default ``trees/community_fish.yaml``); ``--tree FILE`` makes every
+species run that tree, ``--events FILE`` replays user events (a YAML/JSON list of
+``{time, type: drop_food|tap, point, strength}``), ``--animate`` also runs the
+locomotion, and ``--steering-only`` swims every fish under its species' default steering
+profile without trees (the original run). With trees the report adds per species
+``branches``, ``food_eaten``, ``flee_events``, ``chases`` (and ``feints``); see
+:mod:`btstudio.engine.sim_report`.
 """
 
 from __future__ import annotations
@@ -41,6 +50,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--species", metavar="DIR", default=None,
                         help="folder of species files (default: ./species if present)")
     parser.add_argument("--radar", choices=METHODS, default="kdtree", help="radar index")
+    parser.add_argument("--tree", metavar="FILE", default=None,
+                        help="tree file every species runs (default: each species' own)")
+    parser.add_argument("--events", metavar="FILE", default=None,
+                        help="user events to replay (YAML or JSON list)")
+    parser.add_argument("--animate", action="store_true", help="also run the locomotion")
+    parser.add_argument("--steering-only", action="store_true",
+                        help="no trees: every fish under its species' default profile")
 
 
 def _species_table(folder: str | None) -> dict[str, SpeciesPhysics]:
@@ -69,6 +85,8 @@ def run(args: argparse.Namespace) -> int:
         raise CliError("btstudio: usage error: --fish must be >= 0", 2)
     if args.seed is not None and args.seed < 0:
         raise CliError("btstudio: usage error: --seed must be >= 0", 2)
+    if not args.steering_only:
+        return _run_with_trees(args)
     table = _species_table(args.species)
     try:
         aquarium = load_aquarium(args.aquarium, known_species=table.keys())
@@ -78,6 +96,38 @@ def run(args: argparse.Namespace) -> int:
     world = World.from_aquarium(aquarium, seed=seed, fish_count=args.fish, species_table=table)
     report = run_headless(world, args.seconds, default_profiles(), seed, radar_method=args.radar)
     report["aquarium"] = aquarium.name
+    text = json.dumps(report, indent=2) + "\n"
+    if args.json:
+        try:
+            atomic_write_text(args.json, text)
+        except OSError as exc:
+            raise CliError(f"btstudio sim: cannot write '{args.json}': {exc.strerror}", 1) from None
+    print(text, end="")
+    return 0
+
+
+def _run_with_trees(args: argparse.Namespace) -> int:
+    """The default run: behaviour trees drive the fish through the engine session."""
+    from btstudio.engine.loading import load_session_inputs
+    from btstudio.engine.session import Session
+    from btstudio.engine.sim_report import run_session_report
+    from btstudio.engine.user_events import load_events
+
+    if args.species and not Path(args.species).is_dir():
+        raise CliError(f"btstudio sim: species folder '{args.species}' does not exist", 1)
+    try:
+        aquarium, species, trees, tree_for = load_session_inputs(
+            args.aquarium, args.species or None, None, args.tree
+        )
+        events = load_events(args.events, aquarium.dt) if args.events else []
+        session = Session(aquarium, species, trees, seed=args.seed, fish_count=args.fish,
+                          tree_for=tree_for or None, events=events, animate=args.animate,
+                          radar_method=args.radar)
+    except LoadError as exc:
+        raise CliError(exc.lines(), 1) from None
+    except KeyError as exc:
+        raise CliError(f"btstudio sim: {exc.args[0]}", 1) from None
+    report = run_session_report(session, args.seconds)
     text = json.dumps(report, indent=2) + "\n"
     if args.json:
         try:

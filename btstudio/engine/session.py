@@ -41,6 +41,7 @@ from btstudio.fish.fish_world import FishWorld
 from btstudio.fish.species import Species, species_physics
 from btstudio.registry import Registry
 from btstudio.sim.aquarium import Aquarium
+from btstudio.sim.radar import Radar
 from btstudio.sim.world import World
 from btstudio.steering.debug import StepDebug
 from btstudio.steering.defaults import default_profiles
@@ -65,6 +66,7 @@ class Session:
         default_tree: str = DEFAULT_TREE,
         events: Iterable[UserEvent] = (),
         animate: bool = True,
+        radar_method: str = "kdtree",
     ) -> None:
         if registry is None:
             from btstudio.engine.node_types import make_registry
@@ -77,7 +79,7 @@ class Session:
         self.world = World.from_aquarium(aquarium, self.seed, fish_count, physics)
         self.species = [species[s.name] for s in self.world.species]
         self.fish_world = FishWorld(self.world, self.species, self.world.rng)
-        self.steering = SteeringSystem(default_profiles())
+        self.steering = SteeringSystem(default_profiles(), Radar(method=radar_method))
         self.world.intents.profile[:] = [
             self.steering.index_of(self.world.species[s].default_profile)
             for s in self.world.fish.species
