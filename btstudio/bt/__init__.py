@@ -45,9 +45,15 @@ FACTORIES: dict[str, type] = {
 
 
 def register_builtins(registry: Registry) -> None:
-    """Register every built-in node type of FORMATS.md §2, with its runtime factory."""
+    """Register every built-in node type of FORMATS.md §2, with its runtime factory.
+
+    All built-ins act without a world (``extra["world_free"]``), so ``trace`` runs them.
+    """
     for spec in BUILTIN_SPECS:
-        registry.register(dataclasses.replace(spec, factory=FACTORIES[spec.type_name]))
+        extra = {**spec.extra, "world_free": True}
+        registry.register(
+            dataclasses.replace(spec, factory=FACTORIES[spec.type_name], extra=extra)
+        )
 
 
 __all__ = [

@@ -5,8 +5,9 @@ children`` (:class:`NodeLike`; ``btstudio.doc.tree_data.NodeData`` is one). Para
 go through ``spec.check_params`` (defaults merged, values normalised); nodes keep their
 ids. The spec's ``factory`` is either a :class:`~btstudio.bt.node.Node` subclass
 (composites, decorators) or a :class:`~btstudio.bt.leaves.Leaf` subclass. With
-``world_free_only`` every leaf type whose spec lacks ``extra["world_free"]`` is replaced
-by a leaf that returns FAILED (what ``btstudio trace`` runs).
+``world_free_only`` every node type whose spec lacks ``extra["world_free"]`` (all but the
+built-ins and Mock-like leaves) is replaced by a leaf that returns FAILED, its subtree
+unused (what ``btstudio trace`` runs).
 """
 
 from __future__ import annotations
@@ -125,9 +126,9 @@ def _build_node(
         return None
     factory = spec.factory
     name = data.name
+    if world_free_only and not spec.extra.get("world_free", False):
+        return LeafNode(data.id, data.type, Unavailable(params), name)  # its subtree: unused
     if spec.kind.is_leaf:
-        if world_free_only and not spec.extra.get("world_free", False):
-            return LeafNode(data.id, data.type, Unavailable(params), name)
         if isinstance(factory, type) and issubclass(factory, Leaf):
             return LeafNode(data.id, data.type, factory(params), name)
     if isinstance(factory, type) and issubclass(factory, Node):

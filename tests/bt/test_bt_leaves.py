@@ -153,3 +153,21 @@ def test_mock_by_run_counts_since_start_by_tick_since_run_began() -> None:
     assert [t[1][-1] for t in trace(by_tick, 6)] == [
         ("m", "RUNNING"), ("gate", "SUCCESS"), ("m", "FAILED"), ("m", "RUNNING"),
         ("m", "RUNNING"), ("m", "RUNNING")]
+
+
+def test_world_free_only_also_stops_plugin_decorators_that_need_a_world() -> None:
+    from btstudio.bt import Node
+    from btstudio.registry import NodeSpec
+
+    class NeedsWorld(Node):
+        def update(self, ctx, agents, starting):  # type: ignore[no-untyped-def]
+            ctx.world.crash()  # would raise without a world
+            return (yield from self.children[0].tick(ctx, agents))
+
+    registry = make_registry()
+    registry.register(NodeSpec("NeedsWorld", NodeKind.DECORATOR, "Test", "x", factory=NeedsWorld))
+    root = N("s", "Sequence", M("a", "SUCCESS"), N("w", "NeedsWorld", M("b", "SUCCESS")))
+    tree = Tree.build(root, registry, world_free_only=True)
+    assert trace(tree, 1) == [("FAILED", [("s", "FAILED"), ("a", "SUCCESS"), ("w", "FAILED")],
+                               [])]
+    assert all(registry.get(n).extra["world_free"] for n in ("Sequence", "Retry", "Mock"))
