@@ -8,6 +8,7 @@ mapping of profile name -> mapping of settings.
 
 from __future__ import annotations
 
+import dataclasses
 import importlib
 from collections.abc import Callable
 from typing import Any
@@ -73,7 +74,8 @@ def check_steering(located: Located, path: Path) -> list[Problem]:
     if parse is None:
         return check_steering_plain(located, path)
     _, problems = parse(located, path)
-    return list(problems)
+    name = _field(path)
+    return [p if p.field else dataclasses.replace(p, field=name) for p in problems]
 
 
 def check_steering_data(steering: Any, file: str) -> list[Problem]:

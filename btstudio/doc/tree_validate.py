@@ -121,7 +121,7 @@ def check_nodes(
             continue
         if node.type not in registry:
             hint = registry.suggest(node.type)
-            more = f"; did you mean '{hint}'?" if hint else ""
+            more = f"; did you mean '{hint}'?" if hint else " (not in the node registry)"
             locator.report(node, ("type",), f"unknown node type '{node.type}'{more}")
             continue
         _check_spec(

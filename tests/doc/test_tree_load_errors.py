@@ -143,7 +143,7 @@ def test_unknown_type_with_and_without_suggestion() -> None:
     assert problems(source) == [
         "t.yaml:5:9: [node 'root'] unknown node type 'sequence'; did you mean 'Sequence'?",
         "t.yaml:7:21: [node 'a'] unknown node type 'Coldown'; did you mean 'Cooldown'?",
-        "t.yaml:7:76: [node 'b'] unknown node type 'Zzz'",
+        "t.yaml:7:76: [node 'b'] unknown node type 'Zzz' (not in the node registry)",
     ]
 
 
@@ -291,7 +291,7 @@ def test_child_that_is_not_a_node() -> None:
     assert problems(source) == [
         "t.yaml:6:14: [node 'root'] each child must be a node (a mapping with 'id' and 'type'), "
         "got 'a'",
-        "t.yaml:6:31: [node 'b'] unknown node type 'Zzz'",
+        "t.yaml:6:31: [node 'b'] unknown node type 'Zzz' (not in the node registry)",
     ]
 
 

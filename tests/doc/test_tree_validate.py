@@ -65,7 +65,7 @@ def test_tree_level_fields() -> None:
     tree = TreeData(name=" ", root=_mock("a"), steering={"calm": 3})
     assert [(p.message, p.field) for p in validate_tree(tree, REGISTRY)] == [
         ("the tree needs a 'name' (text)", "name"),
-        ("steering profile 'calm' must be a mapping", None),
+        ("steering profile 'calm' must be a mapping", "steering"),
     ]
 
 
