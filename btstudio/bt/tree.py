@@ -128,9 +128,8 @@ def _build_node(
     name = data.name
     if world_free_only and not spec.extra.get("world_free", False):
         return LeafNode(data.id, data.type, Unavailable(params), name)  # its subtree: unused
-    if spec.kind.is_leaf:
-        if isinstance(factory, type) and issubclass(factory, Leaf):
-            return LeafNode(data.id, data.type, factory(params), name)
+    if spec.kind.is_leaf and isinstance(factory, type) and issubclass(factory, Leaf):
+        return LeafNode(data.id, data.type, factory(params), name)
     if isinstance(factory, type) and issubclass(factory, Node):
         return factory(data.id, data.type, params, tuple(c for c in children if c), name)
     problems.append(BuildProblem(data.id, f"node type '{data.type}' has no runtime"))
