@@ -40,6 +40,10 @@ def obstacle_avoidance(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry) 
         return out
     cand = ctx.obstacle_index[idx]  # (k, c)
     valid = cand < m
+    if not valid.any():
+        if ctx.debug is not None:
+            ctx.debug.avoidance_length[idx] = avoidance_length(ctx, idx, entry)
+        return out
     centres = np.take(padded(obstacles.centres, 1e9), cand, axis=0)
     radii = np.take(padded(obstacles.radii, 0.0), cand)
     p = ctx.position[idx]
