@@ -67,6 +67,16 @@ def bench_editor(ctx: BenchContext) -> Iterator[Record]:
     t_open = ctx.median_seconds(open_layout_draw, repeats=3 if ctx.quick else 5)
     yield Record(f"ui.editor.open_layout_draw_{size}", t_open * 1000, "ms",
                  goal="<= 300 ms")
+    loaded = TreeDocument(loads_tree(text, registry, "bench.yaml"), registry)
+
+    def layout_draw() -> None:  # the editor's own share: cards, layout, edges, paint
+        scene = bench_support.build_scene(loaded)
+        bench_support.draw(scene)
+        scene.close()
+
+    t_scene = ctx.median_seconds(layout_draw, repeats=3 if ctx.quick else 5)
+    yield Record(f"ui.editor.layout_draw_{size}", t_scene * 1000, "ms",
+                 goal="part of open <= 300 ms")
 
     doc = TreeDocument(loads_tree(text, registry, "bench.yaml"), registry)
     stack = CommandStack(doc)

@@ -48,8 +48,10 @@ class NodeItem(QGraphicsItem):
         self.order: int | None = None
         self.hidden_count = 0
         self.drop_highlight = False
-        self._rect = QRectF(0, 0, MIN_W, HEADER_H + LINE_H + PAD)
+        self._rect = QRectF()
+        self._in_scene = False
         self.update_from(node, spec)
+        self._in_scene = True
 
     @classmethod
     def fonts(cls) -> tuple[QFont, QFont, QFont]:
@@ -88,10 +90,14 @@ class NodeItem(QGraphicsItem):
         self.type_text = node.type
         self.title = node.display_name
         self.lines: list[str] = []
-        if spec is not None:
-            values = spec.defaults() | node.params
+        if spec is not None and spec.key_params:
+            params = node.params
             for name in spec.key_params:
-                value = values.get(name)
+                if name in params:
+                    value = params[name]
+                else:
+                    p = spec.param(name)
+                    value = p.default if p is not None and not p.required else None
                 if value is not None:
                     self.lines.append(f"{name}: {format_value(value)}")
         self.collapsed = bool(node.ui.get("collapsed")) and bool(node.children)
@@ -107,11 +113,13 @@ class NodeItem(QGraphicsItem):
             height += 10
         rect = QRectF(0, 0, round(width), round(height))
         if rect != self._rect:
-            self.prepareGeometryChange()
+            if self._in_scene:
+                self.prepareGeometryChange()
             self._rect = rect
         self._node, self._spec = node, spec
         self._tip_stale = True
-        self.update()
+        if self._in_scene:
+            self.update()
 
     def hoverEnterEvent(self, event) -> None:  # noqa: N802
         if self._tip_stale:  # tooltips are built on demand: opening 500 nodes stays fast
