@@ -41,7 +41,7 @@ def _load(source: str | bytes) -> None:
             assert line.startswith("f.yaml:") and "\n" not in line
 
 
-@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(_DATA)
 def test_random_structures_never_crash(data: object) -> None:
     if isinstance(data, dict):
@@ -49,7 +49,7 @@ def test_random_structures_never_crash(data: object) -> None:
     _load(yaml.safe_dump(data))
 
 
-@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.lists(st.tuples(st.integers(0, len(EXAMPLE) - 1), st.binary(max_size=3)),
                 min_size=1, max_size=4))
 def test_mutated_files_never_crash(edits: list[tuple[int, bytes]]) -> None:

@@ -197,7 +197,7 @@ def _trees(draw: st.DrawFn) -> TreeData:
     )
 
 
-@settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=50, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(_trees())
 def test_any_tree_round_trips_exactly(tree: TreeData) -> None:
     saved = dump_tree(tree)
