@@ -20,7 +20,7 @@ needs:
   tired_threshold: 0.6
   rested_threshold: 0.2
 feeding: {interest_radius: 0.5, min_hunger: 0.3, radius_exponent: 1.0, bite_distance: 0.4}
-panic: {threshold: 0.35, stress_sensitivity: 0.8, reach: 0.35, safe_distance: 0.3}
+panic: {threshold: 0.35, stress_sensitivity: 0.8, reach: 0.35}
 schooling: {schools: false}
 rivalry: {territorial: false, strength: 2.0}
 spine: {segments: 6, strouhal: 0.25, tail_amplitude: 0.18, stiffness: 0.35}

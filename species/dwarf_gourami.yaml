@@ -20,7 +20,7 @@ needs:
   tired_threshold: 0.7
   rested_threshold: 0.2
 feeding: {interest_radius: 0.7, min_hunger: 0.2, radius_exponent: 1.5, bite_distance: 0.5}
-panic: {threshold: 0.3, stress_sensitivity: 1.0, reach: 0.4, safe_distance: 0.35}
+panic: {threshold: 0.3, stress_sensitivity: 1.0, reach: 0.4}
 schooling: {schools: false}
 rivalry: {territorial: false, strength: 1.2}
 spine: {segments: 6, strouhal: 0.25, tail_amplitude: 0.18, stiffness: 0.3}

@@ -20,7 +20,7 @@ needs:
   tired_threshold: 0.75
   rested_threshold: 0.2
 feeding: {interest_radius: 0.6, min_hunger: 0.2, radius_exponent: 1.2, bite_distance: 0.4}
-panic: {threshold: 0.3, stress_sensitivity: 1.0, reach: 0.4, safe_distance: 0.35}
+panic: {threshold: 0.3, stress_sensitivity: 1.0, reach: 0.4}
 schooling: {schools: false}
 rivalry: {territorial: false, strength: 0.6}
 spine: {segments: 10, strouhal: 0.35, tail_amplitude: 0.3, tail_gain: 4, stiffness: 0.05,

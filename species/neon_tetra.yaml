@@ -21,7 +21,7 @@ needs:
   rested_threshold: 0.2
 feeding: {interest_radius: 0.7, min_hunger: 0.25, radius_exponent: 1.5, bite_distance: 0.6,
           school_leave_hunger: 0.6}
-panic: {threshold: 0.25, stress_sensitivity: 1.2, reach: 0.45, safe_distance: 0.4}
+panic: {threshold: 0.25, stress_sensitivity: 1.2, reach: 0.45}
 schooling: {schools: true, lost_radius: 0.22, min_neighbours: 1, rest_aligned: true}
 rivalry: {territorial: false, rival_radius: 0.05, strength: 0.3, aggression: 0.1}
 spine: {segments: 7, strouhal: 0.3, tail_amplitude: 0.22, stiffness: 0.15}

@@ -20,7 +20,7 @@ needs:
   tired_threshold: 0.7
   rested_threshold: 0.2
 feeding: {interest_radius: 0.8, min_hunger: 0.2, radius_exponent: 1.5, bite_distance: 0.5}
-panic: {threshold: 0.3, stress_sensitivity: 0.8, reach: 0.4, safe_distance: 0.35}
+panic: {threshold: 0.3, stress_sensitivity: 0.8, reach: 0.4}
 schooling: {schools: false}
 rivalry: {territorial: true, rival_radius: 0.18, strength: 1.0, strength_spread: 0.35,
           aggression: 0.4, max_fatigue: 0.6}

@@ -78,7 +78,6 @@ PANIC: tuple[ParamSpec, ...] = (
     ParamSpec("threshold", F, "perceived threat above which the fish panics", 0.25, 0.0, 1.0),
     ParamSpec("stress_sensitivity", F, "how much stress amplifies threat", 1.0, 0.0, 10.0),
     ParamSpec("reach", F, "reach (m) of a tap of strength 1", 0.5, 0.0, 10.0),
-    ParamSpec("safe_distance", F, "distance (m) from threat to stop fleeing", 0.4, 0.0, 10.0),
 )
 SCHOOLING: tuple[ParamSpec, ...] = (
     ParamSpec("schools", ParamType.BOOL, "whether the species swims in schools", False),

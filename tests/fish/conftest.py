@@ -52,8 +52,9 @@ def build_session(
         rest_places=tuple(rest_places), clock=ClockSettings(day_length=1440.0, start_hour=hour),
         population=tuple(PopulationEntry(s, c) for s, c in population), seed=seed, dt=dt,
     )
+    kwargs.setdefault("animate", False)
     return Session(aquarium, species or SPECIES, trees or {TREE.name: TREE},
-                   registry=registry or REGISTRY, animate=False, **kwargs)
+                   registry=registry or REGISTRY, **kwargs)
 
 
 def place(session: Session, fish: Sequence[int] | np.ndarray, points: Any,

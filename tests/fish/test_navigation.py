@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 from conftest import build_session, place
 
-from btstudio.fish.navigation import Navigator, NavGrid
+from btstudio.fish.navigation import NavGrid, Navigator
 from btstudio.sim.decoration import Decoration, RestPlace, Sphere
 
 SIZE = np.array([1.2, 0.5, 0.45])

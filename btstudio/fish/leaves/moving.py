@@ -58,8 +58,9 @@ class _Timed(FishAction):
     "Flees from the perceived threat; the greater the threat, the faster.",
     "Switches to `profile` and flees from the threat's source (a tap point, a chaser) at "
     "speed factor 1 + speed_gain x threat, which fades with the threat. Succeeds after "
-    "at least `min_duration` once the fish is `panic.safe_distance` away or the threat "
-    "fell below half the panic threshold. Counts a flee event per start.",
+    "at least `min_duration` once the fish no longer panics (the threat it feels - less "
+    "with distance and time - fell below its panic threshold). Counts a flee event per "
+    "start.",
     (profile_param("flee"),
      ParamSpec("speed_gain", F, "extra speed factor per unit of threat", 1.2, 0.0, 10.0),
      ParamSpec("min_duration", D, "flee at least this long (s)", 1.0)),
@@ -86,8 +87,8 @@ class Flee(FishAction):
         fresh = level > t["panic.threshold"][f]
         intents.flee_target[f[fresh]] = base.threats.source[f[fresh]]
         self._speed(base, f)
-        dist = np.linalg.norm(base.sim.fish.position[f] - intents.flee_target[f], axis=1)
-        calm = (dist >= t["panic.safe_distance"][f]) | (level < 0.5 * t["panic.threshold"][f])
+        felt = level * (1.0 + t["panic.stress_sensitivity"][f] * base.needs.stress[f])
+        calm = felt < t["panic.threshold"][f]
         long_enough = timed_out(ctx, self.memory(ctx)["started"][agents],
                                 np.full(len(agents), self.params["min_duration"]))
         return np.where(calm & long_enough, SUCCESS, RUNNING)
