@@ -5,6 +5,11 @@ complete tree files: node types with their one-line docs, each type's parameters
 type, range, choices, default and doc, and the arity rules. Relations the schema cannot
 express (e.g. ``weights`` needing one entry per child) are left to ``btstudio validate``.
 
+Editors that read ``markdownDescription`` (VS Code) show each type's and parameter's
+docs on hover. To use it, map the schema to ``trees/*.yaml`` in the editor's YAML
+settings, or put ``# yaml-language-server: $schema=<path to tree_schema.json>`` at the top
+of a file.
+
 The copy for the default registry ships as ``tree_schema.json`` next to this module;
 a test keeps it equal to the generated one. Regenerate it with
 ``btstudio schema > btstudio/doc/tree_schema.json``.
@@ -71,8 +76,17 @@ def param_schema(spec: ParamSpec) -> dict[str, Any]:
     if spec.default is None:
         schema = {"anyOf": [schema, {"type": "null"}]}
     schema["description"] = spec.doc
-    if not spec.required:
+    details = [f"`{spec.type.value}`"]
+    if spec.required:
+        details.append("required")
+    else:
         schema["default"] = spec.default
+        details.append(f"default `{json.dumps(spec.default)}`")
+    if spec.describe_range():
+        details.append(f"range {spec.describe_range()}")
+    if spec.choices:
+        details.append("one of " + ", ".join(f"`{c}`" for c in spec.choices))
+    schema["markdownDescription"] = f"{spec.doc} ({'; '.join(details)})"
     return schema
 
 
@@ -106,6 +120,16 @@ def _kind_label(kind: NodeKind) -> str:
     return kind.value
 
 
+def _type_markdown(spec: NodeSpec) -> str:
+    """Hover text for editors: type, kind, category, children, doc and description."""
+    head = f"**{spec.type_name}** - {_kind_label(spec.kind)}, {spec.category}, " \
+        f"{spec.children.describe()}"
+    parts = [head, spec.doc]
+    if spec.description:
+        parts.append(spec.description)
+    return "\n\n".join(parts)
+
+
 def tree_schema(registry: Registry) -> dict[str, Any]:
     """The JSON Schema of tree files whose nodes use ``registry``'s types."""
     specs = list(registry)
@@ -128,7 +152,11 @@ def tree_schema(registry: Registry) -> dict[str, Any]:
             },
             "type": {
                 "anyOf": [
-                    {"const": s.type_name, "description": f"{_kind_label(s.kind)}: {s.doc}"}
+                    {
+                        "const": s.type_name,
+                        "description": f"{_kind_label(s.kind)}: {s.doc}",
+                        "markdownDescription": _type_markdown(s),
+                    }
                     for s in specs
                 ],
                 "description": "a registered node type",
@@ -152,6 +180,7 @@ def tree_schema(registry: Registry) -> dict[str, Any]:
     return {
         "$schema": "https://json-schema.org/draft/2020-12/schema",
         "$id": SCHEMA_ID,
+        "$comment": "Generated from the node registry by `btstudio schema`; do not edit.",
         "title": f"btstudio behaviour tree ({FORMAT_TAG})",
         "description": "A btstudio behaviour-tree file (FORMATS.md section 1).",
         "type": "object",

@@ -44,7 +44,7 @@ def test_shipped_schema_is_the_generated_one() -> None:
 
 def test_schema_text_is_sorted_and_indented() -> None:
     text = schema_text(tree_schema(REGISTRY))
-    assert text.startswith('{\n  "$defs": {\n')
+    assert text.startswith('{\n  "$comment": "Generated from the node registry')
     assert text.endswith("}\n")
 
 
@@ -55,7 +55,8 @@ def test_every_registered_type_has_a_definition() -> None:
     assert retry["required"] == ["params", "children"]
     assert retry["properties"]["children"] == {"type": "array", "minItems": 1, "maxItems": 1}
     assert retry["properties"]["params"]["properties"]["attempts"] == {
-        "type": "integer", "minimum": 1, "description": "failures allowed in total"
+        "type": "integer", "minimum": 1, "description": "failures allowed in total",
+        "markdownDescription": "failures allowed in total (`int`; required; range >= 1)",
     }
 
 
