@@ -42,10 +42,28 @@ def find_trees_dir() -> Path:
     return Path(__file__).resolve().parents[2] / "trees"
 
 
-def build_window(paths: Sequence[str | Path] = ()) -> MainWindow:
+def dock_aquarium(window: MainWindow) -> bool:
+    """Dock the live 3D aquarium (``btstudio.ui.aquarium``) into ``window``.
+
+    Returns False (and says why in the status bar) when it cannot be shown, e.g. on a
+    machine without OpenGL; the editor works without it.
+    """
+    try:
+        from btstudio.ui.aquarium.panel import install
+
+        install(window)
+    except Exception as exc:  # noqa: BLE001 - any GL/driver failure must not stop the editor
+        window.show_message(f"aquarium view unavailable: {type(exc).__name__}: {exc}")
+        return False
+    return True
+
+
+def build_window(paths: Sequence[str | Path] = (), with_aquarium: bool = True) -> MainWindow:
     """The main window with ``paths`` open (default tree, or a new document)."""
     application()
     window = MainWindow()
+    if with_aquarium:
+        dock_aquarium(window)
     opened = [window.open_file(p) for p in paths]
     if not any(opened):
         tree = default_tree(find_trees_dir())

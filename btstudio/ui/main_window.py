@@ -163,6 +163,25 @@ class MainWindow(WindowFiles):
         widget = self.tabs.currentWidget() if index is None else self.tabs.widget(index)
         return widget if isinstance(widget, EditorTab) else None
 
+    def select_fish(self, index: int | None) -> None:
+        """A fish was picked in the aquarium (the aquarium panel calls this).
+
+        When the aquarium's source can tell which nodes run for that fish
+        (``running_path(index)``), the canvas shows them as RUNNING.
+        """
+        self.selected_fish = index
+        tab = self.tab()
+        if index is None:
+            self.show_message("no fish selected")
+            if tab is not None:
+                tab.set_statuses({})
+            return
+        self.show_message(f"fish #{index} selected")
+        source = getattr(self, "fish_source", None)
+        path = getattr(source, "running_path", None)
+        if tab is not None and callable(path):
+            tab.set_statuses({node_id: "RUNNING" for node_id in path(index) if node_id in tab.doc})
+
     def current_document(self) -> TreeDocument | None:
         """The document of the tab in front (what the debugger and hot reload follow)."""
         tab = self.tab()

@@ -12,7 +12,7 @@ from btstudio.ui.main_window import MainWindow
 
 
 def render_window(out_path: str | Path, tree_path: str | Path | None = None,
-                  size: tuple[int, int] = (1600, 1000)) -> None:
+                  size: tuple[int, int] = (1600, 1000), with_aquarium: bool = True) -> None:
     """Open ``tree_path`` (default tree when None) in a fresh window and save a grab.
 
     Uses throw-away settings and recovery folders, so the shot never depends on (or
@@ -22,6 +22,10 @@ def render_window(out_path: str | Path, tree_path: str | Path | None = None,
     with tempfile.TemporaryDirectory() as tmp:
         settings = QSettings(str(Path(tmp) / "shot.ini"), QSettings.Format.IniFormat)
         window = MainWindow(settings=settings, recovery_dir=Path(tmp) / "recovery")
+        if with_aquarium:
+            from btstudio.ui.app import dock_aquarium
+
+            dock_aquarium(window)
         path = Path(tree_path) if tree_path is not None else default_tree(find_trees_dir())
         if path is not None:
             from btstudio.doc.tree_file import load_tree
@@ -39,7 +43,7 @@ def render_window(out_path: str | Path, tree_path: str | Path | None = None,
             tab.select([tab.doc.root.id])
         for _ in range(5):
             app.processEvents()
-        image = window.grab()
+        image = window.grab()  # GL docks are grabbed through their framebuffers
         out = Path(out_path)
         out.parent.mkdir(parents=True, exist_ok=True)
         if not image.save(str(out), "PNG"):

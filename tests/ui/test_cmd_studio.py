@@ -28,7 +28,7 @@ def test_build_window_falls_back_to_a_new_document(make_window, monkeypatch, tmp
 
     monkeypatch.setattr(app, "find_trees_dir", lambda: tmp_path / "no_trees")
     monkeypatch.setattr(app, "MainWindow", lambda: make_window(show=False))
-    window = app.build_window([])
+    window = app.build_window([], with_aquarium=False)
     assert window.tabs.count() == 1 and window.tab().doc.root.type == "PrioritySelector"
     assert window.current_document() is window.tab().doc
 

@@ -70,7 +70,7 @@ def test_add_dock_for_other_panels(make_window) -> None:  # type: ignore[no-unty
 
 def test_render_window_writes_the_studio(tmp_path, tree_file) -> None:  # type: ignore[no-untyped-def]
     out = tmp_path / "shot" / "studio.png"
-    render_window(out, tree_file, size=(1200, 800))
+    render_window(out, tree_file, size=(1200, 800), with_aquarium=False)
     image = QImage(str(out))
     assert (image.width(), image.height()) == (1200, 800)
     colours = {QColor(image.pixel(x, y)).name() for x in range(0, 1200, 7)
@@ -88,3 +88,16 @@ def test_default_tree_choice(tmp_path: Path) -> None:
     assert studio_app.default_tree(tmp_path) == tmp_path / "a.yaml"
     (tmp_path / "community_fish.yaml").write_text("x")
     assert studio_app.default_tree(tmp_path) == tmp_path / "community_fish.yaml"
+
+
+def test_select_fish_shows_its_running_nodes(window) -> None:  # type: ignore[no-untyped-def]
+    class Source:
+        def running_path(self, index: int) -> list[str]:
+            return ["root", "flee", "run"] if index == 3 else []
+
+    window.fish_source = Source()
+    window.select_fish(3)
+    items = window.tab().scene.items_by_id
+    assert [i for i, item in items.items() if item.status == "RUNNING"] == ["root", "flee", "run"]
+    window.select_fish(None)
+    assert all(item.status is None for item in items.values())
