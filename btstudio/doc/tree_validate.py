@@ -199,6 +199,9 @@ def check_tree_fields(tree: TreeData, locator: Locator) -> None:
         locator.report(None, ("name",), "the tree needs a 'name' (text)")
     if tree.description is not None and not isinstance(tree.description, str):
         locator.report(None, ("description",), "'description' must be text")
+    for key in tree.extras:
+        if not (isinstance(key, str) and key.startswith("x-")):
+            locator.report(None, (key,), f"extra key {key!r} must start with 'x-'")
     for node in tree.nodes():
         if node.name is not None and not isinstance(node.name, str):
             locator.report(node, ("name",), f"'name' must be text, got {node.name!r}")

@@ -62,9 +62,10 @@ def test_problem_text_for_in_memory_trees() -> None:
 
 
 def test_tree_level_fields() -> None:
-    tree = TreeData(name=" ", root=_mock("a"), steering={"calm": 3})
+    tree = TreeData(name=" ", root=_mock("a"), steering={"calm": 3}, extras={"tool": 1})
     assert [(p.message, p.field) for p in validate_tree(tree, REGISTRY)] == [
         ("the tree needs a 'name' (text)", "name"),
+        ("extra key 'tool' must start with 'x-'", "tool"),
         ("steering profile 'calm' must be a mapping", "steering"),
     ]
 
