@@ -29,8 +29,19 @@ from btstudio.render.fish_shape import PLANS
 
 
 def _frame_bench(fish: int, overlays: str, frames: int) -> dict[str, float] | None:
-    cmd = [sys.executable, "-m", "btstudio.ui.aquarium.frame_bench", "--fish", str(fish),
-           "--overlays", overlays, "--frames", str(frames), "--samples", "0"]
+    cmd = [
+        sys.executable,
+        "-m",
+        "btstudio.ui.aquarium.frame_bench",
+        "--fish",
+        str(fish),
+        "--overlays",
+        overlays,
+        "--frames",
+        str(frames),
+        "--samples",
+        "0",
+    ]
     result = subprocess.run(cmd, capture_output=True, text=True, timeout=1800)
     if result.returncode != 0:
         sys.stderr.write(f"ui.aquarium: frame bench failed: {result.stderr.strip()[-400:]}\n")
@@ -50,8 +61,9 @@ def bench_fps(ctx: BenchContext) -> Iterator[Record]:
             name = f"ui.aquarium.fps.{fish}.{overlays}"
             baseline_fps = 1000.0 / (r["frame_ms"] - r["gl_ms"] + r["per_fish_gl_ms"])
             goal = ">= 30 fps" if fish == 50 and overlays == "all" else None
-            yield Record(name, r["fps"], "fps", "per-fish draws", baseline_fps,
-                         r["fps"] / baseline_fps, goal)
+            yield Record(
+                name, r["fps"], "fps", "per-fish draws", baseline_fps, r["fps"] / baseline_fps, goal
+            )
             yield Record(f"{name}.render_only", r["render_fps"], "fps")
             for part in ("sim", "geometry", "gl"):
                 yield Record(f"{name}.share.{part}", 100.0 * r[f"{part}_share"], "% of frame")
@@ -73,10 +85,22 @@ def bench_skin(ctx: BenchContext) -> Iterator[Record]:
         joints = _joints(n)
         batch = FishBatch([mesh], [(0, np.arange(n), joints.shape[1])])
         angles = np.zeros((n, 4))
+
+        def batched(b: FishBatch = batch, j: np.ndarray = joints, a: np.ndarray = angles) -> None:
+            b.skin([j], [None], [a])
+
+        def per_fish(j: np.ndarray = joints, a: np.ndarray = angles) -> None:
+            for i in range(len(j)):
+                skin(mesh, j[i : i + 1], None, a[i : i + 1])
+
         with blas_threads(1):
-            ours = ctx.median_seconds(lambda b=batch, j=joints, a=angles: b.skin([j], [None], [a]))
-            base = ctx.median_seconds(
-                lambda j=joints, a=angles: [skin(mesh, j[i : i + 1], None, a[i : i + 1]) for i in range(len(j))],
-                repeats=3)
-        yield Record(f"ui.aquarium.skin_us_per_fish.{n}", 1e6 * ours / n, "us/fish", "per-fish loop",
-                     1e6 * base / n, base / ours)
+            ours = ctx.median_seconds(batched)
+            base = ctx.median_seconds(per_fish, repeats=3)
+        yield Record(
+            f"ui.aquarium.skin_us_per_fish.{n}",
+            1e6 * ours / n,
+            "us/fish",
+            "per-fish loop",
+            1e6 * base / n,
+            base / ours,
+        )

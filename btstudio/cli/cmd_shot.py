@@ -21,14 +21,28 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("out", metavar="OUT.png", help="where to write the PNG")
     parser.add_argument("--aquarium", metavar="FILE", help="aquarium file (default: community)")
     parser.add_argument("--tree", metavar="FILE", help="behaviour tree the fish run")
-    parser.add_argument("--seconds", type=float, default=3.0, metavar="S",
-                        help="simulated seconds before the shot (default 3)")
+    parser.add_argument(
+        "--seconds",
+        type=float,
+        default=3.0,
+        metavar="S",
+        help="simulated seconds before the shot (default 3)",
+    )
     parser.add_argument("--seed", type=int, default=None, metavar="K", help="random seed")
-    parser.add_argument("--overlays", default="", metavar="LIST",
-                        help="comma list of overlays, or 'all' (radar, feelers, avoidance, bender, "
-                             "forces, velocity, depth, provenance, target, labels, rest)")
-    parser.add_argument("--follow", type=int, default=None, metavar="FISH",
-                        help="follow fish number FISH (overlays then show that fish only)")
+    parser.add_argument(
+        "--overlays",
+        default="",
+        metavar="LIST",
+        help="comma list of overlays, or 'all' (radar, feelers, avoidance, bender, "
+        "forces, velocity, depth, provenance, target, labels, rest)",
+    )
+    parser.add_argument(
+        "--follow",
+        type=int,
+        default=None,
+        metavar="FISH",
+        help="follow fish number FISH (overlays then show that fish only)",
+    )
     parser.add_argument("--size", default="1280x720", metavar="WxH", help="image size")
     parser.add_argument("--view", default="front", choices=VIEWS, help="camera preset")
     parser.add_argument("--window", action="store_true", help="render the whole studio window")
@@ -88,7 +102,9 @@ def run(args: argparse.Namespace) -> int:
     from btstudio.ui.gl.egl_context import EglError
 
     try:
-        shot(args.out, args.aquarium, args.seconds, args.seed, overlays, args.follow, size, args.view)
+        shot(
+            args.out, args.aquarium, args.seconds, args.seed, overlays, args.follow, size, args.view
+        )
     except EglError as exc:
         raise CliError(f"btstudio shot: no headless OpenGL: {exc}", 1) from exc
     except ValueError as exc:

@@ -14,7 +14,12 @@ from btstudio.yamlio import Located, Problem
 
 Path = tuple[str | int, ...]
 
-_NUMBERS = {"height": (0.02, 1.5), "width": (0.02, 1.0), "hump": (0.05, 0.95), "flat_belly": (0.0, 1.0)}
+_NUMBERS = {
+    "height": (0.02, 1.5),
+    "width": (0.02, 1.0),
+    "hump": (0.05, 0.95),
+    "flat_belly": (0.0, 1.0),
+}
 _COLOURS = ("back", "belly", "fins")
 _FINS = {
     "caudal": ("length", "spread", "fork"),
@@ -36,15 +41,22 @@ def _unknown(located: Located, path: Path, key: Any, known: tuple[str, ...]) -> 
 
 
 def _colour(located: Located, path: Path, value: Any) -> list[Problem]:
-    if (not isinstance(value, list) or len(value) != 3
-            or not all(_is_number(c) and 0.0 <= c <= 1.0 for c in value)):
+    if (
+        not isinstance(value, list)
+        or len(value) != 3
+        or not all(_is_number(c) and 0.0 <= c <= 1.0 for c in value)
+    ):
         return [located.problem(path, "a colour must be [r, g, b] with each value in 0..1")]
     return []
 
 
 def _pair(located: Located, path: Path, value: Any, lo: float, hi: float) -> list[Problem]:
-    if (not isinstance(value, list) or len(value) != 2 or not all(_is_number(c) for c in value)
-            or not lo <= value[0] <= value[1] <= hi):
+    if (
+        not isinstance(value, list)
+        or len(value) != 2
+        or not all(_is_number(c) for c in value)
+        or not lo <= value[0] <= value[1] <= hi
+    ):
         return [located.problem(path, f"expected [from, to] with {lo:g} <= from <= to <= {hi:g}")]
     return []
 
@@ -58,7 +70,7 @@ def check_appearance(located: Located, path: Path = ("appearance",)) -> list[Pro
         if not isinstance(data, dict | list):
             return []
         try:
-            data = data[step]
+            data = data[step]  # type: ignore[index]
         except (KeyError, IndexError, TypeError):
             return []
     if data is None:
@@ -72,12 +84,17 @@ def check_appearance(located: Located, path: Path = ("appearance",)) -> list[Pro
             problems.append(_unknown(located, path, key, _KEYS))
         elif key == "plan":
             if value not in PLANS:
-                problems.append(located.problem(
-                    here, f"unknown body plan {value!r} (known: {', '.join(sorted(PLANS))})"))
+                problems.append(
+                    located.problem(
+                        here, f"unknown body plan {value!r} (known: {', '.join(sorted(PLANS))})"
+                    )
+                )
         elif key in _NUMBERS:
             lo, hi = _NUMBERS[key]
             if not _is_number(value) or not lo <= value <= hi:
-                problems.append(located.problem(here, f"'{key}' must be a number in {lo:g}..{hi:g}"))
+                problems.append(
+                    located.problem(here, f"'{key}' must be a number in {lo:g}..{hi:g}")
+                )
         elif key in _COLOURS:
             problems += _colour(located, here, value)
         elif key == "patches":
@@ -118,5 +135,7 @@ def _fin(located: Located, path: Path, name: str, value: Any) -> list[Problem]:
         if key not in _FINS[name]:
             problems.append(_unknown(located, path, key, _FINS[name]))
         elif not _is_number(number) or not 0.0 <= number <= 1.5:
-            problems.append(located.problem((*path, key), f"'{name}.{key}' must be a number in 0..1.5"))
+            problems.append(
+                located.problem((*path, key), f"'{name}.{key}' must be a number in 0..1.5")
+            )
     return problems

@@ -28,7 +28,10 @@ def perspective(fov_y_deg: float, aspect: float, near: float, far: float) -> Arr
     return m
 
 
-def look_at(eye: Array, target: Array, up: Array = np.array([0.0, 1.0, 0.0])) -> Array:
+WORLD_UP = np.array([0.0, 1.0, 0.0])
+
+
+def look_at(eye: Array, target: Array, up: Array = WORLD_UP) -> Array:
     """View matrix placing the camera at ``eye`` looking at ``target``."""
     eye = np.asarray(eye, float)
     forward = np.asarray(target, float) - eye
@@ -107,8 +110,13 @@ class Camera:
 
     def copy(self) -> Camera:
         return Camera(
-            np.array(self.target, float), self.yaw, self.pitch, self.distance,
-            self.fov_y, self.near, self.far,
+            np.array(self.target, float),
+            self.yaw,
+            self.pitch,
+            self.distance,
+            self.fov_y,
+            self.near,
+            self.far,
         )
 
 

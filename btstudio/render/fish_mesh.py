@@ -12,6 +12,7 @@ Fins are flat, double-sided parts that rotate about a hinge by the fin angles:
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -21,7 +22,13 @@ from btstudio.render.fish_shape import FishShape
 Array = np.ndarray
 
 BODY, CAUDAL, PECT_L, PECT_R, DORSAL, ANAL = range(6)
-_FIN_ANGLE = {CAUDAL: (3, 1.0), PECT_L: (0, 1.0), PECT_R: (1, -1.0), DORSAL: (2, 1.0), ANAL: (2, -1.0)}
+_FIN_ANGLE = {
+    CAUDAL: (3, 1.0),
+    PECT_L: (0, 1.0),
+    PECT_R: (1, -1.0),
+    DORSAL: (2, 1.0),
+    ANAL: (2, -1.0),
+}
 _ROTATE_ABOUT_UP = {CAUDAL}  # others rotate about the forward axis (side/up plane)
 RINGS = 16
 AROUND = 16
@@ -48,7 +55,10 @@ def _profile(t: Array, hump: float, tip: float, peduncle: float) -> Array:
     """Relative thickness along the body: rounded snout, peak at ``hump``, thin peduncle."""
     t = np.clip(t, 0.0, 1.0)
     front = tip + (1 - tip) * np.sin(0.5 * np.pi * np.clip(t / hump, 0, 1)) ** 0.6
-    back = peduncle + (1 - peduncle) * np.cos(0.5 * np.pi * np.clip((t - hump) / (1 - hump), 0, 1)) ** 1.4
+    back = (
+        peduncle
+        + (1 - peduncle) * np.cos(0.5 * np.pi * np.clip((t - hump) / (1 - hump), 0, 1)) ** 1.4
+    )
     return np.where(t <= hump, front, back)
 
 
@@ -62,7 +72,10 @@ def _body_half_sizes(shape: FishShape, t: Array) -> tuple[Array, Array, Array]:
 def _colour_at(shape: FishShape, t: Array, v: Array, side: Array) -> Array:
     """Pattern colour at body coordinates: back/belly shading, patches, an eye."""
     mix = np.clip((v + 0.35) / 1.1, 0, 1) ** 1.2
-    colour = np.asarray(shape.belly)[None] * (1 - mix)[:, None] + np.asarray(shape.back)[None] * mix[:, None]
+    colour = (
+        np.asarray(shape.belly)[None] * (1 - mix)[:, None]
+        + np.asarray(shape.back)[None] * mix[:, None]
+    )
     for patch in shape.patches:
         inside = (t >= patch.t[0]) & (t <= patch.t[1]) & (v >= patch.v[0]) & (v <= patch.v[1])
         colour[inside] = patch.colour
@@ -82,7 +95,7 @@ def _body(shape: FishShape) -> tuple[Array, ...]:
     up = np.where(sin >= 0, half_up, half_down) * sin
     t = tt.ravel()
     offset = np.stack([np.zeros_like(t), side.ravel(), up.ravel()], axis=1)
-    offset[: AROUND] = 0.0  # snout tip: one point
+    offset[:AROUND] = 0.0  # snout tip: one point
     colour = _colour_at(shape, t, sin.ravel(), cos.ravel())
     tris = []
     for r in range(RINGS - 1):
@@ -93,13 +106,24 @@ def _body(shape: FishShape) -> tuple[Array, ...]:
     return t, offset, np.zeros_like(offset), colour, np.full(len(t), BODY), np.array(tris)
 
 
-def _fin_part(points: list[tuple[float, float, float, float]], tris: list[tuple[int, int, int]],
-              pivot: tuple[float, float, float], group: int, colour: Array) -> tuple[Array, ...]:
+def _fin_part(
+    points: Sequence[tuple[float, float, float, float]],
+    tris: list[tuple[int, int, int]],
+    pivot: tuple[float, float, float],
+    group: int,
+    colour: Array,
+) -> tuple[Array, ...]:
     """A flat fin from (t, forward, side, up) points sharing one hinge ``pivot``."""
     arr = np.array(points, float)
     n = len(arr)
-    return (arr[:, 0], arr[:, 1:], np.tile(pivot, (n, 1)), np.tile(colour, (n, 1)),
-            np.full(n, group), np.array(tris))
+    return (
+        arr[:, 0],
+        arr[:, 1:],
+        np.tile(pivot, (n, 1)),
+        np.tile(colour, (n, 1)),
+        np.full(n, group),
+        np.array(tris),
+    )
 
 
 def _fins(shape: FishShape) -> list[tuple[Array, ...]]:
@@ -109,10 +133,22 @@ def _fins(shape: FishShape) -> list[tuple[Array, ...]]:
     _, ped_h, ped_low = _body_half_sizes(shape, np.array(1.0))
     base = float(ped_h) * 1.1
     notch = c.length * (1 - c.fork * 0.8)
-    parts.append(_fin_part(
-        [(1, 0, 0, base), (1, -c.length, 0, c.spread), (1, -notch, 0, 0),
-         (1, -c.length, 0, -c.spread), (1, 0, 0, -float(ped_low) * 1.1), (1, 0.02, 0, 0)],
-        [(0, 1, 2), (2, 3, 4), (0, 2, 5), (5, 2, 4)], (0, 0, 0), CAUDAL, fin_colour))
+    parts.append(
+        _fin_part(
+            [
+                (1, 0, 0, base),
+                (1, -c.length, 0, c.spread),
+                (1, -notch, 0, 0),
+                (1, -c.length, 0, -c.spread),
+                (1, 0, 0, -float(ped_low) * 1.1),
+                (1, 0.02, 0, 0),
+            ],
+            [(0, 1, 2), (2, 3, 4), (0, 2, 5), (5, 2, 4)],
+            (0, 0, 0),
+            CAUDAL,
+            fin_colour,
+        )
+    )
     for fin, group, sign in ((shape.dorsal, DORSAL, 1.0), (shape.anal, ANAL, -1.0)):
         if fin.height <= 0 or fin.end <= fin.start:
             continue
@@ -132,10 +168,19 @@ def _fins(shape: FishShape) -> list[tuple[Array, ...]]:
     half_w, up_h, low_h = _body_half_sizes(shape, np.array(p.at))
     for group, sign in ((PECT_L, -1.0), (PECT_R, 1.0)):
         s0, u0 = sign * float(half_w) * 0.85, -float(low_h) * 0.35
-        parts.append(_fin_part(
-            [(p.at, 0, s0, u0), (p.at, -0.04, s0, u0 - 0.01),
-             (p.at, -p.length * 0.8, s0 + sign * p.length * 0.55, u0 - p.length * 0.3)],
-            [(0, 1, 2)], (0, s0, u0), group, fin_colour * 1.05))
+        parts.append(
+            _fin_part(
+                [
+                    (p.at, 0, s0, u0),
+                    (p.at, -0.04, s0, u0 - 0.01),
+                    (p.at, -p.length * 0.8, s0 + sign * p.length * 0.55, u0 - p.length * 0.3),
+                ],
+                [(0, 1, 2)],
+                (0, s0, u0),
+                group,
+                fin_colour * 1.05,
+            )
+        )
     return parts
 
 
@@ -169,11 +214,21 @@ def build_rest_mesh(shape: FishShape) -> RestMesh:
     straight[:, 0] -= t  # straight fish: forward axis points from tail to snout
     normal = _vertex_normals(straight, triangles)
     normal[:AROUND] = (1.0, 0.0, 0.0)
-    return RestMesh(t, offset, np.concatenate(pivots), normal, np.clip(np.concatenate(cols), 0, 1),
-                    np.concatenate(groups), triangles)
+    return RestMesh(
+        t,
+        offset,
+        np.concatenate(pivots),
+        normal,
+        np.clip(np.concatenate(cols), 0, 1),
+        np.concatenate(groups),
+        triangles,
+    )
 
 
-def segment_frames(joints: Array, world_up: Array = np.array([0.0, 1.0, 0.0])) -> tuple[Array, Array, Array]:
+_WORLD_UP = np.array([0.0, 1.0, 0.0])
+
+
+def segment_frames(joints: Array, world_up: Array = _WORLD_UP) -> tuple[Array, Array, Array]:
     """Forward (tail → head), side and up unit vectors per segment from joints (F, J, 3)."""
     forward = joints[:, :-1] - joints[:, 1:]
     forward /= np.maximum(np.linalg.norm(forward, axis=2, keepdims=True), 1e-12)
@@ -249,9 +304,18 @@ class SkinMatrices:
             signs.append(np.full(len(idx), sign))
         pos = np.vstack([_pos_matrix(w, c0), *p1s, *p2s]).astype(np.float32)
         norm = np.vstack([_norm_matrix(w, n0), *m1s, *m2s]).astype(np.float32)
-        cat = (lambda a, dtype: np.concatenate(a).astype(dtype) if a else np.zeros(0, dtype))
-        return cls(pos, norm, mesh.vertex_count, cat(rows, np.int64), cat(cols, np.int64),
-                   cat(signs, np.float32))
+        return cls(
+            pos,
+            norm,
+            mesh.vertex_count,
+            _cat(rows, np.int64),
+            _cat(cols, np.int64),
+            _cat(signs, np.float32),
+        )
+
+
+def _cat(parts: list[Array], dtype: type) -> Array:
+    return np.concatenate(parts).astype(dtype) if parts else np.zeros(0, dtype)
 
 
 def _pos_matrix(w: Array, offset: Array, with_centre: bool = True) -> Array:
@@ -264,7 +328,9 @@ def _norm_matrix(w: Array, normal: Array) -> Array:
     return np.hstack([w * normal[:, k : k + 1] for k in range(3)]).astype(np.float32)
 
 
-def spine_stack(joints: Array, frames: tuple[Array, Array, Array] | None = None) -> tuple[Array, Array]:
+def spine_stack(
+    joints: Array, frames: tuple[Array, Array, Array] | None = None
+) -> tuple[Array, Array]:
     """X matrices for skinning: positions (4J, F·3) and normals (3J, F·3), float32."""
     joints = np.asarray(joints, float)
     fwd_s, side_s, up_s = frames if frames is not None else segment_frames(joints)
@@ -273,12 +339,20 @@ def spine_stack(joints: Array, frames: tuple[Array, Array, Array] | None = None)
     f, j, _ = joints.shape
     pos = np.concatenate([joints] + [a * length for a in fr], axis=1)  # (F, 4J, 3)
     nrm = np.concatenate(fr, axis=1)
-    return (pos.transpose(1, 0, 2).reshape(4 * j, f * 3).astype(np.float32),
-            nrm.transpose(1, 0, 2).reshape(3 * j, f * 3).astype(np.float32))
+    return (
+        pos.transpose(1, 0, 2).reshape(4 * j, f * 3).astype(np.float32),
+        nrm.transpose(1, 0, 2).reshape(3 * j, f * 3).astype(np.float32),
+    )
 
 
-def skin_into(matrices: SkinMatrices, x_pos: Array, x_norm: Array, fin_angles: Array | None,
-              out_pos: Array, out_norm: Array) -> None:
+def skin_into(
+    matrices: SkinMatrices,
+    x_pos: Array,
+    x_norm: Array,
+    fin_angles: Array | None,
+    out_pos: Array,
+    out_norm: Array,
+) -> None:
     """Skin into vertex-major buffers ``out_* (V, F·3)``: row v holds vertex v of every fish."""
     v, vf = matrices.vertex_count, len(matrices.fin_rows)
     res_pos = matrices.pos @ x_pos
@@ -288,8 +362,11 @@ def skin_into(matrices: SkinMatrices, x_pos: Array, x_norm: Array, fin_angles: A
     if vf == 0:
         return
     fish = x_pos.shape[1] // 3
-    angles = (np.zeros((fish, 4), np.float32) if fin_angles is None
-              else np.asarray(fin_angles, np.float32))
+    angles = (
+        np.zeros((fish, 4), np.float32)
+        if fin_angles is None
+        else np.asarray(fin_angles, np.float32)
+    )
     a = matrices.fin_sign[:, None] * angles[:, matrices.fin_column].T  # (Vf, F)
     cos = np.repeat(np.cos(a), 3, axis=1)
     sin = np.repeat(np.sin(a), 3, axis=1)
@@ -359,11 +436,16 @@ class FishBatch:
         self.positions = np.zeros((base, 3), np.float32)
         self.normals = np.zeros((base, 3), np.float32)
 
-    def skin(self, joints: list[Array], frames: list[tuple[Array, Array, Array] | None],
-             fin_angles: list[Array | None]) -> tuple[Array, Array]:
+    def skin(
+        self,
+        joints: list[Array],
+        frames: list[tuple[Array, Array, Array] | None],
+        fin_angles: list[Array | None],
+    ) -> tuple[Array, Array]:
         """Skin every group (arguments in group order); the batch's (N, 3) positions/normals."""
-        for (s, fish, matrices, base), j, fr, fa in zip(self.groups, joints, frames, fin_angles,
-                                                      strict=True):
+        for (s, fish, matrices, base), j, fr, fa in zip(
+            self.groups, joints, frames, fin_angles, strict=True
+        ):
             x_pos, x_norm = spine_stack(j, fr)
             n = self.meshes[s].vertex_count * len(fish)
             pos = self.positions[base : base + n].reshape(-1, len(fish) * 3)

@@ -90,7 +90,9 @@ class FishShape:
             )
         for key in ("caudal", "dorsal", "anal", "pectoral"):
             if key in data:
-                changes[key] = replace(getattr(base, key), **{k: float(v) for k, v in data[key].items()})
+                changes[key] = replace(
+                    getattr(base, key), **{k: float(v) for k, v in data[key].items()}
+                )
         return replace(base, **changes)
 
     def with_colour(self, back: Colour, belly: Colour | None = None) -> FishShape:
@@ -112,8 +114,12 @@ PLANS: dict[str, FishShape] = {
     "default": FishShape(),
     # slim schooling fish of the upper/middle water, iridescent lateral stripe
     "tetra": FishShape(
-        height=0.27, width=0.11, hump=0.38,
-        back=(0.55, 0.45, 0.30), belly=(0.92, 0.90, 0.85), fins=(0.62, 0.60, 0.55),
+        height=0.27,
+        width=0.11,
+        hump=0.38,
+        back=(0.55, 0.45, 0.30),
+        belly=(0.92, 0.90, 0.85),
+        fins=(0.62, 0.60, 0.55),
         patches=(
             Patch((0.10, 0.55, 1.00), (0.12, 0.72), (0.12, 0.55)),
             Patch((0.95, 0.12, 0.10), (0.45, 1.00), (-0.75, 0.08)),
@@ -123,8 +129,13 @@ PLANS: dict[str, FishShape] = {
     ),
     # bottom loach: long, low, flat belly, dark bars on orange
     "loach": FishShape(
-        height=0.19, width=0.12, hump=0.3, flat_belly=0.7,
-        back=(0.95, 0.55, 0.10), belly=(0.98, 0.80, 0.45), fins=(0.90, 0.35, 0.10),
+        height=0.19,
+        width=0.12,
+        hump=0.3,
+        flat_belly=0.7,
+        back=(0.95, 0.55, 0.10),
+        belly=(0.98, 0.80, 0.45),
+        fins=(0.90, 0.35, 0.10),
         patches=(
             Patch((0.08, 0.07, 0.06), (0.18, 0.27), (-0.6, 1.0)),
             Patch((0.08, 0.07, 0.06), (0.45, 0.56), (-0.8, 1.0)),
@@ -135,8 +146,12 @@ PLANS: dict[str, FishShape] = {
     ),
     # deep-bodied territorial cichlid
     "cichlid": FishShape(
-        height=0.42, width=0.13, hump=0.4,
-        back=(0.20, 0.30, 0.75), belly=(0.55, 0.70, 0.95), fins=(0.25, 0.35, 0.80),
+        height=0.42,
+        width=0.13,
+        hump=0.4,
+        back=(0.20, 0.30, 0.75),
+        belly=(0.55, 0.70, 0.95),
+        fins=(0.25, 0.35, 0.80),
         patches=(
             Patch((0.06, 0.08, 0.20), (0.30, 0.38), (-0.7, 0.9)),
             Patch((0.06, 0.08, 0.20), (0.52, 0.60), (-0.7, 0.9)),
@@ -148,16 +163,25 @@ PLANS: dict[str, FishShape] = {
     ),
     # nocturnal catfish: dark, flat belly, long adipose-like dorsal
     "catfish": FishShape(
-        height=0.22, width=0.16, hump=0.28, flat_belly=0.8,
-        back=(0.28, 0.25, 0.22), belly=(0.70, 0.66, 0.58), fins=(0.40, 0.36, 0.30),
+        height=0.22,
+        width=0.16,
+        hump=0.28,
+        flat_belly=0.8,
+        back=(0.28, 0.25, 0.22),
+        belly=(0.70, 0.66, 0.58),
+        fins=(0.40, 0.36, 0.30),
         patches=(Patch((0.12, 0.11, 0.10), (0.0, 1.0), (0.55, 1.0)),),
         caudal=FinShape(length=0.26, spread=0.26, fork=0.55),
         dorsal=FinShape(start=0.28, end=0.40, height=0.16),
     ),
     # slender danio with horizontal stripes
     "danio": FishShape(
-        height=0.22, width=0.09, hump=0.4,
-        back=(0.85, 0.80, 0.55), belly=(0.95, 0.93, 0.85), fins=(0.90, 0.85, 0.70),
+        height=0.22,
+        width=0.09,
+        hump=0.4,
+        back=(0.85, 0.80, 0.55),
+        belly=(0.95, 0.93, 0.85),
+        fins=(0.90, 0.85, 0.70),
         patches=(
             Patch((0.10, 0.15, 0.55), (0.20, 1.0), (0.25, 0.45)),
             Patch((0.10, 0.15, 0.55), (0.25, 1.0), (-0.15, 0.05)),
@@ -167,8 +191,12 @@ PLANS: dict[str, FishShape] = {
     ),
     # round, bright fancy fish (guppy/platy-like), big tail
     "livebearer": FishShape(
-        height=0.33, width=0.13, hump=0.42,
-        back=(0.95, 0.40, 0.12), belly=(1.0, 0.75, 0.45), fins=(0.95, 0.55, 0.25),
+        height=0.33,
+        width=0.13,
+        hump=0.42,
+        back=(0.95, 0.40, 0.12),
+        belly=(1.0, 0.75, 0.45),
+        fins=(0.95, 0.55, 0.25),
         caudal=FinShape(length=0.32, spread=0.27, fork=0.0),
     ),
 }

@@ -99,14 +99,23 @@ class FishFrame:
         raise IndexError(index)
 
     @classmethod
-    def single_group(cls, joints: Array, species: Array, fin_angles: Array | None = None) -> FishFrame:
+    def single_group(
+        cls, joints: Array, species: Array, fin_angles: Array | None = None
+    ) -> FishFrame:
         """Group fish given as one (F, J, 3) array by species (for tools and tests)."""
         species = np.asarray(species, int)
         groups = []
         for s in np.unique(species):
             idx = np.nonzero(species == s)[0]
-            groups.append(FishGroup(int(s), idx, np.asarray(joints)[idx], None,
-                                    None if fin_angles is None else np.asarray(fin_angles)[idx]))
+            groups.append(
+                FishGroup(
+                    int(s),
+                    idx,
+                    np.asarray(joints)[idx],
+                    None,
+                    None if fin_angles is None else np.asarray(fin_angles)[idx],
+                )
+            )
         return cls(groups)
 
 

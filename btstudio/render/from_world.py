@@ -32,8 +32,16 @@ from btstudio.steering.debug import StepDebug
 Array = np.ndarray
 
 #: Body plans guessed from species names when a species has no ``appearance:``.
-_NAME_PLANS = (("tetra", "tetra"), ("loach", "loach"), ("pleco", "catfish"), ("cat", "catfish"),
-               ("cichlid", "cichlid"), ("ram", "cichlid"), ("danio", "danio"), ("gourami", "livebearer"))
+_NAME_PLANS = (
+    ("tetra", "tetra"),
+    ("loach", "loach"),
+    ("pleco", "catfish"),
+    ("cat", "catfish"),
+    ("cichlid", "cichlid"),
+    ("ram", "cichlid"),
+    ("danio", "danio"),
+    ("gourami", "livebearer"),
+)
 
 
 def shape_for(name: str, appearance: Mapping[str, Any] | None) -> FishShape:
@@ -46,7 +54,9 @@ def shape_for(name: str, appearance: Mapping[str, Any] | None) -> FishShape:
     return PLANS["default"]
 
 
-def species_looks(names: Sequence[str], appearances: Mapping[str, Mapping[str, Any]]) -> list[SpeciesLook]:
+def species_looks(
+    names: Sequence[str], appearances: Mapping[str, Mapping[str, Any]]
+) -> list[SpeciesLook]:
     """One :class:`SpeciesLook` per world species, in world species order."""
     return [SpeciesLook(n, shape_for(n, appearances.get(n))) for n in names]
 
@@ -66,8 +76,10 @@ def decorations(world: World) -> list[Decoration]:
 
 
 def rest_places(world: World) -> list[RestPlace]:
-    return [RestPlace(p.id, p.kind, np.asarray(p.position, float), float(p.radius))
-            for p in world.rest_places]
+    return [
+        RestPlace(p.id, p.kind, np.asarray(p.position, float), float(p.radius))
+        for p in world.rest_places
+    ]
 
 
 def fin_matrix(pose: Pose) -> Array:
@@ -78,10 +90,19 @@ def fin_matrix(pose: Pose) -> Array:
 
 def fish_frame(groups: Sequence[tuple[int, Array, Pose]]) -> FishFrame:
     """Fish groups from (species index, world fish indices, that species' pose)."""
-    return FishFrame([
-        FishGroup(s, np.asarray(idx), pose.joints, (pose.forward, pose.side, pose.up), fin_matrix(pose))
-        for s, idx, pose in groups if len(idx)
-    ])
+    return FishFrame(
+        [
+            FishGroup(
+                s,
+                np.asarray(idx),
+                pose.joints,
+                (pose.forward, pose.side, pose.up),
+                fin_matrix(pose),
+            )
+            for s, idx, pose in groups
+            if len(idx)
+        ]
+    )
 
 
 def overlay_data(
@@ -93,8 +114,13 @@ def overlay_data(
     """The overlays' view of one step; ``bender`` maps world fish index → its anim debug."""
     f = world.fish
     n = f.n
-    data = OverlayData(position=f.position.copy(), forward=f.forward.copy(), velocity=f.velocity.copy(),
-                       radius=f.radius.copy(), provenance=f.provenance.copy())
+    data = OverlayData(
+        position=f.position.copy(),
+        forward=f.forward.copy(),
+        velocity=f.velocity.copy(),
+        radius=f.radius.copy(),
+        provenance=f.provenance.copy(),
+    )
     height = world.tank.height
     data.depth_band = np.stack([f.band_low * height, f.band_high * height], axis=1)
     target = world.intents.seek_target.copy()
@@ -150,7 +176,14 @@ def frame_input(
     food = world.food
     alive = food.position[food.alive] if len(food) else np.zeros((0, 3))
     return FrameInput(
-        time=world.time, tank=tank, decorations=decos, rest_places=rests, species=looks,
-        fish=fish_frame(groups), food=alive, light=float(world.clock.light),
-        overlays=overlays, selected=selected,
+        time=world.time,
+        tank=tank,
+        decorations=decos,
+        rest_places=rests,
+        species=looks,
+        fish=fish_frame(groups),
+        food=alive,
+        light=float(world.clock.light),
+        overlays=overlays,
+        selected=selected,
     )

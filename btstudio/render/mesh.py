@@ -47,19 +47,55 @@ def merge(meshes: Iterable[Mesh]) -> Mesh:
         np.concatenate([m.positions for m in items]).astype(np.float32),
         np.concatenate([m.normals for m in items]).astype(np.float32),
         np.concatenate([m.colours for m in items]).astype(np.float32),
-        np.concatenate([m.indices + o for m, o in zip(items, offsets, strict=True)]).astype(np.uint32),
+        np.concatenate([m.indices + o for m, o in zip(items, offsets, strict=True)]).astype(
+            np.uint32
+        ),
     )
 
 
 def _icosahedron() -> tuple[Array, Array]:
     p = (1 + 5**0.5) / 2
     v = np.array(
-        [[-1, p, 0], [1, p, 0], [-1, -p, 0], [1, -p, 0], [0, -1, p], [0, 1, p],
-         [0, -1, -p], [0, 1, -p], [p, 0, -1], [p, 0, 1], [-p, 0, -1], [-p, 0, 1]], float)
+        [
+            [-1, p, 0],
+            [1, p, 0],
+            [-1, -p, 0],
+            [1, -p, 0],
+            [0, -1, p],
+            [0, 1, p],
+            [0, -1, -p],
+            [0, 1, -p],
+            [p, 0, -1],
+            [p, 0, 1],
+            [-p, 0, -1],
+            [-p, 0, 1],
+        ],
+        float,
+    )
     f = np.array(
-        [[0, 11, 5], [0, 5, 1], [0, 1, 7], [0, 7, 10], [0, 10, 11], [1, 5, 9], [5, 11, 4],
-         [11, 10, 2], [10, 7, 6], [7, 1, 8], [3, 9, 4], [3, 4, 2], [3, 2, 6], [3, 6, 8],
-         [3, 8, 9], [4, 9, 5], [2, 4, 11], [6, 2, 10], [8, 6, 7], [9, 8, 1]])
+        [
+            [0, 11, 5],
+            [0, 5, 1],
+            [0, 1, 7],
+            [0, 7, 10],
+            [0, 10, 11],
+            [1, 5, 9],
+            [5, 11, 4],
+            [11, 10, 2],
+            [10, 7, 6],
+            [7, 1, 8],
+            [3, 9, 4],
+            [3, 4, 2],
+            [3, 2, 6],
+            [3, 6, 8],
+            [3, 8, 9],
+            [4, 9, 5],
+            [2, 4, 11],
+            [6, 2, 10],
+            [8, 6, 7],
+            [9, 8, 1],
+        ]
+    )
     return v / np.linalg.norm(v, axis=1, keepdims=True), f
 
 
@@ -111,8 +147,12 @@ def sphere(centre: Array, radius: float | Array, colour: Array, subdivisions: in
     normals = verts / np.where(r == 0, 1, r)
     normals /= np.linalg.norm(normals, axis=1, keepdims=True)
     cols = np.broadcast_to(np.asarray(colour, np.float32), pos.shape)
-    return Mesh(pos.astype(np.float32), normals.astype(np.float32), cols.astype(np.float32),
-                faces.reshape(-1).astype(np.uint32))
+    return Mesh(
+        pos.astype(np.float32),
+        normals.astype(np.float32),
+        cols.astype(np.float32),
+        faces.reshape(-1).astype(np.uint32),
+    )
 
 
 def tube(points: Array, radii: Array, colour: Array, sides: int = 8) -> Mesh:
@@ -135,5 +175,9 @@ def tube(points: Array, radii: Array, colour: Array, sides: int = 8) -> Mesh:
             a, b = i * sides + j, i * sides + (j + 1) % sides
             tris += [[a, a + sides, b], [b, a + sides, b + sides]]
     cols = np.broadcast_to(np.asarray(colour, np.float32), (k * sides, 3))
-    return Mesh(pos.reshape(-1, 3).astype(np.float32), dirs.reshape(-1, 3).astype(np.float32),
-                cols.astype(np.float32), np.array(tris, np.uint32).reshape(-1))
+    return Mesh(
+        pos.reshape(-1, 3).astype(np.float32),
+        dirs.reshape(-1, 3).astype(np.float32),
+        cols.astype(np.float32),
+        np.array(tris, np.uint32).reshape(-1),
+    )

@@ -14,8 +14,17 @@ import numpy as np
 Array = np.ndarray
 
 OVERLAYS = (
-    "radar", "feelers", "avoidance", "bender", "forces", "velocity",
-    "depth", "provenance", "target", "labels", "rest",
+    "radar",
+    "feelers",
+    "avoidance",
+    "bender",
+    "forces",
+    "velocity",
+    "depth",
+    "provenance",
+    "target",
+    "labels",
+    "rest",
 )
 """Overlay names, as used by the view's toggles and ``btstudio shot --overlays``."""
 

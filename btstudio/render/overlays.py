@@ -8,24 +8,39 @@ on top of the scene. Which overlays and which fish: :class:`OverlaySelection`.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from btstudio.render.overlay_data import OVERLAYS, OverlayData
 
+if TYPE_CHECKING:
+    from btstudio.render.frame import FrameInput
+
 Array = np.ndarray
 _UP = np.array([0.0, 1.0, 0.0])
 
 RADAR_COLOURS = {
-    "separation": (1.0, 0.35, 0.30), "cohesion": (0.35, 1.0, 0.45), "alignment": (0.40, 0.65, 1.0),
+    "separation": (1.0, 0.35, 0.30),
+    "cohesion": (0.35, 1.0, 0.45),
+    "alignment": (0.40, 0.65, 1.0),
     "swarming": (1.0, 0.8, 0.3),
 }
 FORCE_COLOURS = {
-    "containment": (1.0, 0.55, 0.1), "avoidance": (1.0, 0.25, 0.1), "obstacle_avoidance": (1.0, 0.25, 0.1),
-    "flee": (1.0, 0.0, 0.5), "evade": (1.0, 0.0, 0.5), "seek": (0.2, 1.0, 1.0),
-    "pursuit": (0.2, 1.0, 1.0), "separation": (1.0, 0.35, 0.30), "cohesion": (0.35, 1.0, 0.45),
-    "alignment": (0.40, 0.65, 1.0), "level": (0.85, 0.5, 1.0), "wander": (0.9, 0.9, 0.4),
-    "balance": (0.6, 0.6, 0.6), "arrive": (0.2, 0.8, 0.8),
+    "containment": (1.0, 0.55, 0.1),
+    "avoidance": (1.0, 0.25, 0.1),
+    "obstacle_avoidance": (1.0, 0.25, 0.1),
+    "flee": (1.0, 0.0, 0.5),
+    "evade": (1.0, 0.0, 0.5),
+    "seek": (0.2, 1.0, 1.0),
+    "pursuit": (0.2, 1.0, 1.0),
+    "separation": (1.0, 0.35, 0.30),
+    "cohesion": (0.35, 1.0, 0.45),
+    "alignment": (0.40, 0.65, 1.0),
+    "level": (0.85, 0.5, 1.0),
+    "wander": (0.9, 0.9, 0.4),
+    "balance": (0.6, 0.6, 0.6),
+    "arrive": (0.2, 0.8, 0.8),
 }
 PALETTE = ((1.0, 0.6, 0.2), (0.6, 1.0, 0.2), (0.2, 0.8, 1.0), (1.0, 0.3, 0.8), (0.8, 0.8, 0.2))
 
@@ -59,7 +74,9 @@ def concat(sets: list[LineSet]) -> LineSet:
     sets = [s for s in sets if len(s)]
     if not sets:
         return LineSet.empty()
-    return LineSet(np.concatenate([s.segments for s in sets]), np.concatenate([s.colours for s in sets]))
+    return LineSet(
+        np.concatenate([s.segments for s in sets]), np.concatenate([s.colours for s in sets])
+    )
 
 
 @dataclass(frozen=True)
@@ -91,7 +108,9 @@ class OverlaySelection:
             return frozenset(OVERLAYS)
         unknown = sorted(chosen - set(OVERLAYS))
         if unknown:
-            raise ValueError(f"unknown overlay {unknown[0]!r}; expected one of: all, {', '.join(OVERLAYS)}")
+            raise ValueError(
+                f"unknown overlay {unknown[0]!r}; expected one of: all, {', '.join(OVERLAYS)}"
+            )
         return frozenset(chosen)
 
 
@@ -116,12 +135,21 @@ def frames_of(forward: Array) -> tuple[Array, Array, Array]:
     return fwd, side, cross(side, fwd)
 
 
-def circles(centres: Array, a: Array, b: Array, radius: Array, segments: int = 24,
-            start: float = 0.0, stop: float = 2 * np.pi) -> Array:
+def circles(
+    centres: Array,
+    a: Array,
+    b: Array,
+    radius: Array,
+    segments: int = 24,
+    start: float = 0.0,
+    stop: float = 2 * np.pi,
+) -> Array:
     """Polyline circles/arcs as segments (N·segments, 2, 3): centre + r(cos·a + sin·b)."""
     ang = np.linspace(start, stop, segments + 1)
     r = np.asarray(radius, float).reshape(-1, 1, 1)
-    pts = centres[:, None] + r * (np.cos(ang)[None, :, None] * a[:, None] + np.sin(ang)[None, :, None] * b[:, None])
+    pts = centres[:, None] + r * (
+        np.cos(ang)[None, :, None] * a[:, None] + np.sin(ang)[None, :, None] * b[:, None]
+    )
     return np.stack([pts[:, :-1], pts[:, 1:]], axis=2).reshape(-1, 2, 3)
 
 
@@ -137,8 +165,14 @@ def arrows(starts: Array, vectors: Array, head: float = 0.25) -> Array:
     h = head * length
     back = ends - d * h
     wing = side * h * 0.45 + up * h * 0.2
-    return np.stack([np.stack([starts, ends], 1), np.stack([ends, back + wing], 1),
-                     np.stack([ends, back - wing], 1)], axis=1).reshape(-1, 2, 3)
+    return np.stack(
+        [
+            np.stack([starts, ends], 1),
+            np.stack([ends, back + wing], 1),
+            np.stack([ends, back - wing], 1),
+        ],
+        axis=1,
+    ).reshape(-1, 2, 3)
 
 
 def crosses(points: Array, size: float | Array) -> Array:
@@ -167,7 +201,9 @@ def radar(o: OverlayData, idx: Array) -> LineSet:
         rim_centre = pos + (r * np.cos(phi))[:, None] * fwd
         segs.append(circles(rim_centre, side, up, r * np.sin(phi), 24))
         for sign in (-1, 1):
-            edge = pos + r[:, None] * (np.cos(phi)[:, None] * fwd + sign * np.sin(phi)[:, None] * side)
+            edge = pos + r[:, None] * (
+                np.cos(phi)[:, None] * fwd + sign * np.sin(phi)[:, None] * side
+            )
             segs.append(np.stack([pos, edge], 1))
         sets.append(LineSet.of(np.concatenate(segs), colour))
     return concat(sets)
@@ -176,7 +212,9 @@ def radar(o: OverlayData, idx: Array) -> LineSet:
 def _arcs(pos: Array, a: Array, b: Array, r: Array, phi: Array, segments: int = 16) -> Array:
     """Arcs from -phi to +phi per row (phi differs per fish)."""
     t = np.linspace(-1, 1, segments + 1)[None, :] * phi[:, None]
-    pts = pos[:, None] + r[:, None, None] * (np.cos(t)[..., None] * a[:, None] + np.sin(t)[..., None] * b[:, None])
+    pts = pos[:, None] + r[:, None, None] * (
+        np.cos(t)[..., None] * a[:, None] + np.sin(t)[..., None] * b[:, None]
+    )
     return np.stack([pts[:, :-1], pts[:, 1:]], axis=2).reshape(-1, 2, 3)
 
 
@@ -204,10 +242,14 @@ def avoidance(o: OverlayData, idx: Array) -> LineSet:
     radius = np.full(len(idx), 0.01) if o.radius is None else o.radius[idx]
     end = pos + o.avoid_length[idx][:, None] * fwd
     segs = [circles(pos, side, up, radius, 16), circles(end, side, up, radius, 16)]
-    for a, b in ((side, up), (-side, up), (up, side), (-up, side)):
+    for a in (side, -side, up, -up):
         segs.append(np.stack([pos + radius[:, None] * a, end + radius[:, None] * a], 1))
     sets = [LineSet.of(np.concatenate(segs), (1.0, 0.75, 0.2, 0.85))]
-    if o.threat_index is not None and o.obstacle_centres is not None and o.obstacle_radii is not None:
+    if (
+        o.threat_index is not None
+        and o.obstacle_centres is not None
+        and o.obstacle_radii is not None
+    ):
         threat = o.threat_index[idx]
         has = threat >= 0
         if has.any():
@@ -215,7 +257,9 @@ def avoidance(o: OverlayData, idx: Array) -> LineSet:
             r = o.obstacle_radii[threat[has]]
             n = len(c)
             ex, ey, ez = (np.tile(e, (n, 1)) for e in np.eye(3))
-            rings = np.concatenate([circles(c, ex, ey, r, 24), circles(c, ex, ez, r, 24), circles(c, ey, ez, r, 24)])
+            rings = np.concatenate(
+                [circles(c, ex, ey, r, 24), circles(c, ex, ez, r, 24), circles(c, ey, ez, r, 24)]
+            )
             sets.append(LineSet.of(rings, (1.0, 0.3, 0.1, 1.0)))
             sets.append(LineSet.of(np.stack([pos[has], c], 1), (1.0, 0.3, 0.1, 1.0)))
     return concat(sets)
@@ -226,8 +270,11 @@ def bender(o: OverlayData, idx: Array) -> LineSet:
     sets = []
     if o.support_points is not None:
         pts = o.support_points[idx]
-        counts = (np.full(len(idx), pts.shape[1]) if o.support_counts is None
-                  else np.asarray(o.support_counts)[idx])
+        counts = (
+            np.full(len(idx), pts.shape[1])
+            if o.support_counts is None
+            else np.asarray(o.support_counts)[idx]
+        )
         valid = np.arange(pts.shape[1])[None] < counts[:, None]
         seg_ok = valid[:, 1:] & valid[:, :-1]
         path = np.stack([pts[:, :-1], pts[:, 1:]], 2)[seg_ok]
@@ -238,8 +285,12 @@ def bender(o: OverlayData, idx: Array) -> LineSet:
         r = o.bender_radii[idx].reshape(-1)
         n = len(c)
         ex, ey, ez = (np.tile(e, (n, 1)) for e in np.eye(3))
-        sets.append(LineSet.of(np.concatenate([circles(c, ex, ez, r, 16), circles(c, ex, ey, r, 16)]),
-                               (0.6, 0.9, 1.0, 0.7)))
+        sets.append(
+            LineSet.of(
+                np.concatenate([circles(c, ex, ez, r, 16), circles(c, ex, ey, r, 16)]),
+                (0.6, 0.9, 1.0, 0.7),
+            )
+        )
     return concat(sets)
 
 
@@ -263,7 +314,9 @@ def forces(o: OverlayData, idx: Array, selection: OverlaySelection) -> LineSet:
         colour = (*FORCE_COLOURS.get(name, PALETTE[k % len(PALETTE)]), 1.0)
         sets.append(LineSet.of(arrows(pos, vec[idx] * scale), colour))
     if o.combined_force is not None:
-        sets.append(LineSet.of(arrows(pos, o.combined_force[idx] * scale, 0.3), (1.0, 1.0, 1.0, 1.0)))
+        sets.append(
+            LineSet.of(arrows(pos, o.combined_force[idx] * scale, 0.3), (1.0, 1.0, 1.0, 1.0))
+        )
     return concat(sets)
 
 
@@ -283,8 +336,13 @@ def depth_band(o: OverlayData, idx: Array) -> LineSet:
     bottom, top = base.copy(), base.copy()
     bottom[:, 1], top[:, 1] = low, high
     tick = np.array([0.015, 0, 0])
-    segs = np.concatenate([np.stack([bottom, top], 1), np.stack([bottom - tick, bottom + tick], 1),
-                           np.stack([top - tick, top + tick], 1)])
+    segs = np.concatenate(
+        [
+            np.stack([bottom, top], 1),
+            np.stack([bottom - tick, bottom + tick], 1),
+            np.stack([top - tick, top + tick], 1),
+        ]
+    )
     inside = (pos[:, 1] >= low) & (pos[:, 1] <= high)
     colour = np.where(np.tile(inside, 3)[:, None], [0.5, 0.8, 1.0, 0.9], [1.0, 0.5, 0.2, 0.9])
     return LineSet.of(segs, colour)
@@ -297,11 +355,15 @@ def target(o: OverlayData, idx: Array) -> LineSet:
     tgt = o.target[idx]
     ok = np.all(np.isfinite(tgt), axis=1)
     pos = o.position[idx][ok]
-    return concat([LineSet.of(np.stack([pos, tgt[ok]], 1), (1.0, 0.3, 1.0, 0.8)),
-                   LineSet.of(crosses(tgt[ok], 0.01), (1.0, 0.3, 1.0, 1.0))])
+    return concat(
+        [
+            LineSet.of(np.stack([pos, tgt[ok]], 1), (1.0, 0.3, 1.0, 0.8)),
+            LineSet.of(crosses(tgt[ok], 0.01), (1.0, 0.3, 1.0, 1.0)),
+        ]
+    )
 
 
-def rest_places(frame) -> LineSet:  # type: ignore[no-untyped-def]
+def rest_places(frame: FrameInput) -> LineSet:
     """Rest places as rings on the ground (teal) with a post."""
     if not frame.rest_places:
         return LineSet.empty()
@@ -328,7 +390,9 @@ class OverlayBuild:
     labels: list[tuple[Array, str, tuple[float, float, float]]] = field(default_factory=list)
 
 
-def build_overlays(frame, selection: OverlaySelection):  # type: ignore[no-untyped-def]
+def build_overlays(
+    frame: FrameInput, selection: OverlaySelection
+) -> tuple[LineSet, list[tuple[Array, str, tuple[float, float, float]]]]:
     """All enabled overlays for the selected fish: (LineSet, labels [(anchor, text, rgb)])."""
     o: OverlayData | None = frame.overlays
     out = OverlayBuild()
@@ -354,7 +418,9 @@ def build_overlays(frame, selection: OverlaySelection):  # type: ignore[no-untyp
         if "depth" in on:
             out.lines.append(depth_band(o, idx))
         if "provenance" in on:
-            out.lines.append(simple_arrow(o.position, o.provenance, idx, 25.0, (0.6, 0.4, 1.0, 0.9)))
+            out.lines.append(
+                simple_arrow(o.position, o.provenance, idx, 25.0, (0.6, 0.4, 1.0, 0.9))
+            )
         if "target" in on:
             out.lines.append(target(o, idx))
         if "labels" in on and o.labels is not None:

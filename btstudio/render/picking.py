@@ -78,7 +78,9 @@ _FACES = (
 )
 
 
-def ray_tank(origin: Array, direction: Array, size: Array, front_sign: float = 1.0) -> BoxHit | None:
+def ray_tank(
+    origin: Array, direction: Array, size: Array, front_sign: float = 1.0
+) -> BoxHit | None:
     """First face of the tank box [0, size] that the ray enters (from outside) or leaves.
 
     Face names: left, right, bottom, surface, and front/back, where ``front`` is the

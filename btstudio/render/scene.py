@@ -60,8 +60,12 @@ class SceneBuilder:
         self.fish_version = 0
 
     def _refresh_static(self, frame: FrameInput) -> None:
-        key = (frame.tank, tuple((d.id, d.kind, d.centres.tobytes(), d.radii.tobytes())
-                                 for d in frame.decorations))
+        key = (
+            frame.tank,
+            tuple(
+                (d.id, d.kind, d.centres.tobytes(), d.radii.tobytes()) for d in frame.decorations
+            ),
+        )
         if key == self._static_key:
             return
         self._static_key = key
@@ -74,8 +78,10 @@ class SceneBuilder:
 
     def _refresh_fish(self, frame: FrameInput) -> FishBatch:
         groups = [(g.species, g.fish, g.joints.shape[1]) for g in frame.fish.groups]
-        key = (tuple(s.shape for s in frame.species),
-               tuple((s, f.tobytes(), j) for s, f, j in groups))
+        key = (
+            tuple(s.shape for s in frame.species),
+            tuple((s, f.tobytes(), j) for s, f, j in groups),
+        )
         if key != self._fish_key or self._batch is None:
             meshes = [build_rest_mesh(s.shape) for s in frame.species]
             self._batch = FishBatch(meshes, groups)
@@ -94,11 +100,13 @@ class SceneBuilder:
         batch = self._refresh_fish(frame)
         if frame.fish.count:
             g = frame.fish.groups
-            positions, normals = batch.skin([x.joints for x in g], [x.frames for x in g],
-                                            [x.fin_angles for x in g])
+            positions, normals = batch.skin(
+                [x.joints for x in g], [x.frames for x in g], [x.fin_angles for x in g]
+            )
         else:
             positions = normals = np.zeros((0, 3), np.float32)
-        overlays, labels = LineSet.empty(), []
+        overlays = LineSet.empty()
+        labels: list[tuple[Array, str, tuple[float, float, float]]] = []
         if selection is not None and selection.enabled:
             overlays, labels = build_overlays(frame, selection)
         plants = self._plants.at(frame.time) if self._plants is not None else Mesh.empty()

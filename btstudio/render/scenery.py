@@ -44,8 +44,12 @@ def sand_mesh(tank: TankView, nx: int = 96, nz: int = 40) -> Mesh:
     cols = np.clip(SAND[None] * (1 + grain), 0, 1)
     normals = vertex_normals(pos, tris)
     normals *= np.sign(normals[:, 1:2] + 1e-9)
-    return Mesh(pos.astype(np.float32), normals.astype(np.float32), cols.astype(np.float32),
-                tris.reshape(-1).astype(np.uint32))
+    return Mesh(
+        pos.astype(np.float32),
+        normals.astype(np.float32),
+        cols.astype(np.float32),
+        tris.reshape(-1).astype(np.uint32),
+    )
 
 
 def sand_skirt(tank: TankView, n: int = 96) -> Mesh:
@@ -65,8 +69,14 @@ def sand_skirt(tank: TankView, n: int = 96) -> Mesh:
         cols = np.clip(SAND[None] * layers * np.array([1.0, 0.95, 0.9]), 0, 1)
         i = np.arange(n - 1)
         tris = np.stack([np.stack([i, i + 1, i + n], 1), np.stack([i + 1, i + n + 1, i + n], 1)], 1)
-        parts.append(Mesh(pos.astype(np.float32), np.tile(np.array(normal, np.float32), (2 * n, 1)),
-                          cols.astype(np.float32), tris.reshape(-1).astype(np.uint32)))
+        parts.append(
+            Mesh(
+                pos.astype(np.float32),
+                np.tile(np.array(normal, np.float32), (2 * n, 1)),
+                cols.astype(np.float32),
+                tris.reshape(-1).astype(np.uint32),
+            )
+        )
     return merge(parts)
 
 
@@ -76,9 +86,15 @@ def back_wall_mesh(tank: TankView) -> Mesh:
     z = -0.002 if tank.front_sign > 0 else d + 0.002
     pos = np.array([[0, 0, z], [w, 0, z], [w, h, z], [0, h, z]], float)
     normal = np.array([0, 0, 1.0 if tank.front_sign > 0 else -1.0])
-    cols = np.array([[0.05, 0.16, 0.14], [0.05, 0.16, 0.14], [0.10, 0.32, 0.30], [0.10, 0.32, 0.30]])
-    return Mesh(pos.astype(np.float32), np.tile(normal, (4, 1)).astype(np.float32),
-                cols.astype(np.float32), np.array([0, 1, 2, 0, 2, 3], np.uint32))
+    cols = np.array(
+        [[0.05, 0.16, 0.14], [0.05, 0.16, 0.14], [0.10, 0.32, 0.30], [0.10, 0.32, 0.30]]
+    )
+    return Mesh(
+        pos.astype(np.float32),
+        np.tile(normal, (4, 1)).astype(np.float32),
+        cols.astype(np.float32),
+        np.array([0, 1, 2, 0, 2, 3], np.uint32),
+    )
 
 
 def _rock(deco: Decoration, seed: int) -> Mesh:
@@ -93,7 +109,9 @@ def _rock(deco: Decoration, seed: int) -> Mesh:
         shade = 0.85 + 0.3 * rng.random() + 0.08 * np.sin(m.positions[:, 1:2] * 120)
         tint = STONE * np.array([1.0, 0.98 + 0.05 * rng.random(), 0.95])
         m.colours = np.clip(tint * shade, 0, 1).astype(np.float32)
-        m.normals = vertex_normals(m.positions.astype(float), m.indices.reshape(-1, 3)).astype(np.float32)
+        m.normals = vertex_normals(m.positions.astype(float), m.indices.reshape(-1, 3)).astype(
+            np.float32
+        )
         parts.append(m)
     return merge(parts)
 
@@ -111,7 +129,10 @@ def _root(deco: Decoration) -> Mesh:
     m = tube(line, rad, WOOD, sides=9)
     streak = 0.85 + 0.2 * np.sin(np.arange(m.vertex_count) * 1.7)[:, None]
     m.colours = np.clip(WOOD * streak, 0, 1).astype(np.float32)
-    caps = [sphere(line[0], float(rad[0]), WOOD * 0.9, 1), sphere(line[-1], float(rad[-1]), WOOD * 0.9, 1)]
+    caps = [
+        sphere(line[0], float(rad[0]), WOOD * 0.9, 1),
+        sphere(line[-1], float(rad[-1]), WOOD * 0.9, 1),
+    ]
     return merge([m, *caps])
 
 
@@ -127,7 +148,9 @@ def decoration_mesh(decorations: list[Decoration]) -> Mesh:
 
 def build_static(tank: TankView, decorations: list[Decoration]) -> Mesh:
     """Everything opaque that never moves, as one batch."""
-    return merge([back_wall_mesh(tank), sand_mesh(tank), sand_skirt(tank), decoration_mesh(decorations)])
+    return merge(
+        [back_wall_mesh(tank), sand_mesh(tank), sand_skirt(tank), decoration_mesh(decorations)]
+    )
 
 
 class PlantField:
@@ -187,21 +210,32 @@ class PlantField:
         if not self.count:
             return Mesh.empty()
         h = self._h[None, :]
-        sway = 0.09 * np.sin(0.9 * time + self.phases)[:, None] + 0.03 * np.sin(2.3 * time + 2 * self.phases)[:, None]
+        sway = (
+            0.09 * np.sin(0.9 * time + self.phases)[:, None]
+            + 0.03 * np.sin(2.3 * time + 2 * self.phases)[:, None]
+        )
         bend = h**2 * self.heights[:, None]
         dx = bend * (self.leans[:, :1] + sway)
         dz = bend * (self.leans[:, 1:] + 0.5 * sway)
         centre = np.empty((self.count, len(self._h), 3))
         centre[..., 0] = self.bases[:, None, 0] + dx
-        centre[..., 1] = self.bases[:, None, 1] + h * self.heights[:, None] * (1 - 0.15 * h * np.abs(sway))
+        centre[..., 1] = self.bases[:, None, 1] + h * self.heights[:, None] * (
+            1 - 0.15 * h * np.abs(sway)
+        )
         centre[..., 2] = self.bases[:, None, 2] + dz
         half = (self.widths[:, None] * (1 - 0.8 * h) * 0.5)[..., None]
-        across = np.stack([np.cos(self.phases), np.zeros(self.count), np.sin(self.phases)], 1)[:, None]
+        across = np.stack([np.cos(self.phases), np.zeros(self.count), np.sin(self.phases)], 1)[
+            :, None
+        ]
         pos = np.stack([centre - half * across, centre + half * across], 2)
         normal = np.cross(across[:, 0], np.array([0.0, 1.0, 0.0]))
         normals = np.broadcast_to(normal[:, None, None, :], pos.shape)
-        return Mesh(pos.reshape(-1, 3).astype(np.float32), normals.reshape(-1, 3).astype(np.float32),
-                    self._colours.astype(np.float32), self._indices.astype(np.uint32))
+        return Mesh(
+            pos.reshape(-1, 3).astype(np.float32),
+            normals.reshape(-1, 3).astype(np.float32),
+            self._colours.astype(np.float32),
+            self._indices.astype(np.uint32),
+        )
 
 
 FOOD = np.array([0.62, 0.36, 0.16])
@@ -235,7 +269,12 @@ def glass_panes(tank: TankView) -> Mesh:
     parts = []
     for name, (pts, n) in quads.items():
         colour = (0.55, 0.80, 0.85) if name == "surface" else (0.70, 0.85, 0.90)
-        parts.append(Mesh(np.array(pts, np.float32), np.tile(np.array(n, np.float32), (4, 1)),
-                          np.tile(np.array(colour, np.float32), (4, 1)),
-                          np.array([0, 1, 2, 0, 2, 3], np.uint32)))
+        parts.append(
+            Mesh(
+                np.array(pts, np.float32),
+                np.tile(np.array(n, np.float32), (4, 1)),
+                np.tile(np.array(colour, np.float32), (4, 1)),
+                np.array([0, 1, 2, 0, 2, 3], np.uint32),
+            )
+        )
     return merge(parts)

@@ -17,8 +17,14 @@ ROOT = Path(__file__).resolve().parents[2]
 
 def _shot(*args: str, cwd: Path = ROOT) -> subprocess.CompletedProcess[str]:
     env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "PYOPENGL_PLATFORM")}
-    return subprocess.run([sys.executable, "-m", "btstudio", "shot", *args], cwd=cwd, env=env,
-                          capture_output=True, text=True, timeout=300)
+    return subprocess.run(
+        [sys.executable, "-m", "btstudio", "shot", *args],
+        cwd=cwd,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
 
 
 def test_shot_writes_a_png_without_a_display(tmp_path: Path) -> None:
@@ -52,7 +58,9 @@ def test_overlays_and_follow_change_the_picture(tmp_path: Path) -> None:
         (["--follow", "999"], 2, "btstudio shot: --follow 999: there are 35 fish (0..34)"),
     ],
 )
-def test_bad_arguments_fail_in_one_line(tmp_path: Path, args: list[str], code: int, message: str) -> None:
+def test_bad_arguments_fail_in_one_line(
+    tmp_path: Path, args: list[str], code: int, message: str
+) -> None:
     result = _shot(str(tmp_path / "x.png"), "--seconds", "0", *args)
     assert result.returncode == code
     lines = result.stderr.strip().splitlines()
@@ -62,8 +70,10 @@ def test_bad_arguments_fail_in_one_line(tmp_path: Path, args: list[str], code: i
 
 def test_broken_aquarium_file_is_refused_with_its_location(tmp_path: Path) -> None:
     bad = tmp_path / "bad.yaml"
-    bad.write_text("btstudio: aquarium/1\nname: x\ntank: {width: -1, height: 0.5, depth: 0.4}\n",
-                   encoding="utf-8")
+    bad.write_text(
+        "btstudio: aquarium/1\nname: x\ntank: {width: -1, height: 0.5, depth: 0.4}\n",
+        encoding="utf-8",
+    )
     result = _shot(str(tmp_path / "x.png"), "--aquarium", str(bad))
     assert result.returncode == 1
     assert result.stderr.startswith(f"{bad}:3:")

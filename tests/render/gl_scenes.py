@@ -35,8 +35,10 @@ def main(out: str) -> None:
     frame = live.frame(None, None)
     base = renderer.render(frame, camera).image
     no_fish = renderer.render(replace(frame, fish=FishFrame([])), camera).image
-    pure_looks = [SpeciesLook(s.name, replace(s.shape, back=c, belly=c, fins=c, patches=()))
-                  for s, c in zip(frame.species, PURE, strict=False)]
+    pure_looks = [
+        SpeciesLook(s.name, replace(s.shape, back=c, belly=c, fins=c, patches=()))
+        for s, c in zip(frame.species, PURE, strict=False)
+    ]
     pure = renderer.render(replace(frame, species=pure_looks), camera).image
     night = renderer.render(replace(frame, light=0.05), camera).image
     selected = int(np.argmax(live.world.fish.position[:, 2]))  # the fish nearest the glass
@@ -54,11 +56,24 @@ def main(out: str) -> None:
     floor = np.array([[x, 0.03, z] for x in np.linspace(0.2, 1.0, 5) for z in (0.35, 0.42)])
     floor_px, _ = project(floor, vp, W, H)
     np.savez_compressed(
-        out, base=base, no_fish=no_fish, pure=pure, night=night, plain=plain,
-        with_overlay=with_overlay_result.image, overlay_px=line_px, heads=heads,
-        centre_px=centre_px, centre_depth=centre_depth, species=frame.fish.species,
-        pure_colours=np.array(PURE[: len(frame.species)]), edges_px=edges_px,
-        floor_px=floor_px, tank=size, selected=selected, fish_radius=live.fish_radii(),
+        out,
+        base=base,
+        no_fish=no_fish,
+        pure=pure,
+        night=night,
+        plain=plain,
+        with_overlay=with_overlay_result.image,
+        overlay_px=line_px,
+        heads=heads,
+        centre_px=centre_px,
+        centre_depth=centre_depth,
+        species=frame.fish.species,
+        pure_colours=np.array(PURE[: len(frame.species)]),
+        edges_px=edges_px,
+        floor_px=floor_px,
+        tank=size,
+        selected=selected,
+        fish_radius=live.fish_radii(),
     )
     renderer.close()
 

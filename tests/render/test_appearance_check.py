@@ -32,7 +32,8 @@ def test_bad_appearance_gives_located_messages() -> None:
     )
     messages = [str(p) for p in check_appearance(loads_located(text, "f.yaml"))]
     assert messages == [
-        "f.yaml:4:9: unknown body plan 'tetr' (known: catfish, cichlid, danio, default, livebearer, loach, tetra)",
+        "f.yaml:4:9: unknown body plan 'tetr' "
+        "(known: catfish, cichlid, danio, default, livebearer, loach, tetra)",
         "f.yaml:5:11: 'height' must be a number in 0.02..1.5",
         "f.yaml:6:9: a colour must be [r, g, b] with each value in 0..1",
         "f.yaml:7:12: unknown appearance key 'lenght' (did you mean 'length'?)",

@@ -39,11 +39,13 @@ def test_front_preset_sees_all_tank_corners_and_x_grows_to_the_right() -> None:
     px, _ = project(corners, cam.view_projection(1280, 720), 1280, 720)
     assert np.all(px[:, 0] > 0) and np.all(px[:, 0] < 1280)
     assert np.all(px[:, 1] > 0) and np.all(px[:, 1] < 720)
-    left, right = project(np.array([[0.1, 0.25, 0.45], [1.1, 0.25, 0.45]]),
-                          cam.view_projection(1280, 720), 1280, 720)[0]
+    left, right = project(
+        np.array([[0.1, 0.25, 0.45], [1.1, 0.25, 0.45]]), cam.view_projection(1280, 720), 1280, 720
+    )[0]
     assert left[0] < right[0]
-    top, bottom = project(np.array([[0.6, 0.45, 0.45], [0.6, 0.05, 0.45]]),
-                          cam.view_projection(1280, 720), 1280, 720)[0]
+    top, bottom = project(
+        np.array([[0.6, 0.45, 0.45], [0.6, 0.05, 0.45]]), cam.view_projection(1280, 720), 1280, 720
+    )[0]
     assert top[1] < bottom[1]  # y up in the world is up on screen (rows grow downward)
 
 
@@ -70,8 +72,12 @@ def test_pan_moves_target_with_the_mouse_in_the_view_plane() -> None:
 
 def test_ray_spheres_hits_nearest_surface_and_misses() -> None:
     origin, direction = np.zeros(3), np.array([1.0, 0, 0])
-    t = ray_spheres(origin, direction, np.array([[2.0, 0, 0], [5, 0.5, 0], [1, 3, 0], [-3, 0, 0]]),
-                    np.array([0.5, 1.0, 0.5, 0.5]))
+    t = ray_spheres(
+        origin,
+        direction,
+        np.array([[2.0, 0, 0], [5, 0.5, 0], [1, 3, 0], [-3, 0, 0]]),
+        np.array([0.5, 1.0, 0.5, 0.5]),
+    )
     assert t[0] == pytest.approx(1.5)
     assert t[1] == pytest.approx(5 - np.sqrt(0.75))
     assert np.isinf(t[2]) and np.isinf(t[3])

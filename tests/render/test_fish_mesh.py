@@ -29,7 +29,9 @@ def straight_joints(n_fish: int, joints: int = 8, heading=(1.0, 0.0, 0.0), origi
 def test_body_normals_point_outward_and_mesh_is_closed_at_the_snout() -> None:
     mesh = build_rest_mesh(PLANS["tetra"])
     body = mesh.group == BODY
-    outward = mesh.normal[body, 1] * mesh.offset[body, 1] + mesh.normal[body, 2] * mesh.offset[body, 2]
+    outward = (
+        mesh.normal[body, 1] * mesh.offset[body, 1] + mesh.normal[body, 2] * mesh.offset[body, 2]
+    )
     ring = np.abs(mesh.offset[body, 1:]).sum(axis=1) > 0
     assert np.all(outward[ring] > 0)
     assert mesh.triangles.max() < mesh.vertex_count
@@ -49,7 +51,9 @@ def test_straight_fish_skins_to_its_shape_in_world_units() -> None:
     width = pos[0, body, 2].max() - pos[0, body, 2].min()
     assert width == pytest.approx(shape.width * LENGTH, rel=0.12)
     caudal = mesh.group == CAUDAL
-    assert pos[0, caudal, 0].min() == pytest.approx(0.5 - LENGTH * (1 + shape.caudal.length), abs=1e-6)
+    assert pos[0, caudal, 0].min() == pytest.approx(
+        0.5 - LENGTH * (1 + shape.caudal.length), abs=1e-6
+    )
     assert np.all(np.isfinite(nrm))
 
 
@@ -124,9 +128,15 @@ def test_batch_concatenates_species_and_matches_single_skinning() -> None:
 
 
 def test_appearance_mapping_overrides_plan() -> None:
-    shape = FishShape.from_mapping({"plan": "loach", "height": 0.12, "back": [0.1, 0.2, 0.3],
-                                    "caudal": {"length": 0.5},
-                                    "patches": [{"colour": [1, 0, 0], "t": [0, 0.5], "v": [0, 1]}]})
+    shape = FishShape.from_mapping(
+        {
+            "plan": "loach",
+            "height": 0.12,
+            "back": [0.1, 0.2, 0.3],
+            "caudal": {"length": 0.5},
+            "patches": [{"colour": [1, 0, 0], "t": [0, 0.5], "v": [0, 1]}],
+        }
+    )
     assert shape.height == 0.12 and shape.back == (0.1, 0.2, 0.3)
     assert shape.caudal.length == 0.5 and shape.caudal.spread == PLANS["loach"].caudal.spread
     assert shape.flat_belly == PLANS["loach"].flat_belly

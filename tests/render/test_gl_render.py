@@ -22,8 +22,13 @@ W, H = 640, 360
 def scenes(tmp_path_factory: pytest.TempPathFactory) -> dict[str, np.ndarray]:
     out = tmp_path_factory.mktemp("gl") / "scenes.npz"
     env = {k: v for k, v in os.environ.items() if k != "PYOPENGL_PLATFORM"}
-    result = subprocess.run([sys.executable, str(HERE / "gl_scenes.py"), str(out)],
-                            capture_output=True, text=True, timeout=300, env=env)
+    result = subprocess.run(
+        [sys.executable, str(HERE / "gl_scenes.py"), str(out)],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        env=env,
+    )
     if result.returncode != 0 and "EglError" in result.stderr:
         pytest.skip(f"no headless EGL here: {result.stderr.strip().splitlines()[-1]}")
     assert result.returncode == 0, result.stderr
@@ -33,7 +38,7 @@ def scenes(tmp_path_factory: pytest.TempPathFactory) -> dict[str, np.ndarray]:
 
 def _window(image: np.ndarray, x: float, y: float, r: int) -> np.ndarray:
     xi, yi = int(round(x)), int(round(y))
-    return image[max(yi - r, 0): yi + r + 1, max(xi - r, 0): xi + r + 1]
+    return image[max(yi - r, 0) : yi + r + 1, max(xi - r, 0) : xi + r + 1]
 
 
 def test_image_is_not_blank(scenes: dict[str, np.ndarray]) -> None:
@@ -47,15 +52,26 @@ def test_fish_are_drawn_where_their_positions_project(scenes: dict[str, np.ndarr
     fish_mask = np.abs(scenes["base"].astype(int) - scenes["no_fish"].astype(int)).sum(axis=2) > 30
     species = scenes["species"]
     inside = np.all(np.isfinite(scenes["centre_px"]), axis=1)
-    found = np.array([inside[i] and _window(fish_mask, *scenes["centre_px"][i], 4).any()
-                      for i in range(len(species))])
+    found = np.array(
+        [
+            inside[i] and _window(fish_mask, *scenes["centre_px"][i], 4).any()
+            for i in range(len(species))
+        ]
+    )
     for s in np.unique(species):
         mine = species == s
-        assert found[mine].mean() >= 0.6, f"species {s}: fish found at {found[mine].sum()}/{mine.sum()}"
+        assert found[mine].mean() >= 0.6, (
+            f"species {s}: fish found at {found[mine].sum()}/{mine.sum()}"
+        )
     # and nowhere far from any fish: every changed pixel is near some projected fish
     ys, xs = np.nonzero(fish_mask)
-    near = np.min(np.hypot(xs[:, None] - scenes["centre_px"][None, :, 0],
-                           ys[:, None] - scenes["centre_px"][None, :, 1]), axis=1)
+    near = np.min(
+        np.hypot(
+            xs[:, None] - scenes["centre_px"][None, :, 0],
+            ys[:, None] - scenes["centre_px"][None, :, 1],
+        ),
+        axis=1,
+    )
     assert np.percentile(near, 99) < 40
 
 
@@ -100,14 +116,18 @@ def test_glass_edges_are_drawn(scenes: dict[str, np.ndarray]) -> None:
             on_line = _window(image, x, y, 1).reshape(-1, 3).sum(axis=1).max()
             d = b - a
             normal = np.array([-d[1], d[0]]) / max(np.hypot(*d), 1e-9)
-            off = [_window(image, *(np.array([x, y]) + k * normal), 0).reshape(-1, 3).sum(axis=1)
-                   for k in (-6, 6)]
+            off = [
+                _window(image, *(np.array([x, y]) + k * normal), 0).reshape(-1, 3).sum(axis=1)
+                for k in (-6, 6)
+            ]
             beside = min(float(o.mean()) for o in off if len(o))
             bright.append(on_line > beside + 40)
     assert len(bright) > 40 and np.mean(bright) >= 0.7
 
 
-def test_overlay_changes_pixels_only_where_its_geometry_projects(scenes: dict[str, np.ndarray]) -> None:
+def test_overlay_changes_pixels_only_where_its_geometry_projects(
+    scenes: dict[str, np.ndarray],
+) -> None:
     diff = np.any(scenes["with_overlay"] != scenes["plain"], axis=2)
     assert diff.sum() > 30
     px = scenes["overlay_px"]
@@ -118,9 +138,9 @@ def test_overlay_changes_pixels_only_where_its_geometry_projects(scenes: dict[st
     assert np.all((xs >= x0) & (xs <= x1) & (ys >= y0) & (ys <= y1))
     # the region outside the overlay's box is identical pixel for pixel
     outside = np.ones_like(diff)
-    outside[max(int(y0), 0): int(y1) + 1, max(int(x0), 0): int(x1) + 1] = False
+    outside[max(int(y0), 0) : int(y1) + 1, max(int(x0), 0) : int(x1) + 1] = False
     assert not diff[outside].any()
-    assert diff[max(int(y0), 0): int(y1) + 1, max(int(x0), 0): int(x1) + 1].any()
+    assert diff[max(int(y0), 0) : int(y1) + 1, max(int(x0), 0) : int(x1) + 1].any()
 
 
 def test_night_is_visibly_darker(scenes: dict[str, np.ndarray]) -> None:

@@ -29,8 +29,13 @@ def data() -> OverlayData:
 
 
 def test_circles_lie_on_the_circle() -> None:
-    segs = circles(np.array([[1.0, 2, 3]]), np.array([[1.0, 0, 0]]), np.array([[0, 0, 1.0]]),
-                   np.array([0.5]), 12)
+    segs = circles(
+        np.array([[1.0, 2, 3]]),
+        np.array([[1.0, 0, 0]]),
+        np.array([[0, 0, 1.0]]),
+        np.array([0.5]),
+        12,
+    )
     assert segs.shape == (12, 2, 3)
     r = np.linalg.norm(segs.reshape(-1, 3) - [1, 2, 3], axis=1)
     assert np.allclose(r, 0.5)
@@ -103,7 +108,10 @@ def test_bender_draws_only_valid_support_points() -> None:
 
 def test_forces_one_colour_per_behaviour_plus_white_combined() -> None:
     d = data()
-    d.forces = {"separation": np.tile([0.0, 0.001, 0], (3, 1)), "seek": np.tile([0.001, 0, 0], (3, 1))}
+    d.forces = {
+        "separation": np.tile([0.0, 0.001, 0], (3, 1)),
+        "seek": np.tile([0.001, 0, 0], (3, 1)),
+    }
     d.combined_force = np.tile([0.001, 0.001, 0], (3, 1))
     lines = forces(d, np.array([1]), OverlaySelection(force_scale=10.0))
     assert len(lines) == 9
@@ -131,9 +139,12 @@ def test_parse_overlay_names() -> None:
 
 def test_build_overlays_only_for_selected_fish_plus_selection_ring() -> None:
     d = data()
-    frame = FrameInput(fish=FishFrame.single_group(np.zeros((3, 8, 3)), np.array([0, 0, 1])),
-                       overlays=d, selected=1,
-                       rest_places=[RestPlace("r", "bottom", np.array([0.5, 0.01, 0.2]), 0.05)])
+    frame = FrameInput(
+        fish=FishFrame.single_group(np.zeros((3, 8, 3)), np.array([0, 0, 1])),
+        overlays=d,
+        selected=1,
+        rest_places=[RestPlace("r", "bottom", np.array([0.5, 0.01, 0.2]), 0.05)],
+    )
     lines, labels = build_overlays(frame, OverlaySelection(frozenset({"velocity"}), "selected"))
     starts = lines.segments[:, 0]
     assert np.allclose(lines.segments[0, 0], d.position[1])

@@ -18,8 +18,12 @@ from btstudio.render.scenery import (
 TANK = TankView()
 DECOS = [
     Decoration("r", "rock", np.array([[0.3, 0.05, 0.2]]), np.array([0.06])),
-    Decoration("w", "root", np.array([[0.5, 0.03, 0.1], [0.6, 0.08, 0.15]]), np.array([0.02, 0.015])),
-    Decoration("p", "plant", np.array([[0.9, 0.05, 0.1], [0.9, 0.15, 0.1]]), np.array([0.05, 0.04])),
+    Decoration(
+        "w", "root", np.array([[0.5, 0.03, 0.1], [0.6, 0.08, 0.15]]), np.array([0.02, 0.015])
+    ),
+    Decoration(
+        "p", "plant", np.array([[0.9, 0.05, 0.1], [0.9, 0.15, 0.1]]), np.array([0.05, 0.04])
+    ),
 ]
 
 

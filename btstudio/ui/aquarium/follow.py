@@ -16,8 +16,12 @@ def _inside(point: np.ndarray, size: np.ndarray, margin: float) -> bool:
     return bool(np.all(point > margin) and np.all(point < size - margin))
 
 
-def follow_camera(joints: np.ndarray, previous: Camera | None, smoothing: float = 1.0,
-                  tank_size: np.ndarray | None = None) -> Camera:
+def follow_camera(
+    joints: np.ndarray,
+    previous: Camera | None,
+    smoothing: float = 1.0,
+    tank_size: np.ndarray | None = None,
+) -> Camera:
     """A camera looking at the fish with ``joints`` (J, 3) from behind it, a little above.
 
     The camera stays inside the tank (it tries yaws around the ideal one and keeps the
@@ -37,7 +41,20 @@ def follow_camera(joints: np.ndarray, previous: Camera | None, smoothing: float 
     cam = Camera(centre.copy(), ideal, 15.0, distance)
     if tank_size is not None:
         size = np.asarray(tank_size, float)
-        for delta in (0, 30, -30, 60, -60, 90, -90, 120, -120, 150, -150, 180):
+        for delta in (
+            0.0,
+            30.0,
+            -30.0,
+            60.0,
+            -60.0,
+            90.0,
+            -90.0,
+            120.0,
+            -120.0,
+            150.0,
+            -150.0,
+            180.0,
+        ):
             cam.yaw = (ideal + delta) % 360.0
             if _inside(cam.eye(), size, 0.01):
                 break

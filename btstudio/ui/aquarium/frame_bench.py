@@ -21,7 +21,6 @@ from btstudio.ui.gl.platform import use_egl
 
 use_egl()
 
-import numpy as np  # noqa: E402
 from OpenGL import GL as gl  # noqa: E402
 
 from btstudio.render.blas import blas_threads  # noqa: E402
@@ -57,7 +56,9 @@ def measure(fish: int, overlays: bool, frames: int, samples: int) -> dict[str, f
     camera = preset("three_quarter", live.tank_size)
     selection = OverlaySelection(frozenset(OVERLAYS), "all") if overlays else None
     clock = SimClock(live.dt)
-    split = {"sim": [], "geometry": [], "gl": [], "frame": [], "baseline_gl": []}
+    split: dict[str, list[float]] = {
+        k: [] for k in ("sim", "geometry", "gl", "frame", "baseline_gl")
+    }
     last = time.perf_counter()
     with blas_threads(1):
         for i in range(frames + 2):
@@ -91,12 +92,16 @@ def measure(fish: int, overlays: bool, frames: int, samples: int) -> dict[str, f
     total = sum(split["frame"])
     per_fish_gl = med["gl"] + max(med["baseline_gl"], 0.0)
     return {
-        "fish": fish, "overlays": overlays, "fps": 1.0 / med["frame"],
+        "fish": fish,
+        "overlays": overlays,
+        "fps": 1.0 / med["frame"],
         "frame_ms": 1000 * med["frame"],
-        "sim_share": sum(split["sim"]) / total, "geometry_share": sum(split["geometry"]) / total,
+        "sim_share": sum(split["sim"]) / total,
+        "geometry_share": sum(split["geometry"]) / total,
         "gl_share": sum(split["gl"]) / total,
         "render_fps": 1.0 / (med["geometry"] + med["gl"]),
-        "gl_ms": 1000 * med["gl"], "per_fish_gl_ms": 1000 * per_fish_gl,
+        "gl_ms": 1000 * med["gl"],
+        "per_fish_gl_ms": 1000 * per_fish_gl,
         "realtime_ratio": clock.simulated / max(clock.wall, 1e-9),
     }
 

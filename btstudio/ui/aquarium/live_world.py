@@ -16,11 +16,13 @@ from pathlib import Path
 
 import numpy as np
 
+from btstudio.anim.fins import FinParams
 from btstudio.anim.locomotion import Locomotion, LocomotionDebug, Pose
+from btstudio.anim.spine_params import SpineParams
 from btstudio.fish.species import Species, load_species_dir
 from btstudio.render.frame import FrameInput
-from btstudio.render.from_world import frame_input, overlay_data, species_looks
 from btstudio.render.from_world import decorations as world_decorations
+from btstudio.render.from_world import frame_input, overlay_data, species_looks
 from btstudio.render.from_world import rest_places as world_rest_places
 from btstudio.render.from_world import tank_view as world_tank_view
 from btstudio.render.overlays import OverlaySelection
@@ -49,8 +51,13 @@ class UserEvent:
 class LiveAquarium:
     """World + steering + animation of one aquarium, stepped at ``dt`` (see module doc)."""
 
-    def __init__(self, aquarium: str | Path | None = None, seed: int | None = None,
-                 fish_count: int | None = None, species_dir: str | Path | None = None) -> None:
+    def __init__(
+        self,
+        aquarium: str | Path | None = None,
+        seed: int | None = None,
+        fish_count: int | None = None,
+        species_dir: str | Path | None = None,
+    ) -> None:
         spec = load_aquarium(Path(aquarium) if aquarium else DEFAULT_AQUARIUM)
         self.world = World.from_aquarium(spec, seed=seed, fish_count=fish_count)
         self.species: dict[str, Species] = {}
@@ -67,23 +74,28 @@ class LiveAquarium:
         for s, name in enumerate(names):
             idx = np.nonzero(f.species == s)[0]
             sp = self.species.get(name)
-            loco_kw = {} if sp is None else {"spine": sp.spine, "fins": sp.fins}
-            if not loco_kw:
-                from btstudio.anim.fins import FinParams
-                from btstudio.anim.spine_params import SpineParams
-
-                loco_kw = {"spine": SpineParams(), "fins": FinParams()}
-            loco = Locomotion(rng=np.random.default_rng([self.world.rng.integers(1 << 30), s]),
-                              body_lengths=f.body_length[idx], positions=f.position[idx],
-                              forwards=f.forward[idx], **loco_kw)
+            spine = sp.spine if sp is not None else SpineParams()
+            fins = sp.fins if sp is not None else FinParams()
+            anim_seed = [int(self.world.rng.integers(1 << 30)), s]
+            loco = Locomotion(
+                spine,
+                fins,
+                np.random.default_rng(anim_seed),
+                body_lengths=f.body_length[idx],
+                positions=f.position[idx],
+                forwards=f.forward[idx],
+            )
             self.locomotion.append((s, idx, loco))
         self.poses: list[tuple[int, np.ndarray, Pose]] = []
         self.step_index = 0
         self.events: list[UserEvent] = []
         self._pending: list[UserEvent] = []
         self._flee_until = np.zeros(f.n)
-        self._scenery = (world_tank_view(self.world), world_decorations(self.world),
-                         world_rest_places(self.world))
+        self._scenery = (
+            world_tank_view(self.world),
+            world_decorations(self.world),
+            world_rest_places(self.world),
+        )
         self.last_debug: StepDebug | None = None
         self._animate()
 
@@ -180,7 +192,9 @@ class LiveAquarium:
             self.step()
 
     # -- frames -------------------------------------------------------------------------
-    def frame(self, selection: OverlaySelection | None = None, selected: int | None = None) -> FrameInput:
+    def frame(
+        self, selection: OverlaySelection | None = None, selected: int | None = None
+    ) -> FrameInput:
         """The frame to draw; overlay data only when ``selection`` enables overlays."""
         overlays = None
         if selection is not None and selection.enabled:
@@ -215,8 +229,10 @@ class LiveAquarium:
         names = self.steering.names()
         f = self.world.fish
         sp = self.world.species_names()
-        return [f"{sp[f.species[i]]} #{i}: {names[int(self.world.intents.profile[i])]}"
-                for i in range(f.n)]
+        return [
+            f"{sp[f.species[i]]} #{i}: {names[int(self.world.intents.profile[i])]}"
+            for i in range(f.n)
+        ]
 
 
 def _point(p: np.ndarray) -> tuple[float, float, float]:

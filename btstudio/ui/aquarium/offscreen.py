@@ -43,18 +43,28 @@ class OffscreenRenderer:
         self.renderer = AquariumRenderer()
         self.builder = SceneBuilder()
 
-    def render(self, frame: FrameInput, camera: Camera, selection: OverlaySelection | None = None,
-               read: bool = True) -> ShotResult:
+    def render(
+        self,
+        frame: FrameInput,
+        camera: Camera,
+        selection: OverlaySelection | None = None,
+        read: bool = True,
+    ) -> ShotResult:
         geometry = self.builder.build(frame, selection)
-        self.renderer.render(geometry, camera, self.width, self.height, self.context.framebuffer.fbo)
+        self.renderer.render(
+            geometry, camera, self.width, self.height, self.context.framebuffer.fbo
+        )
         image = self.context.read_rgb() if read else np.zeros((0, 0, 3), np.uint8)
         labels = []
         if geometry.labels:
             vp = camera.view_projection(self.width, self.height)
             anchors = np.array([a for a, _, _ in geometry.labels])
             px, _ = project(anchors, vp, self.width, self.height)
-            labels = [(float(x), float(y), text) for (x, y), (_, text, _) in
-                      zip(px, geometry.labels, strict=True) if np.isfinite(x)]
+            labels = [
+                (float(x), float(y), text)
+                for (x, y), (_, text, _) in zip(px, geometry.labels, strict=True)
+                if np.isfinite(x)
+            ]
         return ShotResult(image, camera, frame, geometry, labels)
 
     def close(self) -> None:
@@ -78,14 +88,24 @@ def shot(
         return _shot(out, aquarium, seconds, seed, overlays, follow, size, view, source)
 
 
-def _shot(out: str | Path | None, aquarium: str | Path | None, seconds: float, seed: int | None,
-          overlays: frozenset[str], follow: int | None, size: tuple[int, int], view: str,
-          source: LiveAquarium | None) -> ShotResult:
+def _shot(
+    out: str | Path | None,
+    aquarium: str | Path | None,
+    seconds: float,
+    seed: int | None,
+    overlays: frozenset[str],
+    follow: int | None,
+    size: tuple[int, int],
+    view: str,
+    source: LiveAquarium | None,
+) -> ShotResult:
     live = source or LiveAquarium(aquarium, seed=seed)
     live.run(seconds)
     width, height = size
     if follow is not None and not 0 <= follow < live.world.fish.n:
-        raise ValueError(f"--follow {follow}: there are {live.world.fish.n} fish (0..{live.world.fish.n - 1})")
+        raise ValueError(
+            f"--follow {follow}: there are {live.world.fish.n} fish (0..{live.world.fish.n - 1})"
+        )
     scope = "selected" if follow is not None else "all"
     selection = OverlaySelection(overlays, scope=scope) if overlays else None
     frame = live.frame(selection, selected=follow)

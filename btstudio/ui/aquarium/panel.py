@@ -19,17 +19,24 @@ from btstudio.ui.aquarium.view import TOOLS, AquariumView
 
 SPEEDS = (0.25, 0.5, 1.0, 2.0, 4.0, 8.0)
 OVERLAY_TITLES = {
-    "radar": "Radar cones", "feelers": "Containment feelers", "avoidance": "Avoidance cylinder + threat",
-    "bender": "Curve bender (points, path, spheres)", "forces": "Steering forces",
-    "velocity": "Velocity", "depth": "Depth band", "provenance": "Provenance vector",
-    "target": "Current target", "labels": "Labels (action, needs)", "rest": "Rest places",
+    "radar": "Radar cones",
+    "feelers": "Containment feelers",
+    "avoidance": "Avoidance cylinder + threat",
+    "bender": "Curve bender (points, path, spheres)",
+    "forces": "Steering forces",
+    "velocity": "Velocity",
+    "depth": "Depth band",
+    "provenance": "Provenance vector",
+    "target": "Current target",
+    "labels": "Labels (action, needs)",
+    "rest": "Rest places",
 }
 
 
 class AquariumPanel(QWidget):
     """The view with its toolbar (see the module docstring)."""
 
-    def __init__(self, source: LiveAquarium | None = None, parent=None) -> None:  # type: ignore[no-untyped-def]
+    def __init__(self, source: LiveAquarium | None = None, parent=None) -> None:
         super().__init__(parent)
         self.view = AquariumView(source, self)
         self.toolbar = QToolBar("Aquarium", self)
@@ -46,8 +53,15 @@ class AquariumPanel(QWidget):
         layout.addWidget(self.status)
         self.view.fishSelected.connect(self._on_selected)
 
-    def _action(self, name: str, text: str, slot, checkable: bool = False,  # type: ignore[no-untyped-def]
-                shortcut: str | None = None, tip: str | None = None) -> QAction:
+    def _action(
+        self,
+        name: str,
+        text: str,
+        slot,
+        checkable: bool = False,
+        shortcut: str | None = None,
+        tip: str | None = None,
+    ) -> QAction:
         action = QAction(text, self)
         action.setCheckable(checkable)
         if shortcut:
@@ -61,9 +75,13 @@ class AquariumPanel(QWidget):
 
     def _build_toolbar(self) -> None:
         tb, view = self.toolbar, self.view
-        play = self._action("play", "Pause", self._toggle_play, shortcut="Space", tip="Play / pause")
+        play = self._action(
+            "play", "Pause", self._toggle_play, shortcut="Space", tip="Play / pause"
+        )
         tb.addAction(play)
-        tb.addAction(self._action("step", "Step", view.step_once, shortcut=".", tip="One simulation step"))
+        tb.addAction(
+            self._action("step", "Step", view.step_once, shortcut=".", tip="One simulation step")
+        )
         self.speed = QComboBox(self)
         for s in SPEEDS:
             self.speed.addItem(f"×{s:g}", s)
@@ -73,38 +91,61 @@ class AquariumPanel(QWidget):
         tb.addWidget(self.speed)
         tb.addSeparator()
         group = QActionGroup(self)
-        for tool, text, tip in (("select", "Select", "Click a fish to select it"),
-                                ("feed", "Feed", "Click to drop food on the surface"),
-                                ("tap", "Tap", "Click the glass to knock (Shift hard, Ctrl gentle)")):
-            action = self._action(f"tool.{tool}", text, lambda _=False, t=tool: view.set_tool(t),
-                                  checkable=True, tip=tip)
+        for tool, text, tip in (
+            ("select", "Select", "Click a fish to select it"),
+            ("feed", "Feed", "Click to drop food on the surface"),
+            ("tap", "Tap", "Click the glass to knock (Shift hard, Ctrl gentle)"),
+        ):
+            action = self._action(
+                f"tool.{tool}",
+                text,
+                lambda _=False, t=tool: view.set_tool(t),
+                checkable=True,
+                tip=tip,
+            )
             group.addAction(action)
             tb.addAction(action)
         self.actions_by_name["tool.select"].setChecked(True)
         tb.addSeparator()
         camera = QMenu("Camera", self)
         for name in PRESETS:
-            camera.addAction(self._action(f"camera.{name}", name.replace("_", " ").title(),
-                                          lambda _=False, n=name: view.set_preset(n)))
-        follow = self._action("follow", "Follow selected", lambda on: view.follow(on), checkable=True,
-                              shortcut="F")
+            camera.addAction(
+                self._action(
+                    f"camera.{name}",
+                    name.replace("_", " ").title(),
+                    lambda _=False, n=name: view.set_preset(n),
+                )
+            )
+        follow = self._action(
+            "follow", "Follow selected", lambda on: view.follow(on), checkable=True, shortcut="F"
+        )
         camera.addSeparator()
         camera.addAction(follow)
         tb.addWidget(self._menu_button("Camera", camera))
         overlays = QMenu("Overlays", self)
         for name in OVERLAYS:
-            overlays.addAction(self._action(f"overlay.{name}", OVERLAY_TITLES.get(name, name),
-                                            lambda on, n=name: view.set_overlay(n, on), checkable=True))
+            overlays.addAction(
+                self._action(
+                    f"overlay.{name}",
+                    OVERLAY_TITLES.get(name, name),
+                    lambda on, n=name: view.set_overlay(n, on),
+                    checkable=True,
+                )
+            )
         tb.addWidget(self._menu_button("Overlays", overlays))
         self.scope = QComboBox(self)
         self.scope.addItems(["Selected fish", "Its species", "All fish"])
         self.scope.currentIndexChanged.connect(
-            lambda i: view.set_scope(("selected", "species", "all")[i]))
+            lambda i: view.set_scope(("selected", "species", "all")[i])
+        )
         self.scope.setToolTip("Which fish the overlays show")
         tb.addWidget(self.scope)
         tb.addSeparator()
-        tb.addAction(self._action("fps", "FPS", self._toggle_fps, checkable=True,
-                                  tip="Show frame rate and time split"))
+        tb.addAction(
+            self._action(
+                "fps", "FPS", self._toggle_fps, checkable=True, tip="Show frame rate and time split"
+            )
+        )
         assert set(TOOLS) == {"select", "feed", "tap"}
 
     def _menu_button(self, text: str, menu: QMenu) -> QToolButton:
@@ -135,7 +176,7 @@ class AquariumPanel(QWidget):
         self.status.setText(f"Selected fish #{index} ({name})")
 
 
-def install(window, source: LiveAquarium | None = None) -> AquariumPanel:  # type: ignore[no-untyped-def]
+def install(window, source: LiveAquarium | None = None) -> AquariumPanel:
     """Dock an aquarium panel into the studio's main window and wire fish selection.
 
     Selection goes to ``window.select_fish(index)`` when the window offers it (the tree

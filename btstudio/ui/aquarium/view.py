@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import os
 import time
+from typing import TYPE_CHECKING
 
 import numpy as np
 from PySide6.QtCore import QPointF, Qt, QTimer, Signal
@@ -30,6 +31,9 @@ from btstudio.ui.aquarium.clock import SimClock
 from btstudio.ui.aquarium.follow import follow_camera
 from btstudio.ui.aquarium.labels import paint_labels
 from btstudio.ui.aquarium.live_world import LiveAquarium
+
+if TYPE_CHECKING:
+    from btstudio.ui.gl.renderer import AquariumRenderer
 
 TOOLS = ("select", "feed", "tap")
 CLICK_PIXELS = 4
@@ -70,7 +74,7 @@ class AquariumView(QOpenGLWidget):
     glassTapped = Signal(float, float, float, float)
     statsChanged = Signal(str)
 
-    def __init__(self, source: LiveAquarium | None = None, parent=None) -> None:  # type: ignore[no-untyped-def]
+    def __init__(self, source: LiveAquarium | None = None, parent=None) -> None:
         super().__init__(parent)
         self.setFormat(gl_format())
         self.setMinimumSize(320, 200)
@@ -86,7 +90,7 @@ class AquariumView(QOpenGLWidget):
         self.scope_species: int | None = None
         self.show_fps = False
         self.builder = SceneBuilder()
-        self.renderer = None
+        self.renderer: AquariumRenderer | None = None
         self.frame_times: list[float] = []
         self.last_split = (0.0, 0.0, 0.0)  # sim, geometry, GL seconds of the last frame
         self._last_paint: float | None = None
@@ -129,7 +133,9 @@ class AquariumView(QOpenGLWidget):
 
     def set_preset(self, name: str) -> None:
         self.following = False
-        self.camera = preset(name, self.source.tank_size, aspect=self.width() / max(self.height(), 1))
+        self.camera = preset(
+            name, self.source.tank_size, aspect=self.width() / max(self.height(), 1)
+        )
         self.update()
 
     def follow(self, on: bool = True) -> None:
@@ -176,8 +182,9 @@ class AquariumView(QOpenGLWidget):
         t1 = time.perf_counter()
         frame = self.source.frame(self.selection() if self.overlays else None, self.selected)
         if self.following and self.selected is not None:
-            self.camera = follow_camera(frame.fish.joints_of(self.selected), self.camera, 0.2,
-                                        self.source.tank_size)
+            self.camera = follow_camera(
+                frame.fish.joints_of(self.selected), self.camera, 0.2, self.source.tank_size
+            )
         geo = self.builder.build(frame, self.selection() if self.overlays else None)
         t2 = time.perf_counter()
         ratio = self.devicePixelRatioF()
@@ -189,9 +196,14 @@ class AquariumView(QOpenGLWidget):
         self._labels = []
         if geo.labels:
             vp = self.camera.view_projection(self.width(), self.height())
-            px, _ = project(np.array([a for a, _, _ in geo.labels]), vp, self.width(), self.height())
-            self._labels = [(float(x), float(y), t) for (x, y), (_, t, _) in zip(px, geo.labels, strict=True)
-                            if np.isfinite(x)]
+            px, _ = project(
+                np.array([a for a, _, _ in geo.labels]), vp, self.width(), self.height()
+            )
+            self._labels = [
+                (float(x), float(y), t)
+                for (x, y), (_, t, _) in zip(px, geo.labels, strict=True)
+                if np.isfinite(x)
+            ]
         if self._labels or self.show_fps:
             painter = QPainter(self)
             if self._labels:
@@ -210,8 +222,10 @@ class AquariumView(QOpenGLWidget):
     def stats_text(self) -> str:
         sim, geo, gl_ = (1000 * v for v in self.last_split)
         state = "playing" if self.clock.playing else "paused"
-        return (f"{self.fps():.0f} fps  sim {sim:.1f} ms  geometry {geo:.1f} ms  GL {gl_:.1f} ms  "
-                f"t={self.source.time:.1f}s ×{self.clock.speed:g} {state}")
+        return (
+            f"{self.fps():.0f} fps  sim {sim:.1f} ms  geometry {geo:.1f} ms  GL {gl_:.1f} ms  "
+            f"t={self.source.time:.1f}s ×{self.clock.speed:g} {state}"
+        )
 
     # -- mouse ---------------------------------------------------------------------------
     def mousePressEvent(self, event: QMouseEvent) -> None:
@@ -223,8 +237,9 @@ class AquariumView(QOpenGLWidget):
             return
         pos = event.position()
         dx, dy = pos.x() - self._last_mouse.x(), pos.y() - self._last_mouse.y()
-        if self._press is not None and (abs(pos.x() - self._press.x()) + abs(pos.y() - self._press.y())
-                                        > CLICK_PIXELS):
+        if self._press is not None and (
+            abs(pos.x() - self._press.x()) + abs(pos.y() - self._press.y()) > CLICK_PIXELS
+        ):
             self._dragged = True
         self._last_mouse = pos
         if not self._dragged:
@@ -249,7 +264,7 @@ class AquariumView(QOpenGLWidget):
         self.update()
 
     # -- tools -----------------------------------------------------------------------------
-    def click(self, x: float, y: float, modifiers=Qt.KeyboardModifier.NoModifier) -> object:  # type: ignore[no-untyped-def]
+    def click(self, x: float, y: float, modifiers=Qt.KeyboardModifier.NoModifier) -> object:
         """Apply the current tool at widget pixel (x, y); returns what it did (for tests)."""
         origin, direction = pixel_ray(self.camera, x, y, self.width(), self.height())
         if self.tool == "select":
@@ -271,19 +286,19 @@ class AquariumView(QOpenGLWidget):
                 self.source.drop_food(point)
                 self.foodDropped.emit(*map(float, point))
             return point
-        hit = ray_tank(origin, direction, self.source.tank_size)
-        if hit is None:
+        box = ray_tank(origin, direction, self.source.tank_size)
+        if box is None:
             return None
         strength = 1.0
         if modifiers & Qt.KeyboardModifier.ShiftModifier:
             strength = 2.0
         elif modifiers & Qt.KeyboardModifier.ControlModifier:
             strength = 0.4
-        self.source.tap_glass(hit.point, strength)
-        self.glassTapped.emit(*map(float, hit.point), strength)
-        return hit.point, strength
+        self.source.tap_glass(box.point, strength)
+        self.glassTapped.emit(*map(float, box.point), strength)
+        return box.point, strength
 
-    def keyPressEvent(self, event) -> None:  # type: ignore[no-untyped-def]
+    def keyPressEvent(self, event) -> None:
         key = event.key()
         if key == Qt.Key.Key_Space:
             (self.pause if self.clock.playing else self.play)()
@@ -294,6 +309,6 @@ class AquariumView(QOpenGLWidget):
         else:
             super().keyPressEvent(event)
 
-    def closeEvent(self, event) -> None:  # type: ignore[no-untyped-def]
+    def closeEvent(self, event) -> None:
         self.timer.stop()
         super().closeEvent(event)

@@ -48,14 +48,15 @@ class MeshBuffer:
         self.elements.upload(np.zeros(1, np.uint32))
         gl.glBindVertexArray(0)
 
-    def upload(self, positions=None, normals=None, colours=None, indices=None) -> None:  # type: ignore[no-untyped-def]
+    def upload(self, positions=None, normals=None, colours=None, indices=None) -> None:
         """Replace whichever arrays are given (the others stay as they were)."""
         gl.glBindVertexArray(self.vao)
         for vbo, data in zip(self.attributes, (positions, normals, colours), strict=True):
             if data is not None:
                 vbo.upload(np.asarray(data, np.float32))
-                gl.glVertexAttribPointer(self.attributes.index(vbo), 3, gl.GL_FLOAT, gl.GL_FALSE, 0,
-                                         ctypes.c_void_p(0))
+                gl.glVertexAttribPointer(
+                    self.attributes.index(vbo), 3, gl.GL_FLOAT, gl.GL_FALSE, 0, ctypes.c_void_p(0)
+                )
         if indices is not None:
             self.elements.upload(np.asarray(indices, np.uint32))
             self.count = int(len(indices))
@@ -85,7 +86,9 @@ class LineBuffer:
         for location, vbo, size in ((0, self.positions, 3), (2, self.colours, 4)):
             vbo.upload(np.zeros((1, size), np.float32))
             gl.glEnableVertexAttribArray(location)
-            gl.glVertexAttribPointer(location, size, gl.GL_FLOAT, gl.GL_FALSE, 0, ctypes.c_void_p(0))
+            gl.glVertexAttribPointer(
+                location, size, gl.GL_FLOAT, gl.GL_FALSE, 0, ctypes.c_void_p(0)
+            )
         gl.glBindVertexArray(0)
 
     def upload(self, segments: np.ndarray, colours: np.ndarray) -> None:

@@ -31,29 +31,48 @@ class HeadlessContext:
         major, minor = EGL.EGLint(), EGL.EGLint()
         if not EGL.eglInitialize(self.display, ctypes.pointer(major), ctypes.pointer(minor)):
             raise EglError("eglInitialize failed")
-        attribs = (EGL.EGLint * 5)(EGL.EGL_RENDERABLE_TYPE, EGL.EGL_OPENGL_BIT,
-                                    EGL.EGL_SURFACE_TYPE, EGL.EGL_PBUFFER_BIT, EGL.EGL_NONE)
+        attribs = (EGL.EGLint * 5)(
+            EGL.EGL_RENDERABLE_TYPE,
+            EGL.EGL_OPENGL_BIT,
+            EGL.EGL_SURFACE_TYPE,
+            EGL.EGL_PBUFFER_BIT,
+            EGL.EGL_NONE,
+        )
         config, count = EGL.EGLConfig(), EGL.EGLint()
-        if not EGL.eglChooseConfig(self.display, attribs, ctypes.pointer(config), 1,
-                                   ctypes.pointer(count)) or count.value < 1:
+        if (
+            not EGL.eglChooseConfig(
+                self.display, attribs, ctypes.pointer(config), 1, ctypes.pointer(count)
+            )
+            or count.value < 1
+        ):
             raise EglError("no EGL config for desktop OpenGL")
         EGL.eglBindAPI(EGL.EGL_OPENGL_API)
         ctx_attribs = (EGL.EGLint * 7)(
-            EGL.EGL_CONTEXT_MAJOR_VERSION, 3, EGL.EGL_CONTEXT_MINOR_VERSION, 3,
-            EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL.EGL_NONE)
+            EGL.EGL_CONTEXT_MAJOR_VERSION,
+            3,
+            EGL.EGL_CONTEXT_MINOR_VERSION,
+            3,
+            EGL_CONTEXT_OPENGL_PROFILE_MASK,
+            EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+            EGL.EGL_NONE,
+        )
         self.context = EGL.eglCreateContext(self.display, config, EGL.EGL_NO_CONTEXT, ctx_attribs)
         if not self.context:
             raise EglError("could not create an OpenGL 3.3 core context")
-        if not EGL.eglMakeCurrent(self.display, EGL.EGL_NO_SURFACE, EGL.EGL_NO_SURFACE, self.context):
+        if not EGL.eglMakeCurrent(
+            self.display, EGL.EGL_NO_SURFACE, EGL.EGL_NO_SURFACE, self.context
+        ):
             raise EglError("eglMakeCurrent failed (surfaceless contexts unsupported?)")
         self.framebuffer = Framebuffer(width, height, samples)
 
     @staticmethod
-    def _display():  # type: ignore[no-untyped-def]
+    def _display():
         try:
             from OpenGL.EGL.EXT.platform_base import eglGetPlatformDisplayEXT
 
-            display = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL.EGL_DEFAULT_DISPLAY, None)
+            display = eglGetPlatformDisplayEXT(
+                EGL_PLATFORM_SURFACELESS_MESA, EGL.EGL_DEFAULT_DISPLAY, None
+            )
         except Exception as exc:  # noqa: BLE001 - any failure means: no headless EGL here
             raise EglError(f"no surfaceless EGL display: {exc}") from exc
         if not display:

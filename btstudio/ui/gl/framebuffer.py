@@ -21,11 +21,15 @@ class Framebuffer:
         fbo = int(gl.glGenFramebuffers(1))
         gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
         rbos = [int(r) for r in gl.glGenRenderbuffers(2)]
-        for rbo, fmt, attach in ((rbos[0], gl.GL_RGBA8, gl.GL_COLOR_ATTACHMENT0),
-                                 (rbos[1], gl.GL_DEPTH_COMPONENT24, gl.GL_DEPTH_ATTACHMENT)):
+        for rbo, fmt, attach in (
+            (rbos[0], gl.GL_RGBA8, gl.GL_COLOR_ATTACHMENT0),
+            (rbos[1], gl.GL_DEPTH_COMPONENT24, gl.GL_DEPTH_ATTACHMENT),
+        ):
             gl.glBindRenderbuffer(gl.GL_RENDERBUFFER, rbo)
             if samples > 1:
-                gl.glRenderbufferStorageMultisample(gl.GL_RENDERBUFFER, samples, fmt, self.width, self.height)
+                gl.glRenderbufferStorageMultisample(
+                    gl.GL_RENDERBUFFER, samples, fmt, self.width, self.height
+                )
             else:
                 gl.glRenderbufferStorage(gl.GL_RENDERBUFFER, fmt, self.width, self.height)
             gl.glFramebufferRenderbuffer(gl.GL_FRAMEBUFFER, attach, gl.GL_RENDERBUFFER, rbo)
@@ -44,8 +48,18 @@ class Framebuffer:
         if self.resolve_fbo is not None:
             gl.glBindFramebuffer(gl.GL_READ_FRAMEBUFFER, self.fbo)
             gl.glBindFramebuffer(gl.GL_DRAW_FRAMEBUFFER, self.resolve_fbo)
-            gl.glBlitFramebuffer(0, 0, self.width, self.height, 0, 0, self.width, self.height,
-                                 gl.GL_COLOR_BUFFER_BIT, gl.GL_NEAREST)
+            gl.glBlitFramebuffer(
+                0,
+                0,
+                self.width,
+                self.height,
+                0,
+                0,
+                self.width,
+                self.height,
+                gl.GL_COLOR_BUFFER_BIT,
+                gl.GL_NEAREST,
+            )
             source = self.resolve_fbo
         gl.glBindFramebuffer(gl.GL_READ_FRAMEBUFFER, source)
         gl.glPixelStorei(gl.GL_PACK_ALIGNMENT, 1)

@@ -64,8 +64,9 @@ class AquariumRenderer:
         self.food.upload(f.positions, f.normals, f.colours, f.indices)
         self.overlays.upload(geo.overlays.segments, geo.overlays.colours)
 
-    def render(self, geo: SceneGeometry, camera: Camera, width: int, height: int,
-               framebuffer: int = 0) -> None:
+    def render(
+        self, geo: SceneGeometry, camera: Camera, width: int, height: int, framebuffer: int = 0
+    ) -> None:
         """Upload and draw one frame into ``framebuffer`` (0 = default, or the widget's FBO)."""
         self.upload(geo)
         gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, framebuffer)
@@ -135,7 +136,15 @@ class AquariumRenderer:
         gl.glUseProgram(0)
 
     def delete(self) -> None:
-        for item in (self.static, self.plants, self.fish, self.food, self.glass, self.edges, self.overlays):
+        for item in (
+            self.static,
+            self.plants,
+            self.fish,
+            self.food,
+            self.glass,
+            self.edges,
+            self.overlays,
+        ):
             item.delete()
         for program in (self.lit, self.lines, self.background):
             program.delete()

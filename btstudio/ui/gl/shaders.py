@@ -131,12 +131,12 @@ class Program:
             self._locations[name] = int(gl.glGetUniformLocation(self.id, name))
         return self._locations[name]
 
-    def set_matrix(self, name: str, matrix) -> None:  # type: ignore[no-untyped-def]
+    def set_matrix(self, name: str, matrix) -> None:
         import numpy as np
 
         gl.glUniformMatrix4fv(self.location(name), 1, gl.GL_TRUE, np.asarray(matrix, np.float32))
 
-    def set_vec3(self, name: str, value) -> None:  # type: ignore[no-untyped-def]
+    def set_vec3(self, name: str, value) -> None:
         gl.glUniform3f(self.location(name), *(float(v) for v in value))
 
     def set_float(self, name: str, value: float) -> None:

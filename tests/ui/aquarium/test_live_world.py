@@ -33,7 +33,9 @@ def test_clock_budget_drops_backlog_instead_of_freezing() -> None:
     assert clock.realtime_ratio == pytest.approx(0.05 / 0.4)
 
 
-def test_frame_has_every_fish_grouped_by_species_with_their_joint_counts(live: LiveAquarium) -> None:
+def test_frame_has_every_fish_grouped_by_species_with_their_joint_counts(
+    live: LiveAquarium,
+) -> None:
     frame = live.frame()
     assert frame.fish.count == live.world.fish.n
     assert np.array_equal(frame.fish.species, live.world.fish.species)

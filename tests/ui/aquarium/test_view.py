@@ -29,8 +29,12 @@ def panel(qtbot):  # type: ignore[no-untyped-def]
 
 
 def _pixel(view, point: np.ndarray) -> QPoint:  # type: ignore[no-untyped-def]
-    px, _ = project(np.asarray(point)[None], view.camera.view_projection(view.width(), view.height()),
-                    view.width(), view.height())
+    px, _ = project(
+        np.asarray(point)[None],
+        view.camera.view_projection(view.width(), view.height()),
+        view.width(),
+        view.height(),
+    )
     return QPoint(int(round(px[0, 0])), int(round(px[0, 1])))
 
 
@@ -41,7 +45,7 @@ def test_view_draws_the_aquarium(panel) -> None:  # type: ignore[no-untyped-def]
     assert arr.std() > 20
     tank_bottom = _pixel(panel.view, np.array([0.6, 0.03, 0.42]))
     y, x = tank_bottom.y(), tank_bottom.x()
-    r, g, b = arr[y, 3 * x: 3 * x + 3].astype(int)
+    r, g, b = arr[y, 3 * x : 3 * x + 3].astype(int)
     assert r > b and g > b  # sand
 
 
@@ -62,8 +66,7 @@ def test_click_selects_the_fish_under_the_cursor(panel, qtbot) -> None:  # type:
     assert view.selected == int(index)
     assert "Selected fish" in panel.status.text()
     empty = _pixel(view, np.array([0.6, 0.49, 0.0]))  # top back edge, no fish
-    QTest.mouseClick(view, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier,
-                     QPoint(5, 5))
+    QTest.mouseClick(view, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, QPoint(5, 5))
     assert view.selected is None and empty is not None
 
 
@@ -72,7 +75,9 @@ def test_feed_drops_food_where_clicked(panel) -> None:  # type: ignore[no-untype
     view.set_preset("top")
     view.set_tool("feed")
     target = np.array([0.35, 0.5, 0.15])
-    QTest.mouseClick(view, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, _pixel(view, target))
+    QTest.mouseClick(
+        view, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, _pixel(view, target)
+    )
     view.step_once()
     food = view.source.world.food
     assert food.alive_count > 0
@@ -89,7 +94,9 @@ def test_tap_on_the_glass_makes_near_fish_flee(panel) -> None:  # type: ignore[n
     glass = source.world.fish.position[fish].copy()
     glass[2] = source.world.tank.depth
     calm = LiveAquarium(seed=4)
-    QTest.mouseClick(view, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.ShiftModifier, _pixel(view, glass))
+    QTest.mouseClick(
+        view, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.ShiftModifier, _pixel(view, glass)
+    )
     event = source.events[-1] if source.events else None
     view.step_once()
     event = source.events[-1]
@@ -109,18 +116,24 @@ def test_tap_on_the_glass_makes_near_fish_flee(panel) -> None:  # type: ignore[n
 def test_camera_orbit_zoom_and_follow(panel, qtbot) -> None:  # type: ignore[no-untyped-def]
     view = panel.view
     yaw, distance = view.camera.yaw, view.camera.distance
-    QTest.mousePress(view, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, QPoint(400, 200))
+    QTest.mousePress(
+        view, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, QPoint(400, 200)
+    )
     for x in range(405, 480, 5):
         QTest.mouseMove(view, QPoint(x, 210))
-    QTest.mouseRelease(view, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, QPoint(480, 210))
+    QTest.mouseRelease(
+        view, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, QPoint(480, 210)
+    )
     assert view.camera.yaw != yaw and view.selected is None  # a drag orbits, it does not click
     view.camera.zoom(0.5)
     assert view.camera.distance == pytest.approx(distance * 0.5)
     view.select(3)
     view.follow(True)
     view.update()
-    qtbot.waitUntil(lambda: np.linalg.norm(view.camera.target - view.source.frame().fish.joints_of(3)[0])
-                    < 0.1, timeout=5000)
+    qtbot.waitUntil(
+        lambda: np.linalg.norm(view.camera.target - view.source.frame().fish.joints_of(3)[0]) < 0.1,
+        timeout=5000,
+    )
 
 
 def test_overlays_toggle_and_play_pause(panel, qtbot) -> None:  # type: ignore[no-untyped-def]
