@@ -24,12 +24,19 @@ from __future__ import annotations
 
 import numpy as np
 
+from btstudio.anim.vec import cross
+
 _EPS = 1e-12
 
 
 def _normalize(v: np.ndarray, fallback: np.ndarray) -> np.ndarray:
+    """Unit vectors along ``v``; where ``v`` is (nearly) zero, ``fallback`` instead."""
     n = np.sqrt(np.einsum("...i,...i->...", v, v))[..., None]
-    return np.where(n > _EPS, v / np.maximum(n, _EPS), fallback)
+    out = v / np.maximum(n, _EPS)
+    bad = n[..., 0] <= _EPS
+    if bad.any():
+        out[bad] = np.broadcast_to(fallback, v.shape)[bad]
+    return out
 
 
 def vertex_frames(
@@ -38,8 +45,8 @@ def vertex_frames(
     """Unit tangents (pointing headward) and side vectors (tangent x up) per vertex.
 
     Tangents are central differences; the head uses its first section, a degenerate
-    one the fish's forward. Vertices past ``count`` get the last valid tangent's data
-    (they are never used as intersection targets, only clipped into).
+    one the fish's forward. Vertices past ``count`` hold stale but finite data (they
+    are only ever clipped into, never used as intersection targets).
     """
     t = np.empty_like(path)
     t[:, 1:-1] = path[:, :-2] - path[:, 2:]
@@ -48,12 +55,15 @@ def vertex_frames(
     rows = np.arange(path.shape[0])
     last = count - 1
     t[rows, last] = path[rows, last - 1] - path[rows, last]
-    fwd = np.broadcast_to(forward[:, None, :], path.shape)
-    tangent = _normalize(t, fwd)
-    upb = np.broadcast_to(up[:, None, :], path.shape)
-    side = np.cross(tangent, upb)
-    alt = np.cross(tangent, np.broadcast_to(np.array([1.0, 0.0, 0.0]), path.shape))
-    side = _normalize(side, _normalize(alt, np.broadcast_to(np.array([0.0, 0.0, 1.0]), path.shape)))
+    tangent = _normalize(t, forward[:, None, :])
+    side = cross(tangent, up[:, None, :])
+    n = np.sqrt(np.einsum("fmi,fmi->fm", side, side))
+    bad = n <= 1e-9
+    side /= np.maximum(n, 1e-9)[..., None]
+    if bad.any():  # tangent along up (a vertical climb): any horizontal side will do
+        alt = cross(tangent[bad], np.array([1.0, 0.0, 0.0]))
+        alt = _normalize(alt, np.array([0.0, 0.0, 1.0]))
+        side[bad] = alt
     return tangent, side
 
 
@@ -64,48 +74,60 @@ def bend(
     offsets: np.ndarray,
     bones: np.ndarray,
     forward: np.ndarray,
-    window: int,
+    windows: list[int],
 ) -> tuple[np.ndarray, np.ndarray]:
     """Joints (fish, S+1, 3) and the path section of each joint (fish, S+1).
 
     ``offsets`` (fish, S) is the lateral offset of joints 1..S, ``bones`` (fish, S) the
-    bone lengths in metres; ``window`` the number of path sections searched per bone.
+    bone lengths in metres; ``windows[j]`` the number of path sections searched for
+    bone ``j`` (enough for the arc of that bone in the tightest turn). Internally the
+    path is laid out coordinate-major so every window is gathered with one ``take``.
     """
     fish, m, _ = path.shape
     s = bones.shape[1]
     rows = np.arange(fish)
+    soa = np.empty((6, fish * m))
+    soa[:3] = path.reshape(fish * m, 3).T
+    soa[3:] = sides.reshape(fish * m, 3).T
+    base = (rows * m)[:, None]
     joints = np.empty((fish, s + 1, 3))
     sections = np.zeros((fish, s + 1), dtype=np.int64)
     joints[:, 0] = path[:, 0]
     last_vertex = count - 1
-    steps = np.arange(window + 1)
     direction = -forward
     k = np.zeros(fish, dtype=np.int64)
     for j in range(s):
+        window = windows[j]
+        steps = np.arange(window + 1)
         centre = joints[:, j]
         length = bones[:, j]
-        idx = np.minimum(k[:, None] + steps[None, :], last_vertex[:, None])
-        pts = path[rows[:, None], idx] + offsets[:, j, None, None] * sides[rows[:, None], idx]
-        rel = pts - centre[:, None, :]
-        d2 = np.einsum("fwi,fwi->fw", rel, rel)
-        outside = d2[:, 1:] >= (length * length)[:, None]
-        real = (k[:, None] + steps[None, 1:]) <= last_vertex[:, None]
-        outside &= real
+        idx = np.minimum(k[:, None] + steps[None, :], last_vertex[:, None]) + base
+        g = np.take(soa, idx, axis=1)  # (6, fish, window + 1)
+        z = offsets[:, j, None]
+        rx = g[0] + z * g[3] - centre[:, 0, None]
+        ry = g[1] + z * g[4] - centre[:, 1, None]
+        rz = g[2] + z * g[5] - centre[:, 2, None]
+        d2 = rx[:, 1:] * rx[:, 1:] + ry[:, 1:] * ry[:, 1:] + rz[:, 1:] * rz[:, 1:]
+        # clipped indices repeat the last real vertex, so the first "outside" is real
+        outside = d2 >= (length * length)[:, None]
         found = outside.any(axis=1)
-        exhausted = ~found & ~real[:, -1]
+        exhausted = ~found & (k + window > last_vertex)
         e = np.where(found, np.argmax(outside, axis=1), window - 1)
-        a_pt = rel[rows, e]
-        seg = rel[rows, e + 1] - a_pt
+        at = rows * (window + 1) + e
+        a_pt = np.stack([np.take(rx, at), np.take(ry, at), np.take(rz, at)], axis=1)
+        b_pt = np.stack([np.take(rx, at + 1), np.take(ry, at + 1), np.take(rz, at + 1)], axis=1)
+        seg = b_pt - a_pt
         qa = np.einsum("fi,fi->f", seg, seg)
         qb = np.einsum("fi,fi->f", a_pt, seg)
         qc = np.einsum("fi,fi->f", a_pt, a_pt) - length * length
         disc = qb * qb - qa * qc
-        safe_a = np.maximum(qa, _EPS)
-        t = np.where(disc >= 0.0, (-qb + np.sqrt(np.maximum(disc, 0.0))) / safe_a, -qb / safe_a)
+        t = (np.sqrt(np.maximum(disc, 0.0)) - qb) / np.maximum(qa, _EPS)
         t = np.clip(np.where(qa > _EPS, t, 1.0), 0.0, 1.0)
         target = a_pt + t[:, None] * seg
         new_dir = _normalize(target, direction)
-        direction = np.where(exhausted[:, None], direction, new_dir)
+        if exhausted.any():
+            new_dir[exhausted] = direction[exhausted]
+        direction = new_dir
         joints[:, j + 1] = centre + length[:, None] * direction
         k = np.where(exhausted, k, np.minimum(k + e, np.maximum(last_vertex - 1, 0)))
         sections[:, j + 1] = k
@@ -115,27 +137,31 @@ def bend(
 def stiffen(joints: np.ndarray, bones: np.ndarray, stiffness: float) -> np.ndarray:
     """Flatten every joint angle by the factor ``1 - stiffness`` (thesis §7 outlook).
 
-    Bone ``j``'s angle to its parent bone is scaled about the same axis and each joint
-    is rebuilt one bone length from its parent, so lengths stay exact and the head bone
-    keeps following the path.
+    Bone ``j``'s angle to its parent bone is scaled, keeping its bending direction, and
+    the joints are rebuilt bone by bone from the head, so lengths stay exact and the
+    head bone keeps following the path.
     """
     if stiffness <= 0.0:
         return joints
-    bone_vec = joints[:, 1:] - joints[:, :-1]
-    dirs = bone_vec / bones[..., None]
-    out = joints.copy()
-    parent_new = dirs[:, 0]
-    keep = 1.0 - stiffness
+    dirs = (joints[:, 1:] - joints[:, :-1]) / bones[..., None]
+    a, b = dirs[:, :-1], dirs[:, 1:]
+    cos = np.clip(np.einsum("fsi,fsi->fs", a, b), -1.0, 1.0)
+    perp = b - cos[..., None] * a
+    sin = np.sqrt(np.einsum("fsi,fsi->fs", perp, perp))
+    angle = np.arctan2(sin, cos) * (1.0 - stiffness)
+    c_new, s_new = np.cos(angle), np.sin(angle)
+    new = np.empty_like(dirs)
+    new[:, 0] = dirs[:, 0]
+    parent = dirs[:, 0]
     for j in range(1, bones.shape[1]):
-        a, b = dirs[:, j - 1], dirs[:, j]
-        cos = np.clip(np.einsum("fi,fi->f", a, b), -1.0, 1.0)
-        perp = b - cos[:, None] * a
-        sin = np.sqrt(np.einsum("fi,fi->f", perp, perp))
-        angle = np.arctan2(sin, cos) * keep
-        e = perp - np.einsum("fi,fi->f", perp, parent_new)[:, None] * parent_new
-        e = _normalize(e, np.zeros_like(e))
-        new = np.cos(angle)[:, None] * parent_new + np.sin(angle)[:, None] * e
-        new = _normalize(new, parent_new)
-        out[:, j + 1] = out[:, j] + bones[:, j, None] * new
-        parent_new = new
+        pj = perp[:, j - 1]
+        e = pj - np.einsum("fi,fi->f", pj, parent)[:, None] * parent
+        norm = np.sqrt(np.einsum("fi,fi->f", e, e))
+        e /= np.maximum(norm, _EPS)[:, None]  # a straight joint has e = 0 and stays straight
+        parent = c_new[:, j - 1, None] * parent + s_new[:, j - 1, None] * e
+        parent /= np.sqrt(np.einsum("fi,fi->f", parent, parent))[:, None]
+        new[:, j] = parent
+    out = np.empty_like(joints)
+    out[:, 0] = joints[:, 0]
+    out[:, 1:] = joints[:, :1] + np.cumsum(new * bones[..., None], axis=1)
     return out

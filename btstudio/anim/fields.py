@@ -114,7 +114,8 @@ class FieldReader:
         value = self.data[key]
         where = (*self.path, key)
         if value not in choices:
-            self.fail(where, f"'{_dotted(where)}' must be one of {', '.join(choices)}, got {value!r}")
+            options = ", ".join(choices)
+            self.fail(where, f"'{_dotted(where)}' must be one of {options}, got {value!r}")
             return default
         return str(value)
 

@@ -125,12 +125,9 @@ class FinOscillators:
         p = self.params
         s = np.clip(speed_bl / p.cruise_speed, 0.0, 1.0)
         rad = math.pi / 180.0
-        self.pectoral_phase = (self.pectoral_phase + 2 * math.pi * _lerp(p.pectoral_rate, s) * dt) % (
-            2 * math.pi
-        )
-        self.dorsal_phase = (self.dorsal_phase + 2 * math.pi * _lerp(p.dorsal_rate, s) * dt) % (
-            2 * math.pi
-        )
+        turn = 2 * math.pi
+        self.pectoral_phase = (self.pectoral_phase + turn * _lerp(p.pectoral_rate, s) * dt) % turn
+        self.dorsal_phase = (self.dorsal_phase + turn * _lerp(p.dorsal_rate, s) * dt) % turn
         pect_mean = _lerp(p.pectoral_angle, s) * rad
         pect_amp = _lerp(p.pectoral_amplitude, s) * rad
         left = pect_mean + pect_amp * np.sin(self.pectoral_phase)

@@ -37,13 +37,15 @@ phase ``theta`` (``d theta = w dt``) has constant coefficients::
 
     z_i'' = a (z_parent - z_i) - (1 - coupling) z_i - gamma z_i',   gamma = a sin(phi) / g
 
-so the spine is advanced in phase time (exactly, see :mod:`.spring_spine`): re-tuning the springs to every new frequency
-is exact, a speed change never sets off a transient, and the wave keeps its shape (one
-travelling mode, lag ``phi`` and gain ``g`` per stage) at every speed.
+so the spine is advanced in phase time (exactly, see :mod:`.spring_spine`): re-tuning
+the springs to every new frequency is exact, a speed change never sets off a transient,
+and the wave keeps its shape (one travelling mode, lag ``phi`` and gain ``g`` per stage)
+at every speed.
 
 The drive itself is a three-level signal (left for 120 degrees, off for 60, right for 120,
 off for 60): the 60-degree pauses remove its third harmonic, and the springs filter out
-the rest (the fifth harmonic reaches the first joint below 1 %).
+the rest (with the default tuning the fifth harmonic is about 1 % of the fundamental at
+the first joint and shrinks further at every joint behind it).
 """
 
 from __future__ import annotations

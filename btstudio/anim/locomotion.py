@@ -98,7 +98,8 @@ class Locomotion:
         spacing_frac = 0.5 * float(fractions.min())
         self.capacity = int(math.ceil(1.7 / spacing_frac)) + 8
         eff = spacing_frac / (2.0 if spine.smoothing else 1.0)
-        self.window = int(math.ceil(1.6 * float(fractions.max()) / eff)) + 2
+        # sections searched per bone: the arc of a bone bent round a tight turn
+        self.windows = [int(math.ceil(1.6 * float(f) / eff)) + 2 for f in fractions]
         self._spacing_frac = spacing_frac
         self.body_length = np.zeros(0)
         self.bones = np.zeros((0, self.segments))
@@ -222,7 +223,7 @@ class Locomotion:
         raw, raw_count = self.paths.logical(pos)
         path, count = subdivide(raw, raw_count) if p.smoothing else (raw, raw_count)
         tangents, sides = vertex_frames(path, count, fwd, ups)
-        centre, sections = bend(path, count, sides, offsets, self.bones, fwd, self.window)
+        centre, sections = bend(path, count, sides, offsets, self.bones, fwd, self.windows)
         rows = np.arange(n)
         tail_tangent = tangents[rows, sections[:, -1]]
         cos_turn = np.clip(np.einsum("ij,ij->i", tangents[:, 0], tail_tangent), -1.0, 1.0)

@@ -79,18 +79,21 @@ class PathBuffer:
         self.count = np.minimum(self.count + inserts, self.capacity)
 
     def logical(self, heads: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """The path head-first: points (fish, capacity + 1, 3) and vertex counts (fish,).
+        """The path head-first: points (fish, m, 3) and vertex counts (fish,).
 
-        Vertex 0 is the head; vertices ``1..count`` are the stored points, newest first.
-        Entries past a fish's count repeat stale (finite) data and must be masked.
+        Vertex 0 is the head; vertices ``1..count`` are the stored points, newest first;
+        ``m`` is the largest vertex count. Entries past a fish's own count repeat its
+        oldest point, so they are finite and add no length.
         """
-        k = np.arange(self.capacity)
-        slots = (self.newest[:, None] - k[None, :]) % self.capacity
+        counts = self.count + 1
+        m = int(counts.max(initial=1))
+        k = np.minimum(np.arange(m - 1)[None, :], self.count[:, None] - 1)
+        slots = (self.newest[:, None] - k) % self.capacity
         rows = np.arange(heads.shape[0])[:, None]
-        path = np.empty((heads.shape[0], self.capacity + 1, 3))
+        path = np.empty((heads.shape[0], m, 3))
         path[:, 0] = heads
         path[:, 1:] = self.ring[rows, slots]
-        return path, self.count + 1
+        return path, counts
 
     def trim(self, keep_vertices: np.ndarray) -> None:
         """Drop support points beyond ``keep_vertices`` (per fish, counting the head)."""

@@ -9,18 +9,21 @@ from __future__ import annotations
 
 import numpy as np
 
+from btstudio.anim.vec import cross, norm
+
 
 def segment_frames(
     joints: np.ndarray, up: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Frames (forward, side, up), each (fish, S, 3), from joints (fish, S+1, 3)."""
     fwd = joints[:, :-1] - joints[:, 1:]
-    fwd /= np.maximum(np.linalg.norm(fwd, axis=2, keepdims=True), 1e-300)
-    upb = np.broadcast_to(up[:, None, :], fwd.shape)
-    side = np.cross(fwd, upb)
-    norm = np.linalg.norm(side, axis=2, keepdims=True)
-    alt = np.cross(fwd, np.broadcast_to(np.array([1.0, 0.0, 0.0]), fwd.shape))
-    side = np.where(norm > 1e-9, side / np.maximum(norm, 1e-300), alt)
-    side /= np.maximum(np.linalg.norm(side, axis=2, keepdims=True), 1e-300)
-    local_up = np.cross(side, fwd)
+    fwd /= np.maximum(norm(fwd), 1e-300)[..., None]
+    side = cross(fwd, up[:, None, :])
+    length = norm(side)
+    bad = length <= 1e-9
+    side /= np.maximum(length, 1e-9)[..., None]
+    if bad.any():  # a bone along up (vertical): take any horizontal side
+        alt = cross(fwd[bad], np.array([1.0, 0.0, 0.0]))
+        side[bad] = alt / np.maximum(norm(alt), 1e-300)[..., None]
+    local_up = cross(side, fwd)
     return fwd, side, local_up

@@ -21,7 +21,8 @@ def make(
     pos = np.zeros((n, 3))
     pos[:, 2] = np.arange(n) * 0.2
     fwd = np.tile([1.0, 0.0, 0.0], (n, 1))
-    return Locomotion(SpineParams(**spine), FinParams(), np.random.default_rng(seed), lengths, pos, fwd)
+    rng = np.random.default_rng(seed)
+    return Locomotion(SpineParams(**spine), FinParams(), rng, lengths, pos, fwd)
 
 
 class Swimmer:
@@ -47,16 +48,21 @@ class Swimmer:
         return self.loco.update(self.pos, vel, fwd, dt)
 
 
-def straight_swim(loco: Locomotion, speed_bl: float, frames: int) -> tuple[np.ndarray, np.ndarray]:
-    """Swim fish 0 straight along +x; returns lateral joint offsets (frames, S+1), phases."""
+def straight_swim(
+    loco: Locomotion, speed_bl: float | np.ndarray, frames: int
+) -> tuple[np.ndarray, np.ndarray]:
+    """Swim every fish straight along +x at ``speed_bl`` body lengths/s (scalar or per fish).
+
+    Returns lateral joint offsets (frames, fish, S+1) and drive phases (frames, fish).
+    """
     sw = Swimmer(loco)
-    speed = np.full(loco.n_fish, speed_bl * loco.body_length[0])
-    lateral = np.empty((frames, loco.segments + 1))
-    phase = np.empty(frames)
+    speed = np.broadcast_to(np.asarray(speed_bl, dtype=float), (loco.n_fish,)) * loco.body_length
+    lateral = np.empty((frames, loco.n_fish, loco.segments + 1))
+    phase = np.empty((frames, loco.n_fish))
     for i in range(frames):
         pose = sw.step(speed, np.zeros(loco.n_fish))
-        lateral[i] = pose.joints[0, :, 2] - sw.pos[0, 2]
-        phase[i] = loco.theta[0]
+        lateral[i] = pose.joints[:, :, 2] - sw.pos[:, None, 2]
+        phase[i] = loco.theta
     return lateral, phase
 
 

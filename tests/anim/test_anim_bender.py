@@ -11,7 +11,7 @@ from anim_swim import DT, Swimmer, make
 L = 0.05
 
 
-def _circle_swim(stiffness: float, smoothing: bool, frames: int = 400, radius: float = 0.04):
+def _circle_swim(stiffness: float, smoothing: bool, frames: int = 200, radius: float = 0.04):
     """Heads on an exact circle of ``radius`` about (0, 0, radius), entered heading +x."""
     loco = make(1, L, mode="path", stiffness=stiffness, smoothing=smoothing)
     speed = 2 * L

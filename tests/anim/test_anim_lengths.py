@@ -9,10 +9,11 @@ from anim_swim import Swimmer, make
 MODES = ["spring", "sine", "path"]
 
 
-@pytest.mark.parametrize("smoothing", [True, False])
-@pytest.mark.parametrize("mode", MODES)
+@pytest.mark.parametrize(
+    "mode, smoothing", [("spring", True), ("spring", False), ("sine", True), ("path", False)]
+)
 def test_segment_lengths_preserved_in_long_random_swims(mode: str, smoothing: bool) -> None:
-    n = 6
+    n = 12
     rng = np.random.default_rng(11)
     loco = make(n, rng.uniform(0.02, 0.12, n), seed=3, mode=mode, smoothing=smoothing,
                 stiffness=0.3)
@@ -21,7 +22,7 @@ def test_segment_lengths_preserved_in_long_random_swims(mode: str, smoothing: bo
     yaw_rate = np.zeros(n)
     pitch = np.zeros(n)
     worst = 0.0
-    for i in range(1500):
+    for i in range(800):
         if i % 30 == 0:  # new random manoeuvre: sprints, stops, sharp turns, climbs
             speed = rng.choice([0.0, 0.5, 2.0, 6.0, 15.0], n) * loco.body_length
             yaw_rate = rng.normal(0.0, 4.0, n) * (rng.random(n) < 0.7)

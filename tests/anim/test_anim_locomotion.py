@@ -138,7 +138,7 @@ def test_caudal_flex_locks_to_the_tail_beat() -> None:
     loco = make(1, L, stiffness=0.0)
     sw = Swimmer(loco)
     caudal, tail = [], []
-    for i in range(600):
+    for _ in range(600):
         pose = sw.step(np.array([2 * L]), np.zeros(1))
         caudal.append(pose.fins.caudal[0])
         tail.append(pose.joints[0, -1, 2] - sw.pos[0, 2])

@@ -15,16 +15,18 @@ from btstudio.anim.spring_spine import SpringSpine
 CRUISE = 2.0  # body lengths per second
 
 
-def _steady(mode: str, speed: float = CRUISE, length: float = 0.05, **kw: object):
-    loco = make(1, length, mode=mode, **kw)
+def _steady(mode: str, speed: float | np.ndarray = CRUISE,
+            length: float | np.ndarray = 0.05, n: int = 1, **kw: object):
+    """Steady straight swims of ``n`` fish at once: (loco, lateral, unwrapped phase)."""
+    loco = make(n, length, mode=mode, **kw)
     lateral, phase = straight_swim(loco, speed, 600)
-    return loco, lateral[240:], phase[240:]
+    return loco, lateral[240:], np.unwrap(phase[240:], axis=0)
 
 
 @pytest.mark.parametrize("mode", ["spring", "sine"])
 def test_phase_lag_grows_monotonically_head_to_tail(mode: str) -> None:
     loco, lateral, phase = _steady(mode)
-    amp = complex_amplitudes(lateral[:, 1:], phase)
+    amp = complex_amplitudes(lateral[:, 0, 1:], phase[:, 0])
     lag = -np.angle(amp)
     steps = wrap(np.diff(lag))
     assert np.all(steps > 0.3), steps  # every joint lags its parent clearly
@@ -34,7 +36,7 @@ def test_phase_lag_grows_monotonically_head_to_tail(mode: str) -> None:
 
 def test_spring_stage_lag_matches_the_design() -> None:
     loco, lateral, phase = _steady("spring", stiffness=0.0)
-    amp = complex_amplitudes(lateral[:, 1:], phase)
+    amp = complex_amplitudes(lateral[:, 0, 1:], phase[:, 0])
     steps = wrap(np.diff(-np.angle(amp)))
     np.testing.assert_allclose(steps, loco.tuning.stage_lag, atol=0.08)
     ratios = np.abs(amp[1:]) / np.abs(amp[:-1])
@@ -75,24 +77,24 @@ def test_chain_coupling_is_one_way_in_the_exact_step() -> None:
 
 
 def test_frequency_and_amplitude_rise_with_speed() -> None:
-    freqs, amps = [], []
-    for speed in (0.5, 1.0, 2.0, 3.0, 4.5):
-        loco, lateral, _ = _steady("spring", speed)
-        freqs.append(beat_frequency(lateral[:, -1]))
-        amps.append(np.ptp(lateral[:, -1]) / 0.05)
+    speeds = np.array([0.5, 1.0, 2.0, 3.0, 4.5])
+    _, lateral, _ = _steady("spring", speeds, n=len(speeds))
+    freqs = [beat_frequency(lateral[:, i, -1]) for i in range(len(speeds))]
+    amps = [np.ptp(lateral[:, i, -1]) / 0.05 for i in range(len(speeds))]
     assert np.all(np.diff(freqs) > 0.1), freqs
     assert np.all(np.diff(amps) > 0.002), amps
 
 
-@pytest.mark.parametrize("length", [0.02, 0.05, 0.12])
 @pytest.mark.parametrize("mode", ["spring", "sine"])
-def test_strouhal_and_tail_amplitude_at_cruising_speed(length: float, mode: str) -> None:
-    loco, lateral, _ = _steady(mode, CRUISE, length)
-    f = beat_frequency(lateral[:, -1])
-    a = float(np.ptp(lateral[:, -1]))
-    u = CRUISE * length
-    assert 0.1 <= a / length <= 0.3, a / length
-    assert 0.2 <= f * a / u <= 0.4, f * a / u
+def test_strouhal_and_tail_amplitude_at_cruising_speed(mode: str) -> None:
+    lengths = np.array([0.02, 0.05, 0.12])
+    _, lateral, _ = _steady(mode, CRUISE, lengths, n=3)
+    for i, length in enumerate(lengths):
+        f = beat_frequency(lateral[:, i, -1])
+        a = float(np.ptp(lateral[:, i, -1]))
+        u = CRUISE * length
+        assert 0.1 <= a / length <= 0.3, a / length
+        assert 0.2 <= f * a / u <= 0.4, f * a / u
 
 
 def test_tuning_solves_the_stage_response() -> None:
@@ -139,19 +141,22 @@ def test_detector_flags_a_standing_wave() -> None:
     assert _is_single_travelling_mode(travelling, phase)
 
 
-@pytest.mark.parametrize("speed", [0.25, 0.75, 1.5, 3.0, 6.0, 12.0])
-def test_no_standing_wave_over_a_sweep_of_speeds(speed: float) -> None:
-    loco = make(1, 0.05, mode="spring")
+def test_no_standing_wave_over_a_sweep_of_speeds() -> None:
+    speeds = np.array([0.0, 0.25, 0.75, 1.5, 3.0, 6.0, 12.0, 25.0])
+    loco = make(len(speeds), 0.05, mode="spring")
     from anim_swim import Swimmer
 
     sw = Swimmer(loco)
     zs, ph = [], []
-    for i in range(900):
-        sw.step(np.array([speed * 0.05]), np.zeros(1))
-        if i >= 300:
-            zs.append(loco.spring.z[0].copy())
-            ph.append(loco.theta[0])
-    assert _is_single_travelling_mode(np.array(zs), np.unwrap(np.array(ph)))
+    for i in range(640):
+        sw.step(speeds * 0.05, np.zeros(len(speeds)))
+        if i >= 240:
+            zs.append(loco.spring.z.copy())
+            ph.append(loco.theta.copy())
+    z, p = np.array(zs), np.unwrap(np.array(ph), axis=0)
+    assert np.abs(z[:, 0]).max() < 1e-9  # at rest there is no wave at all
+    for i in range(1, len(speeds)):
+        assert _is_single_travelling_mode(z[:, i], p[:, i]), speeds[i]
 
 
 def test_speed_ramp_keeps_one_travelling_mode() -> None:
@@ -160,10 +165,10 @@ def test_speed_ramp_keeps_one_travelling_mode() -> None:
 
     sw = Swimmer(loco)
     zs, ph = [], []
-    for i in range(1200):
+    for i in range(840):
         u = 0.5 + 4.0 * i / 1200  # steady acceleration, frequency rising all the time
         sw.step(np.array([u * 0.05]), np.zeros(1))
-        if 600 <= i < 840:
+        if i >= 600:
             zs.append(loco.spring.z[0].copy())
             ph.append(loco.theta[0])
     z = np.array(zs)
