@@ -63,7 +63,8 @@ BAD = [
      "tank)"),
     ("btstudio: aquarium/1\nname: t\ntank: {width: -1, height: 0.5, depth: 0.4}\n",
      "t.yaml:3:15: tank width must be > 0, got -1"),
-    (BASE + "decoration:\n  - {id: r, kind: boulder, spheres: [{at: [0.5, 0, 0.2], radius: 0.1}]}\n",
+    (BASE + "decoration:\n  - {id: r, kind: boulder, spheres: [{at: [0.5, 0, 0.2], "
+     "radius: 0.1}]}\n",
      "t.yaml:5:19: decoration 'kind' must be one of rock, root, plant, ornament, got 'boulder'"),
     (BASE + "decoration:\n  - {id: r, kind: rock, spheres: [{at: [0.5, 0, 0.2], radius: 0}]}\n",
      "t.yaml:5:63: sphere radius must be > 0, got 0"),
