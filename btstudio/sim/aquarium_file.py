@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import os
 from collections.abc import Collection
+from pathlib import Path
 from typing import Any
 
 from btstudio.sim.aquarium import Aquarium, ClockSettings, PopulationEntry
@@ -220,17 +221,42 @@ def _population(ck: Checker, known: Collection[str] | None) -> list[PopulationEn
     return out
 
 
+def discover_species_names(path: str | os.PathLike[str], levels: int = 3) -> set[str]:
+    """Names of the species files (``species/*.yaml``) in the nearest project folder.
+
+    Looks for a ``species`` folder beside the aquarium file and up to ``levels`` parents
+    (an aquarium in ``resources/aquariums/`` finds the project's ``species/``) and reads
+    each file's ``name`` (files that do not load are skipped: ``validate`` reports them).
+    """
+    folder = Path(path).resolve().parent
+    for _ in range(levels + 1):
+        candidate = folder / "species"
+        if candidate.is_dir():
+            names: set[str] = set()
+            for file in sorted(candidate.glob("*.yaml")):
+                try:
+                    data = load_located(file).data
+                except LoadError:
+                    continue
+                if isinstance(data, dict) and isinstance(data.get("name"), str):
+                    names.add(data["name"])
+            return names
+        folder = folder.parent
+    return set()
+
+
 def load_aquarium(
     path: str | os.PathLike[str], known_species: Collection[str] | None = None
 ) -> Aquarium:
     """Load and check an aquarium file; raise :class:`LoadError` with every problem.
 
     ``known_species`` defaults to the built-in species table
-    (:data:`btstudio.sim.species_params.BUILTIN_SPECIES`); pass the names the fish layer
-    knows (species files) to accept more.
+    (:data:`btstudio.sim.species_params.BUILTIN_SPECIES`) plus the species files found by
+    :func:`discover_species_names`; pass the names the fish layer knows to be exact.
     """
     located = load_located(path)
-    known = BUILTIN_SPECIES.keys() if known_species is None else known_species
+    known = (set(BUILTIN_SPECIES) | discover_species_names(path)
+             if known_species is None else known_species)
     aquarium, problems = parse_aquarium(located, known)
     if problems or aquarium is None:
         raise LoadError(problems or [located.problem((), "invalid aquarium file")])

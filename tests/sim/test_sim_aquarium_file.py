@@ -107,3 +107,13 @@ def test_unknown_species_accepted_when_the_caller_knows_them(tmp_path: Path) -> 
 def test_missing_file_is_one_located_problem(tmp_path: Path) -> None:
     problems = check_aquarium_file(tmp_path / "nope.yaml")
     assert len(problems) == 1 and "cannot read file" in problems[0].message
+
+
+def test_species_files_of_the_project_are_known(tmp_path: Path) -> None:
+    (tmp_path / "species").mkdir()
+    (tmp_path / "species" / "shark.yaml").write_text("btstudio: species/1\nname: shark\n")
+    (tmp_path / "aquariums").mkdir()
+    path = tmp_path / "aquariums" / "t.yaml"
+    path.write_text(BASE + "population:\n  - {species: shark, count: 3}\n", encoding="utf-8")
+    assert check_aquarium_file(path) == []
+    assert load_aquarium(path).population[0].species == "shark"
