@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import os
 from collections.abc import Collection
-from pathlib import Path
+from pathlib import Path as FsPath
 from typing import Any
 
 from btstudio.sim.aquarium import Aquarium, ClockSettings, PopulationEntry
@@ -228,7 +228,7 @@ def discover_species_names(path: str | os.PathLike[str], levels: int = 3) -> set
     (an aquarium in ``resources/aquariums/`` finds the project's ``species/``) and reads
     each file's ``name`` (files that do not load are skipped: ``validate`` reports them).
     """
-    folder = Path(path).resolve().parent
+    folder = FsPath(path).resolve().parent
     for _ in range(levels + 1):
         candidate = folder / "species"
         if candidate.is_dir():
