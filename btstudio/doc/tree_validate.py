@@ -9,11 +9,12 @@ from __future__ import annotations
 
 import difflib
 import re
-from collections.abc import Callable
 
+from btstudio.bt.expression import check_expression
 from btstudio.doc.tree_data import NodeData, TreeData
 from btstudio.doc.tree_steering import check_steering_data
 from btstudio.registry import ParamType, Registry
+from btstudio.steering.defaults import default_profiles
 from btstudio.yamlio import Problem
 
 ID_PATTERN = re.compile(r"[A-Za-z_][A-Za-z0-9_.-]*")
@@ -61,27 +62,10 @@ def id_problem(node_id: str) -> str:
     )
 
 
-def _expression_checker() -> Callable[[str], str | None] | None:
-    """``btstudio.bt.expression.check_expression`` when the runtime provides it."""
-    try:
-        from btstudio.bt import expression
-    except ImportError:
-        return None
-    check = getattr(expression, "check_expression", None)
-    return check if callable(check) else None
-
-
-def known_profiles(tree: TreeData) -> set[str] | None:
+def known_profiles(tree: TreeData) -> set[str]:
     """Profile names a PROFILE parameter may use: the tree's ``steering:`` section plus the
-    steering layer's built-in profiles; ``None`` when the built-ins are unknown."""
-    try:
-        from btstudio.steering import defaults
-    except ImportError:
-        return None
-    builtin = getattr(defaults, "default_profiles", None)
-    if not callable(builtin):
-        return None
-    names = set(builtin())
+    steering layer's built-in profiles (which tree files may override by name)."""
+    names = set(default_profiles())
     if isinstance(tree.steering, dict):
         names.update(name for name in tree.steering if isinstance(name, str))
     return names
@@ -109,7 +93,6 @@ def check_nodes(
     missing, or not text), so they are neither checked nor reported twice.
     """
     first_seen: dict[str, NodeData] = {}
-    check_expression = _expression_checker()
     profiles = known_profiles(tree)
     for node in tree.nodes():
         if (id(node), "id") not in skip:
@@ -128,7 +111,6 @@ def check_nodes(
             node,
             registry,
             locator,
-            check_expression,
             profiles,
             check_arity=(id(node), "children") not in skip,
             check_params=(id(node), "params") not in skip,
@@ -155,8 +137,7 @@ def _check_spec(
     node: NodeData,
     registry: Registry,
     locator: Locator,
-    check_expression: Callable[[str], str | None] | None,
-    profiles: set[str] | None,
+    profiles: set[str],
     check_arity: bool = True,
     check_params: bool = True,
 ) -> None:
@@ -185,11 +166,11 @@ def _check_spec(
         value = node.params.get(pspec.name)
         if pspec.name in failed or not isinstance(value, str) or not value.strip():
             continue
-        if pspec.type is ParamType.EXPRESSION and check_expression is not None:
+        if pspec.type is ParamType.EXPRESSION:
             error = check_expression(value)
             if error:
                 locator.report(node, ("params", pspec.name), error)
-        elif pspec.type is ParamType.PROFILE and profiles is not None and value not in profiles:
+        elif pspec.type is ParamType.PROFILE and value not in profiles:
             locator.report(node, ("params", pspec.name), _profile_problem(value, profiles))
 
 
