@@ -154,3 +154,19 @@ def test_atomic_write_replaces_content(tmp_path: Path) -> None:
     atomic_write_text(path, "a: 2\n")
     assert path.read_text() == "a: 2\n"
     assert [p.name for p in path.parent.iterdir()] == ["t.yaml"]
+
+
+def test_raw_text_of_implicit_booleans_and_nulls() -> None:
+    doc = loads_located("a: yes\nb:\nc: [~, 1, 'on', Off]\n", "f.yaml")
+    assert doc.data == {"a": True, "b": None, "c": [None, 1, "on", False]}
+    assert doc.raw == {("a",): "yes", ("b",): "(empty)", ("c", 0): "~", ("c", 3): "Off"}
+    assert [doc.as_written(p) for p in [("a",), ("c", 1), ("c", 2), ("zz",)]] == [
+        "yes", "1", "'on'", "?"
+    ]
+    assert doc.sub(("c",)).raw == {(0,): "~", (3,): "Off"}
+
+
+def test_problem_field_is_kept() -> None:
+    doc = loads_located("a: 1\n", "f.yaml")
+    problem = doc.problem(("a",), "bad", node_id="n", field="params.a")
+    assert (problem.line, problem.column, problem.node_id, problem.field) == (1, 4, "n", "params.a")
