@@ -129,3 +129,24 @@ def test_no_other_tick_while_paused() -> None:
         raise AssertionError("expected RuntimeError")
     debugger.finish_tick()
     assert runner.tick_count == 1
+
+
+def test_unobserved_ticks_materialise_no_events(monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    import btstudio.bt.leaves as leaves_module
+    import btstudio.bt.node as node_module
+
+    made: list[object] = []
+
+    class Counting(node_module.Event):  # type: ignore[name-defined,misc]
+        def __init__(self, *args, **kwargs):  # type: ignore[no-untyped-def]
+            made.append(args)
+            super().__init__(*args, **kwargs)
+
+    monkeypatch.setattr(node_module, "Event", Counting)
+    monkeypatch.setattr(leaves_module, "Event", Counting)
+    runner = TreeRunner(build(TREE), 3)
+    runner.tick()
+    assert made == []
+    runner.observers.append(lambda event: None)
+    runner.tick()
+    assert len(made) == 8  # entered + returned for root, a, bp, b
