@@ -221,10 +221,20 @@ class Inspector(QScrollArea):
         if self.node_id is None or not hasattr(self, "problem_label"):
             return
         mine = [p for p in self.problems if p.node_id == self.node_id]
+        by_param: dict[str, list[str]] = {}
+        general = []
+        for p in mine:
+            name = p.field[len("params."):] if p.field and p.field.startswith("params.") else None
+            if name in self.editors:
+                by_param.setdefault(name, []).append(p.message)
+            else:
+                general.append(p)
         try:
-            self.problem_label.setText("\n".join(f"\u26a0 {p.message}" for p in mine))
-            self.problem_label.setVisible(bool(mine))
-        except RuntimeError:  # label already deleted with an old page
+            for name, editor in self.editors.items():
+                editor.show_problem("; ".join(by_param[name]) if name in by_param else None)
+            self.problem_label.setText("\n".join(f"\u26a0 {p.message}" for p in general))
+            self.problem_label.setVisible(bool(general))
+        except RuntimeError:  # widgets already deleted with an old page
             pass
 
     # ------------------------------------------------------------------ commits

@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from PySide6.QtCore import QByteArray, QMimeData, QSettings, QStandardPaths, Qt, QTimer, Signal
-from PySide6.QtGui import QCloseEvent, QGuiApplication
+from PySide6.QtGui import QCloseEvent, QCursor, QGuiApplication
 from PySide6.QtWidgets import (
     QDockWidget,
     QLabel,
@@ -34,6 +34,7 @@ from btstudio.ui.editor_tab import EditorTab
 from btstudio.ui.inspector import Inspector
 from btstudio.ui.menus import build_context_menu, build_menus
 from btstudio.ui.palette import Palette
+from btstudio.ui.quick_add import QuickAdd
 from btstudio.ui.steering_editor import SteeringEditor
 from btstudio.ui.validation_panel import ValidationPanel
 from btstudio.ui.window_files import WindowFiles
@@ -66,6 +67,9 @@ class MainWindow(WindowFiles):
         self.action_map: dict[str, Any] = {}
         self.docks: dict[str, QDockWidget] = {}
         self.last_load_errors: list[str] = []
+        self.quick_add: QuickAdd | None = None
+        self.fish_source: Any = None  # what the aquarium shows (may offer running_path)
+        self.selected_fish: int | None = None
         self._layout_restored = False
         self._default_state: QByteArray | None = None
         saved = str(self.settings.value("view/orientation", Orientation.TOP_DOWN.value))
@@ -305,6 +309,20 @@ class MainWindow(WindowFiles):
             tab.set_orientation(orientation)
         self.action_map["top_down"].setChecked(orientation is Orientation.TOP_DOWN)
         self.action_map["left_right"].setChecked(orientation is Orientation.LEFT_RIGHT)
+
+    def quick_add_popup(self) -> QuickAdd | None:
+        """Ctrl+Space: search every node type, Enter adds it to the selection."""
+        tab = self.tab()
+        if tab is None:
+            return None
+        if self.quick_add is None:
+            self.quick_add = QuickAdd(self.registry, self)
+            self.quick_add.chosen.connect(lambda t: self.on_tab("add_node", t))
+        cursor = tab.view.mapFromGlobal(QCursor.pos())
+        inside = tab.view.rect().contains(cursor)
+        at = QCursor.pos() if inside else tab.view.mapToGlobal(tab.view.rect().center())
+        self.quick_add.popup(at)
+        return self.quick_add
 
     def focus_find(self) -> None:
         self.find_box.setFocus()

@@ -65,6 +65,8 @@ def build_menus(w: MainWindow) -> None:
                            Std.SelectAll))
     edit.addSeparator()
     edit.addAction(_action(w, "rename", "Re&name…", w.focus_rename, QKeySequence("F2")))
+    edit.addAction(_action(w, "quick_add", "&Add Node…", w.quick_add_popup,
+                           QKeySequence("Ctrl+Space"), "search a node type and add it"))
     wrap = QMenu("&Wrap In", w)
     for spec in w.registry:
         if spec.kind in (NodeKind.COMPOSITE, NodeKind.DECORATOR):

@@ -86,7 +86,17 @@ class ParamEditor(QWidget):
         self.row.addWidget(self.reset)
 
     def show_error(self, message: str | None) -> None:
+        """Why the last input was refused (cleared by the next accepted one)."""
         self.error.setText(message or "")
+        self.error.setVisible(bool(message))
+        self._refused = bool(message)
+
+    def show_problem(self, message: str | None) -> None:
+        """A validator problem of the stored value (e.g. a bad expression or reference);
+        shown in the same place unless a refusal message is up."""
+        if getattr(self, "_refused", False):
+            return
+        self.error.setText(f"\u26a0 {message}" if message else "")
         self.error.setVisible(bool(message))
 
     def try_commit(self, raw: Any) -> bool:

@@ -280,8 +280,8 @@ class SteeringEditor(QWidget):
 
     def _show_params(self) -> None:
         while self.params_box.rowCount():
-            row = self.params_box.takeRow(0)  # delete later: an editor may be mid-commit
-            for part in (row.labelItem, row.fieldItem):
+            taken = self.params_box.takeRow(0)  # delete later: an editor may be mid-commit
+            for part in (taken.labelItem, taken.fieldItem):
                 widget = part.widget() if part is not None else None
                 if widget is not None:
                     widget.hide()

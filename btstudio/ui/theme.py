@@ -18,6 +18,7 @@ EDGE = QColor("#7a8494")
 SELECTION = QColor("#ffcc4d")
 ERROR = QColor("#ef5350")
 DROP = QColor("#4dd0e1")
+COMMENT = QColor("#8fbf8f")
 
 KIND_COLOURS: dict[NodeKind | None, QColor] = {
     NodeKind.COMPOSITE: QColor("#3f7fd9"),

@@ -324,3 +324,30 @@ def test_debugger_statuses_colour_cards(window) -> None:  # type: ignore[no-unty
     assert image.pixelColor(point).name() == "#e5534b"
     tab.set_statuses({})
     assert items["root"].status is None
+
+
+def test_quick_add_searches_and_adds(window) -> None:  # type: ignore[no-untyped-def]
+    tab = window.tab()
+    click(tab, node_point(tab, "flee"))
+    popup = window.quick_add_popup()
+    assert popup is not None and popup.isVisible()
+    QTest.keyClicks(popup.search, "cooldo")
+    assert popup.visible_types() == ["Cooldown"]
+    QTest.keyClick(popup.search, Qt.Key.Key_Return)
+    new_id = tab.doc.children_ids("flee")[-1]
+    assert tab.doc.node(new_id).type == "Cooldown" and not popup.isVisible()
+    assert tab.doc.node(new_id).params == {"period": 1.0}  # required values pre-filled
+    popup = window.quick_add_popup()
+    QTest.keyClicks(popup.search, "mock")
+    QTest.keyClick(popup.search, Qt.Key.Key_Escape)
+    assert not popup.isVisible() and len(tab.stack) == 1
+
+
+def test_comment_is_drawn_on_the_card(window) -> None:  # type: ignore[no-untyped-def]
+    from btstudio.doc.commands import SetUi
+
+    tab = window.tab()
+    height = tab.scene.items_by_id["idle"].size[1]
+    tab.push(SetUi("idle", "comment", "waits for food"))
+    assert tab.scene.items_by_id["idle"].comment == "waits for food"
+    assert tab.scene.items_by_id["idle"].size[1] == height + 15

@@ -132,3 +132,22 @@ def test_problems_shown_and_clickable(window) -> None:  # type: ignore[no-untype
     tab.undo()
     tab.revalidate()
     assert panel.topLevelItemCount() == 0
+
+
+def test_validator_problem_shown_under_its_parameter(window) -> None:  # type: ignore[no-untyped-def]
+    tab = window.tab()
+    tab.push(AddNode("root", NodeData("bp", "Breakpoint"), 0))
+    tab.push(AddNode("bp", NodeData("leaf", "Mock", params={"statuses": ["SUCCESS"]})))
+    _, inspector = inspect(window, "bp")
+    condition = inspector.editors["condition"]
+    type_into(condition.edit, "time >>> 3")  # a text, so accepted; the validator objects
+    assert tab.doc.node("bp").params["condition"] == "time >>> 3"
+    tab.revalidate()
+    problems = [p for p in tab.problems if p.node_id == "bp"]
+    assert problems and problems[0].field == "params.condition"
+    assert not condition.error.isHidden()
+    assert condition.error.text() == f"\u26a0 {problems[0].message}"
+    assert inspector.problem_label.isHidden()
+    type_into(condition.edit, "time > 3")
+    tab.revalidate()
+    assert condition.error.isHidden()

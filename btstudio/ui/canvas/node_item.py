@@ -62,6 +62,14 @@ class NodeItem(QGraphicsItem):
         return cls._fonts
 
     _widths: dict[tuple[int, str], float] = {}
+    _comment_font: QFont | None = None
+
+    @classmethod
+    def comment_font(cls) -> QFont:
+        if cls._comment_font is None:
+            cls._comment_font = theme.ui_font(8.0)
+            cls._comment_font.setItalic(True)
+        return cls._comment_font
 
     @classmethod
     def text_width(cls, font: int, text: str) -> float:
@@ -109,6 +117,8 @@ class NodeItem(QGraphicsItem):
         widths += [advance(2, ln) + 2 * PAD + 12 for ln in self.lines]
         width = min(MAX_W, max(MIN_W, *widths))
         height = HEADER_H + PAD / 2 + LINE_H + 2 + LINE_H * len(self.lines) + PAD / 2
+        if self.comment:
+            height += LINE_H
         if self.collapsed:
             height += 10
         rect = QRectF(0, 0, round(width), round(height))
@@ -241,6 +251,14 @@ class NodeItem(QGraphicsItem):
             painter.drawText(QRectF(PAD, y, rect.width() - 2 * PAD, LINE_H),
                              Qt.AlignmentFlag.AlignVCenter, text)
             y += LINE_H
+        if self.comment:
+            painter.setPen(QPen(theme.COMMENT))
+            painter.setFont(self.comment_font())
+            text = metrics.elidedText(f"\u201c{self.comment}\u201d", Qt.TextElideMode.ElideRight,
+                                      rect.width() - 2 * PAD)
+            painter.drawText(QRectF(PAD, y, rect.width() - 2 * PAD, LINE_H),
+                             Qt.AlignmentFlag.AlignVCenter, text)
+            painter.setFont(small)
         if self.collapsed:
             painter.setPen(QPen(colour.lighter(130)))
             painter.drawText(QRectF(0, rect.height() - 14, rect.width(), 12),
