@@ -149,6 +149,8 @@ def load_located(path: str | os.PathLike[str], display_name: str | None = None) 
 def _decode(raw: bytes, name: str) -> str:
     if len(raw) > MAX_BYTES:
         raise LoadError([Problem(name, 0, 0, f"input over {MAX_BYTES} bytes is not accepted")])
+    if raw.startswith((b"\xff\xfe", b"\xfe\xff")):
+        raise LoadError([Problem(name, 1, 1, "file is UTF-16 encoded; files must be UTF-8")])
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as exc:

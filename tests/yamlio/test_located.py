@@ -67,6 +67,12 @@ def test_invalid_utf8_is_located() -> None:
     )
 
 
+def test_utf16_is_named() -> None:
+    assert _problem("a: 1\n".encode("utf-16")) == (
+        "f.yaml:1:1: file is UTF-16 encoded; files must be UTF-8"
+    )
+
+
 def test_bom_is_accepted() -> None:
     assert loads_located("\ufeffa: 1\n".encode(), "f.yaml").data == {"a": 1}
 
