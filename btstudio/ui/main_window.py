@@ -32,7 +32,7 @@ from btstudio.engine.node_types import make_registry
 from btstudio.registry import Registry
 from btstudio.ui.editor_tab import EditorTab
 from btstudio.ui.inspector import Inspector
-from btstudio.ui.menus import build_context_menu, build_menus
+from btstudio.ui.menus import build_context_menu, build_menus, shortcut_table
 from btstudio.ui.palette import Palette
 from btstudio.ui.quick_add import QuickAdd
 from btstudio.ui.steering_editor import SteeringEditor
@@ -334,6 +334,14 @@ class MainWindow(WindowFiles):
         if self.inspector.id_edit is not None:
             self.inspector.id_edit.setFocus()
             self.inspector.id_edit.selectAll()
+
+    def show_shortcuts(self) -> str:
+        """F1: every shortcut and canvas gesture, built from the live actions."""
+        rows = "".join(f"<tr><td><b>{k}</b>&nbsp;&nbsp;</td><td>{v}</td></tr>"
+                       for k, v in shortcut_table(self))
+        text = f"<table>{rows}</table>"
+        QMessageBox.information(self, "Keyboard shortcuts", text)
+        return text
 
     def about(self) -> None:
         QMessageBox.about(self, "About btstudio",

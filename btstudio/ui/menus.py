@@ -116,6 +116,8 @@ def build_menus(w: MainWindow) -> None:
     view.addAction(_action(w, "reset_layout", "Reset Panel Layout", w.reset_layout))
 
     help_menu = bar.addMenu("&Help")
+    help_menu.addAction(_action(w, "shortcuts", "&Keyboard Shortcuts", w.show_shortcuts,
+                                QKeySequence("F1")))
     help_menu.addAction(_action(w, "about", "&About btstudio", w.about))
 
     w.action_map["undo"].setIconText("Undo")
@@ -166,3 +168,26 @@ def build_context_menu(w: MainWindow, node_id: str | None) -> QMenu:
             else:
                 menu.addAction(acts[name])
     return menu
+
+
+CANVAS_KEYS = (
+    ("Arrow keys", "select parent / child / sibling"),
+    ("Middle drag, Space + drag", "pan"),
+    ("Wheel", "zoom at the pointer"),
+    ("Drag a card onto a node", "make it the node's last child"),
+    ("Drag a card between children", "insert it there"),
+    ("Drag a card onto empty canvas", "pin it there (Automatic Layout unpins)"),
+    ("Drag on empty canvas", "rubber-band select; Ctrl+click adds to the selection"),
+    ("Esc during a drag", "cancel the drag"),
+)
+
+
+def shortcut_table(w: MainWindow) -> list[tuple[str, str]]:
+    """(keys, what they do) for every action with a shortcut, then the canvas gestures."""
+    rows = []
+    for action in w.action_map.values():
+        keys = ", ".join(s.toString(QKeySequence.SequenceFormat.NativeText)
+                         for s in action.shortcuts())
+        if keys:
+            rows.append((keys, action.text().replace("&", "")))
+    return rows + list(CANVAS_KEYS)

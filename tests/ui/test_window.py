@@ -101,3 +101,13 @@ def test_select_fish_shows_its_running_nodes(window) -> None:  # type: ignore[no
     assert [i for i, item in items.items() if item.status == "RUNNING"] == ["root", "flee", "run"]
     window.select_fish(None)
     assert all(item.status is None for item in items.values())
+
+
+def test_shortcut_help_lists_live_shortcuts(make_window, dialogs) -> None:  # type: ignore[no-untyped-def]
+    window = make_window()
+    window.action_map["shortcuts"].trigger()
+    kind, title, text = dialogs.shown[-1]
+    assert kind == "information" and title == "Keyboard shortcuts"
+    for keys, what in (("F9", "Toggle Breakpoint"), ("Ctrl+G", "Sequence"),
+                       ("Ctrl+Z", "Undo"), ("Ctrl+Space", "Add Node")):
+        assert f"<b>{keys}</b>" in text and what in text
