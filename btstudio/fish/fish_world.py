@@ -27,6 +27,7 @@ from btstudio.fish.traits import Traits
 from btstudio.sim.world import World
 
 IntArray = np.ndarray
+CHASER_THREAT = 0.15  # threat a chased fish feels from its chaser (raises stress, no panic)
 
 
 class FishWorld:
@@ -92,7 +93,8 @@ class FishWorld:
             d = np.linalg.norm(f.position[victims] - f.position[chasers], axis=1)
             reach = 2.0 * self.traits["rivalry.rival_radius"][chasers]
             near = d < reach
-            self.threats.add(victims[near], np.full(int(near.sum()), 0.15), f.position[chasers][near])
+            self.threats.add(victims[near], np.full(int(near.sum()), CHASER_THREAT),
+                             f.position[chasers][near])
         self._food_cache: tuple[np.ndarray, np.ndarray] | None = None
 
     def end_step(self) -> None:
@@ -124,11 +126,8 @@ class FishWorld:
         """How far each fish will go for food now: shrinks as the fish is sated."""
         t = self.traits
         hunger = self.needs.hunger[fish]
-        span = np.clip(
-            (hunger - t["feeding.min_hunger"][fish]) / np.maximum(1 - t["feeding.min_hunger"][fish], 1e-9),
-            0.0,
-            1.0,
-        )
+        sated = t["feeding.min_hunger"][fish]
+        span = np.clip((hunger - sated) / np.maximum(1.0 - sated, 1e-9), 0.0, 1.0)
         radius = t["feeding.interest_radius"][fish] * span ** t["feeding.radius_exponent"][fish]
         schooled = self.traits.flag("schooling.schools")[fish] & (
             hunger < t["feeding.school_leave_hunger"][fish]
@@ -151,9 +150,17 @@ class FishWorld:
         """The navigation field toward rest place ``place`` (layout checked once a step)."""
         if not self._layout_ready:
             obs = self.sim.obstacles
-            self.navigator.update_layout(self.sim.tank.size, obs.centres, obs.radii)
+            # cells of 2.5 cm, coarser in huge tanks so the grid stays under ~60k cells
+            size = self.sim.tank.size
+            self.navigator.cell = max(0.025, float(np.prod(size) / 60000.0) ** (1.0 / 3.0))
+            self.navigator.update_layout(size, obs.centres, obs.radii)
             self._layout_ready = True
         return self.navigator.field_to(self._rest_pos[place])
+
+    def prepare_navigation(self) -> None:
+        """Build the flow fields of every rest place now (instead of at first use)."""
+        for place in range(len(self._rest_radius)):
+            self.flow_field(place)
 
     def layout_changed(self) -> None:
         """Decoration moved: the navigator re-checks the layout at next use."""

@@ -113,5 +113,6 @@ def test_the_view_reads_actions_needs_and_poses() -> None:
     needs = s.needs_of(0)
     assert set(needs) == {"hunger", "stress", "fatigue"}
     pose = s.pose_of_species(0)
-    assert pose is not None and pose.joints.shape == (4, SPECIES["neon_tetra"].spine.segments + 1, 3)
+    segments = SPECIES["neon_tetra"].spine.segments
+    assert pose is not None and pose.joints.shape == (4, segments + 1, 3)
     assert REGISTRY.get("Flee").category == "Fish/Actions"

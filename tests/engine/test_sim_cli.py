@@ -35,10 +35,10 @@ def test_sim_runs_the_trees_and_reports_branches_and_counts(
     )
     args = ("--seconds", "3", "--seed", "4", "--fish", "20", "--events", str(events))
     report = _sim(capsys, *args)
-    assert BASE_FIELDS <= set(report)
+    assert set(report) >= BASE_FIELDS
     assert report["events"] == 2 and report["nan_count"] == 0
     for entry in report["species"].values():
-        assert SPECIES_FIELDS <= set(entry)
+        assert set(entry) >= SPECIES_FIELDS
         assert abs(sum(entry["branches"].values()) - 1.0) < 1e-3
     assert sum(e["flee_events"] for e in report["species"].values()) >= 3
     assert any(e["branches"].get("flee", 0) > 0 for e in report["species"].values())

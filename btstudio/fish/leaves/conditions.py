@@ -152,7 +152,8 @@ def has_lost_school(ctx: TickContext, agents: IntArray, params: dict[str, Any]) 
     t = base.traits
     need = t["schooling.min_neighbours"][f]
     k = int(need.max()) if need.size else 1
-    near = base.perception.mates_within(f, t["schooling.lost_radius"][f] * params["radius_scale"], k)
+    radius = t["schooling.lost_radius"][f] * params["radius_scale"]
+    near = base.perception.mates_within(f, radius, k)
     return t.flag("schooling.schools")[f] & (near < need)
 
 

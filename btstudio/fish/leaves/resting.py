@@ -82,8 +82,8 @@ def choose_rest_places(ctx: TickContext, leaf: Any, agents: IntArray, base: Fish
     "Finds the way to a rest place of the species' kind, around decoration.",
     "Switches to `profile` and follows the navigation flow field toward the chosen rest "
     "place (a geodesic distance field over the tank layout: no dead ends), seeking the "
-    "waypoint about `lookahead` metres ahead on its path; seeks the spot itself once close. Succeeds on "
-    "arrival; fails when the tank has no rest place of that kind.",
+    "waypoint about `lookahead` metres ahead on its path; seeks the spot itself once "
+    "close. Succeeds on arrival; fails when the tank has no rest place of that kind.",
     (profile_param("go_rest"), speed_param(0.8),
      ParamSpec("lookahead", F, "how far along the path to aim (m, in grid cells)", 0.05, 0.0, 1.0),
      ParamSpec("arrive", F, "arrival distance from the spot (m)", 0.03, 0.0, 1.0)),

@@ -1,0 +1,149 @@
+"""Fish benchmarks: the full default-aquarium step (trees + steering + animation).
+
+``fish.step.N`` times one :meth:`btstudio.engine.session.Session.step` of the community
+aquarium with N fish (the species mix of the file; the tank, its decoration and rest
+places scaled so the stocking density stays that of the file), in microseconds per
+fish-step. The baseline is the thesis's *first-generation* trees (§6.4): every fish owns
+its own copy of the tree and is ticked on its own (one runner per fish), with the same
+steering and animation — run in the same process on an identical session. It is only
+run up to 500 fish (at 5,000 fish one baseline step takes seconds).
+
+``fish.steps_per_s.50`` is the thesis's design load (50 fish) in steps per second, and
+``fish.trees.N`` the tree ticks alone (shared population tree vs per-fish trees).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Iterator
+
+from btstudio.bench.harness import BenchContext, Record, benchmark
+from btstudio.bt import Tree, TreeRunner
+from btstudio.engine.loading import DEFAULT_AQUARIUM, load_session_inputs
+from btstudio.engine.session import Session
+from btstudio.engine.tree_slot import TreeSlot
+from btstudio.sim.aquarium import Aquarium
+from btstudio.sim.decoration import Decoration, RestPlace, Sphere
+
+
+def scaled_aquarium(aquarium: Aquarium, fish: int) -> Aquarium:
+    """The aquarium with its tank and layout scaled so ``fish`` keep the file's density."""
+    s = (fish / max(aquarium.fish_count, 1)) ** (1.0 / 3.0)
+    tank = dataclasses.replace(aquarium.tank, width=aquarium.tank.width * s,
+                               height=aquarium.tank.height * s, depth=aquarium.tank.depth * s)
+    decos = tuple(
+        Decoration(d.id, d.kind, tuple(Sphere(tuple(c * s for c in sp.centre), sp.radius * s)
+                                       for sp in d.spheres))
+        for d in aquarium.decorations
+    )
+    places = tuple(RestPlace(p.id, p.kind, tuple(c * s for c in p.position), p.radius * s)
+                   for p in aquarium.rest_places)
+    return dataclasses.replace(aquarium, tank=tank, decorations=decos, rest_places=places)
+
+
+def bench_session(fish: int, seed: int = 0, settle: int = 5) -> Session:
+    aquarium, species, trees, _ = load_session_inputs(DEFAULT_AQUARIUM)
+    session = Session(scaled_aquarium(aquarium, fish), species, trees, seed=seed,
+                      fish_count=fish, animate=True)
+    session.fish_world.prepare_navigation()
+    for _ in range(settle):
+        session.step()
+    return session
+
+
+class PerFishTrees:
+    """First-generation trees for one slot: a runner (own tree copy) per fish."""
+
+    def __init__(self, slot: TreeSlot) -> None:
+        self.runners = []
+        for agent, fish in enumerate(slot.fish.tolist()):
+            tree = Tree.build(slot.data.root, slot.registry)
+            view = slot.world.tree_view(slot.fish[agent:agent + 1], slot.profile_ids)
+            self.runners.append(TreeRunner(tree, 1, seed=slot.seed, world=view, uids=[fish]))
+        self.summary = slot.runner.last_summary
+
+    def tick(self, dt: float) -> object:
+        for runner in self.runners:
+            runner.tick(dt)
+        return self.summary
+
+
+def first_generation(session: Session) -> Session:
+    """Swap the session's shared trees for per-fish trees (statistics keep the last tick)."""
+    for slot in session.trees.values():
+        per_fish = PerFishTrees(slot)
+        slot.tick = per_fish.tick  # type: ignore[method-assign]
+    return session
+
+
+def _us_per_fish(ctx: BenchContext, session: Session, steps: int) -> float:
+    def run() -> None:
+        for _ in range(steps):
+            session.step()
+
+    return ctx.median_seconds(run) / (steps * session.world.fish.n) * 1e6
+
+
+@benchmark("fish.step")
+def bench_step(ctx: BenchContext) -> Iterator[Record]:
+    sizes = (50, 500) if ctx.quick else (50, 500, 5000)
+    for n in sizes:
+        steps = 20 if n <= 50 else (4 if n <= 500 else 1)
+        ours = _us_per_fish(ctx, bench_session(n), steps)
+        record = Record(f"fish.step.{n}", ours, "us/fish-step",
+                        goal="<= 20 us/fish-step" if n == 5000 else None)
+        if n <= 500:
+            base = _us_per_fish(ctx, first_generation(bench_session(n)), steps)
+            record.baseline, record.baseline_value = "per-fish trees (1st gen)", base
+            record.ratio = base / ours
+        yield record
+        if n == 50:
+            steps_per_s = 1e6 / (ours * n)
+            yield Record("fish.steps_per_s.50", steps_per_s, "steps/s",
+                         "per-fish trees (1st gen)", record.baseline_value and
+                         1e6 / (record.baseline_value * n), record.ratio,
+                         goal=">> 1,000 steps/s")
+
+
+@benchmark("fish.parts")
+def bench_parts(ctx: BenchContext) -> Iterator[Record]:
+    """Where a 50-fish step goes: trees, steering (forces), animation, needs/perception."""
+    session = bench_session(50)
+    fw = session.fish_world
+    dt = session.world.dt
+    parts = {
+        "trees": lambda: [slot.tick(dt) for slot in session.trees.values()],
+        "steering": lambda: session.steering.forces(session.world),
+        "animation": session._animate,
+        "needs_perception": lambda: (fw.begin_step(), fw.end_step()),
+    }
+    for name, fn in parts.items():
+        yield Record(f"fish.parts.50.{name}", ctx.median_seconds(fn, number=5) * 1e3, "ms/step")
+
+
+@benchmark("fish.trees")
+def bench_trees(ctx: BenchContext) -> Iterator[Record]:
+    """The tree ticks alone, shared population tree vs per-fish copies."""
+    for n in ((50, 500) if ctx.quick else (50, 500, 2000)):
+        session = bench_session(n, settle=3)
+        session.fish_world.begin_step()
+        slots = list(session.trees.values())
+        dt = session.world.dt
+
+        per_fish = [PerFishTrees(slot) for slot in slots]
+
+        def shared(slots: list[TreeSlot] = slots, dt: float = dt) -> None:
+            for slot in slots:
+                slot.tick(dt)
+
+        def separate(per_fish: list[PerFishTrees] = per_fish, dt: float = dt) -> None:
+            for trees in per_fish:
+                trees.tick(dt)
+
+        ours = ctx.median_seconds(shared) / n * 1e6
+        base = ctx.median_seconds(separate, repeats=3 if n > 500 else None) / n * 1e6
+        yield Record(f"fish.trees.{n}", ours, "us/fish-tick", "per-fish trees (1st gen)",
+                     base, base / ours)
+
+
+__all__ = ["bench_session", "first_generation", "scaled_aquarium"]
