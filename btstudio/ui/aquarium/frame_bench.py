@@ -28,8 +28,8 @@ from btstudio.render.camera import preset  # noqa: E402
 from btstudio.render.overlay_data import OVERLAYS  # noqa: E402
 from btstudio.render.overlays import OverlaySelection  # noqa: E402
 from btstudio.ui.aquarium.clock import SimClock  # noqa: E402
-from btstudio.ui.aquarium.live_world import LiveAquarium  # noqa: E402
 from btstudio.ui.aquarium.offscreen import OffscreenRenderer  # noqa: E402
+from btstudio.ui.aquarium.session_source import SessionSource  # noqa: E402
 from btstudio.ui.aquarium.view import STEP_BUDGET_S  # noqa: E402
 
 
@@ -50,7 +50,7 @@ def _per_fish_draw(renderer: OffscreenRenderer) -> None:
 
 
 def measure(fish: int, overlays: bool, frames: int, samples: int) -> dict[str, float]:
-    live = LiveAquarium(seed=1, fish_count=fish)
+    live = SessionSource.from_files(seed=1, fish_count=fish)
     renderer = OffscreenRenderer(1280, 720, samples)
     renderer.renderer.gradient = False  # as the view does on software OpenGL
     camera = preset("three_quarter", live.tank_size)

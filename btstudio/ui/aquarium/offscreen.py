@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -18,7 +19,6 @@ from btstudio.render.overlays import OverlaySelection
 from btstudio.render.png import write_png
 from btstudio.render.scene import SceneBuilder, SceneGeometry
 from btstudio.ui.aquarium.follow import follow_camera
-from btstudio.ui.aquarium.live_world import LiveAquarium
 from btstudio.ui.gl.egl_context import HeadlessContext
 from btstudio.ui.gl.renderer import AquariumRenderer
 
@@ -81,10 +81,19 @@ def shot(
     follow: int | None = None,
     size: tuple[int, int] = (1280, 720),
     view: str = "front",
-    source: LiveAquarium | None = None,
+    source: Any = None,
+    tree: str | Path | None = None,
 ) -> ShotResult:
-    """Run the aquarium for ``seconds`` and render one frame (written to ``out`` if given)."""
+    """Run the aquarium for ``seconds`` and render one frame (written to ``out`` if given).
+
+    Without ``source`` the engine session runs the aquarium with its behaviour trees
+    (``tree`` replaces the tree file of the same name).
+    """
     with blas_threads(1):
+        if source is None:
+            from btstudio.ui.aquarium.session_source import SessionSource
+
+            source = SessionSource.from_files(aquarium, tree=tree, seed=seed)
         return _shot(out, aquarium, seconds, seed, overlays, follow, size, view, source)
 
 
@@ -97,9 +106,9 @@ def _shot(
     follow: int | None,
     size: tuple[int, int],
     view: str,
-    source: LiveAquarium | None,
+    source: Any,
 ) -> ShotResult:
-    live = source or LiveAquarium(aquarium, seed=seed)
+    live = source
     live.run(seconds)
     width, height = size
     if follow is not None and not 0 <= follow < live.world.fish.n:

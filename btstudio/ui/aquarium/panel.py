@@ -8,6 +8,8 @@ forwards fish selection to the tree canvas when the window offers a hook for it.
 
 from __future__ import annotations
 
+from typing import Any
+
 from PySide6.QtCore import Qt
 from PySide6.QtGui import QAction, QActionGroup, QKeySequence
 from PySide6.QtWidgets import QComboBox, QLabel, QMenu, QToolBar, QToolButton, QVBoxLayout, QWidget
@@ -36,9 +38,10 @@ OVERLAY_TITLES = {
 class AquariumPanel(QWidget):
     """The view with its toolbar (see the module docstring)."""
 
-    def __init__(self, source: LiveAquarium | None = None, parent=None) -> None:
+    def __init__(self, source: Any = None, parent: QWidget | None = None) -> None:
         super().__init__(parent)
-        self.view = AquariumView(source, self)
+        self.view = AquariumView(source if source is not None else default_source(), self)
+        self.link: Any = None
         self.toolbar = QToolBar("Aquarium", self)
         self.toolbar.setToolButtonStyle(Qt.ToolButtonStyle.ToolButtonTextOnly)
         self.actions_by_name: dict[str, QAction] = {}
@@ -176,15 +179,35 @@ class AquariumPanel(QWidget):
         self.status.setText(f"Selected fish #{index} ({name})")
 
 
-def install(window, source: LiveAquarium | None = None) -> AquariumPanel:
-    """Dock an aquarium panel into the studio's main window and wire fish selection.
+def default_source(tree: str | None = None) -> Any:
+    """The engine session on the project's aquarium and trees, or a tree-less run.
 
-    Selection goes to ``window.select_fish(index)`` when the window offers it (the tree
-    canvas then highlights the fish's running node).
+    Falls back to :class:`LiveAquarium` (steering only) when the session cannot be built,
+    e.g. while the default tree file is missing or invalid.
     """
+    try:
+        from btstudio.ui.aquarium.session_source import SessionSource
+
+        return SessionSource.from_files(tree=tree)
+    except Exception:  # noqa: BLE001 - a broken tree must not keep the aquarium away
+        return LiveAquarium()
+
+
+def install(window: Any, source: Any = None) -> AquariumPanel:
+    """Dock an aquarium panel into the studio's main window and wire it to the editor.
+
+    Selection goes to ``window.select_fish(index)`` (the tree canvas then highlights the
+    fish's running nodes through ``window.fish_source.running_path``); edits of the front
+    document are hot-reloaded into the running session (:mod:`.studio_link`).
+    """
+    from btstudio.ui.aquarium.studio_link import StudioLink
+
+    source = source if source is not None else default_source()
     panel = AquariumPanel(source)
     window.add_dock(panel, "Aquarium", Qt.DockWidgetArea.RightDockWidgetArea)
+    window.fish_source = source
     hook = getattr(window, "select_fish", None)
     if callable(hook):
         panel.view.fishSelected.connect(lambda i: hook(None if i < 0 else i))
+    panel.link = StudioLink(window, source)
     return panel

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import os
 import time
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from PySide6.QtCore import QPointF, Qt, QTimer, Signal
@@ -79,7 +79,7 @@ class AquariumView(QOpenGLWidget):
         self.setFormat(gl_format())
         self.setMinimumSize(320, 200)
         self.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
-        self.source = source or LiveAquarium()
+        self.source: Any = source if source is not None else LiveAquarium()
         self.clock = SimClock(self.source.dt)
         self.camera: Camera = preset("front", self.source.tank_size)
         self.tool = "select"

@@ -1,0 +1,69 @@
+"""Wiring the aquarium to the studio: fish selection → tree canvas, edited tree → fish.
+
+* Selecting a fish in the view calls ``window.select_fish(index)``; the window asks the
+  source's ``running_path(index)`` and highlights those nodes on the canvas.
+* The tree in the front tab is the one the fish run: edits to that document are
+  hot-reloaded into the running session (debounced, by tree name, keeping per-agent
+  state by node id — :meth:`btstudio.engine.session.Session.reload_tree`).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from PySide6.QtCore import QObject, QTimer
+
+RELOAD_DELAY_MS = 400
+
+
+class StudioLink(QObject):
+    """Keeps the running session in step with the window's front document."""
+
+    def __init__(self, window: Any, source: Any) -> None:
+        super().__init__(window)
+        self.window = window
+        self.source = source
+        self.reloads: list[str] = []  # names of trees reloaded (for tests and the status bar)
+        self._doc: Any = None
+        self._timer = QTimer(self)
+        self._timer.setSingleShot(True)
+        self._timer.setInterval(RELOAD_DELAY_MS)
+        self._timer.timeout.connect(self.reload_now)
+        signal = getattr(window, "current_tab_changed", None)
+        if signal is not None:
+            signal.connect(lambda _tab: self.follow(window.current_document()))
+        current = getattr(window, "current_document", None)
+        self.follow(current() if callable(current) else None)
+
+    def follow(self, doc: Any) -> None:
+        """Listen to ``doc`` (the front tab's document) instead of the previous one."""
+        if self._doc is not None:
+            self._doc.events.disconnect(self._changed)
+        self._doc = doc
+        if doc is not None:
+            doc.events.connect(self._changed)
+            self._timer.start()
+
+    def _changed(self, _event: object) -> None:
+        self._timer.start()
+
+    def reload_now(self) -> bool:
+        """Reload the followed document's tree into the session; False if it does not run."""
+        session = getattr(self.source, "session", None)
+        doc = self._doc
+        if session is None or doc is None or doc.tree.name not in session.trees:
+            return False
+        try:
+            vanished = session.reload_tree(doc.tree)
+        except Exception as exc:  # noqa: BLE001 - an invalid edit must not stop the run
+            self._message(f"tree not reloaded into the aquarium: {exc}")
+            return False
+        self.reloads.append(doc.tree.name)
+        note = f" ({len(vanished)} nodes removed)" if vanished else ""
+        self._message(f"aquarium now runs the edited '{doc.tree.name}'{note}")
+        return True
+
+    def _message(self, text: str) -> None:
+        show = getattr(self.window, "show_message", None)
+        if callable(show):
+            show(text)
