@@ -60,13 +60,21 @@ def starter_params(doc: TreeDocument, spec: NodeSpec) -> dict[str, Any]:
 
 def add_child(
     doc: TreeDocument, parent_id: str, type_name: str, index: int | None = None
-) -> Command:
-    """Add a new node of ``type_name`` under ``parent_id`` (at ``index``, default last)."""
+) -> tuple[Command, str]:
+    """Add a new node of ``type_name`` under ``parent_id`` (at ``index``, default last).
+
+    Returns the command and the new id. A collapsed parent is expanded in the same
+    step, so the new node is visible (and one undo removes both).
+    """
     if not doc.can_add_child(parent_id):
         spec = doc.spec(parent_id)
         what = spec.children.describe() if spec else "no children"
         raise EditError(f"'{parent_id}' takes {what}")
-    return AddNode(parent_id, new_node(doc, type_name), index)
+    node = new_node(doc, type_name)
+    add = AddNode(parent_id, node, index)
+    if doc.node(parent_id).ui.get("collapsed"):
+        return Macro(add.text, [add, SetUi(parent_id, "collapsed", present=False)]), node.id
+    return add, node.id
 
 
 def delete(doc: TreeDocument, node_ids: Iterable[str]) -> Command:

@@ -136,15 +136,14 @@ class EditorTab(QWidget):
         sel = self.selected()
         parent, index = edits.paste_target(self.doc, sel[-1] if sel else None)
         try:
-            command = edits.add_child(self.doc, parent, type_name, index)
+            command, new_id = edits.add_child(self.doc, parent, type_name, index)
         except EditError as exc:
             self.message.emit(str(exc))
             return None
         if not self.push(command):
             return None
-        new_id = command.node.id  # type: ignore[attr-defined]
         self.select([new_id])
-        return str(new_id)
+        return new_id
 
     def delete_selected(self) -> bool:
         try:

@@ -351,3 +351,16 @@ def test_comment_is_drawn_on_the_card(window) -> None:  # type: ignore[no-untype
     tab.push(SetUi("idle", "comment", "waits for food"))
     assert tab.scene.items_by_id["idle"].comment == "waits for food"
     assert tab.scene.items_by_id["idle"].size[1] == height + 15
+
+
+def test_drop_onto_collapsed_node_expands_it_in_the_same_step(window) -> None:  # type: ignore[no-untyped-def]
+    tab = window.tab()
+    tab.select(["flee"])
+    tab.toggle_collapse()
+    assert not tab.scene.items_by_id["run"].isVisible()
+    assert drop_type(tab, "Mock", node_point(tab, "flee"))
+    new_id = tab.doc.children_ids("flee")[-1]
+    assert "collapsed" not in tab.doc.node("flee").ui
+    assert tab.scene.items_by_id[new_id].isVisible() and tab.selected() == [new_id]
+    tab.undo()
+    assert tab.doc.node("flee").ui["collapsed"] is True and new_id not in tab.doc

@@ -369,11 +369,11 @@ class TreeView(QGraphicsView):
             self.message.emit("drop onto a node, or between two children")
             return None
         try:
-            command = edits.add_child(doc, target.parent, type_name, target.index)
-            self.push(command)
+            command, new_id = edits.add_child(doc, target.parent, type_name, target.index)
+            if self.push(command) is False:  # refused (the tab reported why)
+                return None
         except EditError as exc:
             self.message.emit(str(exc))
             return None
-        new_id = command.node.id  # type: ignore[attr-defined]
         self.tree_scene.select_ids([new_id])
-        return str(new_id)
+        return new_id
