@@ -32,6 +32,7 @@ from btstudio.bt.status import (
     ERROR,
     FAILED,
     IS_RUNNING,
+    RUNNING,
     STATUS_DTYPE,
     Status,
     StatusArray,
@@ -173,6 +174,11 @@ class LeafNode(Node):
             yield Event(EventKind.ENTERED, self, agents)
         index = self.index
         row = ctx.state.running[index]
+        if len(agents) == 1:
+            statuses = self._tick_one(ctx, agents, row)
+            if ctx.listening:
+                yield Event(EventKind.RETURNED, self, agents, statuses)
+            return statuses
         was_running = row[agents]
         if count_true(was_running) == len(agents):
             statuses = self._statuses(ctx, agents)
@@ -196,6 +202,26 @@ class LeafNode(Node):
         ctx.node_status[index][agents] = statuses
         if ctx.listening:
             yield Event(EventKind.RETURNED, self, agents, statuses)
+        return statuses
+
+    def _tick_one(self, ctx: TickContext, agents: IntArray, row: np.ndarray) -> StatusArray:
+        """:meth:`tick`'s bookkeeping for a single agent, on scalars."""
+        agent = agents[0]
+        if row[agent]:
+            statuses = self._statuses(ctx, agents)
+        else:
+            if self.STATE:
+                ctx.state.reset_on_start(self.index, agents)
+            if self._has_start and self._guarded(ctx, "on_start", agents)[0]:
+                statuses = filled(1, ERROR)
+            else:
+                statuses = self._statuses(ctx, agents)
+        status = statuses[0]
+        running = status == RUNNING
+        row[agent] = running
+        if self._has_stop and not running:
+            self._guarded(ctx, "on_stop", agents)
+        ctx.node_status[self.index, agent] = status
         return statuses
 
     def on_abort(self, ctx: TickContext, agents: IntArray) -> None:

@@ -18,11 +18,13 @@ import numpy as np
 from btstudio.bt.agent_state import IntArray, StateField
 from btstudio.bt.context import TickContext
 from btstudio.bt.events import Event, EventKind
-from btstudio.bt.status import IS_RUNNING, StatusArray, count_true
+from btstudio.bt.status import IS_RUNNING, RUNNING, StatusArray, count_true
 
 TickGen = Generator[Event, None, StatusArray]
 AbortGen = Generator[Event, None, None]
 EMPTY_AGENTS: IntArray = np.zeros(0, dtype=np.intp)
+ONE_TRUE = np.ones(1, dtype=bool)  # the ``starting`` mask of a single starting agent
+ONE_TRUE.flags.writeable = False
 
 
 class Node:
@@ -60,15 +62,26 @@ class Node:
             yield Event(EventKind.ENTERED, self, agents)
         index = self.index
         row = ctx.state.running[index]
-        was_running = row[agents]
-        starting = None
-        if count_true(was_running) != len(agents):
-            starting = ~was_running
-            if self.STATE:
-                ctx.state.reset_on_start(index, agents[starting])
-        statuses = yield from self.update(ctx, agents, starting)
-        row[agents] = IS_RUNNING[statuses]
-        ctx.node_status[index][agents] = statuses
+        starting: np.ndarray | None = None
+        if len(agents) == 1:  # the same bookkeeping on scalars (cheaper for one agent)
+            agent = agents[0]
+            if not row[agent]:
+                starting = ONE_TRUE
+                if self.STATE:
+                    ctx.state.reset_on_start(index, agents)
+            statuses = yield from self.update(ctx, agents, starting)
+            status = statuses[0]
+            row[agent] = status == RUNNING
+            ctx.node_status[index, agent] = status
+        else:
+            was_running = row[agents]
+            if count_true(was_running) != len(agents):
+                starting = ~was_running
+                if self.STATE:
+                    ctx.state.reset_on_start(index, agents[starting])
+            statuses = yield from self.update(ctx, agents, starting)
+            row[agents] = IS_RUNNING[statuses]
+            ctx.node_status[index][agents] = statuses
         if ctx.listening:
             yield Event(EventKind.RETURNED, self, agents, statuses)
         return statuses
