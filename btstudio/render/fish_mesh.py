@@ -32,6 +32,8 @@ _FIN_ANGLE = {
 _ROTATE_ABOUT_UP = {CAUDAL}  # others rotate about the forward axis (side/up plane)
 RINGS = 16
 AROUND = 16
+#: rings × vertices around the body per level of detail (crowds use ``low``)
+DETAIL = {"high": (RINGS, AROUND), "low": (9, 8)}
 
 
 @dataclass
@@ -84,10 +86,10 @@ def _colour_at(shape: FishShape, t: Array, v: Array, side: Array) -> Array:
     return colour
 
 
-def _body(shape: FishShape) -> tuple[Array, ...]:
-    rings = 0.5 - 0.5 * np.cos(np.linspace(0, np.pi, RINGS))  # dense at snout and tail
+def _body(shape: FishShape, ring_count: int, around: int) -> tuple[Array, ...]:
+    rings = 0.5 - 0.5 * np.cos(np.linspace(0, np.pi, ring_count))  # dense at snout and tail
     rings[0] = 0.0
-    theta = np.linspace(0, 2 * np.pi, AROUND, endpoint=False)
+    theta = np.linspace(0, 2 * np.pi, around, endpoint=False)
     tt, th = np.meshgrid(rings, theta, indexing="ij")
     half_w, half_up, half_down = _body_half_sizes(shape, tt)
     sin, cos = np.sin(th), np.cos(th)
@@ -95,13 +97,13 @@ def _body(shape: FishShape) -> tuple[Array, ...]:
     up = np.where(sin >= 0, half_up, half_down) * sin
     t = tt.ravel()
     offset = np.stack([np.zeros_like(t), side.ravel(), up.ravel()], axis=1)
-    offset[:AROUND] = 0.0  # snout tip: one point
+    offset[:around] = 0.0  # snout tip: one point
     colour = _colour_at(shape, t, sin.ravel(), cos.ravel())
     tris = []
-    for r in range(RINGS - 1):
-        for k in range(AROUND):
-            a, b = r * AROUND + k, r * AROUND + (k + 1) % AROUND
-            c, d = a + AROUND, b + AROUND
+    for r in range(ring_count - 1):
+        for k in range(around):
+            a, b = r * around + k, r * around + (k + 1) % around
+            c, d = a + around, b + around
             tris += [(a, c, b), (b, c, d)]
     return t, offset, np.zeros_like(offset), colour, np.full(len(t), BODY), np.array(tris)
 
@@ -194,9 +196,10 @@ def _vertex_normals(positions: Array, triangles: Array) -> Array:
     return normals / np.where(length > 0, length, 1.0)
 
 
-def build_rest_mesh(shape: FishShape) -> RestMesh:
+def build_rest_mesh(shape: FishShape, detail: str = "high") -> RestMesh:
     """Generate a species' rest mesh (body plus caudal, dorsal, anal and pectoral fins)."""
-    parts = [_body(shape), *_fins(shape)]
+    ring_count, around = DETAIL[detail]
+    parts = [_body(shape, ring_count, around), *_fins(shape)]
     ts, offs, pivots, cols, groups, tris = [], [], [], [], [], []
     base = 0
     for t, off, piv, col, grp, tri in parts:
@@ -213,7 +216,7 @@ def build_rest_mesh(shape: FishShape) -> RestMesh:
     straight = offset.copy()
     straight[:, 0] -= t  # straight fish: forward axis points from tail to snout
     normal = _vertex_normals(straight, triangles)
-    normal[:AROUND] = (1.0, 0.0, 0.0)
+    normal[:around] = (1.0, 0.0, 0.0)
     return RestMesh(
         t,
         offset,

@@ -21,6 +21,7 @@ from btstudio.render.scenery import PlantField, build_static, food_mesh, glass_e
 Array = np.ndarray
 
 GLASS_EDGE = (0.80, 0.92, 0.95, 0.55)
+LOD_FISH = 150  # above this many fish, bodies use the low-detail mesh (crowds are small)
 
 
 @dataclass
@@ -78,12 +79,14 @@ class SceneBuilder:
 
     def _refresh_fish(self, frame: FrameInput) -> FishBatch:
         groups = [(g.species, g.fish, g.joints.shape[1]) for g in frame.fish.groups]
+        detail = "high" if frame.fish.count <= LOD_FISH else "low"
         key = (
+            detail,
             tuple(s.shape for s in frame.species),
             tuple((s, f.tobytes(), j) for s, f, j in groups),
         )
         if key != self._fish_key or self._batch is None:
-            meshes = [build_rest_mesh(s.shape) for s in frame.species]
+            meshes = [build_rest_mesh(s.shape, detail) for s in frame.species]
             self._batch = FishBatch(meshes, groups)
             self._fish_key = key
             self.fish_version += 1

@@ -143,3 +143,12 @@ def test_appearance_mapping_overrides_plan() -> None:
     mesh = build_rest_mesh(shape)
     red = np.all(mesh.colour == (1.0, 0.0, 0.0), axis=1)
     assert red.any() and np.all(mesh.t[red] <= 0.5)
+
+
+def test_low_detail_mesh_has_the_same_extent_with_fewer_triangles() -> None:
+    high, low = build_rest_mesh(PLANS["cichlid"]), build_rest_mesh(PLANS["cichlid"], "low")
+    assert len(low.triangles) < len(high.triangles) / 2
+    a, _ = skin(high, straight_joints(1))
+    b, _ = skin(low, straight_joints(1))
+    assert np.allclose(a[0].min(axis=0), b[0].min(axis=0), atol=2e-4)
+    assert np.allclose(a[0].max(axis=0), b[0].max(axis=0), atol=2e-4)
