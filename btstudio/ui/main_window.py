@@ -210,6 +210,8 @@ class MainWindow(WindowFiles):
         tab.state_changed.connect(lambda t=tab: self._tab_state(t))
         tab.message.connect(self.show_message)
         tab.view.context_menu = lambda node_id: build_context_menu(self, node_id)
+        tab.view.node_activated.connect(  # after the click sequence has settled
+            lambda _node_id: QTimer.singleShot(0, lambda: self.focus_rename(name=True)))
         index = self.tabs.addTab(tab, doc.title)
         self.tabs.setCurrentIndex(index)
         self._tab_state(tab)
@@ -328,12 +330,14 @@ class MainWindow(WindowFiles):
         self.find_box.setFocus()
         self.find_box.selectAll()
 
-    def focus_rename(self) -> None:
+    def focus_rename(self, name: bool = False) -> None:
+        """F2 edits the id (references follow); a double-click edits the display name."""
         self.docks["dock.inspector"].show()
         self.docks["dock.inspector"].raise_()
-        if self.inspector.id_edit is not None:
-            self.inspector.id_edit.setFocus()
-            self.inspector.id_edit.selectAll()
+        edit = self.inspector.name_edit if name else self.inspector.id_edit
+        if edit is not None:
+            edit.setFocus()
+            edit.selectAll()
 
     def show_shortcuts(self) -> str:
         """F1: every shortcut and canvas gesture, built from the live actions."""

@@ -364,3 +364,13 @@ def test_drop_onto_collapsed_node_expands_it_in_the_same_step(window) -> None:  
     assert tab.scene.items_by_id[new_id].isVisible() and tab.selected() == [new_id]
     tab.undo()
     assert tab.doc.node("flee").ui["collapsed"] is True and new_id not in tab.doc
+
+
+def test_double_click_selects_and_focuses_the_name(window) -> None:  # type: ignore[no-untyped-def]
+    tab = window.tab()
+    QTest.mouseDClick(tab.view.viewport(), Qt.MouseButton.LeftButton,
+                      Qt.KeyboardModifier.NoModifier, node_point(tab, "retry"))
+    assert tab.selected() == ["retry"]
+    assert window.inspector.node_id == "retry"
+    QTest.qWait(50)
+    assert window.focusWidget() is window.inspector.name_edit

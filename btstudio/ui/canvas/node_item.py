@@ -48,6 +48,7 @@ class NodeItem(QGraphicsItem):
         self.order: int | None = None
         self.hidden_count = 0
         self.drop_highlight = False
+        self.hovered = False
         self._rect = QRectF()
         self._in_scene = False
         self.update_from(node, spec)
@@ -135,7 +136,14 @@ class NodeItem(QGraphicsItem):
         if self._tip_stale:  # tooltips are built on demand: opening 500 nodes stays fast
             self.setToolTip(self._tooltip(self._node, self._spec))
             self._tip_stale = False
+        self.hovered = True
+        self.update()
         super().hoverEnterEvent(event)
+
+    def hoverLeaveEvent(self, event) -> None:  # type: ignore[no-untyped-def]  # noqa: N802
+        self.hovered = False
+        self.update()
+        super().hoverLeaveEvent(event)
 
     def _tooltip(self, node: NodeData, spec: NodeSpec | None) -> str:
         head = f"<b>{node.display_name}</b> &nbsp;<i>{node.type}</i> &nbsp;(id {node.id})"
@@ -271,6 +279,8 @@ class NodeItem(QGraphicsItem):
             pen = QPen(theme.DROP, 2.5)
         elif self.problems:
             pen = QPen(theme.ERROR, 2.0, Qt.PenStyle.DashLine)
+        elif self.hovered:
+            pen = QPen(colour.lighter(150), 2.0)
         else:
             pen = QPen(colour, 1.2)
         painter.setPen(pen)

@@ -39,6 +39,7 @@ class TreeView(QGraphicsView):
     """The canvas widget of one tab."""
 
     message = Signal(str)  # user-facing notes (refused drops ...) for the status bar
+    node_activated = Signal(str)  # a card was double-clicked (the window focuses its name)
 
     def __init__(self, scene: TreeScene, push: Callable[[Command], object]):
         super().__init__(scene)
@@ -167,6 +168,14 @@ class TreeView(QGraphicsView):
                     self._press = None
                 return
         super().mousePressEvent(event)
+
+    def mouseDoubleClickEvent(self, event: QMouseEvent) -> None:  # noqa: N802 - Qt API
+        item = self.tree_scene.node_at(self.mapToScene(event.position().toPoint()))
+        if item is not None and event.button() == Qt.MouseButton.LeftButton:
+            self.tree_scene.select_ids([item.node_id])
+            self.node_activated.emit(item.node_id)
+            return
+        super().mouseDoubleClickEvent(event)
 
     def mouseMoveEvent(self, event: QMouseEvent) -> None:  # noqa: N802 - Qt API
         if self._pan_from is not None:
