@@ -64,7 +64,8 @@ def test_stress_rises_with_the_tap_and_decays_later() -> None:
         s.step()
     peak = s.fish_world.needs.stress[near].copy()
     assert np.all(peak > calm + 0.3)
-    for _ in range(600):  # 30 s more
+    s.world.dt = 0.1  # the decay needs no fine steps
+    for _ in range(300):  # 30 s more
         s.step()
     later = s.fish_world.needs.stress[near]
     assert np.all(later < 0.5 * peak)

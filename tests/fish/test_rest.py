@@ -10,7 +10,7 @@ REST_BRANCH = {"go_to_rest_place", "rest_levelled"}
 
 
 def _run(hour: float, seconds: float = 40.0):
-    s = build_session([("neon_tetra", 8), ("bristlenose_pleco", 2)], hour=hour, seed=8)
+    s = build_session([("neon_tetra", 8), ("bristlenose_pleco", 2)], hour=hour, seed=8, dt=0.1)
     s.fish_world.needs.fatigue[:] = 0.1
     for _ in range(int(seconds / s.world.dt)):
         s.step()
