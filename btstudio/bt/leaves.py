@@ -244,11 +244,23 @@ class Mock(Leaf):
         # counter -> next counter, saturating at the last entry (no ufunc per tick)
         self.advance = np.minimum(np.arange(len(self.sequence)) + 1, self.last)
 
+        # read-only one-agent answers, so a single agent costs no array allocation
+        self.single = [np.array([v], dtype=STATUS_DTYPE) for v in self.sequence]
+        for answer in self.single:
+            answer.flags.writeable = False
+
     def update(self, ctx: TickContext, agents: IntArray) -> Any:
         if self.by_tick:
             ticks = ctx.state.ticks[agents]
+            if len(agents) == 1:
+                return self.single[min(int(ticks[0]) - 1, self.last)]
             return self.sequence[np.minimum(ticks - 1, self.last)]
-        count = self.memory(ctx)["count"]
+        count = ctx.state.fields[self.node.index]["count"]  # type: ignore[union-attr]
+        if len(agents) == 1:
+            agent = agents[0]
+            j = int(count[agent])
+            count[agent] = self.advance[j]
+            return self.single[j]
         i = count[agents]
         count[agents] = self.advance[i]
         return self.sequence[i]

@@ -75,6 +75,7 @@ def mapping(**changes: Status) -> npt.NDArray[np.intp]:
     return table
 
 
+_SINGLE = [np.array([v], dtype=STATUS_DTYPE) for v in range(-1, len(Status) + 1)]  # -1 .. 4
 _NAMES = {int(s): s.name for s in Status}
 _NAMES[NOT_VISITED] = "NONE"
 
@@ -85,7 +86,9 @@ def status_name(value: int) -> str:
 
 
 def filled(count: int, status: int | np.integer[Any]) -> StatusArray:
-    """An array of ``count`` copies of ``status``."""
+    """A fresh array of ``count`` copies of ``status``."""
+    if count == 1:
+        return _SINGLE[int(status) + 1].copy()
     out = np.empty(count, dtype=STATUS_DTYPE)
     out.fill(status)
     return out
