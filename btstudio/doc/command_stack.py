@@ -111,6 +111,23 @@ class CommandStack:
         self._done.append(command)
         self._notify()
 
+    def history(self) -> list[str]:
+        """Texts of every step, oldest first: the done ones, then the undone ones."""
+        return [c.text for c in self._done] + [c.text for c in reversed(self._undone)]
+
+    @property
+    def position(self) -> int:
+        """How many steps of :meth:`history` are currently done."""
+        return len(self._done)
+
+    def goto(self, position: int) -> None:
+        """Undo or redo until exactly ``position`` steps are done (history panel clicks)."""
+        position = max(0, min(position, len(self._done) + len(self._undone)))
+        while len(self._done) > position:
+            self.undo()
+        while len(self._done) < position:
+            self.redo()
+
     def end_merge(self) -> None:
         """Close the current gesture: the next command never merges into the top one."""
         if self._done:

@@ -31,6 +31,7 @@ from btstudio.doc.recovery import RecoveryStore
 from btstudio.engine.node_types import make_registry
 from btstudio.registry import Registry
 from btstudio.ui.editor_tab import EditorTab
+from btstudio.ui.history_panel import HistoryPanel
 from btstudio.ui.inspector import Inspector
 from btstudio.ui.menus import build_context_menu, build_menus, shortcut_table
 from btstudio.ui.palette import Palette
@@ -92,6 +93,10 @@ class MainWindow(WindowFiles):
         self.add_dock(self.inspector, "Inspector", Area.RightDockWidgetArea, "dock.inspector")
         self.add_dock(self.steering, "Steering", Area.RightDockWidgetArea, "dock.steering")
         self.add_dock(self.problems, "Problems", Area.BottomDockWidgetArea, "dock.problems")
+        self.history = HistoryPanel()
+        self.add_dock(self.history, "History", Area.BottomDockWidgetArea, "dock.history")
+        self.tabifyDockWidget(self.docks["dock.problems"], self.docks["dock.history"])
+        self.docks["dock.problems"].raise_()
         self.tabifyDockWidget(self.docks["dock.inspector"], self.docks["dock.steering"])
         self.docks["dock.inspector"].raise_()
         build_menus(self)
@@ -221,6 +226,7 @@ class MainWindow(WindowFiles):
         tab = self.tab()
         self.inspector.bind(tab.doc if tab else None, tab.push if tab else None)
         self.steering.bind(tab.doc if tab else None, tab.push if tab else None)
+        self.history.bind(tab.stack if tab else None)
         if tab is not None:
             self.inspector.show_nodes(tab.selected())
             self.inspector.set_problems(tab.problems)

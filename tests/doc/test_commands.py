@@ -295,3 +295,17 @@ def test_toggle_breakpoint_wraps_and_unwraps(doc: TreeDocument) -> None:
     assert doc.parent_id("idle") == "root" and bp not in doc
     stack.undo()
     assert doc.parent_id("idle") == bp
+
+
+def test_history_and_goto(doc: TreeDocument) -> None:
+    stack = CommandStack(doc)
+    stack.push(SetName("flee", "a"))
+    stack.push(SetName("flee", "b"))
+    stack.push(SetName("flee", "c"))
+    stack.goto(1)
+    assert doc.node("flee").name == "a" and stack.history() == ["name flee"] * 3
+    assert stack.position == 1
+    stack.goto(3)
+    assert doc.node("flee").name == "c"
+    stack.goto(0)
+    assert doc.node("flee").name is None and stack.is_clean

@@ -111,3 +111,23 @@ def test_shortcut_help_lists_live_shortcuts(make_window, dialogs) -> None:  # ty
     for keys, what in (("F9", "Toggle Breakpoint"), ("Ctrl+G", "Sequence"),
                        ("Ctrl+Z", "Undo"), ("Ctrl+Space", "Add Node")):
         assert f"<b>{keys}</b>" in text and what in text
+
+
+def test_history_panel_jumps_between_steps(window) -> None:  # type: ignore[no-untyped-def]
+    from btstudio.doc.commands import SetName, SetParam
+
+    tab = window.tab()
+    tab.push(SetParam("retry", "attempts", 3))
+    tab.push(SetName("flee", "Run!"))
+    tab.push(SetParam("retry", "attempts", 4))
+    panel = window.history
+    assert panel.texts() == ["(opened)", "set attempts of retry", "name flee",
+                             "set attempts of retry"]
+    assert panel.currentRow() == 3
+    panel.itemClicked.emit(panel.item(1))
+    assert tab.doc.node("retry").params["attempts"] == 3 and tab.doc.node("flee").name is None
+    assert panel.currentRow() == 1 and panel.count() == 4
+    panel.itemClicked.emit(panel.item(0))
+    assert tab.doc.node("retry").params["attempts"] == 2 and not tab.dirty
+    panel.itemClicked.emit(panel.item(3))
+    assert tab.doc.node("retry").params["attempts"] == 4 and tab.doc.node("flee").name == "Run!"
