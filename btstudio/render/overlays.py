@@ -306,18 +306,28 @@ def _force_scale(o: OverlayData, selection: OverlaySelection) -> float:
 
 
 def forces(o: OverlayData, idx: Array, selection: OverlaySelection) -> LineSet:
-    """Per-behaviour steering forces as coloured arrows, plus the combined force in white."""
+    """Per-behaviour steering forces as coloured arrows, plus the combined force in white.
+
+    All arrows are built in one vectorised call (behaviours × fish rows).
+    """
     scale = _force_scale(o, selection)
     pos = o.position[idx]
-    sets = []
+    vectors, colours = [], []
     for k, (name, vec) in enumerate(sorted(o.forces.items())):
-        colour = (*FORCE_COLOURS.get(name, PALETTE[k % len(PALETTE)]), 1.0)
-        sets.append(LineSet.of(arrows(pos, vec[idx] * scale), colour))
-    if o.combined_force is not None:
-        sets.append(
-            LineSet.of(arrows(pos, o.combined_force[idx] * scale, 0.3), (1.0, 1.0, 1.0, 1.0))
+        vectors.append(vec[idx] * scale)
+        colours.append(
+            np.tile((*FORCE_COLOURS.get(name, PALETTE[k % len(PALETTE)]), 1.0), (len(idx), 1))
         )
-    return concat(sets)
+    if o.combined_force is not None:
+        vectors.append(o.combined_force[idx] * scale)
+        colours.append(np.ones((len(idx), 4)))
+    if not vectors:
+        return LineSet.empty()
+    vec = np.concatenate(vectors)
+    col = np.concatenate(colours)
+    keep = np.linalg.norm(vec, axis=1) > 1e-9
+    starts = np.tile(pos, (len(vectors), 1))[keep]
+    return LineSet.of(arrows(starts, vec[keep]), np.repeat(col[keep], 3, axis=0))
 
 
 def simple_arrow(pos: Array, vec: Array | None, idx: Array, scale: float, colour: tuple) -> LineSet:
