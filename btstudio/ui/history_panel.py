@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from PySide6.QtCore import Qt
 from PySide6.QtGui import QColor
 from PySide6.QtWidgets import QListWidget, QListWidgetItem, QWidget
 
@@ -25,8 +24,12 @@ class HistoryPanel(QListWidget):
         self.stack = stack
         if stack is not None and id(stack) not in self._watched:
             self._watched.add(id(stack))
-            stack.on_change(lambda s=stack: self.refresh() if s is self.stack else None)
+            stack.on_change(lambda: self._changed(stack))
         self.refresh()
+
+    def _changed(self, stack: CommandStack) -> None:
+        if stack is self.stack:
+            self.refresh()
 
     def refresh(self) -> None:
         self.blockSignals(True)
