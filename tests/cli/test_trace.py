@@ -97,8 +97,14 @@ def test_seed_drives_random_selectors_and_world_leaves_fail(tmp_path: Path, caps
         picks.setdefault(seed, []).append(chosen)
     assert picks["0"][0] == picks["0"][1]
     assert picks["0"][0] != picks["1"][0]
+    from btstudio.engine.node_types import make_registry
+
+    needs_world = next(  # any shipped leaf that needs a world (a fish condition)
+        s.type_name for s in make_registry()
+        if s.kind.is_leaf and not s.extra.get("world_free") and not s.params
+    )
     world = tmp_path / "w.yaml"
-    world.write_text("btstudio: tree/1\nname: w\nroot:\n  id: h\n  type: IsHungry\n",
+    world.write_text(f"btstudio: tree/1\nname: w\nroot:\n  id: h\n  type: {needs_world}\n",
                      encoding="utf-8")
     code, out, _ = _run(capsys, str(world), "--ticks", "1")
     assert code == 0
