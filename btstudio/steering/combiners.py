@@ -1,20 +1,29 @@
-"""The three combiners of thesis 5.4, evaluated for one profile's fish at once.
+"""The three combiners of thesis 5.4, evaluated for many fish and profiles at once.
 
 Every behaviour's new force first passes its per-steering accumulator (5.5.1.2):
 ``F_acc = F_acc_prev + (F_new - F_acc_prev) * accumulator``, stored per fish and per
 behaviour type in ``fish.steer_acc`` (a fish a behaviour did not run for keeps its
-accumulated value). ``limit`` is each fish's max force times the profile's multiplier.
+accumulated value). ``limit`` is each fish's max force times its profile's multiplier.
 
 * ``weighted_sum``: ``truncate(sum(weight * F_acc), limit)`` - every behaviour runs.
 * ``running_sum`` (default): in priority order add ``weight * F_acc`` while the running
   magnitude is below the limit; the addition that would overflow is shortened to fill the
   remainder and the fish is done - lower priorities are **not computed** for that fish.
-* ``dithering``: in priority order each still-undecided fish rolls ``probability``
-  (one draw from the world's seeded RNG per fish and behaviour); for the fish that roll
-  true the behaviour is computed, and a non-zero result is the fish's whole force.
+* ``dithering``: in priority order each still-undecided fish rolls its entry's
+  ``probability`` (one draw from the world's seeded RNG per fish and behaviour); for the
+  fish that roll true the behaviour is computed, and a non-zero result is the fish's
+  whole force.
+
+Fish under different profiles are evaluated together: priority slot by slot, the fish
+still in play are grouped by the behaviour type at that slot of their own profile, and
+each group is computed in one call with per-fish parameters (:mod:`row_params`). So the
+number of behaviour calls per step depends on how many distinct behaviours sit at each
+slot, not on how many profiles are in use.
 """
 
 from __future__ import annotations
+
+from collections.abc import Callable, Sequence
 
 import numpy as np
 
@@ -22,87 +31,173 @@ from btstudio.sim.vecmath import FloatArray, IntArray, lengths, truncated
 from btstudio.steering.behaviours import IMPLEMENTATIONS
 from btstudio.steering.context import SteerContext
 from btstudio.steering.profile import BehaviourEntry, SteeringProfile
+from btstudio.steering.row_params import RowParams
 
 
-def evaluate(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry) -> FloatArray:
-    """The accumulated (low-passed) force of one behaviour for fish ``idx``."""
-    raw = IMPLEMENTATIONS[entry.type](ctx, idx, entry)
-    acc = ctx.world.fish.accumulator(entry.type)
-    if entry.accumulator >= 1.0:
+def evaluate(ctx: SteerContext, fish: IntArray, params: RowParams,
+             accumulator: FloatArray | float) -> FloatArray:
+    """The accumulated (low-passed) force of one behaviour type for ``fish``."""
+    raw = IMPLEMENTATIONS[params.type](ctx, fish, params)
+    acc = ctx.world.fish.accumulator(params.type)
+    a = accumulator if isinstance(accumulator, np.ndarray) else np.full(len(fish), accumulator)
+    if (a >= 1.0).all():
         new = raw
     else:
-        prev = acc[idx]
-        new = prev + (raw - prev) * entry.accumulator
-    acc[idx] = new
+        prev = acc[fish]
+        new = prev + (raw - prev) * a[:, None]
+    acc[fish] = new
     if ctx.debug is not None:
-        ctx.debug.record_force(entry.type, idx, new)
+        ctx.debug.record_force(params.type, fish, new)
     return new
 
 
-def weighted_sum(ctx: SteerContext, idx: IntArray, profile: SteeringProfile,
-                 limit: FloatArray) -> FloatArray:
+class _Slot:
+    """The entries of every profile at one priority slot, as lookup tables."""
+
+    def __init__(self, profiles: Sequence[SteeringProfile], j: int) -> None:
+        self.entries: list[BehaviourEntry | None] = [
+            p.behaviours[j] if j < len(p.behaviours) else None for p in profiles
+        ]
+        self.types = sorted({e.type for e in self.entries if e is not None})
+        code = {t: i for i, t in enumerate(self.types)}
+        self.code = np.array([code[e.type] if e is not None else -1 for e in self.entries],
+                             dtype=np.int64)
+        self.weight = np.array([e.weight if e else 0.0 for e in self.entries])
+        self.accumulator = np.array([e.accumulator if e else 1.0 for e in self.entries])
+        self.probability = np.array([e.probability if e else 0.0 for e in self.entries])
+        self._tables: dict[str, dict[str, FloatArray]] = {}
+
+    def groups(self, rows: IntArray, prof: IntArray) -> list[tuple[str, IntArray]]:
+        """``(type, rows)`` per behaviour type at this slot (rows without one dropped)."""
+        codes = self.code[prof[rows]]
+        if len(self.types) == 1:
+            return [(self.types[0], rows[codes == 0])] if (codes == 0).any() else []
+        return [(t, rows[codes == c]) for c, t in enumerate(self.types) if (codes == c).any()]
+
+    def params(self, type_name: str, prof: IntArray) -> RowParams:
+        tables = self._tables.get(type_name)
+        if tables is None:
+            entries = [e if e is not None and e.type == type_name else None
+                       for e in self.entries]
+            tables = RowParams.tables(type_name, entries)
+            self._tables[type_name] = tables
+        return RowParams(type_name, {k: v[prof] for k, v in tables.items()})
+
+
+_SLOT_CACHE: dict[tuple[int, ...], tuple[Sequence[SteeringProfile], list[_Slot]]] = {}
+
+
+def _slots(profiles: Sequence[SteeringProfile]) -> list[_Slot]:
+    """The slot tables of a profile list, cached while the same profile objects are used."""
+    key = tuple(id(p) for p in profiles)
+    hit = _SLOT_CACHE.get(key)
+    if hit is None:
+        if len(_SLOT_CACHE) > 32:
+            _SLOT_CACHE.clear()
+        depth = max((len(p.behaviours) for p in profiles), default=0)
+        hit = (list(profiles), [_Slot(profiles, j) for j in range(depth)])
+        _SLOT_CACHE[key] = hit  # keeps the profiles alive, so their ids stay unique
+    return hit[1]
+
+
+def _run(ctx: SteerContext, idx: IntArray, prof: IntArray, slot: _Slot, t: str,
+         rows: IntArray) -> FloatArray:
+    """Weighted accumulated force of behaviour ``t`` for group rows ``rows``."""
+    p = prof[rows]
+    force = evaluate(ctx, idx[rows], slot.params(t, p), slot.accumulator[p])
+    weight = slot.weight[p]
+    return force if (weight == 1.0).all() else force * weight[:, None]
+
+
+def weighted_sum(ctx: SteerContext, idx: IntArray, prof: IntArray,
+                 profiles: Sequence[SteeringProfile], limit: FloatArray) -> FloatArray:
     total = np.zeros((len(idx), 3))
-    for entry in profile.behaviours:
-        total += evaluate(ctx, idx, entry) * entry.weight
+    everyone = np.arange(len(idx))
+    for slot in _slots(profiles):
+        for t, rows in slot.groups(everyone, prof):
+            total[rows] += _run(ctx, idx, prof, slot, t, rows)
     return truncated(total, limit)
 
 
-def running_sum(ctx: SteerContext, idx: IntArray, profile: SteeringProfile,
-                limit: FloatArray) -> FloatArray:
+def running_sum(ctx: SteerContext, idx: IntArray, prof: IntArray,
+                profiles: Sequence[SteeringProfile], limit: FloatArray) -> FloatArray:
     total = np.zeros((len(idx), 3))
-    active: IntArray | None = None  # None: every fish of the group is still active
-    for entry in profile.behaviours:
-        sub = idx if active is None else idx[active]
-        if sub.size == 0:
+    active = np.arange(len(idx))
+    for slot in _slots(profiles):
+        if active.size == 0:
             break
-        add = evaluate(ctx, sub, entry)
-        if entry.weight != 1.0:
-            add = add * entry.weight
-        if active is None:
-            remaining = limit - lengths(total)
-        else:
-            remaining = limit[active] - lengths(total[active])
-        size = lengths(add)
-        fits = size < remaining
-        if active is None and fits.all():
-            total += add
-            continue
-        rows = np.arange(len(idx)) if active is None else active
-        total[rows[fits]] += add[fits]
-        over = ~fits
-        scale = np.maximum(remaining[over], 0.0) / np.maximum(size[over], 1e-300)
-        total[rows[over]] += add[over] * scale[:, None]
-        active = rows[fits]
+        still: list[IntArray] = []
+        for t, rows in slot.groups(active, prof):
+            add = _run(ctx, idx, prof, slot, t, rows)
+            whole = len(rows) == len(idx)
+            remaining = limit[rows] - lengths(total if whole else total[rows])
+            size = lengths(add)
+            fits = size < remaining
+            if whole and fits.all():
+                total += add
+                still.append(rows)
+                continue
+            total[rows[fits]] += add[fits]
+            over = ~fits
+            scale = np.maximum(remaining[over], 0.0) / np.maximum(size[over], 1e-300)
+            total[rows[over]] += add[over] * scale[:, None]
+            still.append(rows[fits])
+        active = np.sort(np.concatenate(still)) if len(still) > 1 else (
+            still[0] if still else active[:0])
     return total
 
 
-def dithering(ctx: SteerContext, idx: IntArray, profile: SteeringProfile,
-              limit: FloatArray) -> FloatArray:
+def dithering(ctx: SteerContext, idx: IntArray, prof: IntArray,
+              profiles: Sequence[SteeringProfile], limit: FloatArray) -> FloatArray:
     total = np.zeros((len(idx), 3))
     undecided = np.arange(len(idx))
-    for entry in profile.behaviours:
+    for slot in _slots(profiles):
         if undecided.size == 0:
             break
-        roll = ctx.world.rng.random(undecided.size) < entry.probability
-        fire = undecided[roll]
-        if fire.size == 0:
-            continue
-        force = evaluate(ctx, idx[fire], entry) * entry.weight
-        nonzero = lengths(force) > 1e-12 * limit[fire]
-        chosen = fire[nonzero]
-        total[chosen] = truncated(force[nonzero], limit[chosen])
-        undecided = np.setdiff1d(undecided, chosen, assume_unique=True)
+        chosen_all: list[IntArray] = []
+        for t, rows in slot.groups(undecided, prof):
+            roll = ctx.world.rng.random(rows.size) < slot.probability[prof[rows]]
+            fire = rows[roll]
+            if fire.size == 0:
+                continue
+            force = _run(ctx, idx, prof, slot, t, fire)
+            nonzero = lengths(force) > 1e-12 * limit[fire]
+            chosen = fire[nonzero]
+            total[chosen] = truncated(force[nonzero], limit[chosen])
+            chosen_all.append(chosen)
+        if chosen_all:
+            undecided = np.setdiff1d(undecided, np.concatenate(chosen_all), assume_unique=True)
     return total
 
 
-COMBINE = {
+Merged = Callable[[SteerContext, IntArray, IntArray, Sequence[SteeringProfile], FloatArray],
+                  FloatArray]
+COMBINE: dict[str, Merged] = {
     "weighted_sum": weighted_sum,
     "running_sum": running_sum,
     "dithering": dithering,
 }
 
 
+def combine_profiles(ctx: SteerContext, idx: IntArray, prof: IntArray,
+                     profiles: Sequence[SteeringProfile]) -> FloatArray:
+    """Combined forces of fish ``idx`` (sorted), each under ``profiles[prof[i]]``.
+
+    Fish are split by their profile's combiner; each combiner runs once for all its fish.
+    """
+    out = np.zeros((len(idx), 3))
+    multiplier = np.array([p.max_force for p in profiles])
+    combiner_of = np.array([p.combiner for p in profiles])
+    for name, fn in COMBINE.items():
+        rows = np.flatnonzero(combiner_of[prof] == name)
+        if rows.size == 0:
+            continue
+        sub, p = idx[rows], prof[rows]
+        limit = ctx.max_force[sub] * multiplier[p]
+        out[rows] = fn(ctx, sub, p, profiles, limit)
+    return out
+
+
 def combine(ctx: SteerContext, idx: IntArray, profile: SteeringProfile) -> FloatArray:
-    """The combined steering force of fish ``idx`` under ``profile``."""
-    limit = ctx.max_force[idx] * profile.max_force
-    return COMBINE[profile.combiner](ctx, idx, profile, limit)
+    """The combined steering force of fish ``idx`` (sorted) all under ``profile``."""
+    return combine_profiles(ctx, idx, np.zeros(len(idx), dtype=np.int64), [profile])

@@ -45,7 +45,7 @@ def assign_default_profiles(world: World, system: SteeringSystem) -> None:
         world.intents.profile = table[world.fish.species]
 
 
-class _Metrics:
+class Metrics:
     """Running counters of the report (see the module docstring)."""
 
     def __init__(self, world: World, nnd_every: int) -> None:
@@ -73,7 +73,8 @@ class _Metrics:
         self.ticks += 1
         if n == 0:
             return
-        finite = np.isfinite(f.position).all(axis=1) & np.isfinite(f.velocity).all(axis=1)
+        finite: np.ndarray = np.isfinite(f.position).all(axis=1) & np.isfinite(
+            f.velocity).all(axis=1)
         self.nan += int(n - finite.sum())
         pos = np.where(finite[:, None], f.position, w.tank.centre)
         size = w.tank.size
@@ -140,7 +141,7 @@ def run_headless(
     system = SteeringSystem(profiles, Radar(method=radar_method))
     assign_default_profiles(world, system)
     ticks = int(round(seconds / world.dt))
-    metrics = _Metrics(world, max(1, nnd_every))
+    metrics = Metrics(world, max(1, nnd_every))
     step_time = 0.0
     start = time.perf_counter()
     for _ in range(ticks):
@@ -166,3 +167,6 @@ def run_headless(
         "max_corner_stuck_s": round(metrics.longest * world.dt, 4),
         "species": metrics.species_report(),
     }
+
+
+_Metrics = Metrics  # the engine's tree-driven report reuses the counters

@@ -23,7 +23,7 @@ import numpy as np
 from btstudio.sim.radar import Radar
 from btstudio.sim.vecmath import FloatArray
 from btstudio.sim.world import World
-from btstudio.steering.combiners import combine
+from btstudio.steering.combiners import combine_profiles
 from btstudio.steering.context import SteerContext
 from btstudio.steering.debug import StepDebug
 from btstudio.steering.profile import SteeringProfile
@@ -77,9 +77,7 @@ class SteeringSystem:
         profile_of = np.asarray(world.intents.profile, dtype=np.int64)
         profile_of = np.where((profile_of >= 0) & (profile_of < len(self.profiles)),
                               profile_of, 0)
-        order = np.argsort(profile_of, kind="stable")
-        used, starts = np.unique(profile_of[order], return_index=True)
-        groups = np.split(order, starts[1:])
+        used = np.unique(profile_of)
         speed = world.fish.speed
         radius = max(self.profiles[u].neighbour_radius() for u in used)
         scan = self.radar.neighbours(world.fish.position, radius) if radius > 0 else None
@@ -96,8 +94,7 @@ class SteeringSystem:
         else:
             obstacle_index = np.zeros((n, 0), dtype=np.int64)
         ctx = SteerContext.build(world, scan, obstacle_index, record)
-        for u, idx in zip(used, groups, strict=True):
-            out[idx] = combine(ctx, idx, self.profiles[u])
+        out[:] = combine_profiles(ctx, np.arange(n), profile_of, self.profiles)
         if record is not None:
             record.combined = out.copy()
             record.profile = profile_of.copy()

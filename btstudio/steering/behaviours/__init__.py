@@ -1,7 +1,8 @@
 """The steering behaviours, one function per catalogue name (see :data:`IMPLEMENTATIONS`).
 
-Every function has the signature ``fn(ctx, idx, entry) -> forces`` where ``idx`` are the
-fish to compute for and ``forces`` has shape ``(len(idx), 3)`` in newtons.
+Every function has the signature ``fn(ctx, idx, params) -> forces`` where ``idx`` are the
+fish to compute for, ``params`` a profile entry or per-fish :class:`RowParams`, and
+``forces`` has shape ``(len(idx), 3)`` in newtons.
 """
 
 from __future__ import annotations
@@ -16,8 +17,9 @@ from btstudio.steering.behaviours.flocking import alignment, cohesion, separatio
 from btstudio.steering.behaviours.targets import evade, flee, pursuit, seek, wander
 from btstudio.steering.context import SteerContext
 from btstudio.steering.profile import BehaviourEntry
+from btstudio.steering.row_params import RowParams
 
-BehaviourFn = Callable[[SteerContext, IntArray, BehaviourEntry], FloatArray]
+BehaviourFn = Callable[[SteerContext, IntArray, BehaviourEntry | RowParams], FloatArray]
 
 IMPLEMENTATIONS: dict[str, BehaviourFn] = {
     "containment": containment,

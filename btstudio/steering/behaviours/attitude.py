@@ -15,24 +15,26 @@ import numpy as np
 from btstudio.sim.vecmath import FloatArray, IntArray
 from btstudio.steering.context import SteerContext
 from btstudio.steering.profile import BehaviourEntry
+from btstudio.steering.row_params import RowParams
 
 
-def level(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry) -> FloatArray:
+def level(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry | RowParams) -> FloatArray:
+    p = RowParams.of(entry, len(idx))
     fish = ctx.world.fish
     height = ctx.world.tank.height
-    low_o, high_o = entry.param("band_low"), entry.param("band_high")
-    low = fish.band_low[idx] if low_o is None else np.full(len(idx), float(low_o))
-    high = fish.band_high[idx] if high_o is None else np.full(len(idx), float(high_o))
+    low = np.where(np.isnan(p["band_low"]), fish.band_low[idx], p["band_low"])
+    high = np.where(np.isnan(p["band_high"]), fish.band_high[idx], p["band_high"])
     y = ctx.position[idx, 1]
     below = np.maximum(low * height - y, 0.0)
     above = np.maximum(y - high * height, 0.0)
-    scale = ctx.max_force[idx] * float(entry.param("gain")) / float(entry.param("falloff"))
+    scale = ctx.max_force[idx] * p["gain"] / p["falloff"]
     out = np.zeros((len(idx), 3))
     out[:, 1] = (below - above) * scale
     return out
 
 
-def balance(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry) -> FloatArray:
+def balance(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry | RowParams) -> FloatArray:
+    p = RowParams.of(entry, len(idx))
     out = np.zeros((len(idx), 3))
-    out[:, 1] = -ctx.forward[idx, 1] * ctx.max_force[idx] * float(entry.param("gain"))
+    out[:, 1] = -ctx.forward[idx, 1] * ctx.max_force[idx] * p["gain"]
     return out

@@ -25,14 +25,19 @@ from btstudio.sim.radar import padded
 from btstudio.sim.vecmath import FloatArray, IntArray, left_of
 from btstudio.steering.context import SteerContext
 from btstudio.steering.profile import BehaviourEntry
+from btstudio.steering.row_params import RowParams
 
 
-def avoidance_length(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry) -> FloatArray:
+def avoidance_length(ctx: SteerContext, idx: IntArray,
+                     entry: BehaviourEntry | RowParams) -> FloatArray:
     """Cylinder length of each fish in ``idx``."""
-    return float(entry.param("min_length")) + float(entry.param("look_ahead")) * ctx.speed[idx]
+    p = RowParams.of(entry, len(idx))
+    return p["min_length"] + p["look_ahead"] * ctx.speed[idx]
 
 
-def obstacle_avoidance(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry) -> FloatArray:
+def obstacle_avoidance(ctx: SteerContext, idx: IntArray,
+                       entry: BehaviourEntry | RowParams) -> FloatArray:
+    entry = RowParams.of(entry, len(idx))
     obstacles = ctx.world.obstacles
     m = len(obstacles)
     out = np.zeros((len(idx), 3))
@@ -55,8 +60,8 @@ def obstacle_avoidance(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry) 
     ahead = np.einsum("ijk,ik->ij", local, f)
     lateral = local - ahead[:, :, None] * f[:, None, :]
     lat_d = np.sqrt(np.einsum("ijk,ijk->ij", lateral, lateral))
-    clearance = max(float(entry.param("clearance")), 1e-6)
-    reach = radii + r[:, None] + clearance
+    clearance = np.maximum(entry["clearance"], 1e-6)
+    reach = radii + (r + clearance)[:, None]
     threat = valid & (ahead >= 0.0) & (ahead <= length[:, None] + radii) & (lat_d <= reach)
     key = np.where(threat, ahead, np.inf)
     pick = np.argmin(key, axis=1)
@@ -73,8 +78,8 @@ def obstacle_avoidance(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry) 
         lm = length[rows]
         prox = lm / np.maximum(gap, lm / 10.0)
         overlap = (reach[rows, j] - ld) / reach[rows, j]
-        lateral_f = side * (mf[rows] * float(entry.param("lateral_gain")) * overlap * prox)[:, None]
-        brake = -f[rows] * (mf[rows] * float(entry.param("braking")) * prox)[:, None]
+        lateral_f = side * (mf[rows] * entry["lateral_gain"][rows] * overlap * prox)[:, None]
+        brake = -f[rows] * (mf[rows] * entry["braking"][rows] * prox)[:, None]
         out[rows] = lateral_f + brake
         if ctx.debug is not None:
             ctx.debug.avoidance_threat[idx[rows]] = cand[rows, j]
@@ -87,7 +92,7 @@ def obstacle_avoidance(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry) 
     if inside.size:
         j = deepest[inside]
         away = -local[inside, j] / np.maximum(dist[inside, j], 1e-12)[:, None]
-        scale = mf[inside] * 2.0 * d_max[inside] / clearance
+        scale = mf[inside] * 2.0 * d_max[inside] / clearance[inside]
         out[inside] += away * scale[:, None]
     if ctx.debug is not None:
         ctx.debug.avoidance_length[idx] = length

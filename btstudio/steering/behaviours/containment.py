@@ -34,28 +34,32 @@ import numpy as np
 from btstudio.sim.vecmath import FloatArray, IntArray, left_of
 from btstudio.steering.context import SteerContext
 from btstudio.steering.profile import BehaviourEntry
+from btstudio.steering.row_params import RowParams
 
 
-def containment(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry) -> FloatArray:
+def containment(ctx: SteerContext, idx: IntArray,
+                entry: BehaviourEntry | RowParams) -> FloatArray:
+    prm = RowParams.of(entry, len(idx))
     world = ctx.world
     centre = world.tank.centre
     p = ctx.position[idx]
     f = ctx.forward[idx]
     r = ctx.radius[idx]
     mf = ctx.max_force[idx]
-    base = float(entry.param("feeler_length"))
-    length = np.maximum(base + float(entry.param("look_ahead")) * ctx.speed[idx], 1e-6)
-    body_margin = max(base * 0.5, 1e-6)
+    base = prm["feeler_length"]
+    length = np.maximum(base + prm["look_ahead"] * ctx.speed[idx], 1e-6)
+    body_margin = np.maximum(base * 0.5, 1e-6)[:, None]
     half = centre[None, :] - r[:, None]  # inset half-size per fish and axis
     q = p - centre  # position relative to the tank centre
     q_tip = q + f * length[:, None]
     tip = np.maximum(np.abs(q_tip) - half, 0.0) * np.sign(q_tip) / length[:, None]
     body = np.maximum(np.abs(q) - (half - body_margin), 0.0) * np.sign(q) / body_margin
-    gain = mf * float(entry.param("gain"))
+    gain = mf * prm["gain"]
     ratio = np.where(np.abs(tip) >= np.abs(body), tip, body)
     push = ratio * -gain[:, None]
-    if bool(entry.param("corner_escape")):
-        push = _corner_escape(ctx, idx, entry, q, f, half, tip, body, gain, push)
+    escape = prm.flag("corner_escape")
+    if escape.any():
+        push = _corner_escape(ctx, idx, prm, escape, q, f, half, tip, body, gain, push)
     if ctx.debug is not None:
         ctx.debug.feeler_tip[idx] = q_tip + centre
         ctx.debug.feeler_penetration[idx] = (np.abs(tip) * length[:, None]).max(axis=1)
@@ -64,14 +68,14 @@ def containment(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry) -> Floa
 
 
 def _corner_escape(
-    ctx: SteerContext, idx: IntArray, entry: BehaviourEntry, q: FloatArray, f: FloatArray,
-    half: FloatArray, tip: FloatArray, body: FloatArray, gain: FloatArray, push: FloatArray,
+    ctx: SteerContext, idx: IntArray, prm: RowParams, escape: np.ndarray, q: FloatArray,
+    f: FloatArray, half: FloatArray, tip: FloatArray, body: FloatArray, gain: FloatArray,
+    push: FloatArray,
 ) -> FloatArray:
     """Replace the horizontal wall force of fish in a corner by the kept turn (+ braking)."""
     fish = ctx.world.fish
-    zone = float(entry.param("corner_zone"))
-    depth = np.abs(q) - (half - zone)
-    in_corner = (depth[:, 0] > 0.0) & (depth[:, 2] > 0.0)
+    depth = np.abs(q) - (half - prm["corner_zone"][:, None])
+    in_corner = (depth[:, 0] > 0.0) & (depth[:, 2] > 0.0) & escape
     turn = fish.corner_turn[idx]
     if not in_corner.any() and not turn.any():
         return push

@@ -17,64 +17,63 @@ from everyone.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from btstudio.sim.vecmath import BoolArray, FloatArray, IntArray
 from btstudio.steering.context import SteerContext
 from btstudio.steering.profile import BehaviourEntry
+from btstudio.steering.row_params import RowParams
 
 
 def neighbours_in_view(
-    ctx: SteerContext, idx: IntArray, radius: float, fov_deg: float,
-    same_species: bool = False,
+    ctx: SteerContext, idx: IntArray, radius: float | FloatArray, fov_deg: float | FloatArray,
+    same_species: bool | np.ndarray = False,
 ) -> tuple[IntArray, FloatArray, FloatArray, BoolArray]:
     """``(neighbour_index, offset, distance, mask)`` for the fish ``idx``.
 
     ``offset[i, j] = p_k - p_i`` for the j-th radar neighbour k of fish ``idx[i]``; ``mask``
     marks the ones inside this behaviour's radius and field of view (and of the fish's
-    own species when ``same_species``).
+    own species when ``same_species``). Parameters may be scalars or one value per fish.
     """
+    m = len(idx)
     nb, offset, dist, cos_view = ctx.neighbour_geometry(idx)
-    mask = dist < radius
-    if fov_deg < 360.0:
-        cos_half = math.cos(math.radians(fov_deg) / 2.0)
-        mask &= (cos_view >= cos_half) | (dist <= 1e-12)
-    if same_species and nb.shape[1]:
-        mask &= ctx.neighbour_same_species(idx)
+    radius_a = np.broadcast_to(np.asarray(radius, dtype=float), (m,))
+    fov_a = np.broadcast_to(np.asarray(fov_deg, dtype=float), (m,))
+    mask = dist < radius_a[:, None]
+    if (fov_a < 360.0).any():
+        cos_half = np.where(fov_a < 360.0, np.cos(np.radians(fov_a) / 2.0), -2.0)
+        mask &= (cos_view >= cos_half[:, None]) | (dist <= 1e-12)
+    kin = np.broadcast_to(np.asarray(same_species, dtype=bool), (m,))
+    if kin.any() and nb.shape[1]:
+        same = ctx.neighbour_same_species(idx)
+        mask &= same | ~kin[:, None]
     return nb, offset, dist, mask
 
 
-def _params(entry: BehaviourEntry) -> tuple[float, float]:
-    return float(entry.param("radius")), float(entry.param("fov_deg"))
-
-
-def _view(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry
+def _view(ctx: SteerContext, idx: IntArray, p: RowParams
           ) -> tuple[IntArray, FloatArray, FloatArray, BoolArray]:
-    radius, fov = _params(entry)
-    return neighbours_in_view(ctx, idx, radius, fov, bool(entry.param("same_species")))
+    return neighbours_in_view(ctx, idx, p["radius"], p["fov_deg"], p.flag("same_species"))
 
 
-def _record(ctx: SteerContext, entry: BehaviourEntry, idx: IntArray, mask: BoolArray) -> None:
+def _record(ctx: SteerContext, p: RowParams, idx: IntArray, mask: BoolArray) -> None:
     if ctx.debug is not None:
-        radius, fov = _params(entry)
-        ctx.debug.record_cone(entry.type, idx, radius, fov, mask.sum(axis=1))
+        ctx.debug.record_cone(p.type, idx, p["radius"], p["fov_deg"], mask.sum(axis=1))
 
 
-def cohesion(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry) -> FloatArray:
-    radius, _ = _params(entry)
-    _, offset, _, mask = _view(ctx, idx, entry)
-    _record(ctx, entry, idx, mask)
+def cohesion(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry | RowParams) -> FloatArray:
+    p = RowParams.of(entry, len(idx))
+    _, offset, _, mask = _view(ctx, idx, p)
+    _record(ctx, p, idx, mask)
     count = mask.sum(axis=1)
     total = np.einsum("ij,ijk->ik", mask.astype(float), offset)
     centre_offset = total / np.maximum(count, 1)[:, None]
-    return centre_offset * (ctx.max_force[idx] / radius)[:, None]
+    return centre_offset * (ctx.max_force[idx] / p["radius"])[:, None]
 
 
-def alignment(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry) -> FloatArray:
-    nb, _, _, mask = _view(ctx, idx, entry)
-    _record(ctx, entry, idx, mask)
+def alignment(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry | RowParams) -> FloatArray:
+    p = RowParams.of(entry, len(idx))
+    nb, _, _, mask = _view(ctx, idx, p)
+    _record(ctx, p, idx, mask)
     count = mask.sum(axis=1)
     if nb.shape[1] == 0:
         return np.zeros((len(idx), 3))
@@ -85,21 +84,23 @@ def alignment(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry) -> FloatA
     return out
 
 
-def separation(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry) -> FloatArray:
-    radius, _ = _params(entry)
-    _, offset, dist, mask = _view(ctx, idx, entry)
-    _record(ctx, entry, idx, mask)
+def separation(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry | RowParams
+               ) -> FloatArray:
+    p = RowParams.of(entry, len(idx))
+    _, offset, dist, mask = _view(ctx, idx, p)
+    _record(ctx, p, idx, mask)
     weight = np.where(mask, 1.0 / np.maximum(dist, 1e-6) ** 2, 0.0)
     push = -np.einsum("ij,ijk->ik", weight, offset)
-    return push * (ctx.max_force[idx] * radius)[:, None]
+    return push * (ctx.max_force[idx] * p["radius"])[:, None]
 
 
-def swarming(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry) -> FloatArray:
-    _, offset, dist, mask = _view(ctx, idx, entry)
-    _record(ctx, entry, idx, mask)
-    scale = float(entry.param("scale"))
-    a, b = float(entry.param("a")), float(entry.param("b"))
-    n, m = float(entry.param("n")), float(entry.param("m"))
+def swarming(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry | RowParams) -> FloatArray:
+    p = RowParams.of(entry, len(idx))
+    _, offset, dist, mask = _view(ctx, idx, p)
+    _record(ctx, p, idx, mask)
+    scale = p["scale"][:, None]
+    a, b = p["a"][:, None], p["b"][:, None]
+    n, m = p["n"][:, None], p["m"][:, None]
     r = np.where(mask, np.maximum(dist, 1e-6) / scale, 1.0)
     magnitude = np.where(mask, -n * a / r ** (n + 1.0) + m * b / r ** (m + 1.0), 0.0)
     unit_away = -offset / np.where(mask, np.maximum(dist, 1e-6), 1.0)[:, :, None]

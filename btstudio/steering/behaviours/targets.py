@@ -13,6 +13,7 @@ import numpy as np
 from btstudio.sim.vecmath import FloatArray, IntArray, lengths, normalized
 from btstudio.steering.context import SteerContext
 from btstudio.steering.profile import BehaviourEntry
+from btstudio.steering.row_params import RowParams
 
 
 def _steer_to(ctx: SteerContext, idx: IntArray, desired: FloatArray) -> FloatArray:
@@ -21,7 +22,7 @@ def _steer_to(ctx: SteerContext, idx: IntArray, desired: FloatArray) -> FloatArr
 
 
 def seek_points(ctx: SteerContext, idx: IntArray, target: FloatArray,
-                slowing_radius: float = 0.0) -> FloatArray:
+                slowing_radius: float | FloatArray = 0.0) -> FloatArray:
     """Seek ``target`` rows (NaN rows give zero); arrival slow-down inside the radius."""
     ok = ~np.isnan(target[:, 0])
     out = np.zeros((len(idx), 3))
@@ -30,20 +31,23 @@ def seek_points(ctx: SteerContext, idx: IntArray, target: FloatArray,
     sub = idx[ok]
     offset = target[ok] - ctx.position[sub]
     speed = ctx.max_speed[sub]
-    if slowing_radius > 0:
-        speed = speed * np.minimum(lengths(offset) / slowing_radius, 1.0)
+    slow = np.broadcast_to(np.asarray(slowing_radius, dtype=float), (len(idx),))[ok]
+    if (slow > 0).any():
+        arrive = np.minimum(lengths(offset) / np.maximum(slow, 1e-12), 1.0)
+        speed = speed * np.where(slow > 0, arrive, 1.0)
     out[ok] = _steer_to(ctx, sub, normalized(offset) * speed[:, None])
     return out
 
 
 def flee_points(ctx: SteerContext, idx: IntArray, target: FloatArray,
-                panic_radius: float = 0.0) -> FloatArray:
+                panic_radius: float | FloatArray = 0.0) -> FloatArray:
     """Flee ``target`` rows (NaN rows, or beyond ``panic_radius`` when > 0, give zero)."""
     ok = ~np.isnan(target[:, 0])
     away = np.zeros((len(idx), 3))
     away[ok] = ctx.position[idx[ok]] - target[ok]
-    if panic_radius > 0:
-        ok &= lengths(away) < panic_radius
+    panic = np.broadcast_to(np.asarray(panic_radius, dtype=float), (len(idx),))
+    if (panic > 0).any():
+        ok &= (panic <= 0) | (lengths(away) < panic)
     out = np.zeros((len(idx), 3))
     if ok.any():
         sub = idx[ok]
@@ -52,7 +56,7 @@ def flee_points(ctx: SteerContext, idx: IntArray, target: FloatArray,
 
 
 def predicted_positions(ctx: SteerContext, idx: IntArray, target: IntArray,
-                        max_prediction: float = np.inf) -> FloatArray:
+                        max_prediction: float | FloatArray = np.inf) -> FloatArray:
     """Future position of each target fish: ``p_t + v_t * T``, NaN rows for no target.
 
     ``T = distance / (own max speed + target speed)`` (SEED-NOTES 3), capped.
@@ -67,48 +71,52 @@ def predicted_positions(ctx: SteerContext, idx: IntArray, target: IntArray,
     offset = ctx.position[t] - ctx.position[me]
     dist = lengths(offset)
     horizon = dist / (ctx.max_speed[me] + ctx.speed[t])
-    horizon = np.minimum(horizon, max_prediction)
+    cap = np.broadcast_to(np.asarray(max_prediction, dtype=float), (len(idx),))[ok]
+    horizon = np.minimum(horizon, cap)
     out[ok] = ctx.position[t] + ctx.velocity[t] * horizon[:, None]
     return out
 
 
-def seek(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry) -> FloatArray:
-    target = ctx.world.intents.seek_target[idx]
-    return seek_points(ctx, idx, target, float(entry.param("slowing_radius")))
+def seek(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry | RowParams) -> FloatArray:
+    p = RowParams.of(entry, len(idx))
+    return seek_points(ctx, idx, ctx.world.intents.seek_target[idx], p["slowing_radius"])
 
 
-def flee(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry) -> FloatArray:
-    target = ctx.world.intents.flee_target[idx]
-    return flee_points(ctx, idx, target, float(entry.param("panic_radius")))
+def flee(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry | RowParams) -> FloatArray:
+    p = RowParams.of(entry, len(idx))
+    return flee_points(ctx, idx, ctx.world.intents.flee_target[idx], p["panic_radius"])
 
 
-def pursuit(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry) -> FloatArray:
+def pursuit(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry | RowParams) -> FloatArray:
+    p = RowParams.of(entry, len(idx))
     future = predicted_positions(ctx, idx, ctx.world.intents.pursue_index[idx],
-                                 float(entry.param("max_prediction")))
+                                 p["max_prediction"])
     return seek_points(ctx, idx, future)
 
 
-def evade(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry) -> FloatArray:
+def evade(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry | RowParams) -> FloatArray:
+    p = RowParams.of(entry, len(idx))
     future = predicted_positions(ctx, idx, ctx.world.intents.evade_index[idx])
-    return flee_points(ctx, idx, future, float(entry.param("panic_radius")))
+    return flee_points(ctx, idx, future, p["panic_radius"])
 
 
-def wander(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry) -> FloatArray:
+def wander(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry | RowParams) -> FloatArray:
     """Jitter each fish's wander point (seeded world RNG), project, steer toward it.
 
     The wander point ``w`` is a unit vector (stored in ``fish.wander``); each step
-    ``w <- normalize(w + rate * U(-1, 1)^3 [+ bias * prov_hat])``. The target is
+    ``w <- normalize(w + rate * U(-1, 1)^3 [+ bias * rate * prov_hat])``. The target is
     ``distance * forward + radius * w`` (vertical part scaled by ``vertical``); the force
     is ``max_force`` toward it.
     """
+    p = RowParams.of(entry, len(idx))
     fish = ctx.world.fish
-    rate = float(entry.param("rate"))
+    rate = p["rate"][:, None]
     w = fish.wander[idx] + ctx.world.rng.uniform(-1.0, 1.0, size=(len(idx), 3)) * rate
-    bias = float(entry.param("provenance_bias"))
-    if bias > 0:
-        w += normalized(fish.provenance[idx]) * (bias * rate)
+    bias = p["provenance_bias"]
+    if (bias > 0).any():
+        w += normalized(fish.provenance[idx]) * (bias[:, None] * rate)
     w = normalized(w)
     fish.wander[idx] = w
-    target = ctx.forward[idx] * float(entry.param("distance")) + w * float(entry.param("radius"))
-    target[:, 1] *= float(entry.param("vertical"))
+    target = ctx.forward[idx] * p["distance"][:, None] + w * p["radius"][:, None]
+    target[:, 1] *= p["vertical"]
     return normalized(target) * ctx.max_force[idx][:, None]
