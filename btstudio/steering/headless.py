@@ -73,8 +73,8 @@ class Metrics:
         self.ticks += 1
         if n == 0:
             return
-        finite: np.ndarray = np.isfinite(f.position).all(axis=1) & np.isfinite(
-            f.velocity).all(axis=1)
+        finite = np.asarray(np.isfinite(f.position).all(axis=1)
+                            & np.isfinite(f.velocity).all(axis=1), dtype=bool)
         self.nan += int(n - finite.sum())
         pos = np.where(finite[:, None], f.position, w.tank.centre)
         size = w.tank.size
