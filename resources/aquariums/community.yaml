@@ -50,7 +50,7 @@ decoration:
       - {at: [0.82, 0.11, 0.06], radius: 0.03}
       - {at: [0.83, 0.17, 0.06], radius: 0.025}
 rest_places:
-  - {id: crevice_rock, kind: crevice, at: [0.28, 0.015, 0.24], radius: 0.03}
+  - {id: crevice_rock, kind: crevice, at: [0.27, 0.02, 0.045], radius: 0.03}  # behind the rock
   - {id: crevice_root, kind: crevice, at: [0.52, 0.012, 0.20], radius: 0.03}
   - {id: thicket_left, kind: plants, at: [0.14, 0.18, 0.10], radius: 0.05}
   - {id: thicket_right, kind: plants, at: [1.00, 0.25, 0.12], radius: 0.05}
