@@ -37,7 +37,7 @@ from btstudio.doc.document import EditError, TreeDocument
 from btstudio.steering.catalogue import BEHAVIOURS
 from btstudio.steering.profile import COMBINERS
 from btstudio.ui.param_editors import ParamEditor, make_editor
-from btstudio.ui.steering_table import SteeringTableModel
+from btstudio.ui.steering_table import COLUMNS, BarDelegate, SteeringTableModel
 
 
 def _button(text: str, tip: str) -> QToolButton:
@@ -89,6 +89,13 @@ class SteeringEditor(QWidget):
         self.table.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.ResizeToContents)
         self.table.horizontalHeader().setStretchLastSection(True)
         self.table.setAlternatingRowColors(True)
+        self._bars = [  # kept referenced: a view does not own its delegates
+            BarDelegate("#36a86f", self.model.max_weight, self.table),
+            BarDelegate("#3f7fd9", lambda: 1.0, self.table),
+            BarDelegate("#9c6ade", lambda: 1.0, self.table),
+        ]
+        for column, bar in zip(("weight", "accumulator", "probability"), self._bars, strict=True):
+            self.table.setItemDelegateForColumn(COLUMNS.index(column), bar)
         self.add_combo = QComboBox()
         self.add_btn = QPushButton("Add")
         self.remove_btn = _button("\u2212", "remove the selected behaviour")

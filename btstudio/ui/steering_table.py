@@ -17,10 +17,13 @@ from PySide6.QtCore import (
     QAbstractTableModel,
     QMimeData,
     QModelIndex,
+    QObject,
     QPersistentModelIndex,
     Qt,
     Signal,
 )
+from PySide6.QtGui import QColor, QPainter
+from PySide6.QtWidgets import QStyledItemDelegate, QStyleOptionViewItem
 
 from btstudio.steering.catalogue import BEHAVIOURS
 
@@ -90,6 +93,9 @@ class SteeringTableModel(QAbstractTableModel):
     def rows(self) -> list[dict[str, Any]]:
         rows = self.profile.get("behaviours")
         return rows if isinstance(rows, list) else []
+
+    def max_weight(self) -> float:
+        return max((entry_value(r, "weight") for r in self.rows), default=0.0)
 
     def order(self) -> list[str]:
         return [str(r.get("type")) for r in self.rows]
@@ -194,3 +200,28 @@ class SteeringTableModel(QAbstractTableModel):
         profile = copy.deepcopy(self.profile)
         profile["behaviours"] = copy.deepcopy(new_rows)
         self.apply(profile)
+
+
+class BarDelegate(QStyledItemDelegate):
+    """Draws a cell's number as a bar behind its text (weights, accumulators at a glance)."""
+
+    def __init__(self, colour: str, full_scale: Callable[[], float],
+                 parent: QObject | None = None):
+        super().__init__(parent)
+        self.colour = QColor(colour)
+        self.full_scale = full_scale
+
+    def paint(self, painter: QPainter, option: QStyleOptionViewItem, index: Index) -> None:
+        value = index.data(Qt.ItemDataRole.EditRole)
+        scale = self.full_scale()
+        if isinstance(value, int | float) and scale > 0:
+            rect = option.rect.adjusted(2, 4, -2, -4)
+            width = int(rect.width() * max(0.0, min(1.0, float(value) / scale)))
+            painter.save()
+            painter.setPen(Qt.PenStyle.NoPen)
+            fill = QColor(self.colour)
+            fill.setAlpha(110)
+            painter.setBrush(fill)
+            painter.drawRoundedRect(rect.adjusted(0, 0, width - rect.width(), 0), 3, 3)
+            painter.restore()
+        super().paint(painter, option, index)
