@@ -23,11 +23,21 @@ from PySide6.QtWidgets import (
 )
 
 from btstudio.doc import events as ev
-from btstudio.doc.commands import Command, RenameNode, SetMeta, SetName, SetParam, SetUi
+from btstudio.doc.commands import (
+    Command,
+    Macro,
+    RenameNode,
+    SetMeta,
+    SetName,
+    SetParam,
+    SetUi,
+)
 from btstudio.doc.document import ID_PATTERN, EditError, TreeDocument
 from btstudio.ui import theme
 from btstudio.ui.param_editors import ParamEditor, make_editor
 from btstudio.yamlio import Problem
+
+_UNSET: Any = object()
 
 
 class _CommitTextEdit(QPlainTextEdit):
@@ -52,6 +62,7 @@ class Inspector(QScrollArea):
         self.doc: TreeDocument | None = None
         self.push: Callable[[Command], object] | None = None
         self.node_id: str | None = None
+        self.multi_ids: list[str] = []
         self.editors: dict[str, ParamEditor] = {}
         self.problems: list[Problem] = []
         self.id_edit: QLineEdit | None = None
@@ -69,6 +80,7 @@ class Inspector(QScrollArea):
         self.show_nodes([])
 
     def show_nodes(self, ids: list[str]) -> None:
+        self.multi_ids = []
         if self.doc is None:
             self.node_id = None
             self._build_empty("Open a tree to inspect it.")
@@ -77,7 +89,12 @@ class Inspector(QScrollArea):
             self._build_tree_page()
         elif len(ids) > 1:
             self.node_id = None
-            self._build_empty(f"{len(ids)} nodes selected.")
+            self.multi_ids = list(ids)
+            types = {self.doc.node(i).type for i in ids if i in self.doc}
+            if len(types) == 1 and self.doc.spec(ids[0]) is not None:
+                self._build_multi()
+            else:
+                self._build_empty(f"{len(ids)} nodes of {len(types)} types selected.")
         else:
             self.node_id = ids[0]
             self._build_node()
@@ -110,6 +127,51 @@ class Inspector(QScrollArea):
         layout.addWidget(label)
         layout.addStretch(1)
         self.id_edit = self.name_edit = self.comment_edit = None
+
+    def _build_multi(self) -> None:
+        """Several nodes of one type: edit a parameter of all of them in one step."""
+        assert self.doc is not None
+        doc, ids = self.doc, self.multi_ids
+        spec = doc.spec(ids[0])
+        assert spec is not None
+        self.id_edit = self.name_edit = self.comment_edit = None
+        _body, layout = self._container()
+        colour = theme.kind_colour(spec.kind).name()
+        layout.addWidget(QLabel(
+            f"<span style='color:{colour}; font-size:13pt'><b>{spec.type_name}</b></span>"
+            f"<br><span style='color:#9aa3b2'>{len(ids)} nodes: {', '.join(ids[:6])}"
+            f"{' …' if len(ids) > 6 else ''}</span>"))
+        form = QFormLayout()
+        form.setFieldGrowthPolicy(QFormLayout.FieldGrowthPolicy.AllNonFixedFieldsGrow)
+        self.editors = {}
+        for p in spec.params:
+            editor = make_editor(p, self._multi_committer(p.name), doc.profile_names())
+            values = [doc.node(i).params.get(p.name, _UNSET) for i in ids]
+            if all(v == values[0] for v in values):
+                editor.set_value(None if values[0] is _UNSET else values[0],
+                                 values[0] is not _UNSET)
+            else:
+                editor.set_value(None, False)
+                editor.setToolTip(f"{editor.toolTip()}\n(values differ between the nodes)")
+                if hasattr(editor, "edit"):
+                    editor.edit.setPlaceholderText("(mixed)")
+            form.addRow(QLabel(p.name + (" *" if p.required else "")), editor)
+            self.editors[p.name] = editor
+        layout.addLayout(form)
+        layout.addStretch(1)
+
+    def _multi_committer(self, name: str) -> Callable[[Any, bool], None]:
+        def commit(value: Any, present: bool) -> None:
+            assert self.doc is not None
+            commands: list[Command] = [
+                SetParam(i, name, value, present) for i in self.multi_ids if i in self.doc
+                and ((name in self.doc.node(i).params) != present
+                     or self.doc.node(i).params.get(name) != value)
+            ]
+            if commands and self.push is not None:
+                self.push(Macro(f"set {name} of {len(commands)} nodes", commands))
+
+        return commit
 
     def _build_tree_page(self) -> None:
         """Nothing selected: the tree's own name and description, and a summary."""
@@ -295,8 +357,14 @@ class Inspector(QScrollArea):
         if self.doc is None:
             return
         if self.node_id is None:
-            if isinstance(event, ev.MetaChanged):
+            if isinstance(event, ev.MetaChanged) and not self.multi_ids:
                 self._build_tree_page()
+            elif isinstance(event, ev.ParamChanged) and event.node_id in self.multi_ids:
+                editor = self.editors.get(event.name)
+                values = {repr(self.doc.node(i).params.get(event.name)) for i in self.multi_ids
+                          if i in self.doc}
+                if editor is not None and len(values) == 1:
+                    editor.set_value(event.value, event.present)
             return
         if isinstance(event, ev.NodeRenamed) and event.old_id == self.node_id:
             self.node_id = event.new_id

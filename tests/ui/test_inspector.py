@@ -5,7 +5,7 @@ from __future__ import annotations
 from helpers import click, node_point
 from PySide6.QtCore import Qt
 from PySide6.QtTest import QTest
-from PySide6.QtWidgets import QCheckBox, QComboBox, QLineEdit
+from PySide6.QtWidgets import QCheckBox, QComboBox, QLabel, QLineEdit
 
 from btstudio.doc.commands import AddNode
 from btstudio.doc.tree_data import NodeData
@@ -151,3 +151,23 @@ def test_validator_problem_shown_under_its_parameter(window) -> None:  # type: i
     type_into(condition.edit, "time > 3")
     tab.revalidate()
     assert condition.error.isHidden()
+
+
+def test_edit_a_parameter_of_several_nodes_at_once(window) -> None:  # type: ignore[no-untyped-def]
+    tab = window.tab()
+    click(tab, node_point(tab, "scared"))
+    click(tab, node_point(tab, "idle"), Qt.KeyboardModifier.ControlModifier)
+    inspector = window.inspector
+    assert inspector.multi_ids == ["scared", "idle"]
+    statuses = inspector.editors["statuses"]
+    assert statuses.edit.text() == "" and statuses.edit.placeholderText() == "(mixed)"
+    type_into(statuses.edit, "SUCCESS, FAILED")
+    assert tab.doc.node("scared").params["statuses"] == ["SUCCESS", "FAILED"]
+    assert tab.doc.node("idle").params["statuses"] == ["SUCCESS", "FAILED"]
+    assert len(tab.stack) == 1
+    tab.undo()
+    assert tab.doc.node("scared").params["statuses"] == ["FAILED"]
+    assert tab.doc.node("idle").params["statuses"] == ["RUNNING"]
+    click(tab, node_point(tab, "retry"), Qt.KeyboardModifier.ControlModifier)
+    assert not inspector.editors and "3 nodes of 2 types" in inspector.widget().findChild(
+        QLabel, "inspectorEmpty").text()
