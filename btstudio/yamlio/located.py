@@ -29,18 +29,20 @@ from btstudio.yamlio.problem import LoadError, Problem
 
 MAX_DEPTH = 128
 MAX_BYTES = 4 * 1024 * 1024
-MAX_EVENTS = 500_000
+MAX_EVENTS = 100_000  # a 3,000-node tree has ~45,000
+_CACHE_SIZE = 20_000
 
 Path = tuple[str | int, ...]
 
 _NULL = "tag:yaml.org,2002:null"
 _STR = "tag:yaml.org,2002:str"
+_INT = "tag:yaml.org,2002:int"
 _MERGE = "tag:yaml.org,2002:merge"
 _TIMESTAMP = "tag:yaml.org,2002:timestamp"
 _PLAIN_SCALAR_TAGS = {
     _NULL,
     "tag:yaml.org,2002:bool",
-    "tag:yaml.org,2002:int",
+    _INT,
     "tag:yaml.org,2002:float",
     _STR,
 }
@@ -186,7 +188,7 @@ class _Builder:
         self.resolver = Resolver()
         self.result = Located(None, name)
         self.stack: list[_Frame] = []
-        self.events = 0
+        self.cache: dict[tuple[str, Any], tuple[str, Any]] = {}
         self.documents = 0
         self.done = False
 
@@ -195,11 +197,13 @@ class _Builder:
         return LoadError([Problem(self.name, line, col, message)])
 
     def run(self, events: Iterator[Any]) -> Located:
-        for event in events:
-            self.events += 1
-            if self.events > MAX_EVENTS:
+        for count, event in enumerate(events, 1):
+            if count > MAX_EVENTS:
                 raise self.fail(event.start_mark, f"file has more than {MAX_EVENTS} YAML nodes")
-            self.feed(event)
+            if type(event) is yaml.ScalarEvent:  # the hot path: most events are scalars
+                self.scalar(event)
+            else:
+                self.feed(event)
         if not self.done:
             self.result.marks.setdefault((), (1, 1))
         return self.result
@@ -214,8 +218,6 @@ class _Builder:
             self.documents += 1
             if self.documents > 1:
                 raise self.fail(event.start_mark, "expected one YAML document, found several")
-        elif isinstance(event, yaml.ScalarEvent):
-            self.scalar(event)
         elif isinstance(event, yaml.MappingStartEvent | yaml.SequenceStartEvent):
             self.open(event)
         elif isinstance(event, yaml.MappingEndEvent | yaml.SequenceEndEvent):
@@ -250,38 +252,61 @@ class _Builder:
         )
         self.stack.append(_Frame(value, path))
 
-    def scalar(self, event: Any) -> None:
-        tag = event.tag
-        if tag is None or tag == "!":
-            tag = self.resolver.resolve(yaml.ScalarNode, event.value, event.implicit)
-        path = self.child_path(event.start_mark, is_scalar=True)
+    def construct(self, tag: str, text: str, mark: Any) -> Any:
+        """The value of a scalar with resolved ``tag``; only safe scalar types exist."""
+        if tag in (_STR, _TIMESTAMP):  # dates stay text: no format needs datetime
+            return text
         if tag == _MERGE:
-            raise self.fail(event.start_mark, "YAML merge keys '<<' are not allowed")
-        if tag == _TIMESTAMP:
-            value: Any = event.value  # keep dates as text: no format here needs datetime
-        elif tag in _PLAIN_SCALAR_TAGS:
-            node = yaml.ScalarNode(tag, event.value, event.start_mark, event.end_mark)
-            value = SafeConstructor.yaml_constructors[tag](self.constructor, node)
+            raise self.fail(mark, "YAML merge keys '<<' are not allowed")
+        if tag == _INT and text.isdigit() and (text[0] != "0" or text == "0"):
+            return int(text)  # plain decimal (a leading 0 would be YAML 1.1 octal)
+        if tag not in _PLAIN_SCALAR_TAGS:
+            raise self.fail(mark, f"tag '{_tag(tag)}' is not allowed (plain YAML data only)")
+        node = yaml.ScalarNode(tag, text, mark, mark)
+        return SafeConstructor.yaml_constructors[tag](self.constructor, node)
+
+    def scalar(self, event: Any) -> None:
+        mark = event.start_mark
+        text = event.value
+        explicit = event.tag
+        if explicit is None or explicit == "!":
+            key = (text, event.implicit)
+            cached = self.cache.get(key)
+            if cached is None:
+                tag = self.resolver.resolve(yaml.ScalarNode, text, event.implicit)
+                cached = (tag, self.construct(tag, text, mark))
+                if len(self.cache) < _CACHE_SIZE:
+                    self.cache[key] = cached
+            tag, value = cached
         else:
-            raise self.fail(
-                event.start_mark, f"tag '{_tag(tag)}' is not allowed (plain YAML data only)"
-            )
-        if path is None:
-            top = self.stack[-1]
-            assert isinstance(top.value, dict)
-            if value in top.value:
-                first, _ = self.result.key_marks.get((*top.path, value), (0, 0))
-                raise self.fail(
-                    event.start_mark, f"duplicate key '{value}' (first given on line {first})"
-                )
-            top.key = value
-            top.has_key = True
-            self.result.key_marks[(*top.path, value)] = _mark(event.start_mark)
-            return
-        self.result.marks[path] = _mark(event.start_mark)
-        if tag in _RAW_TAGS and event.tag is None:
-            self.result.raw[path] = event.value or "(empty)"
+            tag, value = explicit, self.construct(explicit, text, mark)
+        position = (mark.line + 1, mark.column + 1)
+        stack = self.stack
+        if stack:
+            top = stack[-1]
+            if type(top.value) is list:
+                path: Path = (*top.path, len(top.value))
+            elif not top.has_key:
+                self.key(top, value, mark, position)
+                return
+            else:
+                path = (*top.path, top.key)
+        else:
+            path = ()
+        self.result.marks[path] = position
+        if explicit is None and tag in _RAW_TAGS:
+            self.result.raw[path] = text or "(empty)"
         self.place(value)
+
+    def key(self, top: _Frame, value: Any, mark: Any, position: tuple[int, int]) -> None:
+        """A scalar in key position of the open mapping ``top``."""
+        assert isinstance(top.value, dict)
+        if value in top.value:
+            first, _ = self.result.key_marks.get((*top.path, value), (0, 0))
+            raise self.fail(mark, f"duplicate key '{value}' (first given on line {first})")
+        top.key = value
+        top.has_key = True
+        self.result.key_marks[(*top.path, value)] = position
 
     def place(self, value: Any) -> None:
         """Store a finished value in its parent (or as the document's data)."""

@@ -109,3 +109,13 @@ def test_binary_garbage_is_a_clean_error() -> None:
     ]
     (line,) = _lines("\x00\x01 garbage")
     assert line.startswith("t.yaml:1:1: invalid YAML:")
+
+
+def test_large_legitimate_tree_loads() -> None:
+    children = ",\n".join(
+        f"  - {{id: m{i}, type: Mock, name: 'leaf {i}', params: {{statuses: [SUCCESS, RUNNING]}}}}"
+        for i in range(3000)
+    )
+    tree = loads_tree(HEAD + "root:\n id: r\n type: Sequence\n children:\n" +
+                      children.replace(",\n", "\n") + "\n", REGISTRY)
+    assert len(tree.root.children) == 3000 and tree.root.children[-1].name == "leaf 2999"
