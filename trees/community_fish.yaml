@@ -146,6 +146,7 @@ steering:
       - {type: separation, weight: 0.6, accumulator: 0.3, radius: 0.025, fov_deg: 300}
       - {type: seek, weight: 1.0, accumulator: 0.5, slowing_radius: 0.04}
       - {type: alignment, weight: 0.5, accumulator: 0.3, radius: 0.15, fov_deg: 360}
+      - {type: balance, weight: 0.2, accumulator: 0.5, gain: 0.5}
   pause:
     doc: hang still (the action's low speed factor lets drag stop the fish)
     behaviours:

@@ -50,9 +50,12 @@ class _Attack(FishAction):
         dist, has = _rival_distance(base, f)
         base.sim.intents.pursue_index[f] = np.where(has, base.rival[f], -1)
         off = dist > self.params["chase_off"] * base.traits["rivalry.rival_radius"][f]
-        late = timed_out(ctx, self.memory(ctx)["started"][agents],
-                         np.full(len(agents), self.params["duration"]))
+        late = timed_out(ctx, self.memory(ctx)["started"][agents], self.duration(base, f))
         return np.where(~has, FAILED, np.where(off | late, SUCCESS, RUNNING))
+
+    def duration(self, base: FishWorld, fish: np.ndarray) -> np.ndarray:
+        """How long the attack may last for each fish."""
+        return np.full(len(fish), self.params["duration"])
 
     def on_stop(self, ctx: TickContext, agents: IntArray) -> None:
         base, f = world_of(ctx, agents)
@@ -63,8 +66,9 @@ class _Attack(FishAction):
     "Chase", NodeKind.ACTION, ACTIONS,
     "Chases the rival off for several seconds.",
     "Switches to `profile` and pursues the rival found by IsRivalTooClose (the chased fish "
-    "feels threatened). Succeeds after `duration` or once the rival is `chase_off` rival "
-    "radii away; fails without a rival. Counted in chases.",
+    "feels threatened). Succeeds after `duration` x (0.5 + the species' aggression) or "
+    "once the rival is `chase_off` rival radii away; fails without a rival. Counted in "
+    "chases.",
     (profile_param("chase"), speed_param(1.3),
      ParamSpec("duration", D, "longest chase (s)", 4.0),
      ParamSpec("chase_off", F, "rival driven this many rival radii away = done", 3.0, 0.0)),
@@ -72,6 +76,10 @@ class _Attack(FishAction):
 )
 class Chase(_Attack):
     COUNTER = "chases"
+
+    def duration(self, base: FishWorld, fish: np.ndarray) -> np.ndarray:
+        """``duration x (0.5 + rivalry.aggression)``: aggressive species chase longer."""
+        return self.params["duration"] * (0.5 + base.traits["rivalry.aggression"][fish])
 
 
 @leaf_spec(
