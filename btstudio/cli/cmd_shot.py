@@ -9,7 +9,11 @@ window instead (through the editor's ``btstudio.ui.window_shot.render_window``).
 from __future__ import annotations
 
 import argparse
+import os
 import re
+import shutil
+import subprocess
+import sys
 from pathlib import Path
 
 from btstudio.cli.errors import CliError
@@ -72,10 +76,7 @@ def run(args: argparse.Namespace) -> int:
     if args.seconds < 0 or args.seconds > 24 * 3600:
         raise CliError("btstudio shot: --seconds must be between 0 and 86400", 2)
     if args.window:
-        from btstudio.ui.window_shot import render_window
-
-        render_window(args.out, tree_path=args.tree, size=size)
-        return 0
+        return _window_shot(args, size)
     from btstudio.render.overlays import OverlaySelection
 
     try:
@@ -109,6 +110,44 @@ def run(args: argparse.Namespace) -> int:
         raise CliError(f"btstudio shot: no headless OpenGL: {exc}", 1) from exc
     except ValueError as exc:
         raise CliError(f"btstudio shot: {exc}", 2) from exc
+    return 0
+
+
+def _window_shot(args: argparse.Namespace, size: tuple[int, int]) -> int:
+    """The studio window via the editor's ``render_window``; without a display, under Xvfb.
+
+    Qt's window (and its GL aquarium dock) needs a window system; when there is none and
+    ``xvfb-run`` is installed, the command re-runs itself on a private virtual display.
+    """
+    if not os.environ.get("DISPLAY") and not os.environ.get("WAYLAND_DISPLAY"):
+        xvfb = shutil.which("xvfb-run")
+        if xvfb is None:
+            raise CliError("btstudio shot --window: no display and no xvfb-run to make one", 1)
+        screen = f"-screen 0 {size[0] + 64}x{size[1] + 64}x24"
+        argv = [
+            xvfb,
+            "-a",
+            "-s",
+            screen,
+            sys.executable,
+            "-m",
+            "btstudio",
+            "shot",
+            args.out,
+            "--window",
+            "--size",
+            f"{size[0]}x{size[1]}",
+        ]
+        if args.tree:
+            argv += ["--tree", args.tree]
+        result = subprocess.run(argv, capture_output=True, text=True, check=False)
+        if result.returncode != 0:
+            lines = [ln for ln in result.stderr.strip().splitlines() if ln.strip()]
+            raise CliError(lines[-1:] or ["btstudio shot --window failed"], result.returncode)
+        return 0
+    from btstudio.ui.window_shot import render_window
+
+    render_window(args.out, tree_path=args.tree, size=size)
     return 0
 
 

@@ -42,8 +42,11 @@ class AquariumPanel(QWidget):
         super().__init__(parent)
         self.view = AquariumView(source if source is not None else default_source(), self)
         self.link: Any = None
+        # two rows, so the panel stays usable in a narrow dock: run controls, then tools/view
         self.toolbar = QToolBar("Aquarium", self)
         self.toolbar.setToolButtonStyle(Qt.ToolButtonStyle.ToolButtonTextOnly)
+        self.view_bar = QToolBar("Aquarium view", self)
+        self.view_bar.setToolButtonStyle(Qt.ToolButtonStyle.ToolButtonTextOnly)
         self.actions_by_name: dict[str, QAction] = {}
         self._build_toolbar()
         self.status = QLabel("", self)
@@ -52,6 +55,7 @@ class AquariumPanel(QWidget):
         layout.setContentsMargins(0, 0, 0, 0)
         layout.setSpacing(0)
         layout.addWidget(self.toolbar)
+        layout.addWidget(self.view_bar)
         layout.addWidget(self.view, 1)
         layout.addWidget(self.status)
         self.view.fishSelected.connect(self._on_selected)
@@ -93,6 +97,7 @@ class AquariumPanel(QWidget):
         self.speed.setToolTip("Simulation speed")
         tb.addWidget(self.speed)
         tb.addSeparator()
+        row1, tb = tb, self.view_bar
         group = QActionGroup(self)
         for tool, text, tip in (
             ("select", "Select", "Click a fish to select it"),
@@ -135,16 +140,21 @@ class AquariumPanel(QWidget):
                     checkable=True,
                 )
             )
+        overlays.addSeparator()
+        scope_group = QActionGroup(self)
+        for scope, text in (
+            ("selected", "Show for the selected fish"),
+            ("species", "Show for its species"),
+            ("all", "Show for all fish"),
+        ):
+            action = self._action(
+                f"scope.{scope}", text, lambda _=False, sc=scope: view.set_scope(sc), checkable=True
+            )
+            scope_group.addAction(action)
+            overlays.addAction(action)
+        self.actions_by_name["scope.selected"].setChecked(True)
         tb.addWidget(self._menu_button("Overlays", overlays))
-        self.scope = QComboBox(self)
-        self.scope.addItems(["Selected fish", "Its species", "All fish"])
-        self.scope.currentIndexChanged.connect(
-            lambda i: view.set_scope(("selected", "species", "all")[i])
-        )
-        self.scope.setToolTip("Which fish the overlays show")
-        tb.addWidget(self.scope)
-        tb.addSeparator()
-        tb.addAction(
+        row1.addAction(
             self._action(
                 "fps", "FPS", self._toggle_fps, checkable=True, tip="Show frame rate and time split"
             )
