@@ -111,11 +111,16 @@ def bench_parts(ctx: BenchContext) -> Iterator[Record]:
     session = bench_session(50)
     fw = session.fish_world
     dt = session.world.dt
+
+    def needs_perception() -> None:
+        fw.begin_step()
+        fw.end_step()
+
     parts = {
         "trees": lambda: [slot.tick(dt) for slot in session.trees.values()],
         "steering": lambda: session.steering.forces(session.world),
         "animation": session._animate,
-        "needs_perception": lambda: (fw.begin_step(), fw.end_step()),
+        "needs_perception": needs_perception,
     }
     for name, fn in parts.items():
         yield Record(f"fish.parts.50.{name}", ctx.median_seconds(fn, number=5) * 1e3, "ms/step")
