@@ -42,11 +42,13 @@ def _normalize(v: np.ndarray, fallback: np.ndarray) -> np.ndarray:
 def vertex_frames(
     path: np.ndarray, count: np.ndarray, forward: np.ndarray, up: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Unit tangents (pointing headward) and side vectors (tangent x up) per vertex.
+    """Raw tangents (pointing headward, not normalised) and unit side vectors per vertex.
 
-    Tangents are central differences; the head uses its first section, a degenerate
-    one the fish's forward. Vertices past ``count`` hold stale but finite data (they
-    are only ever clipped into, never used as intersection targets).
+    Tangents are central differences, the ends one-sided; the side is
+    ``normalize(tangent x up)`` (normalising the tangent first would not change it). A
+    degenerate tangent uses the fish's forward, a vertical one any horizontal side.
+    Vertices past ``count`` hold stale but finite data (they are only ever clipped
+    into, never used as intersection targets).
     """
     t = np.empty_like(path)
     t[:, 1:-1] = path[:, :-2] - path[:, 2:]
@@ -55,16 +57,24 @@ def vertex_frames(
     rows = np.arange(path.shape[0])
     last = count - 1
     t[rows, last] = path[rows, last - 1] - path[rows, last]
-    tangent = _normalize(t, forward[:, None, :])
-    side = cross(tangent, up[:, None, :])
-    n = np.sqrt(np.einsum("fmi,fmi->fm", side, side))
-    bad = n <= 1e-9
-    side /= np.maximum(n, 1e-9)[..., None]
-    if bad.any():  # tangent along up (a vertical climb): any horizontal side will do
-        alt = cross(tangent[bad], np.array([1.0, 0.0, 0.0]))
-        alt = _normalize(alt, np.array([0.0, 0.0, 1.0]))
-        side[bad] = alt
-    return tangent, side
+    side = cross(t, up[:, None, :])
+    n2 = np.einsum("fmi,fmi->fm", side, side)
+    t2 = np.einsum("fmi,fmi->fm", t, t)
+    bad = n2 <= 1e-18 * np.maximum(t2, 1e-300)
+    side /= np.sqrt(np.maximum(n2, 1e-300))[..., None]
+    if bad.any():
+        fwd = np.broadcast_to(forward[:, None], t.shape)[bad]
+        tb = np.where((t2[bad] > 0.0)[:, None], t[bad], fwd)
+        alt = cross(tb, np.broadcast_to(up[:, None], t.shape)[bad])
+        vertical = np.einsum("bi,bi->b", alt, alt) <= 1e-18 * np.einsum("bi,bi->b", tb, tb)
+        alt[vertical] = cross(tb[vertical], np.array([1.0, 0.0, 0.0]))
+        side[bad] = _normalize(alt, np.array([0.0, 0.0, 1.0]))
+    return t, side
+
+
+def unit_tangent(tangents: np.ndarray, index: np.ndarray, forward: np.ndarray) -> np.ndarray:
+    """Unit tangent at vertex ``index`` (per fish) of raw ``tangents``."""
+    return _normalize(tangents[np.arange(tangents.shape[0]), index], forward)
 
 
 def bend(

@@ -25,7 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from btstudio.anim.curve_bender import bend, stiffen, vertex_frames
+from btstudio.anim.curve_bender import bend, stiffen, unit_tangent, vertex_frames
 from btstudio.anim.fins import FinAngles, FinOscillators, FinParams
 from btstudio.anim.gait import SpringTuning, beat_frequency, tail_amplitude
 from btstudio.anim.path_buffer import PathBuffer
@@ -224,9 +224,9 @@ class Locomotion:
         path, count = subdivide(raw, raw_count) if p.smoothing else (raw, raw_count)
         tangents, sides = vertex_frames(path, count, fwd, ups)
         centre, sections = bend(path, count, sides, offsets, self.bones, fwd, self.windows)
-        rows = np.arange(n)
-        tail_tangent = tangents[rows, sections[:, -1]]
-        cos_turn = np.clip(np.einsum("ij,ij->i", tangents[:, 0], tail_tangent), -1.0, 1.0)
+        head_tangent = unit_tangent(tangents, np.zeros(n, dtype=np.int64), fwd)
+        tail_tangent = unit_tangent(tangents, sections[:, -1], fwd)
+        cos_turn = np.clip(np.einsum("ij,ij->i", head_tangent, tail_tangent), -1.0, 1.0)
         self.turn = np.arccos(cos_turn)
         tail_raw = sections[:, -1] // 2 if p.smoothing else sections[:, -1]
         self.paths.trim(tail_raw + 2 + TRIM_MARGIN)

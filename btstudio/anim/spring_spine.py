@@ -57,6 +57,19 @@ class SpringSpine:
         self._gamma = gamma
         mid = (np.arange(LATTICE) + 0.5) * self.step_phase
         self._levels = drive_signal(mid)
+        # k steps at once: x <- Phi^k x + drive * G[lattice, k] (G sums the drive's inputs)
+        size = 2 * segments
+        self._powers_t = np.empty((LATTICE + 1, size, size))
+        self._inputs = np.zeros((LATTICE, LATTICE + 1, size))
+        power = np.eye(size)
+        for k in range(LATTICE + 1):
+            self._powers_t[k] = power.T
+            power = phi @ power
+        for start in range(LATTICE):
+            acc = np.zeros(size)
+            for k in range(1, LATTICE + 1):
+                acc = phi @ acc + gamma * self._levels[(start + k - 1) % LATTICE]
+                self._inputs[start, k] = acc
         self.x = np.zeros((0, 2 * segments))
         self.lattice = np.zeros(0, dtype=np.int64)
         self.frac = np.zeros(0)
@@ -86,26 +99,31 @@ class SpringSpine:
         """Current drive phase per fish, radians in [0, 2 pi)."""
         return (self.lattice + self.frac) * self.step_phase
 
-    def _one_step(self, x: np.ndarray, lattice: np.ndarray, drive: np.ndarray) -> np.ndarray:
-        u = drive * self._levels[lattice]
-        return x @ self._phi_t + u[:, None] * self._gamma[None, :]
-
     def advance(self, dtheta: np.ndarray, drive_amp: np.ndarray) -> np.ndarray:
         """Advance by ``dtheta`` radians of phase with drive amplitude ``drive_amp`` (m).
 
-        Returns (and keeps in :attr:`z`) the lateral offsets (fish, S) at the new phase.
+        Fish that cross the same number ``k`` of lattice points share one product with
+        the precomputed ``Phi^k`` (a handful of distinct ``k`` per frame), so the cost
+        does not grow with the frequency. Returns (and keeps in :attr:`z`) the lateral
+        offsets (fish, S) at the new phase.
         """
         if self.x.shape[0] == 0:
             return self.z
         total = self.frac + dtheta / self.step_phase
         steps = np.floor(total).astype(np.int64)
         self.frac = total - steps
-        for i in range(int(steps.max(initial=0))):
-            moving = steps > i
-            nxt = self._one_step(self.x, self.lattice, drive_amp)
-            self.x = np.where(moving[:, None], nxt, self.x)
-            self.lattice = np.where(moving, (self.lattice + 1) % LATTICE, self.lattice)
-        ahead = self._one_step(self.x, self.lattice, drive_amp)
+        while steps.any():
+            k_all = np.minimum(steps, LATTICE)
+            for k in np.unique(k_all[k_all > 0]):
+                group = np.nonzero(k_all == k)[0]
+                lat = self.lattice[group]
+                self.x[group] = (self.x[group] @ self._powers_t[k]
+                                 + drive_amp[group, None] * self._inputs[lat, k])
+                self.lattice[group] = (lat + k) % LATTICE
+            steps = steps - k_all
+        ahead = self.x @ self._phi_t + (drive_amp * self._levels[self.lattice])[:, None] * (
+            self._gamma[None, :]
+        )
         s = self.segments
         self.z = self.x[:, :s] + self.frac[:, None] * (ahead[:, :s] - self.x[:, :s])
         return self.z

@@ -12,7 +12,7 @@ does not depend on the count).
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 
 import numpy as np
 
@@ -259,22 +259,24 @@ def make_pair(n: int, seed: int = 0) -> tuple[Locomotion, SwimInputs]:
     return loco, swim
 
 
+def _frame(loco: Locomotion | ScalarLocomotion, swim: SwimInputs) -> Callable[[], object]:
+    return lambda: loco.update(*swim.step(), DT)
+
+
 @benchmark("anim.update")
 def bench_update(ctx: BenchContext) -> Iterator[Record]:
     """µs per fish of one animation frame, vectorised vs the per-fish Python loop."""
     for n in (50, 500, 5000):
         loco, swim = make_pair(n)
-        frames = 3 if ctx.quick else 10
         for _ in range(30):  # settle the gait and the paths
             loco.update(*swim.step(), DT)
-        ours = ctx.median_seconds(lambda: loco.update(*swim.step(), DT), number=frames)
+        ours = ctx.median_seconds(_frame(loco, swim), number=3 if ctx.quick else 10)
         m = min(n, BASELINE_FISH // (4 if ctx.quick else 1))
         base_loco, base_swim = make_pair(m)
         scalar = ScalarLocomotion(base_loco)
         for _ in range(5):
             scalar.update(*base_swim.step(), DT)
-        base = ctx.median_seconds(lambda: scalar.update(*base_swim.step(), DT),
-                                  repeats=3 if ctx.quick else 5)
+        base = ctx.median_seconds(_frame(scalar, base_swim), repeats=3 if ctx.quick else 5)
         us, base_us = ours / n * 1e6, base / m * 1e6
         yield Record(f"anim.update.{n}_fish", us, "us/fish", baseline="python loop",
                      baseline_value=base_us, ratio=base_us / us,
