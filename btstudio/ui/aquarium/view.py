@@ -82,6 +82,7 @@ class AquariumView(QOpenGLWidget):
         self.source: Any = source if source is not None else LiveAquarium()
         self.clock = SimClock(self.source.dt)
         self.camera: Camera = preset("front", self.source.tank_size)
+        self.preset_name: str | None = "front"
         self.tool = "select"
         self.selected: int | None = None
         self.following = False
@@ -132,11 +133,19 @@ class AquariumView(QOpenGLWidget):
         self.update()
 
     def set_preset(self, name: str) -> None:
+        """Frame the tank from a preset; it re-fits on resize until the user moves the camera."""
         self.following = False
+        self.preset_name = name
         self.camera = preset(
             name, self.source.tank_size, aspect=self.width() / max(self.height(), 1)
         )
         self.update()
+
+    def resizeGL(self, width: int, height: int) -> None:
+        if self.preset_name is not None and not self.following:
+            self.camera = preset(
+                self.preset_name, self.source.tank_size, aspect=width / max(height, 1)
+            )
 
     def follow(self, on: bool = True) -> None:
         self.following = on and self.selected is not None
@@ -247,9 +256,11 @@ class AquariumView(QOpenGLWidget):
         buttons = event.buttons()
         if buttons & Qt.MouseButton.LeftButton:
             self.following = False
+            self.preset_name = None
             self.camera.orbit(-0.4 * dx, 0.3 * dy)
         elif buttons & (Qt.MouseButton.RightButton | Qt.MouseButton.MiddleButton):
             self.following = False
+            self.preset_name = None
             self.camera.pan(dx, dy, self.height())
         self.update()
 
@@ -261,6 +272,7 @@ class AquariumView(QOpenGLWidget):
     def wheelEvent(self, event: QWheelEvent) -> None:
         steps = event.angleDelta().y() / 120.0
         self.camera.zoom(0.88**steps)
+        self.preset_name = None
         self.update()
 
     # -- tools -----------------------------------------------------------------------------
