@@ -150,28 +150,33 @@ def clear_positions(doc: TreeDocument) -> Command | None:
     return Macro("automatic layout", commands) if commands else None
 
 
+class RenameProfileKey(Command):
+    """Rename one steering profile in place (its position in the section is kept)."""
+
+    def __init__(self, old: str, new: str, index: int):
+        self.old, self.new, self.index = old, new, index
+        self.text = f"rename profile {old}"
+
+    def do(self, doc: TreeDocument) -> None:
+        profile = doc.tree.steering[self.old]
+        doc.apply_profile(self.old, None)
+        doc.apply_profile(self.new, profile, self.index)
+
+    def undo(self, doc: TreeDocument) -> None:
+        profile = doc.tree.steering[self.new]
+        doc.apply_profile(self.new, None)
+        doc.apply_profile(self.old, profile, self.index)
+
+
 def rename_profile(doc: TreeDocument, old: str, new: str) -> Command:
     """Rename a steering profile and every node parameter that refers to it."""
+    if old not in doc.tree.steering:
+        raise EditError(f"there is no profile named '{old}'")
     if new in doc.tree.steering:
         raise EditError(f"a profile named '{new}' already exists")
     if not new.strip():
         raise EditError("a profile needs a name")
-    profile = doc.tree.steering[old]
-    names = doc.profile_names()
-    index = names.index(old)
-
-    class _Rename(Command):
-        text = f"rename profile {old}"
-
-        def do(self, d: TreeDocument) -> None:
-            d.apply_profile(old, None)
-            d.apply_profile(new, profile, index)
-
-        def undo(self, d: TreeDocument) -> None:
-            d.apply_profile(new, None)
-            d.apply_profile(old, profile, index)
-
-    commands: list[Command] = [_Rename()]
+    commands: list[Command] = [RenameProfileKey(old, new, doc.profile_names().index(old))]
     for node_id in doc.profile_users(old):
         spec = doc.spec(node_id)
         assert spec is not None
