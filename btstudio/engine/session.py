@@ -233,11 +233,11 @@ class Session:
         return slot_action(slot, agent)
 
     def actions(self) -> list[str | None]:
-        """:meth:`action_of` for every fish."""
+        """:meth:`action_of` for every fish (vectorised per tree)."""
         out: list[str | None] = [None] * self.world.fish.n
         for slot in self.trees.values():
-            for agent, fish in enumerate(slot.fish.tolist()):
-                out[fish] = slot_action(slot, agent)
+            for fish, action in zip(slot.fish.tolist(), slot_actions(slot), strict=True):
+                out[fish] = action
         return out
 
     def needs_of(self, fish: int) -> dict[str, float]:
@@ -275,3 +275,21 @@ def slot_action(slot: TreeSlot, agent: int) -> str | None:
     column = summary.node_status[:, agent]
     visited = [n for n in leaves if column[n.index]]
     return visited[-1].id if visited else None
+
+
+def slot_actions(slot: TreeSlot) -> list[str | None]:
+    """:func:`slot_action` for every agent of ``slot`` at once."""
+    tree = slot.tree
+    leaves = np.array([n.index for n in tree.nodes if not n.children], dtype=np.intp)
+    ids = [tree.nodes[i].id for i in leaves]
+    agents = slot.runner.state.count
+    if not leaves.size or not agents:
+        return [None] * agents
+    running = slot.runner.state.running[leaves]
+    summary = slot.runner.last_summary
+    visited = (summary.node_status[leaves] != 0) if summary is not None else np.zeros_like(running)
+    last = len(leaves) - 1
+    run_at = np.where(running.any(axis=0), last - np.argmax(running[::-1], axis=0), -1)
+    vis_at = np.where(visited.any(axis=0), last - np.argmax(visited[::-1], axis=0), -1)
+    pick = np.where(run_at >= 0, run_at, vis_at)
+    return [ids[i] if i >= 0 else None for i in pick.tolist()]
