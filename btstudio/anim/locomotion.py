@@ -203,6 +203,8 @@ class Locomotion:
     ) -> Pose:
         """Advance every fish by ``dt`` seconds and return its pose."""
         n = self.n_fish
+        if n == 0:
+            return self._empty_pose()
         pos = np.asarray(positions, dtype=float)
         fwd = np.asarray(forwards, dtype=float)
         ups = _as_rows(up, n, WORLD_UP)
@@ -240,6 +242,13 @@ class Locomotion:
         }
         return Pose(joints, seg_fwd, seg_side, seg_up, fins, freq, 2.0 * half_tail,
                     self.blend.copy())
+
+    def _empty_pose(self) -> Pose:
+        s = self.segments
+        none = np.zeros(0)
+        fins = FinAngles(none, none.copy(), none.copy(), none.copy(), none.copy())
+        frames = [np.zeros((0, s, 3)) for _ in range(3)]
+        return Pose(np.zeros((0, s + 1, 3)), *frames, fins, none.copy(), none.copy(), none.copy())
 
     def debug(self, fish: int) -> LocomotionDebug:
         """Overlay data of fish ``fish`` from the last :meth:`update`."""

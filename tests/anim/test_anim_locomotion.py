@@ -148,3 +148,14 @@ def test_caudal_flex_locks_to_the_tail_beat() -> None:
     vel = np.gradient(t)
     assert np.corrcoef(c, -vel)[0, 1] > 0.9
     assert math.isfinite(float(c.max()))
+
+
+def test_empty_population_and_growing_from_zero() -> None:
+    loco = make(1, L)
+    loco.remove_fish(np.array([0]))
+    pose = loco.update(np.zeros((0, 3)), np.zeros((0, 3)), np.zeros((0, 3)), DT)
+    assert pose.joints.shape == (0, 8, 3) and pose.fins.caudal.shape == (0,)
+    loco.add_fish(np.array([L]), np.zeros((1, 3)), np.array([[1.0, 0, 0]]))
+    pose = loco.update(np.array([[0.001, 0, 0]]), np.array([[0.06, 0, 0]]),
+                       np.array([[1.0, 0, 0]]), DT)
+    assert pose.joints.shape == (1, 8, 3) and np.all(np.isfinite(pose.joints))
