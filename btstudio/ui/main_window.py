@@ -12,9 +12,19 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from PySide6.QtCore import QByteArray, QMimeData, QSettings, QStandardPaths, Qt, QTimer, Signal
+from PySide6.QtCore import (
+    QByteArray,
+    QMimeData,
+    QSettings,
+    QStandardPaths,
+    QStringListModel,
+    Qt,
+    QTimer,
+    Signal,
+)
 from PySide6.QtGui import QCloseEvent, QCursor, QGuiApplication
 from PySide6.QtWidgets import (
+    QCompleter,
     QDockWidget,
     QLabel,
     QLineEdit,
@@ -57,6 +67,7 @@ class MainWindow(WindowFiles):
     docks_menu: QMenu
     wrap_menu: QMenu
     find_box: QLineEdit
+    find_completer: QCompleter
     current_tab_changed = Signal(object)  # the EditorTab now shown, or None (debugger, engine)
 
     def __init__(self, registry: Registry | None = None, settings: QSettings | None = None,
@@ -69,6 +80,7 @@ class MainWindow(WindowFiles):
         self.docks: dict[str, QDockWidget] = {}
         self.last_load_errors: list[str] = []
         self.quick_add: QuickAdd | None = None
+        self.find_model = QStringListModel()  # ids and names of the front tree, for Find
         self.fish_source: Any = None  # what the aquarium shows (may offer running_path)
         self.selected_fish: int | None = None
         self._layout_restored = False
@@ -233,6 +245,7 @@ class MainWindow(WindowFiles):
             self.problems.set_problems(tab.problems)
         else:
             self.problems.set_problems([])
+        self._refresh_find(tab)
         self._update_title()
         self.current_tab_changed.emit(tab)
 
@@ -244,6 +257,17 @@ class MainWindow(WindowFiles):
         if tab is self.tab():
             self.problems.set_problems(problems)
             self.inspector.set_problems(problems)
+            self._refresh_find(tab)
+
+    def _refresh_find(self, tab: EditorTab | None) -> None:
+        """Offer the front tree's ids and names in the Find box (after edits settle)."""
+        words: list[str] = []
+        if tab is not None:
+            for node in tab.doc.nodes():
+                words.append(node.id)
+                if node.name and node.name != node.id:
+                    words.append(node.name)
+        self.find_model.setStringList(sorted(set(words), key=str.lower))
 
     def _tab_state(self, tab: EditorTab) -> None:
         index = self.tabs.indexOf(tab)

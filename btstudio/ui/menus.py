@@ -6,7 +6,7 @@ from typing import TYPE_CHECKING
 
 from PySide6.QtCore import Qt
 from PySide6.QtGui import QAction, QActionGroup, QKeySequence
-from PySide6.QtWidgets import QLineEdit, QMenu, QToolBar
+from PySide6.QtWidgets import QCompleter, QLineEdit, QMenu, QToolBar
 
 from btstudio.doc.layout import Orientation
 from btstudio.registry import NodeKind
@@ -138,6 +138,11 @@ def build_menus(w: MainWindow) -> None:
     w.find_box.setClearButtonEnabled(True)
     w.find_box.setMaximumWidth(320)
     w.find_box.returnPressed.connect(lambda: w.on_tab("find_next", w.find_box.text()))
+    w.find_completer = QCompleter(w.find_model, w.find_box)
+    w.find_completer.setCaseSensitivity(Qt.CaseSensitivity.CaseInsensitive)
+    w.find_completer.setFilterMode(Qt.MatchFlag.MatchContains)
+    w.find_completer.activated.connect(lambda text: w.on_tab("find_next", text))
+    w.find_box.setCompleter(w.find_completer)
     tools.addWidget(w.find_box)
     w.addToolBar(tools)
 

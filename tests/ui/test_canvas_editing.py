@@ -374,3 +374,16 @@ def test_double_click_selects_and_focuses_the_name(window) -> None:  # type: ign
     assert window.inspector.node_id == "retry"
     QTest.qWait(50)
     assert window.focusWidget() is window.inspector.name_edit
+
+
+def test_find_box_completes_ids_and_names(window) -> None:  # type: ignore[no-untyped-def]
+    from btstudio.doc.commands import SetName
+
+    tab = window.tab()
+    words = window.find_model.stringList()
+    assert "flee" in words and "Root" in words and "try_it" in words
+    tab.push(SetName("idle", "Daydream"))
+    tab.revalidate()  # the debounced refresh after an edit
+    assert "Daydream" in window.find_model.stringList()
+    window.find_completer.activated.emit("Daydream")
+    assert tab.selected() == ["idle"]
