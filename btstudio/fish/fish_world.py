@@ -96,6 +96,7 @@ class FishWorld:
             self.threats.add(victims[near], np.full(int(near.sum()), CHASER_THREAT),
                              f.position[chasers][near])
         self._food_cache: tuple[np.ndarray, np.ndarray] | None = None
+        self._layout_ready = False  # re-check the layout digest at the first field use
 
     def end_step(self) -> None:
         """Advance the needs by one step (after the fish moved)."""
@@ -147,7 +148,11 @@ class FishWorld:
         return self._rest_radius[index]
 
     def flow_field(self, place: int) -> FlowField:
-        """The navigation field toward rest place ``place`` (layout checked once a step)."""
+        """The navigation field toward rest place ``place``.
+
+        Once per step (at the first use) the layout digest is compared with the grid's;
+        when decoration moved, grid and fields are rebuilt.
+        """
         if not self._layout_ready:
             obs = self.sim.obstacles
             # cells of 2.5 cm, coarser in huge tanks so the grid stays under ~60k cells

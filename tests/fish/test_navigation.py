@@ -87,3 +87,17 @@ def test_fish_reach_a_rest_place_behind_decoration_in_95_percent_of_trials() -> 
         reached += int((arrived & inside).sum())
         trials += 10
     assert reached / trials >= 0.95
+
+
+def test_moving_decoration_rebuilds_the_fields_the_fish_follow() -> None:
+    s = build_session([("neon_tetra", 1)], hour=1.0, decorations=(CAVE,),
+                      rest_places=(HIDDEN,))
+    place(s, [0], [[0.6, 0.1, 0.4]])
+    s.step()
+    s.step()
+    nav = s.fish_world.navigator
+    assert nav.rebuilds == 1
+    obstacles = s.world.obstacles
+    obstacles.centres[:, 0] += 0.02  # the cave is nudged to the right
+    s.step()
+    assert nav.rebuilds == 2
