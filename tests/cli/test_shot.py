@@ -38,7 +38,7 @@ def test_shot_writes_a_png_without_a_display(tmp_path: Path) -> None:
 
 def test_overlays_and_follow_change_the_picture(tmp_path: Path) -> None:
     plain, over = tmp_path / "a.png", tmp_path / "b.png"
-    args = ["--seconds", "0.3", "--seed", "3", "--size", "320x180", "--follow", "2"]
+    args = ["--seconds", "0.2", "--seed", "3", "--size", "240x135", "--follow", "2"]
     assert _shot(str(plain), *args).returncode == 0
     result = _shot(str(over), *args, "--overlays", "forces,velocity,feelers")
     assert result.returncode == 0, result.stderr
@@ -55,16 +55,24 @@ def test_overlays_and_follow_change_the_picture(tmp_path: Path) -> None:
         (["--size", "big"], 2, "btstudio shot: --size 'big': expected WxH, e.g. 1280x720"),
         (["--overlays", "radar,fog"], 2, "btstudio shot: --overlays: unknown overlay 'fog'"),
         (["--aquarium", "missing.yaml"], 1, "missing.yaml: no such file (given as --aquarium)"),
-        (["--follow", "999"], 2, "btstudio shot: --follow 999: there are 35 fish (0..34)"),
     ],
 )
 def test_bad_arguments_fail_in_one_line(
-    tmp_path: Path, args: list[str], code: int, message: str
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], args: list[str], code: int, message: str
 ) -> None:
-    result = _shot(str(tmp_path / "x.png"), "--seconds", "0", *args)
-    assert result.returncode == code
+    from btstudio.cli.main import main
+
+    assert main(["shot", str(tmp_path / "x.png"), "--seconds", "0", *args]) == code
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(message), lines
+    assert not (tmp_path / "x.png").exists()
+
+
+def test_follow_of_a_missing_fish_fails_in_one_line(tmp_path: Path) -> None:
+    result = _shot(str(tmp_path / "x.png"), "--seconds", "0", "--follow", "999")
+    assert result.returncode == 2
     lines = result.stderr.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith(message), result.stderr
+    assert lines == ["btstudio shot: --follow 999: there are 35 fish (0..34)"], result.stderr
     assert not (tmp_path / "x.png").exists()
 
 
