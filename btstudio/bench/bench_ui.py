@@ -24,8 +24,9 @@ import numpy as np
 
 from btstudio.bench.harness import BenchContext, Record, benchmark
 from btstudio.render.blas import blas_threads
-from btstudio.render.fish_mesh import FishBatch, build_rest_mesh, skin
+from btstudio.render.fish_mesh import build_rest_mesh
 from btstudio.render.fish_shape import PLANS
+from btstudio.render.skinning import FishBatch, skin
 
 
 def _frame_bench(fish: int, overlays: str, frames: int) -> dict[str, float] | None:

@@ -11,12 +11,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from btstudio.render.fish_mesh import FishBatch, build_rest_mesh
+from btstudio.render.fish_mesh import build_rest_mesh
 from btstudio.render.frame import FrameInput
 from btstudio.render.lighting import Lighting, lighting
 from btstudio.render.mesh import Mesh
 from btstudio.render.overlays import LineSet, OverlaySelection, build_overlays
 from btstudio.render.scenery import PlantField, build_static, food_mesh, glass_edges, glass_panes
+from btstudio.render.skinning import FishBatch
 
 Array = np.ndarray
 

@@ -5,16 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from btstudio.render.fish_mesh import (
-    BODY,
-    CAUDAL,
-    PECT_L,
-    FishBatch,
-    build_rest_mesh,
-    segment_frames,
-    skin,
-)
+from btstudio.render.fish_mesh import BODY, CAUDAL, PECT_L, build_rest_mesh
 from btstudio.render.fish_shape import PLANS, FishShape
+from btstudio.render.skinning import FishBatch, segment_frames, skin
 
 LENGTH = 0.04
 
