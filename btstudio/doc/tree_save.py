@@ -9,7 +9,8 @@ Key order (fixed, so diffs stay small):
 
 Empty optional parts (no name, no params, no ui, no children) are left out. Mappings are
 written in block style with two-space indents; short lists of plain values in flow style
-(``statuses: [RUNNING, SUCCESS]``); multi-line text as a literal block (``|``). Strings
+(``statuses: [RUNNING, SUCCESS]``); multi-line text as a literal block (``|``), long
+one-line text folded (``>-``) near 90 columns. Strings
 that any YAML reader could take for something else (``yes``, ``1.0``, ``null``, ``1e3``,
 ``0o17``) are quoted; the single letters ``y``/``n`` are left plain (no current YAML
 reader takes them for booleans, and ``ui`` positions use ``x``/``y`` keys). Parameters,
@@ -28,7 +29,7 @@ import yaml
 from btstudio.doc.tree_data import FORMAT_TAG, NodeData, TreeData
 from btstudio.yamlio import atomic_write_text
 
-WIDTH = 100
+WIDTH = 88
 FLOW_LIST_WIDTH = 72
 
 # Plain scalars that a YAML 1.1 or 1.2 reader (PyYAML, ruamel, editors) would not read
@@ -62,6 +63,11 @@ def _is_plain(value: Any) -> bool:
     )
 
 
+# Long one-line prose (descriptions, docs) is written folded (``>-``) at the line width:
+# printable text without runs of spaces, tabs or edge spaces, so folding is lossless.
+FOLD_LENGTH = 80
+_FOLDABLE = re.compile(r"[^\s](?:[^\s]| (?! ))*[^\s]")
+
 _ODD_BREAKS = ("\r", "\x85", "\u2028", "\u2029")
 
 
@@ -74,6 +80,8 @@ def _represent_str(dumper: yaml.SafeDumper, data: str) -> yaml.ScalarNode:
         return dumper.represent_scalar(tag, data, style="|")
     if "\n" in data or odd:
         return dumper.represent_scalar(tag, data, style='"')
+    if len(data) > FOLD_LENGTH and _FOLDABLE.fullmatch(data):
+        return dumper.represent_scalar(tag, data, style=">")
     if _NOT_TEXT.fullmatch(data):
         return dumper.represent_scalar(tag, data, style="'")
     return dumper.represent_scalar(tag, data)

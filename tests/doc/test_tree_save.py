@@ -168,6 +168,8 @@ _VALUES = st.recursive(
                                                                  max_size=4),
     max_leaves=12,
 )
+_WORDS = st.text(alphabet="abcXYZ:#-'\",.!?äß0123", min_size=1, max_size=12)
+_PROSE = st.lists(_WORDS, min_size=8, max_size=40).map(" ".join)
 _IDS = st.from_regex(r"[A-Za-z_][A-Za-z0-9_.-]{0,8}", fullmatch=True)
 
 
@@ -191,7 +193,8 @@ def _trees(draw: st.DrawFn) -> TreeData:
     return TreeData(
         name=draw(st.text(min_size=1, max_size=10).filter(str.strip)),
         root=root,
-        description=draw(st.none() | st.text(max_size=30)),
+        description=draw(st.none() | st.text(max_size=30) | _PROSE | st.text(min_size=81,
+                                                                               max_size=200)),
         extras=draw(st.dictionaries(st.text(max_size=5).map(lambda k: "x-" + k), _VALUES,
                                     max_size=2)),
     )
