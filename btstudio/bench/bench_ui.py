@@ -66,6 +66,8 @@ def bench_fps(ctx: BenchContext) -> Iterator[Record]:
                 name, r["fps"], "fps", "per-fish draws", baseline_fps, r["fps"] / baseline_fps, goal
             )
             yield Record(f"{name}.render_only", r["render_fps"], "fps")
+            yield Record(f"{name}.best_frame", r["best_fps"], "fps")
+            yield Record(f"{name}.gl_ms", r["gl_ms"], "ms")
             for part in ("sim", "geometry", "gl"):
                 yield Record(f"{name}.share.{part}", 100.0 * r[f"{part}_share"], "% of frame")
             yield Record(f"{name}.realtime", r["realtime_ratio"], "sim s / wall s")

@@ -100,6 +100,9 @@ def measure(fish: int, overlays: bool, frames: int, samples: int) -> dict[str, f
         "geometry_share": sum(split["geometry"]) / total,
         "gl_share": sum(split["gl"]) / total,
         "render_fps": 1.0 / (med["geometry"] + med["gl"]),
+        # best frame: what the machine does when other processes leave it alone
+        "best_fps": 1.0 / min(split["frame"]),
+        "best_gl_ms": 1000 * min(split["gl"]),
         "gl_ms": 1000 * med["gl"],
         "per_fish_gl_ms": 1000 * per_fish_gl,
         "realtime_ratio": clock.simulated / max(clock.wall, 1e-9),
