@@ -16,7 +16,8 @@ from btstudio.engine.node_types import make_registry
 REGISTRY = make_registry()
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLE = ROOT / "trees" / "example_patrol.yaml"
-VALID = sorted((ROOT / "tests" / "data" / "trees").glob("valid_*.yaml"))
+VALID = [*sorted((ROOT / "trees").glob("*.yaml")),
+         *sorted((ROOT / "tests" / "data" / "trees").glob("valid_*.yaml"))]
 
 
 def _mock(node_id: str, **extra: Any) -> NodeData:
