@@ -116,3 +116,17 @@ def test_the_view_reads_actions_needs_and_poses() -> None:
     segments = SPECIES["neon_tetra"].spine.segments
     assert pose is not None and pose.joints.shape == (4, segments + 1, 3)
     assert REGISTRY.get("Flee").category == "Fish/Actions"
+
+
+def test_actions_switch_the_steering_profile_on_start_not_every_tick() -> None:
+    s = build_session([("dwarf_gourami", 3)], seed=2)
+    s.step()
+    slot = s.trees[TREE.name]
+    action = s.actions()[0]
+    profile = s.world.intents.profile[0]
+    assert s.steering.names()[profile] == f"{TREE.name}/" + slot.tree.node(action).params[
+        "profile"]
+    s.world.intents.profile[0] = 0  # someone else (the studio) changed it mid-action
+    s.step()
+    assert s.actions()[0] == action  # still the same running action ...
+    assert s.world.intents.profile[0] == 0  # ... which did not switch the profile again
