@@ -12,6 +12,7 @@ from btstudio.steering.debug import StepDebug
 from btstudio.steering.defaults import default_profiles
 from btstudio.steering.profile import COMBINERS, BehaviourEntry, SteeringProfile
 from btstudio.steering.profile_file import parse_profiles, profiles_to_data
+from btstudio.steering.row_params import RowParams
 from btstudio.steering.system import SteeringSystem
 
 __all__ = [
@@ -19,6 +20,7 @@ __all__ = [
     "COMBINERS",
     "BehaviourEntry",
     "BehaviourSpec",
+    "RowParams",
     "SteeringProfile",
     "SteeringSystem",
     "StepDebug",

@@ -133,14 +133,18 @@ def running_sum(ctx: SteerContext, idx: IntArray, prof: IntArray,
             remaining = limit[rows] - lengths(total if whole else total[rows])
             size = lengths(add)
             fits = size < remaining
-            if whole and fits.all():
-                total += add
+            if fits.all():
+                if whole:
+                    total += add
+                else:
+                    total[rows] += add
                 still.append(rows)
                 continue
-            total[rows[fits]] += add[fits]
-            over = ~fits
-            scale = np.maximum(remaining[over], 0.0) / np.maximum(size[over], 1e-300)
-            total[rows[over]] += add[over] * scale[:, None]
+            scale = np.where(fits, 1.0, np.maximum(remaining, 0.0) / np.maximum(size, 1e-300))
+            if whole:
+                total += add * scale[:, None]
+            else:
+                total[rows] += add * scale[:, None]
             still.append(rows[fits])
         active = np.sort(np.concatenate(still)) if len(still) > 1 else (
             still[0] if still else active[:0])
