@@ -98,3 +98,14 @@ def test_tap_makes_near_fish_flee_from_it() -> None:
     d_calm = np.linalg.norm(calm.world.fish.position[near] - point, axis=1).mean()
     d_tap = np.linalg.norm(tapped.world.fish.position[near] - point, axis=1).mean()
     assert d_tap > d_calm + 0.03
+
+
+def test_dropped_food_is_drawn_sinking_to_the_sand() -> None:
+    live = LiveAquarium(seed=12)
+    live.drop_food(np.array([0.9, 0.5, 0.3]), 3)
+    live.step()
+    top = live.frame().food
+    assert len(top) == 3 and np.all(top[:, 1] > 0.4)
+    live.run(20.0)
+    settled = live.frame().food
+    assert len(settled) >= 1 and np.all(settled[:, 1] < top[:, 1].min())
