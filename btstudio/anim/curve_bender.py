@@ -40,7 +40,8 @@ def _normalize(v: np.ndarray, fallback: np.ndarray) -> np.ndarray:
 
 
 def vertex_frames(
-    path: np.ndarray, count: np.ndarray, forward: np.ndarray, up: np.ndarray
+    path: np.ndarray, count: np.ndarray, forward: np.ndarray, up: np.ndarray,
+    world_up: bool = False,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Raw tangents (pointing headward, not normalised) and unit side vectors per vertex.
 
@@ -48,7 +49,8 @@ def vertex_frames(
     ``normalize(tangent x up)`` (normalising the tangent first would not change it). A
     degenerate tangent uses the fish's forward, a vertical one any horizontal side.
     Vertices past ``count`` hold stale but finite data (they are only ever clipped
-    into, never used as intersection targets).
+    into, never used as intersection targets). ``world_up`` says ``up`` is (0, 1, 0)
+    for every fish.
     """
     t = np.empty_like(path)
     t[:, 1:-1] = path[:, :-2] - path[:, 2:]
@@ -57,8 +59,14 @@ def vertex_frames(
     rows = np.arange(path.shape[0])
     last = count - 1
     t[rows, last] = path[rows, last - 1] - path[rows, last]
-    side = cross(t, up[:, None, :])
-    n2 = np.einsum("fmi,fmi->fm", side, side)
+    if world_up:  # t x (0, 1, 0) = (-t_z, 0, t_x): the common case, a third of the work
+        side = np.zeros_like(t)
+        side[..., 0] = -t[..., 2]
+        side[..., 2] = t[..., 0]
+        n2 = t[..., 0] * t[..., 0] + t[..., 2] * t[..., 2]
+    else:
+        side = cross(t, up[:, None, :])
+        n2 = np.einsum("fmi,fmi->fm", side, side)
     t2 = np.einsum("fmi,fmi->fm", t, t)
     bad = n2 <= 1e-18 * np.maximum(t2, 1e-300)
     side /= np.sqrt(np.maximum(n2, 1e-300))[..., None]
@@ -90,7 +98,7 @@ def bend(
 
     ``offsets`` (fish, S) is the lateral offset of joints 1..S, ``bones`` (fish, S) the
     bone lengths in metres; ``windows[j]`` the number of path sections searched for
-    bone ``j`` (enough for the arc of that bone in the tightest turn). Internally the
+    bone ``j`` (enough for the arc of that bone bent round a tight turn). Internally the
     path is laid out coordinate-major so every window is gathered with one ``take``.
     """
     fish, m, _ = path.shape
@@ -113,27 +121,24 @@ def bend(
         length = bones[:, j]
         idx = np.minimum(k[:, None] + steps[None, :], last_vertex[:, None]) + base
         g = np.take(soa, idx, axis=1)  # (6, fish, window + 1)
-        z = offsets[:, j, None]
-        rx = g[0] + z * g[3] - centre[:, 0, None]
-        ry = g[1] + z * g[4] - centre[:, 1, None]
-        rz = g[2] + z * g[5] - centre[:, 2, None]
-        d2 = rx[:, 1:] * rx[:, 1:] + ry[:, 1:] * ry[:, 1:] + rz[:, 1:] * rz[:, 1:]
+        rel = g[:3] + offsets[None, :, j, None] * g[3:] - centre.T[:, :, None]
+        d2 = np.einsum("cfw,cfw->fw", rel[:, :, 1:], rel[:, :, 1:])
         # clipped indices repeat the last real vertex, so the first "outside" is real
         outside = d2 >= (length * length)[:, None]
         found = outside.any(axis=1)
         exhausted = ~found & (k + window > last_vertex)
         e = np.where(found, np.argmax(outside, axis=1), window - 1)
         at = rows * (window + 1) + e
-        a_pt = np.stack([np.take(rx, at), np.take(ry, at), np.take(rz, at)], axis=1)
-        b_pt = np.stack([np.take(rx, at + 1), np.take(ry, at + 1), np.take(rz, at + 1)], axis=1)
-        seg = b_pt - a_pt
-        qa = np.einsum("fi,fi->f", seg, seg)
-        qb = np.einsum("fi,fi->f", a_pt, seg)
-        qc = np.einsum("fi,fi->f", a_pt, a_pt) - length * length
+        flat_rel = rel.reshape(3, -1)
+        a_pt = np.take(flat_rel, at, axis=1)  # (3, fish)
+        seg = np.take(flat_rel, at + 1, axis=1) - a_pt
+        qa = np.einsum("cf,cf->f", seg, seg)
+        qb = np.einsum("cf,cf->f", a_pt, seg)
+        qc = np.einsum("cf,cf->f", a_pt, a_pt) - length * length
         disc = qb * qb - qa * qc
         t = (np.sqrt(np.maximum(disc, 0.0)) - qb) / np.maximum(qa, _EPS)
         t = np.clip(np.where(qa > _EPS, t, 1.0), 0.0, 1.0)
-        target = a_pt + t[:, None] * seg
+        target = (a_pt + t * seg).T
         new_dir = _normalize(target, direction)
         if exhausted.any():
             new_dir[exhausted] = direction[exhausted]

@@ -99,7 +99,9 @@ class Locomotion:
         self.capacity = int(math.ceil(1.7 / spacing_frac)) + 8
         eff = spacing_frac / (2.0 if spine.smoothing else 1.0)
         # sections searched per bone: the arc of a bone bent round a tight turn
-        self.windows = [int(math.ceil(1.6 * float(f) / eff)) + 2 for f in fractions]
+        # (1.3 covers the arc of a bone bent round a turn of radius ~0.6 bone lengths;
+        # tighter turns fall back to the last window section, lengths still exact)
+        self.windows = [int(math.ceil(1.3 * float(f) / eff)) + 2 for f in fractions]
         self._spacing_frac = spacing_frac
         self.body_length = np.zeros(0)
         self.bones = np.zeros((0, self.segments))
@@ -224,7 +226,7 @@ class Locomotion:
         self.paths.push(pos)
         raw, raw_count = self.paths.logical(pos)
         path, count = subdivide(raw, raw_count) if p.smoothing else (raw, raw_count)
-        tangents, sides = vertex_frames(path, count, fwd, ups)
+        tangents, sides = vertex_frames(path, count, fwd, ups, world_up=up is None)
         centre, sections = bend(path, count, sides, offsets, self.bones, fwd, self.windows)
         head_tangent = unit_tangent(tangents, np.zeros(n, dtype=np.int64), fwd)
         tail_tangent = unit_tangent(tangents, sections[:, -1], fwd)

@@ -251,11 +251,13 @@ class SwimInputs:
         return self.pos, vel, fwd
 
 
-def make_pair(n: int, seed: int = 0) -> tuple[Locomotion, SwimInputs]:
+def make_pair(
+    n: int, seed: int = 0, smoothing: bool = True
+) -> tuple[Locomotion, SwimInputs]:
     """A Locomotion of ``n`` default 7-segment fish and the swim that drives it."""
     swim = SwimInputs(n, seed)
-    loco = Locomotion(SpineParams(), FinParams(), np.random.default_rng(seed), swim.length,
-                      swim.pos, swim.forward())
+    loco = Locomotion(SpineParams(smoothing=smoothing), FinParams(),
+                      np.random.default_rng(seed), swim.length, swim.pos, swim.forward())
     return loco, swim
 
 
@@ -265,19 +267,24 @@ def _frame(loco: Locomotion | ScalarLocomotion, swim: SwimInputs) -> Callable[[]
 
 @benchmark("anim.update")
 def bench_update(ctx: BenchContext) -> Iterator[Record]:
-    """µs per fish of one animation frame, vectorised vs the per-fish Python loop."""
-    for n in (50, 500, 5000):
-        loco, swim = make_pair(n)
+    """µs per fish of one animation frame, vectorised vs the per-fish Python loop.
+
+    Default species settings (spline smoothing on); ``anim.update.unsmoothed`` repeats
+    500 fish with smoothing off (half the path vertices) for comparison.
+    """
+    cases = [(50, True), (500, True), (5000, True), (500, False)]
+    for n, smoothing in cases:
+        loco, swim = make_pair(n, smoothing=smoothing)
         for _ in range(30):  # settle the gait and the paths
             loco.update(*swim.step(), DT)
         ours = ctx.median_seconds(_frame(loco, swim), number=3 if ctx.quick else 10)
         m = min(n, BASELINE_FISH // (4 if ctx.quick else 1))
-        base_loco, base_swim = make_pair(m)
+        base_loco, base_swim = make_pair(m, smoothing=smoothing)
         scalar = ScalarLocomotion(base_loco)
         for _ in range(5):
             scalar.update(*base_swim.step(), DT)
         base = ctx.median_seconds(_frame(scalar, base_swim), repeats=3 if ctx.quick else 5)
         us, base_us = ours / n * 1e6, base / m * 1e6
-        yield Record(f"anim.update.{n}_fish", us, "us/fish", baseline="python loop",
-                     baseline_value=base_us, ratio=base_us / us,
-                     goal="<= 10 us/fish" if n == 500 else None)
+        name = f"anim.update.{n}_fish" if smoothing else f"anim.update.unsmoothed.{n}_fish"
+        yield Record(name, us, "us/fish", baseline="python loop", baseline_value=base_us,
+                     ratio=base_us / us, goal="<= 10 us/fish" if n == 500 else None)

@@ -159,3 +159,17 @@ def test_empty_population_and_growing_from_zero() -> None:
     pose = loco.update(np.array([[0.001, 0, 0]]), np.array([[0.06, 0, 0]]),
                        np.array([[1.0, 0, 0]]), DT)
     assert pose.joints.shape == (1, 8, 3) and np.all(np.isfinite(pose.joints))
+
+
+def test_explicit_world_up_equals_the_default() -> None:
+    a, b = make(3, L, seed=2), make(3, L, seed=2)
+    sa, sb = Swimmer(a), Swimmer(b)
+    for _ in range(60):
+        pa = sa.step(np.full(3, 2 * L), np.array([0.0, 2.0, -4.0]))
+        sb.yaw = sb.yaw + np.array([0.0, 2.0, -4.0]) * DT
+        fwd = np.stack([np.cos(sb.yaw), np.zeros(3), np.sin(sb.yaw)], axis=1)
+        vel = fwd * 2 * L
+        sb.pos = sb.pos + vel * DT
+        pb = b.update(sb.pos, vel, fwd, DT, up=np.tile([0.0, 1.0, 0.0], (3, 1)))
+    np.testing.assert_allclose(pa.joints, pb.joints, atol=1e-12)
+    np.testing.assert_allclose(pa.side, pb.side, atol=1e-12)

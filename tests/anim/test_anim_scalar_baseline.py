@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from btstudio.bench.bench_anim import DT, ScalarLocomotion, make_pair
 
 
-def test_python_loop_baseline_matches_the_vectorised_update() -> None:
-    loco, swim = make_pair(6, seed=5)
+@pytest.mark.parametrize("smoothing", [True, False])
+def test_python_loop_baseline_matches_the_vectorised_update(smoothing: bool) -> None:
+    loco, swim = make_pair(6, seed=5, smoothing=smoothing)
     scalar = ScalarLocomotion(loco)
     for frame in range(150):
         if frame == 60:
