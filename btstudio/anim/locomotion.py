@@ -249,8 +249,9 @@ class Locomotion:
         s = self.segments
         none = np.zeros(0)
         fins = FinAngles(none, none.copy(), none.copy(), none.copy(), none.copy())
-        frames = [np.zeros((0, s, 3)) for _ in range(3)]
-        return Pose(np.zeros((0, s + 1, 3)), *frames, fins, none.copy(), none.copy(), none.copy())
+        frame = np.zeros((0, s, 3))
+        return Pose(np.zeros((0, s + 1, 3)), frame, frame.copy(), frame.copy(), fins,
+                    none.copy(), none.copy(), none.copy())
 
     def debug(self, fish: int) -> LocomotionDebug:
         """Overlay data of fish ``fish`` from the last :meth:`update`."""
