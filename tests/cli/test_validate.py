@@ -10,6 +10,7 @@ import types
 from pathlib import Path
 
 import pytest
+import yaml
 
 from btstudio.cli import cmd_validate
 from btstudio.cli.main import main
@@ -84,6 +85,7 @@ def test_unknown_missing_and_bad_format_tags(
     ]
 
 
+@pytest.mark.skipif(not yaml.__with_libyaml__, reason="the message text is libyaml's")
 def test_unreadable_and_broken_yaml(capsys: pytest.CaptureFixture[str], work: Path) -> None:
     (work / "enc.yaml").write_bytes(b"btstudio: tree/1\nname: caf\xe9\n")
     (work / "syn.yaml").write_text("btstudio: tree/1\nname: [t\n")
@@ -149,7 +151,8 @@ def test_real_process_exit_codes_and_no_traceback(tmp_path: Path) -> None:
                             timeout=120)
     assert result.returncode == 1
     # libyaml's scanner stops at its own limit (1000 levels) before we see level 128.
-    assert result.stdout == f"{bomb}:3:1006: nesting deeper than 128 levels\n"
+    column = 1006 if yaml.__with_libyaml__ else 135
+    assert result.stdout == f"{bomb}:3:{column}: nesting deeper than 128 levels\n"
     assert "Traceback" not in result.stderr
     result = subprocess.run([*command, "validate"], capture_output=True, text=True, timeout=120)
     assert result.returncode == 2

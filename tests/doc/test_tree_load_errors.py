@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import pytest
+import yaml
 
 from btstudio.doc.tree_file import loads_tree
 from btstudio.engine.node_types import make_registry
@@ -24,6 +25,7 @@ def one(source: str | bytes) -> str:
     return found[0]
 
 
+@pytest.mark.skipif(not yaml.__with_libyaml__, reason="the message text is libyaml's")
 def test_bad_yaml() -> None:
     assert one(HEAD + "root: {id: a, type: Mock\n") == (
         "t.yaml:4:1: invalid YAML: did not find expected ',' or '}' "
