@@ -100,9 +100,9 @@ def radar(o: OverlayData, idx: Array) -> LineSet:
             continue
         r, phi = r[ok], np.minimum(phi[ok], np.pi)
         pos, fwd, side, up = pos_all[ok], fwd_all[ok], side_all[ok], up_all[ok]
-        segs = [_arcs(pos, fwd, side, r, phi), _arcs(pos, fwd, up, r, phi)]
+        segs = [_arcs(pos, fwd, side, r, phi, 12), _arcs(pos, fwd, up, r, phi, 12)]
         rim_centre = pos + (r * np.cos(phi))[:, None] * fwd
-        segs.append(circles(rim_centre, side, up, r * np.sin(phi), 24))
+        segs.append(circles(rim_centre, side, up, r * np.sin(phi), 18))
         for sign in (-1, 1):
             edge = pos + r[:, None] * (
                 np.cos(phi)[:, None] * fwd + sign * np.sin(phi)[:, None] * side
@@ -144,7 +144,7 @@ def avoidance(o: OverlayData, idx: Array) -> LineSet:
     pos = o.position[idx]
     radius = np.full(len(idx), 0.01) if o.radius is None else o.radius[idx]
     end = pos + o.avoid_length[idx][:, None] * fwd
-    segs = [circles(pos, side, up, radius, 16), circles(end, side, up, radius, 16)]
+    segs = [circles(pos, side, up, radius, 10), circles(end, side, up, radius, 10)]
     for a in (side, -side, up, -up):
         segs.append(np.stack([pos + radius[:, None] * a, end + radius[:, None] * a], 1))
     sets = [LineSet.of(np.concatenate(segs), (1.0, 0.75, 0.2, 0.85))]
@@ -190,7 +190,7 @@ def bender(o: OverlayData, idx: Array) -> LineSet:
         ex, ey, ez = (np.tile(e, (n, 1)) for e in np.eye(3))
         sets.append(
             LineSet.of(
-                np.concatenate([circles(c, ex, ez, r, 16), circles(c, ex, ey, r, 16)]),
+                np.concatenate([circles(c, ex, ez, r, 10), circles(c, ex, ey, r, 10)]),
                 (0.6, 0.9, 1.0, 0.7),
             )
         )

@@ -92,7 +92,7 @@ def test_avoidance_cylinder_and_threat_sphere() -> None:
     pts = lines.segments.reshape(-1, 3)
     on_sphere = np.abs(np.linalg.norm(pts - [0.35, 0.2, 0.2], axis=1) - 0.05) < 1e-6
     assert on_sphere.sum() >= 3 * 24 * 2 - 2
-    cyl = lines.segments[: 2 * 16 + 4]
+    cyl = lines.segments[: 2 * 10 + 4]  # two 10-segment rims and 4 side lines
     assert cyl.reshape(-1, 3)[:, 0].max() == pytest.approx(0.3)  # 0.1 ahead of x = 0.2
 
 

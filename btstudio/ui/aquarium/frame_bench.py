@@ -53,6 +53,7 @@ def measure(fish: int, overlays: bool, frames: int, samples: int) -> dict[str, f
     live = SessionSource.from_files(seed=1, fish_count=fish)
     renderer = OffscreenRenderer(1280, 720, samples)
     renderer.renderer.gradient = False  # as the view does on software OpenGL
+    renderer.renderer.line_width = 1.0
     camera = preset("three_quarter", live.tank_size)
     selection = OverlaySelection(frozenset(OVERLAYS), "all") if overlays else None
     clock = SimClock(live.dt)

@@ -40,7 +40,7 @@ class OffscreenRenderer:
     def __init__(self, width: int = 1280, height: int = 720, samples: int = 4) -> None:
         self.width, self.height = width, height
         self.context = HeadlessContext(width, height, samples)
-        self.renderer = AquariumRenderer()
+        self.renderer = AquariumRenderer(line_width=1.5)  # shots: quality over speed
         self.builder = SceneBuilder()
 
     def render(

@@ -166,7 +166,8 @@ class AquariumView(QOpenGLWidget):
         from btstudio.ui.gl.renderer import AquariumRenderer
 
         # the backdrop gradient is one more full-screen pass: skip it on software GL
-        self.renderer = AquariumRenderer(gradient=not is_software_gl())
+        software = is_software_gl()
+        self.renderer = AquariumRenderer(gradient=not software, line_width=1.0 if software else 1.6)
         self.timer.start()
 
     def paintGL(self) -> None:

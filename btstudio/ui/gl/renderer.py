@@ -27,8 +27,9 @@ from btstudio.ui.gl.shaders import (
 class AquariumRenderer:
     """GL resources of the aquarium; create and use it while its context is current."""
 
-    def __init__(self, gradient: bool = True) -> None:
-        """``gradient``: draw the backdrop gradient (one extra full-screen pass)."""
+    def __init__(self, gradient: bool = True, line_width: float = 1.0) -> None:
+        """``gradient``: draw the backdrop gradient (one extra full-screen pass);
+        ``line_width``: > 1 looks nicer but is ~3× slower to draw on software OpenGL."""
         self.lit = Program(LIT_VERTEX, LIT_FRAGMENT)
         self.lines = Program(LINE_VERTEX, LINE_FRAGMENT)
         self.background = Program(BACKGROUND_VERTEX, BACKGROUND_FRAGMENT)
@@ -39,11 +40,13 @@ class AquariumRenderer:
         self._static_version = -1
         self.gradient = gradient
         self._fish_version = -1
-        try:
-            gl.glLineWidth(1.6)
-            self.line_width = 1.6
-        except gl.GLError:  # core profiles may refuse wide lines
-            self.line_width = 1.0
+        self.line_width = 1.0
+        if line_width != 1.0:
+            try:
+                gl.glLineWidth(line_width)
+                self.line_width = line_width
+            except gl.GLError:  # core profiles may refuse wide lines
+                self.line_width = 1.0
 
     def upload(self, geo: SceneGeometry) -> None:
         """Send this frame's changed data to the GPU."""
@@ -125,8 +128,7 @@ class AquariumRenderer:
 
         self.lines.use()
         self.lines.set_matrix("u_view_projection", view_projection)
-        if self.line_width != 1.0:
-            gl.glLineWidth(self.line_width)
+        gl.glLineWidth(self.line_width)
         self.edges.draw()
         gl.glDisable(gl.GL_DEPTH_TEST)
         self.overlays.draw()
