@@ -9,11 +9,12 @@ from __future__ import annotations
 
 import difflib
 import re
+from typing import Any
 
 from btstudio.bt.expression import check_expression
 from btstudio.doc.tree_data import NodeData, TreeData
 from btstudio.doc.tree_steering import check_steering_data
-from btstudio.registry import ParamType, Registry
+from btstudio.registry import NodeSpec, ParamType, Registry
 from btstudio.steering.defaults import default_profiles
 from btstudio.yamlio import Problem
 
@@ -153,7 +154,7 @@ def _check_spec(
     if not check_params or not isinstance(node.params, dict):
         return
     cross = check_arity and arity.accepts(count)
-    _, problems = spec.check_params(node.params, count if cross else None)
+    problems = _param_problems(spec, node.params, count if cross else None)
     for param, message in problems:
         if param is None:
             locator.report(node, ("params",), message)
@@ -172,6 +173,28 @@ def _check_spec(
                 locator.report(node, ("params", pspec.name), error)
         elif pspec.type is ParamType.PROFILE and value not in profiles:
             locator.report(node, ("params", pspec.name), _profile_problem(value, profiles))
+
+
+def _too_big(value: object) -> bool:
+    """An int no float can hold (the registry compares numbers as floats)."""
+    if isinstance(value, bool) or not isinstance(value, int):
+        return isinstance(value, list) and any(_too_big(v) for v in value)
+    return abs(value) > 2**1023
+
+
+def _param_problems(
+    spec: NodeSpec, params: dict[Any, Any], count: int | None
+) -> list[tuple[str | None, str]]:
+    """``spec.check_params``'s problems; a check that raises is reported, never propagated."""
+    huge = [(name, f"'{name}' is too large a number") for name, v in params.items()
+            if _too_big(v)]
+    if huge:
+        return huge
+    try:
+        return spec.check_params(params, count)[1]
+    except Exception as exc:  # noqa: BLE001 - a plugin's check must not crash loading
+        return [(None, f"cannot check the parameters of {spec.type_name}: "
+                       f"{type(exc).__name__}: {exc}")]
 
 
 def check_tree_fields(tree: TreeData, locator: Locator) -> None:

@@ -258,12 +258,16 @@ class _Builder:
             return text
         if tag == _MERGE:
             raise self.fail(mark, "YAML merge keys '<<' are not allowed")
-        if tag == _INT and text.isdigit() and (text[0] != "0" or text == "0"):
-            return int(text)  # plain decimal (a leading 0 would be YAML 1.1 octal)
         if tag not in _PLAIN_SCALAR_TAGS:
             raise self.fail(mark, f"tag '{_tag(tag)}' is not allowed (plain YAML data only)")
-        node = yaml.ScalarNode(tag, text, mark, mark)
-        return SafeConstructor.yaml_constructors[tag](self.constructor, node)
+        try:
+            if tag == _INT and text.isdigit() and (text[0] != "0" or text == "0"):
+                return int(text)  # plain decimal (a leading 0 would be YAML 1.1 octal)
+            node = yaml.ScalarNode(tag, text, mark, mark)
+            return SafeConstructor.yaml_constructors[tag](self.constructor, node)
+        except ValueError:  # e.g. Python's limit on the digits of an int
+            shown = text if len(text) <= 20 else f"{text[:20]}..."
+            raise self.fail(mark, f"cannot read the number {shown!r}") from None
 
     def scalar(self, event: Any) -> None:
         mark = event.start_mark

@@ -338,3 +338,16 @@ def test_failed_load_leaves_the_file_untouched(tmp_path) -> None:  # type: ignor
         load_tree(path, REGISTRY)
     assert path.read_bytes() == data and path.stat().st_mtime_ns == before
     assert [p.name for p in tmp_path.iterdir()] == ["t.yaml"]
+
+
+def test_numbers_too_large_for_the_registry() -> None:
+    big = "1" + "0" * 400
+    source = HEAD + (
+        f"root: {{id: r, type: RandomSelector, params: {{weights: [1, {big}]}}, children: "
+        "[{id: m, type: Retry, params: {attempts: -" + big + "}, children: "
+        "[{id: k, type: Mock, params: {statuses: [SUCCESS]}}]}]}\n"
+    )
+    assert problems(source) == [
+        "t.yaml:3:55: [node 'r'] 'weights' is too large a number",
+        "t.yaml:3:515: [node 'm'] 'attempts' is too large a number",
+    ]

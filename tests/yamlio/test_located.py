@@ -67,6 +67,12 @@ def test_invalid_utf8_is_located() -> None:
     )
 
 
+def test_overlong_number_is_a_clean_error() -> None:
+    assert _problem("a: " + "9" * 5000 + "\n") == (
+        "f.yaml:1:4: cannot read the number '99999999999999999999...'"
+    )
+
+
 def test_utf16_is_named() -> None:
     assert _problem("a: 1\n".encode("utf-16")) == (
         "f.yaml:1:1: file is UTF-16 encoded; files must be UTF-8"
