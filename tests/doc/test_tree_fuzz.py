@@ -21,7 +21,8 @@ _KEYS = st.sampled_from([
     "period", "condition", "behaviours", "combiner", "other",
 ])
 _SCALARS = (
-    st.none() | st.booleans() | st.integers(-5, 5) | st.floats(allow_nan=True)
+    st.none() | st.booleans() | st.integers(-5, 5) | st.integers() | st.floats(allow_nan=True)
+    | st.sampled_from([10**400, -(10**400), 2**1023, "9" * 5000])
     | st.sampled_from(["tree/1", "Mock", "Sequence", "Retry", "RandomSelector", "Breakpoint",
                        "SUCCESS", "RUNNING", "resume", "agent == 1", "a", "", "x y"])
 )
