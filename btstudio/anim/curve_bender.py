@@ -40,55 +40,58 @@ def _normalize(v: np.ndarray, fallback: np.ndarray) -> np.ndarray:
 
 
 def vertex_frames(
-    path: np.ndarray, count: np.ndarray, forward: np.ndarray, up: np.ndarray,
+    geo: np.ndarray, count: np.ndarray, forward: np.ndarray, up: np.ndarray,
     world_up: bool = False,
-) -> tuple[np.ndarray, np.ndarray]:
-    """Raw tangents (pointing headward, not normalised) and unit side vectors per vertex.
+) -> np.ndarray:
+    """Fill the side vectors of a path and return its raw tangents.
 
-    Tangents are central differences, the ends one-sided; the side is
-    ``normalize(tangent x up)`` (normalising the tangent first would not change it). A
-    degenerate tangent uses the fish's forward, a vertical one any horizontal side.
-    Vertices past ``count`` hold stale but finite data (they are only ever clipped
-    into, never used as intersection targets). ``world_up`` says ``up`` is (0, 1, 0)
-    for every fish.
+    ``geo`` is (6, fish, m): rows 0-2 the path (coordinate-major), rows 3-5 receive the
+    unit side vectors ``normalize(tangent x up)``. The returned tangents (3, fish, m)
+    point headward and are not normalised (that would not change the sides). They are
+    central differences, the ends one-sided; a degenerate tangent uses the fish's
+    forward, a vertical one any horizontal side. Vertices past ``count`` hold stale but
+    finite data (only ever clipped into, never intersection targets). ``world_up`` says
+    ``up`` is (0, 1, 0) for every fish.
     """
+    path = geo[:3]
     t = np.empty_like(path)
-    t[:, 1:-1] = path[:, :-2] - path[:, 2:]
-    t[:, 0] = path[:, 0] - path[:, 1]
-    t[:, -1] = path[:, -2] - path[:, -1]
-    rows = np.arange(path.shape[0])
+    np.subtract(path[:, :, :-2], path[:, :, 2:], out=t[:, :, 1:-1])
+    t[:, :, 0] = path[:, :, 0] - path[:, :, 1]
+    t[:, :, -1] = path[:, :, -2] - path[:, :, -1]
+    rows = np.arange(path.shape[1])
     last = count - 1
-    t[rows, last] = path[rows, last - 1] - path[rows, last]
+    t[:, rows, last] = path[:, rows, last - 1] - path[:, rows, last]
+    side = geo[3:]
     if world_up:  # t x (0, 1, 0) = (-t_z, 0, t_x): the common case, a third of the work
-        side = np.zeros_like(t)
-        side[..., 0] = -t[..., 2]
-        side[..., 2] = t[..., 0]
-        n2 = t[..., 0] * t[..., 0] + t[..., 2] * t[..., 2]
+        np.negative(t[2], out=side[0])
+        side[1] = 0.0
+        side[2] = t[0]
+        n2 = t[0] * t[0] + t[2] * t[2]
     else:
-        side = cross(t, up[:, None, :])
-        n2 = np.einsum("fmi,fmi->fm", side, side)
-    t2 = np.einsum("fmi,fmi->fm", t, t)
+        side[:] = cross(t.transpose(1, 2, 0), up[:, None, :]).transpose(2, 0, 1)
+        n2 = np.einsum("cfm,cfm->fm", side, side)
+    t2 = np.einsum("cfm,cfm->fm", t, t)
     bad = n2 <= 1e-18 * np.maximum(t2, 1e-300)
-    side /= np.sqrt(np.maximum(n2, 1e-300))[..., None]
+    side /= np.sqrt(np.maximum(n2, 1e-300))
     if bad.any():
-        fwd = np.broadcast_to(forward[:, None], t.shape)[bad]
-        tb = np.where((t2[bad] > 0.0)[:, None], t[bad], fwd)
-        alt = cross(tb, np.broadcast_to(up[:, None], t.shape)[bad])
+        fi, mi = np.nonzero(bad)
+        tb = np.where((t2[bad] > 0.0)[:, None], t[:, fi, mi].T, forward[fi])
+        alt = cross(tb, up[fi])
         vertical = np.einsum("bi,bi->b", alt, alt) <= 1e-18 * np.einsum("bi,bi->b", tb, tb)
         alt[vertical] = cross(tb[vertical], np.array([1.0, 0.0, 0.0]))
-        side[bad] = _normalize(alt, np.array([0.0, 0.0, 1.0]))
-    return t, side
+        side[:, fi, mi] = _normalize(alt, np.array([0.0, 0.0, 1.0])).T
+    return t
 
 
 def unit_tangent(tangents: np.ndarray, index: np.ndarray, forward: np.ndarray) -> np.ndarray:
-    """Unit tangent at vertex ``index`` (per fish) of raw ``tangents``."""
-    return _normalize(tangents[np.arange(tangents.shape[0]), index], forward)
+    """Unit tangent (fish, 3) at vertex ``index`` (per fish) of raw ``tangents`` (3, f, m)."""
+    rows = np.arange(tangents.shape[1])
+    return _normalize(tangents[:, rows, index].T, forward)
 
 
 def bend(
-    path: np.ndarray,
+    geo: np.ndarray,
     count: np.ndarray,
-    sides: np.ndarray,
     offsets: np.ndarray,
     bones: np.ndarray,
     forward: np.ndarray,
@@ -96,57 +99,69 @@ def bend(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Joints (fish, S+1, 3) and the path section of each joint (fish, S+1).
 
-    ``offsets`` (fish, S) is the lateral offset of joints 1..S, ``bones`` (fish, S) the
+    ``geo`` (6, fish, m) holds the path and its side vectors (see :func:`vertex_frames`),
+    ``offsets`` (fish, S) the lateral offsets of joints 1..S, ``bones`` (fish, S) the
     bone lengths in metres; ``windows[j]`` the number of path sections searched for
-    bone ``j`` (enough for the arc of that bone bent round a tight turn). Internally the
-    path is laid out coordinate-major so every window is gathered with one ``take``.
+    bone ``j`` (enough for the arc of that bone bent round a tight turn). Each window
+    is gathered with one ``take`` from the coordinate-major layout.
     """
-    fish, m, _ = path.shape
+    _, fish, m = geo.shape
     s = bones.shape[1]
     rows = np.arange(fish)
-    soa = np.empty((6, fish * m))
-    soa[:3] = path.reshape(fish * m, 3).T
-    soa[3:] = sides.reshape(fish * m, 3).T
+    flat = geo.reshape(6, fish * m)
     base = (rows * m)[:, None]
-    joints = np.empty((fish, s + 1, 3))
+    joints = np.empty((s + 1, 3, fish))
     sections = np.zeros((fish, s + 1), dtype=np.int64)
-    joints[:, 0] = path[:, 0]
+    joints[0] = geo[:3, :, 0]
     last_vertex = count - 1
-    direction = -forward
+    last_col = last_vertex[:, None]
+    last_section = np.maximum(last_vertex - 1, 0)
+    direction = -forward.T
     k = np.zeros(fish, dtype=np.int64)
+    length2 = bones * bones
     for j in range(s):
         window = windows[j]
-        steps = np.arange(window + 1)
-        centre = joints[:, j]
-        length = bones[:, j]
-        idx = np.minimum(k[:, None] + steps[None, :], last_vertex[:, None]) + base
-        g = np.take(soa, idx, axis=1)  # (6, fish, window + 1)
-        rel = g[:3] + offsets[None, :, j, None] * g[3:] - centre.T[:, :, None]
-        d2 = np.einsum("cfw,cfw->fw", rel[:, :, 1:], rel[:, :, 1:])
+        centre = joints[j]
+        idx = np.minimum(k[:, None] + np.arange(window + 1)[None, :], last_col)
+        idx += base
+        g = np.take(flat, idx, axis=1)  # (6, fish, window + 1)
+        rel = g[:3]
+        rel += offsets[None, :, j, None] * g[3:]
+        rel -= centre[:, :, None]
+        d2 = np.einsum("cfw,cfw->fw", rel, rel)
         # clipped indices repeat the last real vertex, so the first "outside" is real
-        outside = d2 >= (length * length)[:, None]
-        found = outside.any(axis=1)
-        exhausted = ~found & (k + window > last_vertex)
-        e = np.where(found, np.argmax(outside, axis=1), window - 1)
+        outside = d2[:, 1:] >= length2[:, j, None]
+        e = np.argmax(outside, axis=1)
+        found = outside[rows, e]
+        exhausted = None
+        if not found.all():
+            exhausted = ~found & (k + window > last_vertex)
+            e = np.where(found, e, window - 1)
         at = rows * (window + 1) + e
         flat_rel = rel.reshape(3, -1)
         a_pt = np.take(flat_rel, at, axis=1)  # (3, fish)
-        seg = np.take(flat_rel, at + 1, axis=1) - a_pt
+        seg = np.take(flat_rel, at + 1, axis=1)
+        seg -= a_pt
         qa = np.einsum("cf,cf->f", seg, seg)
         qb = np.einsum("cf,cf->f", a_pt, seg)
-        qc = np.einsum("cf,cf->f", a_pt, a_pt) - length * length
-        disc = qb * qb - qa * qc
-        t = (np.sqrt(np.maximum(disc, 0.0)) - qb) / np.maximum(qa, _EPS)
-        t = np.clip(np.where(qa > _EPS, t, 1.0), 0.0, 1.0)
-        target = (a_pt + t * seg).T
-        new_dir = _normalize(target, direction)
-        if exhausted.any():
-            new_dir[exhausted] = direction[exhausted]
+        qc = np.einsum("cf,cf->f", a_pt, a_pt) - length2[:, j]
+        disc = np.maximum(qb * qb - qa * qc, 0.0)
+        t = (np.sqrt(disc) - qb) / np.maximum(qa, _EPS)
+        t = np.minimum(np.maximum(t, 0.0), 1.0)
+        target = a_pt + t * seg
+        norm = np.sqrt(np.einsum("cf,cf->f", target, target))
+        good = norm > _EPS
+        new_dir = target / np.where(good, norm, 1.0)
+        if exhausted is not None:
+            good &= ~exhausted
+        if not good.all():
+            new_dir[:, ~good] = direction[:, ~good]
         direction = new_dir
-        joints[:, j + 1] = centre + length[:, None] * direction
-        k = np.where(exhausted, k, np.minimum(k + e, np.maximum(last_vertex - 1, 0)))
+        joints[j + 1] = centre + bones[:, j] * direction
+        k_new = np.minimum(k + e, last_section)
+        k = k_new if exhausted is None else np.where(exhausted, k, k_new)
         sections[:, j + 1] = k
-    return joints, sections
+    return joints.transpose(2, 0, 1).copy(), sections
 
 
 def stiffen(joints: np.ndarray, bones: np.ndarray, stiffness: float) -> np.ndarray:

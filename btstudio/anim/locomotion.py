@@ -225,9 +225,15 @@ class Locomotion:
 
         self.paths.push(pos)
         raw, raw_count = self.paths.logical(pos)
-        path, count = subdivide(raw, raw_count) if p.smoothing else (raw, raw_count)
-        tangents, sides = vertex_frames(path, count, fwd, ups, world_up=up is None)
-        centre, sections = bend(path, count, sides, offsets, self.bones, fwd, self.windows)
+        if p.smoothing:
+            geo = np.empty((6, n, 2 * raw.shape[2] - 1))
+            count = subdivide(raw, raw_count, geo[:3])
+        else:
+            geo = np.empty((6, n, raw.shape[2]))
+            geo[:3] = raw
+            count = raw_count
+        tangents = vertex_frames(geo, count, fwd, ups, world_up=up is None)
+        centre, sections = bend(geo, count, offsets, self.bones, fwd, self.windows)
         head_tangent = unit_tangent(tangents, np.zeros(n, dtype=np.int64), fwd)
         tail_tangent = unit_tangent(tangents, sections[:, -1], fwd)
         cos_turn = np.clip(np.einsum("ij,ij->i", head_tangent, tail_tangent), -1.0, 1.0)
@@ -239,7 +245,7 @@ class Locomotion:
         lag = np.where(self.mode == 0, self.segments, self.segments - 1) * self.tuning.stage_lag
         fins = self.fins.update(u, self.theta - lag, dt)
         self._last = {
-            "raw": raw, "raw_count": raw_count, "path": path, "count": count,
+            "raw": raw, "raw_count": raw_count, "path": geo, "count": count,
             "centre": centre, "offsets": offsets, "joints": joints, "freq": freq,
         }
         return Pose(joints, seg_fwd, seg_side, seg_up, fins, freq, 2.0 * half_tail,
@@ -261,9 +267,9 @@ class Locomotion:
         rc = int(last["raw_count"][fish])
         pc = int(last["count"][fish])
         return LocomotionDebug(
-            support_points=last["raw"][fish, :rc].copy(),
+            support_points=last["raw"][:, fish, :rc].T.copy(),
             support_count=rc,
-            path=last["path"][fish, :pc].copy(),
+            path=last["path"][:3, fish, :pc].T.copy(),
             sphere_centres=last["centre"][fish, :-1].copy(),
             sphere_radii=self.bones[fish].copy(),
             lateral_offsets=last["offsets"][fish].copy(),

@@ -3,8 +3,8 @@
 Thesis §4.4.1: the first support point is always the current head position; the others
 are laid down along the travelled distance at a fixed spacing (half the shortest bone)
 and points beyond the tail are dropped. Here every fish has ``capacity`` slots in a
-(fish, capacity, 3) ring; ``newest`` is the slot of the latest stored point and ``count``
-how many are in use. :meth:`logical` returns the path head-first as a dense array.
+ring; ``newest`` is the slot of the latest stored point and ``count`` how many are in
+use. :meth:`logical` returns the path head-first, coordinate-major (3, fish, m).
 
 A new fish (or one that was teleported) gets a straight "virtual past" behind it
 along ``-forward``: that is the graceful start from rest - the body lies straight and
@@ -38,7 +38,7 @@ class PathBuffer:
 
     def reseed(self, idx: np.ndarray, heads: np.ndarray, forwards: np.ndarray) -> None:
         """Replace the paths of fish ``idx`` by straight lines behind ``heads``."""
-        # slot s holds the point m = capacity - s behind the head (newest in the last slot)
+        # slot s holds the point (capacity - s) spacings behind the head: newest is last
         back = (self.capacity - np.arange(self.capacity))[None, :, None].astype(float)
         step = self.spacing[idx][:, None, None]
         self.ring[idx] = heads[:, None, :] - forwards[:, None, :] * back * step
@@ -68,31 +68,34 @@ class PathBuffer:
         most = int(inserts.max())
         if most == 0:
             return
+        movers = np.nonzero(inserts)[0]
         m = np.arange(1, most + 1)
-        mask = m[None, :] <= inserts[:, None]
-        frac = (m[None, :] * self.spacing[:, None]) / np.maximum(dist, 1e-300)[:, None]
-        points = last[:, None, :] + frac[:, :, None] * delta[:, None, :]
-        slots = (self.newest[:, None] + m[None, :]) % self.capacity
-        fish = np.broadcast_to(rows[:, None], mask.shape)
+        mask = m[None, :] <= inserts[movers, None]
+        frac = (m[None, :] * self.spacing[movers, None]) / dist[movers, None]
+        points = last[movers, None, :] + frac[:, :, None] * delta[movers, None, :]
+        slots = (self.newest[movers, None] + m[None, :]) % self.capacity
+        fish = np.broadcast_to(movers[:, None], mask.shape)
         self.ring[fish[mask], slots[mask]] = points[mask]
         self.newest = (self.newest + inserts) % self.capacity
         self.count = np.minimum(self.count + inserts, self.capacity)
 
     def logical(self, heads: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """The path head-first: points (fish, m, 3) and vertex counts (fish,).
+        """The path head-first: points (3, fish, m) and vertex counts (fish,).
 
         Vertex 0 is the head; vertices ``1..count`` are the stored points, newest first;
         ``m`` is the largest vertex count. Entries past a fish's own count repeat its
         oldest point, so they are finite and add no length.
         """
         counts = self.count + 1
+        n = heads.shape[0]
         m = int(counts.max(initial=1))
         k = np.minimum(np.arange(m - 1)[None, :], self.count[:, None] - 1)
         slots = (self.newest[:, None] - k) % self.capacity
-        rows = np.arange(heads.shape[0])[:, None]
-        path = np.empty((heads.shape[0], m, 3))
-        path[:, 0] = heads
-        path[:, 1:] = self.ring[rows, slots]
+        flat = self.ring.reshape(n * self.capacity, 3)
+        path = np.empty((3, n, m))
+        path[:, :, 0] = heads.T
+        gathered = np.take(flat, slots + (np.arange(n) * self.capacity)[:, None], axis=0)
+        path[:, :, 1:] = gathered.transpose(2, 0, 1)
         return path, counts
 
     def trim(self, keep_vertices: np.ndarray) -> None:
