@@ -10,11 +10,12 @@ Key order (fixed, so diffs stay small):
 Empty optional parts (no name, no params, no ui, no children) are left out. Mappings are
 written in block style with two-space indents; short lists of plain values in flow style
 (``statuses: [RUNNING, SUCCESS]``); multi-line text as a literal block (``|``), long
-one-line text folded (``>-``) near 90 columns. Strings
-that any YAML reader could take for something else (``yes``, ``1.0``, ``null``, ``1e3``,
-``0o17``) are quoted; the single letters ``y``/``n`` are left plain (no current YAML
-reader takes them for booleans, and ``ui`` positions use ``x``/``y`` keys). Parameters,
-``ui`` and ``steering`` keep their own key order.
+one-line text folded (``>-``) near 90 columns. Strings that any YAML reader could take
+for something else (``yes``, ``1.0``, ``null``, ``1e3``, ``0o17``) are quoted; the single
+letters ``y``/``n`` stay plain (no current YAML reader takes them for booleans, and ``ui``
+positions use ``x``/``y`` keys). Parameters, ``ui`` and ``steering`` keep their own key
+order. Comments of a hand-written file are not kept.
+
 Writing is deterministic, so load -> save of a saved file is byte-identical.
 """
 
