@@ -38,9 +38,13 @@ OVERLAY_TITLES = {
 class AquariumPanel(QWidget):
     """The view with its toolbar (see the module docstring)."""
 
-    def __init__(self, source: Any = None, parent: QWidget | None = None) -> None:
+    def __init__(
+        self, source: Any = None, parent: QWidget | None = None, threaded: bool = False
+    ) -> None:
         super().__init__(parent)
-        self.view = AquariumView(source if source is not None else default_source(), self)
+        self.view = AquariumView(
+            source if source is not None else default_source(), self, threaded=threaded
+        )
         self.link: Any = None
         # two rows, so the panel stays usable in a narrow dock: run controls, then tools/view
         self.toolbar = QToolBar("Aquarium", self)
@@ -203,21 +207,23 @@ def default_source(tree: str | None = None) -> Any:
         return LiveAquarium()
 
 
-def install(window: Any, source: Any = None) -> AquariumPanel:
+def install(window: Any, source: Any = None, threaded: bool = True) -> AquariumPanel:
     """Dock an aquarium panel into the studio's main window and wire it to the editor.
 
     Selection goes to ``window.select_fish(index)`` (the tree canvas then highlights the
     fish's running nodes through ``window.fish_source.running_path``); edits of the front
-    document are hot-reloaded into the running session (:mod:`.studio_link`).
+    document are hot-reloaded into the running session (:mod:`.studio_link`). With
+    ``threaded`` (the default) the simulation runs on its own thread, so the editor never
+    waits for a step.
     """
     from btstudio.ui.aquarium.studio_link import StudioLink
 
     source = source if source is not None else default_source()
-    panel = AquariumPanel(source)
+    panel = AquariumPanel(source, threaded=threaded)
     window.add_dock(panel, "Aquarium", Qt.DockWidgetArea.RightDockWidgetArea)
     window.fish_source = source
     hook = getattr(window, "select_fish", None)
     if callable(hook):
         panel.view.fishSelected.connect(lambda i: hook(None if i < 0 else i))
-    panel.link = StudioLink(window, source)
+    panel.link = StudioLink(window, source, panel.view.run_on_source)
     return panel

@@ -9,20 +9,37 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
-from PySide6.QtCore import QObject, QTimer
+from PySide6.QtCore import QObject, QTimer, Signal
 
 RELOAD_DELAY_MS = 400
 
 
 class StudioLink(QObject):
-    """Keeps the running session in step with the window's front document."""
+    """Keeps the running session in step with the window's front document.
 
-    def __init__(self, window: Any, source: Any) -> None:
+    ``run_on_source`` executes a call on the source's thread (the view's simulation thread
+    when it has one), so a reload never races a step; messages come back as a queued
+    signal to the window's status bar.
+    """
+
+    message = Signal(str)
+
+    def __init__(
+        self,
+        window: Any,
+        source: Any,
+        run_on_source: Callable[[Callable[[], None]], None] | None = None,
+    ) -> None:
         super().__init__(window)
         self.window = window
         self.source = source
+        self._run = run_on_source or (lambda call: call())
+        show = getattr(window, "show_message", None)
+        if callable(show):
+            self.message.connect(show)
         self.reloads: list[str] = []  # names of trees reloaded (for tests and the status bar)
         self._doc: Any = None
         self._timer = QTimer(self)
@@ -48,22 +65,25 @@ class StudioLink(QObject):
         self._timer.start()
 
     def reload_now(self) -> bool:
-        """Reload the followed document's tree into the session; False if it does not run."""
+        """Reload the followed document's tree into the session; False if it does not run.
+
+        The reload itself happens on the source's thread; ``reloads`` lists the tree names
+        once done (at once when the source runs on this thread).
+        """
         session = getattr(self.source, "session", None)
         doc = self._doc
         if session is None or doc is None or doc.tree.name not in session.trees:
             return False
-        try:
-            vanished = session.reload_tree(doc.tree)
-        except Exception as exc:  # noqa: BLE001 - an invalid edit must not stop the run
-            self._message(f"tree not reloaded into the aquarium: {exc}")
-            return False
-        self.reloads.append(doc.tree.name)
-        note = f" ({len(vanished)} nodes removed)" if vanished else ""
-        self._message(f"aquarium now runs the edited '{doc.tree.name}'{note}")
+        tree = doc.tree.clone() if hasattr(doc.tree, "clone") else doc.tree
+        self._run(lambda: self._reload(session, tree))
         return True
 
-    def _message(self, text: str) -> None:
-        show = getattr(self.window, "show_message", None)
-        if callable(show):
-            show(text)
+    def _reload(self, session: Any, tree: Any) -> None:
+        try:
+            vanished = session.reload_tree(tree)
+        except Exception as exc:  # noqa: BLE001 - an invalid edit must not stop the run
+            self.message.emit(f"tree not reloaded into the aquarium: {exc}")
+            return
+        self.reloads.append(tree.name)
+        note = f" ({len(vanished)} nodes removed)" if vanished else ""
+        self.message.emit(f"aquarium now runs the edited '{tree.name}'{note}")

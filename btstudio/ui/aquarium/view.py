@@ -24,6 +24,7 @@ from PySide6.QtOpenGLWidgets import QOpenGLWidget
 
 from btstudio.render.blas import blas_threads
 from btstudio.render.camera import Camera, pixel_ray, preset, project
+from btstudio.render.frame import FrameInput
 from btstudio.render.overlays import OverlaySelection
 from btstudio.render.picking import feed_point, pick_fish, ray_tank
 from btstudio.render.scene import SceneBuilder
@@ -31,6 +32,7 @@ from btstudio.ui.aquarium.clock import SimClock
 from btstudio.ui.aquarium.follow import follow_camera
 from btstudio.ui.aquarium.labels import paint_labels
 from btstudio.ui.aquarium.live_world import LiveAquarium
+from btstudio.ui.aquarium.sim_thread import SimThread
 
 if TYPE_CHECKING:
     from btstudio.ui.gl.renderer import AquariumRenderer
@@ -74,13 +76,16 @@ class AquariumView(QOpenGLWidget):
     glassTapped = Signal(float, float, float, float)
     statsChanged = Signal(str)
 
-    def __init__(self, source: LiveAquarium | None = None, parent=None) -> None:
+    def __init__(self, source: Any = None, parent: Any = None, threaded: bool = False) -> None:
+        """``threaded``: run the simulation on a worker thread (:mod:`.sim_thread`)."""
         super().__init__(parent)
         self.setFormat(gl_format())
         self.setMinimumSize(320, 200)
         self.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
         self.source: Any = source if source is not None else LiveAquarium()
         self.clock = SimClock(self.source.dt)
+        self.sim: SimThread | None = SimThread(self.source, self.clock) if threaded else None
+        self._frame: FrameInput | None = None
         self.camera: Camera = preset("front", self.source.tank_size)
         self.preset_name: str | None = "front"
         self.tool = "select"
@@ -116,8 +121,22 @@ class AquariumView(QOpenGLWidget):
 
     def step_once(self) -> None:
         """Advance exactly one simulation step (while paused, for stepping through)."""
-        self.source.step(debug=bool(self.overlays))
+        debug = bool(self.overlays)
+        self.run_on_source(lambda: self.source.step(debug=debug))
         self.update()
+
+    def run_on_source(self, call: Any) -> None:
+        """Run ``call`` on the source: now, or between steps on the simulation thread."""
+        if self.sim is not None and self.sim.running:
+            self.sim.request(call)
+        else:
+            call()
+
+    def _sync_selection(self) -> None:
+        if self.sim is not None:
+            self.sim.selection = self.selection() if self.overlays else None
+            self.sim.selected = self.selected
+            self.sim.request(lambda: None)  # republish the frame with the new overlays
 
     def set_tool(self, tool: str) -> None:
         if tool not in TOOLS:
@@ -126,10 +145,12 @@ class AquariumView(QOpenGLWidget):
 
     def set_overlay(self, name: str, on: bool) -> None:
         (self.overlays.add if on else self.overlays.discard)(name)
+        self._sync_selection()
         self.update()
 
     def set_scope(self, scope: str, species: int | None = None) -> None:
         self.scope, self.scope_species = scope, species
+        self._sync_selection()
         self.update()
 
     def set_preset(self, name: str) -> None:
@@ -155,6 +176,7 @@ class AquariumView(QOpenGLWidget):
         self.selected = index
         if index is None:
             self.following = False
+        self._sync_selection()
         self.fishSelected.emit(-1 if index is None else int(index))
         self.update()
 
@@ -168,6 +190,9 @@ class AquariumView(QOpenGLWidget):
         # the backdrop gradient is one more full-screen pass: skip it on software GL
         software = is_software_gl()
         self.renderer = AquariumRenderer(gradient=not software, line_width=1.0 if software else 1.6)
+        if self.sim is not None and not self.sim.running:
+            self._sync_selection()
+            self.sim.start()
         self.timer.start()
 
     def paintGL(self) -> None:
@@ -182,15 +207,22 @@ class AquariumView(QOpenGLWidget):
         wall = 0.0 if self._last_paint is None else now - self._last_paint
         self._last_paint = now
         t0 = time.perf_counter()
-        steps = self.clock.steps_for(wall)
-        debug = bool(self.overlays)
-        for _ in range(steps):
-            self.source.step(debug=debug)
-            if time.perf_counter() - t0 > STEP_BUDGET_S:  # keep the editor responsive
-                self.clock.drop_backlog()
-                break
-        t1 = time.perf_counter()
-        frame = self.source.frame(self.selection() if self.overlays else None, self.selected)
+        if self.sim is not None:
+            frame, _ = self.sim.latest()
+            if frame is None:
+                return
+            t1 = t0
+        else:
+            steps = self.clock.steps_for(wall)
+            debug = bool(self.overlays)
+            for _ in range(steps):
+                self.source.step(debug=debug)
+                if time.perf_counter() - t0 > STEP_BUDGET_S:  # keep the editor responsive
+                    self.clock.drop_backlog()
+                    break
+            t1 = time.perf_counter()
+            frame = self.source.frame(self.selection() if self.overlays else None, self.selected)
+        self._frame = frame
         if self.following and self.selected is not None:
             self.camera = follow_camera(
                 frame.fish.joints_of(self.selected), self.camera, 0.2, self.source.tank_size
@@ -232,8 +264,11 @@ class AquariumView(QOpenGLWidget):
     def stats_text(self) -> str:
         sim, geo, gl_ = (1000 * v for v in self.last_split)
         state = "playing" if self.clock.playing else "paused"
+        if self.sim is not None:  # the simulation runs beside the frames, on its own thread
+            sim = 1000 * self.sim.step_seconds
+            state += f", sim thread {self.clock.realtime_ratio:.2f}× real time"
         return (
-            f"{self.fps():.0f} fps  sim {sim:.1f} ms  geometry {geo:.1f} ms  GL {gl_:.1f} ms  "
+            f"{self.fps():.0f} fps  sim {sim:.1f} ms/step  geometry {geo:.1f} ms  GL {gl_:.1f} ms  "
             f"t={self.source.time:.1f}s ×{self.clock.speed:g} {state}"
         )
 
@@ -281,7 +316,7 @@ class AquariumView(QOpenGLWidget):
         """Apply the current tool at widget pixel (x, y); returns what it did (for tests)."""
         origin, direction = pixel_ray(self.camera, x, y, self.width(), self.height())
         if self.tool == "select":
-            frame = self.source.frame(None, self.selected)
+            frame = self._frame if self._frame is not None else self.source.frame(None, None)
             best: tuple[float, int] | None = None
             radii = self.source.fish_radii()
             for g in frame.fish.groups:
@@ -296,7 +331,7 @@ class AquariumView(QOpenGLWidget):
         if self.tool == "feed":
             point = feed_point(origin, direction, self.source.tank_size)
             if point is not None:
-                self.source.drop_food(point)
+                self.run_on_source(lambda p=point: self.source.drop_food(p))
                 self.foodDropped.emit(*map(float, point))
             return point
         box = ray_tank(origin, direction, self.source.tank_size)
@@ -307,7 +342,7 @@ class AquariumView(QOpenGLWidget):
             strength = 2.0
         elif modifiers & Qt.KeyboardModifier.ControlModifier:
             strength = 0.4
-        self.source.tap_glass(box.point, strength)
+        self.run_on_source(lambda p=box.point, s=strength: self.source.tap_glass(p, s))
         self.glassTapped.emit(*map(float, box.point), strength)
         return box.point, strength
 
@@ -324,4 +359,10 @@ class AquariumView(QOpenGLWidget):
 
     def closeEvent(self, event) -> None:
         self.timer.stop()
+        self.stop_simulation()
         super().closeEvent(event)
+
+    def stop_simulation(self) -> None:
+        """Stop the simulation thread (if any); the view then shows the last frame."""
+        if self.sim is not None:
+            self.sim.stop()

@@ -102,7 +102,7 @@ def test_studio_selection_highlights_running_nodes_and_edits_hot_reload(make_win
     assert tab is not None
     src = SessionSource.from_files(seed=4)
     src.run(0.3)
-    panel = install(window, src)
+    panel = install(window, src, threaded=False)
     assert window.fish_source is src
     panel.view.select(0)
     assert window.selected_fish == 0

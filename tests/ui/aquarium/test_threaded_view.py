@@ -1,0 +1,40 @@
+"""The view with the simulation on its own thread: frames flow, tools are queued."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from btstudio.ui.aquarium.live_world import LiveAquarium
+from btstudio.ui.aquarium.panel import AquariumPanel
+
+
+def test_threaded_view_advances_the_run_and_queues_tools(qtbot) -> None:  # type: ignore[no-untyped-def]
+    source = LiveAquarium(seed=7)
+    panel = AquariumPanel(source, threaded=True)
+    qtbot.addWidget(panel)
+    panel.view.setFixedSize(480, 270)
+    panel.show()
+    qtbot.waitExposed(panel)
+    view = panel.view
+    qtbot.waitUntil(lambda: view.sim is not None and view.sim.running, timeout=10000)
+    qtbot.waitUntil(lambda: source.time > 0.2, timeout=20000)  # steps run on the worker
+    qtbot.waitUntil(lambda: view._frame is not None, timeout=10000)
+    assert view.sim is not None and view.sim.error is None
+    view.pause()
+    qtbot.wait(100)
+    t = source.time
+    view.step_once()
+    qtbot.waitUntil(lambda: source.time > t, timeout=10000)
+    assert np.isclose(source.time - t, source.dt)
+    view.set_tool("feed")
+    assert view.click(240, 135) is not None
+    view.step_once()  # the live aquarium applies tool events before its next step
+    qtbot.waitUntil(lambda: any(e.kind == "food" for e in source.events), timeout=10000)
+    assert source.world.food.alive_count > 0
+    view.set_overlay("velocity", True)
+    serial = view.sim.latest()[1]
+    qtbot.waitUntil(lambda: view.sim.latest()[1] > serial, timeout=10000)
+    frame = view.sim.latest()[0]
+    assert frame is not None and frame.overlays is not None
+    view.stop_simulation()
+    assert not view.sim.running
