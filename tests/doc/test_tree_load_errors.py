@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 import yaml
 
-from btstudio.doc.tree_file import loads_tree
+from btstudio.doc.tree_file import load_tree, loads_tree
 from btstudio.engine.node_types import make_registry
 from btstudio.yamlio import LoadError
 
@@ -327,9 +329,7 @@ def test_problems_carry_node_id_and_field() -> None:
     )
 
 
-def test_failed_load_leaves_the_file_untouched(tmp_path) -> None:  # type: ignore[no-untyped-def]
-    from btstudio.doc.tree_file import load_tree
-
+def test_failed_load_leaves_the_file_untouched(tmp_path: Path) -> None:
     path = tmp_path / "t.yaml"
     data = (HEAD + "root: {id: a, type: Nope}\n").encode()
     path.write_bytes(data)

@@ -4,10 +4,12 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from btstudio.bt import register_builtins
 from btstudio.doc.tree_data import NodeData, TreeData
-from btstudio.doc.tree_file import load_tree, read_tree, validate_tree
+from btstudio.doc.tree_file import load_tree, loads_tree, read_tree, validate_tree
 from btstudio.engine.node_types import make_registry
-from btstudio.yamlio import Problem
+from btstudio.registry import NodeKind, NodeSpec, ParamSpec, ParamType, Registry
+from btstudio.yamlio import LoadError, Problem
 
 REGISTRY = make_registry()
 ROOT = Path(__file__).resolve().parents[2]
@@ -105,10 +107,7 @@ def test_read_tree_returns_tree_and_problems_for_the_editor() -> None:
     assert tree is None and len(problems) == 1
 
 
-def _swim_registry():  # type: ignore[no-untyped-def]
-    from btstudio.bt import register_builtins
-    from btstudio.registry import NodeKind, NodeSpec, ParamSpec, ParamType, Registry
-
+def _swim_registry() -> Registry:
     registry = Registry()
     register_builtins(registry)
     registry.register(NodeSpec("Swim", NodeKind.ACTION, "Test", "swims",
@@ -117,9 +116,6 @@ def _swim_registry():  # type: ignore[no-untyped-def]
 
 
 def test_profile_params_must_name_a_defined_profile() -> None:
-    from btstudio.doc.tree_file import loads_tree
-    from btstudio.yamlio import LoadError
-
     registry = _swim_registry()
     source = (
         "btstudio: tree/1\nname: t\nroot:\n  id: root\n  type: Sequence\n  children:\n"
