@@ -131,11 +131,15 @@ class Session:
         return cls(aquarium, species, trees, **kwargs)  # type: ignore[arg-type]
 
     def _build_locomotion(self) -> None:
+        """One Locomotion per species. Animation draws from a child of the world's
+        generator (``spawn`` consumes no numbers), so turning animation on or off never
+        changes the simulation itself."""
         f = self.world.fish
+        anim_rng = self.world.rng.spawn(1)[0]
         for s, sp in enumerate(self.species):
             rows = np.flatnonzero(f.species == s)
             self.locomotion.append(Locomotion(
-                sp.spine, sp.fins, self.world.rng, body_lengths=f.body_length[rows],
+                sp.spine, sp.fins, anim_rng, body_lengths=f.body_length[rows],
                 positions=self.snouts(rows), forwards=f.forward[rows],
             ))
             self.poses.append(None)

@@ -130,3 +130,13 @@ def test_actions_switch_the_steering_profile_on_start_not_every_tick() -> None:
     s.step()
     assert s.actions()[0] == action  # still the same running action ...
     assert s.world.intents.profile[0] == 0  # ... which did not switch the profile again
+
+
+def test_animation_on_or_off_gives_the_same_simulation() -> None:
+    runs = []
+    for animate in (False, True):
+        s = build_session([("neon_tetra", 5), ("kuhli_loach", 2)], seed=12, animate=animate)
+        for _ in range(30):
+            s.step()
+        runs.append(s.world.fish.position.copy())
+    assert np.array_equal(runs[0], runs[1])
