@@ -1,11 +1,14 @@
 """Benchmarks of the aquarium view (records ``ui.aquarium.*``).
 
-* ``ui.aquarium.fps.<N>.<off|all>`` — frames per second of the view's real loop at
-  1280×720 on this machine's OpenGL (headless EGL; the same renderer the widget uses),
-  with N fish, overlays off or all on for all fish; the simulation runs at real-time speed
-  under the view's per-frame step budget. Baseline: the same frames with the fish drawn
-  by one draw call per fish instead of one per batch. Extra records give the share of
-  frame time in simulation, geometry and GL, and the render-only frame rate.
+* ``ui.aquarium.fps.<N>.<off|all>`` — frames per second of the studio's view at 1280×720
+  on this machine's OpenGL (headless EGL; the same renderer the widget uses), N fish,
+  overlays off or all on for all fish, the simulation (trees, steering, animation) on its
+  worker thread at real-time speed; ``.sim_updates`` = new simulation states shown per
+  second, ``.realtime`` = simulated seconds per wall second.
+* ``….single_thread`` — the same with simulation and drawing in one thread (the view's
+  other mode): fps, the share of frame time in simulation / geometry / GL, render-only
+  fps, GL ms. Baseline: the same frames with the fish drawn by one draw call per fish
+  instead of one per batch.
 * ``ui.aquarium.skin_us_per_fish.<N>`` — skinning all fish in one batch vs a per-fish
   loop of the same maths (baseline).
 
@@ -29,7 +32,7 @@ from btstudio.render.fish_shape import PLANS
 from btstudio.render.skinning import FishBatch, skin
 
 
-def _frame_bench(fish: int, overlays: str, frames: int) -> dict[str, float] | None:
+def _frame_bench(fish: int, overlays: str, frames: int, threaded: bool) -> dict[str, float] | None:
     cmd = [
         sys.executable,
         "-m",
@@ -43,6 +46,8 @@ def _frame_bench(fish: int, overlays: str, frames: int) -> dict[str, float] | No
         "--samples",
         "0",
     ]
+    if threaded:
+        cmd.append("--threaded")
     result = subprocess.run(cmd, capture_output=True, text=True, timeout=1800)
     if result.returncode != 0:
         sys.stderr.write(f"ui.aquarium: frame bench failed: {result.stderr.strip()[-400:]}\n")
@@ -56,21 +61,26 @@ def bench_fps(ctx: BenchContext) -> Iterator[Record]:
     for fish in sizes:
         for overlays in ("off", "all"):
             frames = 4 if ctx.quick or fish >= 1000 else 10
-            r = _frame_bench(fish, overlays, frames)
+            name = f"ui.aquarium.fps.{fish}.{overlays}"
+            goal = ">= 30 fps" if fish == 50 and overlays == "all" else None
+            t = _frame_bench(fish, overlays, 3 * frames, threaded=True)
+            if t is not None:  # the studio's mode: simulation on its own thread
+                yield Record(name, t["fps"], "fps", goal=goal)
+                yield Record(f"{name}.sim_updates", t["sim_frames_per_s"], "states/s")
+                yield Record(f"{name}.sim_step_ms", t["sim_step_ms"], "ms")
+                yield Record(f"{name}.realtime", t["realtime_ratio"], "sim s / wall s")
+            r = _frame_bench(fish, overlays, frames, threaded=False)
             if r is None:
                 continue
-            name = f"ui.aquarium.fps.{fish}.{overlays}"
+            single = f"{name}.single_thread"
             baseline_fps = 1000.0 / (r["frame_ms"] - r["gl_ms"] + r["per_fish_gl_ms"])
-            goal = ">= 30 fps" if fish == 50 and overlays == "all" else None
             yield Record(
-                name, r["fps"], "fps", "per-fish draws", baseline_fps, r["fps"] / baseline_fps, goal
+                single, r["fps"], "fps", "per-fish draws", baseline_fps, r["fps"] / baseline_fps
             )
-            yield Record(f"{name}.render_only", r["render_fps"], "fps")
-            yield Record(f"{name}.best_frame", r["best_fps"], "fps")
-            yield Record(f"{name}.gl_ms", r["gl_ms"], "ms")
+            yield Record(f"{single}.render_only", r["render_fps"], "fps")
+            yield Record(f"{single}.gl_ms", r["gl_ms"], "ms")
             for part in ("sim", "geometry", "gl"):
-                yield Record(f"{name}.share.{part}", 100.0 * r[f"{part}_share"], "% of frame")
-            yield Record(f"{name}.realtime", r["realtime_ratio"], "sim s / wall s")
+                yield Record(f"{single}.share.{part}", 100.0 * r[f"{part}_share"], "% of frame")
 
 
 def _joints(n: int, joints: int = 8) -> np.ndarray:

@@ -110,14 +110,58 @@ def measure(fish: int, overlays: bool, frames: int, samples: int) -> dict[str, f
     }
 
 
+def measure_threaded(fish: int, overlays: bool, frames: int, samples: int) -> dict[str, float]:
+    """The studio's mode: the simulation on its worker thread, frames drawn as fast as they can."""
+    from btstudio.ui.aquarium.sim_thread import SimThread
+
+    live = SessionSource.from_files(seed=1, fish_count=fish)
+    renderer = OffscreenRenderer(1280, 720, samples)
+    renderer.renderer.gradient = False
+    renderer.renderer.line_width = 1.0
+    camera = preset("three_quarter", live.tank_size)
+    selection = OverlaySelection(frozenset(OVERLAYS), "all") if overlays else None
+    clock = SimClock(live.dt)
+    sim = SimThread(live, clock)
+    sim.selection, sim.selected = selection, 0
+    sim.start()
+    times, frames_seen = [], set()
+    with blas_threads(1):
+        for i in range(frames + 2):
+            t0 = time.perf_counter()
+            frame, serial = sim.latest()
+            assert frame is not None
+            frames_seen.add(serial)
+            geometry = renderer.builder.build(frame, selection)
+            renderer.renderer.render(geometry, camera, 1280, 720, renderer.context.framebuffer.fbo)
+            gl.glFinish()
+            if i >= 2:
+                times.append(time.perf_counter() - t0)
+    sim.stop()
+    renderer.close()
+    if sim.error is not None:
+        raise sim.error
+    return {
+        "fish": fish,
+        "overlays": overlays,
+        "fps": 1.0 / statistics.median(times),
+        "sim_step_ms": 1000 * sim.step_seconds,
+        "realtime_ratio": clock.simulated / max(clock.wall, 1e-9),
+        "fresh_frames": len(frames_seen) / (frames + 2),
+        "sim_frames_per_s": len(frames_seen)
+        / max(sum(times) * (frames + 2) / max(len(times), 1), 1e-9),
+    }
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser()
     parser.add_argument("--fish", type=int, default=50)
     parser.add_argument("--overlays", choices=("off", "all"), default="off")
     parser.add_argument("--frames", type=int, default=12)
     parser.add_argument("--samples", type=int, default=4)
+    parser.add_argument("--threaded", action="store_true", help="simulation on its own thread")
     args = parser.parse_args(argv)
-    result = measure(args.fish, args.overlays == "all", args.frames, args.samples)
+    fn = measure_threaded if args.threaded else measure
+    result = fn(args.fish, args.overlays == "all", args.frames, args.samples)
     sys.stdout.write(json.dumps(result) + "\n")
     return 0
 

@@ -136,7 +136,7 @@ class SessionSource:
             local = int(np.searchsorted(rows, fish))
             try:
                 out[fish] = self.session.locomotion[s].debug(local)
-            except (IndexError, ValueError, KeyError):
+            except (IndexError, ValueError, KeyError, RuntimeError):  # no pose yet
                 continue
         return out
 
