@@ -108,12 +108,17 @@ def run_suite(only: str | None = None, quick: bool = False, json_path: str | Non
         sys.stderr.write(f"btstudio bench: no benchmark matches {only!r}\n")
         return 1
     print(f"{'benchmark':<44} {'value':>14} {'unit':<14} {'ratio':>9}")
+    failed = []
     for name, fn in selected.items():
-        for record in fn(context):
-            records.append(record)
-            print(format_row(record), flush=True)
+        try:
+            for record in fn(context):
+                records.append(record)
+                print(format_row(record), flush=True)
+        except Exception as exc:  # noqa: BLE001 - one broken benchmark must not hide the rest
+            failed.append(name)
+            sys.stderr.write(f"btstudio bench: {name} failed: {type(exc).__name__}: {exc}\n")
     if json_path:
         with open(json_path, "w", encoding="utf-8") as handle:
             json.dump([asdict(r) for r in records], handle, indent=2)
             handle.write("\n")
-    return 0
+    return 1 if failed else 0

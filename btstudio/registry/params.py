@@ -24,7 +24,7 @@ class _Required:
 REQUIRED: Any = _Required()
 
 
-class ParamType(str, Enum):
+class ParamType(str, Enum):  # noqa: UP042 - str() behaviour relied upon
     """The editor widget and validation rule of a parameter."""
 
     INT = "int"
@@ -77,14 +77,18 @@ class ParamSpec:
         return ""
 
     def _check_range(self, value: float) -> None:
-        if not math.isfinite(value):
+        # Python ints compare exactly with floats, so huge ints never need converting.
+        if isinstance(value, float) and not math.isfinite(value):
             raise ParamError(f"'{self.name}' must be a finite number, got {value}")
         low = self.minimum
         if self.type is ParamType.DURATION and low is None:
             low = 0.0
         if (low is not None and value < low) or (self.maximum is not None and value > self.maximum):
             rng = self.describe_range() or f">= {low:g}"
-            raise ParamError(f"'{self.name}' must be {rng}, got {value:g}")
+            shown = f"{value:g}" if isinstance(value, float) or abs(value) < 10**15 else "a number"
+            raise ParamError(f"'{self.name}' must be {rng}, got {shown}")
+        if isinstance(value, int) and self.type is not ParamType.INT and abs(value) > 10**300:
+            raise ParamError(f"'{self.name}' is too large a number")
 
     def _check_status(self, value: Any) -> str:
         allowed = self.choices or STATUS_NAMES
@@ -109,7 +113,7 @@ class ParamSpec:
         if t in (ParamType.FLOAT, ParamType.DURATION):
             if not _is_number(value):
                 raise ParamError(f"'{self.name}' must be a number, got {value!r}")
-            self._check_range(float(value))
+            self._check_range(value)
             return float(value)
         if t in (ParamType.STRING, ParamType.PROFILE, ParamType.EXPRESSION):
             if not isinstance(value, str) or (t is not ParamType.STRING and not value.strip()):
@@ -132,7 +136,7 @@ class ParamSpec:
             if not isinstance(value, list) or not all(_is_number(v) for v in value):
                 raise ParamError(f"'{self.name}' must be a list of numbers, got {value!r}")
             for v in value:
-                self._check_range(float(v))
+                self._check_range(v)
             return [float(v) for v in value]
         if t is ParamType.POINT:
             if not isinstance(value, list) or len(value) != 3 or not all(

@@ -10,7 +10,7 @@ from typing import Any
 from btstudio.registry.params import ParamError, ParamSpec
 
 
-class NodeKind(str, Enum):
+class NodeKind(str, Enum):  # noqa: UP042 - str() behaviour relied upon
     """What a node is, which fixes its default arity and how the editor draws it."""
 
     COMPOSITE = "composite"
@@ -109,9 +109,8 @@ class NodeSpec:
             spec = known.get(name)
             if spec is None:
                 expected = ", ".join(known) or "none"
-                problems.append(
-                    (name, f"unknown parameter '{name}' for {self.type_name} (expected: {expected})")
-                )
+                message = f"unknown parameter '{name}' for {self.type_name} (expected: {expected})"
+                problems.append((name, message))
                 continue
             try:
                 values[name] = spec.check(value)

@@ -140,3 +140,12 @@ def test_spec_manifest_is_json_friendly(registry: Registry) -> None:
     ]
     leaf = NodeSpec("X", NodeKind.CONDITION, "C", "doc")
     assert leaf.to_dict()["children"] == {"min": 0, "max": 0}
+
+
+def test_huge_integers_are_refused_not_crashed() -> None:
+    spec = ParamSpec("n", ParamType.INT, "doc", 1, 1, 100)
+    with pytest.raises(ParamError, match="'n' must be 1 .. 100, got a number"):
+        spec.check(10**400)
+    with pytest.raises(ParamError, match="too large"):
+        ParamSpec("f", ParamType.FLOAT, "doc", 1.0).check(10**400)
+    assert ParamSpec("d", ParamType.DURATION, "doc").check(5) == 5.0
