@@ -8,8 +8,8 @@ import numpy as np
 
 from btstudio.render.camera import Camera
 
-BODY_LENGTHS = 6.0  # camera distance in body lengths
-MIN_DISTANCE, MAX_DISTANCE = 0.12, 0.45
+BODY_LENGTHS = 4.5  # camera distance in body lengths
+MIN_DISTANCE, MAX_DISTANCE = 0.1, 0.45
 
 
 def _inside(point: np.ndarray, size: np.ndarray, margin: float) -> bool:
