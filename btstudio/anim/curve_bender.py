@@ -95,15 +95,17 @@ def bend(
     offsets: np.ndarray,
     bones: np.ndarray,
     forward: np.ndarray,
-    windows: list[int],
+    windows: list[tuple[int, int]],
 ) -> tuple[np.ndarray, np.ndarray]:
     """Joints (fish, S+1, 3) and the path section of each joint (fish, S+1).
 
     ``geo`` (6, fish, m) holds the path and its side vectors (see :func:`vertex_frames`),
     ``offsets`` (fish, S) the lateral offsets of joints 1..S, ``bones`` (fish, S) the
-    bone lengths in metres; ``windows[j]`` the number of path sections searched for
-    bone ``j`` (enough for the arc of that bone bent round a tight turn). Each window
-    is gathered with one ``take`` from the coordinate-major layout.
+    bone lengths in metres; ``windows[j] = (skip, size)``: for bone ``j`` the search
+    starts ``skip`` vertices past the current joint's section (vertices that close lie
+    well inside the sphere: a chord is never longer than its arc) and covers ``size``
+    sections (enough for the arc of the bone bent round a tight turn). Each window is
+    gathered with one ``take`` from the coordinate-major layout.
     """
     _, fish, m = geo.shape
     s = bones.shape[1]
@@ -120,9 +122,10 @@ def bend(
     k = np.zeros(fish, dtype=np.int64)
     length2 = bones * bones
     for j in range(s):
-        window = windows[j]
+        skip, window = windows[j]
         centre = joints[j]
-        idx = np.minimum(k[:, None] + np.arange(window + 1)[None, :], last_col)
+        start = k + skip
+        idx = np.minimum(start[:, None] + np.arange(window + 1)[None, :], last_col)
         idx += base
         g = np.take(flat, idx, axis=1)  # (6, fish, window + 1)
         rel = g[:3]
@@ -135,7 +138,7 @@ def bend(
         found = outside[rows, e]
         exhausted = None
         if not found.all():
-            exhausted = ~found & (k + window > last_vertex)
+            exhausted = ~found & (start + window > last_vertex)
             e = np.where(found, e, window - 1)
         at = rows * (window + 1) + e
         flat_rel = rel.reshape(3, -1)
@@ -158,7 +161,7 @@ def bend(
             new_dir[:, ~good] = direction[:, ~good]
         direction = new_dir
         joints[j + 1] = centre + bones[:, j] * direction
-        k_new = np.minimum(k + e, last_section)
+        k_new = np.minimum(start + e, last_section)
         k = k_new if exhausted is None else np.where(exhausted, k, k_new)
         sections[:, j + 1] = k
     return joints.transpose(2, 0, 1).copy(), sections

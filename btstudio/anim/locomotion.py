@@ -99,9 +99,14 @@ class Locomotion:
         self.capacity = int(math.ceil(1.7 / spacing_frac)) + 8
         eff = spacing_frac / (2.0 if spine.smoothing else 1.0)
         # sections searched per bone: the arc of a bone bent round a tight turn
-        # (1.3 covers the arc of a bone bent round a turn of radius ~0.6 bone lengths;
-        # tighter turns fall back to the last window section, lengths still exact)
-        self.windows = [int(math.ceil(1.3 * float(f) / eff)) + 2 for f in fractions]
+        # Path vertices searched per bone: skip those within 0.7 bone lengths of arc (they
+        # are inside its sphere), reach 1.3 bone lengths (the arc of a bone bent round a
+        # turn of radius ~0.6 bone lengths; tighter turns fall back to the last window
+        # section, lengths still exact).
+        self.windows: list[tuple[int, int]] = []
+        for f in fractions:
+            skip = max(0, int(math.floor(0.7 * float(f) / eff)) - 1)
+            self.windows.append((skip, int(math.ceil(1.3 * float(f) / eff)) + 2 - skip))
         self._spacing_frac = spacing_frac
         self.body_length = np.zeros(0)
         self.bones = np.zeros((0, self.segments))

@@ -172,15 +172,17 @@ class ScalarLocomotion:
         last = len(path) - 1
         k = 0
         for j, length in enumerate(f["bones"]):
-            c, z, w = joints[j], offsets[j], self.windows[j]
+            c, z = joints[j], offsets[j]
+            skip, w = self.windows[j]
+            start = k + skip
             rel = []
             for s in range(w + 1):
-                v = min(k + s, last)
+                v = min(start + s, last)
                 q, n = path[v], sides[v]
                 rel.append([q[i] + z * n[i] - c[i] for i in range(3)])
             e = next((s for s in range(w) if _dot(rel[s + 1], rel[s + 1]) >= length * length),
                      None)
-            exhausted = e is None and k + w > last
+            exhausted = e is None and start + w > last
             e = w - 1 if e is None else e
             a, seg = rel[e], _sub(rel[e + 1], rel[e])
             qa, qb = _dot(seg, seg), _dot(a, seg)
@@ -189,7 +191,7 @@ class ScalarLocomotion:
             t = min(max(t, 0.0), 1.0)
             if not exhausted:
                 direction = _unit([a[i] + t * seg[i] for i in range(3)], direction)
-                k = min(k + e, max(last - 1, 0))
+                k = min(start + e, max(last - 1, 0))
             joints.append([c[i] + length * direction[i] for i in range(3)])
         return joints, k
 
