@@ -55,7 +55,8 @@ class PathBuffer:
         """Store support points on the way from the newest point to ``heads``.
 
         Points go every ``spacing`` along the straight line between them, so a fast fish
-        that moved several spacings in one frame gets all of them.
+        that moved several spacings in one frame gets all of them; after a jump longer
+        than the whole buffer only the points nearest the head are kept.
         """
         n = heads.shape[0]
         if n == 0:
@@ -64,14 +65,16 @@ class PathBuffer:
         last = self.ring[rows, self.newest]
         delta = heads - last
         dist = np.sqrt(np.einsum("ij,ij->i", delta, delta))
-        inserts = np.minimum(np.floor(dist / self.spacing), self.capacity).astype(np.int64)
+        wanted = np.floor(dist / self.spacing).astype(np.int64)
+        inserts = np.minimum(wanted, self.capacity)
         most = int(inserts.max())
         if most == 0:
             return
         movers = np.nonzero(inserts)[0]
         m = np.arange(1, most + 1)
         mask = m[None, :] <= inserts[movers, None]
-        frac = (m[None, :] * self.spacing[movers, None]) / dist[movers, None]
+        first = (wanted - inserts)[movers, None]  # spacings skipped after a long jump
+        frac = ((m[None, :] + first) * self.spacing[movers, None]) / dist[movers, None]
         points = last[movers, None, :] + frac[:, :, None] * delta[movers, None, :]
         slots = (self.newest[movers, None] + m[None, :]) % self.capacity
         fish = np.broadcast_to(movers[:, None], mask.shape)

@@ -131,9 +131,10 @@ class ScalarLocomotion:
         last = ring[f["newest"]]
         delta = _sub(head, last)
         dist = math.sqrt(_dot(delta, delta))
-        inserts = min(math.floor(dist / f["spacing"]), cap)
+        wanted = math.floor(dist / f["spacing"])
+        inserts = min(wanted, cap)
         for m in range(1, inserts + 1):
-            t = m * f["spacing"] / dist
+            t = (m + wanted - inserts) * f["spacing"] / dist
             ring[(f["newest"] + m) % cap] = [last[i] + t * delta[i] for i in range(3)]
         f["newest"] = (f["newest"] + inserts) % cap
         f["count"] = min(f["count"] + inserts, cap)

@@ -118,3 +118,26 @@ def test_blend_drops_in_tight_turns() -> None:
         pose = sw.step(np.array([2 * L]), np.array([2 * L / 0.025]))
     assert straight == pytest.approx(1.0)
     assert pose.blend[0] < 0.6
+
+
+def test_a_jump_longer_than_the_path_leaves_a_straight_body_behind_the_head() -> None:
+    loco = make(1, L, mode="path", stiffness=0.0)
+    fwd = np.array([[1.0, 0.0, 0.0]])
+    loco.update(np.zeros((1, 3)), fwd * 0.1, fwd, DT)
+    jump = np.array([[0.6, 0.8, 0.0]])  # 1 m in one frame, far beyond the buffer
+    pose = loco.update(jump, jump * 60, jump, DT)
+    body = pose.joints[0] - jump[0]
+    np.testing.assert_allclose(np.cross(body[1:], jump[0]), 0.0, atol=1e-12)
+    assert np.all(body[1:] @ jump[0] < 0)
+    np.testing.assert_allclose(np.linalg.norm(np.diff(pose.joints[0], axis=0), axis=1),
+                               loco.bones[0], rtol=1e-9)
+
+
+def test_zero_time_step_changes_nothing_but_stays_finite() -> None:
+    loco = make(2, L)
+    sw = Swimmer(loco)
+    for _ in range(30):
+        pose = sw.step(np.full(2, 2 * L), np.array([0.0, 1.0]))
+    again = loco.update(sw.pos, np.zeros((2, 3)), np.tile([1.0, 0, 0], (2, 1)), 0.0)
+    assert np.all(np.isfinite(again.joints))
+    np.testing.assert_allclose(again.frequency, pose.frequency)
