@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -38,6 +39,7 @@ from btstudio.anim.spring_spine import SpringSpine
 WORLD_UP = np.array([0.0, 1.0, 0.0])
 BLEND_TIME = 0.25  # seconds: time constant of the turn-dependent blend
 TRIM_MARGIN = 4  # support points kept beyond the tail's section
+CHUNK = 1024  # fish bent at once; larger populations go in chunks (cache locality)
 
 
 @dataclass
@@ -117,7 +119,7 @@ class Locomotion:
         self.spring = SpringSpine(self.tuning, self.segments)
         self.paths = PathBuffer(self.capacity)
         self.fins = FinOscillators(fins)
-        self._last: dict[str, np.ndarray] = {}
+        self._last: dict[str, Any] = {}
         if body_lengths is not None:
             n = len(body_lengths)
             pos = np.zeros((n, 3)) if positions is None else positions
@@ -230,19 +232,13 @@ class Locomotion:
 
         self.paths.push(pos)
         raw, raw_count = self.paths.logical(pos)
-        if p.smoothing:
-            geo = np.empty((6, n, 2 * raw.shape[2] - 1))
-            count = subdivide(raw, raw_count, geo[:3])
-        else:
-            geo = np.empty((6, n, raw.shape[2]))
-            geo[:3] = raw
-            count = raw_count
-        tangents = vertex_frames(geo, count, fwd, ups, world_up=up is None)
-        centre, sections = bend(geo, count, offsets, self.bones, fwd, self.windows)
-        head_tangent = unit_tangent(tangents, np.zeros(n, dtype=np.int64), fwd)
-        tail_tangent = unit_tangent(tangents, sections[:, -1], fwd)
-        cos_turn = np.clip(np.einsum("ij,ij->i", head_tangent, tail_tangent), -1.0, 1.0)
-        self.turn = np.arccos(cos_turn)
+        centre = np.empty((n, self.segments + 1, 3))
+        sections = np.empty((n, self.segments + 1), dtype=np.int64)
+        geos = []
+        for start in range(0, n, CHUNK):  # chunks keep the gathers inside the CPU caches
+            c = slice(start, min(start + CHUNK, n))
+            geos.append(self._bend_chunk(c, raw, raw_count, offsets, fwd, ups, up is None,
+                                         (centre, sections)))
         tail_raw = sections[:, -1] // 2 if p.smoothing else sections[:, -1]
         self.paths.trim(tail_raw + 2 + TRIM_MARGIN)
         joints = stiffen(centre, self.bones, p.stiffness)
@@ -250,11 +246,38 @@ class Locomotion:
         lag = np.where(self.mode == 0, self.segments, self.segments - 1) * self.tuning.stage_lag
         fins = self.fins.update(u, self.theta - lag, dt)
         self._last = {
-            "raw": raw, "raw_count": raw_count, "path": geo, "count": count,
+            "raw": raw, "raw_count": raw_count, "paths": geos, "chunk": CHUNK,
             "centre": centre, "offsets": offsets, "joints": joints, "freq": freq,
         }
         return Pose(joints, seg_fwd, seg_side, seg_up, fins, freq, 2.0 * half_tail,
                     self.blend.copy())
+
+    def _bend_chunk(
+        self, c: slice, raw: np.ndarray, raw_count: np.ndarray, offsets: np.ndarray,
+        fwd: np.ndarray, ups: np.ndarray, world_up: bool, out: tuple[np.ndarray, np.ndarray],
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Smooth, frame and bend the fish of slice ``c``: fills ``out`` and the turn angle.
+
+        Returns the chunk's path geometry (6, fish, m) and valid vertex counts (debug).
+        """
+        raw, raw_count, fwd = raw[:, c], raw_count[c], fwd[c]
+        n = raw.shape[1]
+        if self.spine.smoothing:
+            geo = np.empty((6, n, 2 * raw.shape[2] - 1))
+            count = subdivide(raw, raw_count, geo[:3])
+        else:
+            geo = np.empty((6, n, raw.shape[2]))
+            geo[:3] = raw
+            count = raw_count
+        tangents = vertex_frames(geo, count, fwd, ups[c], world_up=world_up)
+        joints, sections = bend(geo, count, offsets[c], self.bones[c], fwd, self.windows)
+        out[0][c] = joints
+        out[1][c] = sections
+        head_tangent = unit_tangent(tangents, np.zeros(n, dtype=np.int64), fwd)
+        tail_tangent = unit_tangent(tangents, sections[:, -1], fwd)
+        cos_turn = np.clip(np.einsum("ij,ij->i", head_tangent, tail_tangent), -1.0, 1.0)
+        self.turn[c] = np.arccos(cos_turn)
+        return geo, count
 
     def _empty_pose(self) -> Pose:
         s = self.segments
@@ -270,11 +293,13 @@ class Locomotion:
             raise RuntimeError("debug() needs an update() first")
         last = self._last
         rc = int(last["raw_count"][fish])
-        pc = int(last["count"][fish])
+        chunk = last["chunk"]
+        geo, count = last["paths"][fish // chunk]
+        pc = int(count[fish % chunk])
         return LocomotionDebug(
             support_points=last["raw"][:, fish, :rc].T.copy(),
             support_count=rc,
-            path=last["path"][:3, fish, :pc].T.copy(),
+            path=geo[:3, fish % chunk, :pc].T.copy(),
             sphere_centres=last["centre"][fish, :-1].copy(),
             sphere_radii=self.bones[fish].copy(),
             lateral_offsets=last["offsets"][fish].copy(),

@@ -173,3 +173,17 @@ def test_explicit_world_up_equals_the_default() -> None:
         pb = b.update(sb.pos, vel, fwd, DT, up=np.tile([0.0, 1.0, 0.0], (3, 1)))
     np.testing.assert_allclose(pa.joints, pb.joints, atol=1e-12)
     np.testing.assert_allclose(pa.side, pb.side, atol=1e-12)
+
+
+def test_chunked_bending_equals_one_pass(monkeypatch: pytest.MonkeyPatch) -> None:
+    import btstudio.anim.locomotion as locomotion
+
+    whole_loco = make(5, L, seed=3)
+    whole = _run(whole_loco, 80, yaw=2.0)
+    monkeypatch.setattr(locomotion, "CHUNK", 2)
+    chunked_loco = make(5, L, seed=3)
+    chunked = _run(chunked_loco, 80, yaw=2.0)
+    np.testing.assert_array_equal(whole[-1].joints, chunked[-1].joints)
+    a, b = whole_loco.debug(3), chunked_loco.debug(3)
+    np.testing.assert_array_equal(a.path, b.path)
+    np.testing.assert_array_equal(a.support_points, b.support_points)
