@@ -124,6 +124,12 @@ def measure_threaded(fish: int, overlays: bool, frames: int, samples: int) -> di
     sim = SimThread(live, clock)
     sim.selection, sim.selected = selection, 0
     sim.start()
+    deadline = time.perf_counter() + 600
+    while time.perf_counter() < deadline:  # wait for the first frame with every fish posed
+        frame, _ = sim.latest()
+        if frame is not None and frame.fish.count == live.world.fish.n and sim.error is None:
+            break
+        time.sleep(0.01)
     times, frames_seen = [], set()
     with blas_threads(1):
         for i in range(frames + 2):
