@@ -18,7 +18,7 @@ import time
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
-from PySide6.QtCore import QPointF, Qt, QTimer, Signal
+from PySide6.QtCore import QCoreApplication, QPointF, Qt, QTimer, Signal
 from PySide6.QtGui import QColor, QMouseEvent, QPainter, QSurfaceFormat, QWheelEvent
 from PySide6.QtOpenGLWidgets import QOpenGLWidget
 
@@ -85,6 +85,11 @@ class AquariumView(QOpenGLWidget):
         self.source: Any = source if source is not None else LiveAquarium()
         self.clock = SimClock(self.source.dt)
         self.sim: SimThread | None = SimThread(self.source, self.clock) if threaded else None
+        if self.sim is not None:  # never leave the worker running after the view or the app
+            self.destroyed.connect(self.sim.stop)
+            app = QCoreApplication.instance()
+            if app is not None:
+                app.aboutToQuit.connect(self.sim.stop)
         self._frame: FrameInput | None = None
         self.camera: Camera = preset("front", self.source.tank_size)
         self.preset_name: str | None = "front"
