@@ -20,14 +20,14 @@ import time
 from typing import Any
 
 from btstudio.engine.session import Session
-from btstudio.steering.headless import _Metrics
+from btstudio.steering.headless import Metrics
 
 
 def run_session_report(session: Session, seconds: float, nnd_every: int = 10) -> dict[str, Any]:
     """Step ``session`` for ``seconds`` and return the metrics report."""
     world = session.world
     ticks = int(round(seconds / world.dt))
-    metrics = _Metrics(world, max(1, nnd_every))
+    metrics = Metrics(world, max(1, nnd_every))
     step_time = 0.0
     start = time.perf_counter()
     for _ in range(ticks):

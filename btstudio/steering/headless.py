@@ -168,5 +168,3 @@ def run_headless(
         "species": metrics.species_report(),
     }
 
-
-_Metrics = Metrics  # the engine's tree-driven report reuses the counters
