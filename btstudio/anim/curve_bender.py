@@ -172,29 +172,32 @@ def stiffen(joints: np.ndarray, bones: np.ndarray, stiffness: float) -> np.ndarr
 
     Bone ``j``'s angle to its parent bone is scaled, keeping its bending direction, and
     the joints are rebuilt bone by bone from the head, so lengths stay exact and the
-    head bone keeps following the path.
+    head bone keeps following the path. Works bone-major (bone, xyz, fish) inside so
+    the per-bone loop runs on contiguous rows.
     """
     if stiffness <= 0.0:
         return joints
-    dirs = (joints[:, 1:] - joints[:, :-1]) / bones[..., None]
-    a, b = dirs[:, :-1], dirs[:, 1:]
-    cos = np.clip(np.einsum("fsi,fsi->fs", a, b), -1.0, 1.0)
-    perp = b - cos[..., None] * a
-    sin = np.sqrt(np.einsum("fsi,fsi->fs", perp, perp))
+    jt = np.ascontiguousarray(joints.transpose(1, 2, 0))
+    bt = np.ascontiguousarray(bones.T)[:, None, :]
+    d = (jt[1:] - jt[:-1]) / bt
+    a, b = d[:-1], d[1:]
+    cos = np.clip(np.einsum("scf,scf->sf", a, b), -1.0, 1.0)
+    perp = b - cos[:, None] * a
+    sin = np.sqrt(np.einsum("scf,scf->sf", perp, perp))
     angle = np.arctan2(sin, cos) * (1.0 - stiffness)
     c_new, s_new = np.cos(angle), np.sin(angle)
-    new = np.empty_like(dirs)
-    new[:, 0] = dirs[:, 0]
-    parent = dirs[:, 0]
+    new = np.empty_like(d)
+    new[0] = d[0]
+    parent = d[0]
     for j in range(1, bones.shape[1]):
-        pj = perp[:, j - 1]
-        e = pj - np.einsum("fi,fi->f", pj, parent)[:, None] * parent
-        norm = np.sqrt(np.einsum("fi,fi->f", e, e))
-        e /= np.maximum(norm, _EPS)[:, None]  # a straight joint has e = 0 and stays straight
-        parent = c_new[:, j - 1, None] * parent + s_new[:, j - 1, None] * e
-        parent /= np.sqrt(np.einsum("fi,fi->f", parent, parent))[:, None]
-        new[:, j] = parent
-    out = np.empty_like(joints)
-    out[:, 0] = joints[:, 0]
-    out[:, 1:] = joints[:, :1] + np.cumsum(new * bones[..., None], axis=1)
-    return out
+        pj = perp[j - 1]
+        e = pj - np.einsum("cf,cf->f", pj, parent) * parent
+        e /= np.maximum(np.sqrt(np.einsum("cf,cf->f", e, e)), _EPS)  # straight: e = 0
+        parent = c_new[j - 1] * parent + s_new[j - 1] * e
+        parent /= np.sqrt(np.einsum("cf,cf->f", parent, parent))
+        new[j] = parent
+    out = np.empty_like(jt)
+    out[0] = jt[0]
+    np.cumsum(new * bt, axis=0, out=out[1:])
+    out[1:] += jt[0]
+    return np.ascontiguousarray(out.transpose(2, 0, 1))
