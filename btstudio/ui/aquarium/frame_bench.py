@@ -136,8 +136,9 @@ def measure_threaded(fish: int, overlays: bool, frames: int, samples: int) -> di
             t0 = time.perf_counter()
             frame, serial = sim.latest()
             assert frame is not None
+            if serial not in frames_seen:  # as the view: geometry only for a new state
+                geometry = renderer.builder.build(frame, selection)
             frames_seen.add(serial)
-            geometry = renderer.builder.build(frame, selection)
             renderer.renderer.render(geometry, camera, 1280, 720, renderer.context.framebuffer.fbo)
             gl.glFinish()
             if i >= 2:

@@ -27,7 +27,7 @@ from btstudio.render.camera import Camera, pixel_ray, preset, project
 from btstudio.render.frame import FrameInput
 from btstudio.render.overlays import OverlaySelection
 from btstudio.render.picking import feed_point, pick_fish, ray_tank
-from btstudio.render.scene import SceneBuilder
+from btstudio.render.scene import SceneBuilder, SceneGeometry
 from btstudio.ui.aquarium.clock import SimClock
 from btstudio.ui.aquarium.follow import follow_camera
 from btstudio.ui.aquarium.labels import paint_labels
@@ -91,6 +91,8 @@ class AquariumView(QOpenGLWidget):
             if app is not None:
                 app.aboutToQuit.connect(self.sim.stop)
         self._frame: FrameInput | None = None
+        self._geo: SceneGeometry | None = None
+        self._geo_serial = -1
         self.camera: Camera = preset("front", self.source.tank_size)
         self.preset_name: str | None = "front"
         self.tool = "select"
@@ -212,8 +214,9 @@ class AquariumView(QOpenGLWidget):
         wall = 0.0 if self._last_paint is None else now - self._last_paint
         self._last_paint = now
         t0 = time.perf_counter()
+        serial = -1
         if self.sim is not None:
-            frame, _ = self.sim.latest()
+            frame, serial = self.sim.latest()
             if frame is None:
                 return
             t1 = t0
@@ -232,7 +235,11 @@ class AquariumView(QOpenGLWidget):
             self.camera = follow_camera(
                 frame.fish.joints_of(self.selected), self.camera, 0.2, self.source.tank_size
             )
-        geo = self.builder.build(frame, self.selection() if self.overlays else None)
+        if serial >= 0 and serial == self._geo_serial and self._geo is not None:
+            geo = self._geo  # no new simulation state: redraw (the camera may have moved)
+        else:
+            geo = self.builder.build(frame, self.selection() if self.overlays else None)
+            self._geo, self._geo_serial = geo, serial
         t2 = time.perf_counter()
         ratio = self.devicePixelRatioF()
         w, h = int(self.width() * ratio), int(self.height() * ratio)

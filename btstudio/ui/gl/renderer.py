@@ -40,6 +40,7 @@ class AquariumRenderer:
         self._static_version = -1
         self.gradient = gradient
         self._fish_version = -1
+        self._last_geo: SceneGeometry | None = None
         self.line_width = 1.0
         if line_width != 1.0:
             try:
@@ -49,7 +50,10 @@ class AquariumRenderer:
                 self.line_width = 1.0
 
     def upload(self, geo: SceneGeometry) -> None:
-        """Send this frame's changed data to the GPU."""
+        """Send this frame's changed data to the GPU (nothing when ``geo`` was drawn last)."""
+        if geo is self._last_geo:  # the same frame again (e.g. only the camera moved)
+            return
+        self._last_geo = geo
         if geo.static_version != self._static_version:
             s = geo.static
             self.static.upload(s.positions, s.normals, s.colours, s.indices)
