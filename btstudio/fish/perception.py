@@ -12,6 +12,8 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial import cKDTree
 
+from btstudio.sim.vecmath import einsum
+
 IntArray = np.ndarray
 
 
@@ -116,6 +118,6 @@ def nearest_food(
         d, j = cKDTree(pellets).query(positions, k=1)
         return np.asarray(d, dtype=float), live[np.asarray(j, dtype=np.int64)]
     diff = positions[:, None, :] - pellets[None, :, :]
-    d2 = np.einsum("ijk,ijk->ij", diff, diff)
+    d2 = einsum("ijk,ijk->ij", diff, diff)
     j = np.argmin(d2, axis=1)
     return np.sqrt(d2[np.arange(n), j]), live[j]

@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from btstudio.sim.vecmath import FloatArray, IntArray
+from btstudio.sim.vecmath import FloatArray, IntArray, einsum
 
 DECORATION_KINDS = ("rock", "root", "plant", "ornament")
 REST_KINDS = ("bottom", "plants", "crevice", "shade", "surface")
@@ -92,6 +92,6 @@ class Obstacles:
         if not len(self) or not len(positions):
             return np.zeros(len(positions))
         diff = positions[:, None, :] - self.centres[None, :, :]
-        dist = np.sqrt(np.einsum("ijk,ijk->ij", diff, diff))
+        dist = np.sqrt(einsum("ijk,ijk->ij", diff, diff))
         overlap = self.radii[None, :] + radii[:, None] - dist
         return np.maximum(overlap.max(axis=1), 0.0)

@@ -18,7 +18,7 @@ from typing import Any
 import numpy as np
 
 from btstudio.sim.species_params import SpeciesPhysics
-from btstudio.sim.vecmath import FloatArray, IntArray
+from btstudio.sim.vecmath import FloatArray, IntArray, einsum
 
 
 @dataclass
@@ -47,7 +47,7 @@ class FishState:
 
     @property
     def speed(self) -> FloatArray:
-        return np.sqrt(np.einsum("ij,ij->i", self.velocity, self.velocity))
+        return np.sqrt(einsum("ij,ij->i", self.velocity, self.velocity))
 
     @classmethod
     def create(
@@ -65,7 +65,7 @@ class FishState:
             table = np.array([getattr(s, name) for s in species], dtype=float)
             return table[idx] if len(species) else np.zeros(len(idx))
 
-        speed = np.sqrt(np.einsum("ij,ij->i", velocity, velocity))
+        speed = np.sqrt(einsum("ij,ij->i", velocity, velocity))
         forward = np.where(
             speed[:, None] > 1e-9, velocity / np.maximum(speed, 1e-9)[:, None], [1.0, 0.0, 0.0]
         )

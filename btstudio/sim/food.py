@@ -13,7 +13,7 @@ import numpy as np
 
 from btstudio.sim.decoration import Obstacles
 from btstudio.sim.tank import Tank
-from btstudio.sim.vecmath import BoolArray, FloatArray, IntArray
+from btstudio.sim.vecmath import BoolArray, FloatArray, IntArray, einsum
 
 
 class FoodPellets:
@@ -97,7 +97,7 @@ class FoodPellets:
             p = self.position[moving] + v * dt
             if len(obstacles):
                 diff = p[:, None, :] - obstacles.centres[None, :, :]
-                dist = np.sqrt(np.einsum("ijk,ijk->ij", diff, diff))
+                dist = np.sqrt(einsum("ijk,ijk->ij", diff, diff))
                 depth = obstacles.radii[None, :] + self.radius - dist
                 hit = np.argmax(depth, axis=1)
                 rows = np.flatnonzero(depth[np.arange(len(p)), hit] > 0)
@@ -105,7 +105,7 @@ class FoodPellets:
                     d = diff[rows, hit[rows]]
                     n = d / np.maximum(dist[rows, hit[rows]], 1e-9)[:, None]
                     p[rows] += n * depth[rows, hit[rows]][:, None]
-                    vn = np.einsum("ij,ij->i", v[rows], n)
+                    vn = einsum("ij,ij->i", v[rows], n)
                     v[rows] -= n * np.minimum(vn, 0.0)[:, None]
             p = tank.clamp_inside(p, self.radius)
             landed = p[:, 1] <= self.radius + 1e-9

@@ -27,7 +27,7 @@ from scipy.spatial import cKDTree
 
 from btstudio.sim.decoration import Obstacles
 from btstudio.sim.food import FoodPellets
-from btstudio.sim.vecmath import FloatArray, IntArray
+from btstudio.sim.vecmath import FloatArray, IntArray, einsum
 
 METHODS = ("kdtree", "grid")
 
@@ -111,7 +111,7 @@ def grid_neighbours(positions: FloatArray, radius: float, k: int) -> NeighbourSc
     first = np.repeat(np.cumsum(counts) - counts, counts)
     cand = order[run_start + (np.arange(total) - first)]
     diff = positions[cand] - positions[who]
-    d = np.sqrt(np.einsum("ij,ij->i", diff, diff))
+    d = np.sqrt(einsum("ij,ij->i", diff, diff))
     keep = (d < radius) & (cand != who)
     who, cand, d = who[keep], cand[keep], d[keep]
     srt = np.lexsort((cand, d, who))

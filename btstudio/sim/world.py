@@ -28,7 +28,7 @@ from btstudio.sim.food import FoodPellets
 from btstudio.sim.intents import Intents
 from btstudio.sim.species_params import BUILTIN_SPECIES, SpeciesPhysics
 from btstudio.sim.tank import Tank
-from btstudio.sim.vecmath import FloatArray, IntArray
+from btstudio.sim.vecmath import FloatArray, IntArray, einsum
 
 PROVENANCE_WINDOW_S = 3.0  # time window of the provenance vector's moving average
 
@@ -167,7 +167,7 @@ class World:
         displacement = v * dt
         f.velocity = v
         f.position = f.position + displacement
-        speed = np.sqrt(np.einsum("ij,ij->i", v, v))
+        speed = np.sqrt(einsum("ij,ij->i", v, v))
         moving = speed > 1e-4 * f.max_speed
         f.forward = np.where(moving[:, None], v / np.maximum(speed, 1e-12)[:, None], f.forward)
         a = self.provenance_a

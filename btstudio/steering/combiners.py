@@ -35,14 +35,23 @@ from btstudio.steering.row_params import RowParams
 
 
 def evaluate(ctx: SteerContext, fish: IntArray, params: RowParams,
-             accumulator: FloatArray | float) -> FloatArray:
-    """The accumulated (low-passed) force of one behaviour type for ``fish``."""
+             accumulator: FloatArray | float, raw_only: bool | None = None) -> FloatArray:
+    """The accumulated (low-passed) force of one behaviour type for ``fish``.
+
+    ``raw_only`` (True: every accumulator is 1 or more, False: none is) lets a caller
+    that knows skip the per-row test; ``None`` tests the rows.
+    """
     raw = IMPLEMENTATIONS[params.type](ctx, fish, params)
     acc = ctx.world.fish.accumulator(params.type)
-    a = accumulator if isinstance(accumulator, np.ndarray) else np.full(len(fish), accumulator)
-    if (a >= 1.0).all():
+    if raw_only is None:
+        a = accumulator if isinstance(accumulator, np.ndarray) else np.full(len(fish),
+                                                                              accumulator)
+        raw_only = bool((a >= 1.0).all())
+    if raw_only:
         new = raw
     else:
+        a = accumulator if isinstance(accumulator, np.ndarray) else np.full(len(fish),
+                                                                              accumulator)
         prev = acc[fish]
         new = prev + (raw - prev) * a[:, None]
     acc[fish] = new
@@ -66,13 +75,29 @@ class _Slot:
         self.accumulator = np.array([e.accumulator if e else 1.0 for e in self.entries])
         self.probability = np.array([e.probability if e else 0.0 for e in self.entries])
         self._tables: dict[str, dict[str, FloatArray]] = {}
+        # per type, facts true of every entry of that type (skip per-row tests)
+        self.unit_weight: dict[str, bool] = {}
+        self.raw_only: dict[str, bool | None] = {}
+        for t in self.types:
+            mine = [e for e in self.entries if e is not None and e.type == t]
+            self.unit_weight[t] = all(e.weight == 1.0 for e in mine)
+            raw = [e.accumulator >= 1.0 for e in mine]
+            self.raw_only[t] = True if all(raw) else (False if not any(raw) else None)
 
     def groups(self, rows: IntArray, prof: IntArray) -> list[tuple[str, IntArray]]:
         """``(type, rows)`` per behaviour type at this slot (rows without one dropped)."""
         codes = self.code[prof[rows]]
         if len(self.types) == 1:
-            return [(self.types[0], rows[codes == 0])] if (codes == 0).any() else []
-        return [(t, rows[codes == c]) for c, t in enumerate(self.types) if (codes == c).any()]
+            hit = codes == 0
+            if hit.all():
+                return [(self.types[0], rows)]
+            return [(self.types[0], rows[hit])] if hit.any() else []
+        out = []
+        for c, t in enumerate(self.types):
+            hit = (codes == c).nonzero()[0]
+            if hit.size:
+                out.append((t, rows[hit]))
+        return out
 
     def params(self, type_name: str, prof: IntArray) -> RowParams:
         tables = self._tables.get(type_name)
@@ -81,7 +106,7 @@ class _Slot:
                        for e in self.entries]
             tables = RowParams.tables(type_name, entries)
             self._tables[type_name] = tables
-        return RowParams(type_name, {k: v[prof] for k, v in tables.items()})
+        return RowParams(type_name, tables=tables, rows=prof)
 
 
 _SLOT_CACHE: dict[tuple[int, ...], tuple[Sequence[SteeringProfile], list[_Slot]]] = {}
@@ -103,10 +128,14 @@ def _slots(profiles: Sequence[SteeringProfile]) -> list[_Slot]:
 def _run(ctx: SteerContext, idx: IntArray, prof: IntArray, slot: _Slot, t: str,
          rows: IntArray) -> FloatArray:
     """Weighted accumulated force of behaviour ``t`` for group rows ``rows``."""
-    p = prof[rows]
-    force = evaluate(ctx, idx[rows], slot.params(t, p), slot.accumulator[p])
-    weight = slot.weight[p]
-    return force if (weight == 1.0).all() else force * weight[:, None]
+    whole = len(rows) == len(idx)
+    p = prof if whole else prof[rows]
+    raw_only = slot.raw_only[t]
+    acc = slot.accumulator[p] if raw_only is not True else 1.0
+    force = evaluate(ctx, idx if whole else idx[rows], slot.params(t, p), acc, raw_only)
+    if slot.unit_weight[t]:
+        return force
+    return force * slot.weight[p][:, None]  # x * 1.0 == x: rows of weight 1 are exact
 
 
 def weighted_sum(ctx: SteerContext, idx: IntArray, prof: IntArray,
@@ -121,18 +150,23 @@ def weighted_sum(ctx: SteerContext, idx: IntArray, prof: IntArray,
 
 def running_sum(ctx: SteerContext, idx: IntArray, prof: IntArray,
                 profiles: Sequence[SteeringProfile], limit: FloatArray) -> FloatArray:
-    total = np.zeros((len(idx), 3))
-    active = np.arange(len(idx))
+    n = len(idx)
+    total = np.zeros((n, 3))
+    active = np.arange(n)
+    empty = True  # nothing added yet: the running magnitude is zero everywhere
     for slot in _slots(profiles):
         if active.size == 0:
             break
         still: list[IntArray] = []
         for t, rows in slot.groups(active, prof):
             add = _run(ctx, idx, prof, slot, t, rows)
-            whole = len(rows) == len(idx)
-            remaining = limit[rows] - lengths(total if whole else total[rows])
-            size = lengths(add)
-            fits = size < remaining
+            whole = len(rows) == n
+            if empty:
+                remaining = limit if whole else limit[rows]
+            else:
+                remaining = (limit if whole else limit[rows]) - lengths(
+                    total if whole else total[rows])
+            fits = lengths(add) < remaining
             if fits.all():
                 if whole:
                     total += add
@@ -140,12 +174,14 @@ def running_sum(ctx: SteerContext, idx: IntArray, prof: IntArray,
                     total[rows] += add
                 still.append(rows)
                 continue
+            size = lengths(add)
             scale = np.where(fits, 1.0, np.maximum(remaining, 0.0) / np.maximum(size, 1e-300))
             if whole:
                 total += add * scale[:, None]
             else:
                 total[rows] += add * scale[:, None]
             still.append(rows[fits])
+        empty = False
         active = np.sort(np.concatenate(still)) if len(still) > 1 else (
             still[0] if still else active[:0])
     return total

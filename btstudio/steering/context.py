@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from btstudio.sim.radar import NeighbourScan, padded
-from btstudio.sim.vecmath import FloatArray, IntArray
+from btstudio.sim.vecmath import FloatArray, IntArray, einsum
 from btstudio.sim.world import World
 from btstudio.steering.debug import StepDebug
 
@@ -45,7 +45,7 @@ class SteerContext:
     def build(cls, world: World, scan: NeighbourScan | None, obstacle_index: IntArray,
               debug: StepDebug | None) -> SteerContext:
         f = world.fish
-        speed = np.sqrt(np.einsum("ij,ij->i", f.velocity, f.velocity))
+        speed = np.sqrt(einsum("ij,ij->i", f.velocity, f.velocity))
         return cls(world, f.position, f.velocity, f.forward, speed, world.max_speed_now(),
                    f.max_force, f.radius, scan, obstacle_index, debug)
 

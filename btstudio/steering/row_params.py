@@ -10,7 +10,6 @@ behaviour once for all of them. A plain :class:`BehaviourEntry` converts by broa
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
 
 import numpy as np
 
@@ -25,23 +24,41 @@ def _number(value: object) -> float:
     return float(value)  # type: ignore[arg-type]
 
 
-@dataclass
 class RowParams:
-    """Parameter arrays of one behaviour type, one value per computed fish."""
+    """Parameter arrays of one behaviour type, one value per computed fish.
 
-    type: str
-    values: dict[str, FloatArray]
+    Built either from ready ``values``, or from per-profile ``tables`` and each row's
+    profile index ``rows``: then a parameter is gathered on first use only, so a
+    behaviour pays for the parameters it reads, not for every one in the catalogue.
+    """
+
+    __slots__ = ("type", "values", "_tables", "_rows")
+
+    def __init__(self, type: str, values: dict[str, FloatArray] | None = None, *,
+                 tables: dict[str, FloatArray] | None = None,
+                 rows: IntArray | None = None) -> None:
+        self.type = type
+        self.values: dict[str, FloatArray] = {} if values is None else values
+        self._tables = tables
+        self._rows = rows
 
     def __getitem__(self, name: str) -> FloatArray:
-        return self.values[name]
+        try:
+            return self.values[name]
+        except KeyError:
+            if self._tables is None or self._rows is None:
+                raise
+            v = self._tables[name][self._rows]
+            self.values[name] = v
+            return v
 
     def flag(self, name: str) -> np.ndarray:
         """A boolean parameter as a bool array."""
-        return self.values[name] > 0.5
+        return self[name] > 0.5
 
     def uniform(self, name: str) -> float | None:
         """The value if it is the same for every row (else ``None``)."""
-        v = self.values[name]
+        v = self[name]
         if v.size == 0:
             return None
         first = v[0]

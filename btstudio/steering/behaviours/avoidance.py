@@ -22,7 +22,7 @@ from __future__ import annotations
 import numpy as np
 
 from btstudio.sim.radar import padded
-from btstudio.sim.vecmath import FloatArray, IntArray, left_of
+from btstudio.sim.vecmath import FloatArray, IntArray, einsum, left_of
 from btstudio.steering.context import SteerContext
 from btstudio.steering.profile import BehaviourEntry
 from btstudio.steering.row_params import RowParams
@@ -57,9 +57,9 @@ def obstacle_avoidance(ctx: SteerContext, idx: IntArray,
     mf = ctx.max_force[idx]
     length = avoidance_length(ctx, idx, entry)
     local = centres - p[:, None, :]
-    ahead = np.einsum("ijk,ik->ij", local, f)
+    ahead = einsum("ijk,ik->ij", local, f)
     lateral = local - ahead[:, :, None] * f[:, None, :]
-    lat_d = np.sqrt(np.einsum("ijk,ijk->ij", lateral, lateral))
+    lat_d = np.sqrt(einsum("ijk,ijk->ij", lateral, lateral))
     clearance = np.maximum(entry["clearance"], 1e-6)
     reach = radii + (r + clearance)[:, None]
     threat = valid & (ahead >= 0.0) & (ahead <= length[:, None] + radii) & (lat_d <= reach)
@@ -67,7 +67,7 @@ def obstacle_avoidance(ctx: SteerContext, idx: IntArray,
     pick = np.argmin(key, axis=1)
     has = np.isfinite(key[np.arange(len(idx)), pick])
     if has.any():
-        rows = np.flatnonzero(has)
+        rows = has.nonzero()[0]
         j = pick[rows]
         lat = lateral[rows, j]
         ld = lat_d[rows, j]
@@ -84,11 +84,11 @@ def obstacle_avoidance(ctx: SteerContext, idx: IntArray,
         if ctx.debug is not None:
             ctx.debug.avoidance_threat[idx[rows]] = cand[rows, j]
     # soft barrier: push out a body within the clearance of a sphere's surface
-    dist = np.sqrt(np.einsum("ijk,ijk->ij", local, local))
+    dist = np.sqrt(einsum("ijk,ijk->ij", local, local))
     depth = np.where(valid, reach - dist, -np.inf)
     deepest = np.argmax(depth, axis=1)
     d_max = depth[np.arange(len(idx)), deepest]
-    inside = np.flatnonzero(d_max > 0.0)
+    inside = (d_max > 0.0).nonzero()[0]
     if inside.size:
         j = deepest[inside]
         away = -local[inside, j] / np.maximum(dist[inside, j], 1e-12)[:, None]

@@ -31,7 +31,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from btstudio.sim.vecmath import FloatArray, IntArray, left_of
+from btstudio.sim.vecmath import FloatArray, IntArray, einsum, left_of
 from btstudio.steering.context import SteerContext
 from btstudio.steering.profile import BehaviourEntry
 from btstudio.steering.row_params import RowParams
@@ -84,7 +84,7 @@ def _corner_escape(
     turn = np.where(active, turn, 0)
     new = active & (turn == 0)
     if new.any():
-        rows = np.flatnonzero(new)
+        rows = new.nonzero()[0]
         prov = fish.provenance[idx[rows]].copy()
         still = np.abs(prov[:, 0]) + np.abs(prov[:, 2]) < 1e-15
         prov[still] = f[rows][still]
@@ -92,7 +92,7 @@ def _corner_escape(
         sense = d[:, 2] * prov[:, 0] - d[:, 0] * prov[:, 2]
         turn[rows] = np.where(sense >= 0.0, 1, -1)
     fish.corner_turn[idx] = turn
-    rows = np.flatnonzero(turn != 0)
+    rows = (turn != 0).nonzero()[0]
     if rows.size:
         side_body = np.maximum(np.abs(body[rows, 0]), np.abs(body[rows, 2]))
         ratio = np.maximum(side_tip[rows], side_body)
@@ -100,7 +100,7 @@ def _corner_escape(
         steer = left_of(heading) * (turn[rows] * gain[rows] * ratio)[:, None]
         normal = push[rows].copy()
         normal[:, 1] = 0.0
-        along = np.minimum(np.einsum("ij,ij->i", normal, heading), 0.0)
+        along = np.minimum(einsum("ij,ij->i", normal, heading), 0.0)
         brake = heading * along[:, None]
         push[rows, 0] = steer[:, 0] + brake[:, 0]
         push[rows, 2] = steer[:, 2] + brake[:, 2]

@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from btstudio.sim.vecmath import BoolArray, FloatArray, IntArray
+from btstudio.sim.vecmath import BoolArray, FloatArray, IntArray, einsum, per_row
 from btstudio.steering.context import SteerContext
 from btstudio.steering.profile import BehaviourEntry
 from btstudio.steering.row_params import RowParams
@@ -37,13 +37,13 @@ def neighbours_in_view(
     """
     m = len(idx)
     nb, offset, dist, cos_view = ctx.neighbour_geometry(idx)
-    radius_a = np.broadcast_to(np.asarray(radius, dtype=float), (m,))
-    fov_a = np.broadcast_to(np.asarray(fov_deg, dtype=float), (m,))
+    radius_a = per_row(radius, m)
+    fov_a = per_row(fov_deg, m)
     mask = dist < radius_a[:, None]
     if (fov_a < 360.0).any():
         cos_half = np.where(fov_a < 360.0, np.cos(np.radians(fov_a) / 2.0), -2.0)
         mask &= (cos_view >= cos_half[:, None]) | (dist <= 1e-12)
-    kin = np.broadcast_to(np.asarray(same_species, dtype=bool), (m,))
+    kin = per_row(same_species, m, bool)
     if kin.any() and nb.shape[1]:
         same = ctx.neighbour_same_species(idx)
         mask &= same | ~kin[:, None]
@@ -65,7 +65,7 @@ def cohesion(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry | RowParams
     _, offset, _, mask = _view(ctx, idx, p)
     _record(ctx, p, idx, mask)
     count = mask.sum(axis=1)
-    total = np.einsum("ij,ijk->ik", mask.astype(float), offset)
+    total = einsum("ij,ijk->ik", mask.astype(float), offset)
     centre_offset = total / np.maximum(count, 1)[:, None]
     return centre_offset * (ctx.max_force[idx] / p["radius"])[:, None]
 
@@ -77,7 +77,7 @@ def alignment(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry | RowParam
     count = mask.sum(axis=1)
     if nb.shape[1] == 0:
         return np.zeros((len(idx), 3))
-    heading = np.einsum("ij,ijk->ik", mask.astype(float), ctx.neighbour_forward(idx))
+    heading = einsum("ij,ijk->ik", mask.astype(float), ctx.neighbour_forward(idx))
     mean = heading / np.maximum(count, 1)[:, None]
     out = (mean - ctx.forward[idx]) * ctx.max_force[idx][:, None]
     out[count == 0] = 0.0
@@ -90,7 +90,7 @@ def separation(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry | RowPara
     _, offset, dist, mask = _view(ctx, idx, p)
     _record(ctx, p, idx, mask)
     weight = np.where(mask, 1.0 / np.maximum(dist, 1e-6) ** 2, 0.0)
-    push = -np.einsum("ij,ijk->ik", weight, offset)
+    push = -einsum("ij,ijk->ik", weight, offset)
     return push * (ctx.max_force[idx] * p["radius"])[:, None]
 
 
@@ -104,5 +104,5 @@ def swarming(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry | RowParams
     r = np.where(mask, np.maximum(dist, 1e-6) / scale, 1.0)
     magnitude = np.where(mask, -n * a / r ** (n + 1.0) + m * b / r ** (m + 1.0), 0.0)
     unit_away = -offset / np.where(mask, np.maximum(dist, 1e-6), 1.0)[:, :, None]
-    force = np.einsum("ij,ijk->ik", magnitude, unit_away)
+    force = einsum("ij,ijk->ik", magnitude, unit_away)
     return force * ctx.max_force[idx][:, None]

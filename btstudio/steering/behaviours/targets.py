@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from btstudio.sim.vecmath import FloatArray, IntArray, lengths, normalized
+from btstudio.sim.vecmath import FloatArray, IntArray, lengths, normalized, per_row
 from btstudio.steering.context import SteerContext
 from btstudio.steering.profile import BehaviourEntry
 from btstudio.steering.row_params import RowParams
@@ -31,7 +31,7 @@ def seek_points(ctx: SteerContext, idx: IntArray, target: FloatArray,
     sub = idx[ok]
     offset = target[ok] - ctx.position[sub]
     speed = ctx.max_speed[sub]
-    slow = np.broadcast_to(np.asarray(slowing_radius, dtype=float), (len(idx),))[ok]
+    slow = per_row(slowing_radius, len(idx))[ok]
     if (slow > 0).any():
         arrive = np.minimum(lengths(offset) / np.maximum(slow, 1e-12), 1.0)
         speed = speed * np.where(slow > 0, arrive, 1.0)
@@ -45,7 +45,7 @@ def flee_points(ctx: SteerContext, idx: IntArray, target: FloatArray,
     ok = ~np.isnan(target[:, 0])
     away = np.zeros((len(idx), 3))
     away[ok] = ctx.position[idx[ok]] - target[ok]
-    panic = np.broadcast_to(np.asarray(panic_radius, dtype=float), (len(idx),))
+    panic = per_row(panic_radius, len(idx))
     if (panic > 0).any():
         ok &= (panic <= 0) | (lengths(away) < panic)
     out = np.zeros((len(idx), 3))
@@ -71,7 +71,7 @@ def predicted_positions(ctx: SteerContext, idx: IntArray, target: IntArray,
     offset = ctx.position[t] - ctx.position[me]
     dist = lengths(offset)
     horizon = dist / (ctx.max_speed[me] + ctx.speed[t])
-    cap = np.broadcast_to(np.asarray(max_prediction, dtype=float), (len(idx),))[ok]
+    cap = per_row(max_prediction, len(idx))[ok]
     horizon = np.minimum(horizon, cap)
     out[ok] = ctx.position[t] + ctx.velocity[t] * horizon[:, None]
     return out
