@@ -190,7 +190,7 @@ def bender(o: OverlayData, idx: Array) -> LineSet:
         ex, ey, ez = (np.tile(e, (n, 1)) for e in np.eye(3))
         sets.append(
             LineSet.of(
-                np.concatenate([circles(c, ex, ez, r, 10), circles(c, ex, ey, r, 10)]),
+                circles(c, ex, ez, r, 12),  # the sphere's horizontal great circle
                 (0.6, 0.9, 1.0, 0.7),
             )
         )
