@@ -12,6 +12,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial import cKDTree
 
+from btstudio.sim.radar import query_own_points
 from btstudio.sim.vecmath import einsum
 
 IntArray = np.ndarray
@@ -83,18 +84,25 @@ class Perception:
                 continue
             members = self._members[int(s)]
             kk = min(k + 1, members.size)
-            d, j = tree.query(self._positions[fish[rows]], k=kk)
-            d = d.reshape(rows.size, kk)
-            j = j.reshape(rows.size, kk)
+            asked = fish[rows]
+            if asked.size == members.size and np.array_equal(asked, members):
+                d, j = query_own_points(tree, kk)  # every member: cache-friendly order
+            else:
+                d, j = tree.query(self._positions[asked], k=kk)
+                d = d.reshape(rows.size, kk)
+                j = j.reshape(rows.size, kk)
             other = members[j]
-            mine = other == fish[rows][:, None]
-            # drop self (the first hit, normally) and keep the k nearest others
-            order = np.argsort(mine, axis=1, kind="stable")
-            d = np.take_along_axis(d, order, axis=1)[:, :k]
-            other = np.take_along_axis(other, order, axis=1)[:, :k]
-            self_left = np.take_along_axis(mine, order, axis=1)[:, :k]
-            d[self_left] = np.inf
-            other[self_left] = -1
+            mine = other == asked[:, None]
+            if mine[:, 0].all():  # the usual case: each fish is its own first hit
+                d = d[:, 1:k + 1]
+                other = other[:, 1:k + 1]
+            else:  # coincident fish: drop self wherever it is, keep the k nearest others
+                order = np.argsort(mine, axis=1, kind="stable")
+                d = np.take_along_axis(d, order, axis=1)[:, :k]
+                other = np.take_along_axis(other, order, axis=1)[:, :k]
+                self_left = np.take_along_axis(mine, order, axis=1)[:, :k]
+                d[self_left] = np.inf
+                other[self_left] = -1
             dist[rows, : d.shape[1]] = d
             idx[rows, : other.shape[1]] = other
         return dist, idx
