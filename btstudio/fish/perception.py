@@ -16,6 +16,7 @@ from btstudio.sim.radar import query_own_points
 from btstudio.sim.vecmath import einsum
 
 IntArray = np.ndarray
+BRUTE_FORCE_MAX = 48  # up to this many fish of a species, all pairs beat building a tree
 
 
 class Perception:
@@ -79,13 +80,19 @@ class Perception:
         species = self.species_index[fish]
         for s in np.unique(species):
             rows = np.flatnonzero(species == s)
+            members = self._members[int(s)]
+            asked = fish[rows]
+            every = asked.size == members.size and np.array_equal(asked, members)
+            if every and 1 < members.size <= BRUTE_FORCE_MAX:
+                d, other = _nearest_others(self._positions[members], k)
+                dist[rows, : d.shape[1]] = d
+                idx[rows, : d.shape[1]] = members[other]
+                continue
             tree = self._tree(int(s))
             if tree is None:
                 continue
-            members = self._members[int(s)]
             kk = min(k + 1, members.size)
-            asked = fish[rows]
-            if asked.size == members.size and np.array_equal(asked, members):
+            if every:
                 d, j = query_own_points(tree, kk)  # every member: cache-friendly order
             else:
                 d, j = tree.query(self._positions[asked], k=kk)
@@ -111,6 +118,21 @@ class Perception:
         """How many (up to ``k``) same-species fish lie within ``radius`` of each fish."""
         dist, _ = self.nearest_mates(fish, k)
         return np.sum(dist < np.asarray(radius)[:, None], axis=1)
+
+
+def _nearest_others(points: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
+    """Distances and local indices of each point's ``min(k, m - 1)`` nearest other points.
+
+    All pairs at once; the distance is computed as the kd-tree computes it (the same
+    values), ties go to the lower index.
+    """
+    m = points.shape[0]
+    diff = points[None, :, :] - points[:, None, :]
+    d = np.sqrt(diff[..., 0] * diff[..., 0] + diff[..., 1] * diff[..., 1]
+                + diff[..., 2] * diff[..., 2])
+    d[np.arange(m), np.arange(m)] = np.inf
+    order = np.argsort(d, axis=1, kind="stable")[:, : min(k, m - 1)]
+    return np.take_along_axis(d, order, axis=1), order
 
 
 def nearest_food(

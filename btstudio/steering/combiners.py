@@ -157,33 +157,39 @@ def running_sum(ctx: SteerContext, idx: IntArray, prof: IntArray,
     for slot in _slots(profiles):
         if active.size == 0:
             break
-        still: list[IntArray] = []
-        for t, rows in slot.groups(active, prof):
+        groups = slot.groups(active, prof)
+        if not groups:
+            break
+        # the groups of one slot are disjoint fish: one budget test for all of them
+        if len(groups) == 1:
+            t, rows = groups[0]
             add = _run(ctx, idx, prof, slot, t, rows)
-            whole = len(rows) == n
-            if empty:
-                remaining = limit if whole else limit[rows]
+        else:
+            rows = np.concatenate([g for _, g in groups])
+            add = np.concatenate([_run(ctx, idx, prof, slot, t, g) for t, g in groups])
+        whole = len(groups) == 1 and len(rows) == n  # rows of several groups are unsorted
+        if empty:
+            remaining = limit if whole else limit[rows]
+        else:
+            remaining = (limit if whole else limit[rows]) - lengths(
+                total if whole else total[rows])
+        empty = False
+        size = lengths(add)
+        fits = size < remaining
+        if fits.all():
+            if whole:
+                total += add
             else:
-                remaining = (limit if whole else limit[rows]) - lengths(
-                    total if whole else total[rows])
-            fits = lengths(add) < remaining
-            if fits.all():
-                if whole:
-                    total += add
-                else:
-                    total[rows] += add
-                still.append(rows)
-                continue
-            size = lengths(add)
+                total[rows] += add
+            still = rows
+        else:
             scale = np.where(fits, 1.0, np.maximum(remaining, 0.0) / np.maximum(size, 1e-300))
             if whole:
                 total += add * scale[:, None]
             else:
                 total[rows] += add * scale[:, None]
-            still.append(rows[fits])
-        empty = False
-        active = np.sort(np.concatenate(still)) if len(still) > 1 else (
-            still[0] if still else active[:0])
+            still = rows[fits]
+        active = np.sort(still) if len(groups) > 1 else still
     return total
 
 
