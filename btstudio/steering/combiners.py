@@ -109,7 +109,9 @@ class _Slot:
         return RowParams(type_name, tables=tables, rows=prof)
 
 
-_SLOT_CACHE: dict[tuple[int, ...], tuple[Sequence[SteeringProfile], list[_Slot]]] = {}
+_SLOT_CACHE: dict[tuple[int, ...],
+                  tuple[Sequence[SteeringProfile], list[_Slot], tuple[FloatArray, IntArray]]] = {}
+_COMBINER_NAMES = ("weighted_sum", "running_sum", "dithering")  # the order COMBINE runs in
 
 
 def _slots(profiles: Sequence[SteeringProfile]) -> list[_Slot]:
@@ -120,7 +122,10 @@ def _slots(profiles: Sequence[SteeringProfile]) -> list[_Slot]:
         if len(_SLOT_CACHE) > 32:
             _SLOT_CACHE.clear()
         depth = max((len(p.behaviours) for p in profiles), default=0)
-        hit = (list(profiles), [_Slot(profiles, j) for j in range(depth)])
+        code = {name: i for i, name in enumerate(_COMBINER_NAMES)}
+        per_profile = (np.array([p.max_force for p in profiles], dtype=float),
+                       np.array([code[p.combiner] for p in profiles], dtype=np.int64))
+        hit = (list(profiles), [_Slot(profiles, j) for j in range(depth)], per_profile)
         _SLOT_CACHE[key] = hit  # keeps the profiles alive, so their ids stay unique
     return hit[1]
 
@@ -231,16 +236,21 @@ def combine_profiles(ctx: SteerContext, idx: IntArray, prof: IntArray,
 
     Fish are split by their profile's combiner; each combiner runs once for all its fish.
     """
+    _slots(profiles)
+    multiplier, combiner_of = _SLOT_CACHE[tuple(id(p) for p in profiles)][2]
+    codes = combiner_of[prof]
+    first = int(codes[0]) if len(codes) else 0
+    if len(codes) and (codes == first).all():  # one combiner for everyone: no split
+        limit = ctx.max_force[idx] * multiplier[prof]
+        return COMBINE[_COMBINER_NAMES[first]](ctx, idx, prof, profiles, limit)
     out = np.zeros((len(idx), 3))
-    multiplier = np.array([p.max_force for p in profiles])
-    combiner_of = np.array([p.combiner for p in profiles])
-    for name, fn in COMBINE.items():
-        rows = np.flatnonzero(combiner_of[prof] == name)
+    for code, name in enumerate(_COMBINER_NAMES):
+        rows = (codes == code).nonzero()[0]
         if rows.size == 0:
             continue
         sub, p = idx[rows], prof[rows]
         limit = ctx.max_force[sub] * multiplier[p]
-        out[rows] = fn(ctx, sub, p, profiles, limit)
+        out[rows] = COMBINE[name](ctx, sub, p, profiles, limit)
     return out
 
 

@@ -40,6 +40,8 @@ class SteeringSystem:
         self.profiles: list[SteeringProfile] = []
         self.radar = radar or Radar()
         self.last_debug: StepDebug | None = None
+        self._facts_key: tuple[int, ...] | None = None
+        self._facts_cache: list[tuple[float, tuple[float, float] | None]] = []
         self.set_profiles(profiles)
 
     def set_profiles(self, profiles: Mapping[str, SteeringProfile] | Iterable[SteeringProfile]
@@ -56,6 +58,20 @@ class SteeringSystem:
         merged = [by_name.pop(p.name, p) for p in self.profiles]
         merged.extend(by_name.values())
         self.profiles = merged
+
+    def _facts(self) -> list[tuple[float, tuple[float, float] | None]]:
+        """Per profile: neighbour radius and ``(min_length, look_ahead)`` of its obstacle
+        avoidance (``None`` without one); recomputed when the profile list changes."""
+        key = tuple(id(p) for p in self.profiles)
+        if self._facts_key != key:
+            facts: list[tuple[float, tuple[float, float] | None]] = []
+            for p in self.profiles:
+                entry = p.entry("obstacle_avoidance")
+                cylinder = None if entry is None else (float(entry.param("min_length")),
+                                                       float(entry.param("look_ahead")))
+                facts.append((p.neighbour_radius(), cylinder))
+            self._facts_cache, self._facts_key = facts, key
+        return self._facts_cache
 
     def names(self) -> list[str]:
         return [p.name for p in self.profiles]
@@ -77,16 +93,18 @@ class SteeringSystem:
         profile_of = np.asarray(world.intents.profile, dtype=np.int64)
         profile_of = np.where((profile_of >= 0) & (profile_of < len(self.profiles)),
                               profile_of, 0)
-        used = np.unique(profile_of)
-        speed = world.fish.speed
-        radius = max(self.profiles[u].neighbour_radius() for u in used)
+        used = np.unique(profile_of).tolist()
+        facts = self._facts()
+        radius = max(facts[u][0] for u in used)
         scan = self.radar.neighbours(world.fish.position, radius) if radius > 0 else None
         reach = 0.0
+        top_speed: float | None = None
         for u in used:
-            entry = self.profiles[u].entry("obstacle_avoidance")
-            if entry is not None:
-                reach = max(reach, float(entry.param("min_length"))
-                            + float(entry.param("look_ahead")) * float(speed.max()))
+            cylinder = facts[u][1]
+            if cylinder is not None:
+                if top_speed is None:
+                    top_speed = float(world.fish.speed.max())
+                reach = max(reach, cylinder[0] + cylinder[1] * top_speed)
         if reach > 0 and len(world.obstacles):
             reach += float(world.fish.radius.max())
             obstacle_index, _ = self.radar.obstacles_near(world.fish.position, world.obstacles,

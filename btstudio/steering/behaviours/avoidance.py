@@ -43,7 +43,7 @@ def obstacle_avoidance(ctx: SteerContext, idx: IntArray,
     out = np.zeros((len(idx), 3))
     if m == 0 or ctx.obstacle_index.shape[1] == 0 or len(idx) == 0:
         return out
-    cand = ctx.obstacle_index[idx]  # (k, c)
+    cand = ctx.rows(ctx.obstacle_index, idx)  # (k, c)
     valid = cand < m
     if not valid.any():
         if ctx.debug is not None:
@@ -51,10 +51,10 @@ def obstacle_avoidance(ctx: SteerContext, idx: IntArray,
         return out
     centres = np.take(padded(obstacles.centres, 1e9), cand, axis=0)
     radii = np.take(padded(obstacles.radii, 0.0), cand)
-    p = ctx.position[idx]
-    f = ctx.forward[idx]
-    r = ctx.radius[idx]
-    mf = ctx.max_force[idx]
+    p = ctx.rows(ctx.position, idx)
+    f = ctx.rows(ctx.forward, idx)
+    r = ctx.rows(ctx.radius, idx)
+    mf = ctx.rows(ctx.max_force, idx)
     length = avoidance_length(ctx, idx, entry)
     local = centres - p[:, None, :]
     ahead = einsum("ijk,ik->ij", local, f)
@@ -65,7 +65,7 @@ def obstacle_avoidance(ctx: SteerContext, idx: IntArray,
     threat = valid & (ahead >= 0.0) & (ahead <= length[:, None] + radii) & (lat_d <= reach)
     key = np.where(threat, ahead, np.inf)
     pick = np.argmin(key, axis=1)
-    has = np.isfinite(key[np.arange(len(idx)), pick])
+    has = np.isfinite(key.min(axis=1))
     if has.any():
         rows = has.nonzero()[0]
         j = pick[rows]
@@ -87,7 +87,7 @@ def obstacle_avoidance(ctx: SteerContext, idx: IntArray,
     dist = np.sqrt(einsum("ijk,ijk->ij", local, local))
     depth = np.where(valid, reach - dist, -np.inf)
     deepest = np.argmax(depth, axis=1)
-    d_max = depth[np.arange(len(idx)), deepest]
+    d_max = depth.max(axis=1)
     inside = (d_max > 0.0).nonzero()[0]
     if inside.size:
         j = deepest[inside]

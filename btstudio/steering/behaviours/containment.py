@@ -42,12 +42,12 @@ def containment(ctx: SteerContext, idx: IntArray,
     prm = RowParams.of(entry, len(idx))
     world = ctx.world
     centre = world.tank.centre
-    p = ctx.position[idx]
-    f = ctx.forward[idx]
-    r = ctx.radius[idx]
-    mf = ctx.max_force[idx]
+    p = ctx.rows(ctx.position, idx)  # read-only below: no copy when idx is every fish
+    f = ctx.rows(ctx.forward, idx)
+    r = ctx.rows(ctx.radius, idx)
+    mf = ctx.rows(ctx.max_force, idx)
     base = prm["feeler_length"]
-    length = np.maximum(base + prm["look_ahead"] * ctx.speed[idx], 1e-6)
+    length = np.maximum(base + prm["look_ahead"] * ctx.rows(ctx.speed, idx), 1e-6)
     body_margin = np.maximum(base * 0.5, 1e-6)[:, None]
     half = centre[None, :] - r[:, None]  # inset half-size per fish and axis
     q = p - centre  # position relative to the tank centre
