@@ -4,7 +4,7 @@ events recorded and replayed, determinism, the view's accessors."""
 from __future__ import annotations
 
 import numpy as np
-from conftest import REGISTRY, SPECIES, TREE, build_session
+from scenarios import REGISTRY, SPECIES, TREE, build_session
 
 from btstudio.bt import Leaf, leaf_spec, register_leaf
 from btstudio.bt.status import SUCCESS

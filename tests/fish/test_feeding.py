@@ -4,7 +4,7 @@ hungry schooling fish leaves its school, and a hungry chaser drops the chase for
 from __future__ import annotations
 
 import numpy as np
-from conftest import build_session, of_species, place
+from scenarios import build_session, of_species, place
 
 
 def test_hungry_fish_reach_dropped_food_and_eat_it() -> None:

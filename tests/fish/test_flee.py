@@ -4,7 +4,7 @@ stress rises and decays again."""
 from __future__ import annotations
 
 import numpy as np
-from conftest import build_session, place
+from scenarios import build_session, place
 
 POPULATION = [("neon_tetra", 10), ("kuhli_loach", 3), ("bristlenose_pleco", 2),
               ("ram_cichlid", 2), ("dwarf_gourami", 2)]

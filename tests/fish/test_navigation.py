@@ -4,7 +4,7 @@ reach a rest place hidden in a rock cave in at least 95 % of trials."""
 from __future__ import annotations
 
 import numpy as np
-from conftest import build_session, place
+from scenarios import build_session, place
 
 from btstudio.fish.navigation import NavGrid, Navigator
 from btstudio.sim.decoration import Decoration, RestPlace, Sphere

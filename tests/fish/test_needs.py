@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
-from conftest import SPECIES
+from scenarios import SPECIES
 
 from btstudio.fish.needs import Needs
 from btstudio.fish.threat import Threats

@@ -4,7 +4,7 @@ other way round; resting fish are levelled and a resting school is aligned."""
 from __future__ import annotations
 
 import numpy as np
-from conftest import build_session, of_species
+from scenarios import build_session, of_species
 
 REST_BRANCH = {"go_to_rest_place", "rest_levelled"}
 

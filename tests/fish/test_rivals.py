@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
-from conftest import build_session, of_species, place
+from scenarios import build_session, of_species, place
 
 
 def _duel(strong_fatigue: float, seed: int = 3) -> tuple[dict, dict, set, set]:

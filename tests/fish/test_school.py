@@ -4,7 +4,7 @@ polarization >= 0.8 while wandering; the loach keeps to its band >= 95 % of the 
 from __future__ import annotations
 
 import numpy as np
-from conftest import build_session, of_species, place
+from scenarios import build_session, of_species, place
 
 
 def test_a_school_member_that_lost_its_neighbours_stops_and_waits_until_picked_up() -> None:

@@ -1,13 +1,12 @@
-"""Seeded headless scenarios for the fish tests: small aquariums built in code."""
+"""Seeded headless scenarios for the fish and engine tests: small aquariums built in code."""
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
 import numpy as np
-import pytest
 
 from btstudio.doc.tree_file import load_tree
 from btstudio.engine.node_types import make_registry
@@ -17,7 +16,7 @@ from btstudio.sim.aquarium import Aquarium, ClockSettings, PopulationEntry
 from btstudio.sim.decoration import Decoration, RestPlace, Sphere
 from btstudio.sim.tank import Tank
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[1]
 SPECIES = load_species_dir(ROOT / "species")
 REGISTRY = make_registry()
 TREE = load_tree(ROOT / "trees" / "community_fish.yaml", REGISTRY)
@@ -73,8 +72,3 @@ def place(session: Session, fish: Sequence[int] | np.ndarray, points: Any,
 def of_species(session: Session, name: str) -> np.ndarray:
     s = [sp.name for sp in session.species].index(name)
     return np.flatnonzero(session.world.fish.species == s)
-
-
-@pytest.fixture
-def make_session() -> Callable[..., Session]:
-    return build_session
