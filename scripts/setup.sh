@@ -43,7 +43,12 @@ fi
 stamp=.venv/.btstudio-installed
 if [ ! -f "$stamp" ] || [ pyproject.toml -nt "$stamp" ]; then
   echo "btstudio setup: installing btstudio and its dependencies into .venv"
-  .venv/bin/python -m pip install -q --upgrade pip
-  .venv/bin/python -m pip install -q -e '.[dev,bench]'
+  log=.venv/pip-install.log
+  if ! { .venv/bin/python -m pip install -q --upgrade pip \
+         && .venv/bin/python -m pip install -q -e '.[dev,bench]'; } >"$log" 2>&1; then
+    cat "$log" >&2
+    echo "btstudio setup: installing into .venv failed (log above, also in $log)" >&2
+    exit 1
+  fi
   touch "$stamp"
 fi
