@@ -74,15 +74,33 @@ def _empty_scan(n: int, k: int, radius: float) -> NeighbourScan:
     return NeighbourScan(np.full((n, k), n, dtype=np.int64), np.full((n, k), np.inf), radius)
 
 
-def kdtree_neighbours(positions: FloatArray, radius: float, k: int) -> NeighbourScan:
-    """The ``k`` nearest other fish within ``radius`` using ``cKDTree``."""
+def kdtree_neighbours(positions: FloatArray, radius: float | FloatArray, k: int
+                      ) -> NeighbourScan:
+    """The ``k`` nearest other fish within ``radius`` using ``cKDTree``.
+
+    ``radius`` may be one value per fish (see :meth:`Radar.neighbours`): the fish of each
+    distinct radius are queried with their own bound, fish of radius 0 get no neighbours.
+    """
     n = len(positions)
-    if n < 2 or radius <= 0 or k <= 0:
-        return _empty_scan(n, max(k, 0), radius)
+    radii = np.asarray(radius, dtype=float)
+    r_max = float(radii.max()) if radii.size else 0.0
+    if n < 2 or r_max <= 0 or k <= 0:
+        return _empty_scan(n, max(k, 0), r_max)
     kk = min(k + 1, n)
     # an unbalanced, non-compacted tree builds ~2x faster and queries as fast here
     tree = cKDTree(positions, balanced_tree=False, compact_nodes=False)
-    dist, idx = query_own_points(tree, kk, distance_upper_bound=radius)
+    if radii.ndim == 0:
+        dist, idx = query_own_points(tree, kk, distance_upper_bound=r_max)
+    else:
+        dist = np.full((n, kk), np.inf)
+        idx = np.full((n, kk), n, dtype=np.int64)
+        order = tree.indices  # each group is queried in leaf order (warm caches)
+        in_order = radii[order]
+        for r in np.unique(radii[radii > 0]).tolist():
+            sel = order[in_order == r]
+            d, i = tree.query(positions[sel], k=kk, distance_upper_bound=r)
+            dist[sel] = np.asarray(d, dtype=float).reshape(len(sel), kk)
+            idx[sel] = np.asarray(i, dtype=np.int64).reshape(len(sel), kk)
     # cKDTree returns each row sorted by distance, normally with the fish itself first;
     # drop that column. Rows where the fish is not first (coincident fish) or absent
     # (more than k coincident fish) are repaired so the kept k columns exclude it.
@@ -100,7 +118,7 @@ def kdtree_neighbours(positions: FloatArray, radius: float, k: int) -> Neighbour
         extra = k - dist.shape[1]
         dist = np.pad(dist, ((0, 0), (0, extra)), constant_values=np.inf)
         idx = np.pad(idx, ((0, 0), (0, extra)), constant_values=n)
-    return NeighbourScan(idx, dist, radius)
+    return NeighbourScan(idx, dist, r_max)
 
 
 def grid_neighbours(positions: FloatArray, radius: float, k: int) -> NeighbourScan:
@@ -155,10 +173,25 @@ class Radar:
         self._obstacle_tree: cKDTree | None = None
         self._obstacle_key: int | None = None
 
-    def neighbours(self, positions: FloatArray, radius: float) -> NeighbourScan:
-        """Nearest neighbours of every fish within ``radius`` (one index pass)."""
+    def neighbours(self, positions: FloatArray, radius: float | FloatArray) -> NeighbourScan:
+        """Nearest neighbours of every fish within ``radius`` (one index pass).
+
+        ``radius`` may be one value per fish - the largest radius its steering profile
+        needs; each fish then gets the ``k`` nearest within its own radius (0: none).
+        That is exactly the full-radius scan cut at each fish's radius, so behaviours
+        that look no further than their profile's radius see the same neighbours, but
+        fish that need few or no neighbours cost little.
+        """
         if self.method == "grid":
-            return grid_neighbours(positions, radius, self.max_neighbours)
+            radii = np.asarray(radius, dtype=float)
+            if radii.ndim == 0:
+                return grid_neighbours(positions, float(radii), self.max_neighbours)
+            scan = grid_neighbours(positions, float(radii.max(initial=0.0)),
+                                   self.max_neighbours)
+            beyond = ~(scan.distance < radii[:, None])
+            scan.distance[beyond] = np.inf
+            scan.index[beyond] = len(positions)
+            return scan
         return kdtree_neighbours(positions, radius, self.max_neighbours)
 
     def obstacles_near(

@@ -10,8 +10,9 @@ different profiles for different fish cost one pass per profile, not per fish::
     system.step(world)              # radar -> behaviours -> combiner -> integrate -> food/clock
     dbg = system.step(world, debug=True)   # the same, plus a StepDebug for overlays
 
-The radar runs once per step for the largest neighbour radius any profile in use needs,
-and candidate obstacles are looked up once for the longest avoidance cylinder.
+The radar runs once per step, each fish looking as far as its own profile's flocking
+behaviours need (fish without flocking get no neighbours), and candidate obstacles are
+looked up once for the longest avoidance cylinder.
 """
 
 from __future__ import annotations
@@ -27,6 +28,9 @@ from btstudio.steering.combiners import combine_profiles
 from btstudio.steering.context import SteerContext
 from btstudio.steering.debug import StepDebug
 from btstudio.steering.profile import SteeringProfile
+
+
+PER_FISH_RADIUS_FROM = 300  # fish; below, one radar query per radius costs more than it saves
 
 
 class SteeringSystem:
@@ -95,8 +99,16 @@ class SteeringSystem:
                               profile_of, 0)
         used = np.unique(profile_of).tolist()
         facts = self._facts()
-        radius = max(facts[u][0] for u in used)
-        scan = self.radar.neighbours(world.fish.position, radius) if radius > 0 else None
+        radii = [facts[u][0] for u in used]
+        radius = max(radii)
+        scan = None
+        if radius > 0:
+            # each fish looks as far as its own profile needs (see Radar.neighbours);
+            # the answers are the same, so small populations keep the one query
+            per_fish: float | FloatArray = radius
+            if min(radii) < radius and n >= PER_FISH_RADIUS_FROM:
+                per_fish = np.array([f[0] for f in facts])[profile_of]
+            scan = self.radar.neighbours(world.fish.position, per_fish)
         reach = 0.0
         top_speed: float | None = None
         for u in used:
