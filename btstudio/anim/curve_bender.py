@@ -24,14 +24,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from btstudio.anim.vec import cross
+from btstudio.anim.vec import cross, einsum
 
 _EPS = 1e-12
 
 
 def _normalize(v: np.ndarray, fallback: np.ndarray) -> np.ndarray:
     """Unit vectors along ``v``; where ``v`` is (nearly) zero, ``fallback`` instead."""
-    n = np.sqrt(np.einsum("...i,...i->...", v, v))[..., None]
+    n = np.sqrt(einsum("...i,...i->...", v, v))[..., None]
     out = v / np.maximum(n, _EPS)
     bad = n[..., 0] <= _EPS
     if bad.any():
@@ -69,15 +69,15 @@ def vertex_frames(
         n2 = t[0] * t[0] + t[2] * t[2]
     else:
         side[:] = cross(t.transpose(1, 2, 0), up[:, None, :]).transpose(2, 0, 1)
-        n2 = np.einsum("cfm,cfm->fm", side, side)
-    t2 = np.einsum("cfm,cfm->fm", t, t)
+        n2 = einsum("cfm,cfm->fm", side, side)
+    t2 = einsum("cfm,cfm->fm", t, t)
     bad = n2 <= 1e-18 * np.maximum(t2, 1e-300)
     side /= np.sqrt(np.maximum(n2, 1e-300))
     if bad.any():
         fi, mi = np.nonzero(bad)
         tb = np.where((t2[bad] > 0.0)[:, None], t[:, fi, mi].T, forward[fi])
         alt = cross(tb, up[fi])
-        vertical = np.einsum("bi,bi->b", alt, alt) <= 1e-18 * np.einsum("bi,bi->b", tb, tb)
+        vertical = einsum("bi,bi->b", alt, alt) <= 1e-18 * einsum("bi,bi->b", tb, tb)
         alt[vertical] = cross(tb[vertical], np.array([1.0, 0.0, 0.0]))
         side[:, fi, mi] = _normalize(alt, np.array([0.0, 0.0, 1.0])).T
     return t
@@ -131,7 +131,7 @@ def bend(
         rel = g[:3]
         rel += offsets[None, :, j, None] * g[3:]
         rel -= centre[:, :, None]
-        d2 = np.einsum("cfw,cfw->fw", rel, rel)
+        d2 = einsum("cfw,cfw->fw", rel, rel)
         # clipped indices repeat the last real vertex, so the first "outside" is real
         outside = d2[:, 1:] >= length2[:, j, None]
         e = np.argmax(outside, axis=1)
@@ -145,14 +145,14 @@ def bend(
         a_pt = np.take(flat_rel, at, axis=1)  # (3, fish)
         seg = np.take(flat_rel, at + 1, axis=1)
         seg -= a_pt
-        qa = np.einsum("cf,cf->f", seg, seg)
-        qb = np.einsum("cf,cf->f", a_pt, seg)
-        qc = np.einsum("cf,cf->f", a_pt, a_pt) - length2[:, j]
+        qa = einsum("cf,cf->f", seg, seg)
+        qb = einsum("cf,cf->f", a_pt, seg)
+        qc = einsum("cf,cf->f", a_pt, a_pt) - length2[:, j]
         disc = np.maximum(qb * qb - qa * qc, 0.0)
         t = (np.sqrt(disc) - qb) / np.maximum(qa, _EPS)
         t = np.minimum(np.maximum(t, 0.0), 1.0)
         target = a_pt + t * seg
-        norm = np.sqrt(np.einsum("cf,cf->f", target, target))
+        norm = np.sqrt(einsum("cf,cf->f", target, target))
         good = norm > _EPS
         new_dir = target / np.where(good, norm, 1.0)
         if exhausted is not None:
@@ -181,9 +181,9 @@ def stiffen(joints: np.ndarray, bones: np.ndarray, stiffness: float) -> np.ndarr
     bt = np.ascontiguousarray(bones.T)[:, None, :]
     d = (jt[1:] - jt[:-1]) / bt
     a, b = d[:-1], d[1:]
-    cos = np.clip(np.einsum("scf,scf->sf", a, b), -1.0, 1.0)
+    cos = np.clip(einsum("scf,scf->sf", a, b), -1.0, 1.0)
     perp = b - cos[:, None] * a
-    sin = np.sqrt(np.einsum("scf,scf->sf", perp, perp))
+    sin = np.sqrt(einsum("scf,scf->sf", perp, perp))
     angle = np.arctan2(sin, cos) * (1.0 - stiffness)
     c_new, s_new = np.cos(angle), np.sin(angle)
     new = np.empty_like(d)
@@ -191,10 +191,10 @@ def stiffen(joints: np.ndarray, bones: np.ndarray, stiffness: float) -> np.ndarr
     parent = d[0]
     for j in range(1, bones.shape[1]):
         pj = perp[j - 1]
-        e = pj - np.einsum("cf,cf->f", pj, parent) * parent
-        e /= np.maximum(np.sqrt(np.einsum("cf,cf->f", e, e)), _EPS)  # straight: e = 0
+        e = pj - einsum("cf,cf->f", pj, parent) * parent
+        e /= np.maximum(np.sqrt(einsum("cf,cf->f", e, e)), _EPS)  # straight: e = 0
         parent = c_new[j - 1] * parent + s_new[j - 1] * e
-        parent /= np.sqrt(np.einsum("cf,cf->f", parent, parent))
+        parent /= np.sqrt(einsum("cf,cf->f", parent, parent))
         new[j] = parent
     out = np.empty_like(jt)
     out[0] = jt[0]

@@ -35,6 +35,7 @@ from btstudio.anim.segment_frames import segment_frames
 from btstudio.anim.sine_spine import sine_offsets
 from btstudio.anim.spine_params import MODES, SpineParams
 from btstudio.anim.spring_spine import SpringSpine
+from btstudio.anim.vec import einsum
 
 WORLD_UP = np.array([0.0, 1.0, 0.0])
 BLEND_TIME = 0.25  # seconds: time constant of the turn-dependent blend
@@ -218,7 +219,7 @@ class Locomotion:
         fwd = np.asarray(forwards, dtype=float)
         ups = _as_rows(up, n, WORLD_UP)
         p = self.spine
-        speed_now = np.sqrt(np.einsum("ij,ij->i", velocities, velocities))
+        speed_now = np.sqrt(einsum("ij,ij->i", velocities, velocities))
         alpha = 1.0 if p.speed_smoothing <= 0 else 1.0 - math.exp(-dt / p.speed_smoothing)
         self.speed += alpha * (speed_now - self.speed)
         u = self.speed / self.body_length
@@ -275,7 +276,7 @@ class Locomotion:
         out[1][c] = sections
         head_tangent = unit_tangent(tangents, np.zeros(n, dtype=np.int64), fwd)
         tail_tangent = unit_tangent(tangents, sections[:, -1], fwd)
-        cos_turn = np.clip(np.einsum("ij,ij->i", head_tangent, tail_tangent), -1.0, 1.0)
+        cos_turn = np.clip(einsum("ij,ij->i", head_tangent, tail_tangent), -1.0, 1.0)
         self.turn[c] = np.arccos(cos_turn)
         return geo, count
 

@@ -16,6 +16,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from btstudio.anim.vec import einsum
+
 
 class PathBuffer:
     """Ring buffers of travelled-path support points for ``n`` fish."""
@@ -64,7 +66,7 @@ class PathBuffer:
         rows = np.arange(n)
         last = self.ring[rows, self.newest]
         delta = heads - last
-        dist = np.sqrt(np.einsum("ij,ij->i", delta, delta))
+        dist = np.sqrt(einsum("ij,ij->i", delta, delta))
         wanted = np.floor(dist / self.spacing).astype(np.int64)
         inserts = np.minimum(wanted, self.capacity)
         most = int(inserts.max())

@@ -1,8 +1,17 @@
-"""Small vector helpers on arrays of 3-vectors (last axis), cheaper than ``np.cross``."""
+"""Small vector helpers on arrays of 3-vectors (last axis), cheaper than ``np.cross``.
+
+:func:`einsum` is numpy's einsum without its Python dispatch layer: the same results at
+half the per-call cost, which matters for the many small calls of a 50-fish step.
+"""
 
 from __future__ import annotations
 
 import numpy as np
+
+try:
+    from numpy._core.multiarray import c_einsum as einsum
+except ImportError:  # pragma: no cover - other numpy layouts
+    einsum = np.einsum
 
 
 def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -14,4 +23,4 @@ def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 def norm(v: np.ndarray) -> np.ndarray:
     """Euclidean length over the last axis."""
-    return np.sqrt(np.einsum("...i,...i->...", v, v))
+    return np.sqrt(einsum("...i,...i->...", v, v))
