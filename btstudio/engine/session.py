@@ -105,6 +105,7 @@ class Session:
         self.animate = animate
         self.locomotion: list[Locomotion] = []
         self.poses: list[Pose | None] = []
+        self._species_rows: list[np.ndarray] = []
         if animate:
             self._build_locomotion()
 
@@ -136,8 +137,9 @@ class Session:
         changes the simulation itself."""
         f = self.world.fish
         anim_rng = self.world.rng.spawn(1)[0]
+        self._species_rows = [np.flatnonzero(f.species == s) for s in range(len(self.species))]
         for s, sp in enumerate(self.species):
-            rows = np.flatnonzero(f.species == s)
+            rows = self._species_rows[s]
             self.locomotion.append(Locomotion(
                 sp.spine, sp.fins, anim_rng, body_lengths=f.body_length[rows],
                 positions=self.snouts(rows), forwards=f.forward[rows],
@@ -212,7 +214,7 @@ class Session:
     def _animate(self) -> None:
         f = self.world.fish
         for s, loco in enumerate(self.locomotion):
-            rows = np.flatnonzero(f.species == s)
+            rows = self._species_rows[s]  # a fish's species never changes
             if rows.size:
                 self.poses[s] = loco.update(self.snouts(rows), f.velocity[rows], f.forward[rows],
                                             self.world.dt)
