@@ -73,8 +73,10 @@ def run(args: argparse.Namespace) -> int:
     _check_file("--tree", args.tree)
     if not args.out.lower().endswith(".png"):
         raise CliError(f"btstudio shot: {args.out}: the output must be a .png file", 2)
-    if args.seconds < 0 or args.seconds > 24 * 3600:
+    if not 0 <= args.seconds <= 24 * 3600:  # also refuses nan
         raise CliError("btstudio shot: --seconds must be between 0 and 86400", 2)
+    if args.seed is not None and args.seed < 0:
+        raise CliError("btstudio shot: --seed must be >= 0", 2)
     if args.window:
         return _window_shot(args, size)
     from btstudio.render.overlays import OverlaySelection
@@ -98,13 +100,21 @@ def run(args: argparse.Namespace) -> int:
         try:
             load_aquarium(Path(args.aquarium))
         except LoadError as exc:
-            raise CliError([str(p) for p in exc.problems] or [str(exc)], 1) from exc
+            raise CliError(exc.lines(), 1) from None
     from btstudio.ui.aquarium.offscreen import shot
     from btstudio.ui.gl.egl_context import EglError
 
     try:
         shot(
-            args.out, args.aquarium, args.seconds, args.seed, overlays, args.follow, size, args.view
+            args.out,
+            args.aquarium,
+            args.seconds,
+            args.seed,
+            overlays,
+            args.follow,
+            size,
+            args.view,
+            tree=args.tree,
         )
     except EglError as exc:
         raise CliError(f"btstudio shot: no headless OpenGL: {exc}", 1) from exc
@@ -160,4 +170,4 @@ def _check_tree(path: str) -> None:
     try:
         load_tree(path, make_registry())
     except LoadError as exc:
-        raise CliError([str(p) for p in exc.problems] or [str(exc)], 1) from exc
+        raise CliError(exc.lines(), 1) from None

@@ -49,12 +49,37 @@ def test_overlays_and_follow_change_the_picture(tmp_path: Path) -> None:
     assert again.read_bytes() == plain.read_bytes()  # same seed, same picture
 
 
+IDLE_TREE = """btstudio: tree/1
+name: idle
+root:
+  id: root
+  type: PrioritySelector
+  children:
+    - id: idle
+      type: Mock
+      params: {statuses: [RUNNING]}
+"""
+
+
+def test_tree_option_is_the_tree_the_fish_run(tmp_path: Path) -> None:
+    idle = tmp_path / "idle.yaml"
+    idle.write_text(IDLE_TREE, encoding="utf-8")
+    args = ["--seconds", "1", "--seed", "3", "--size", "240x135"]
+    default, idling = tmp_path / "a.png", tmp_path / "b.png"
+    assert _shot(str(default), *args).returncode == 0
+    result = _shot(str(idling), *args, "--tree", str(idle))
+    assert result.returncode == 0, result.stderr
+    assert default.read_bytes() != idling.read_bytes()
+
+
 @pytest.mark.parametrize(
     ("args", "code", "message"),
     [
         (["--size", "big"], 2, "btstudio shot: --size 'big': expected WxH, e.g. 1280x720"),
         (["--overlays", "radar,fog"], 2, "btstudio shot: --overlays: unknown overlay 'fog'"),
         (["--aquarium", "missing.yaml"], 1, "missing.yaml: no such file (given as --aquarium)"),
+        (["--seconds", "nan"], 2, "btstudio shot: --seconds must be between 0 and 86400"),
+        (["--seed", "-1"], 2, "btstudio shot: --seed must be >= 0"),
     ],
 )
 def test_bad_arguments_fail_in_one_line(
