@@ -19,7 +19,7 @@ from btstudio.engine.node_types import make_registry
 from btstudio.yamlio import LoadError
 
 
-def _positive_int(text: str) -> int:
+def _non_negative_int(text: str) -> int:
     try:
         value = int(text)
     except ValueError:
@@ -39,18 +39,11 @@ def _positive_float(text: str) -> float:
     return value
 
 
-def _int(text: str) -> int:
-    try:
-        return int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
-
-
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("tree", metavar="TREE", help="a tree file (trees/*.yaml)")
-    parser.add_argument("--ticks", type=_positive_int, default=10, help="ticks to run (10)")
+    parser.add_argument("--ticks", type=_non_negative_int, default=10, help="ticks to run (10)")
     parser.add_argument("--dt", type=_positive_float, default=0.1, help="seconds per tick (0.1)")
-    parser.add_argument("--seed", type=_int, default=0, help="random seed (0)")
+    parser.add_argument("--seed", type=_non_negative_int, default=0, help="random seed (0)")
 
 
 def run(args: argparse.Namespace) -> int:

@@ -128,6 +128,7 @@ def test_invalid_file_prints_located_lines_and_exits_1(tmp_path: Path, capsys) -
         (["--dt", "0"], "argument --dt: must be a positive number, got 0"),
         (["--dt", "nan"], "argument --dt: must be a positive number, got nan"),
         (["--seed", "1.5"], "argument --seed: expected a whole number, got '1.5'"),
+        (["--seed", "-3"], "argument --seed: must be 0 or more, got -3"),
     ],
 )
 def test_usage_errors_exit_2(tree_file: Path, capsys, argv, message) -> None:  # type: ignore[no-untyped-def]
