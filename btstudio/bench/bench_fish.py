@@ -15,7 +15,7 @@ run up to 500 fish (at 5,000 fish one baseline step takes seconds).
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 
 from btstudio.bench.harness import BenchContext, Record, benchmark
 from btstudio.bt import Tree, TreeRunner
@@ -107,20 +107,36 @@ def bench_step(ctx: BenchContext) -> Iterator[Record]:
 
 @benchmark("fish.parts")
 def bench_parts(ctx: BenchContext) -> Iterator[Record]:
-    """Where a 50-fish step goes: trees, steering (forces), animation, needs/perception."""
+    """Where a 50-fish step goes: the whole step and each of its stages.
+
+    ``trees`` includes the step's perception refresh (``begin_step``: threats, and the
+    spatial indices the leaves' first questions rebuild), ``physics`` integration plus
+    food and clock, ``needs`` the needs update. Each part is repeated on its own on a
+    settled session (warm caches, unchanged positions), so the parts sum to a little
+    less than ``step``; timed inside real steps the shares are the same (the remaining
+    bookkeeping - events, errors, branch statistics - is ~0.1 ms).
+    """
     session = bench_session(50)
     fw = session.fish_world
     dt = session.world.dt
+    force, _ = session.steering.forces(session.world)
 
-    def needs_perception() -> None:
+    def trees() -> None:
         fw.begin_step()
-        fw.end_step()
+        for slot in session.trees.values():
+            slot.tick(dt)
 
-    parts = {
-        "trees": lambda: [slot.tick(dt) for slot in session.trees.values()],
+    def physics() -> None:
+        session.world.integrate(force)
+        session.world.advance()
+
+    parts: dict[str, Callable[[], object]] = {
+        "step": session.step,
+        "trees": trees,
         "steering": lambda: session.steering.forces(session.world),
+        "physics": physics,
+        "needs": fw.end_step,
         "animation": session._animate,
-        "needs_perception": needs_perception,
     }
     for name, fn in parts.items():
         yield Record(f"fish.parts.50.{name}", ctx.median_seconds(fn, number=5) * 1e3, "ms/step")
