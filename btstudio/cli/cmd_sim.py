@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 from pathlib import Path
 
 from btstudio.cli.errors import CliError
@@ -78,9 +79,21 @@ def _species_table(folder: str | None) -> dict[str, SpeciesPhysics]:
     return table
 
 
+def _emit(report: dict[str, object], json_path: str | None) -> int:
+    """Print the report as JSON (and write it to ``json_path`` when given)."""
+    text = json.dumps(report, indent=2) + "\n"
+    if json_path:
+        try:
+            atomic_write_text(json_path, text)
+        except OSError as exc:
+            raise CliError(f"btstudio sim: cannot write '{json_path}': {exc.strerror}", 1) from None
+    print(text, end="")
+    return 0
+
+
 def run(args: argparse.Namespace) -> int:
-    if not args.seconds >= 0:
-        raise CliError("btstudio: usage error: --seconds must be >= 0", 2)
+    if not 0 <= args.seconds < math.inf:  # also refuses nan
+        raise CliError("btstudio: usage error: --seconds must be a finite number >= 0", 2)
     if args.fish is not None and args.fish < 0:
         raise CliError("btstudio: usage error: --fish must be >= 0", 2)
     if args.seed is not None and args.seed < 0:
@@ -96,14 +109,7 @@ def run(args: argparse.Namespace) -> int:
     world = World.from_aquarium(aquarium, seed=seed, fish_count=args.fish, species_table=table)
     report = run_headless(world, args.seconds, default_profiles(), seed, radar_method=args.radar)
     report["aquarium"] = aquarium.name
-    text = json.dumps(report, indent=2) + "\n"
-    if args.json:
-        try:
-            atomic_write_text(args.json, text)
-        except OSError as exc:
-            raise CliError(f"btstudio sim: cannot write '{args.json}': {exc.strerror}", 1) from None
-    print(text, end="")
-    return 0
+    return _emit(report, args.json)
 
 
 def _run_with_trees(args: argparse.Namespace) -> int:
@@ -128,11 +134,4 @@ def _run_with_trees(args: argparse.Namespace) -> int:
     except KeyError as exc:
         raise CliError(f"btstudio sim: {exc.args[0]}", 1) from None
     report = run_session_report(session, args.seconds)
-    text = json.dumps(report, indent=2) + "\n"
-    if args.json:
-        try:
-            atomic_write_text(args.json, text)
-        except OSError as exc:
-            raise CliError(f"btstudio sim: cannot write '{args.json}': {exc.strerror}", 1) from None
-    print(text, end="")
-    return 0
+    return _emit(report, args.json)

@@ -46,7 +46,9 @@ def test_bad_aquarium_is_a_located_one_line_error(capsys, tmp_path: Path) -> Non
     assert err == [f"{bad}:3:7: 'tank' is missing required key 'depth'"]
 
 
-@pytest.mark.parametrize("args", [["--seconds", "-1"], ["--fish", "-2"]])
+@pytest.mark.parametrize(
+    "args", [["--seconds", "-1"], ["--seconds", "inf"], ["--seconds", "nan"], ["--fish", "-2"]]
+)
 def test_bad_numbers_are_usage_errors(capsys, args: list[str]) -> None:
     assert main(["sim", *args]) == 2
     assert "usage error" in capsys.readouterr().err
