@@ -29,7 +29,6 @@ from btstudio.steering.context import SteerContext
 from btstudio.steering.debug import StepDebug
 from btstudio.steering.profile import SteeringProfile
 
-
 PER_FISH_RADIUS_FROM = 300  # fish; below, one radar query per radius costs more than it saves
 
 
