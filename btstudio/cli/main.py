@@ -13,6 +13,7 @@ import importlib
 import sys
 import traceback
 from collections.abc import Sequence
+from types import ModuleType
 
 from btstudio.cli.errors import CliError
 
@@ -41,14 +42,17 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", parser_class=_Parser)
     for name, help_text in COMMANDS.items():
         command = sub.add_parser(name, help=help_text, description=help_text)
-        command.add_argument("--debug", action="store_true", help=argparse.SUPPRESS)
+        # SUPPRESS: an absent sub-command --debug must not reset ``btstudio --debug CMD``
+        command.add_argument(
+            "--debug", action="store_true", default=argparse.SUPPRESS, help=argparse.SUPPRESS
+        )
         module = _command_module(name)
         if module is not None:
             module.add_arguments(command)
     return parser
 
 
-def _command_module(name: str):  # type: ignore[no-untyped-def]
+def _command_module(name: str) -> ModuleType | None:
     try:
         return importlib.import_module(f"btstudio.cli.cmd_{name}")
     except ModuleNotFoundError as exc:
