@@ -18,6 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from btstudio.render.fish_shape import FishShape
+from btstudio.render.mesh import vertex_normals
 
 Array = np.ndarray
 
@@ -186,16 +187,6 @@ def _fins(shape: FishShape) -> list[tuple[Array, ...]]:
     return parts
 
 
-def _vertex_normals(positions: Array, triangles: Array) -> Array:
-    normals = np.zeros_like(positions)
-    a, b, c = (positions[triangles[:, i]] for i in range(3))
-    face = np.cross(b - a, c - a)
-    for i in range(3):
-        np.add.at(normals, triangles[:, i], face)
-    length = np.linalg.norm(normals, axis=1, keepdims=True)
-    return normals / np.where(length > 0, length, 1.0)
-
-
 def build_rest_mesh(shape: FishShape, detail: str = "high") -> RestMesh:
     """Generate a species' rest mesh (body plus caudal, dorsal, anal and pectoral fins)."""
     ring_count, around = DETAIL[detail]
@@ -215,7 +206,7 @@ def build_rest_mesh(shape: FishShape, detail: str = "high") -> RestMesh:
     triangles = np.concatenate(tris).astype(np.uint32)
     straight = offset.copy()
     straight[:, 0] -= t  # straight fish: forward axis points from tail to snout
-    normal = _vertex_normals(straight, triangles)
+    normal = vertex_normals(straight, triangles)
     normal[:around] = (1.0, 0.0, 0.0)
     return RestMesh(
         t,
