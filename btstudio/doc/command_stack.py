@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from btstudio.doc import events as ev
-from btstudio.doc.commands import Command, Macro
+from btstudio.doc.commands import Command
 from btstudio.doc.document import TreeDocument
 
 
@@ -88,12 +88,6 @@ class CommandStack:
                 self._clean = self._clean - 1 if self._clean > 0 else None
         self._notify()
         return command
-
-    def push_all(self, text: str, commands: list[Command]) -> Command | None:
-        """Push several commands as one undo step (nothing when the list is empty)."""
-        if not commands:
-            return None
-        return self.push(commands[0] if len(commands) == 1 else Macro(text, commands))
 
     def undo(self) -> None:
         if not self._done:

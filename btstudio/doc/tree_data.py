@@ -65,11 +65,5 @@ class TreeData:
                 return node
         return None
 
-    def parent_of(self, node_id: str) -> NodeData | None:
-        for node in self.nodes():
-            if any(child.id == node_id for child in node.children):
-                return node
-        return None
-
     def clone(self) -> TreeData:
         return copy.deepcopy(self)

@@ -87,9 +87,6 @@ class NodeSpec:
                 return p
         return None
 
-    def param_names(self) -> list[str]:
-        return [p.name for p in self.params]
-
     def defaults(self) -> dict[str, Any]:
         """Parameter defaults (required parameters are absent)."""
         return {p.name: p.default for p in self.params if not p.required}

@@ -217,9 +217,3 @@ def build_rest_mesh(shape: FishShape, detail: str = "high") -> RestMesh:
         np.concatenate(groups),
         triangles,
     )
-
-
-def body_radius(shape: FishShape, joint_count: int) -> Array:
-    """Body half-height at each joint in body lengths (for picking spheres)."""
-    _, half_up, half_down = _body_half_sizes(shape, np.linspace(0, 1, joint_count))
-    return np.maximum(half_up, 0.04)

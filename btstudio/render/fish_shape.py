@@ -95,10 +95,6 @@ class FishShape:
                 )
         return replace(base, **changes)
 
-    def with_colour(self, back: Colour, belly: Colour | None = None) -> FishShape:
-        """The same shape recoloured (used for per-species tinting)."""
-        return replace(self, back=back, belly=belly or self.belly)
-
 
 def _colour(value: Any) -> Colour:
     r, g, b = (float(c) for c in value)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from PySide6.QtCore import QPointF, QRectF, Qt
+from PySide6.QtCore import QRectF, Qt
 from PySide6.QtGui import QBrush, QColor, QFont, QFontMetricsF, QPainter, QPainterPath, QPen
 from PySide6.QtWidgets import QGraphicsItem, QStyleOptionGraphicsItem, QWidget
 
@@ -180,18 +180,6 @@ class NodeItem(QGraphicsItem):
         path = QPainterPath()
         path.addRoundedRect(self._rect, 6, 6)
         return path
-
-    def top_anchor(self) -> QPointF:
-        return self.pos() + QPointF(self._rect.width() / 2, 0)
-
-    def bottom_anchor(self) -> QPointF:
-        return self.pos() + QPointF(self._rect.width() / 2, self._rect.height())
-
-    def left_anchor(self) -> QPointF:
-        return self.pos() + QPointF(0, self._rect.height() / 2)
-
-    def right_anchor(self) -> QPointF:
-        return self.pos() + QPointF(self._rect.width(), self._rect.height() / 2)
 
     # ------------------------------------------------------------------ drawing
     def _paint_overview(self, painter: QPainter, colour: QColor, body: QColor) -> None:
