@@ -45,22 +45,38 @@ def obstacle_avoidance(ctx: SteerContext, idx: IntArray,
         return out
     cand = ctx.rows(ctx.obstacle_index, idx)  # (k, c)
     valid = cand < m
-    if not valid.any():
-        if ctx.debug is not None:
-            ctx.debug.avoidance_length[idx] = avoidance_length(ctx, idx, entry)
-        return out
+    length = avoidance_length(ctx, idx, entry)
+    if ctx.debug is not None:
+        ctx.debug.avoidance_length[idx] = length
+    near = valid.any(axis=1)
+    if near.all():
+        out[:] = _avoid(ctx, idx, cand, valid, length, entry["clearance"],
+                        entry["lateral_gain"], entry["braking"])
+    elif near.any():  # only fish with a sphere in reach can get a force
+        sub = near.nonzero()[0]
+        out[sub] = _avoid(ctx, idx[sub], cand[sub], valid[sub], length[sub],
+                          entry["clearance"][sub], entry["lateral_gain"][sub],
+                          entry["braking"][sub])
+    return out
+
+
+def _avoid(ctx: SteerContext, idx: IntArray, cand: IntArray, valid: np.ndarray,
+           length: FloatArray, clearance: FloatArray, lateral_gain: FloatArray,
+           braking: FloatArray) -> FloatArray:
+    """The avoidance force of fish ``idx`` with candidate spheres ``cand`` (see above)."""
+    obstacles = ctx.world.obstacles
+    out = np.zeros((len(idx), 3))
     centres = np.take(padded(obstacles.centres, 1e9), cand, axis=0)
     radii = np.take(padded(obstacles.radii, 0.0), cand)
     p = ctx.rows(ctx.position, idx)
     f = ctx.rows(ctx.forward, idx)
     r = ctx.rows(ctx.radius, idx)
     mf = ctx.rows(ctx.max_force, idx)
-    length = avoidance_length(ctx, idx, entry)
     local = centres - p[:, None, :]
     ahead = einsum("ijk,ik->ij", local, f)
     lateral = local - ahead[:, :, None] * f[:, None, :]
     lat_d = np.sqrt(einsum("ijk,ijk->ij", lateral, lateral))
-    clearance = np.maximum(entry["clearance"], 1e-6)
+    clearance = np.maximum(clearance, 1e-6)
     reach = radii + (r + clearance)[:, None]
     threat = valid & (ahead >= 0.0) & (ahead <= length[:, None] + radii) & (lat_d <= reach)
     key = np.where(threat, ahead, np.inf)
@@ -78,8 +94,8 @@ def obstacle_avoidance(ctx: SteerContext, idx: IntArray,
         lm = length[rows]
         prox = lm / np.maximum(gap, lm / 10.0)
         overlap = (reach[rows, j] - ld) / reach[rows, j]
-        lateral_f = side * (mf[rows] * entry["lateral_gain"][rows] * overlap * prox)[:, None]
-        brake = -f[rows] * (mf[rows] * entry["braking"][rows] * prox)[:, None]
+        lateral_f = side * (mf[rows] * lateral_gain[rows] * overlap * prox)[:, None]
+        brake = -f[rows] * (mf[rows] * braking[rows] * prox)[:, None]
         out[rows] = lateral_f + brake
         if ctx.debug is not None:
             ctx.debug.avoidance_threat[idx[rows]] = cand[rows, j]
@@ -94,6 +110,4 @@ def obstacle_avoidance(ctx: SteerContext, idx: IntArray,
         away = -local[inside, j] / np.maximum(dist[inside, j], 1e-12)[:, None]
         scale = mf[inside] * 2.0 * d_max[inside] / clearance[inside]
         out[inside] += away * scale[:, None]
-    if ctx.debug is not None:
-        ctx.debug.avoidance_length[idx] = length
     return out
