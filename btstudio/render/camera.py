@@ -9,6 +9,7 @@ coordinates have their origin at the top-left corner (Qt mouse events, PNG rows)
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -164,6 +165,23 @@ def project(points: Array, view_projection: Array, width: int, height: int) -> t
     px[:, 1] = (1.0 - ndc[:, 1]) * 0.5 * height
     px[w <= 0] = np.nan
     return px, ndc[:, 2]
+
+
+def project_labels(
+    labels: Sequence[tuple[Array, str, object]], camera: Camera, width: int, height: int
+) -> list[tuple[float, float, str]]:
+    """Pixel anchors ``(x, y, text)`` of labels ``(world anchor, text, ...)``; labels behind
+    the camera are left out. One place for the studio view and the offscreen shot."""
+    if not labels:
+        return []
+    px, _ = project(
+        np.array([a for a, _, _ in labels]), camera.view_projection(width, height), width, height
+    )
+    return [
+        (float(x), float(y), text)
+        for (x, y), (_, text, _) in zip(px, labels, strict=True)
+        if np.isfinite(x)
+    ]
 
 
 def pixel_ray(camera: Camera, x: float, y: float, width: int, height: int) -> tuple[Array, Array]:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from btstudio.render.camera import Camera, pixel_ray, preset, project
+from btstudio.render.camera import Camera, pixel_ray, preset, project, project_labels
 from btstudio.render.picking import feed_point, pick_fish, ray_spheres, ray_tank, surface_point
 
 SIZE = np.array([1.2, 0.5, 0.45])
@@ -20,6 +20,16 @@ def test_target_projects_to_image_centre_and_ray_goes_back_through_it() -> None:
     origin, direction = pixel_ray(cam, 400.0, 300.0, 800, 600)
     to_target = cam.target - origin
     assert np.allclose(np.cross(direction, to_target / np.linalg.norm(to_target)), 0, atol=1e-9)
+
+
+def test_labels_project_to_their_anchor_pixels_and_behind_the_camera_drop_out() -> None:
+    cam = Camera(np.array([0.3, 0.2, 0.1]), yaw=37.0, pitch=21.0, distance=0.9)
+    behind = cam.eye() + (cam.eye() - cam.target)  # as far behind the eye as the target is ahead
+    labels = [(cam.target, "centre", (1.0, 1.0, 1.0)), (behind, "hidden", (1.0, 1.0, 1.0))]
+    (x, y, text), *rest = project_labels(labels, cam, 800, 600)
+    assert (x, y) == pytest.approx((400.0, 300.0), abs=1e-9) and text == "centre"
+    assert rest == []
+    assert project_labels([], cam, 800, 600) == []
 
 
 def test_project_and_pixel_ray_are_inverse_for_random_points() -> None:

@@ -13,7 +13,7 @@ from typing import Any
 import numpy as np
 
 from btstudio.render.blas import blas_threads
-from btstudio.render.camera import Camera, preset, project
+from btstudio.render.camera import Camera, preset, project_labels
 from btstudio.render.frame import FrameInput
 from btstudio.render.overlays import OverlaySelection
 from btstudio.render.png import write_png
@@ -55,16 +55,7 @@ class OffscreenRenderer:
             geometry, camera, self.width, self.height, self.context.framebuffer.fbo
         )
         image = self.context.read_rgb() if read else np.zeros((0, 0, 3), np.uint8)
-        labels = []
-        if geometry.labels:
-            vp = camera.view_projection(self.width, self.height)
-            anchors = np.array([a for a, _, _ in geometry.labels])
-            px, _ = project(anchors, vp, self.width, self.height)
-            labels = [
-                (float(x), float(y), text)
-                for (x, y), (_, text, _) in zip(px, geometry.labels, strict=True)
-                if np.isfinite(x)
-            ]
+        labels = project_labels(geometry.labels, camera, self.width, self.height)
         return ShotResult(image, camera, frame, geometry, labels)
 
     def close(self) -> None:

@@ -23,7 +23,7 @@ from PySide6.QtGui import QColor, QMouseEvent, QPainter, QSurfaceFormat, QWheelE
 from PySide6.QtOpenGLWidgets import QOpenGLWidget
 
 from btstudio.render.blas import blas_threads
-from btstudio.render.camera import Camera, pixel_ray, preset, project
+from btstudio.render.camera import Camera, pixel_ray, preset, project_labels
 from btstudio.render.frame import FrameInput
 from btstudio.render.overlays import OverlaySelection
 from btstudio.render.picking import feed_point, pick_fish, ray_tank
@@ -247,17 +247,7 @@ class AquariumView(QOpenGLWidget):
         t3 = time.perf_counter()
         self.last_split = (t1 - t0, t2 - t1, t3 - t2)
         self.frame_times = (self.frame_times + [now])[-60:]
-        self._labels = []
-        if geo.labels:
-            vp = self.camera.view_projection(self.width(), self.height())
-            px, _ = project(
-                np.array([a for a, _, _ in geo.labels]), vp, self.width(), self.height()
-            )
-            self._labels = [
-                (float(x), float(y), t)
-                for (x, y), (_, t, _) in zip(px, geo.labels, strict=True)
-                if np.isfinite(x)
-            ]
+        self._labels = project_labels(geo.labels, self.camera, self.width(), self.height())
         if self._labels or self.show_fps:
             painter = QPainter(self)
             if self._labels:
