@@ -85,14 +85,12 @@ def shot(
             from btstudio.ui.aquarium.session_source import SessionSource
 
             source = SessionSource.from_files(aquarium, tree=tree, seed=seed)
-        return _shot(out, aquarium, seconds, seed, overlays, follow, size, view, source)
+        return _shot(out, seconds, overlays, follow, size, view, source)
 
 
 def _shot(
     out: str | Path | None,
-    aquarium: str | Path | None,
     seconds: float,
-    seed: int | None,
     overlays: frozenset[str],
     follow: int | None,
     size: tuple[int, int],
