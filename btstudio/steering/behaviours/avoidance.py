@@ -48,7 +48,7 @@ def obstacle_avoidance(ctx: SteerContext, idx: IntArray,
     length = avoidance_length(ctx, idx, entry)
     if ctx.debug is not None:
         ctx.debug.avoidance_length[idx] = length
-    near: np.ndarray = valid.any(axis=1)
+    near = np.asarray(valid.any(axis=1))
     if near.all():
         out[:] = _avoid(ctx, idx, cand, valid, length, entry["clearance"],
                         entry["lateral_gain"], entry["braking"])
