@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 import sys
 
+from btstudio.cli.errors import CliError
 from btstudio.doc.tree_file import schema_text, tree_schema
 from btstudio.engine.node_types import make_registry
 from btstudio.yamlio import atomic_write_text
@@ -22,7 +23,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     text = schema_text(tree_schema(make_registry()))
     if args.output:
-        atomic_write_text(args.output, text)
+        try:
+            atomic_write_text(args.output, text)
+        except OSError as exc:
+            message = f"btstudio schema: cannot write '{args.output}': {exc.strerror}"
+            raise CliError(message, 1) from None
     else:
         sys.stdout.write(text)
     return 0

@@ -28,3 +28,10 @@ def test_output_option_writes_the_file(tmp_path: Path, capsys: pytest.CaptureFix
     assert main(["schema", "--output", str(target)]) == 0
     assert capsys.readouterr() == ("", "")
     assert target.read_text(encoding="utf-8") == SCHEMA_PATH.read_text(encoding="utf-8")
+
+
+def test_unwritable_output_is_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["schema", "--output", str(tmp_path)]) == 1  # a folder, not a file
+    message = f"btstudio schema: cannot write '{tmp_path}': Is a directory\n"
+    assert capsys.readouterr() == ("", message)
+    assert list(tmp_path.iterdir()) == []
