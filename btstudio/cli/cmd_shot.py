@@ -77,6 +77,8 @@ def run(args: argparse.Namespace) -> int:
         raise CliError("btstudio shot: --seconds must be between 0 and 86400", 2)
     if args.seed is not None and args.seed < 0:
         raise CliError("btstudio shot: --seed must be >= 0", 2)
+    if args.tree is not None:
+        _check_tree(args.tree)
     if args.window:
         return _window_shot(args, size)
     from btstudio.render.overlays import OverlaySelection
@@ -85,8 +87,6 @@ def run(args: argparse.Namespace) -> int:
         overlays = OverlaySelection.parse(args.overlays)
     except ValueError as exc:
         raise CliError(f"btstudio shot: --overlays: {exc}", 2) from exc
-    if args.tree is not None:
-        _check_tree(args.tree)
     from btstudio.ui.gl.platform import PlatformError, use_egl
 
     try:

@@ -111,3 +111,18 @@ def test_broken_aquarium_file_is_refused_with_its_location(tmp_path: Path) -> No
     assert result.returncode == 1
     assert result.stderr.startswith(f"{bad}:3:")
     assert "Traceback" not in result.stderr
+
+
+@pytest.mark.parametrize("window", [False, True])
+def test_broken_tree_file_is_refused_with_its_location(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], window: bool
+) -> None:
+    from btstudio.cli.main import main
+
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("btstudio: tree/1\nname: x\nroot:\n  id: r\n  type: Nope\n", encoding="utf-8")
+    argv = ["shot", str(tmp_path / "x.png"), "--tree", str(bad)] + (["--window"] if window else [])
+    assert main(argv) == 1
+    message = f"{bad}:5:9: [node 'r'] unknown node type 'Nope' (not in the node registry)\n"
+    assert capsys.readouterr().err == message
+    assert not (tmp_path / "x.png").exists()
