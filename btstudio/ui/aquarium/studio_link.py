@@ -14,6 +14,8 @@ from typing import Any
 
 from PySide6.QtCore import QObject, QTimer, Signal
 
+from btstudio.doc import events as ev
+
 RELOAD_DELAY_MS = 400
 
 
@@ -61,8 +63,16 @@ class StudioLink(QObject):
             doc.events.connect(self._changed)
             self._timer.start()
 
-    def _changed(self, _event: object) -> None:
-        self._timer.start()
+    def _changed(self, event: object) -> None:
+        # editor-only data (card positions, collapse, comments) and the saved mark do not
+        # change what the fish run: no reload (and no "now runs" message) for a card drag
+        if not isinstance(event, ev.UiChanged | ev.CleanChanged):
+            self._timer.start()
+
+    @property
+    def pending(self) -> bool:
+        """Whether a reload is scheduled (an edit arrived within the debounce delay)."""
+        return self._timer.isActive()
 
     def reload_now(self) -> bool:
         """Reload the followed document's tree into the session; False if it does not run.
