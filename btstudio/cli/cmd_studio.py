@@ -7,6 +7,8 @@ in ``trees/``, else a new document). Qt is imported only when this command runs.
 from __future__ import annotations
 
 import argparse
+import os
+import sys
 from pathlib import Path
 
 from btstudio.cli.errors import CliError
@@ -21,8 +23,22 @@ def run(args: argparse.Namespace) -> int:
     missing = [p for p in paths if not p.is_file()]
     if missing:
         raise CliError([f"{p}:0:0: no such file" for p in missing], 1)
+    if _no_display():  # Qt would abort with a multi-line message and exit code 134
+        raise CliError(
+            "btstudio: no display to open the studio on (set DISPLAY or use xvfb-run; "
+            "'btstudio shot --window OUT.png' renders the window offscreen)",
+            1,
+        )
     try:
         from btstudio.ui.app import run_studio
     except ImportError as exc:  # pragma: no cover - Qt missing from the installation
         raise CliError(f"btstudio: the studio needs Qt (PySide6): {exc}", 1) from None
     return run_studio(paths)
+
+
+def _no_display() -> bool:
+    """On Linux, whether there is neither an X11/Wayland display nor a chosen Qt platform."""
+    env = os.environ
+    return sys.platform.startswith("linux") and not any(
+        env.get(name) for name in ("DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM")
+    )

@@ -14,6 +14,15 @@ def test_missing_tree_is_a_located_one_line_error(tmp_path, capsys) -> None:  # 
     assert err == f"{missing}:0:0: no such file\n"
 
 
+def test_no_display_is_a_one_line_error(monkeypatch: pytest.MonkeyPatch, capsys) -> None:  # type: ignore[no-untyped-def]
+    for name in ("DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"):
+        monkeypatch.delenv(name, raising=False)
+    monkeypatch.setattr("sys.platform", "linux")
+    assert main(["studio"]) == 1
+    err = capsys.readouterr().err
+    assert err.startswith("btstudio: no display to open the studio on") and err.count("\n") == 1
+
+
 def test_studio_runs_the_window_with_the_trees(tree_file, monkeypatch: pytest.MonkeyPatch) -> None:
     import btstudio.ui.app as app
 
