@@ -6,7 +6,12 @@ from typing import Any
 
 from PySide6.QtCore import QRectF, Qt
 from PySide6.QtGui import QBrush, QColor, QFont, QFontMetricsF, QPainter, QPainterPath, QPen
-from PySide6.QtWidgets import QGraphicsItem, QStyleOptionGraphicsItem, QWidget
+from PySide6.QtWidgets import (
+    QGraphicsItem,
+    QGraphicsSceneHoverEvent,
+    QStyleOptionGraphicsItem,
+    QWidget,
+)
 
 from btstudio.doc.tree_data import NodeData
 from btstudio.registry import NodeSpec
@@ -132,7 +137,7 @@ class NodeItem(QGraphicsItem):
         if self._in_scene:
             self.update()
 
-    def hoverEnterEvent(self, event) -> None:  # noqa: N802
+    def hoverEnterEvent(self, event: QGraphicsSceneHoverEvent) -> None:  # noqa: N802
         if self._tip_stale:  # tooltips are built on demand: opening 500 nodes stays fast
             self.setToolTip(self._tooltip(self._node, self._spec))
             self._tip_stale = False
@@ -140,7 +145,7 @@ class NodeItem(QGraphicsItem):
         self.update()
         super().hoverEnterEvent(event)
 
-    def hoverLeaveEvent(self, event) -> None:  # type: ignore[no-untyped-def]  # noqa: N802
+    def hoverLeaveEvent(self, event: QGraphicsSceneHoverEvent) -> None:  # noqa: N802
         self.hovered = False
         self.update()
         super().hoverLeaveEvent(event)
