@@ -90,9 +90,17 @@ def bench_editor(ctx: BenchContext) -> Iterator[Record]:
         statuses = ["RUNNING"] * (1 + flip[0] % 3)  # changes the card's width
         stack.push(SetParam(leaf, "statuses", statuses))
 
+    # the baseline's editor does not follow events: the same edit on its own document,
+    # then every card made again (so our incremental update is not counted in it too)
+    base_doc = TreeDocument(loads_tree(text, registry, "bench.yaml"), registry)
+    base_stack = CommandStack(base_doc)
+    base_scene = bench_support.build_scene(base_doc)
+    base_scene.close()  # stops listening to document events
+
     def edit_then_rebuild() -> None:
-        edit()
-        scene.rebuild()
+        flip[0] += 1
+        base_stack.push(SetParam(leaf, "statuses", ["RUNNING"] * (1 + flip[0] % 3)))
+        base_scene.rebuild()
 
     def add_and_undo() -> None:
         stack.push(AddNode(parent, NodeData("bench_new", "Mock",
