@@ -143,6 +143,8 @@ class ParamSpec:
                 _is_number(v) for v in value
             ):
                 raise ParamError(f"'{self.name}' must be a point [x, y, z], got {value!r}")
+            for v in value:  # like FLOAT_LIST: finite, and no int beyond float's range
+                self._check_range(v)
             return [float(v) for v in value]
         raise ParamError(f"'{self.name}' has an unknown parameter type {t!r}")  # pragma: no cover
 
