@@ -174,14 +174,12 @@ class _TreeReader:
             loc.report(node, ("name",), f"'name' must be text, got {self.shown((*path, 'name'))}")
         elif display is not None:
             node.name = display
-        node.params = self.mapping(node, value, "params", path, "a mapping of parameter: value")
-        node.ui = self.mapping(node, value, "ui", path, "a mapping (the editor's node data)")
+        node.params = self.mapping(node, value, "params", "a mapping of parameter: value")
+        node.ui = self.mapping(node, value, "ui", "a mapping (the editor's node data)")
         node.children = self.children(node, value.get("children"), path)
         return node
 
-    def mapping(
-        self, node: NodeData, value: dict[Any, Any], key: str, path: Path, what: str
-    ) -> dict[Any, Any]:
+    def mapping(self, node: NodeData, value: dict[Any, Any], key: str, what: str) -> dict[Any, Any]:
         found = value.get(key)
         if found is None:
             return {}

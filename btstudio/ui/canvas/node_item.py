@@ -161,7 +161,7 @@ class NodeItem(QGraphicsItem):
     def size(self) -> tuple[float, float]:
         return (self._rect.width(), self._rect.height())
 
-    def set_problems(self, problems: list[str], node: NodeData, spec: NodeSpec | None) -> None:
+    def set_problems(self, problems: list[str]) -> None:
         if problems != self.problems:
             self.problems = problems
             self._tip_stale = True

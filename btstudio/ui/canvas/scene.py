@@ -283,8 +283,7 @@ class TreeScene(QGraphicsScene):
     # ------------------------------------------------------------------ overlays
     def set_problems(self, by_node: dict[str, list[str]]) -> None:
         for node_id, item in self.items_by_id.items():
-            node = self.doc.node(node_id)
-            item.set_problems(by_node.get(node_id, []), node, self._spec(node))
+            item.set_problems(by_node.get(node_id, []))
 
     def set_statuses(self, statuses: dict[str, str | None]) -> None:
         """Colour cards by run status (the debugger calls this); missing ids are cleared."""
