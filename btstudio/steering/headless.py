@@ -22,6 +22,7 @@ except these three is a pure function of the inputs: same seed, same report.
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -129,30 +130,29 @@ def _mean(total: float, count: float) -> float | None:
     return round(float(total / count), 6) if count else None
 
 
-def run_headless(
+def timed_run(
     world: World,
+    step: Callable[[], object],
     seconds: float,
-    profiles: dict[str, SteeringProfile],
-    seed: int,
-    radar_method: str = "kdtree",
+    aquarium: str | None,
+    seed: int | None,
     nnd_every: int = 10,
 ) -> dict[str, Any]:
-    """Run ``world`` for ``seconds`` under the species' default profiles; the report."""
-    system = SteeringSystem(profiles, Radar(method=radar_method))
-    assign_default_profiles(world, system)
+    """Call ``step`` for ``seconds`` of ``world`` time, sampling metrics; the report fields
+    every headless run has (``btstudio sim`` with and without trees adds to them)."""
     ticks = int(round(seconds / world.dt))
     metrics = Metrics(world, max(1, nnd_every))
     step_time = 0.0
     start = time.perf_counter()
     for _ in range(ticks):
         t0 = time.perf_counter()
-        system.step(world)
+        step()
         step_time += time.perf_counter() - t0
         metrics.sample()
     wall = time.perf_counter() - start
     n = world.fish.n
     return {
-        "aquarium": None,
+        "aquarium": aquarium,
         "seed": seed,
         "seconds": seconds,
         "ticks": ticks,
@@ -168,3 +168,16 @@ def run_headless(
         "species": metrics.species_report(),
     }
 
+
+def run_headless(
+    world: World,
+    seconds: float,
+    profiles: dict[str, SteeringProfile],
+    seed: int,
+    radar_method: str = "kdtree",
+    nnd_every: int = 10,
+) -> dict[str, Any]:
+    """Run ``world`` for ``seconds`` under the species' default profiles; the report."""
+    system = SteeringSystem(profiles, Radar(method=radar_method))
+    assign_default_profiles(world, system)
+    return timed_run(world, lambda: system.step(world), seconds, None, seed, nnd_every)
