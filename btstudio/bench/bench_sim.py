@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Iterator
+from functools import partial
 
 import numpy as np
 
@@ -61,14 +62,18 @@ def _ours(n: int, steps: int) -> tuple[World, SteeringSystem]:
     return world, system
 
 
+def _run_steps(system: SteeringSystem, world: World, steps: int) -> None:
+    for _ in range(steps):
+        system.step(world)
+
+
 @benchmark("sim.step")
 def bench_step(ctx: BenchContext) -> Iterator[Record]:
     sizes = (50, 500, 5000) if ctx.quick else (50, 500, 5000, 20000)
     for n in sizes:
         world, system = _ours(n, 3)
         steps = max(1, min(20, 20000 // n))
-        ours = ctx.median_seconds(lambda s=system, w=world, k=steps: [s.step(w) for _ in
-                                                                       range(k)])
+        ours = ctx.median_seconds(partial(_run_steps, system, world, steps))
         ours_us = ours / (steps * n) * 1e6
         base_us = None
         if n <= 500:
@@ -94,7 +99,7 @@ def bench_step(ctx: BenchContext) -> Iterator[Record]:
 def bench_radar(ctx: BenchContext) -> Iterator[Record]:
     for n in (500, 5000) if ctx.quick else (500, 5000, 20000):
         pos = bench_world(n).fish.position
-        kd = ctx.median_seconds(lambda p=pos: kdtree_neighbours(p, 0.25, 12))
-        grid = ctx.median_seconds(lambda p=pos: grid_neighbours(p, 0.25, 12))
+        kd = ctx.median_seconds(partial(kdtree_neighbours, pos, 0.25, 12))
+        grid = ctx.median_seconds(partial(grid_neighbours, pos, 0.25, 12))
         yield Record(f"sim.radar.{n}", kd / n * 1e6, "us/fish", baseline="uniform grid",
                      baseline_value=grid / n * 1e6, ratio=grid / kd)
