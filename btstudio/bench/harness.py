@@ -18,6 +18,8 @@ import time
 from collections.abc import Callable, Iterable
 from dataclasses import asdict, dataclass
 
+from btstudio.yamlio import atomic_write_text
+
 AREAS = ("bt", "sim", "anim", "fish", "doc", "ui")
 
 
@@ -118,7 +120,5 @@ def run_suite(only: str | None = None, quick: bool = False, json_path: str | Non
             failed.append(name)
             sys.stderr.write(f"btstudio bench: {name} failed: {type(exc).__name__}: {exc}\n")
     if json_path:
-        with open(json_path, "w", encoding="utf-8") as handle:
-            json.dump([asdict(r) for r in records], handle, indent=2)
-            handle.write("\n")
+        atomic_write_text(json_path, json.dumps([asdict(r) for r in records], indent=2) + "\n")
     return 1 if failed else 0

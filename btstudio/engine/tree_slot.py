@@ -90,8 +90,9 @@ class TreeSlot:
         return ids
 
     def branch_nodes(self) -> list[Node]:
-        """The root's children: the top-level branches the sim report counts."""
-        return list(self.tree.root.children)
+        """The root's children: the top-level branches the sim report counts (a root
+        without children, e.g. a single leaf, is its own one branch)."""
+        return list(self.tree.root.children) or [self.tree.root]
 
     def tick(self, dt: float) -> Any:
         """Tick the tree once for all its fish; returns the runner's summary."""

@@ -70,3 +70,18 @@ def test_events_files_are_read_in_time_order_with_ticks(tmp_path: Path) -> None:
         load_events(path, dt=0.1)
     assert str(err.value.problems[0]).endswith(
         "1:19: event type must be one of drop_food, tap, got 'feed'")
+
+
+def test_a_tree_whose_root_is_a_leaf_is_its_own_one_branch(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    tree = tmp_path / "idle.yaml"
+    tree.write_text(
+        "btstudio: tree/1\nname: idle\n"
+        "root: {id: idle, type: Mock, params: {statuses: [RUNNING]}}\n",
+        encoding="utf-8",
+    )
+    report = _sim(capsys, "--seconds", "0.5", "--fish", "10", "--tree", str(tree))
+    assert {name: e["branches"] for name, e in report["species"].items() if e["count"]} == {
+        name: {"idle": 1.0} for name, e in report["species"].items() if e["count"]
+    }
