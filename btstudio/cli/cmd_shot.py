@@ -80,6 +80,7 @@ def run(args: argparse.Namespace) -> int:
     if args.tree is not None:
         _check_tree(args.tree)
     if args.window:
+        _refuse_aquarium_options(args)
         return _window_shot(args, size)
     from btstudio.render.overlays import OverlaySelection
 
@@ -121,6 +122,23 @@ def run(args: argparse.Namespace) -> int:
     except ValueError as exc:
         raise CliError(f"btstudio shot: {exc}", 2) from exc
     return 0
+
+
+# Options that only shape the aquarium picture, with their defaults.
+_AQUARIUM_ONLY = {"aquarium": None, "seconds": 3.0, "seed": None, "overlays": "",
+                  "follow": None, "view": "front"}
+
+
+def _refuse_aquarium_options(args: argparse.Namespace) -> None:
+    """``--window`` renders the studio as it opens; say so rather than ignore options."""
+    given = [f"--{name}" for name, default in _AQUARIUM_ONLY.items()
+             if getattr(args, name) != default]
+    if given:
+        raise CliError(
+            f"btstudio shot --window: {', '.join(given)} only apply to the aquarium shot "
+            "(--window takes --tree and --size)",
+            2,
+        )
 
 
 def _window_shot(args: argparse.Namespace, size: tuple[int, int]) -> int:

@@ -126,3 +126,18 @@ def test_broken_tree_file_is_refused_with_its_location(
     message = f"{bad}:5:9: [node 'r'] unknown node type 'Nope' (not in the node registry)\n"
     assert capsys.readouterr().err == message
     assert not (tmp_path / "x.png").exists()
+
+
+def test_window_refuses_options_it_would_ignore(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from btstudio.cli.main import main
+
+    out = tmp_path / "w.png"
+    assert main(["shot", str(out), "--window", "--seconds", "9", "--view", "top"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [
+        "btstudio shot --window: --seconds, --view only apply to the aquarium shot "
+        "(--window takes --tree and --size)"
+    ]
+    assert not out.exists()
