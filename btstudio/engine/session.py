@@ -28,11 +28,13 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from btstudio.anim.locomotion import Locomotion, Pose
 from btstudio.bt.context import LeafError
+from btstudio.bt.runner import TickSummary
 from btstudio.doc.tree_data import TreeData
 from btstudio.engine.session_stats import SessionStats
 from btstudio.engine.tree_slot import TreeSlot
@@ -46,6 +48,9 @@ from btstudio.sim.world import World
 from btstudio.steering.debug import StepDebug
 from btstudio.steering.defaults import default_profiles
 from btstudio.steering.system import SteeringSystem
+
+if TYPE_CHECKING:
+    from btstudio.engine.session_debugger import SessionDebugger
 
 DEFAULT_TREE = "community_fish"
 
@@ -102,6 +107,7 @@ class Session:
         self.errors: list[tuple[str, LeafError]] = []
         self.stats = SessionStats(self)
         self.last_debug: StepDebug | None = None
+        self.debugger: SessionDebugger | None = None
         self.animate = animate
         self.locomotion: list[Locomotion] = []
         self.poses: list[Pose | None] = []
@@ -179,27 +185,59 @@ class Session:
     # -- stepping -----------------------------------------------------------------------
 
     def step(self, debug: bool = False) -> StepDebug | None:
-        """Advance one fixed step; with ``debug`` also keep the steering debug record."""
+        """Advance one fixed step; with ``debug`` also keep the steering debug record.
+
+        With a debugger attached (:meth:`attach_debugger`) the trees tick through it: the
+        step may return *paused* (``self.debugger.paused``) with the rest of the step left
+        to the debugger's ``resume`` / ``step_node`` / ``step_tick``.
+        """
+        if self.debugger is not None:
+            return self.debugger.step(debug)
+        self.begin_step()
+        for name, slot in self.trees.items():
+            self.tree_ticked(name, slot, slot.tick(self.world.dt))
+        return self.end_step(debug)
+
+    def begin_step(self) -> None:
+        """First phase of a step: due user events, then fresh perception."""
         while self.pending and self.pending[0].tick <= self.tick:
             self._apply(self.pending.pop(0))
-        fw = self.fish_world
-        fw.begin_step()
-        dt = self.world.dt
-        for name, slot in self.trees.items():
-            before = len(slot.runner.ctx.errors)
-            summary = slot.tick(dt)
-            if len(slot.runner.ctx.errors) > before:
-                self.errors.extend((name, e) for e in slot.runner.ctx.errors[before:])
-                del slot.runner.ctx.errors[:]
-            self.stats.record(slot, summary)
+        self.fish_world.begin_step()
+
+    def tree_ticked(self, name: str, slot: TreeSlot, summary: TickSummary) -> None:
+        """Book-keeping after one tree ticked: its leaf errors and the statistics."""
+        if slot.runner.ctx.errors:
+            self.errors.extend((name, e) for e in slot.runner.ctx.errors)
+            del slot.runner.ctx.errors[:]
+        self.stats.record(slot, summary)
+
+    def end_step(self, debug: bool = False) -> StepDebug | None:
+        """Last phase of a step (after every tree ticked): steering, physics, needs,
+        animation."""
         force, record = self.steering.forces(self.world, debug)
         self.world.integrate(force)
         self.world.advance()
-        fw.end_step()
+        self.fish_world.end_step()
         self.last_debug = record
         if self.animate:
             self._animate()
         return record
+
+    # -- debugging ------------------------------------------------------------------------
+
+    def attach_debugger(self, timeline_ticks: int = 600) -> SessionDebugger:
+        """Tick the trees through a :class:`SessionDebugger` from now on (idempotent)."""
+        if self.debugger is None:
+            from btstudio.engine.session_debugger import SessionDebugger
+
+            self.debugger = SessionDebugger(self, timeline_ticks)
+        return self.debugger
+
+    def detach_debugger(self) -> None:
+        """Finish a paused step and tick the trees directly again."""
+        if self.debugger is not None:
+            self.debugger.close()
+            self.debugger = None
 
     def run(self, seconds: float) -> None:
         """Step for ``seconds`` of simulated time."""
@@ -262,8 +300,12 @@ class Session:
         if slot is None:
             raise KeyError(f"no tree '{data.name}' runs in this session "
                            f"(running: {', '.join(self.trees)})")
+        if self.debugger is not None:
+            self.debugger.before_reload()
         vanished = slot.reload(data)
         self.stats.tree_changed(slot)
+        if self.debugger is not None:
+            self.debugger.after_reload(slot)
         return vanished
 
 

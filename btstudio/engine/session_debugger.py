@@ -1,0 +1,251 @@
+"""Step-debugging a whole session: pause the aquarium inside a tree's tick.
+
+A :class:`SessionDebugger` (``session.attach_debugger()``) keeps one bt
+:class:`~btstudio.bt.debugger.Debugger` and one :class:`~btstudio.bt.timeline.Timeline`
+per tree slot. ``session.step()`` then ticks the trees through the debuggers; when one
+stops (a Breakpoint node reached by some fish, honouring its ``enabled`` and
+``condition``; or a stop point before/after a node) the step returns *paused* in the
+middle of that tree's tick. The rest of the step — the other nodes of that tick, the other
+trees, then steering, physics, needs and animation — is done by :meth:`resume` (to the
+next pause or the end of the step), :meth:`step_node` (one event) or :meth:`step_tick`
+(finish this step, run the next one, hold at its end). Because the trees only write
+intents and physics runs once every tree has ticked, the world is consistent while paused.
+
+A debugger that never pauses pulls the same events in the same order as a plain tick, so
+the run is identical to one without a debugger (same seed, same world).
+
+Between steps the debugger may also *hold* (:meth:`pause`, or the end of a
+:meth:`step_tick`): then ``paused`` is true with no event; ``step()`` refuses to run
+until :meth:`resume` (or :meth:`step_node` / :meth:`step_tick`) releases it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from btstudio.bt.debugger import Debugger, StopPoint
+from btstudio.bt.events import Event
+from btstudio.bt.timeline import Timeline
+from btstudio.engine.tree_slot import TreeSlot
+from btstudio.steering.debug import StepDebug
+
+if TYPE_CHECKING:
+    from btstudio.engine.session import Session
+
+
+@dataclass(frozen=True)
+class PauseLocation:
+    """Where a paused step stands: tree, node, event kind and the fish concerned."""
+
+    tree: str
+    node_id: str | None  # None: held between two steps
+    kind: str  # "breakpoint" | "entered" | "returned" | "aborted" | "step end"
+    fish: tuple[int, ...]  # world indices of the fish of the event
+    tick: int  # the session tick being stepped (steps done before it)
+
+    def describe(self) -> str:
+        """One line for a status bar: ``tree › node (kind) · fish 2, 5``."""
+        if self.node_id is None:
+            return f"held after tick {self.tick}"
+        fish = ", ".join(str(f) for f in self.fish[:8]) + (" …" if len(self.fish) > 8 else "")
+        return f"{self.tree} › {self.node_id} ({self.kind}) · fish {fish}"
+
+
+class SessionDebugger:
+    """Pausable stepping of a :class:`~btstudio.engine.session.Session`."""
+
+    def __init__(self, session: Session, timeline_ticks: int = 600) -> None:
+        self.session = session
+        self.timeline_ticks = timeline_ticks
+        self.break_on_breakpoints = True
+        self.debuggers: dict[str, Debugger] = {}
+        self.timelines: dict[str, Timeline] = {}
+        for slot in session.trees.values():
+            self._attach(slot, [])
+        self.held = False
+        self._slot_pos: int | None = None  # index of the slot ticking; None: between steps
+        self._steering_debug = False
+        self._event: Event | None = None
+        self._event_slot: str | None = None
+
+    def _attach(self, slot: TreeSlot, points: list[StopPoint]) -> None:
+        dbg = Debugger(slot.runner)
+        dbg.break_on_breakpoint_nodes = self.break_on_breakpoints
+        for point in points:
+            if point.node_id in slot.tree.by_id:
+                dbg.stop_points.append(point)
+        self.debuggers[slot.name] = dbg
+        self.timelines[slot.name] = Timeline(slot.runner, self.timeline_ticks)
+
+    def close(self) -> None:
+        """Finish a paused step and release every runner."""
+        if self.in_step:
+            self._run("finish")
+        self.held = False
+        for name, dbg in self.debuggers.items():
+            dbg.detach()
+            self.timelines[name].detach()
+
+    # -- state --------------------------------------------------------------------------
+    @property
+    def in_step(self) -> bool:
+        """Whether a step is suspended inside a tree's tick."""
+        return self._slot_pos is not None
+
+    @property
+    def paused(self) -> bool:
+        """Suspended inside a step, or held between two steps."""
+        return self.in_step or self.held
+
+    @property
+    def location(self) -> PauseLocation | None:
+        """Where the run is paused (``None`` when it is not)."""
+        tick = self.session.tick
+        if self._event is not None and self._event_slot is not None:
+            slot = self.session.trees[self._event_slot]
+            fish = tuple(int(f) for f in slot.fish[np.asarray(self._event.agents, np.intp)])
+            return PauseLocation(self._event_slot, self._event.node.id,
+                                 self._event.kind.name.lower(), fish, tick)
+        if self.held:
+            return PauseLocation("", None, "step end", (), tick)
+        return None
+
+    def statuses(self, fish: int) -> dict[str, int]:
+        """``{node_id: status}`` of the fish's tree this tick (so far, when paused inside
+        its tick; else its last tick). Unvisited nodes are left out."""
+        slot, agent = self.session.slot_of_fish(fish)
+        runner = slot.runner
+        if self.debuggers[slot.name].in_tick:
+            column = runner.ctx.node_status[:, agent]
+        elif runner.last_summary is not None:
+            column = runner.last_summary.node_status[:, agent]
+        else:
+            return {}
+        return {n.id: int(column[n.index]) for n in slot.tree.nodes if column[n.index]}
+
+    def timeline(self, fish: int) -> tuple[Timeline, int]:
+        """The timeline of the fish's tree and its agent index there."""
+        slot, agent = self.session.slot_of_fish(fish)
+        return self.timelines[slot.name], agent
+
+    # -- stop points --------------------------------------------------------------------
+    def set_break_on_breakpoints(self, on: bool) -> None:
+        """Whether Breakpoint nodes pause (stop points always do)."""
+        self.break_on_breakpoints = bool(on)
+        for dbg in self.debuggers.values():
+            dbg.break_on_breakpoint_nodes = self.break_on_breakpoints
+
+    def break_before(self, tree: str, node_id: str, fish: list[int] | None = None) -> StopPoint:
+        """Pause before ``node_id`` of ``tree`` runs (for the given world fish, or any)."""
+        return self.debuggers[tree].break_before(node_id, self._agents(tree, fish))
+
+    def break_after(self, tree: str, node_id: str, fish: list[int] | None = None) -> StopPoint:
+        """Pause after ``node_id`` of ``tree`` returned (for the given world fish, or any)."""
+        return self.debuggers[tree].break_after(node_id, self._agents(tree, fish))
+
+    def clear(self, tree: str | None = None) -> None:
+        """Remove the stop points of one tree, or of all."""
+        for name, dbg in self.debuggers.items():
+            if tree is None or name == tree:
+                dbg.clear()
+
+    def _agents(self, tree: str, fish: list[int] | None) -> list[int] | None:
+        if fish is None:
+            return None
+        slot_fish = self.session.trees[tree].fish
+        agents = [int(a) for f in fish for a in np.flatnonzero(slot_fish == f)]
+        if len(agents) != len(fish):
+            raise KeyError(f"not every fish of {fish} runs tree '{tree}'")
+        return agents
+
+    # -- stepping ------------------------------------------------------------------------
+    def step(self, debug: bool = False) -> StepDebug | None:
+        """``session.step``: a new step, run to its end or to the first pause."""
+        if self.paused:
+            raise RuntimeError("the session is paused: resume, step_node or step_tick")
+        self._start(debug)
+        return self._run("resume")
+
+    def pause(self) -> None:
+        """Hold the run at the next step boundary (now, when between steps)."""
+        if not self.in_step:
+            self.held = True
+
+    def resume(self) -> StepDebug | None:
+        """Run to the next pause or the end of the step (releasing a hold)."""
+        if self.held and not self.in_step:
+            self.held = False
+            return None
+        return self._run("resume")
+
+    def step_node(self) -> StepDebug | None:
+        """Advance by one event of a tree's tick (starting a step when held)."""
+        if not self.in_step:
+            self.held = False
+            self._start(self._steering_debug)
+        result = self._run("node")
+        if not self.in_step:
+            self.held = True  # the step ended on this event: stay paused at its end
+        return result
+
+    def step_tick(self) -> StepDebug | None:
+        """Finish this step (ignoring stops), then run the next one and hold at its end
+        (a stop inside it still pauses there)."""
+        if self.in_step:
+            self._run("finish")
+        self.held = False
+        self._start(self._steering_debug)
+        result = self._run("resume")
+        if not self.in_step:
+            self.held = True
+        return result
+
+    def _start(self, debug: bool) -> None:
+        self.session.begin_step()
+        self._steering_debug = debug
+        self._slot_pos = 0
+
+    def _run(self, mode: str) -> StepDebug | None:
+        """Pull events: ``resume`` to a stop, ``node`` one event, ``finish`` to the end.
+        Ends the step (steering, physics, animation) once every tree has ticked."""
+        session = self.session
+        slots = list(session.trees.values())
+        dt = session.world.dt
+        assert self._slot_pos is not None
+        self._event = self._event_slot = None
+        while self._slot_pos < len(slots):
+            slot = slots[self._slot_pos]
+            dbg = self.debuggers[slot.name]
+            if mode == "finish":
+                summary = dbg.finish_tick() if dbg.in_tick else dbg.runner.tick(dt)
+                event = None
+            else:
+                event = dbg.step(dt) if mode == "node" else dbg.resume(dt)
+                summary = dbg.last_summary
+            if event is not None:
+                self._event, self._event_slot = event, slot.name
+                return None
+            assert summary is not None
+            session.tree_ticked(slot.name, slot, summary)
+            self._slot_pos += 1
+        self._slot_pos = None
+        return session.end_step(self._steering_debug)
+
+    # -- hot reload ------------------------------------------------------------------------
+    def before_reload(self) -> None:
+        """A tree is about to be swapped: finish a suspended step (stay held after it)."""
+        if self.in_step:
+            self._run("finish")
+            self.held = True
+
+    def after_reload(self, slot: TreeSlot) -> None:
+        """Re-attach to the slot's new runner, keeping stop points whose nodes remain."""
+        old = self.debuggers.pop(slot.name)
+        self.timelines.pop(slot.name).detach()
+        self._attach(slot, list(old.stop_points))
+
+
+__all__ = ["PauseLocation", "SessionDebugger"]
