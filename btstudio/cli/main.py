@@ -36,7 +36,9 @@ class _Parser(argparse.ArgumentParser):
         raise SystemExit(2)
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(only: str | None = None) -> argparse.ArgumentParser:
+    """The whole command line; ``only`` names the one command whose arguments are added
+    (its module is the only one imported), so ``--help`` and each command start fast."""
     parser = _Parser(prog="btstudio", description="Behaviour-tree studio for fish AI.")
     parser.add_argument("--debug", action="store_true", help="show tracebacks on errors")
     sub = parser.add_subparsers(dest="command", parser_class=_Parser)
@@ -46,10 +48,18 @@ def build_parser() -> argparse.ArgumentParser:
         command.add_argument(
             "--debug", action="store_true", default=argparse.SUPPRESS, help=argparse.SUPPRESS
         )
-        module = _command_module(name)
+        module = _command_module(name) if only in (None, name) else None
         if module is not None:
             module.add_arguments(command)
     return parser
+
+
+def _chosen_command(args: Sequence[str]) -> str:
+    """The command named in ``args`` (the first word that is not an option), else studio."""
+    for word in args:
+        if not word.startswith("-"):
+            return word if word in COMMANDS else "studio"
+    return "studio"
 
 
 def _command_module(name: str) -> ModuleType | None:
@@ -64,7 +74,7 @@ def _command_module(name: str) -> ModuleType | None:
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``btstudio`` command; returns the exit code."""
     args_list = list(sys.argv[1:] if argv is None else argv)
-    parser = build_parser()
+    parser = build_parser(only=_chosen_command(args_list))
     args = parser.parse_args(args_list)
     name = args.command or "studio"
     debug = bool(getattr(args, "debug", False))

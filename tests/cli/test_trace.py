@@ -151,3 +151,17 @@ def test_real_process_bytes_and_no_traceback(tree_file: Path, tmp_path: Path) ->
     )
     assert missing.returncode == 1
     assert b"Traceback" not in missing.stderr and missing.stderr.count(b"\n") == 1
+
+
+def test_help_imports_only_the_chosen_command() -> None:
+    import subprocess
+    import sys
+
+    code = (
+        "import sys; from btstudio.cli.main import build_parser, _chosen_command;"
+        "build_parser(only=_chosen_command(['trace', 'x.yaml']));"
+        "print(sorted(m for m in sys.modules if m.startswith('btstudio.cli.cmd_')))"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True).stdout.strip()
+    assert out == "['btstudio.cli.cmd_trace']"
