@@ -16,6 +16,7 @@ import sys
 from collections.abc import Callable
 from pathlib import Path
 
+from btstudio.cli.errors import CliError
 from btstudio.engine.node_types import make_registry
 from btstudio.registry import Registry
 from btstudio.yamlio import LoadError, Problem, load_located
@@ -83,6 +84,8 @@ def expand(paths: list[str]) -> list[str]:
             found = sorted(
                 p for p in Path(given).iterdir() if p.suffix in (".yaml", ".yml") and p.is_file()
             )
+            if not found:
+                raise CliError(f"{given}: the folder has no .yaml files to check", 1)
             out.extend(os.path.join(given, p.name) for p in found)
         else:
             out.append(given)

@@ -108,6 +108,15 @@ def test_no_files_is_a_usage_error(capsys: pytest.CaptureFixture[str]) -> None:
     assert err == "btstudio: usage error: the following arguments are required: FILE\n"
 
 
+def test_a_folder_without_yaml_files_is_refused(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    (tmp_path / "notes.txt").write_text("not a tree\n", encoding="utf-8")
+    assert _run(capsys, str(tmp_path)) == (
+        1, "", f"{tmp_path}: the folder has no .yaml files to check\n"
+    )
+
+
 def test_a_new_format_is_one_table_line(
     capsys: pytest.CaptureFixture[str], work: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
