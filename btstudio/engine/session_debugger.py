@@ -242,10 +242,18 @@ class SessionDebugger:
             self.held = True
 
     def after_reload(self, slot: TreeSlot) -> None:
-        """Re-attach to the slot's new runner, keeping stop points whose nodes remain."""
+        """Re-attach to the slot's new runner, keeping stop points whose nodes remain;
+        the timeline keeps its history when the nodes are the same (a parameter edit)."""
         old = self.debuggers.pop(slot.name)
-        self.timelines.pop(slot.name).detach()
+        timeline = self.timelines.pop(slot.name)
+        timeline.detach()
+        same_nodes = [n.id for n in timeline.runner.tree.nodes] == [n.id for n in slot.tree.nodes]
         self._attach(slot, list(old.stop_points))
+        if same_nodes:
+            self.timelines[slot.name].detach()
+            timeline.runner = slot.runner
+            slot.runner.tick_listeners.append(timeline.record)
+            self.timelines[slot.name] = timeline
 
 
 __all__ = ["PauseLocation", "SessionDebugger"]

@@ -51,10 +51,13 @@ def dock_aquarium(window: MainWindow) -> bool:
     try:
         from btstudio.ui.aquarium.panel import install
 
-        install(window)
+        panel = install(window)
     except Exception as exc:  # noqa: BLE001 - any GL/driver failure must not stop the editor
         window.show_message(f"aquarium view unavailable: {type(exc).__name__}: {exc}")
         return False
+    from btstudio.ui.debugger import install as install_debugger
+
+    install_debugger(window, panel)  # step-debugging the session the aquarium runs
     return True
 
 

@@ -82,6 +82,8 @@ class MainWindow(WindowFiles):
         self.quick_add: QuickAdd | None = None
         self.find_model = QStringListModel()  # ids and names of the front tree, for Find
         self.fish_source: Any = None  # what the aquarium shows (may offer running_path)
+        self.aquarium_panel: Any = None  # the docked aquarium (set by its install)
+        self.debugger_dock: Any = None  # the step-debugger dock (btstudio.ui.debugger)
         self.selected_fish: int | None = None
         self._layout_restored = False
         self._default_state: QByteArray | None = None

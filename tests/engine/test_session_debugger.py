@@ -183,3 +183,22 @@ def test_hot_reload_while_paused_finishes_the_step_and_keeps_the_debugger() -> N
     s.detach_debugger()
     s.step()
     assert s.tick == 3 and s.debugger is None
+
+
+def test_the_timeline_keeps_its_history_across_a_reload_with_the_same_nodes() -> None:
+    s = _session()
+    dbg = s.attach_debugger()
+    for _ in range(5):
+        s.step()
+    edited = TREE.clone()
+    panic = edited.find("panic_check")
+    assert panic is not None
+    panic.name = "Scared?"
+    s.reload_tree(edited)
+    s.step()
+    timeline, _agent = dbg.timeline(0)
+    assert timeline.ticks.tolist() == [1, 2, 3, 4, 5, 6]
+    s.reload_tree(_tree_with_breakpoint(enabled=False))  # other nodes: a fresh timeline
+    s.step()
+    timeline, _agent = dbg.timeline(0)
+    assert timeline.ticks.tolist() == [7]

@@ -226,4 +226,5 @@ def install(window: Any, source: Any = None, threaded: bool = True) -> AquariumP
     if callable(hook):
         panel.view.fishSelected.connect(lambda i: hook(None if i < 0 else i))
     panel.link = StudioLink(window, source, panel.view.run_on_source)
+    window.aquarium_panel = panel  # the debugger dock drives this panel's session
     return panel

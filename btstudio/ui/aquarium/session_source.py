@@ -92,8 +92,15 @@ class SessionSource:
     def tap_glass(self, point: np.ndarray, strength: float = 1.0) -> None:
         self.session.tap_glass(np.asarray(point, float), strength)
 
+    @property
+    def paused(self) -> bool:
+        """Whether an attached debugger holds the run (the view then stops stepping)."""
+        debugger = self.session.debugger
+        return debugger is not None and debugger.paused
+
     def step(self, debug: bool = False) -> None:
-        self.session.step(debug=debug)
+        if not self.paused:  # while paused only the debugger advances the run
+            self.session.step(debug=debug)
 
     def run(self, seconds: float) -> None:
         self.session.run(seconds)

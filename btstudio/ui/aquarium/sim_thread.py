@@ -82,6 +82,9 @@ class SimThread:
                         call()
                     now = time.perf_counter()
                     steps = self.clock.steps_for(now - last)
+                    if getattr(self.source, "paused", False):  # a debugger holds the run
+                        steps = 0
+                        self.clock.drop_backlog()
                     last = now
                     debug = self.selection is not None and bool(self.selection.enabled)
                     for _ in range(steps):

@@ -222,6 +222,9 @@ class AquariumView(QOpenGLWidget):
             t1 = t0
         else:
             steps = self.clock.steps_for(wall)
+            if getattr(self.source, "paused", False):  # a debugger holds the run
+                steps = 0
+                self.clock.drop_backlog()
             debug = bool(self.overlays)
             for _ in range(steps):
                 self.source.step(debug=debug)

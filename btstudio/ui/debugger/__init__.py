@@ -1,0 +1,26 @@
+"""The studio's step-debugger dock (see :mod:`.dock`) and :func:`install`."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from PySide6.QtCore import Qt
+
+from btstudio.ui.debugger.dock import DebuggerDock
+
+
+def install(window: Any, panel: Any) -> DebuggerDock | None:
+    """Dock a debugger for the session the aquarium ``panel`` shows; ``None`` when that
+    source has no engine session (e.g. the steering-only live aquarium)."""
+    source = panel.view.source
+    if getattr(source, "session", None) is None:
+        return None
+    view = panel.view
+    dock = DebuggerDock(window, source, view.run_on_source, view.play, view.select)
+    window.add_dock(dock, "Debugger", Qt.DockWidgetArea.BottomDockWidgetArea,
+                    name="dock.debugger")
+    window.debugger_dock = dock
+    return dock
+
+
+__all__ = ["DebuggerDock", "install"]

@@ -1,0 +1,113 @@
+"""The debugger dock on the live session: a Breakpoint pauses the aquarium and the dock
+shows where; Step node and Continue drive the run; a timeline click colours the canvas."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PySide6.QtCore import QPoint, Qt
+
+from btstudio.doc.tree_data import NodeData
+from btstudio.doc.tree_file import load_tree, save_tree
+from btstudio.engine.node_types import make_registry
+
+ROOT = Path(__file__).resolve().parents[3]
+
+
+@pytest.fixture
+def bp_tree(tmp_path: Path) -> Path:
+    """community_fish with its Flee branch behind ``Breakpoint bp (agent == 2)``."""
+    tree = load_tree(ROOT / "trees" / "community_fish.yaml", make_registry())
+    flee = tree.root.children[0]
+    tree.root.children[0] = NodeData("bp", "Breakpoint", params={"condition": "agent == 2"},
+                                     children=[flee])
+    path = tmp_path / "community_fish.yaml"
+    save_tree(path, tree)
+    return path
+
+
+@pytest.fixture
+def studio(make_window, bp_tree: Path):  # type: ignore[no-untyped-def]
+    from btstudio.ui.aquarium.panel import install
+    from btstudio.ui.aquarium.session_source import SessionSource
+    from btstudio.ui.debugger import install as install_debugger
+
+    window = make_window()
+    tab = window.open_file(bp_tree)
+    src = SessionSource.from_files(tree=bp_tree, seed=4, fish_count=6)
+    panel = install(window, src, threaded=False)
+    panel.view.pause()  # the test steps the run itself
+    dock = install_debugger(window, panel)
+    assert dock is not None and window.debugger_dock is dock
+    dock.timer.stop()
+    return window, tab, src, panel, dock
+
+
+def test_a_breakpoint_pauses_the_live_session_and_the_dock_shows_where(studio) -> None:  # type: ignore[no-untyped-def]
+    window, tab, src, panel, dock = studio
+    assert "dock.debugger" in window.docks
+    src.step()
+    assert src.paused
+    t = src.time
+    panel.view.step_once()  # the view no longer steps while the debugger holds the run
+    panel.view.play()
+    panel.view.grab()
+    assert src.time == t and src.paused
+    panel.view.pause()
+    dock.refresh()
+    assert dock.location_label.text() == "<b>paused</b> · community_fish › bp (breakpoint) · fish 2"
+    assert window.selected_fish == 2
+    assert tab.selected() == ["bp"]
+    assert dock.continue_action.isEnabled() and not dock.pause_action.isEnabled()
+
+
+def test_step_node_and_continue_drive_the_run(studio) -> None:  # type: ignore[no-untyped-def]
+    window, tab, src, panel, dock = studio
+    src.step()
+    dock.refresh()
+    for _ in range(3):  # flee entered, panic_check entered, panic_check returned
+        dock.step_node()
+    assert "panic_check (returned)" in dock.location_label.text()
+    assert tab.selected() == ["panic_check"]
+    assert tab.scene.items_by_id["panic_check"].status == "FAILED"
+    assert src.session.tick == 0
+    dock.resume()
+    assert not src.paused and src.session.tick == 1
+    assert dock.location_label.text() == "running · tick 1"
+    src.step()  # the next tick stops at the breakpoint again
+    dock.refresh()
+    assert "bp (breakpoint)" in dock.location_label.text()
+    dock.break_box.setChecked(False)
+    dock.resume()
+    for _ in range(5):
+        src.step()
+    assert not src.paused and src.session.tick == 7
+
+
+def test_clicking_a_tick_in_the_timeline_shows_its_statuses_on_the_canvas(studio, qtbot) -> None:  # type: ignore[no-untyped-def]
+    window, tab, src, panel, dock = studio
+    dock.break_box.setChecked(False)
+    for _ in range(10):
+        src.step()
+    panel.view.select(3)
+    dock.refresh()
+    snap = dock.snapshot
+    assert snap is not None and snap.fish == 3 and len(snap.ticks) == 10
+    dock.resize(700, 500)
+    dock.show()
+    timeline = dock.timeline
+    timeline.resize(600, timeline.minimumHeight())
+    x = int(timeline.column_x(4))
+    qtbot.mouseClick(timeline, Qt.MouseButton.LeftButton, pos=QPoint(x, 20))
+    assert dock.pinned == 4 and timeline.picked == 4
+    slot, agent = src.session.slot_of_fish(3)
+    row = dock.debugger.timelines["community_fish"].agent(agent)[0][4]
+    expected = {n.id: n for n in slot.tree.nodes if row[n.index]}
+    shown = {nid: item.status for nid, item in tab.scene.items_by_id.items() if item.status}
+    assert set(shown) == set(expected) and shown["root"] in ("RUNNING", "SUCCESS")
+    assert shown["panic_check"] == "FAILED"
+    assert np.array_equal(snap.history[4], row)
+    dock.show_live()
+    assert dock.pinned is None and not dock.live_action.isEnabled()
