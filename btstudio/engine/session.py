@@ -294,14 +294,18 @@ class Session:
     def reload_tree(self, data: TreeData) -> list[str]:
         """Swap in an edited tree by name, keeping per-agent state by node id.
 
-        Returns the ids of nodes that vanished (their agents were reset).
+        Returns the ids of nodes that vanished (their agents were reset). While a
+        debugger is paused inside a step, the swap waits for the end of that step (and
+        returns ``[]``), so the pause location stays valid.
         """
         slot = self.trees.get(data.name)
         if slot is None:
             raise KeyError(f"no tree '{data.name}' runs in this session "
                            f"(running: {', '.join(self.trees)})")
-        if self.debugger is not None:
-            self.debugger.before_reload()
+        if self.debugger is not None and self.debugger.in_step:
+            # the paused tick keeps its tree; the edit takes over when the step ends
+            self.debugger.after_step(lambda: self.reload_tree(data))
+            return []
         vanished = slot.reload(data)
         self.stats.tree_changed(slot)
         if self.debugger is not None:

@@ -8,7 +8,8 @@ stops (a Breakpoint node reached by some fish, honouring its ``enabled`` and
 middle of that tree's tick. The rest of the step — the other nodes of that tick, the other
 trees, then steering, physics, needs and animation — is done by :meth:`resume` (to the
 next pause or the end of the step), :meth:`step_node` (one event) or :meth:`step_tick`
-(finish this step, run the next one, hold at its end). Because the trees only write
+(finish this step, run the next one, hold at its end). A hot reload while paused
+inside a step waits for the end of that step. Because the trees only write
 intents and physics runs once every tree has ticked, the world is consistent while paused.
 
 A debugger that never pauses pulls the same events in the same order as a plain tick, so
@@ -21,6 +22,7 @@ until :meth:`resume` (or :meth:`step_node` / :meth:`step_tick`) releases it.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -70,6 +72,7 @@ class SessionDebugger:
         self._steering_debug = False
         self._event: Event | None = None
         self._event_slot: str | None = None
+        self._after_step: list[Callable[[], object]] = []
 
     def _attach(self, slot: TreeSlot, points: list[StopPoint]) -> None:
         dbg = Debugger(slot.runner)
@@ -232,14 +235,16 @@ class SessionDebugger:
             session.tree_ticked(slot.name, slot, summary)
             self._slot_pos += 1
         self._slot_pos = None
-        return session.end_step(self._steering_debug)
+        record = session.end_step(self._steering_debug)
+        calls, self._after_step = self._after_step, []
+        for call in calls:
+            call()
+        return record
 
     # -- hot reload ------------------------------------------------------------------------
-    def before_reload(self) -> None:
-        """A tree is about to be swapped: finish a suspended step (stay held after it)."""
-        if self.in_step:
-            self._run("finish")
-            self.held = True
+    def after_step(self, call: Callable[[], object]) -> None:
+        """Run ``call`` once the suspended step has ended (e.g. a hot reload)."""
+        self._after_step.append(call)
 
     def after_reload(self, slot: TreeSlot) -> None:
         """Re-attach to the slot's new runner, keeping stop points whose nodes remain;

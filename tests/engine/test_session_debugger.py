@@ -167,16 +167,22 @@ def test_the_timeline_records_each_tick_of_the_selected_fish() -> None:
     assert (status[:, 0] != 0).all()  # the root is visited every tick
 
 
-def test_hot_reload_while_paused_finishes_the_step_and_keeps_the_debugger() -> None:
+def test_hot_reload_while_paused_waits_for_the_end_of_the_step() -> None:
     s = _session(_tree_with_breakpoint(condition="agent == 2"))
     dbg = s.attach_debugger()
     dbg.break_before("community_fish", "panic_check")
     s.step()
     assert dbg.in_step
-    s.reload_tree(TREE)  # the breakpoint is removed
-    assert s.tick == 1 and dbg.held and not dbg.in_step
+    before = dbg.location
+    assert s.reload_tree(TREE) == []  # the breakpoint goes, but not in this paused tick
+    assert dbg.location == before and "bp" in s.trees["community_fish"].tree.by_id
+    dbg.resume()  # -> the stop point before panic_check, same tick
+    loc = dbg.location
+    assert loc is not None and loc.node_id == "panic_check" and s.tick == 0
     dbg.resume()
-    s.step()  # the kept stop point still fires on the new runner
+    assert s.tick == 1 and not dbg.paused
+    assert "bp" not in s.trees["community_fish"].tree.by_id  # swapped at the step's end
+    s.step()  # the kept stop point fires on the new runner
     loc = dbg.location
     assert loc is not None and loc.node_id == "panic_check"
     dbg.resume()

@@ -8,12 +8,20 @@ from pathlib import Path
 import numpy as np
 import pytest
 from PySide6.QtCore import QPoint, Qt
+from PySide6.QtGui import QAction, QKeySequence
 
 from btstudio.doc.tree_data import NodeData
 from btstudio.doc.tree_file import load_tree, save_tree
 from btstudio.engine.node_types import make_registry
 
 ROOT = Path(__file__).resolve().parents[3]
+
+
+def _press(window, key: str) -> None:  # type: ignore[no-untyped-def]
+    """Trigger the one action of the window bound to the shortcut ``key``."""
+    bound = [a for a in window.findChildren(QAction) if a.shortcut() == QKeySequence(key)]
+    assert len(bound) == 1, f"{key}: {[a.text() for a in bound]}"
+    bound[0].trigger()
 
 
 @pytest.fixture
@@ -111,3 +119,63 @@ def test_clicking_a_tick_in_the_timeline_shows_its_statuses_on_the_canvas(studio
     assert np.array_equal(snap.history[4], row)
     dock.show_live()
     assert dock.pinned is None and not dock.live_action.isEnabled()
+
+
+def test_f9_on_a_node_hot_reloads_and_the_fish_stop_there(make_window, qtbot) -> None:  # type: ignore[no-untyped-def]
+    from btstudio.ui.aquarium.panel import install
+    from btstudio.ui.aquarium.session_source import SessionSource
+    from btstudio.ui.debugger import install as install_debugger
+
+    window = make_window()
+    tab = window.open_file(ROOT / "trees" / "community_fish.yaml")
+    src = SessionSource.from_files(seed=4, fish_count=6)
+    panel = install(window, src, threaded=False)
+    panel.view.pause()
+    dock = install_debugger(window, panel)
+    assert dock is not None
+    dock.timer.stop()
+    src.step()
+    assert not src.paused
+    tab.select(["panic_check"])
+    _press(window, "F9")
+    bp = tab.doc.parent_id("panic_check")
+    assert bp is not None and tab.doc.node(bp).type == "Breakpoint"
+    assert panel.link.reload_now()
+    src.step()
+    assert src.paused
+    dock.refresh()
+    loc = dock.debugger.location
+    assert loc is not None and (loc.node_id, loc.kind) == (bp, "breakpoint")
+    assert tab.selected() == [bp] and window.selected_fish == loc.fish[0]
+    _press(window, "F11")  # Step node
+    loc = dock.debugger.location
+    assert loc is not None and (loc.node_id, loc.kind) == ("panic_check", "entered")
+    _press(window, "F5")  # Continue
+    assert not src.paused and src.session.tick == 2
+
+
+def test_the_threaded_live_run_stops_while_paused_and_goes_on_after_continue(
+        make_window, bp_tree: Path, qtbot) -> None:  # type: ignore[no-untyped-def]
+    from btstudio.ui.aquarium.panel import install
+    from btstudio.ui.aquarium.session_source import SessionSource
+    from btstudio.ui.debugger import install as install_debugger
+
+    window = make_window()
+    window.open_file(bp_tree)
+    src = SessionSource.from_files(tree=bp_tree, seed=4, fish_count=6)
+    panel = install(window, src, threaded=True)
+    dock = install_debugger(window, panel)
+    assert dock is not None
+    panel.view.setFixedSize(320, 200)
+    panel.view.play()
+    qtbot.waitUntil(lambda: panel.view.sim is not None and panel.view.sim.running, timeout=10000)
+    qtbot.waitUntil(lambda: "bp (breakpoint)" in dock.location_label.text(), timeout=20000)
+    tick = src.session.tick
+    qtbot.wait(300)
+    assert src.session.tick == tick and src.paused  # the worker does not step while paused
+    dock.break_box.setChecked(False)
+    dock.resume()
+    qtbot.waitUntil(lambda: src.session.tick > tick + 2, timeout=20000)
+    qtbot.waitUntil(lambda: dock.location_label.text().startswith("running"), timeout=10000)
+    assert panel.view.sim is not None and panel.view.sim.error is None
+    panel.view.stop_simulation()
