@@ -16,6 +16,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
+import numpy as np
 from PySide6.QtCore import Qt, QTimer
 from PySide6.QtGui import QAction, QKeySequence
 from PySide6.QtWidgets import (
@@ -98,6 +99,9 @@ class DebuggerDock(QWidget):
         self.live_action.setEnabled(False)
         live_bar = QToolBar(self)
         live_bar.addAction(self.live_action)
+        self.visited_box = QCheckBox("Visited nodes only")
+        self.visited_box.setToolTip("Timeline rows only for the nodes the fish ran in these ticks")
+        self.visited_box.toggled.connect(lambda _on: self._show_timeline())
         self.timeline = TimelineView()
         self.timeline.tickClicked.connect(self.show_tick)
         scroll = QScrollArea()
@@ -106,6 +110,7 @@ class DebuggerDock(QWidget):
         scroll.setMinimumHeight(TIMELINE_MIN_HEIGHT)
         head = QHBoxLayout()
         head.addWidget(self.timeline_label, 1)
+        head.addWidget(self.visited_box)
         head.addWidget(live_bar)
         layout = QVBoxLayout(self)
         layout.setContentsMargins(4, 2, 4, 4)
@@ -174,7 +179,7 @@ class DebuggerDock(QWidget):
         self.timeline_label.setText(
             "select a fish to see its timeline" if snap.fish is None
             else f"fish #{snap.fish} · {snap.tree} · last {len(snap.ticks)} ticks")
-        self.timeline.set_data(snap.labels, snap.ticks, snap.history)
+        self._show_timeline()
         if loc is not None and loc.node_id is not None and loc != self._shown_location:
             self._jump_to(loc, snap)
         self._shown_location = loc
@@ -182,6 +187,17 @@ class DebuggerDock(QWidget):
             self._set_canvas(snap.tree, snap.tick_statuses(self.pinned))
         elif snap.paused and loc is not None and loc.node_id is not None:
             self._set_canvas(snap.tree, snap.statuses)
+
+    def _show_timeline(self) -> None:
+        """The snapshot's history: every node, or those visited in the kept ticks."""
+        snap = self.snapshot
+        if snap is None:
+            return
+        labels, history = snap.labels, snap.history
+        if self.visited_box.isChecked() and history.size:
+            rows = np.flatnonzero(history.any(axis=0))
+            labels, history = tuple(labels[i] for i in rows), history[:, rows]
+        self.timeline.set_data(labels, snap.ticks, history)
 
     def _tab_for(self, tree: str | None) -> Any:
         for tab in self.studio.all_tabs():

@@ -2,16 +2,17 @@
 
 Columns are ticks (oldest left, newest right), rows the tree's nodes in preorder with
 their indented names; a cell is coloured by the node's status in that tick (blank: not
-visited). Clicking a column picks that tick (``tickClicked(column)``); the dock then
-shows its statuses on the canvas. The picked tick is framed.
+visited); hovering a cell names node, tick and status. Clicking a column picks that
+tick (``tickClicked(column)``); the dock then shows its statuses on the canvas. The
+picked tick is framed.
 """
 
 from __future__ import annotations
 
 import numpy as np
-from PySide6.QtCore import QRectF, QSize, Qt, Signal
-from PySide6.QtGui import QColor, QMouseEvent, QPainter, QPaintEvent
-from PySide6.QtWidgets import QWidget
+from PySide6.QtCore import QEvent, QRectF, QSize, Qt, Signal
+from PySide6.QtGui import QColor, QHelpEvent, QMouseEvent, QPainter, QPaintEvent
+from PySide6.QtWidgets import QToolTip, QWidget
 
 from btstudio.bt.status import Status
 from btstudio.ui import theme
@@ -67,6 +68,26 @@ class TimelineView(QWidget):
     def column_x(self, column: int) -> float:
         """Centre of a column (for tests and tooltips)."""
         return LABEL_W + (column + 0.5) * self.cell_width()
+
+    def describe_at(self, x: float, y: float) -> str | None:
+        """Tooltip text of the cell at (x, y): node, tick and status."""
+        col = self.column_at(x)
+        row = int((y - HEADER_H) // ROW_H)
+        if col is None or not 0 <= row < len(self.labels) or row >= self.history.shape[1]:
+            return None
+        code = int(self.history[col, row])
+        status = Status(code).name if code else "not visited"
+        return f"{self.labels[row].strip()} · tick {int(self.ticks[col])}: {status}"
+
+    def event(self, event: QEvent) -> bool:
+        if event.type() == QEvent.Type.ToolTip and isinstance(event, QHelpEvent):
+            text = self.describe_at(event.pos().x(), event.pos().y())
+            if text:
+                QToolTip.showText(event.globalPos(), text, self)
+            else:
+                QToolTip.hideText()
+            return True
+        return super().event(event)
 
     def mousePressEvent(self, event: QMouseEvent) -> None:  # noqa: N802 - Qt API
         col = self.column_at(event.position().x())

@@ -110,6 +110,8 @@ def test_clicking_a_tick_in_the_timeline_shows_its_statuses_on_the_canvas(studio
     x = int(timeline.column_x(4))
     qtbot.mouseClick(timeline, Qt.MouseButton.LeftButton, pos=QPoint(x, 20))
     assert dock.pinned == 4 and timeline.picked == 4
+    # rows: Needs, bp, Flee, Panicking? (header 16 px, rows 16 px)
+    assert timeline.describe_at(x, 16 + 3 * 16 + 5) == "Panicking? · tick 5: FAILED"
     slot, agent = src.session.slot_of_fish(3)
     row = dock.debugger.timelines["community_fish"].agent(agent)[0][4]
     expected = {n.id: n for n in slot.tree.nodes if row[n.index]}
@@ -119,6 +121,11 @@ def test_clicking_a_tick_in_the_timeline_shows_its_statuses_on_the_canvas(studio
     assert np.array_equal(snap.history[4], row)
     dock.show_live()
     assert dock.pinned is None and not dock.live_action.isEnabled()
+    assert len(timeline.labels) == len(slot.tree.nodes)
+    dock.visited_box.setChecked(True)  # rows only for the nodes fish 3 ran in these ticks
+    visited = [n for n in slot.tree.nodes if snap.history[:, n.index].any()]
+    assert len(timeline.labels) == len(visited) < len(slot.tree.nodes)
+    assert timeline.history.shape == (10, len(visited)) and timeline.history.all(axis=0).any()
 
 
 def test_f9_on_a_node_hot_reloads_and_the_fish_stop_there(make_window, qtbot) -> None:  # type: ignore[no-untyped-def]
