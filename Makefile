@@ -15,4 +15,4 @@ bench: setup
 
 lint: setup
 	.venv/bin/ruff check btstudio tests
-	.venv/bin/mypy btstudio --exclude 'btstudio/ui/'
+	.venv/bin/mypy btstudio
