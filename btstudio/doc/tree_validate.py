@@ -15,7 +15,7 @@ from btstudio.bt.expression import check_expression
 from btstudio.doc.tree_data import NodeData, TreeData
 from btstudio.doc.tree_steering import check_steering_data
 from btstudio.registry import NodeSpec, ParamType, Registry
-from btstudio.steering.defaults import default_profiles
+from btstudio.steering.defaults import default_profile_names
 from btstudio.yamlio import Problem
 
 ID_PATTERN = re.compile(r"[A-Za-z_][A-Za-z0-9_.-]*")
@@ -66,7 +66,7 @@ def id_problem(node_id: str) -> str:
 def known_profiles(tree: TreeData) -> set[str]:
     """Profile names a PROFILE parameter may use: the tree's ``steering:`` section plus the
     steering layer's built-in profiles (which tree files may override by name)."""
-    names = set(default_profiles())
+    names = set(default_profile_names())
     if isinstance(tree.steering, dict):
         names.update(name for name in tree.steering if isinstance(name, str))
     return names

@@ -12,6 +12,8 @@ leaves switch to; tree and species files may override any of them by name.
 
 from __future__ import annotations
 
+from functools import cache
+
 from btstudio.steering.profile import BehaviourEntry, SteeringProfile
 
 E = BehaviourEntry.of
@@ -19,6 +21,13 @@ E = BehaviourEntry.of
 
 def _safety() -> tuple[BehaviourEntry, ...]:
     return (E("containment"), E("obstacle_avoidance"))
+
+
+@cache
+def default_profile_names() -> frozenset[str]:
+    """Names of the built-in profiles (computed once: the live validator asks on every
+    edit and needs only the names)."""
+    return frozenset(default_profiles())
 
 
 def default_profiles() -> dict[str, SteeringProfile]:

@@ -203,7 +203,7 @@ class LiveAquarium:
             species = self.world.fish.species
             wanted = selection.fish_indices(species, selected)
             bender = self._bender(wanted) if "bender" in selection.enabled else None
-            labels = self._labels() if "labels" in selection.enabled else None
+            labels = self._labels(wanted) if "labels" in selection.enabled else None
             overlays = overlay_data(self.world, self.last_debug, bender, labels)
         return frame_input(self.world, self.looks, self.poses, overlays, selected, self._scenery)
 
@@ -225,15 +225,16 @@ class LiveAquarium:
                     out[int(g)] = loco.debug(local[int(g)])
         return out
 
-    def _labels(self) -> list[str]:
+    def _labels(self, wanted: np.ndarray) -> list[str]:
+        """Label text per fish (its steering profile); only the ``wanted`` fish, whose
+        labels are drawn, are formatted — the rest stay empty."""
         names = self.steering.names()
         f = self.world.fish
         sp = self.world.species_names()
-        return [
-            f"{sp[f.species[i]]} #{i}: {names[int(self.world.intents.profile[i])]}"
-            for i in range(f.n)
-        ]
-
+        out = [""] * f.n
+        for i in wanted.tolist():
+            out[i] = f"{sp[f.species[i]]} #{i}: {names[int(self.world.intents.profile[i])]}"
+        return out
 
 def _point(p: np.ndarray) -> tuple[float, float, float]:
     a = np.asarray(p, float).reshape(3)

@@ -147,17 +147,20 @@ class SessionSource:
                 continue
         return out
 
-    def _labels(self) -> list[str]:
+    def _labels(self, wanted: np.ndarray) -> list[str]:
+        """Label text per fish (running action and needs); only the ``wanted`` fish, whose
+        labels are drawn, are formatted — the rest stay empty."""
         names = self.world.species_names()
         species = self.world.fish.species
-        actions = self.session.actions()
         needs = self.session.fish_world.needs
-        return [
-            f"{names[int(species[i])]} #{i}: {actions[i] or '-'}\n"
-            f"hunger {needs.hunger[i]:.2f}  stress {needs.stress[i]:.2f}  "
-            f"fatigue {needs.fatigue[i]:.2f}"
-            for i in range(self.world.fish.n)
-        ]
+        out = [""] * self.world.fish.n
+        for i in wanted.tolist():
+            out[i] = (
+                f"{names[int(species[i])]} #{i}: {self.session.action_of(i) or '-'}\n"
+                f"hunger {needs.hunger[i]:.2f}  stress {needs.stress[i]:.2f}  "
+                f"fatigue {needs.fatigue[i]:.2f}"
+            )
+        return out
 
     def frame(
         self, selection: OverlaySelection | None = None, selected: int | None = None
@@ -167,7 +170,7 @@ class SessionSource:
         if selection is not None and selection.enabled:
             wanted = selection.fish_indices(self.world.fish.species, selected)
             bender = self._bender(wanted) if "bender" in selection.enabled and len(wanted) else None
-            labels = self._labels() if "labels" in selection.enabled else None
+            labels = self._labels(wanted) if "labels" in selection.enabled else None
             overlays = overlay_data(self.world, self._step_debug(), bender, labels)
         return frame_input(
             self.world, self.looks, self._groups(), overlays, selected, self._scenery
