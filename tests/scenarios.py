@@ -21,8 +21,9 @@ SPECIES = load_species_dir(ROOT / "species")
 REGISTRY = make_registry()
 TREE = load_tree(ROOT / "trees" / "community_fish.yaml", REGISTRY)
 
-PLANTS = Decoration("plants", "plant", (Sphere((0.1, 0.08, 0.08), 0.04),
-                                        Sphere((0.1, 0.16, 0.08), 0.035)))
+PLANTS = Decoration(
+    "plants", "plant", (Sphere((0.1, 0.08, 0.08), 0.04), Sphere((0.1, 0.16, 0.08), 0.035))
+)
 DEFAULT_PLACES = (
     RestPlace("crevice", "crevice", (1.0, 0.02, 0.1), 0.04),
     RestPlace("thicket", "plants", (0.18, 0.2, 0.12), 0.05),
@@ -47,17 +48,28 @@ def build_session(
 ) -> Session:
     """A session on a code-built aquarium (no files besides species and the tree)."""
     aquarium = Aquarium(
-        name="test", tank=tank or Tank(), decorations=tuple(decorations),
-        rest_places=tuple(rest_places), clock=ClockSettings(day_length=1440.0, start_hour=hour),
-        population=tuple(PopulationEntry(s, c) for s, c in population), seed=seed, dt=dt,
+        name="test",
+        tank=tank or Tank(),
+        decorations=tuple(decorations),
+        rest_places=tuple(rest_places),
+        clock=ClockSettings(day_length=1440.0, start_hour=hour),
+        population=tuple(PopulationEntry(s, c) for s, c in population),
+        seed=seed,
+        dt=dt,
     )
     kwargs.setdefault("animate", False)
-    return Session(aquarium, species or SPECIES, trees or {TREE.name: TREE},
-                   registry=registry or REGISTRY, **kwargs)
+    return Session(
+        aquarium,
+        species or SPECIES,
+        trees or {TREE.name: TREE},
+        registry=registry or REGISTRY,
+        **kwargs,
+    )
 
 
-def place(session: Session, fish: Sequence[int] | np.ndarray, points: Any,
-          velocity: Any = None) -> None:
+def place(
+    session: Session, fish: Sequence[int] | np.ndarray, points: Any, velocity: Any = None
+) -> None:
     """Put fish at points (and optionally give them velocities)."""
     f = session.world.fish
     idx = np.asarray(fish)

@@ -40,7 +40,10 @@ def _normalize(v: np.ndarray, fallback: np.ndarray) -> np.ndarray:
 
 
 def vertex_frames(
-    geo: np.ndarray, count: np.ndarray, forward: np.ndarray, up: np.ndarray,
+    geo: np.ndarray,
+    count: np.ndarray,
+    forward: np.ndarray,
+    up: np.ndarray,
     world_up: bool = False,
 ) -> np.ndarray:
     """Fill the side vectors of a path and return its raw tangents.

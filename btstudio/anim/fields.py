@@ -69,7 +69,11 @@ class FieldReader:
         return reader
 
     def number(
-        self, key: str, default: float, lo: float | None = None, hi: float | None = None,
+        self,
+        key: str,
+        default: float,
+        lo: float | None = None,
+        hi: float | None = None,
         lo_open: bool = False,
     ) -> float:
         """A finite number within ``[lo, hi]`` (``(lo, hi]`` when ``lo_open``)."""
@@ -120,8 +124,13 @@ class FieldReader:
         return str(value)
 
     def numbers(
-        self, key: str, default: tuple[float, ...], lo: float | None = None,
-        hi: float | None = None, length: int | None = None, lo_open: bool = False,
+        self,
+        key: str,
+        default: tuple[float, ...],
+        lo: float | None = None,
+        hi: float | None = None,
+        length: int | None = None,
+        lo_open: bool = False,
     ) -> tuple[float, ...]:
         """A list of numbers (exactly ``length`` of them if given), each in range."""
         if key not in self.data:

@@ -192,7 +192,10 @@ class Locomotion:
         sine_on = self.mode == 1
         if sine_on.any():
             out[sine_on] = sine_offsets(
-                self.tuning, self.segments, self.theta[sine_on], half_tail[sine_on],
+                self.tuning,
+                self.segments,
+                self.theta[sine_on],
+                half_tail[sine_on],
                 self.spine.tail_gain,
             )
         return out
@@ -238,8 +241,11 @@ class Locomotion:
         geos = []
         for start in range(0, n, CHUNK):  # chunks keep the gathers inside the CPU caches
             c = slice(start, min(start + CHUNK, n))
-            geos.append(self._bend_chunk(c, raw, raw_count, offsets, fwd, ups, up is None,
-                                         (centre, sections)))
+            geos.append(
+                self._bend_chunk(
+                    c, raw, raw_count, offsets, fwd, ups, up is None, (centre, sections)
+                )
+            )
         tail_raw = sections[:, -1] // 2 if p.smoothing else sections[:, -1]
         self.paths.trim(tail_raw + 2 + TRIM_MARGIN)
         joints = stiffen(centre, self.bones, p.stiffness)
@@ -247,15 +253,29 @@ class Locomotion:
         lag = np.where(self.mode == 0, self.segments, self.segments - 1) * self.tuning.stage_lag
         fins = self.fins.update(u, self.theta - lag, dt)
         self._last = {
-            "raw": raw, "raw_count": raw_count, "paths": geos, "chunk": CHUNK,
-            "centre": centre, "offsets": offsets, "joints": joints, "freq": freq,
+            "raw": raw,
+            "raw_count": raw_count,
+            "paths": geos,
+            "chunk": CHUNK,
+            "centre": centre,
+            "offsets": offsets,
+            "joints": joints,
+            "freq": freq,
         }
-        return Pose(joints, seg_fwd, seg_side, seg_up, fins, freq, 2.0 * half_tail,
-                    self.blend.copy())
+        return Pose(
+            joints, seg_fwd, seg_side, seg_up, fins, freq, 2.0 * half_tail, self.blend.copy()
+        )
 
     def _bend_chunk(
-        self, c: slice, raw: np.ndarray, raw_count: np.ndarray, offsets: np.ndarray,
-        fwd: np.ndarray, ups: np.ndarray, world_up: bool, out: tuple[np.ndarray, np.ndarray],
+        self,
+        c: slice,
+        raw: np.ndarray,
+        raw_count: np.ndarray,
+        offsets: np.ndarray,
+        fwd: np.ndarray,
+        ups: np.ndarray,
+        world_up: bool,
+        out: tuple[np.ndarray, np.ndarray],
     ) -> tuple[np.ndarray, np.ndarray]:
         """Smooth, frame and bend the fish of slice ``c``: fills ``out`` and the turn angle.
 
@@ -285,8 +305,16 @@ class Locomotion:
         none = np.zeros(0)
         fins = FinAngles(none, none.copy(), none.copy(), none.copy(), none.copy())
         frame = np.zeros((0, s, 3))
-        return Pose(np.zeros((0, s + 1, 3)), frame, frame.copy(), frame.copy(), fins,
-                    none.copy(), none.copy(), none.copy())
+        return Pose(
+            np.zeros((0, s + 1, 3)),
+            frame,
+            frame.copy(),
+            frame.copy(),
+            fins,
+            none.copy(),
+            none.copy(),
+            none.copy(),
+        )
 
     def debug(self, fish: int) -> LocomotionDebug:
         """Overlay data of fish ``fish`` from the last :meth:`update`."""

@@ -12,9 +12,7 @@ import numpy as np
 from btstudio.anim.vec import cross, norm
 
 
-def segment_frames(
-    joints: np.ndarray, up: np.ndarray
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def segment_frames(joints: np.ndarray, up: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Frames (forward, side, up), each (fish, S, 3), from joints (fish, S+1, 3)."""
     fwd = joints[:, :-1] - joints[:, 1:]
     fwd /= np.maximum(norm(fwd), 1e-300)[..., None]

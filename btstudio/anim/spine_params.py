@@ -108,19 +108,28 @@ class SpineParams:
         segments = r.integer("segments", d.segments, MIN_SEGMENTS, MAX_SEGMENTS)
         bones = r.numbers("bones", default_bones(segments), lo=0.0, lo_open=True)
         if len(bones) != segments:
-            r.fail((*r.path, "bones"), f"'{_dot(r.path)}.bones' must have {segments} numbers"
-                   f" (one per segment), got {len(bones)}")
+            r.fail(
+                (*r.path, "bones"),
+                f"'{_dot(r.path)}.bones' must have {segments} numbers"
+                f" (one per segment), got {len(bones)}",
+            )
             bones = default_bones(segments)
         wave_lag = r.number("wave_lag", d.wave_lag, 0.0, None, lo_open=True)
         if wave_lag >= (segments - 1) / 2:
-            r.fail((*r.path, "wave_lag"), f"'{_dot(r.path)}.wave_lag' must be below"
-                   f" {(segments - 1) / 2:g} cycles for {segments} segments, got {wave_lag:g}")
+            r.fail(
+                (*r.path, "wave_lag"),
+                f"'{_dot(r.path)}.wave_lag' must be below"
+                f" {(segments - 1) / 2:g} cycles for {segments} segments, got {wave_lag:g}",
+            )
             wave_lag = min(d.wave_lag, (segments - 1) / 2 * 0.5)
         start = r.number("turn_blend_start", d.turn_blend_start, 0.0, 180.0)
         end = r.number("turn_blend_end", d.turn_blend_end, 0.0, 180.0)
         if end <= start:
-            r.fail((*r.path, "turn_blend_end"), f"'{_dot(r.path)}.turn_blend_end' must exceed"
-                   f" turn_blend_start ({start:g}), got {end:g}")
+            r.fail(
+                (*r.path, "turn_blend_end"),
+                f"'{_dot(r.path)}.turn_blend_end' must exceed"
+                f" turn_blend_start ({start:g}), got {end:g}",
+            )
             start, end = d.turn_blend_start, d.turn_blend_end
         params = cls(
             segments=segments,

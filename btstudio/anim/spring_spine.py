@@ -117,12 +117,15 @@ class SpringSpine:
             for k in np.unique(k_all[k_all > 0]):
                 group = np.nonzero(k_all == k)[0]
                 lat = self.lattice[group]
-                self.x[group] = (self.x[group] @ self._powers_t[k]
-                                 + drive_amp[group, None] * self._inputs[lat, k])
+                self.x[group] = (
+                    self.x[group] @ self._powers_t[k]
+                    + drive_amp[group, None] * self._inputs[lat, k]
+                )
                 self.lattice[group] = (lat + k) % LATTICE
             steps = steps - k_all
-        ahead = self.x @ self._phi_t + (drive_amp * self._levels[self.lattice])[:, None] * (
-            self._gamma[None, :]
+        ahead = (
+            self.x @ self._phi_t
+            + (drive_amp * self._levels[self.lattice])[:, None] * (self._gamma[None, :])
         )
         s = self.segments
         self.z = self.x[:, :s] + self.frac[:, None] * (ahead[:, :s] - self.x[:, :s])

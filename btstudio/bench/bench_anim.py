@@ -62,20 +62,31 @@ class ScalarLocomotion:
         self.fish = []
         for i in range(loco.n_fish):
             ring = loco.paths
-            self.fish.append({
-                "L": float(loco.body_length[i]), "bones": loco.bones[i].tolist(),
-                "x": spring.x[i].tolist(), "lat": int(spring.lattice[i]),
-                "frac": float(spring.frac[i]), "speed": 0.0, "blend": float(loco.blend[i]),
-                "turn": 0.0, "ring": ring.ring[i].tolist(), "newest": int(ring.newest[i]),
-                "count": int(ring.count[i]), "spacing": float(ring.spacing[i]),
-                "pect": float(loco.fins.pectoral_phase[i]),
-                "dors": float(loco.fins.dorsal_phase[i]),
-            })
+            self.fish.append(
+                {
+                    "L": float(loco.body_length[i]),
+                    "bones": loco.bones[i].tolist(),
+                    "x": spring.x[i].tolist(),
+                    "lat": int(spring.lattice[i]),
+                    "frac": float(spring.frac[i]),
+                    "speed": 0.0,
+                    "blend": float(loco.blend[i]),
+                    "turn": 0.0,
+                    "ring": ring.ring[i].tolist(),
+                    "newest": int(ring.newest[i]),
+                    "count": int(ring.count[i]),
+                    "spacing": float(ring.spacing[i]),
+                    "pect": float(loco.fins.pectoral_phase[i]),
+                    "dors": float(loco.fins.dorsal_phase[i]),
+                }
+            )
 
     def update(self, pos: np.ndarray, vel: np.ndarray, fwd: np.ndarray, dt: float) -> list:
         """Advance every fish, one after the other; returns the joints per fish."""
-        return [self._one(f, pos[i].tolist(), vel[i].tolist(), fwd[i].tolist(), dt)
-                for i, f in enumerate(self.fish)]
+        return [
+            self._one(f, pos[i].tolist(), vel[i].tolist(), fwd[i].tolist(), dt)
+            for i, f in enumerate(self.fish)
+        ]
 
     def _one(self, f: dict, pos: Vec, vel: Vec, fwd: Vec, dt: float) -> list[Vec]:
         p = self.p
@@ -83,8 +94,7 @@ class ScalarLocomotion:
         alpha = 1.0 - math.exp(-dt / p.speed_smoothing)
         f["speed"] += alpha * (math.sqrt(_dot(vel, vel)) - f["speed"])
         u = f["speed"] / f["L"]
-        freq = min(p.strouhal * (u + p.half_amplitude_speed) / p.tail_amplitude,
-                   p.max_frequency)
+        freq = min(p.strouhal * (u + p.half_amplitude_speed) / p.tail_amplitude, p.max_frequency)
         half = 0.5 * p.tail_amplitude * u / (u + p.half_amplitude_speed) * f["L"]
         z = self._spring(f, 2 * math.pi * freq * dt, half * self.drive_scale)
         span = p.turn_blend_end - p.turn_blend_start
@@ -123,8 +133,10 @@ class ScalarLocomotion:
         return [f["x"][i] + f["frac"] * (ahead[i] - f["x"][i]) for i in range(s)]
 
     def _step(self, x: Vec, u: float) -> Vec:
-        return [sum(r[c] * x[c] for c in range(len(x))) + g * u
-                for r, g in zip(self.phi, self.gamma, strict=True)]
+        return [
+            sum(r[c] * x[c] for c in range(len(x))) + g * u
+            for r, g in zip(self.phi, self.gamma, strict=True)
+        ]
 
     def _push_and_path(self, f: dict, head: Vec) -> list[Vec]:
         ring, cap = f["ring"], len(f["ring"])
@@ -166,8 +178,9 @@ class ScalarLocomotion:
             sides.append(_unit(_cross(t, up), _unit(_cross(t, [1.0, 0, 0]), [0, 0, 1.0])))
         return tangents, sides
 
-    def _bend(self, f: dict, path: list[Vec], sides: list[Vec], offsets: Vec,
-              fwd: Vec) -> tuple[list[Vec], int]:
+    def _bend(
+        self, f: dict, path: list[Vec], sides: list[Vec], offsets: Vec, fwd: Vec
+    ) -> tuple[list[Vec], int]:
         joints = [path[0]]
         direction = [-fwd[0], -fwd[1], -fwd[2]]
         last = len(path) - 1
@@ -181,8 +194,7 @@ class ScalarLocomotion:
                 v = min(start + s, last)
                 q, n = path[v], sides[v]
                 rel.append([q[i] + z * n[i] - c[i] for i in range(3)])
-            e = next((s for s in range(w) if _dot(rel[s + 1], rel[s + 1]) >= length * length),
-                     None)
+            e = next((s for s in range(w) if _dot(rel[s + 1], rel[s + 1]) >= length * length), None)
             exhausted = e is None and start + w > last
             e = w - 1 if e is None else e
             a, seg = rel[e], _sub(rel[e + 1], rel[e])
@@ -198,8 +210,10 @@ class ScalarLocomotion:
 
     def _stiffen(self, joints: list[Vec], bones: Vec) -> list[Vec]:
         keep = 1.0 - self.p.stiffness
-        dirs = [[(joints[j + 1][i] - joints[j][i]) / bones[j] for i in range(3)]
-                for j in range(len(bones))]
+        dirs = [
+            [(joints[j + 1][i] - joints[j][i]) / bones[j] for i in range(3)]
+            for j in range(len(bones))
+        ]
         out = [joints[0], joints[1]]
         parent = dirs[0]
         for j in range(1, len(bones)):
@@ -226,10 +240,12 @@ class ScalarLocomotion:
         f["dors"] = (f["dors"] + 2 * math.pi * lerp(fp.dorsal_rate) * dt) % (2 * math.pi)
         rad = math.pi / 180
         mean, amp = lerp(fp.pectoral_angle) * rad, lerp(fp.pectoral_amplitude) * rad
-        return [max(mean + amp * math.sin(f["pect"]), 0.0),
-                max(mean + amp * math.sin(f["pect"] + fp.pectoral_phase * rad), 0.0),
-                lerp(fp.dorsal_amplitude) * rad * math.sin(f["dors"]),
-                lerp(fp.caudal_amplitude) * rad * math.sin(tail_phase - fp.caudal_lag * rad)]
+        return [
+            max(mean + amp * math.sin(f["pect"]), 0.0),
+            max(mean + amp * math.sin(f["pect"] + fp.pectoral_phase * rad), 0.0),
+            lerp(fp.dorsal_amplitude) * rad * math.sin(f["dors"]),
+            lerp(fp.caudal_amplitude) * rad * math.sin(tail_phase - fp.caudal_lag * rad),
+        ]
 
 
 class SwimInputs:
@@ -254,13 +270,17 @@ class SwimInputs:
         return self.pos, vel, fwd
 
 
-def make_pair(
-    n: int, seed: int = 0, smoothing: bool = True
-) -> tuple[Locomotion, SwimInputs]:
+def make_pair(n: int, seed: int = 0, smoothing: bool = True) -> tuple[Locomotion, SwimInputs]:
     """A Locomotion of ``n`` default 7-segment fish and the swim that drives it."""
     swim = SwimInputs(n, seed)
-    loco = Locomotion(SpineParams(smoothing=smoothing), FinParams(),
-                      np.random.default_rng(seed), swim.length, swim.pos, swim.forward())
+    loco = Locomotion(
+        SpineParams(smoothing=smoothing),
+        FinParams(),
+        np.random.default_rng(seed),
+        swim.length,
+        swim.pos,
+        swim.forward(),
+    )
     return loco, swim
 
 
@@ -289,5 +309,12 @@ def bench_update(ctx: BenchContext) -> Iterator[Record]:
         base = ctx.median_seconds(_frame(scalar, base_swim), repeats=3 if ctx.quick else 5)
         us, base_us = ours / n * 1e6, base / m * 1e6
         name = f"anim.update.{n}_fish" if smoothing else f"anim.update.unsmoothed.{n}_fish"
-        yield Record(name, us, "us/fish", baseline="python loop", baseline_value=base_us,
-                     ratio=base_us / us, goal="<= 10 us/fish" if n == 500 else None)
+        yield Record(
+            name,
+            us,
+            "us/fish",
+            baseline="python loop",
+            baseline_value=base_us,
+            ratio=base_us / us,
+            goal="<= 10 us/fish" if n == 500 else None,
+        )

@@ -38,38 +38,78 @@ def _mock(node_id: str, statuses: list[str], by: str = "run") -> Spec:
 
 F, S, R = "FAILED", "SUCCESS", "RUNNING"
 
-TREE: Spec = ("root", "PrioritySelector", {"mode": "reevaluate"}, [
-    ("flee", "Sequence", {}, [
-        _mock("threatened", [F] * 11 + [S, S, S], by="tick"),
-        _mock("dash", [R, R, S]),
-    ]),
-    ("feed", "Sequence", {}, [
-        _mock("hungry", [F, F, F, S, S, S, S, S, F, F], by="tick"),
-        ("find", "Retry", {"attempts": 3}, [_mock("look", [R, F, R, S])]),
-        ("go", "FailAsRunning", {}, [_mock("swim", [R, R, S])]),
-        _mock("eat", [R, S]),
-    ]),
-    ("rest", "Sequence", {}, [
-        _mock("tired", [F, F, F, F, F, S, S, F], by="tick"),
-        ("settle", "ForceStatus", {"status": "SUCCESS"}, [_mock("find_spot", [R, F])]),
-        ("doze", "Concurrent", {"failure_threshold": 1}, [
-            _mock("safe", [S]),
-            _mock("sleep", [R, R, R, S]),
-        ]),
-    ]),
-    ("patrol", "Concurrent", {"failure_threshold": 1}, [
-        ("watch", "ForceStatus", {"status": "SUCCESS"}, [_mock("scan", [F, S], by="tick")]),
-        ("route", "Sequence", {}, [
-            _mock("wp1", [R, S]),
-            ("wp2", "Retry", {"attempts": 2}, [_mock("wp2_go", [R, F])]),
-            _mock("wp3", [R, R, S]),
-        ]),
-    ]),
-    ("wander", "Sequence", {}, [
-        ("turn", "FailAsRunning", {}, [_mock("pick", [S])]),
-        _mock("roam", [R, R, S]),
-    ]),
-])
+TREE: Spec = (
+    "root",
+    "PrioritySelector",
+    {"mode": "reevaluate"},
+    [
+        (
+            "flee",
+            "Sequence",
+            {},
+            [
+                _mock("threatened", [F] * 11 + [S, S, S], by="tick"),
+                _mock("dash", [R, R, S]),
+            ],
+        ),
+        (
+            "feed",
+            "Sequence",
+            {},
+            [
+                _mock("hungry", [F, F, F, S, S, S, S, S, F, F], by="tick"),
+                ("find", "Retry", {"attempts": 3}, [_mock("look", [R, F, R, S])]),
+                ("go", "FailAsRunning", {}, [_mock("swim", [R, R, S])]),
+                _mock("eat", [R, S]),
+            ],
+        ),
+        (
+            "rest",
+            "Sequence",
+            {},
+            [
+                _mock("tired", [F, F, F, F, F, S, S, F], by="tick"),
+                ("settle", "ForceStatus", {"status": "SUCCESS"}, [_mock("find_spot", [R, F])]),
+                (
+                    "doze",
+                    "Concurrent",
+                    {"failure_threshold": 1},
+                    [
+                        _mock("safe", [S]),
+                        _mock("sleep", [R, R, R, S]),
+                    ],
+                ),
+            ],
+        ),
+        (
+            "patrol",
+            "Concurrent",
+            {"failure_threshold": 1},
+            [
+                ("watch", "ForceStatus", {"status": "SUCCESS"}, [_mock("scan", [F, S], by="tick")]),
+                (
+                    "route",
+                    "Sequence",
+                    {},
+                    [
+                        _mock("wp1", [R, S]),
+                        ("wp2", "Retry", {"attempts": 2}, [_mock("wp2_go", [R, F])]),
+                        _mock("wp3", [R, R, S]),
+                    ],
+                ),
+            ],
+        ),
+        (
+            "wander",
+            "Sequence",
+            {},
+            [
+                ("turn", "FailAsRunning", {}, [_mock("pick", [S])]),
+                _mock("roam", [R, R, S]),
+            ],
+        ),
+    ],
+)
 
 
 def _count(spec: Spec) -> int:
@@ -78,8 +118,9 @@ def _count(spec: Spec) -> int:
 
 def _to_data(spec: Spec) -> NodeData:
     node_id, type_name, params, children = spec
-    return NodeData(node_id, type_name, params=dict(params),
-                    children=[_to_data(c) for c in children])
+    return NodeData(
+        node_id, type_name, params=dict(params), children=[_to_data(c) for c in children]
+    )
 
 
 def build_ours() -> Tree:
@@ -93,8 +134,11 @@ def _py_trees_factory() -> Any:
     import py_trees
 
     common = py_trees.common
-    by_name = {"SUCCESS": common.Status.SUCCESS, "FAILED": common.Status.FAILURE,
-               "RUNNING": common.Status.RUNNING}
+    by_name = {
+        "SUCCESS": common.Status.SUCCESS,
+        "FAILED": common.Status.FAILURE,
+        "RUNNING": common.Status.RUNNING,
+    }
 
     class ScriptedLeaf(py_trees.behaviour.Behaviour):
         """Mock: statuses by ticks since initialise (run) or since the first tick."""

@@ -65,8 +65,7 @@ def bench_editor(ctx: BenchContext) -> Iterator[Record]:
         scene.close()
 
     t_open = ctx.median_seconds(open_layout_draw, repeats=3 if ctx.quick else 5)
-    yield Record(f"ui.editor.open_layout_draw_{size}", t_open * 1000, "ms",
-                 goal="<= 300 ms")
+    yield Record(f"ui.editor.open_layout_draw_{size}", t_open * 1000, "ms", goal="<= 300 ms")
     loaded = TreeDocument(loads_tree(text, registry, "bench.yaml"), registry)
 
     def layout_draw() -> None:  # the editor's own share: cards, layout, edges, paint
@@ -75,8 +74,9 @@ def bench_editor(ctx: BenchContext) -> Iterator[Record]:
         scene.close()
 
     t_scene = ctx.median_seconds(layout_draw, repeats=3 if ctx.quick else 5)
-    yield Record(f"ui.editor.layout_draw_{size}", t_scene * 1000, "ms",
-                 goal="part of open <= 300 ms")
+    yield Record(
+        f"ui.editor.layout_draw_{size}", t_scene * 1000, "ms", goal="part of open <= 300 ms"
+    )
 
     doc = TreeDocument(loads_tree(text, registry, "bench.yaml"), registry)
     stack = CommandStack(doc)
@@ -103,16 +103,24 @@ def bench_editor(ctx: BenchContext) -> Iterator[Record]:
         base_scene.rebuild()
 
     def add_and_undo() -> None:
-        stack.push(AddNode(parent, NodeData("bench_new", "Mock",
-                                            params={"statuses": ["SUCCESS"]}), 0))
+        stack.push(
+            AddNode(parent, NodeData("bench_new", "Mock", params={"statuses": ["SUCCESS"]}), 0)
+        )
         stack.undo()
 
     t_edit = ctx.median_seconds(edit, repeats=9 if ctx.quick else 21)
     t_rebuild = ctx.median_seconds(edit_then_rebuild, repeats=3 if ctx.quick else 7)
-    yield Record(f"ui.editor.edit_relayout_{size}", t_edit * 1000, "ms",
-                 baseline="full scene rebuild", baseline_value=t_rebuild * 1000,
-                 ratio=t_rebuild / t_edit, goal="<= 30 ms")
+    yield Record(
+        f"ui.editor.edit_relayout_{size}",
+        t_edit * 1000,
+        "ms",
+        baseline="full scene rebuild",
+        baseline_value=t_rebuild * 1000,
+        ratio=t_rebuild / t_edit,
+        goal="<= 30 ms",
+    )
     t_add = ctx.median_seconds(add_and_undo, repeats=9 if ctx.quick else 21)
-    yield Record(f"ui.editor.add_undo_relayout_{size}", t_add * 1000 / 2, "ms/edit",
-                 goal="<= 30 ms")
+    yield Record(
+        f"ui.editor.add_undo_relayout_{size}", t_add * 1000 / 2, "ms/edit", goal="<= 30 ms"
+    )
     scene.close()

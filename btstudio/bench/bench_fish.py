@@ -29,22 +29,32 @@ from btstudio.sim.decoration import Decoration, RestPlace, Sphere
 def scaled_aquarium(aquarium: Aquarium, fish: int) -> Aquarium:
     """The aquarium with its tank and layout scaled so ``fish`` keep the file's density."""
     s = (fish / max(aquarium.fish_count, 1)) ** (1.0 / 3.0)
-    tank = dataclasses.replace(aquarium.tank, width=aquarium.tank.width * s,
-                               height=aquarium.tank.height * s, depth=aquarium.tank.depth * s)
+    tank = dataclasses.replace(
+        aquarium.tank,
+        width=aquarium.tank.width * s,
+        height=aquarium.tank.height * s,
+        depth=aquarium.tank.depth * s,
+    )
     decos = tuple(
-        Decoration(d.id, d.kind, tuple(Sphere(tuple(c * s for c in sp.centre), sp.radius * s)
-                                       for sp in d.spheres))
+        Decoration(
+            d.id,
+            d.kind,
+            tuple(Sphere(tuple(c * s for c in sp.centre), sp.radius * s) for sp in d.spheres),
+        )
         for d in aquarium.decorations
     )
-    places = tuple(RestPlace(p.id, p.kind, tuple(c * s for c in p.position), p.radius * s)
-                   for p in aquarium.rest_places)
+    places = tuple(
+        RestPlace(p.id, p.kind, tuple(c * s for c in p.position), p.radius * s)
+        for p in aquarium.rest_places
+    )
     return dataclasses.replace(aquarium, tank=tank, decorations=decos, rest_places=places)
 
 
 def bench_session(fish: int, seed: int = 0, settle: int = 5) -> Session:
     aquarium, species, trees, _ = load_session_inputs(DEFAULT_AQUARIUM)
-    session = Session(scaled_aquarium(aquarium, fish), species, trees, seed=seed,
-                      fish_count=fish, animate=True)
+    session = Session(
+        scaled_aquarium(aquarium, fish), species, trees, seed=seed, fish_count=fish, animate=True
+    )
     session.fish_world.prepare_navigation()
     for _ in range(settle):
         session.step()
@@ -58,7 +68,7 @@ class PerFishTrees:
         self.runners = []
         for agent, fish in enumerate(slot.fish.tolist()):
             tree = Tree.build(slot.data.root, slot.registry)
-            view = slot.world.tree_view(slot.fish[agent:agent + 1], slot.profile_ids)
+            view = slot.world.tree_view(slot.fish[agent : agent + 1], slot.profile_ids)
             self.runners.append(TreeRunner(tree, 1, seed=slot.seed, world=view, uids=[fish]))
         self.summary = slot.runner.last_summary
 
@@ -90,8 +100,9 @@ def bench_step(ctx: BenchContext) -> Iterator[Record]:
     for n in sizes:
         steps = 20 if n <= 50 else (4 if n <= 500 else 1)
         ours = _us_per_fish(ctx, bench_session(n), steps)
-        record = Record(f"fish.step.{n}", ours, "us/fish-step",
-                        goal="<= 20 us/fish-step" if n == 5000 else None)
+        record = Record(
+            f"fish.step.{n}", ours, "us/fish-step", goal="<= 20 us/fish-step" if n == 5000 else None
+        )
         if n <= 500:
             base = _us_per_fish(ctx, first_generation(bench_session(n)), steps)
             record.baseline, record.baseline_value = "per-fish trees (1st gen)", base
@@ -99,10 +110,15 @@ def bench_step(ctx: BenchContext) -> Iterator[Record]:
         yield record
         if n == 50:
             steps_per_s = 1e6 / (ours * n)
-            yield Record("fish.steps_per_s.50", steps_per_s, "steps/s",
-                         "per-fish trees (1st gen)", record.baseline_value and
-                         1e6 / (record.baseline_value * n), record.ratio,
-                         goal=">> 1,000 steps/s")
+            yield Record(
+                "fish.steps_per_s.50",
+                steps_per_s,
+                "steps/s",
+                "per-fish trees (1st gen)",
+                record.baseline_value and 1e6 / (record.baseline_value * n),
+                record.ratio,
+                goal=">> 1,000 steps/s",
+            )
 
 
 @benchmark("fish.parts")
@@ -145,7 +161,7 @@ def bench_parts(ctx: BenchContext) -> Iterator[Record]:
 @benchmark("fish.trees")
 def bench_trees(ctx: BenchContext) -> Iterator[Record]:
     """The tree ticks alone, shared population tree vs per-fish copies."""
-    for n in ((50, 500) if ctx.quick else (50, 500, 2000)):
+    for n in (50, 500) if ctx.quick else (50, 500, 2000):
         session = bench_session(n, settle=3)
         session.fish_world.begin_step()
         slots = list(session.trees.values())
@@ -163,8 +179,9 @@ def bench_trees(ctx: BenchContext) -> Iterator[Record]:
 
         ours = ctx.median_seconds(shared) / n * 1e6
         base = ctx.median_seconds(separate, repeats=3 if n > 500 else None) / n * 1e6
-        yield Record(f"fish.trees.{n}", ours, "us/fish-tick", "per-fish trees (1st gen)",
-                     base, base / ours)
+        yield Record(
+            f"fish.trees.{n}", ours, "us/fish-tick", "per-fish trees (1st gen)", base, base / ours
+        )
 
 
 __all__ = ["bench_session", "first_generation", "scaled_aquarium"]

@@ -40,15 +40,18 @@ def bench_world(n: int, seed: int = 0) -> World:
     centres = rng.random((m, 3)) * tank.size
     centres[:, 1] *= 0.3  # decoration sits low
     radii = rng.uniform(0.02, 0.06, m)
-    decos = [Decoration(f"rock{i}", "rock", (Sphere(tuple(c), float(r)),))
-             for i, (c, r) in enumerate(zip(centres.tolist(), radii.tolist(), strict=True))]
+    decos = [
+        Decoration(f"rock{i}", "rock", (Sphere(tuple(c), float(r)),))
+        for i, (c, r) in enumerate(zip(centres.tolist(), radii.tolist(), strict=True))
+    ]
     species = BUILTIN_SPECIES["neon_tetra"]
     pos = rng.random((n, 3)) * (tank.size - 0.04) + 0.02
     heading = rng.normal(size=(n, 3))
     heading[:, 1] *= 0.2
     heading /= np.linalg.norm(heading, axis=1, keepdims=True)
-    world = World.from_arrays(pos, heading * species.max_speed * 0.5, species, tank=tank,
-                              decorations=decos, seed=seed)
+    world = World.from_arrays(
+        pos, heading * species.max_speed * 0.5, species, tank=tank, decorations=decos, seed=seed
+    )
     world.fish.wander[:] = heading
     return world
 
@@ -89,9 +92,13 @@ def bench_step(ctx: BenchContext) -> Iterator[Record]:
             base_us = float(np.median(samples)) / n * 1e6
         goal = {500: ">= 50x baseline", 5000: "<= 10 us/fish-step"}.get(n)
         yield Record(
-            name=f"sim.step.{n}", value=ours_us, unit="us/fish-step",
+            name=f"sim.step.{n}",
+            value=ours_us,
+            unit="us/fish-step",
             baseline="per-fish OO, all-pairs radar" if base_us else None,
-            baseline_value=base_us, ratio=(base_us / ours_us) if base_us else None, goal=goal,
+            baseline_value=base_us,
+            ratio=(base_us / ours_us) if base_us else None,
+            goal=goal,
         )
 
 
@@ -101,5 +108,11 @@ def bench_radar(ctx: BenchContext) -> Iterator[Record]:
         pos = bench_world(n).fish.position
         kd = ctx.median_seconds(partial(kdtree_neighbours, pos, 0.25, 12))
         grid = ctx.median_seconds(partial(grid_neighbours, pos, 0.25, 12))
-        yield Record(f"sim.radar.{n}", kd / n * 1e6, "us/fish", baseline="uniform grid",
-                     baseline_value=grid / n * 1e6, ratio=grid / kd)
+        yield Record(
+            f"sim.radar.{n}",
+            kd / n * 1e6,
+            "us/fish",
+            baseline="uniform grid",
+            baseline_value=grid / n * 1e6,
+            ratio=grid / kd,
+        )

@@ -51,9 +51,7 @@ def register_builtins(registry: Registry) -> None:
     """
     for spec in BUILTIN_SPECS:
         extra = {**spec.extra, "world_free": True}
-        registry.register(
-            dataclasses.replace(spec, factory=FACTORIES[spec.type_name], extra=extra)
-        )
+        registry.register(dataclasses.replace(spec, factory=FACTORIES[spec.type_name], extra=extra))
 
 
 __all__ = [

@@ -51,9 +51,7 @@ def _threshold_fits_children(
     return []
 
 
-def _condition_is_safe(
-    params: Mapping[str, Any], child_count: int
-) -> list[tuple[str | None, str]]:
+def _condition_is_safe(params: Mapping[str, Any], child_count: int) -> list[tuple[str | None, str]]:
     text = params.get("condition")
     if text is None:
         return []

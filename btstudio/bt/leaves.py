@@ -103,9 +103,11 @@ class AgentLeaf(Leaf):
         for i, agent in enumerate(agents.tolist()):
             try:
                 result = self.tick(ctx, agent)
-                out[i] = (Status.SUCCESS if result else Status.FAILED) if isinstance(
-                    result, bool
-                ) else int(result)
+                out[i] = (
+                    (Status.SUCCESS if result else Status.FAILED)
+                    if isinstance(result, bool)
+                    else int(result)
+                )
             except Exception as exc:  # noqa: BLE001 - a leaf error is a status, not a crash
                 assert self.node is not None
                 self.node.record_error(ctx, agent, "update", exc)
@@ -327,8 +329,9 @@ def condition(
             return fn(ctx, agents, self.params)
 
         cls = type(type_name, (Leaf,), {"update": update, "__doc__": fn.__doc__ or doc})
-        return leaf_spec(type_name, NodeKind.CONDITION, category, doc, fn.__doc__ or "",
-                         params, **kwargs)(cls)
+        return leaf_spec(
+            type_name, NodeKind.CONDITION, category, doc, fn.__doc__ or "", params, **kwargs
+        )(cls)
 
     return make
 

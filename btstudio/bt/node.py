@@ -105,9 +105,7 @@ class Node:
             yield Event(EventKind.ABORTED, self, hit)
 
     # -- what subclasses write ---------------------------------------------------------
-    def update(
-        self, ctx: TickContext, agents: IntArray, starting: np.ndarray | None
-    ) -> TickGen:
+    def update(self, ctx: TickContext, agents: IntArray, starting: np.ndarray | None) -> TickGen:
         """Compute the statuses of ``agents``; ``starting`` masks those that start now
         (``None``: nobody starts). Tick children with ``yield from child.tick(...)``."""
         raise NotImplementedError
@@ -122,4 +120,3 @@ class Node:
         for child in self.children:
             out.extend(child.walk())
         return out
-

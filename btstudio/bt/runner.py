@@ -56,9 +56,7 @@ class TickSummary:
         the nodes before it in preorder, so preorder is the entry order.
         """
         column = self.node_status[:, agent]
-        return [
-            (self.tree.nodes[i].id, status_name(column[i])) for i in np.flatnonzero(column)
-        ]
+        return [(self.tree.nodes[i].id, status_name(column[i])) for i in np.flatnonzero(column)]
 
     def aborted_ids(self, agent: int) -> list[str]:
         """Ids of the nodes aborted for ``agent`` this tick (preorder)."""
@@ -218,8 +216,14 @@ class TreeRunner:
             self._in_tick = False
             self.ctx.listening = False
         summary = TickSummary(
-            self.tree, self.tick_count, self.time, dt, idx, statuses,
-            self.ctx.node_status.astype(SUMMARY_DTYPE, copy=False), self.ctx.aborted,
+            self.tree,
+            self.tick_count,
+            self.time,
+            dt,
+            idx,
+            statuses,
+            self.ctx.node_status.astype(SUMMARY_DTYPE, copy=False),
+            self.ctx.aborted,
         )
         self.last_summary = summary
         for listener in self.tick_listeners:

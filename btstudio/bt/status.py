@@ -117,6 +117,7 @@ def as_statuses(result: Any, count: int) -> StatusArray:
     if out.shape != (count,):
         if out.ndim == 0:
             return filled(count, int(out))
-        raise ValueError(f"a leaf returned {out.shape[0] if out.ndim else 0} statuses for "
-                         f"{count} agents")
+        raise ValueError(
+            f"a leaf returned {out.shape[0] if out.ndim else 0} statuses for {count} agents"
+        )
     return out

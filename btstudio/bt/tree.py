@@ -99,7 +99,10 @@ MAX_DEPTH = 200
 
 
 def _build_node(
-    data: NodeLike, registry: Registry, world_free_only: bool, problems: list[BuildProblem],
+    data: NodeLike,
+    registry: Registry,
+    world_free_only: bool,
+    problems: list[BuildProblem],
     depth: int,
 ) -> Node | None:
     if depth > MAX_DEPTH:
@@ -113,8 +116,10 @@ def _build_node(
     spec = registry.get(data.type)
     if not spec.children.accepts(len(data.children)):
         problems.append(
-            BuildProblem(data.id, f"{spec.type_name} takes {spec.children.describe()}, "
-                         f"got {len(data.children)}")
+            BuildProblem(
+                data.id,
+                f"{spec.type_name} takes {spec.children.describe()}, got {len(data.children)}",
+            )
         )
         return None
     params, param_problems = spec.check_params(dict(data.params or {}), len(data.children))

@@ -125,14 +125,21 @@ def run(args: argparse.Namespace) -> int:
 
 
 # Options that only shape the aquarium picture, with their defaults.
-_AQUARIUM_ONLY = {"aquarium": None, "seconds": 3.0, "seed": None, "overlays": "",
-                  "follow": None, "view": "front"}
+_AQUARIUM_ONLY = {
+    "aquarium": None,
+    "seconds": 3.0,
+    "seed": None,
+    "overlays": "",
+    "follow": None,
+    "view": "front",
+}
 
 
 def _refuse_aquarium_options(args: argparse.Namespace) -> None:
     """``--window`` renders the studio as it opens; say so rather than ignore options."""
-    given = [f"--{name}" for name, default in _AQUARIUM_ONLY.items()
-             if getattr(args, name) != default]
+    given = [
+        f"--{name}" for name, default in _AQUARIUM_ONLY.items() if getattr(args, name) != default
+    ]
     if given:
         raise CliError(
             f"btstudio shot --window: {', '.join(given)} only apply to the aquarium shot "

@@ -41,23 +41,40 @@ DEFAULT_SPECIES = ROOT / "species"
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--aquarium", metavar="FILE", default=str(DEFAULT_AQUARIUM),
-                        help="aquarium file (default: the community aquarium)")
+    parser.add_argument(
+        "--aquarium",
+        metavar="FILE",
+        default=str(DEFAULT_AQUARIUM),
+        help="aquarium file (default: the community aquarium)",
+    )
     parser.add_argument("--seconds", type=float, default=60.0, help="simulated seconds")
     parser.add_argument("--seed", type=int, default=None, help="random seed (default: file's)")
-    parser.add_argument("--fish", type=int, default=None, metavar="N",
-                        help="scale the population to N fish")
+    parser.add_argument(
+        "--fish", type=int, default=None, metavar="N", help="scale the population to N fish"
+    )
     parser.add_argument("--json", metavar="OUT", default=None, help="also write the report")
-    parser.add_argument("--species", metavar="DIR", default=None,
-                        help="folder of species files (default: ./species if present)")
+    parser.add_argument(
+        "--species",
+        metavar="DIR",
+        default=None,
+        help="folder of species files (default: ./species if present)",
+    )
     parser.add_argument("--radar", choices=METHODS, default="kdtree", help="radar index")
-    parser.add_argument("--tree", metavar="FILE", default=None,
-                        help="tree file every species runs (default: each species' own)")
-    parser.add_argument("--events", metavar="FILE", default=None,
-                        help="user events to replay (YAML or JSON list)")
+    parser.add_argument(
+        "--tree",
+        metavar="FILE",
+        default=None,
+        help="tree file every species runs (default: each species' own)",
+    )
+    parser.add_argument(
+        "--events", metavar="FILE", default=None, help="user events to replay (YAML or JSON list)"
+    )
     parser.add_argument("--animate", action="store_true", help="also run the locomotion")
-    parser.add_argument("--steering-only", action="store_true",
-                        help="no trees: every fish under its species' default profile")
+    parser.add_argument(
+        "--steering-only",
+        action="store_true",
+        help="no trees: every fish under its species' default profile",
+    )
 
 
 def _species_table(folder: str | None) -> dict[str, SpeciesPhysics]:
@@ -126,9 +143,17 @@ def _run_with_trees(args: argparse.Namespace) -> int:
             args.aquarium, args.species or None, None, args.tree
         )
         events = load_events(args.events, aquarium.dt) if args.events else []
-        session = Session(aquarium, species, trees, seed=args.seed, fish_count=args.fish,
-                          tree_for=tree_for or None, events=events, animate=args.animate,
-                          radar_method=args.radar)
+        session = Session(
+            aquarium,
+            species,
+            trees,
+            seed=args.seed,
+            fish_count=args.fish,
+            tree_for=tree_for or None,
+            events=events,
+            animate=args.animate,
+            radar_method=args.radar,
+        )
     except LoadError as exc:
         raise CliError(exc.lines(), 1) from None
     except KeyError as exc:

@@ -150,7 +150,11 @@ class SetParam(Command):
     """Set (or with ``present=False`` remove) a parameter; merges under ``merge_key``."""
 
     def __init__(
-        self, node_id: str, name: str, value: Any = None, present: bool = True,
+        self,
+        node_id: str,
+        name: str,
+        value: Any = None,
+        present: bool = True,
         merge_key: str | None = None,
     ):
         self.node_id, self.name, self.value, self.present = node_id, name, value, present
@@ -170,7 +174,8 @@ class SetParam(Command):
 
     def merge(self, other: Command) -> bool:
         if (
-            isinstance(other, SetParam) and self.merge_key is not None
+            isinstance(other, SetParam)
+            and self.merge_key is not None
             and other.merge_key == self.merge_key
             and (other.node_id, other.name) == (self.node_id, self.name)
         ):
@@ -213,7 +218,11 @@ class SetUi(Command):
     """Set or remove the node's editor data ``ui[key]``; merges under ``merge_key``."""
 
     def __init__(
-        self, node_id: str, key: str, value: Any = None, present: bool = True,
+        self,
+        node_id: str,
+        key: str,
+        value: Any = None,
+        present: bool = True,
         merge_key: str | None = None,
     ):
         self.node_id, self.key, self.value, self.present = node_id, key, value, present
@@ -233,7 +242,8 @@ class SetUi(Command):
 
     def merge(self, other: Command) -> bool:
         if (
-            isinstance(other, SetUi) and self.merge_key is not None
+            isinstance(other, SetUi)
+            and self.merge_key is not None
             and other.merge_key == self.merge_key
             and (other.node_id, other.key) == (self.node_id, self.key)
         ):
@@ -314,8 +324,10 @@ class SetProfile(Command):
 
     def merge(self, other: Command) -> bool:
         if (
-            isinstance(other, SetProfile) and self.merge_key is not None
-            and other.merge_key == self.merge_key and other.name == self.name
+            isinstance(other, SetProfile)
+            and self.merge_key is not None
+            and other.merge_key == self.merge_key
+            and other.name == self.name
         ):
             self.profile = copy.deepcopy(other.profile)
             return True

@@ -40,8 +40,10 @@ class TreeDocument:
     @classmethod
     def new(cls, registry: Registry, name: str = "untitled") -> TreeDocument:
         """A fresh document whose root is a PrioritySelector (or the first composite type)."""
-        root_type = "PrioritySelector" if "PrioritySelector" in registry else next(
-            s.type_name for s in registry if s.children.maximum != 0
+        root_type = (
+            "PrioritySelector"
+            if "PrioritySelector" in registry
+            else next(s.type_name for s in registry if s.children.maximum != 0)
         )
         return cls(TreeData(name=name, root=NodeData(id="root", type=root_type)), registry)
 

@@ -31,8 +31,9 @@ from btstudio.registry import NodeSpec, ParamType
 def new_node(doc: TreeDocument, type_name: str, taken: Iterable[str] = ()) -> NodeData:
     """A node of ``type_name`` with a fresh id and its required parameters pre-filled."""
     spec = doc.registry.get(type_name)
-    return NodeData(id=doc.id_for_type(type_name, taken), type=type_name,
-                    params=starter_params(doc, spec))
+    return NodeData(
+        id=doc.id_for_type(type_name, taken), type=type_name, params=starter_params(doc, spec)
+    )
 
 
 def starter_params(doc: TreeDocument, spec: NodeSpec) -> dict[str, Any]:
@@ -86,8 +87,9 @@ def delete(doc: TreeDocument, node_ids: Iterable[str]) -> Command:
     return commands[0] if len(commands) == 1 else Macro(f"delete {len(ids)} nodes", commands)
 
 
-def paste(doc: TreeDocument, nodes: Sequence[NodeData], parent_id: str,
-          index: int | None = None) -> tuple[Command, list[str]]:
+def paste(
+    doc: TreeDocument, nodes: Sequence[NodeData], parent_id: str, index: int | None = None
+) -> tuple[Command, list[str]]:
     """Insert copies of ``nodes`` with fresh ids; returns the command and the new top ids."""
     fresh = clipboard.with_fresh_ids(doc, nodes)
     limit = doc.max_children(parent_id)

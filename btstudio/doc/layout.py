@@ -79,7 +79,8 @@ def is_collapsed(node: NodeData) -> bool:
 def manual_position(node: NodeData) -> tuple[float, float] | None:
     pos = node.ui.get("pos")
     if (
-        isinstance(pos, list | tuple) and len(pos) == 2
+        isinstance(pos, list | tuple)
+        and len(pos) == 2
         and all(isinstance(v, int | float) and not isinstance(v, bool) for v in pos)
     ):
         return float(pos[0]), float(pos[1])
@@ -162,8 +163,10 @@ def tidy_layout(
             for d in range(common):
                 lo, hi = cont[d]
                 mlo, mhi = merged[d]
-                merged[d] = (mlo if mlo < lo + shift else lo + shift,
-                             mhi if mhi > hi + shift else hi + shift)
+                merged[d] = (
+                    mlo if mlo < lo + shift else lo + shift,
+                    mhi if mhi > hi + shift else hi + shift,
+                )
             for d in range(common, len(cont)):
                 lo, hi = cont[d]
                 merged.append((lo + shift, hi + shift))

@@ -45,8 +45,11 @@ class RecoveryStore:
     def write(self, key: str, original: Path | None, title: str, text: str) -> None:
         self.folder.mkdir(parents=True, exist_ok=True)
         atomic_write_text(self.folder / f"{key}.yaml", text)
-        note = {"original": str(original) if original else None, "title": title,
-                "saved_at": time.time()}
+        note = {
+            "original": str(original) if original else None,
+            "title": title,
+            "saved_at": time.time(),
+        }
         atomic_write_text(self.folder / f"{key}.json", json.dumps(note))
 
     def discard(self, key: str) -> None:
@@ -63,8 +66,13 @@ class RecoveryStore:
             try:
                 note = json.loads(note_path.read_text(encoding="utf-8"))
                 original = Path(note["original"]) if note.get("original") else None
-                entry = RecoveryEntry(note_path.stem, original, str(note.get("title", "")),
-                                      float(note.get("saved_at", 0.0)), text_path)
+                entry = RecoveryEntry(
+                    note_path.stem,
+                    original,
+                    str(note.get("title", "")),
+                    float(note.get("saved_at", 0.0)),
+                    text_path,
+                )
             except (OSError, ValueError, KeyError, TypeError):
                 continue
             if text_path.is_file():

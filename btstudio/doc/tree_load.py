@@ -65,8 +65,10 @@ class _TreeReader:
         """A value as written, with a hint when YAML read intended text as bool/null."""
         text = self.located.as_written(path)
         if path in self.located.raw:
-            what = "nothing (null)" if text in ("~", "null", "Null", "NULL", "(empty)") else (
-                "a boolean"
+            what = (
+                "nothing (null)"
+                if text in ("~", "null", "Null", "NULL", "(empty)")
+                else ("a boolean")
             )
             return f"{text} (YAML reads this as {what}; put it in quotes if you meant text)"
         return text
@@ -85,8 +87,11 @@ class _TreeReader:
         if "root" not in data:
             self.report_top((), "missing required key 'root' (the root node)")
         elif not isinstance(data["root"], dict):
-            self.report_top(("root",), "'root' must be a node (a mapping with 'id' and 'type'), "
-                                       f"got {_kind(data['root'])}")
+            self.report_top(
+                ("root",),
+                "'root' must be a node (a mapping with 'id' and 'type'), "
+                f"got {_kind(data['root'])}",
+            )
         else:
             root = self.node(data["root"], ("root",))
         if "steering" in data:
@@ -113,16 +118,19 @@ class _TreeReader:
             self.report_top((), f"empty file; a tree file starts with 'btstudio: {FORMAT_TAG}'")
             return False
         if not isinstance(data, dict):
-            self.report_top((), f"expected a mapping with 'btstudio', 'name' and 'root', "
-                                f"got {_kind(data)}")
+            self.report_top(
+                (), f"expected a mapping with 'btstudio', 'name' and 'root', got {_kind(data)}"
+            )
             return False
         if "btstudio" not in data:
-            self.report_top((), f"missing format tag 'btstudio: {FORMAT_TAG}' (the first line "
-                                "of a tree file)")
+            self.report_top(
+                (), f"missing format tag 'btstudio: {FORMAT_TAG}' (the first line of a tree file)"
+            )
         elif data["btstudio"] != FORMAT_TAG:
             shown = self.shown(("btstudio",))
-            self.report_top(("btstudio",), f"unsupported format tag {shown}; expected "
-                                           f"'{FORMAT_TAG}'")
+            self.report_top(
+                ("btstudio",), f"unsupported format tag {shown}; expected '{FORMAT_TAG}'"
+            )
             return False
         return True
 
@@ -159,8 +167,11 @@ class _TreeReader:
             loc.report(node, (), "node has no 'type' (a registered node type)")
             self.skip.add((id(node), "type"))
         elif not isinstance(raw_type, str):
-            loc.report(node, ("type",), f"'type' must be a node type name, got "
-                                        f"{self.shown((*path, 'type'))}")
+            loc.report(
+                node,
+                ("type",),
+                f"'type' must be a node type name, got {self.shown((*path, 'type'))}",
+            )
             self.skip.add((id(node), "type"))
         else:
             node.type = raw_type
@@ -193,8 +204,9 @@ class _TreeReader:
         if found is None:
             return []
         if not isinstance(found, list):
-            self.loc.report(node, ("children",), f"'children' must be a list of nodes, got "
-                                                 f"{_kind(found)}")
+            self.loc.report(
+                node, ("children",), f"'children' must be a list of nodes, got {_kind(found)}"
+            )
             self.skip.add((id(node), "children"))
             return []
         out = []
@@ -202,9 +214,13 @@ class _TreeReader:
             if isinstance(child, dict):
                 out.append(self.node(child, (*path, "children", index)))
             else:
-                self.loc.report(node, ("children", index), "each child must be a node (a "
-                                                           f"mapping with 'id' and 'type'), got "
-                                                           f"{_kind(child)}")
+                self.loc.report(
+                    node,
+                    ("children", index),
+                    "each child must be a node (a "
+                    f"mapping with 'id' and 'type'), got "
+                    f"{_kind(child)}",
+                )
                 self.skip.add((id(node), "children"))
         return out
 

@@ -59,8 +59,10 @@ class _Dumper(yaml.SafeDumper):
 
 
 def _is_plain(value: Any) -> bool:
-    return value is None or isinstance(value, bool | int | float) or (
-        isinstance(value, str) and "\n" not in value
+    return (
+        value is None
+        or isinstance(value, bool | int | float)
+        or (isinstance(value, str) and "\n" not in value)
     )
 
 
@@ -75,8 +77,11 @@ _ODD_BREAKS = ("\r", "\x85", "\u2028", "\u2029")
 def _represent_str(dumper: yaml.SafeDumper, data: str) -> yaml.ScalarNode:
     tag = "tag:yaml.org,2002:str"
     odd = any(ch in data for ch in _ODD_BREAKS)
-    if "\n" in data and data.strip() and not odd and not any(
-        line.endswith(" ") for line in data.split("\n")
+    if (
+        "\n" in data
+        and data.strip()
+        and not odd
+        and not any(line.endswith(" ") for line in data.split("\n"))
     ):
         return dumper.represent_scalar(tag, data, style="|")
     if "\n" in data or odd:
@@ -90,8 +95,10 @@ def _represent_str(dumper: yaml.SafeDumper, data: str) -> yaml.ScalarNode:
 
 def _represent_list(dumper: yaml.SafeDumper, data: list[Any] | tuple[Any, ...]) -> yaml.Node:
     items = list(data)
-    flow = bool(items) and all(_is_plain(v) for v in items) and (
-        sum(len(str(v)) + 2 for v in items) <= FLOW_LIST_WIDTH
+    flow = (
+        bool(items)
+        and all(_is_plain(v) for v in items)
+        and (sum(len(str(v)) + 2 for v in items) <= FLOW_LIST_WIDTH)
     )
     if not items:
         flow = True
@@ -160,8 +167,9 @@ def plain_copy(value: Any, where: str) -> Any:
         out = {}
         for key, item in value.items():
             if not (key is None or isinstance(key, bool | int | float | str)):
-                raise ValueError(f"cannot save key {key!r} at {where}: keys must be text or "
-                                 "numbers")
+                raise ValueError(
+                    f"cannot save key {key!r} at {where}: keys must be text or numbers"
+                )
             out[plain_copy(key, where)] = plain_copy(item, f"{where}.{key}")
         return out
     raise ValueError(f"cannot save {value!r} at {where}: {_PLAIN_HINT}")
@@ -185,8 +193,7 @@ def dump_tree(tree: TreeData) -> str:
             indent=2,
         )
     except yaml.representer.RepresenterError as exc:
-        raise ValueError(
-f"cannot save {exc.args[1]!r}: {_PLAIN_HINT}") from None
+        raise ValueError(f"cannot save {exc.args[1]!r}: {_PLAIN_HINT}") from None
     return text
 
 

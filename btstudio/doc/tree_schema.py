@@ -122,8 +122,10 @@ def _kind_label(kind: NodeKind) -> str:
 
 def _type_markdown(spec: NodeSpec) -> str:
     """Hover text for editors: type, kind, category, children, doc and description."""
-    head = f"**{spec.type_name}** - {_kind_label(spec.kind)}, {spec.category}, " \
+    head = (
+        f"**{spec.type_name}** - {_kind_label(spec.kind)}, {spec.category}, "
         f"{spec.children.describe()}"
+    )
     parts = [head, spec.doc]
     if spec.description:
         parts.append(spec.description)

@@ -40,9 +40,7 @@ class Locator:
     def position(self, node: NodeData | None, field: Field, key: bool) -> tuple[int, int]:
         return (0, 0)
 
-    def report(
-        self, node: NodeData | None, field: Field, message: str, key: bool = False
-    ) -> None:
+    def report(self, node: NodeData | None, field: Field, message: str, key: bool = False) -> None:
         """Record one problem of ``node`` (``None``: the tree itself) at ``field``."""
         line, column = self.position(node, field, key)
         node_id = node.id if node is not None and valid_id(node.id) else None
@@ -148,7 +146,9 @@ def _check_spec(
     if check_arity and not arity.accepts(count):
         has = "none" if count == 0 else str(count)
         locator.report(
-            node, ("children",), f"{spec.type_name} takes {arity.describe()}, has {has}",
+            node,
+            ("children",),
+            f"{spec.type_name} takes {arity.describe()}, has {has}",
             key=True,
         )
     if not check_params or not isinstance(node.params, dict):
@@ -186,15 +186,15 @@ def _param_problems(
     spec: NodeSpec, params: dict[Any, Any], count: int | None
 ) -> list[tuple[str | None, str]]:
     """``spec.check_params``'s problems; a check that raises is reported, never propagated."""
-    huge = [(name, f"'{name}' is too large a number") for name, v in params.items()
-            if _too_big(v)]
+    huge = [(name, f"'{name}' is too large a number") for name, v in params.items() if _too_big(v)]
     if huge:
         return huge
     try:
         return spec.check_params(params, count)[1]
     except Exception as exc:  # noqa: BLE001 - a plugin's check must not crash loading
-        return [(None, f"cannot check the parameters of {spec.type_name}: "
-                       f"{type(exc).__name__}: {exc}")]
+        return [
+            (None, f"cannot check the parameters of {spec.type_name}: {type(exc).__name__}: {exc}")
+        ]
 
 
 def check_tree_fields(tree: TreeData, locator: Locator) -> None:
@@ -218,9 +218,7 @@ def check_tree_fields(tree: TreeData, locator: Locator) -> None:
                 locator.report(node, (key,), f"extra key {key!r} must start with 'x-'")
 
 
-def validate_tree(
-    tree: TreeData, registry: Registry, file: str = "<tree>"
-) -> list[Problem]:
+def validate_tree(tree: TreeData, registry: Registry, file: str = "<tree>") -> list[Problem]:
     """Every problem of an in-memory tree, each with ``node_id`` and ``field`` set.
 
     Runs the same checks as loading a file (ids, types, arity, parameters and their

@@ -100,8 +100,9 @@ class Session:
         for name in dict.fromkeys(self.tree_of_species):
             members = [i for i, t in enumerate(self.tree_of_species) if t == name]
             fish = np.flatnonzero(np.isin(self.world.fish.species, members))
-            self.trees[name] = TreeSlot(trees[name], registry, fish, self.fish_world,
-                                        self.steering, self.seed)
+            self.trees[name] = TreeSlot(
+                trees[name], registry, fish, self.fish_world, self.steering, self.seed
+            )
         self.pending: list[UserEvent] = sorted(events, key=lambda e: e.tick)
         self.events: list[UserEvent] = []  # everything that happened, for replay
         self.errors: list[tuple[str, LeafError]] = []
@@ -146,10 +147,16 @@ class Session:
         self._species_rows = [np.flatnonzero(f.species == s) for s in range(len(self.species))]
         for s, sp in enumerate(self.species):
             rows = self._species_rows[s]
-            self.locomotion.append(Locomotion(
-                sp.spine, sp.fins, anim_rng, body_lengths=f.body_length[rows],
-                positions=self.snouts(rows), forwards=f.forward[rows],
-            ))
+            self.locomotion.append(
+                Locomotion(
+                    sp.spine,
+                    sp.fins,
+                    anim_rng,
+                    body_lengths=f.body_length[rows],
+                    positions=self.snouts(rows),
+                    forwards=f.forward[rows],
+                )
+            )
             self.poses.append(None)
 
     # -- user events ------------------------------------------------------------------
@@ -254,8 +261,9 @@ class Session:
         for s, loco in enumerate(self.locomotion):
             rows = self._species_rows[s]  # a fish's species never changes
             if rows.size:
-                self.poses[s] = loco.update(self.snouts(rows), f.velocity[rows], f.forward[rows],
-                                            self.world.dt)
+                self.poses[s] = loco.update(
+                    self.snouts(rows), f.velocity[rows], f.forward[rows], self.world.dt
+                )
 
     # -- what the view reads ----------------------------------------------------------
 
@@ -286,8 +294,11 @@ class Session:
 
     def needs_of(self, fish: int) -> dict[str, float]:
         n = self.fish_world.needs
-        return {"hunger": float(n.hunger[fish]), "stress": float(n.stress[fish]),
-                "fatigue": float(n.fatigue[fish])}
+        return {
+            "hunger": float(n.hunger[fish]),
+            "stress": float(n.stress[fish]),
+            "fatigue": float(n.fatigue[fish]),
+        }
 
     # -- hot reload ---------------------------------------------------------------------
 
@@ -300,8 +311,9 @@ class Session:
         """
         slot = self.trees.get(data.name)
         if slot is None:
-            raise KeyError(f"no tree '{data.name}' runs in this session "
-                           f"(running: {', '.join(self.trees)})")
+            raise KeyError(
+                f"no tree '{data.name}' runs in this session (running: {', '.join(self.trees)})"
+            )
         if self.debugger is not None and self.debugger.in_step:
             # the paused tick keeps its tree; the edit takes over when the step ends
             self.debugger.after_step(lambda: self.reload_tree(data))

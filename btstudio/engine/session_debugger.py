@@ -110,8 +110,9 @@ class SessionDebugger:
         if self._event is not None and self._event_slot is not None:
             slot = self.session.trees[self._event_slot]
             fish = tuple(int(f) for f in slot.fish[np.asarray(self._event.agents, np.intp)])
-            return PauseLocation(self._event_slot, self._event.node.id,
-                                 self._event.kind.name.lower(), fish, tick)
+            return PauseLocation(
+                self._event_slot, self._event.node.id, self._event.kind.name.lower(), fish, tick
+            )
         if self.held:
             return PauseLocation("", None, "step end", (), tick)
         return None

@@ -24,9 +24,7 @@ class SessionStats:
 
     def __init__(self, session: Session) -> None:
         self.session = session
-        self.branch_ticks: dict[int, dict[str, int]] = {
-            s: {} for s in range(len(session.species))
-        }
+        self.branch_ticks: dict[int, dict[str, int]] = {s: {} for s in range(len(session.species))}
         self._rows: dict[str, tuple[list[str], np.ndarray]] = {}
         for slot in session.trees.values():
             self.tree_changed(slot)
@@ -34,8 +32,10 @@ class SessionStats:
     def tree_changed(self, slot: TreeSlot) -> None:
         """Remember the branch rows of a (re)built tree."""
         nodes = slot.branch_nodes()
-        self._rows[slot.name] = ([n.id for n in nodes],
-                                 np.array([n.index for n in nodes], dtype=np.intp))
+        self._rows[slot.name] = (
+            [n.id for n in nodes],
+            np.array([n.index for n in nodes], dtype=np.intp),
+        )
 
     def record(self, slot: TreeSlot, summary: Any) -> None:
         """Count which branch each of the slot's fish was in this tick."""

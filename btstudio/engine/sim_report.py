@@ -25,8 +25,7 @@ from btstudio.steering.headless import timed_run
 def run_session_report(session: Session, seconds: float, nnd_every: int = 10) -> dict[str, Any]:
     """Step ``session`` for ``seconds`` and return the metrics report."""
     world = session.world
-    report = timed_run(world, session.step, seconds, session.aquarium.name, session.seed,
-                       nnd_every)
+    report = timed_run(world, session.step, seconds, session.aquarium.name, session.seed, nnd_every)
     species = report["species"]
     for k, sp in enumerate(world.species):
         entry = species[sp.name]

@@ -69,7 +69,9 @@ class TreeSlot:
         self.tree = Tree.build(self.data.root, registry)
         self.profile_ids = self._install_profiles(self.data)
         self.runner = TreeRunner(
-            self.tree, len(self.fish), seed=seed,
+            self.tree,
+            len(self.fish),
+            seed=seed,
             world=world.tree_view(self.fish, self.profile_ids),
             uids=self.fish.tolist(),
         )
@@ -111,13 +113,17 @@ class TreeSlot:
         changed_rows = [i for i in range(len(old_tree.nodes)) if i not in kept]
         broken = (
             np.flatnonzero(old_state.running[changed_rows].any(axis=0))
-            if changed_rows else np.zeros(0, dtype=np.intp)
+            if changed_rows
+            else np.zeros(0, dtype=np.intp)
         )
         if broken.size:
             self.runner.reset_agents(broken, stop_hooks=True)
         runner = TreeRunner(
-            new_tree, len(self.fish), seed=self.seed,
-            world=self.world.tree_view(self.fish, profile_ids), uids=old_state.uids.tolist(),
+            new_tree,
+            len(self.fish),
+            seed=self.seed,
+            world=self.world.tree_view(self.fish, profile_ids),
+            uids=old_state.uids.tolist(),
         )
         runner.time, runner.tick_count = self.runner.time, self.runner.tick_count
         state = runner.state
@@ -131,6 +137,10 @@ class TreeSlot:
         if broken.size:
             state.reset(broken)
         vanished = [n.id for n in old_tree.nodes if n.id not in new_tree.by_id]
-        self.tree, self.runner, self.data, self.profile_ids = new_tree, runner, data.clone(), \
-            profile_ids
+        self.tree, self.runner, self.data, self.profile_ids = (
+            new_tree,
+            runner,
+            data.clone(),
+            profile_ids,
+        )
         return vanished

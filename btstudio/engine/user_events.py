@@ -34,8 +34,11 @@ class UserEvent:
     count: int = 5
 
     def to_dict(self, dt: float) -> dict[str, object]:
-        out: dict[str, object] = {"time": round(self.tick * dt, 9), "type": self.type,
-                                  "point": list(self.point)}
+        out: dict[str, object] = {
+            "time": round(self.tick * dt, 9),
+            "type": self.type,
+            "point": list(self.point),
+        }
         if self.type == "tap":
             out["strength"] = self.strength
         else:
@@ -44,8 +47,10 @@ class UserEvent:
 
 
 def _number(value: object) -> bool:
-    return isinstance(value, int | float) and not isinstance(value, bool) and math.isfinite(
-        float(value)
+    return (
+        isinstance(value, int | float)
+        and not isinstance(value, bool)
+        and math.isfinite(float(value))
     )
 
 
@@ -63,26 +68,39 @@ def parse_events(located: Located, dt: float) -> tuple[list[UserEvent], list[Pro
             continue
         bad = [k for k in raw if k not in _KEYS]
         for key in bad:
-            problems.append(located.problem(
-                (*here, key), f"unknown event key '{key}' (expected: {', '.join(_KEYS)})",
-                key=True))
+            problems.append(
+                located.problem(
+                    (*here, key),
+                    f"unknown event key '{key}' (expected: {', '.join(_KEYS)})",
+                    key=True,
+                )
+            )
         kind = raw.get("type")
         if kind not in EVENT_TYPES:
-            problems.append(located.problem(
-                (*here, "type") if "type" in raw else here,
-                f"event type must be one of {', '.join(EVENT_TYPES)}, got {kind!r}"))
+            problems.append(
+                located.problem(
+                    (*here, "type") if "type" in raw else here,
+                    f"event type must be one of {', '.join(EVENT_TYPES)}, got {kind!r}",
+                )
+            )
             continue
         time = raw.get("time")
         if not _number(time) or float(time) < 0:  # type: ignore[arg-type]
-            problems.append(located.problem(
-                (*here, "time") if "time" in raw else here,
-                "event 'time' must be a number of seconds >= 0"))
+            problems.append(
+                located.problem(
+                    (*here, "time") if "time" in raw else here,
+                    "event 'time' must be a number of seconds >= 0",
+                )
+            )
             continue
         point = raw.get("point")
         if not (isinstance(point, list) and len(point) == 3 and all(_number(v) for v in point)):
-            problems.append(located.problem(
-                (*here, "point") if "point" in raw else here,
-                "event 'point' must be [x, y, z] in metres"))
+            problems.append(
+                located.problem(
+                    (*here, "point") if "point" in raw else here,
+                    "event 'point' must be [x, y, z] in metres",
+                )
+            )
             continue
         strength = raw.get("strength", 1.0)
         if not _number(strength) or not float(strength) > 0:
@@ -93,8 +111,15 @@ def parse_events(located: Located, dt: float) -> tuple[list[UserEvent], list[Pro
             problems.append(located.problem((*here, "count"), "'count' must be 1 .. 1000"))
             continue
         tick = int(math.ceil(float(time) / dt - 1e-9))  # type: ignore[arg-type]
-        events.append(UserEvent(tick, str(kind), (float(point[0]), float(point[1]),
-                                                  float(point[2])), float(strength), count))
+        events.append(
+            UserEvent(
+                tick,
+                str(kind),
+                (float(point[0]), float(point[1]), float(point[2])),
+                float(strength),
+                count,
+            )
+        )
     events.sort(key=lambda e: e.tick)
     return events, problems
 

@@ -71,9 +71,7 @@ def read_section(
             problems.append(located.problem((*path, key), f"{what}: {exc}"))
     for spec in specs:
         if spec.required and spec.name not in raw:
-            problems.append(
-                located.problem(path, f"{what}: missing required key '{spec.name}'")
-            )
+            problems.append(located.problem(path, f"{what}: missing required key '{spec.name}'"))
     return values, problems
 
 

@@ -61,9 +61,7 @@ class FishWorld:
             for name in ("food_eaten", "flee_events", "chases", "feints")
         }
         self._rest_kind = np.array([p.kind for p in sim.rest_places], dtype=object)
-        self._rest_pos = np.array([p.position for p in sim.rest_places], dtype=float).reshape(
-            -1, 3
-        )
+        self._rest_pos = np.array([p.position for p in sim.rest_places], dtype=float).reshape(-1, 3)
         self._rest_radius = np.array([p.radius for p in sim.rest_places], dtype=float)
         self._layout_ready = False
         self.begin_step()
@@ -93,8 +91,9 @@ class FishWorld:
             d = np.linalg.norm(f.position[victims] - f.position[chasers], axis=1)
             reach = 2.0 * self.traits["rivalry.rival_radius"][chasers]
             near = d < reach
-            self.threats.add(victims[near], np.full(int(near.sum()), CHASER_THREAT),
-                             f.position[chasers][near])
+            self.threats.add(
+                victims[near], np.full(int(near.sum()), CHASER_THREAT), f.position[chasers][near]
+            )
         self._food_cache: tuple[np.ndarray, np.ndarray] | None = None
         self._layout_ready = False  # re-check the layout digest at the first field use
 
@@ -137,8 +136,10 @@ class FishWorld:
 
     def rest_places_of(self, kind: str) -> np.ndarray:
         """Indices of rest places of ``kind``."""
-        return np.flatnonzero(self._rest_kind == kind) if self._rest_kind.size else np.zeros(
-            0, dtype=np.int64
+        return (
+            np.flatnonzero(self._rest_kind == kind)
+            if self._rest_kind.size
+            else np.zeros(0, dtype=np.int64)
         )
 
     def rest_place_position(self, index: IntArray) -> np.ndarray:

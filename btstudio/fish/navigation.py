@@ -33,9 +33,7 @@ import numpy as np
 from scipy import ndimage, sparse
 from scipy.sparse import csgraph
 
-_OFFSETS = np.array(
-    [o for o in product((-1, 0, 1), repeat=3) if o != (0, 0, 0)], dtype=np.int64
-)
+_OFFSETS = np.array([o for o in product((-1, 0, 1), repeat=3) if o != (0, 0, 0)], dtype=np.int64)
 
 
 def _partial_steps(off: np.ndarray) -> list[np.ndarray]:
@@ -110,8 +108,9 @@ class NavGrid:
         gx, gy, gz = np.meshgrid(*axes, indexing="ij")
         points = np.stack([gx, gy, gz], axis=-1)
         free = np.all((points > clearance) & (points < size - clearance), axis=-1)
-        for centre, radius in zip(np.asarray(centres).reshape(-1, 3), np.asarray(radii),
-                                  strict=True):
+        for centre, radius in zip(
+            np.asarray(centres).reshape(-1, 3), np.asarray(radii), strict=True
+        ):
             d2 = np.sum((points - centre) ** 2, axis=-1)
             free &= d2 > (radius + clearance) ** 2
         return cls(size, float(cell), free)
@@ -170,8 +169,9 @@ class NavGrid:
         nx, ny, nz = self.shape
 
         def shifted(o: np.ndarray) -> np.ndarray:
-            return padded[1 + o[0]: 1 + o[0] + nx, 1 + o[1]: 1 + o[1] + ny,
-                          1 + o[2]: 1 + o[2] + nz]
+            return padded[
+                1 + o[0] : 1 + o[0] + nx, 1 + o[1] : 1 + o[1] + ny, 1 + o[2] : 1 + o[2] + nz
+            ]
 
         ok = shifted(off).copy()
         if np.count_nonzero(off) > 1:
@@ -211,8 +211,11 @@ class NavGrid:
         padded = np.pad(dist, 1, constant_values=np.inf)
         nx, ny, nz = shape
         for off in _OFFSETS:
-            neigh = padded[1 + off[0]: 1 + off[0] + nx, 1 + off[1]: 1 + off[1] + ny,
-                           1 + off[2]: 1 + off[2] + nz]
+            neigh = padded[
+                1 + off[0] : 1 + off[0] + nx,
+                1 + off[1] : 1 + off[1] + ny,
+                1 + off[2] : 1 + off[2] + nz,
+            ]
             better = (neigh < best) & self._move_ok(off)
             best = np.where(better, neigh, best)
             best_off[better] = off

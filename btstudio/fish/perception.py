@@ -101,8 +101,8 @@ class Perception:
             other = members[j]
             mine = other == asked[:, None]
             if mine[:, 0].all():  # the usual case: each fish is its own first hit
-                d = d[:, 1:k + 1]
-                other = other[:, 1:k + 1]
+                d = d[:, 1 : k + 1]
+                other = other[:, 1 : k + 1]
             else:  # coincident fish: drop self wherever it is, keep the k nearest others
                 order = np.argsort(mine, axis=1, kind="stable")
                 d = np.take_along_axis(d, order, axis=1)[:, :k]
@@ -128,8 +128,9 @@ def _nearest_others(points: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]
     """
     m = points.shape[0]
     diff = points[None, :, :] - points[:, None, :]
-    d = np.sqrt(diff[..., 0] * diff[..., 0] + diff[..., 1] * diff[..., 1]
-                + diff[..., 2] * diff[..., 2])
+    d = np.sqrt(
+        diff[..., 0] * diff[..., 0] + diff[..., 1] * diff[..., 1] + diff[..., 2] * diff[..., 2]
+    )
     d[np.arange(m), np.arange(m)] = np.inf
     order = np.argsort(d, axis=1, kind="stable")[:, : min(k, m - 1)]
     return np.take_along_axis(d, order, axis=1), order

@@ -100,13 +100,32 @@ REST: tuple[ParamSpec, ...] = (
 )
 SCHEDULE_KEYS = ("active",)
 TOP_KEYS = (
-    "btstudio", "name", "display_name", "description", "tree", "physics", "depth_band",
-    "schedule", "rest", "needs", "feeding", "panic", "schooling", "rivalry", "spine", "fins",
+    "btstudio",
+    "name",
+    "display_name",
+    "description",
+    "tree",
+    "physics",
+    "depth_band",
+    "schedule",
+    "rest",
+    "needs",
+    "feeding",
+    "panic",
+    "schooling",
+    "rivalry",
+    "spine",
+    "fins",
     "appearance",
 )
 SECTIONS: dict[str, tuple[ParamSpec, ...]] = {
-    "physics": PHYSICS, "needs": NEEDS, "feeding": FEEDING, "panic": PANIC,
-    "schooling": SCHOOLING, "rivalry": RIVALRY, "rest": REST,
+    "physics": PHYSICS,
+    "needs": NEEDS,
+    "feeding": FEEDING,
+    "panic": PANIC,
+    "schooling": SCHOOLING,
+    "rivalry": RIVALRY,
+    "rest": REST,
 }
 
 
@@ -198,9 +217,7 @@ def parse_species(located: Located) -> tuple[Species | None, list[Problem]]:
     problems += p
     sections: dict[str, dict[str, Any]] = {}
     for key, specs in SECTIONS.items():
-        values, p = read_section(
-            located, (key,), specs, key, required=key in ("physics", "rest")
-        )
+        values, p = read_section(located, (key,), specs, key, required=key in ("physics", "rest"))
         sections[key] = values
         problems += p
     band, p = read_pair(located, ("depth_band",), "depth_band", 0.0, 100.0)
@@ -216,7 +233,8 @@ def parse_species(located: Located) -> tuple[Species | None, list[Problem]]:
             if key not in SCHEDULE_KEYS:
                 problems.append(
                     located.problem(
-                        ("schedule", key), f"unknown key '{key}' in schedule (expected: active)",
+                        ("schedule", key),
+                        f"unknown key '{key}' in schedule (expected: active)",
                         key=True,
                     )
                 )
@@ -285,8 +303,12 @@ def load_species_dir(folder: str | FsPath) -> dict[str, Species]:
             continue
         if species.name in out:
             problems.append(
-                Problem(str(path), 1, 1, f"species '{species.name}' is also defined in "
-                        f"{out[species.name].source}")
+                Problem(
+                    str(path),
+                    1,
+                    1,
+                    f"species '{species.name}' is also defined in {out[species.name].source}",
+                )
             )
             continue
         out[species.name] = species

@@ -139,8 +139,10 @@ class ParamSpec:
                 self._check_range(v)
             return [float(v) for v in value]
         if t is ParamType.POINT:
-            if not isinstance(value, list) or len(value) != 3 or not all(
-                _is_number(v) for v in value
+            if (
+                not isinstance(value, list)
+                or len(value) != 3
+                or not all(_is_number(v) for v in value)
             ):
                 raise ParamError(f"'{self.name}' must be a point [x, y, z], got {value!r}")
             for v in value:  # like FLOAT_LIST: finite, and no int beyond float's range

@@ -48,9 +48,7 @@ class Registry:
         groups: dict[str, list[NodeSpec]] = {}
         for spec in self._specs.values():
             groups.setdefault(spec.category, []).append(spec)
-        return {
-            cat: sorted(groups[cat], key=lambda s: s.type_name) for cat in sorted(groups)
-        }
+        return {cat: sorted(groups[cat], key=lambda s: s.type_name) for cat in sorted(groups)}
 
     def suggest(self, type_name: str) -> str | None:
         """The closest registered name, for "did you mean" messages."""

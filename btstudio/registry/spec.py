@@ -43,8 +43,10 @@ class Arity:
 
     def describe(self) -> str:
         if self.maximum == self.minimum:
-            return "no children" if self.minimum == 0 else f"exactly {self.minimum} child" + (
-                "ren" if self.minimum != 1 else ""
+            return (
+                "no children"
+                if self.minimum == 0
+                else f"exactly {self.minimum} child" + ("ren" if self.minimum != 1 else "")
             )
         if self.maximum is None:
             return f"{self.minimum} or more children"

@@ -104,10 +104,16 @@ def _clock(ck: Checker) -> ClockSettings | None:
     data = ck.mapping(("clock",), "'clock'", (), ("day_length", "start_hour"))
     if data is None:
         return None
-    day = ck.number(("clock", "day_length"), "clock day_length", 0.0, exclusive_min=True) \
-        if "day_length" in data else 1440.0
-    hour = ck.number(("clock", "start_hour"), "clock start_hour", 0.0, 24.0) \
-        if "start_hour" in data else 9.0
+    day = (
+        ck.number(("clock", "day_length"), "clock day_length", 0.0, exclusive_min=True)
+        if "day_length" in data
+        else 1440.0
+    )
+    hour = (
+        ck.number(("clock", "start_hour"), "clock start_hour", 0.0, 24.0)
+        if "start_hour" in data
+        else 9.0
+    )
     if day is None or hour is None:
         return None
     return ClockSettings(day_length=day, start_hour=hour % 24.0)
@@ -148,8 +154,11 @@ def _decorations(ck: Checker, tank: Tank | None, ids: dict[str, Path]) -> list[D
         if data is None:
             continue
         ident = _unique_id(ck, (*base, "id"), ids) if "id" in data else None
-        kind = ck.text((*base, "kind"), "decoration 'kind'", DECORATION_KINDS) \
-            if "kind" in data else None
+        kind = (
+            ck.text((*base, "kind"), "decoration 'kind'", DECORATION_KINDS)
+            if "kind" in data
+            else None
+        )
         spheres = _spheres(ck, (*base, "spheres"), tank) if "spheres" in data else None
         if ident and kind and spheres:
             out.append(Decoration(ident, kind, tuple(spheres)))
@@ -192,8 +201,11 @@ def _rest_places(ck: Checker, tank: Tank | None, ids: dict[str, Path]) -> list[R
         ident = _unique_id(ck, (*base, "id"), ids) if "id" in data else None
         kind = ck.text((*base, "kind"), "rest place 'kind'", REST_KINDS) if "kind" in data else None
         at = ck.point((*base, "at"), "rest place 'at'") if "at" in data else None
-        radius = ck.number((*base, "radius"), "rest place radius", 0.0, 10.0, exclusive_min=True) \
-            if "radius" in data else 0.05
+        radius = (
+            ck.number((*base, "radius"), "rest place radius", 0.0, 10.0, exclusive_min=True)
+            if "radius" in data
+            else 0.05
+        )
         if at is not None:
             _inside(ck, (*base, "at"), at, tank, "rest place")
         if ident and kind and at is not None and radius is not None:
@@ -212,8 +224,9 @@ def _population(ck: Checker, known: Collection[str] | None) -> list[PopulationEn
         choices = sorted(known) if known is not None else None
         species = ck.text((*base, "species"), "'species'") if "species" in data else None
         if species is not None and choices is not None and species not in choices:
-            ck.fail((*base, "species"),
-                    f"unknown species '{species}' (known: {', '.join(choices)})")
+            ck.fail(
+                (*base, "species"), f"unknown species '{species}' (known: {', '.join(choices)})"
+            )
             species = None
         count = ck.integer((*base, "count"), "'count'", minimum=0) if "count" in data else None
         if species is not None and count is not None:
@@ -255,8 +268,11 @@ def load_aquarium(
     :func:`discover_species_names`; pass the names the fish layer knows to be exact.
     """
     located = load_located(path)
-    known = (set(BUILTIN_SPECIES) | discover_species_names(path)
-             if known_species is None else known_species)
+    known = (
+        set(BUILTIN_SPECIES) | discover_species_names(path)
+        if known_species is None
+        else known_species
+    )
     aquarium, problems = parse_aquarium(located, known)
     if problems or aquarium is None:
         raise LoadError(problems or [located.problem((), "invalid aquarium file")])

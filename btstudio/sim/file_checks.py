@@ -51,8 +51,9 @@ class Checker:
         for key in data:
             if key not in allowed and not (isinstance(key, str) and key.startswith("x-")):
                 expected = ", ".join(sorted(allowed))
-                self.fail((*path, key), f"unknown key '{key}' in {what} (expected: {expected})",
-                          key=True)
+                self.fail(
+                    (*path, key), f"unknown key '{key}' in {what} (expected: {expected})", key=True
+                )
         return data
 
     def sequence(self, path: Path, what: str) -> list[Any] | None:

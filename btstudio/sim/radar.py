@@ -74,8 +74,7 @@ def _empty_scan(n: int, k: int, radius: float) -> NeighbourScan:
     return NeighbourScan(np.full((n, k), n, dtype=np.int64), np.full((n, k), np.inf), radius)
 
 
-def kdtree_neighbours(positions: FloatArray, radius: float | FloatArray, k: int
-                      ) -> NeighbourScan:
+def kdtree_neighbours(positions: FloatArray, radius: float | FloatArray, k: int) -> NeighbourScan:
     """The ``k`` nearest other fish within ``radius`` using ``cKDTree``.
 
     ``radius`` may be one value per fish (see :meth:`Radar.neighbours`): the fish of each
@@ -163,8 +162,9 @@ def grid_neighbours(positions: FloatArray, radius: float, k: int) -> NeighbourSc
 class Radar:
     """The per-step perception pass (see the module docstring)."""
 
-    def __init__(self, max_neighbours: int = 12, method: str = "kdtree",
-                 max_obstacles: int = 8) -> None:
+    def __init__(
+        self, max_neighbours: int = 12, method: str = "kdtree", max_obstacles: int = 8
+    ) -> None:
         if method not in METHODS:
             raise ValueError(f"radar method must be one of {', '.join(METHODS)}")
         self.max_neighbours = max_neighbours
@@ -186,8 +186,7 @@ class Radar:
             radii = np.asarray(radius, dtype=float)
             if radii.ndim == 0:
                 return grid_neighbours(positions, float(radii), self.max_neighbours)
-            scan = grid_neighbours(positions, float(radii.max(initial=0.0)),
-                                   self.max_neighbours)
+            scan = grid_neighbours(positions, float(radii.max(initial=0.0)), self.max_neighbours)
             beyond = ~(scan.distance < radii[:, None])
             scan.distance[beyond] = np.inf
             scan.index[beyond] = len(positions)

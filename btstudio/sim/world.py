@@ -109,8 +109,14 @@ class World:
         fish = FishState.create(index, species, position, velocity, wander)
         clock = Clock(day_length=aquarium.clock.day_length, start_hour=aquarium.clock.start_hour)
         return cls(
-            aquarium.tank, obstacles, fish, species, rng, aquarium.dt,
-            rest_places=aquarium.rest_places, clock=clock,
+            aquarium.tank,
+            obstacles,
+            fish,
+            species,
+            rng,
+            aquarium.dt,
+            rest_places=aquarium.rest_places,
+            clock=clock,
         )
 
     @classmethod
@@ -140,12 +146,21 @@ class World:
             table = [species]
         else:
             table = list(species)
-        index = (np.zeros(n, dtype=np.int64) if species_index is None
-                 else np.asarray(species_index, dtype=np.int64))
+        index = (
+            np.zeros(n, dtype=np.int64)
+            if species_index is None
+            else np.asarray(species_index, dtype=np.int64)
+        )
         fish = FishState.create(index, table, pos, vel, np.zeros((n, 3)))
         fish.wander = fish.forward.copy()
-        return cls(tank or Tank(), Obstacles.from_decorations(decorations), fish, table,
-                   np.random.default_rng(seed), dt)
+        return cls(
+            tank or Tank(),
+            Obstacles.from_decorations(decorations),
+            fish,
+            table,
+            np.random.default_rng(seed),
+            dt,
+        )
 
     # --- stepping ------------------------------------------------------------------
 

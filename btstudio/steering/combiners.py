@@ -34,8 +34,13 @@ from btstudio.steering.profile import BehaviourEntry, SteeringProfile
 from btstudio.steering.row_params import RowParams
 
 
-def evaluate(ctx: SteerContext, fish: IntArray, params: RowParams,
-             accumulator: FloatArray | float, raw_only: bool | None = None) -> FloatArray:
+def evaluate(
+    ctx: SteerContext,
+    fish: IntArray,
+    params: RowParams,
+    accumulator: FloatArray | float,
+    raw_only: bool | None = None,
+) -> FloatArray:
     """The accumulated (low-passed) force of one behaviour type for ``fish``.
 
     ``raw_only`` (True: every accumulator is 1 or more, False: none is) lets a caller
@@ -44,14 +49,12 @@ def evaluate(ctx: SteerContext, fish: IntArray, params: RowParams,
     raw = IMPLEMENTATIONS[params.type](ctx, fish, params)
     acc = ctx.world.fish.accumulator(params.type)
     if raw_only is None:
-        a = accumulator if isinstance(accumulator, np.ndarray) else np.full(len(fish),
-                                                                              accumulator)
+        a = accumulator if isinstance(accumulator, np.ndarray) else np.full(len(fish), accumulator)
         raw_only = bool((a >= 1.0).all())
     if raw_only:
         new = raw
     else:
-        a = accumulator if isinstance(accumulator, np.ndarray) else np.full(len(fish),
-                                                                              accumulator)
+        a = accumulator if isinstance(accumulator, np.ndarray) else np.full(len(fish), accumulator)
         prev = acc[fish]
         new = prev + (raw - prev) * a[:, None]
     acc[fish] = new
@@ -69,8 +72,9 @@ class _Slot:
         ]
         self.types = sorted({e.type for e in self.entries if e is not None})
         code = {t: i for i, t in enumerate(self.types)}
-        self.code = np.array([code[e.type] if e is not None else -1 for e in self.entries],
-                             dtype=np.int64)
+        self.code = np.array(
+            [code[e.type] if e is not None else -1 for e in self.entries], dtype=np.int64
+        )
         self.weight = np.array([e.weight if e else 0.0 for e in self.entries])
         self.accumulator = np.array([e.accumulator if e else 1.0 for e in self.entries])
         self.probability = np.array([e.probability if e else 0.0 for e in self.entries])
@@ -102,15 +106,15 @@ class _Slot:
     def params(self, type_name: str, prof: IntArray) -> RowParams:
         tables = self._tables.get(type_name)
         if tables is None:
-            entries = [e if e is not None and e.type == type_name else None
-                       for e in self.entries]
+            entries = [e if e is not None and e.type == type_name else None for e in self.entries]
             tables = RowParams.tables(type_name, entries)
             self._tables[type_name] = tables
         return RowParams(type_name, tables=tables, rows=prof)
 
 
-_SLOT_CACHE: dict[tuple[int, ...],
-                  tuple[Sequence[SteeringProfile], list[_Slot], tuple[FloatArray, IntArray]]] = {}
+_SLOT_CACHE: dict[
+    tuple[int, ...], tuple[Sequence[SteeringProfile], list[_Slot], tuple[FloatArray, IntArray]]
+] = {}
 _COMBINER_NAMES = ("weighted_sum", "running_sum", "dithering")  # the order COMBINE runs in
 
 
@@ -123,15 +127,18 @@ def _slots(profiles: Sequence[SteeringProfile]) -> list[_Slot]:
             _SLOT_CACHE.clear()
         depth = max((len(p.behaviours) for p in profiles), default=0)
         code = {name: i for i, name in enumerate(_COMBINER_NAMES)}
-        per_profile = (np.array([p.max_force for p in profiles], dtype=float),
-                       np.array([code[p.combiner] for p in profiles], dtype=np.int64))
+        per_profile = (
+            np.array([p.max_force for p in profiles], dtype=float),
+            np.array([code[p.combiner] for p in profiles], dtype=np.int64),
+        )
         hit = (list(profiles), [_Slot(profiles, j) for j in range(depth)], per_profile)
         _SLOT_CACHE[key] = hit  # keeps the profiles alive, so their ids stay unique
     return hit[1]
 
 
-def _run(ctx: SteerContext, idx: IntArray, prof: IntArray, slot: _Slot, t: str,
-         rows: IntArray) -> FloatArray:
+def _run(
+    ctx: SteerContext, idx: IntArray, prof: IntArray, slot: _Slot, t: str, rows: IntArray
+) -> FloatArray:
     """Weighted accumulated force of behaviour ``t`` for group rows ``rows``."""
     whole = len(rows) == len(idx)
     p = prof if whole else prof[rows]
@@ -143,8 +150,13 @@ def _run(ctx: SteerContext, idx: IntArray, prof: IntArray, slot: _Slot, t: str,
     return force * slot.weight[p][:, None]  # x * 1.0 == x: rows of weight 1 are exact
 
 
-def weighted_sum(ctx: SteerContext, idx: IntArray, prof: IntArray,
-                 profiles: Sequence[SteeringProfile], limit: FloatArray) -> FloatArray:
+def weighted_sum(
+    ctx: SteerContext,
+    idx: IntArray,
+    prof: IntArray,
+    profiles: Sequence[SteeringProfile],
+    limit: FloatArray,
+) -> FloatArray:
     total = np.zeros((len(idx), 3))
     everyone = np.arange(len(idx))
     for slot in _slots(profiles):
@@ -153,8 +165,13 @@ def weighted_sum(ctx: SteerContext, idx: IntArray, prof: IntArray,
     return truncated(total, limit)
 
 
-def running_sum(ctx: SteerContext, idx: IntArray, prof: IntArray,
-                profiles: Sequence[SteeringProfile], limit: FloatArray) -> FloatArray:
+def running_sum(
+    ctx: SteerContext,
+    idx: IntArray,
+    prof: IntArray,
+    profiles: Sequence[SteeringProfile],
+    limit: FloatArray,
+) -> FloatArray:
     n = len(idx)
     total = np.zeros((n, 3))
     active = np.arange(n)
@@ -176,8 +193,7 @@ def running_sum(ctx: SteerContext, idx: IntArray, prof: IntArray,
         if empty:
             remaining = limit if whole else limit[rows]
         else:
-            remaining = (limit if whole else limit[rows]) - lengths(
-                total if whole else total[rows])
+            remaining = (limit if whole else limit[rows]) - lengths(total if whole else total[rows])
         empty = False
         size = lengths(add)
         fits = size < remaining
@@ -198,8 +214,13 @@ def running_sum(ctx: SteerContext, idx: IntArray, prof: IntArray,
     return total
 
 
-def dithering(ctx: SteerContext, idx: IntArray, prof: IntArray,
-              profiles: Sequence[SteeringProfile], limit: FloatArray) -> FloatArray:
+def dithering(
+    ctx: SteerContext,
+    idx: IntArray,
+    prof: IntArray,
+    profiles: Sequence[SteeringProfile],
+    limit: FloatArray,
+) -> FloatArray:
     total = np.zeros((len(idx), 3))
     undecided = np.arange(len(idx))
     for slot in _slots(profiles):
@@ -221,8 +242,9 @@ def dithering(ctx: SteerContext, idx: IntArray, prof: IntArray,
     return total
 
 
-Merged = Callable[[SteerContext, IntArray, IntArray, Sequence[SteeringProfile], FloatArray],
-                  FloatArray]
+Merged = Callable[
+    [SteerContext, IntArray, IntArray, Sequence[SteeringProfile], FloatArray], FloatArray
+]
 COMBINE: dict[str, Merged] = {
     "weighted_sum": weighted_sum,
     "running_sum": running_sum,
@@ -230,8 +252,9 @@ COMBINE: dict[str, Merged] = {
 }
 
 
-def combine_profiles(ctx: SteerContext, idx: IntArray, prof: IntArray,
-                     profiles: Sequence[SteeringProfile]) -> FloatArray:
+def combine_profiles(
+    ctx: SteerContext, idx: IntArray, prof: IntArray, profiles: Sequence[SteeringProfile]
+) -> FloatArray:
     """Combined forces of fish ``idx`` (sorted), each under ``profiles[prof[i]]``.
 
     Fish are split by their profile's combiner; each combiner runs once for all its fish.

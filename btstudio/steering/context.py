@@ -42,12 +42,28 @@ class SteerContext:
     _nb_kin: np.ndarray | None = None
 
     @classmethod
-    def build(cls, world: World, scan: NeighbourScan | None, obstacle_index: IntArray,
-              debug: StepDebug | None) -> SteerContext:
+    def build(
+        cls,
+        world: World,
+        scan: NeighbourScan | None,
+        obstacle_index: IntArray,
+        debug: StepDebug | None,
+    ) -> SteerContext:
         f = world.fish
         speed = np.sqrt(einsum("ij,ij->i", f.velocity, f.velocity))
-        return cls(world, f.position, f.velocity, f.forward, speed, world.max_speed_now(),
-                   f.max_force, f.radius, scan, obstacle_index, debug)
+        return cls(
+            world,
+            f.position,
+            f.velocity,
+            f.forward,
+            speed,
+            world.max_speed_now(),
+            f.max_force,
+            f.radius,
+            scan,
+            obstacle_index,
+            debug,
+        )
 
     @property
     def n(self) -> int:
@@ -77,15 +93,22 @@ class SteerContext:
         """
         if self.scan is None:
             m = len(idx)
-            return (np.zeros((m, 0), dtype=np.int64), np.zeros((m, 0, 3)), np.zeros((m, 0)),
-                    np.zeros((m, 0)))
+            return (
+                np.zeros((m, 0), dtype=np.int64),
+                np.zeros((m, 0, 3)),
+                np.zeros((m, 0)),
+                np.zeros((m, 0)),
+            )
         if self._geometry is None:
             nb = self.scan.index
             dist = self.scan.distance
             offset = np.take(self.padded_position(), nb, axis=0) - self.position[:, None, :]
             f = self.forward
-            ahead = (offset[..., 0] * f[:, 0, None] + offset[..., 1] * f[:, 1, None]
-                     + offset[..., 2] * f[:, 2, None])
+            ahead = (
+                offset[..., 0] * f[:, 0, None]
+                + offset[..., 1] * f[:, 1, None]
+                + offset[..., 2] * f[:, 2, None]
+            )
             cos_view = ahead / np.maximum(dist, 1e-12)
             self._geometry = (nb, offset, dist, cos_view)
         nb, offset, dist, cos_view = self._geometry
@@ -108,4 +131,3 @@ class SteerContext:
             padded_species = np.concatenate([species, [-1]])
             self._nb_kin = np.take(padded_species, nb) == species[:, None]
         return self._nb_kin if len(idx) == self.n else self._nb_kin[idx]
-

@@ -52,8 +52,14 @@ class StepDebug:
         self.forces[name][idx] = force
         self.computed[name][idx] = True
 
-    def record_cone(self, name: str, idx: IntArray, radius: float | FloatArray,
-                    fov_deg: float | FloatArray, count: IntArray) -> None:
+    def record_cone(
+        self,
+        name: str,
+        idx: IntArray,
+        radius: float | FloatArray,
+        fov_deg: float | FloatArray,
+        count: IntArray,
+    ) -> None:
         if name not in self.radar_radius:
             self.radar_radius[name] = np.full(self.n, np.nan)
             self.radar_fov_deg[name] = np.full(self.n, np.nan)

@@ -38,10 +38,13 @@ def assign_default_profiles(world: World, system: SteeringSystem) -> None:
     """Set each fish's profile intent to its species' default (``roam`` if unknown)."""
     names = system.names()
     fallback = "roam" if "roam" in names else names[0]
-    table = np.array([
-        system.index_of(s.default_profile if s.default_profile in names else fallback)
-        for s in world.species
-    ], dtype=np.int64)
+    table = np.array(
+        [
+            system.index_of(s.default_profile if s.default_profile in names else fallback)
+            for s in world.species
+        ],
+        dtype=np.int64,
+    )
     if world.fish.n:
         world.intents.profile = table[world.fish.species]
 
@@ -74,8 +77,9 @@ class Metrics:
         self.ticks += 1
         if n == 0:
             return
-        finite = np.asarray(np.isfinite(f.position).all(axis=1)
-                            & np.isfinite(f.velocity).all(axis=1), dtype=bool)
+        finite = np.asarray(
+            np.isfinite(f.position).all(axis=1) & np.isfinite(f.velocity).all(axis=1), dtype=bool
+        )
         self.nan += int(n - finite.sum())
         pos = np.where(finite[:, None], f.position, w.tank.centre)
         size = w.tank.size

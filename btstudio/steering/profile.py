@@ -84,8 +84,7 @@ class SteeringProfile:
     def neighbour_radius(self) -> float:
         """Largest radius of the profile's flocking behaviours (0 if none)."""
         radii = [
-            float(e.param("radius")) for e in self.behaviours
-            if BEHAVIOURS[e.type].uses_neighbours
+            float(e.param("radius")) for e in self.behaviours if BEHAVIOURS[e.type].uses_neighbours
         ]
         return max(radii, default=0.0)
 
@@ -99,8 +98,7 @@ class SteeringProfile:
         rows = []
         for e in self.behaviours:
             spec = BEHAVIOURS[e.type]
-            row: dict[str, Any] = {"type": e.type, "weight": e.weight,
-                                   "accumulator": e.accumulator}
+            row: dict[str, Any] = {"type": e.type, "weight": e.weight, "accumulator": e.accumulator}
             if e.probability != spec.probability or self.combiner == "dithering":
                 row["probability"] = e.probability
             for p in spec.params:

@@ -79,16 +79,29 @@ def _profile(
     for key in body:
         if key not in _PROFILE_KEYS and not str(key).startswith("x-"):
             hint = _did_you_mean(str(key), list(_PROFILE_KEYS))
-            out.append(located.problem((*path, key), f"unknown key '{key}' in steering profile "
-                                       f"'{name}'{hint}", key=True))
+            out.append(
+                located.problem(
+                    (*path, key),
+                    f"unknown key '{key}' in steering profile '{name}'{hint}",
+                    key=True,
+                )
+            )
     combiner = body.get("combiner", "running_sum")
     if combiner not in COMBINERS:
-        out.append(located.problem((*path, "combiner"), f"combiner must be one of "
-                                   f"{', '.join(COMBINERS)}, got {combiner!r}"))
+        out.append(
+            located.problem(
+                (*path, "combiner"),
+                f"combiner must be one of {', '.join(COMBINERS)}, got {combiner!r}",
+            )
+        )
     max_force = body.get("max_force", 1.0)
     if not _num(max_force) or not 0 < max_force <= 100:
-        out.append(located.problem((*path, "max_force"),
-                                   f"max_force must be a number > 0 and <= 100, got {max_force!r}"))
+        out.append(
+            located.problem(
+                (*path, "max_force"),
+                f"max_force must be a number > 0 and <= 100, got {max_force!r}",
+            )
+        )
     doc = body.get("doc", "")
     if not isinstance(doc, str):
         out.append(located.problem((*path, "doc"), "doc must be a text"))
@@ -97,8 +110,7 @@ def _profile(
     if "behaviours" not in body:
         out.append(located.problem(path, f"steering profile '{name}' needs 'behaviours'"))
     elif not isinstance(rows, list) or not rows:
-        out.append(located.problem((*path, "behaviours"),
-                                   "'behaviours' must be a non-empty list"))
+        out.append(located.problem((*path, "behaviours"), "'behaviours' must be a non-empty list"))
     else:
         seen: dict[str, int] = {}
         for i, row in enumerate(rows):
@@ -107,9 +119,13 @@ def _profile(
             if entry is None:
                 continue
             if entry.type in seen:
-                out.append(located.problem((*path, "behaviours", i, "type"),
-                                           f"behaviour '{entry.type}' appears twice in profile "
-                                           f"'{name}' (first as entry {seen[entry.type] + 1})"))
+                out.append(
+                    located.problem(
+                        (*path, "behaviours", i, "type"),
+                        f"behaviour '{entry.type}' appears twice in profile "
+                        f"'{name}' (first as entry {seen[entry.type] + 1})",
+                    )
+                )
                 continue
             seen[entry.type] = i
             entries.append(entry)
@@ -128,13 +144,17 @@ def _entry(
     kind = row["type"]
     if kind not in BEHAVIOURS:
         hint = _did_you_mean(str(kind), list(BEHAVIOURS))
-        return None, [located.problem((*path, "type"),
-                                      f"unknown steering behaviour {kind!r}{hint}")]
+        return None, [
+            located.problem((*path, "type"), f"unknown steering behaviour {kind!r}{hint}")
+        ]
     spec = BEHAVIOURS[kind]
     out: list[Problem] = []
     values: dict[str, float] = {}
-    for key, limits in (("weight", (0.0, 1000.0, False)), ("accumulator", (0.0, 1.0, True)),
-                        ("probability", (0.0, 1.0, False))):
+    for key, limits in (
+        ("weight", (0.0, 1000.0, False)),
+        ("accumulator", (0.0, 1.0, True)),
+        ("probability", (0.0, 1.0, False)),
+    ):
         if key not in row:
             continue
         v = row[key]
@@ -152,8 +172,11 @@ def _entry(
         if key not in names:
             hint = _did_you_mean(str(key), names)
             allowed = hint or f" (parameters: {', '.join(names) or 'none'})"
-            out.append(located.problem((*path, key), f"unknown parameter '{key}' for "
-                                       f"'{kind}'{allowed}", key=True))
+            out.append(
+                located.problem(
+                    (*path, key), f"unknown parameter '{key}' for '{kind}'{allowed}", key=True
+                )
+            )
             continue
         try:
             params[key] = spec.param(key).check(value)

@@ -75,14 +75,25 @@ class OOSimulation:
         self.dt = world.dt
         self.profile = profile
         self.rng = random.Random(seed)
-        self.spheres = [(V3(*c), float(r)) for c, r in
-                        zip(world.obstacles.centres.tolist(), world.obstacles.radii.tolist(),
-                            strict=True)]
+        self.spheres = [
+            (V3(*c), float(r))
+            for c, r in zip(
+                world.obstacles.centres.tolist(), world.obstacles.radii.tolist(), strict=True
+            )
+        ]
         self.fish = [
-            OOFish(V3(*f.position[i]), V3(*f.velocity[i]), V3(*f.forward[i]), float(f.mass[i]),
-                   float(f.max_speed[i]), float(f.max_force[i]), float(f.radius[i]),
-                   (float(f.band_low[i]), float(f.band_high[i])), V3(*f.provenance[i]),
-                   V3(*f.wander[i]))
+            OOFish(
+                V3(*f.position[i]),
+                V3(*f.velocity[i]),
+                V3(*f.forward[i]),
+                float(f.mass[i]),
+                float(f.max_speed[i]),
+                float(f.max_force[i]),
+                float(f.radius[i]),
+                (float(f.band_low[i]), float(f.band_high[i])),
+                V3(*f.provenance[i]),
+                V3(*f.wander[i]),
+            )
             for i in range(f.n)
         ]
         self.provenance_a = world.provenance_a
@@ -130,7 +141,8 @@ class OOSimulation:
             dist = local.length()
             if dist < reach:
                 out = out + (local * (-1.0 / max(dist, 1e-12))) * (
-                    me.max_force * 2.0 * (reach - dist) / clearance)
+                    me.max_force * 2.0 * (reach - dist) / clearance
+                )
             a = local.dot(me.fwd)
             if a < 0 or a > length + big_r:
                 continue
@@ -199,9 +211,15 @@ class OOSimulation:
 
     # --- combiner and integration ----------------------------------------------------
     def steer(self, me: OOFish) -> V3:
-        table = {"containment": self.containment, "obstacle_avoidance": self.avoidance,
-                 "separation": self.separation, "cohesion": self.cohesion,
-                 "alignment": self.alignment, "level": self.level, "wander": self.wander_force}
+        table = {
+            "containment": self.containment,
+            "obstacle_avoidance": self.avoidance,
+            "separation": self.separation,
+            "cohesion": self.cohesion,
+            "alignment": self.alignment,
+            "level": self.level,
+            "wander": self.wander_force,
+        }
         limit = me.max_force * self.profile.max_force
         total = V3()
         for e in self.profile.behaviours:

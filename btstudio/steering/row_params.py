@@ -34,9 +34,14 @@ class RowParams:
 
     __slots__ = ("type", "values", "_tables", "_rows")
 
-    def __init__(self, type: str, values: dict[str, FloatArray] | None = None, *,
-                 tables: dict[str, FloatArray] | None = None,
-                 rows: IntArray | None = None) -> None:
+    def __init__(
+        self,
+        type: str,
+        values: dict[str, FloatArray] | None = None,
+        *,
+        tables: dict[str, FloatArray] | None = None,
+        rows: IntArray | None = None,
+    ) -> None:
         self.type = type
         self.values: dict[str, FloatArray] = {} if values is None else values
         self._tables = tables
@@ -72,20 +77,25 @@ class RowParams:
         if isinstance(entry, RowParams):
             return entry
         spec = BEHAVIOURS[entry.type]
-        return cls(entry.type, {p.name: np.full(m, _number(entry.param(p.name)))
-                                for p in spec.params})
+        return cls(
+            entry.type, {p.name: np.full(m, _number(entry.param(p.name))) for p in spec.params}
+        )
 
     @staticmethod
-    def tables(type_name: str, entries: Sequence[BehaviourEntry | None]
-               ) -> dict[str, FloatArray]:
+    def tables(type_name: str, entries: Sequence[BehaviourEntry | None]) -> dict[str, FloatArray]:
         """Per parameter, the value of each profile's entry (NaN where it has none)."""
         spec = BEHAVIOURS[type_name]
-        return {p.name: np.array([_number(e.param(p.name)) if e is not None else np.nan
-                                  for e in entries]) for p in spec.params}
+        return {
+            p.name: np.array(
+                [_number(e.param(p.name)) if e is not None else np.nan for e in entries]
+            )
+            for p in spec.params
+        }
 
     @classmethod
-    def gather(cls, type_name: str, entries: Sequence[BehaviourEntry | None],
-               row_profile: IntArray) -> RowParams:
+    def gather(
+        cls, type_name: str, entries: Sequence[BehaviourEntry | None], row_profile: IntArray
+    ) -> RowParams:
         """Row values from each row's profile entry (``entries[profile_index]``)."""
         tables = cls.tables(type_name, entries)
         return cls(type_name, {k: v[row_profile] for k, v in tables.items()})

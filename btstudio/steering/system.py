@@ -47,8 +47,9 @@ class SteeringSystem:
         self._facts_cache: list[tuple[float, tuple[float, float] | None]] = []
         self.set_profiles(profiles)
 
-    def set_profiles(self, profiles: Mapping[str, SteeringProfile] | Iterable[SteeringProfile]
-                     ) -> None:
+    def set_profiles(
+        self, profiles: Mapping[str, SteeringProfile] | Iterable[SteeringProfile]
+    ) -> None:
         """Replace profiles by name (hot reload); existing names keep their index.
 
         New names are appended; a profile missing from ``profiles`` keeps its slot and old
@@ -70,8 +71,11 @@ class SteeringSystem:
             facts: list[tuple[float, tuple[float, float] | None]] = []
             for p in self.profiles:
                 entry = p.entry("obstacle_avoidance")
-                cylinder = None if entry is None else (float(entry.param("min_length")),
-                                                       float(entry.param("look_ahead")))
+                cylinder = (
+                    None
+                    if entry is None
+                    else (float(entry.param("min_length")), float(entry.param("look_ahead")))
+                )
                 facts.append((p.neighbour_radius(), cylinder))
             self._facts_cache, self._facts_key = facts, key
         return self._facts_cache
@@ -94,8 +98,7 @@ class SteeringSystem:
         if n == 0:
             return out, record
         profile_of = np.asarray(world.intents.profile, dtype=np.int64)
-        profile_of = np.where((profile_of >= 0) & (profile_of < len(self.profiles)),
-                              profile_of, 0)
+        profile_of = np.where((profile_of >= 0) & (profile_of < len(self.profiles)), profile_of, 0)
         used = np.unique(profile_of).tolist()
         facts = self._facts()
         radii = [facts[u][0] for u in used]
@@ -118,8 +121,9 @@ class SteeringSystem:
                 reach = max(reach, cylinder[0] + cylinder[1] * top_speed)
         if reach > 0 and len(world.obstacles):
             reach += float(world.fish.radius.max())
-            obstacle_index, _ = self.radar.obstacles_near(world.fish.position, world.obstacles,
-                                                          reach)
+            obstacle_index, _ = self.radar.obstacles_near(
+                world.fish.position, world.obstacles, reach
+            )
         else:
             obstacle_index = np.zeros((n, 0), dtype=np.int64)
         ctx = SteerContext.build(world, scan, obstacle_index, record)

@@ -31,8 +31,12 @@ class EditorTab(QWidget):
     state_changed = Signal()  # title, dirty mark, undo/redo availability
     message = Signal(str)
 
-    def __init__(self, doc: TreeDocument, orientation: Orientation = Orientation.TOP_DOWN,
-                 parent: QWidget | None = None):
+    def __init__(
+        self,
+        doc: TreeDocument,
+        orientation: Orientation = Orientation.TOP_DOWN,
+        parent: QWidget | None = None,
+    ):
         super().__init__(parent)
         self.doc = doc
         self.stack = CommandStack(doc)
@@ -248,8 +252,7 @@ class EditorTab(QWidget):
             target = parent
         elif step == "child":
             node = self.doc.node(current)
-            target = node.children[0].id if node.children and not node.ui.get("collapsed") \
-                else None
+            target = node.children[0].id if node.children and not node.ui.get("collapsed") else None
         elif parent is not None:
             siblings = self.doc.children_ids(parent)
             k = siblings.index(current) + (1 if step == "next" else -1)
@@ -288,8 +291,11 @@ class EditorTab(QWidget):
         self.select(sel)
 
     def expand_all(self) -> None:
-        commands: list[Command] = [SetUi(n.id, "collapsed", present=False)
-                                   for n in self.doc.nodes() if n.ui.get("collapsed")]
+        commands: list[Command] = [
+            SetUi(n.id, "collapsed", present=False)
+            for n in self.doc.nodes()
+            if n.ui.get("collapsed")
+        ]
         if commands:
             self.push(Macro("expand all", commands))
 

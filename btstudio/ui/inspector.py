@@ -137,10 +137,13 @@ class Inspector(QScrollArea):
         self.id_edit = self.name_edit = self.comment_edit = None
         _body, layout = self._container()
         colour = theme.kind_colour(spec.kind).name()
-        layout.addWidget(QLabel(
-            f"<span style='color:{colour}; font-size:13pt'><b>{spec.type_name}</b></span>"
-            f"<br><span style='color:#9aa3b2'>{len(ids)} nodes: {', '.join(ids[:6])}"
-            f"{' …' if len(ids) > 6 else ''}</span>"))
+        layout.addWidget(
+            QLabel(
+                f"<span style='color:{colour}; font-size:13pt'><b>{spec.type_name}</b></span>"
+                f"<br><span style='color:#9aa3b2'>{len(ids)} nodes: {', '.join(ids[:6])}"
+                f"{' …' if len(ids) > 6 else ''}</span>"
+            )
+        )
         form = QFormLayout()
         form.setFieldGrowthPolicy(QFormLayout.FieldGrowthPolicy.AllNonFixedFieldsGrow)
         self.editors = {}
@@ -148,8 +151,9 @@ class Inspector(QScrollArea):
             editor = make_editor(p, self._multi_committer(p.name), doc.profile_names())
             values = [doc.node(i).params.get(p.name, _UNSET) for i in ids]
             if all(v == values[0] for v in values):
-                editor.set_value(None if values[0] is _UNSET else values[0],
-                                 values[0] is not _UNSET)
+                editor.set_value(
+                    None if values[0] is _UNSET else values[0], values[0] is not _UNSET
+                )
             else:
                 editor.set_value(None, False)
                 editor.setToolTip(f"{editor.toolTip()}\n(values differ between the nodes)")
@@ -164,9 +168,13 @@ class Inspector(QScrollArea):
         def commit(value: Any, present: bool) -> None:
             assert self.doc is not None
             commands: list[Command] = [
-                SetParam(i, name, value, present) for i in self.multi_ids if i in self.doc
-                and ((name in self.doc.node(i).params) != present
-                     or self.doc.node(i).params.get(name) != value)
+                SetParam(i, name, value, present)
+                for i in self.multi_ids
+                if i in self.doc
+                and (
+                    (name in self.doc.node(i).params) != present
+                    or self.doc.node(i).params.get(name) != value
+                )
             ]
             if commands and self.push is not None:
                 self.push(Macro(f"set {name} of {len(commands)} nodes", commands))
@@ -180,8 +188,12 @@ class Inspector(QScrollArea):
         self.editors = {}
         self.id_edit = self.name_edit = self.comment_edit = None
         _body, layout = self._container()
-        layout.addWidget(QLabel(f"<span style='font-size:13pt'><b>{doc.title}</b></span>"
-                                "<br><span style='color:#9aa3b2'>tree</span>"))
+        layout.addWidget(
+            QLabel(
+                f"<span style='font-size:13pt'><b>{doc.title}</b></span>"
+                "<br><span style='color:#9aa3b2'>tree</span>"
+            )
+        )
         form = QFormLayout()
         form.setFieldGrowthPolicy(QFormLayout.FieldGrowthPolicy.AllNonFixedFieldsGrow)
         self.tree_name = QLineEdit(doc.tree.name)
@@ -198,8 +210,10 @@ class Inspector(QScrollArea):
             kind = spec.kind.value if spec else "unknown"
             kinds[kind] = kinds.get(kind, 0) + 1
         summary = ", ".join(f"{n} {k}" for k, n in sorted(kinds.items()))
-        info = QLabel(f"{len(doc)} nodes ({summary})<br>{len(doc.profile_names())} steering "
-                      "profile(s)<br><br>Select a node to edit it.")
+        info = QLabel(
+            f"{len(doc)} nodes ({summary})<br>{len(doc.profile_names())} steering "
+            "profile(s)<br><br>Select a node to edit it."
+        )
         info.setObjectName("inspectorEmpty")
         info.setStyleSheet(f"color: {theme.TEXT_DIM.name()};")
         info.setWordWrap(True)
@@ -227,13 +241,16 @@ class Inspector(QScrollArea):
         spec = doc.spec(node.id)
         _body, layout = self._container()
         colour = theme.kind_colour(spec.kind if spec else None).name()
-        head = QLabel(f"<span style='color:{colour}; font-size:13pt'><b>{node.type}</b></span>"
-                      f"<br><span style='color:#9aa3b2'>{spec.kind.value if spec else 'unknown'}"
-                      f" · {spec.category if spec else ''}</span>")
+        head = QLabel(
+            f"<span style='color:{colour}; font-size:13pt'><b>{node.type}</b></span>"
+            f"<br><span style='color:#9aa3b2'>{spec.kind.value if spec else 'unknown'}"
+            f" · {spec.category if spec else ''}</span>"
+        )
         layout.addWidget(head)
         if spec is not None:
-            doc_label = QLabel(spec.doc + (f"<br><small>{spec.description}</small>"
-                                           if spec.description else ""))
+            doc_label = QLabel(
+                spec.doc + (f"<br><small>{spec.description}</small>" if spec.description else "")
+            )
             doc_label.setWordWrap(True)
             doc_label.setStyleSheet("color: #c8ceda;")
             layout.addWidget(doc_label)
@@ -286,7 +303,7 @@ class Inspector(QScrollArea):
         by_param: dict[str, list[str]] = {}
         general = []
         for p in mine:
-            name = p.field[len("params."):] if p.field and p.field.startswith("params.") else None
+            name = p.field[len("params.") :] if p.field and p.field.startswith("params.") else None
             if name in self.editors:
                 by_param.setdefault(name, []).append(p.message)
             else:
@@ -361,8 +378,11 @@ class Inspector(QScrollArea):
                 self._build_tree_page()
             elif isinstance(event, ev.ParamChanged) and event.node_id in self.multi_ids:
                 editor = self.editors.get(event.name)
-                values = {repr(self.doc.node(i).params.get(event.name)) for i in self.multi_ids
-                          if i in self.doc}
+                values = {
+                    repr(self.doc.node(i).params.get(event.name))
+                    for i in self.multi_ids
+                    if i in self.doc
+                }
                 if editor is not None and len(values) == 1:
                     editor.set_value(event.value, event.present)
             return

@@ -70,8 +70,13 @@ class MainWindow(WindowFiles):
     find_completer: QCompleter
     current_tab_changed = Signal(object)  # the EditorTab now shown, or None (debugger, engine)
 
-    def __init__(self, registry: Registry | None = None, settings: QSettings | None = None,
-                 recovery_dir: str | Path | None = None, autosave_ms: int = AUTOSAVE_MS):
+    def __init__(
+        self,
+        registry: Registry | None = None,
+        settings: QSettings | None = None,
+        recovery_dir: str | Path | None = None,
+        autosave_ms: int = AUTOSAVE_MS,
+    ):
         super().__init__()
         self.registry = registry or make_registry()
         self.settings = settings or QSettings(ORGANISATION, APPLICATION)
@@ -88,8 +93,9 @@ class MainWindow(WindowFiles):
         self._layout_restored = False
         self._default_state: QByteArray | None = None
         saved = str(self.settings.value("view/orientation", Orientation.TOP_DOWN.value))
-        self.orientation = Orientation(saved) if saved in ("top_down", "left_right") \
-            else Orientation.TOP_DOWN
+        self.orientation = (
+            Orientation(saved) if saved in ("top_down", "left_right") else Orientation.TOP_DOWN
+        )
         self.setObjectName("btstudio.main")
         self.setDockNestingEnabled(True)
         self.tabs = QTabWidget()
@@ -124,8 +130,11 @@ class MainWindow(WindowFiles):
         self.statusBar().addPermanentWidget(self.status)
         self._refresh_recent()
         self.resize(1600, 1000)
-        self.resizeDocks([self.docks["dock.palette"], self.docks["dock.inspector"]], [230, 340],
-                         Qt.Orientation.Horizontal)
+        self.resizeDocks(
+            [self.docks["dock.palette"], self.docks["dock.inspector"]],
+            [230, 340],
+            Qt.Orientation.Horizontal,
+        )
         self.resizeDocks([self.docks["dock.problems"]], [140], Qt.Orientation.Vertical)
         self._default_state = self.saveState()
         self.autosave_timer = QTimer(self)
@@ -135,15 +144,22 @@ class MainWindow(WindowFiles):
         self._update_title()
 
     # ------------------------------------------------------------------ docks
-    def add_dock(self, widget: QWidget, title: str, area: Area = Area.RightDockWidgetArea,
-                 name: str | None = None) -> QDockWidget:
+    def add_dock(
+        self,
+        widget: QWidget,
+        title: str,
+        area: Area = Area.RightDockWidgetArea,
+        name: str | None = None,
+    ) -> QDockWidget:
         """Dock ``widget`` (e.g. the aquarium view or debugger); its place is remembered."""
         dock = QDockWidget(title, self)
         dock.setObjectName(name or f"dock.{title.lower().replace(' ', '_')}")
         dock.setWidget(widget)
-        dock.setFeatures(QDockWidget.DockWidgetFeature.DockWidgetMovable
-                         | QDockWidget.DockWidgetFeature.DockWidgetFloatable
-                         | QDockWidget.DockWidgetFeature.DockWidgetClosable)
+        dock.setFeatures(
+            QDockWidget.DockWidgetFeature.DockWidgetMovable
+            | QDockWidget.DockWidgetFeature.DockWidgetFloatable
+            | QDockWidget.DockWidgetFeature.DockWidgetClosable
+        )
         self.addDockWidget(area, dock)
         self.docks[dock.objectName()] = dock
         if hasattr(self, "docks_menu"):
@@ -230,7 +246,8 @@ class MainWindow(WindowFiles):
         tab.message.connect(self.show_message)
         tab.view.context_menu = lambda node_id: build_context_menu(self, node_id)
         tab.view.node_activated.connect(  # after the click sequence has settled
-            lambda _node_id: QTimer.singleShot(0, lambda: self.focus_rename(name=True)))
+            lambda _node_id: QTimer.singleShot(0, lambda: self.focus_rename(name=True))
+        )
         index = self.tabs.addTab(tab, doc.title)
         self.tabs.setCurrentIndex(index)
         self._tab_state(tab)
@@ -289,10 +306,12 @@ class MainWindow(WindowFiles):
         if undo is not None and redo is not None:
             undo.setEnabled(bool(tab and tab.stack.can_undo()))
             redo.setEnabled(bool(tab and tab.stack.can_redo()))
-            undo.setText(f"&Undo {tab.stack.undo_text()}" if tab and tab.stack.can_undo()
-                         else "&Undo")
-            redo.setText(f"&Redo {tab.stack.redo_text()}" if tab and tab.stack.can_redo()
-                         else "&Redo")
+            undo.setText(
+                f"&Undo {tab.stack.undo_text()}" if tab and tab.stack.can_undo() else "&Undo"
+            )
+            redo.setText(
+                f"&Redo {tab.stack.redo_text()}" if tab and tab.stack.can_redo() else "&Redo"
+            )
 
     def show_message(self, text: str) -> None:
         self.statusBar().showMessage(text, 6000)
@@ -309,7 +328,6 @@ class MainWindow(WindowFiles):
         for tab in self.all_tabs():
             tab.close_document()
         event.accept()
-
 
     # ------------------------------------------------------------------ clipboard
     def copy(self) -> str | None:
@@ -373,13 +391,17 @@ class MainWindow(WindowFiles):
 
     def show_shortcuts(self) -> str:
         """F1: every shortcut and canvas gesture, built from the live actions."""
-        rows = "".join(f"<tr><td><b>{k}</b>&nbsp;&nbsp;</td><td>{v}</td></tr>"
-                       for k, v in shortcut_table(self))
+        rows = "".join(
+            f"<tr><td><b>{k}</b>&nbsp;&nbsp;</td><td>{v}</td></tr>" for k, v in shortcut_table(self)
+        )
         text = f"<table>{rows}</table>"
         QMessageBox.information(self, "Keyboard shortcuts", text)
         return text
 
     def about(self) -> None:
-        QMessageBox.about(self, "About btstudio",
-                          "btstudio — author fish behaviour as behaviour trees and watch it "
-                          "live in a 3D aquarium.")
+        QMessageBox.about(
+            self,
+            "About btstudio",
+            "btstudio — author fish behaviour as behaviour trees and watch it "
+            "live in a 3D aquarium.",
+        )

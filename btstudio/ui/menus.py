@@ -17,7 +17,9 @@ if TYPE_CHECKING:
 Std = QKeySequence.StandardKey
 
 
-def _action(window: MainWindow, name: str, text: str, slot, shortcut=None, tip: str = "") -> QAction:  # noqa: E501
+def _action(
+    window: MainWindow, name: str, text: str, slot, shortcut=None, tip: str = ""
+) -> QAction:  # noqa: E501
     action = QAction(text, window)
     action.setObjectName(name)
     if shortcut is not None:
@@ -51,73 +53,184 @@ def build_menus(w: MainWindow) -> None:
 
     edit = bar.addMenu("&Edit")
     edit.addAction(_action(w, "undo", "&Undo", lambda: w.on_tab("undo"), Std.Undo))
-    edit.addAction(_action(w, "redo", "&Redo", lambda: w.on_tab("redo"),
-                           [QKeySequence(Std.Redo), QKeySequence("Ctrl+Y")]))
+    edit.addAction(
+        _action(
+            w,
+            "redo",
+            "&Redo",
+            lambda: w.on_tab("redo"),
+            [QKeySequence(Std.Redo), QKeySequence("Ctrl+Y")],
+        )
+    )
     edit.addSeparator()
     edit.addAction(_action(w, "cut", "Cu&t", w.cut, Std.Cut))
     edit.addAction(_action(w, "copy", "&Copy", w.copy, Std.Copy))
     edit.addAction(_action(w, "paste", "&Paste", w.paste, Std.Paste))
-    edit.addAction(_action(w, "duplicate", "D&uplicate", lambda: w.on_tab("duplicate_selected"),
-                           QKeySequence("Ctrl+D")))
-    edit.addAction(_action(w, "delete", "&Delete", lambda: w.on_tab("delete_selected"),
-                           [QKeySequence(Std.Delete), QKeySequence("Backspace")]))
-    edit.addAction(_action(w, "select_all", "Select &All", lambda: w.on_tab("select_all"),
-                           Std.SelectAll))
+    edit.addAction(
+        _action(
+            w,
+            "duplicate",
+            "D&uplicate",
+            lambda: w.on_tab("duplicate_selected"),
+            QKeySequence("Ctrl+D"),
+        )
+    )
+    edit.addAction(
+        _action(
+            w,
+            "delete",
+            "&Delete",
+            lambda: w.on_tab("delete_selected"),
+            [QKeySequence(Std.Delete), QKeySequence("Backspace")],
+        )
+    )
+    edit.addAction(
+        _action(w, "select_all", "Select &All", lambda: w.on_tab("select_all"), Std.SelectAll)
+    )
     edit.addSeparator()
     edit.addAction(_action(w, "rename", "Re&name…", w.focus_rename, QKeySequence("F2")))
-    edit.addAction(_action(w, "quick_add", "&Add Node…", w.quick_add_popup,
-                           QKeySequence("Ctrl+Space"), "search a node type and add it"))
+    edit.addAction(
+        _action(
+            w,
+            "quick_add",
+            "&Add Node…",
+            w.quick_add_popup,
+            QKeySequence("Ctrl+Space"),
+            "search a node type and add it",
+        )
+    )
     wrap = QMenu("&Wrap In", w)
     for spec in w.registry:
         if spec.kind in (NodeKind.COMPOSITE, NodeKind.DECORATOR):
-            wrap.addAction(_action(w, f"wrap_{spec.type_name}", spec.type_name,
-                                   lambda t=spec.type_name: w.on_tab("wrap_selected", t)))
+            wrap.addAction(
+                _action(
+                    w,
+                    f"wrap_{spec.type_name}",
+                    spec.type_name,
+                    lambda t=spec.type_name: w.on_tab("wrap_selected", t),
+                )
+            )
     w.action_map["wrap_Sequence"].setShortcut(QKeySequence("Ctrl+G"))
     edit.addMenu(wrap)
     w.wrap_menu = wrap
-    edit.addAction(_action(w, "unwrap", "Un&wrap (keep children)", lambda: w.on_tab(
-        "unwrap_selected"), QKeySequence("Ctrl+Shift+G")))
-    edit.addAction(_action(w, "toggle_breakpoint", "Toggle &Breakpoint", lambda: w.on_tab(
-        "toggle_breakpoint"), QKeySequence("F9")))
-    edit.addAction(_action(w, "move_earlier", "Move &Earlier", lambda: w.on_tab(
-        "move_selected", -1), [QKeySequence("Alt+Left"), QKeySequence("Alt+Up")]))
-    edit.addAction(_action(w, "move_later", "Move &Later", lambda: w.on_tab(
-        "move_selected", 1), [QKeySequence("Alt+Right"), QKeySequence("Alt+Down")]))
+    edit.addAction(
+        _action(
+            w,
+            "unwrap",
+            "Un&wrap (keep children)",
+            lambda: w.on_tab("unwrap_selected"),
+            QKeySequence("Ctrl+Shift+G"),
+        )
+    )
+    edit.addAction(
+        _action(
+            w,
+            "toggle_breakpoint",
+            "Toggle &Breakpoint",
+            lambda: w.on_tab("toggle_breakpoint"),
+            QKeySequence("F9"),
+        )
+    )
+    edit.addAction(
+        _action(
+            w,
+            "move_earlier",
+            "Move &Earlier",
+            lambda: w.on_tab("move_selected", -1),
+            [QKeySequence("Alt+Left"), QKeySequence("Alt+Up")],
+        )
+    )
+    edit.addAction(
+        _action(
+            w,
+            "move_later",
+            "Move &Later",
+            lambda: w.on_tab("move_selected", 1),
+            [QKeySequence("Alt+Right"), QKeySequence("Alt+Down")],
+        )
+    )
 
     view = bar.addMenu("&View")
-    view.addAction(_action(w, "fit", "&Fit Tree", lambda: w.on_view("fit"),
-                           [QKeySequence("F"), QKeySequence("Ctrl+0")]))
-    view.addAction(_action(w, "zoom_in", "Zoom &In", lambda: w.on_view("zoom_by", 1.25),
-                           [QKeySequence(Std.ZoomIn), QKeySequence("Ctrl+=")]))
-    view.addAction(_action(w, "zoom_out", "Zoom &Out", lambda: w.on_view("zoom_by", 0.8),
-                           Std.ZoomOut))
-    view.addAction(_action(w, "zoom_reset", "&Actual Size", lambda: w.on_view("set_zoom", 1.0),
-                           QKeySequence("Ctrl+1")))
+    view.addAction(
+        _action(
+            w,
+            "fit",
+            "&Fit Tree",
+            lambda: w.on_view("fit"),
+            [QKeySequence("F"), QKeySequence("Ctrl+0")],
+        )
+    )
+    view.addAction(
+        _action(
+            w,
+            "zoom_in",
+            "Zoom &In",
+            lambda: w.on_view("zoom_by", 1.25),
+            [QKeySequence(Std.ZoomIn), QKeySequence("Ctrl+=")],
+        )
+    )
+    view.addAction(
+        _action(w, "zoom_out", "Zoom &Out", lambda: w.on_view("zoom_by", 0.8), Std.ZoomOut)
+    )
+    view.addAction(
+        _action(
+            w,
+            "zoom_reset",
+            "&Actual Size",
+            lambda: w.on_view("set_zoom", 1.0),
+            QKeySequence("Ctrl+1"),
+        )
+    )
     view.addSeparator()
     group = QActionGroup(w)
-    for name, text, orient in (("top_down", "Top-Down Layout", Orientation.TOP_DOWN),
-                               ("left_right", "Left-Right Layout", Orientation.LEFT_RIGHT)):
+    for name, text, orient in (
+        ("top_down", "Top-Down Layout", Orientation.TOP_DOWN),
+        ("left_right", "Left-Right Layout", Orientation.LEFT_RIGHT),
+    ):
         act = _action(w, name, text, lambda o=orient: w.set_orientation(o))
         act.setIconText(text.removesuffix(" Layout"))
         act.setCheckable(True)
         act.setChecked(orient is w.orientation)
         group.addAction(act)
         view.addAction(act)
-    view.addAction(_action(w, "auto_layout", "Automatic Layout", lambda: w.on_tab("auto_layout"),
-                           QKeySequence("Ctrl+L"), "clear manual positions and re-lay out"))
+    view.addAction(
+        _action(
+            w,
+            "auto_layout",
+            "Automatic Layout",
+            lambda: w.on_tab("auto_layout"),
+            QKeySequence("Ctrl+L"),
+            "clear manual positions and re-lay out",
+        )
+    )
     view.addSeparator()
-    view.addAction(_action(w, "collapse", "Collapse / Expand", lambda: w.on_tab(
-        "toggle_collapse"), QKeySequence("Ctrl+E")))
-    view.addAction(_action(w, "expand_all", "Expand All", lambda: w.on_tab("expand_all"),
-                           QKeySequence("Ctrl+Shift+E")))
+    view.addAction(
+        _action(
+            w,
+            "collapse",
+            "Collapse / Expand",
+            lambda: w.on_tab("toggle_collapse"),
+            QKeySequence("Ctrl+E"),
+        )
+    )
+    view.addAction(
+        _action(
+            w,
+            "expand_all",
+            "Expand All",
+            lambda: w.on_tab("expand_all"),
+            QKeySequence("Ctrl+Shift+E"),
+        )
+    )
     view.addAction(_action(w, "find", "&Find Node…", w.focus_find, Std.Find))
     view.addSeparator()
     w.docks_menu = view.addMenu("&Panels")
     view.addAction(_action(w, "reset_layout", "Reset Panel Layout", w.reset_layout))
 
     help_menu = bar.addMenu("&Help")
-    help_menu.addAction(_action(w, "shortcuts", "&Keyboard Shortcuts", w.show_shortcuts,
-                                QKeySequence("F1")))
+    help_menu.addAction(
+        _action(w, "shortcuts", "&Keyboard Shortcuts", w.show_shortcuts, QKeySequence("F1"))
+    )
     help_menu.addAction(_action(w, "about", "&About btstudio", w.about))
 
     w.action_map["undo"].setIconText("Undo")
@@ -125,8 +238,20 @@ def build_menus(w: MainWindow) -> None:
     tools = QToolBar("Main", w)
     tools.setObjectName("toolbar.main")
     tools.setToolButtonStyle(Qt.ToolButtonStyle.ToolButtonTextOnly)
-    names: tuple[str | None, ...] = ("new", "open", "save", None, "undo", "redo", None, "fit",
-                                     "auto_layout", "top_down", "left_right", None)
+    names: tuple[str | None, ...] = (
+        "new",
+        "open",
+        "save",
+        None,
+        "undo",
+        "redo",
+        None,
+        "fit",
+        "auto_layout",
+        "top_down",
+        "left_right",
+        None,
+    )
     for entry in names:
         if entry is None:
             tools.addSeparator()
@@ -160,8 +285,21 @@ def build_context_menu(w: MainWindow, node_id: str | None) -> QMenu:
                 action.setToolTip(spec.doc)
                 action.triggered.connect(lambda _c=False, t=spec.type_name: w.on_tab("add_node", t))
         menu.addMenu(w.wrap_menu)
-        for name in ("unwrap", "toggle_breakpoint", "collapse", None, "cut", "copy", "paste",
-                     "duplicate", "delete", None, "rename", "move_earlier", "move_later"):
+        for name in (
+            "unwrap",
+            "toggle_breakpoint",
+            "collapse",
+            None,
+            "cut",
+            "copy",
+            "paste",
+            "duplicate",
+            "delete",
+            None,
+            "rename",
+            "move_earlier",
+            "move_later",
+        ):
             if name is None:
                 menu.addSeparator()
             else:
@@ -191,8 +329,9 @@ def shortcut_table(w: MainWindow) -> list[tuple[str, str]]:
     """(keys, what they do) for every action with a shortcut, then the canvas gestures."""
     rows = []
     for action in w.action_map.values():
-        keys = ", ".join(s.toString(QKeySequence.SequenceFormat.NativeText)
-                         for s in action.shortcuts())
+        keys = ", ".join(
+            s.toString(QKeySequence.SequenceFormat.NativeText) for s in action.shortcuts()
+        )
         if keys:
             rows.append((keys, action.text().replace("&", "")))
     return rows + list(CANVAS_KEYS)

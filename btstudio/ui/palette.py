@@ -55,8 +55,9 @@ def spec_tooltip(spec: NodeSpec) -> str:
     )
     body = f"<br><br>{spec.description}" if spec.description else ""
     arity = spec.children.describe()
-    return (f"<b>{spec.type_name}</b> <i>({spec.kind.value}, {arity})</i><br>{spec.doc}{body}"
-            + (f"<br><br>Parameters:{params}" if params else ""))
+    return f"<b>{spec.type_name}</b> <i>({spec.kind.value}, {arity})</i><br>{spec.doc}{body}" + (
+        f"<br><br>Parameters:{params}" if params else ""
+    )
 
 
 class _PaletteTree(QTreeWidget):
@@ -109,8 +110,11 @@ class Palette(QWidget):
                 item.setData(0, TYPE_ROLE, spec.type_name)
                 item.setIcon(0, kind_icon(spec.kind))
                 item.setToolTip(0, spec_tooltip(spec))
-                item.setFlags(Qt.ItemFlag.ItemIsEnabled | Qt.ItemFlag.ItemIsSelectable
-                              | Qt.ItemFlag.ItemIsDragEnabled)
+                item.setFlags(
+                    Qt.ItemFlag.ItemIsEnabled
+                    | Qt.ItemFlag.ItemIsSelectable
+                    | Qt.ItemFlag.ItemIsDragEnabled
+                )
                 group.addChild(item)
                 self.items[spec.type_name] = item
             group.setExpanded(True)
@@ -133,8 +137,11 @@ class Palette(QWidget):
             group.setHidden(shown == 0)
 
     def visible_types(self) -> list[str]:
-        return [name for name, item in self.items.items()
-                if not item.isHidden() and not (item.parent() or item).isHidden()]
+        return [
+            name
+            for name, item in self.items.items()
+            if not item.isHidden() and not (item.parent() or item).isHidden()
+        ]
 
     def _activated(self, item: QTreeWidgetItem, _column: int) -> None:
         type_name = item.data(0, TYPE_ROLE)

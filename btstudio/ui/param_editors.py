@@ -46,8 +46,9 @@ def parse_text(spec: ParamSpec, text: str) -> Any:
             body = text.strip("[]")
             return [v.strip().upper() for v in body.replace(";", ",").split(",") if v.strip()]
     except ValueError:
-        kind = {ParamType.INT: "a whole number"}.get(t, "a number" if t in (
-            ParamType.FLOAT, ParamType.DURATION) else "a list of numbers")
+        kind = {ParamType.INT: "a whole number"}.get(
+            t, "a number" if t in (ParamType.FLOAT, ParamType.DURATION) else "a list of numbers"
+        )
         raise ParamError(f"'{spec.name}' must be {kind}, got {text!r}") from None
     return text
 
@@ -156,8 +157,9 @@ class TextParamEditor(ParamEditor):
 class ComboParamEditor(ParamEditor):
     """Enums, statuses and profile references: a choice list."""
 
-    def __init__(self, spec: ParamSpec, commit: Commit, choices: Sequence[str],
-                 parent: QWidget | None = None):
+    def __init__(
+        self, spec: ParamSpec, commit: Commit, choices: Sequence[str], parent: QWidget | None = None
+    ):
         super().__init__(spec, commit, parent)
         self.combo = QComboBox()
         self.optional = not spec.required
@@ -198,8 +200,9 @@ class BoolParamEditor(ParamEditor):
         self.show_error(None)
 
 
-def make_editor(spec: ParamSpec, commit: Commit, profiles: Sequence[str] = (),
-                parent: QWidget | None = None) -> ParamEditor:
+def make_editor(
+    spec: ParamSpec, commit: Commit, profiles: Sequence[str] = (), parent: QWidget | None = None
+) -> ParamEditor:
     """The editor widget for one parameter spec."""
     t = spec.type
     if t is ParamType.BOOL:

@@ -64,8 +64,11 @@ class QuickAdd(QFrame):
             self.list.setCurrentRow(-1)
 
     def visible_types(self) -> list[str]:
-        return [self.list.item(i).data(TYPE_ROLE) for i in range(self.list.count())
-                if not self.list.item(i).isHidden()]
+        return [
+            self.list.item(i).data(TYPE_ROLE)
+            for i in range(self.list.count())
+            if not self.list.item(i).isHidden()
+        ]
 
     def eventFilter(self, watched: QObject, event: QEvent) -> bool:  # noqa: N802 - Qt API
         if watched is self.search and event.type() == QEvent.Type.KeyPress:

@@ -127,8 +127,9 @@ class SteeringEditor(QWidget):
         layout.addWidget(QLabel("Used by"))
         layout.addWidget(self.used_by)
         self.profile_combo.currentTextChanged.connect(lambda _t: self.refresh())
-        self.combiner.activated.connect(lambda _i: self._set_key("combiner",
-                                                                 self.combiner.currentText()))
+        self.combiner.activated.connect(
+            lambda _i: self._set_key("combiner", self.combiner.currentText())
+        )
         self.max_force.editingFinished.connect(self._set_max_force)
         self.add_btn.clicked.connect(lambda: self.add_behaviour(self.add_combo.currentText()))
         self.remove_btn.clicked.connect(self.remove_selected)
@@ -185,9 +186,18 @@ class SteeringEditor(QWidget):
     def refresh(self) -> None:
         """Show the current profile (or an empty, disabled editor)."""
         has = self.current is not None
-        for w in (self.combiner, self.max_force, self.table, self.add_combo, self.add_btn,
-                  self.remove_btn, self.up_btn, self.down_btn, self.rename_profile_btn,
-                  self.remove_profile_btn):
+        for w in (
+            self.combiner,
+            self.max_force,
+            self.table,
+            self.add_combo,
+            self.add_btn,
+            self.remove_btn,
+            self.up_btn,
+            self.down_btn,
+            self.rename_profile_btn,
+            self.remove_profile_btn,
+        ):
             w.setEnabled(has)
         self.add_profile_btn.setEnabled(self.doc is not None)
         row = self.table.currentIndex().row()

@@ -70,8 +70,9 @@ def check_field(key: str, text: Any) -> float:
 
 def param_summary(entry: dict[str, Any]) -> str:
     keys = [k for k in entry if k not in ("type", *FIELD_RULES)]
-    return ", ".join(f"{k}={entry[k]:g}" if isinstance(entry[k], float) else f"{k}={entry[k]}"
-                     for k in keys)
+    return ", ".join(
+        f"{k}={entry[k]:g}" if isinstance(entry[k], float) else f"{k}={entry[k]}" for k in keys
+    )
 
 
 class SteeringTableModel(QAbstractTableModel):
@@ -107,8 +108,12 @@ class SteeringTableModel(QAbstractTableModel):
     def columnCount(self, parent: Index = QModelIndex()) -> int:  # noqa: N802, B008
         return len(COLUMNS)
 
-    def headerData(self, section: int, orientation: Qt.Orientation,  # noqa: N802
-                   role: int = Qt.ItemDataRole.DisplayRole) -> Any:
+    def headerData(
+        self,
+        section: int,
+        orientation: Qt.Orientation,  # noqa: N802
+        role: int = Qt.ItemDataRole.DisplayRole,
+    ) -> Any:
         if orientation == Qt.Orientation.Horizontal and role == Qt.ItemDataRole.DisplayRole:
             return HEADERS.get(COLUMNS[section], COLUMNS[section])
         if orientation == Qt.Orientation.Horizontal and role == Qt.ItemDataRole.ToolTipRole:
@@ -140,14 +145,19 @@ class SteeringTableModel(QAbstractTableModel):
         base = Qt.ItemFlag.ItemIsDropEnabled
         if not index.isValid():
             return base
-        flags = (Qt.ItemFlag.ItemIsEnabled | Qt.ItemFlag.ItemIsSelectable
-                 | Qt.ItemFlag.ItemIsDragEnabled)
+        flags = (
+            Qt.ItemFlag.ItemIsEnabled | Qt.ItemFlag.ItemIsSelectable | Qt.ItemFlag.ItemIsDragEnabled
+        )
         if COLUMNS[index.column()] in FIELD_RULES:
             flags |= Qt.ItemFlag.ItemIsEditable
         return flags
 
-    def setData(self, index: Index, value: Any,  # noqa: N802 - Qt API
-                role: int = Qt.ItemDataRole.EditRole) -> bool:
+    def setData(
+        self,
+        index: Index,
+        value: Any,  # noqa: N802 - Qt API
+        role: int = Qt.ItemDataRole.EditRole,
+    ) -> bool:
         column = COLUMNS[index.column()]
         if role != Qt.ItemDataRole.EditRole or column not in FIELD_RULES:
             return False
@@ -177,8 +187,14 @@ class SteeringTableModel(QAbstractTableModel):
         mime.setData(ROW_MIME, json.dumps(rows).encode("utf-8"))
         return mime
 
-    def dropMimeData(self, data: QMimeData, action: Qt.DropAction, row: int,  # noqa: N802
-                     column: int, parent: Index) -> bool:
+    def dropMimeData(
+        self,
+        data: QMimeData,
+        action: Qt.DropAction,
+        row: int,  # noqa: N802
+        column: int,
+        parent: Index,
+    ) -> bool:
         if action != Qt.DropAction.MoveAction or not data.hasFormat(ROW_MIME):
             return False
         rows = json.loads(bytes(data.data(ROW_MIME).data()).decode("utf-8"))
@@ -205,8 +221,7 @@ class SteeringTableModel(QAbstractTableModel):
 class BarDelegate(QStyledItemDelegate):
     """Draws a cell's number as a bar behind its text (weights, accumulators at a glance)."""
 
-    def __init__(self, colour: str, full_scale: Callable[[], float],
-                 parent: QObject | None = None):
+    def __init__(self, colour: str, full_scale: Callable[[], float], parent: QObject | None = None):
         super().__init__(parent)
         self.colour = QColor(colour)
         self.full_scale = full_scale

@@ -72,8 +72,11 @@ def apply_dark_palette(app: QApplication) -> None:
     pal.setColor(QPalette.ColorRole.Highlight, QColor("#3f7fd9"))
     pal.setColor(QPalette.ColorRole.HighlightedText, QColor("#ffffff"))
     pal.setColor(QPalette.ColorRole.Link, QColor("#6aa7ff"))
-    for role in (QPalette.ColorRole.WindowText, QPalette.ColorRole.Text,
-                 QPalette.ColorRole.ButtonText):
+    for role in (
+        QPalette.ColorRole.WindowText,
+        QPalette.ColorRole.Text,
+        QPalette.ColorRole.ButtonText,
+    ):
         pal.setColor(QPalette.ColorGroup.Disabled, role, QColor("#6b7280"))
     app.setPalette(pal)
     app.setFont(ui_font(9.5))

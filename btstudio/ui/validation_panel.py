@@ -30,8 +30,13 @@ class ValidationPanel(QTreeWidget):
     def set_problems(self, problems: list[Problem]) -> None:
         self.problems = list(problems)
         self.clear()
-        self.setHeaderLabels(["node", "field", f"problem ({len(problems)})" if problems
-                              else "problem — none, the tree is valid"])
+        self.setHeaderLabels(
+            [
+                "node",
+                "field",
+                f"problem ({len(problems)})" if problems else "problem — none, the tree is valid",
+            ]
+        )
         for p in problems:
             item = QTreeWidgetItem([p.node_id or "(tree)", p.field or "", p.message])
             item.setData(0, NODE_ROLE, p.node_id)

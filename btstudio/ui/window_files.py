@@ -81,14 +81,17 @@ class WindowFiles(QMainWindow):
             self.show_message(f"could not open {path.name}: {len(problems)} problem(s)")
             listing = "\n".join(self.last_load_errors[:30])
             if tree is None:
-                QMessageBox.critical(self, f"Cannot open {path.name}",
-                                     f"{path.name} was not opened:\n\n{listing}")
+                QMessageBox.critical(
+                    self, f"Cannot open {path.name}", f"{path.name} was not opened:\n\n{listing}"
+                )
                 return None
             answer = QMessageBox.question(
-                self, f"Cannot open {path.name}",
+                self,
+                f"Cannot open {path.name}",
                 f"{path.name} has problems:\n\n{listing}\n\nOpen it anyway to fix them?",
                 QMessageBox.StandardButton.Open | QMessageBox.StandardButton.Cancel,
-                QMessageBox.StandardButton.Cancel)
+                QMessageBox.StandardButton.Cancel,
+            )
             if answer != QMessageBox.StandardButton.Open:
                 return None
         self.last_load_errors = []
@@ -140,9 +143,14 @@ class WindowFiles(QMainWindow):
             return True
         self.tabs.setCurrentWidget(tab)
         answer = QMessageBox.question(
-            self, "Unsaved changes", f"Save the changes to {tab.title} before closing?",
-            QMessageBox.StandardButton.Save | QMessageBox.StandardButton.Discard
-            | QMessageBox.StandardButton.Cancel, QMessageBox.StandardButton.Save)
+            self,
+            "Unsaved changes",
+            f"Save the changes to {tab.title} before closing?",
+            QMessageBox.StandardButton.Save
+            | QMessageBox.StandardButton.Discard
+            | QMessageBox.StandardButton.Cancel,
+            QMessageBox.StandardButton.Save,
+        )
         if answer == QMessageBox.StandardButton.Save:
             return self.save_tab(tab)
         return answer == QMessageBox.StandardButton.Discard
@@ -182,11 +190,13 @@ class WindowFiles(QMainWindow):
         for entry in self.recovery.entries():
             when = time.strftime("%Y-%m-%d %H:%M", time.localtime(entry.saved_at))
             answer = QMessageBox.question(
-                self, "Recover unsaved work",
+                self,
+                "Recover unsaved work",
                 f"btstudio closed with unsaved changes to {entry.title} (autosaved {when}).\n"
                 "Recover them?",
                 QMessageBox.StandardButton.Yes | QMessageBox.StandardButton.No,
-                QMessageBox.StandardButton.Yes)
+                QMessageBox.StandardButton.Yes,
+            )
             if answer != QMessageBox.StandardButton.Yes:
                 self.recovery.discard(entry.key)
                 continue
@@ -211,13 +221,19 @@ class WindowFiles(QMainWindow):
     # ------------------------------------------------------------------ recent files
     def _recent(self) -> list[Path]:
         value = self.settings.value("files/recent", [])
-        items = [value] if isinstance(value, str) else list(value or []) \
-            if isinstance(value, list | tuple) else []
+        items = (
+            [value]
+            if isinstance(value, str)
+            else list(value or [])
+            if isinstance(value, list | tuple)
+            else []
+        )
         return [Path(p) for p in items if p]
 
     def _add_recent(self, path: Path) -> None:
-        items = [str(path.resolve())] + [str(p) for p in self._recent()
-                                         if str(p) != str(path.resolve())]
+        items = [str(path.resolve())] + [
+            str(p) for p in self._recent() if str(p) != str(path.resolve())
+        ]
         self.settings.setValue("files/recent", items[:MAX_RECENT])
         self._refresh_recent()
 
@@ -233,4 +249,3 @@ class WindowFiles(QMainWindow):
             action.setToolTip(str(path))
             action.triggered.connect(lambda _c=False, p=path: self.open_file(p))
         self.recent_menu.setEnabled(bool(self._recent()))
-

@@ -11,8 +11,12 @@ from btstudio.ui.app import application, default_tree, find_trees_dir
 from btstudio.ui.main_window import MainWindow
 
 
-def render_window(out_path: str | Path, tree_path: str | Path | None = None,
-                  size: tuple[int, int] = (1600, 1000), with_aquarium: bool = True) -> None:
+def render_window(
+    out_path: str | Path,
+    tree_path: str | Path | None = None,
+    size: tuple[int, int] = (1600, 1000),
+    with_aquarium: bool = True,
+) -> None:
     """Open ``tree_path`` (default tree when None) in a fresh window and save a grab.
 
     Uses throw-away settings and recovery folders, so the shot never depends on (or

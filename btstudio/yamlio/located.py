@@ -247,9 +247,7 @@ class _Builder:
         path = self.child_path(event.start_mark, is_scalar=False)
         assert path is not None
         self.result.marks[path] = _mark(event.start_mark)
-        value: dict[Any, Any] | list[Any] = (
-            {} if isinstance(event, yaml.MappingStartEvent) else []
-        )
+        value: dict[Any, Any] | list[Any] = {} if isinstance(event, yaml.MappingStartEvent) else []
         self.stack.append(_Frame(value, path))
 
     def construct(self, tag: str, text: str, mark: Any) -> Any:

@@ -36,8 +36,13 @@ class Swimmer:
         self.yaw = np.zeros(n)
         self.pitch = np.zeros(n)
 
-    def step(self, speed: np.ndarray, yaw_rate: np.ndarray, pitch: np.ndarray | None = None,
-             dt: float = DT) -> Pose:
+    def step(
+        self,
+        speed: np.ndarray,
+        yaw_rate: np.ndarray,
+        pitch: np.ndarray | None = None,
+        dt: float = DT,
+    ) -> Pose:
         self.yaw = self.yaw + yaw_rate * dt
         if pitch is not None:
             self.pitch = pitch

@@ -64,8 +64,10 @@ def test_from_rest_no_nans_and_no_jumps() -> None:
     prev_head = None
     for i in range(500):
         t = i * DT
-        speed = np.zeros(3) if t < 1.0 else np.minimum((t - 1.0) * 4 * L, 3 * L) * np.array(
-            [1.0, 0.5, 2.0]
+        speed = (
+            np.zeros(3)
+            if t < 1.0
+            else np.minimum((t - 1.0) * 4 * L, 3 * L) * np.array([1.0, 0.5, 2.0])
         )
         yaw_rate = np.array([0.0, 3.0, -6.0]) * (t > 1.5)
         pose = sw.step(speed, yaw_rate)
@@ -129,8 +131,9 @@ def test_a_jump_longer_than_the_path_leaves_a_straight_body_behind_the_head() ->
     body = pose.joints[0] - jump[0]
     np.testing.assert_allclose(np.cross(body[1:], jump[0]), 0.0, atol=1e-12)
     assert np.all(body[1:] @ jump[0] < 0)
-    np.testing.assert_allclose(np.linalg.norm(np.diff(pose.joints[0], axis=0), axis=1),
-                               loco.bones[0], rtol=1e-9)
+    np.testing.assert_allclose(
+        np.linalg.norm(np.diff(pose.joints[0], axis=0), axis=1), loco.bones[0], rtol=1e-9
+    )
 
 
 def test_zero_time_step_changes_nothing_but_stays_finite() -> None:

@@ -15,8 +15,9 @@ MODES = ["spring", "sine", "path"]
 def test_segment_lengths_preserved_in_long_random_swims(mode: str, smoothing: bool) -> None:
     n = 12
     rng = np.random.default_rng(11)
-    loco = make(n, rng.uniform(0.02, 0.12, n), seed=3, mode=mode, smoothing=smoothing,
-                stiffness=0.3)
+    loco = make(
+        n, rng.uniform(0.02, 0.12, n), seed=3, mode=mode, smoothing=smoothing, stiffness=0.3
+    )
     sw = Swimmer(loco)
     speed = np.zeros(n)
     yaw_rate = np.zeros(n)

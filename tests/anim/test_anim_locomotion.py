@@ -51,11 +51,18 @@ def test_removing_a_fish_leaves_the_others_untouched() -> None:
 
 def test_added_fish_start_straight_and_swim() -> None:
     loco = make(1, L)
-    idx = loco.add_fish(np.array([0.03, 0.08]), np.array([[0, 0, 1.0], [1, 0, 0]]),
-                        np.array([[0, 0, 1.0], [0, 1.0, 1.0]]))
+    idx = loco.add_fish(
+        np.array([0.03, 0.08]),
+        np.array([[0, 0, 1.0], [1, 0, 0]]),
+        np.array([[0, 0, 1.0], [0, 1.0, 1.0]]),
+    )
     assert list(idx) == [1, 2] and loco.n_fish == 3
-    pose = loco.update(np.array([[0, 0, 0], [0, 0, 1.0], [1, 0, 0]]), np.zeros((3, 3)),
-                       np.array([[1.0, 0, 0], [0, 0, 1.0], [0, 0.7071, 0.7071]]), DT)
+    pose = loco.update(
+        np.array([[0, 0, 0], [0, 0, 1.0], [1, 0, 0]]),
+        np.zeros((3, 3)),
+        np.array([[1.0, 0, 0], [0, 0, 1.0], [0, 0.7071, 0.7071]]),
+        DT,
+    )
     tail_dir = pose.joints[2, -1] - pose.joints[2, 0]
     np.testing.assert_allclose(tail_dir / np.linalg.norm(tail_dir), [0, -0.70710678, -0.70710678])
     np.testing.assert_allclose(np.linalg.norm(tail_dir), 0.08, rtol=1e-9)
@@ -87,8 +94,9 @@ def test_debug_data_describes_the_last_frame() -> None:
     assert dbg.sphere_centres.shape == (7, 3) and dbg.lateral_offsets.shape == (7,)
     # each sphere is centred on a joint and the next joint lies on it (stiffness aside)
     nxt = np.vstack([dbg.sphere_centres[1:], [np.nan] * 3])[:-1]
-    np.testing.assert_allclose(np.linalg.norm(nxt - dbg.sphere_centres[:-1], axis=1),
-                               dbg.sphere_radii[:-1], rtol=1e-9)
+    np.testing.assert_allclose(
+        np.linalg.norm(nxt - dbg.sphere_centres[:-1], axis=1), dbg.sphere_radii[:-1], rtol=1e-9
+    )
     np.testing.assert_array_equal(dbg.joints, pose.joints[1])
     assert dbg.mode == "spring" and dbg.frequency == pytest.approx(pose.frequency[1])
     assert np.abs(dbg.lateral_offsets).max() > 0
@@ -156,8 +164,9 @@ def test_empty_population_and_growing_from_zero() -> None:
     pose = loco.update(np.zeros((0, 3)), np.zeros((0, 3)), np.zeros((0, 3)), DT)
     assert pose.joints.shape == (0, 8, 3) and pose.fins.caudal.shape == (0,)
     loco.add_fish(np.array([L]), np.zeros((1, 3)), np.array([[1.0, 0, 0]]))
-    pose = loco.update(np.array([[0.001, 0, 0]]), np.array([[0.06, 0, 0]]),
-                       np.array([[1.0, 0, 0]]), DT)
+    pose = loco.update(
+        np.array([[0.001, 0, 0]]), np.array([[0.06, 0, 0]]), np.array([[1.0, 0, 0]]), DT
+    )
     assert pose.joints.shape == (1, 8, 3) and np.all(np.isfinite(pose.joints))
 
 

@@ -15,8 +15,13 @@ from btstudio.anim.spring_spine import SpringSpine
 CRUISE = 2.0  # body lengths per second
 
 
-def _steady(mode: str, speed: float | np.ndarray = CRUISE,
-            length: float | np.ndarray = 0.05, n: int = 1, **kw: object):
+def _steady(
+    mode: str,
+    speed: float | np.ndarray = CRUISE,
+    length: float | np.ndarray = 0.05,
+    n: int = 1,
+    **kw: object,
+):
     """Steady straight swims of ``n`` fish at once: (loco, lateral, unwrapped phase)."""
     loco = make(n, length, mode=mode, **kw)
     lateral, phase = straight_swim(loco, speed, 600)

@@ -7,7 +7,8 @@ from bt_support import M, N, build, trace
 from btstudio.bt import Debugger, EventKind, Status, TreeRunner
 
 TREE = N(
-    "root", "Sequence",
+    "root",
+    "Sequence",
     M("a", "SUCCESS"),
     N("bp", "Breakpoint", M("b", "RUNNING", "SUCCESS")),
     M("c", "SUCCESS"),
@@ -26,20 +27,33 @@ def test_observers_see_entered_returned_and_aborted_with_agent_indices() -> None
     runner.tick()
     runner.tick()
     assert _kinds(seen) == [
-        ("entered", "p", [0, 1]), ("entered", "g", [0, 1]), ("returned", "g", [0, 1]),
-        ("entered", "x", [0, 1]), ("returned", "x", [0, 1]), ("returned", "p", [0, 1]),
-        ("entered", "p", [0, 1]), ("entered", "g", [0, 1]), ("returned", "g", [0, 1]),
-        ("aborted", "x", [0, 1]), ("returned", "p", [0, 1]),
+        ("entered", "p", [0, 1]),
+        ("entered", "g", [0, 1]),
+        ("returned", "g", [0, 1]),
+        ("entered", "x", [0, 1]),
+        ("returned", "x", [0, 1]),
+        ("returned", "p", [0, 1]),
+        ("entered", "p", [0, 1]),
+        ("entered", "g", [0, 1]),
+        ("returned", "g", [0, 1]),
+        ("aborted", "x", [0, 1]),
+        ("returned", "p", [0, 1]),
     ]
     assert seen[4].statuses.tolist() == [Status.RUNNING] * 2
 
 
 def test_breakpoint_node_is_transparent_without_a_debugger() -> None:
     assert trace(TREE, 2) == [
-        ("RUNNING", [("root", "RUNNING"), ("a", "SUCCESS"), ("bp", "RUNNING"), ("b", "RUNNING")],
-         []),
-        ("SUCCESS", [("root", "SUCCESS"), ("bp", "SUCCESS"), ("b", "SUCCESS"), ("c", "SUCCESS")],
-         []),
+        (
+            "RUNNING",
+            [("root", "RUNNING"), ("a", "SUCCESS"), ("bp", "RUNNING"), ("b", "RUNNING")],
+            [],
+        ),
+        (
+            "SUCCESS",
+            [("root", "SUCCESS"), ("bp", "SUCCESS"), ("b", "SUCCESS"), ("c", "SUCCESS")],
+            [],
+        ),
     ]
 
 
@@ -54,7 +68,11 @@ def test_debugger_pauses_at_breakpoint_node_before_the_child() -> None:
     assert debugger.resume() is None  # to the end of the tick
     assert debugger.last_summary is not None
     assert debugger.last_summary.visited(0) == [
-        ("root", "RUNNING"), ("a", "SUCCESS"), ("bp", "RUNNING"), ("b", "RUNNING")]
+        ("root", "RUNNING"),
+        ("a", "SUCCESS"),
+        ("bp", "RUNNING"),
+        ("b", "RUNNING"),
+    ]
 
 
 def test_disabled_breakpoint_and_condition_select_agents() -> None:
@@ -72,8 +90,9 @@ def test_disabled_breakpoint_and_condition_select_agents() -> None:
 
 
 def test_condition_on_the_childs_previous_status() -> None:
-    root = N("bp", "Breakpoint", M("b", "RUNNING", "RUNNING", "SUCCESS"),
-             condition="status == RUNNING")
+    root = N(
+        "bp", "Breakpoint", M("b", "RUNNING", "RUNNING", "SUCCESS"), condition="status == RUNNING"
+    )
     debugger = Debugger(TreeRunner(build(root), 1))
     stops = []
     for _ in range(4):
@@ -106,8 +125,14 @@ def test_step_advances_one_event_and_the_trace_is_the_same_as_undebugged() -> No
     while (event := debugger.step()) is not None:
         events.append(event)
     assert [(e.kind.value, e.node.id) for e in events] == [
-        ("entered", "root"), ("entered", "a"), ("returned", "a"), ("entered", "bp"),
-        ("breakpoint", "bp"), ("entered", "b"), ("returned", "b"), ("returned", "bp"),
+        ("entered", "root"),
+        ("entered", "a"),
+        ("returned", "a"),
+        ("entered", "bp"),
+        ("breakpoint", "bp"),
+        ("entered", "b"),
+        ("returned", "b"),
+        ("returned", "bp"),
         ("returned", "root"),
     ]
     debugger.detach()

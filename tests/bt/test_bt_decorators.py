@@ -9,8 +9,9 @@ from btstudio.bt import Status, TreeRunner
 
 
 def test_force_status_replaces_finished_statuses_only() -> None:
-    root = N("f", "ForceStatus", M("a", "RUNNING", "FAILED", "SUCCESS", by="tick"),
-             status="SUCCESS")
+    root = N(
+        "f", "ForceStatus", M("a", "RUNNING", "FAILED", "SUCCESS", by="tick"), status="SUCCESS"
+    )
     assert trace(root, 3) == [
         ("RUNNING", [("f", "RUNNING"), ("a", "RUNNING")], []),
         ("SUCCESS", [("f", "SUCCESS"), ("a", "FAILED")], []),
@@ -71,10 +72,21 @@ def test_cooldown_depends_on_dt_and_starts_after_the_child_finishes() -> None:
     root = N("c", "Cooldown", M("a", "RUNNING", "SUCCESS"), period=1.0)
     # t=0.5 runs, t=1.0 done -> blocked until t=2.0
     assert [t[0] for t in trace(root, 5, dt=0.5)] == [
-        "RUNNING", "SUCCESS", "FAILED", "RUNNING", "SUCCESS"]
+        "RUNNING",
+        "SUCCESS",
+        "FAILED",
+        "RUNNING",
+        "SUCCESS",
+    ]
     # the same period with dt=0.25: done at 0.5 -> blocked at 0.75, 1.0, 1.25
     assert [t[0] for t in trace(root, 6, dt=0.25)] == [
-        "RUNNING", "SUCCESS", "FAILED", "FAILED", "FAILED", "RUNNING"]
+        "RUNNING",
+        "SUCCESS",
+        "FAILED",
+        "FAILED",
+        "FAILED",
+        "RUNNING",
+    ]
 
 
 def test_cooldown_failure_also_starts_the_period() -> None:
@@ -116,7 +128,9 @@ def test_log_records_child_status_per_agent_and_is_transparent() -> None:
     ]
     log = runner.ctx.log
     assert [(r.tick, r.time, r.node_id, r.level) for r in log] == [
-        (1, 0.1, "g", "warning"), (2, 0.2, "g", "warning")]
+        (1, 0.1, "g", "warning"),
+        (2, 0.2, "g", "warning"),
+    ]
     assert log[1].agents.tolist() == [0, 1]
     assert log[1].statuses.tolist() == [Status.SUCCESS] * 2
     assert np.array_equal(log[0].statuses, [Status.RUNNING] * 2)

@@ -11,8 +11,16 @@ from btstudio.bt.expression import evaluate_for_agents
 
 @pytest.mark.parametrize(
     "text",
-    ["agent == 3", "agent == 3 and time > 10", "not (tick < 5) or status == RUNNING",
-     "status == 'FAILED'", "0 <= agent < 10", "time >= -1.5", "True", "dt != 0.1"],
+    [
+        "agent == 3",
+        "agent == 3 and time > 10",
+        "not (tick < 5) or status == RUNNING",
+        "status == 'FAILED'",
+        "0 <= agent < 10",
+        "time >= -1.5",
+        "True",
+        "dt != 0.1",
+    ],
 )
 def test_valid_conditions(text: str) -> None:
     assert check_expression(text) is None
@@ -21,20 +29,35 @@ def test_valid_conditions(text: str) -> None:
 @pytest.mark.parametrize(
     ("text", "message"),
     [
-        ("__import__('os').system('x')",
-         "condition \"__import__('os').system('x')\": function calls are not allowed in a "
-         "condition (at column 1)"),
-        ("agent.__class__", "condition 'agent.__class__': attribute access is not allowed in "
-         "a condition (at column 1)"),
-        ("fish == 2", "condition 'fish == 2': unknown name 'fish' (allowed: agent, time, tick, "
-         "dt, status, SUCCESS, FAILED, RUNNING, ERROR, NONE) (at column 1)"),
-        ("agent + 1 > 2", "condition 'agent + 1 > 2': arithmetic is not allowed in a condition "
-         "(at column 1)"),
-        ("agent in [1, 2]", "condition 'agent in [1, 2]': only the comparisons == != < <= > >= "
-         "are allowed (at column 1)"),
+        (
+            "__import__('os').system('x')",
+            "condition \"__import__('os').system('x')\": function calls are not allowed in a "
+            "condition (at column 1)",
+        ),
+        (
+            "agent.__class__",
+            "condition 'agent.__class__': attribute access is not allowed in "
+            "a condition (at column 1)",
+        ),
+        (
+            "fish == 2",
+            "condition 'fish == 2': unknown name 'fish' (allowed: agent, time, tick, "
+            "dt, status, SUCCESS, FAILED, RUNNING, ERROR, NONE) (at column 1)",
+        ),
+        (
+            "agent + 1 > 2",
+            "condition 'agent + 1 > 2': arithmetic is not allowed in a condition (at column 1)",
+        ),
+        (
+            "agent in [1, 2]",
+            "condition 'agent in [1, 2]': only the comparisons == != < <= > >= "
+            "are allowed (at column 1)",
+        ),
         ("agent ==", "condition 'agent ==': not a valid condition: invalid syntax"),
-        ("lambda: 1", "condition 'lambda: 1': lambdas are not allowed in a condition "
-         "(at column 1)"),
+        (
+            "lambda: 1",
+            "condition 'lambda: 1': lambdas are not allowed in a condition (at column 1)",
+        ),
         ("x := 1", "condition 'x := 1': not a valid condition: invalid syntax (at column 3)"),
         ("None", "condition 'None': constant None is not allowed (at column 1)"),
     ],

@@ -41,13 +41,22 @@ root:
 """
 
 PYTHON = N(
-    "root", "PrioritySelector",
+    "root",
+    "PrioritySelector",
     N("guard", "Cooldown", M("alarm", "FAILED", "SUCCESS", "FAILED", by="tick"), period=0.3),
-    N("work", "Loop",
-      N("pick", "RandomSelector", M("left", "RUNNING", "SUCCESS"), M("right", "SUCCESS"),
-        weights=[1, 2]),
-      N("retry", "Retry", M("try", "FAILED", "SUCCESS", by="tick"), attempts=2),
-      count=3),
+    N(
+        "work",
+        "Loop",
+        N(
+            "pick",
+            "RandomSelector",
+            M("left", "RUNNING", "SUCCESS"),
+            M("right", "SUCCESS"),
+            weights=[1, 2],
+        ),
+        N("retry", "Retry", M("try", "FAILED", "SUCCESS", by="tick"), attempts=2),
+        count=3,
+    ),
     mode="resume",
 )
 

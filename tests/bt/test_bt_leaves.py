@@ -26,8 +26,12 @@ class World:
         self.calls: list[tuple[str, list[int]]] = []
 
 
-@condition("IsHungry", "Fish/Needs", "Hunger above a threshold.",
-           params=(ParamSpec("threshold", ParamType.FLOAT, "level", 0.5, 0.0, 1.0),))
+@condition(
+    "IsHungry",
+    "Fish/Needs",
+    "Hunger above a threshold.",
+    params=(ParamSpec("threshold", ParamType.FLOAT, "level", 0.5, 0.0, 1.0),),
+)
 def is_hungry(ctx, agents, params):  # type: ignore[no-untyped-def]
     return ctx.world.hunger[agents] > params["threshold"]
 
@@ -77,8 +81,12 @@ def test_condition_is_one_vectorised_comparison() -> None:
     registry = _registry()
     tree = Tree.build(N("h", "IsHungry", threshold=0.6), registry)
     runner = TreeRunner(tree, 4, world=World([0.1, 0.7, 0.6, 0.9]))
-    assert runner.tick().statuses.tolist() == [Status.FAILED, Status.SUCCESS, Status.FAILED,
-                                               Status.SUCCESS]
+    assert runner.tick().statuses.tolist() == [
+        Status.FAILED,
+        Status.SUCCESS,
+        Status.FAILED,
+        Status.SUCCESS,
+    ]
     spec = registry.get("IsHungry")
     assert spec.kind is NodeKind.CONDITION and spec.category == "Fish/Needs"
     assert spec.extra["world_free"] is False
@@ -90,8 +98,7 @@ def test_vectorised_exception_gives_error_only_to_failing_agents() -> None:
     summary = runner.tick()
     assert summary.statuses.tolist() == [Status.RUNNING, Status.ERROR, Status.RUNNING]
     # batch failed, then retried one agent at a time; agent 1 is stopped after ERROR
-    assert world.calls == [("start", [0, 1, 2]), ("update", [0]), ("update", [2]),
-                           ("stop", [1])]
+    assert world.calls == [("start", [0, 1, 2]), ("update", [0]), ("update", [2]), ("stop", [1])]
     [error] = runner.ctx.errors
     assert (error.tick, error.node_id, error.agent, error.hook) == (1, "f", 1, "update")
     assert error.message.startswith("ValueError: negative hunger")
@@ -104,8 +111,14 @@ def test_per_agent_leaf_hooks_and_isolation() -> None:
     runner = TreeRunner(Tree.build(N("c", "Counter"), _registry()), 2, world=world)
     assert runner.tick().statuses.tolist() == [Status.RUNNING, Status.ERROR]
     assert runner.tick().statuses.tolist() == [Status.SUCCESS, Status.ERROR]
-    assert world.calls == [("start", [0]), ("start", [1]), ("stop", [1]),
-                           ("start", [1]), ("stop", [0]), ("stop", [1])]
+    assert world.calls == [
+        ("start", [0]),
+        ("start", [1]),
+        ("stop", [1]),
+        ("start", [1]),
+        ("stop", [0]),
+        ("stop", [1]),
+    ]
     assert [e.agent for e in runner.ctx.errors] == [1, 1]
 
 
@@ -113,17 +126,25 @@ def test_world_free_only_replaces_world_leaves_with_failed() -> None:
     registry = _registry()
     root = N("s", "PrioritySelector", N("h", "IsHungry"), M("m", "SUCCESS"))
     tree = Tree.build(root, registry, world_free_only=True)
-    assert trace(tree, 1) == [("SUCCESS", [("s", "SUCCESS"), ("h", "FAILED"), ("m", "SUCCESS")],
-                               [])]
+    assert trace(tree, 1) == [
+        ("SUCCESS", [("s", "SUCCESS"), ("h", "FAILED"), ("m", "SUCCESS")], [])
+    ]
     assert registry.get("Mock").extra["world_free"] is True
 
 
 def test_build_reports_unknown_types_bad_params_and_arity_by_node_id() -> None:
     registry = make_registry()
     try:
-        Tree.build(N("root", "Sequence", N("x", "Sequenz"), N("r", "Retry", M("m", "SUCCESS")),
-                     N("b", "Breakpoint", M("n", "SUCCESS"), condition="__import__('os')")),
-                   registry)
+        Tree.build(
+            N(
+                "root",
+                "Sequence",
+                N("x", "Sequenz"),
+                N("r", "Retry", M("m", "SUCCESS")),
+                N("b", "Breakpoint", M("n", "SUCCESS"), condition="__import__('os')"),
+            ),
+            registry,
+        )
     except BuildError as exc:
         assert [str(p) for p in exc.problems] == [
             "node 'x': unknown node type 'Sequenz' (did you mean 'Sequence'?)",
@@ -143,16 +164,33 @@ def test_nodes_keep_ids_and_names_and_params_are_normalised() -> None:
 
 
 def test_mock_by_run_counts_since_start_by_tick_since_run_began() -> None:
-    by_run = N("p", "PrioritySelector", M("gate", "FAILED", "SUCCESS", "FAILED", by="tick"),
-               M("m", "RUNNING", "SUCCESS", "FAILED"))
+    by_run = N(
+        "p",
+        "PrioritySelector",
+        M("gate", "FAILED", "SUCCESS", "FAILED", by="tick"),
+        M("m", "RUNNING", "SUCCESS", "FAILED"),
+    )
     assert [t[1][-1] for t in trace(by_run, 4)] == [
-        ("m", "RUNNING"), ("gate", "SUCCESS"), ("m", "RUNNING"), ("m", "SUCCESS")]
-    by_tick = N("p", "PrioritySelector", M("gate", "FAILED", "SUCCESS", "FAILED", by="tick"),
-                M("m", "RUNNING", "SUCCESS", "FAILED", "RUNNING", by="tick"))
+        ("m", "RUNNING"),
+        ("gate", "SUCCESS"),
+        ("m", "RUNNING"),
+        ("m", "SUCCESS"),
+    ]
+    by_tick = N(
+        "p",
+        "PrioritySelector",
+        M("gate", "FAILED", "SUCCESS", "FAILED", by="tick"),
+        M("m", "RUNNING", "SUCCESS", "FAILED", "RUNNING", by="tick"),
+    )
     # by tick, m's index is the tick number regardless of when it started; then it repeats
     assert [t[1][-1] for t in trace(by_tick, 6)] == [
-        ("m", "RUNNING"), ("gate", "SUCCESS"), ("m", "FAILED"), ("m", "RUNNING"),
-        ("m", "RUNNING"), ("m", "RUNNING")]
+        ("m", "RUNNING"),
+        ("gate", "SUCCESS"),
+        ("m", "FAILED"),
+        ("m", "RUNNING"),
+        ("m", "RUNNING"),
+        ("m", "RUNNING"),
+    ]
 
 
 def test_world_free_only_also_stops_plugin_decorators_that_need_a_world() -> None:
@@ -168,6 +206,5 @@ def test_world_free_only_also_stops_plugin_decorators_that_need_a_world() -> Non
     registry.register(NodeSpec("NeedsWorld", NodeKind.DECORATOR, "Test", "x", factory=NeedsWorld))
     root = N("s", "Sequence", M("a", "SUCCESS"), N("w", "NeedsWorld", M("b", "SUCCESS")))
     tree = Tree.build(root, registry, world_free_only=True)
-    assert trace(tree, 1) == [("FAILED", [("s", "FAILED"), ("a", "SUCCESS"), ("w", "FAILED")],
-                               [])]
+    assert trace(tree, 1) == [("FAILED", [("s", "FAILED"), ("a", "SUCCESS"), ("w", "FAILED")], [])]
     assert all(registry.get(n).extra["world_free"] for n in ("Sequence", "Retry", "Mock"))

@@ -9,8 +9,9 @@ from btstudio.bt import TreeRunner
 
 def test_first_success_or_running_wins_and_all_failed_fails() -> None:
     root = N("p", "PrioritySelector", M("a", "FAILED"), M("b", "SUCCESS"), M("c", "SUCCESS"))
-    assert trace(root, 1) == [("SUCCESS", [("p", "SUCCESS"), ("a", "FAILED"), ("b", "SUCCESS")],
-                               [])]
+    assert trace(root, 1) == [
+        ("SUCCESS", [("p", "SUCCESS"), ("a", "FAILED"), ("b", "SUCCESS")], [])
+    ]
     root = N("p", "PrioritySelector", M("a", "FAILED"), M("b", "FAILED"))
     assert trace(root, 1) == [("FAILED", [("p", "FAILED"), ("a", "FAILED"), ("b", "FAILED")], [])]
 
@@ -23,7 +24,8 @@ def test_default_mode_is_reevaluate() -> None:
 def test_reevaluate_starts_at_first_child_and_aborts_the_previous_runner() -> None:
     # a fails twice, then succeeds: b was RUNNING and is aborted at tick 3
     root = N(
-        "p", "PrioritySelector",
+        "p",
+        "PrioritySelector",
         M("a", "FAILED", "FAILED", "SUCCESS", by="tick"),
         M("b", "RUNNING"),
         mode="reevaluate",
@@ -38,7 +40,8 @@ def test_reevaluate_starts_at_first_child_and_aborts_the_previous_runner() -> No
 
 def test_reevaluate_aborts_when_a_higher_child_starts_running() -> None:
     root = N(
-        "p", "PrioritySelector",
+        "p",
+        "PrioritySelector",
         M("a", "FAILED", "RUNNING", by="tick"),
         M("b", "RUNNING"),
     )
@@ -51,7 +54,8 @@ def test_reevaluate_aborts_when_a_higher_child_starts_running() -> None:
 
 def test_resume_goes_straight_back_to_the_running_child() -> None:
     root = N(
-        "p", "PrioritySelector",
+        "p",
+        "PrioritySelector",
         M("a", "FAILED", "SUCCESS", by="tick"),
         M("b", "RUNNING", "RUNNING", "FAILED"),
         M("c", "SUCCESS"),
@@ -69,7 +73,8 @@ def test_resume_goes_straight_back_to_the_running_child() -> None:
 
 def test_error_returns_error_at_once_and_aborts_the_running_child() -> None:
     root = N(
-        "p", "PrioritySelector",
+        "p",
+        "PrioritySelector",
         M("a", "FAILED", "ERROR", by="tick"),
         M("b", "RUNNING"),
         M("c", "SUCCESS"),
@@ -83,27 +88,44 @@ def test_error_returns_error_at_once_and_aborts_the_running_child() -> None:
 def test_nested_abort_reaches_running_descendants_and_calls_their_stop_hooks() -> None:
     registry = probe_registry()
     root = N(
-        "p", "PrioritySelector",
+        "p",
+        "PrioritySelector",
         M("guard", "FAILED", "SUCCESS", by="tick"),
-        N("seq", "Sequence",
-          P("x", "SUCCESS"),
-          N("inner", "Concurrent", P("y", "RUNNING"), P("z", "RUNNING"))),
+        N(
+            "seq",
+            "Sequence",
+            P("x", "SUCCESS"),
+            N("inner", "Concurrent", P("y", "RUNNING"), P("z", "RUNNING")),
+        ),
     )
     log: list[tuple[str, str, int]] = []
     runner = TreeRunner(build(root, registry), 1, world=log)
     ticks = trace(root, 2, runner=runner)
     assert ticks[0] == (
         "RUNNING",
-        [("p", "RUNNING"), ("guard", "FAILED"), ("seq", "RUNNING"), ("x", "SUCCESS"),
-         ("inner", "RUNNING"), ("y", "RUNNING"), ("z", "RUNNING")],
+        [
+            ("p", "RUNNING"),
+            ("guard", "FAILED"),
+            ("seq", "RUNNING"),
+            ("x", "SUCCESS"),
+            ("inner", "RUNNING"),
+            ("y", "RUNNING"),
+            ("z", "RUNNING"),
+        ],
         [],
     )
-    assert ticks[1] == ("SUCCESS", [("p", "SUCCESS"), ("guard", "SUCCESS")],
-                        ["inner", "seq", "y", "z"])
+    assert ticks[1] == (
+        "SUCCESS",
+        [("p", "SUCCESS"), ("guard", "SUCCESS")],
+        ["inner", "seq", "y", "z"],
+    )
     assert log == [
-        ("start", "x", 0), ("stop", "x", 0),
-        ("start", "y", 0), ("start", "z", 0),
-        ("abort", "y", 0), ("abort", "z", 0),  # descendants first, in child order
+        ("start", "x", 0),
+        ("stop", "x", 0),
+        ("start", "y", 0),
+        ("start", "z", 0),
+        ("abort", "y", 0),
+        ("abort", "z", 0),  # descendants first, in child order
     ]
     # nothing is left RUNNING for the agent
     assert not runner.state.running[:, 0].any()
@@ -113,7 +135,8 @@ def test_abort_events_come_deepest_first() -> None:
     from btstudio.bt import EventKind
 
     root = N(
-        "p", "PrioritySelector",
+        "p",
+        "PrioritySelector",
         M("guard", "FAILED", "SUCCESS", by="tick"),
         N("seq", "Sequence", N("r", "Retry", M("x", "RUNNING"), attempts=2)),
     )

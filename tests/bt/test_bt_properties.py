@@ -25,8 +25,12 @@ STATUSES = ["SUCCESS", "FAILED", "RUNNING", "ERROR"]
 
 
 @leaf_spec(
-    "UidMock", NodeKind.ACTION, "Test", "statuses[(uid + ticks since start) % len]",
-    params=(ParamSpec("statuses", ParamType.STATUS_LIST, "statuses"),), world_free=True,
+    "UidMock",
+    NodeKind.ACTION,
+    "Test",
+    "statuses[(uid + ticks since start) % len]",
+    params=(ParamSpec("statuses", ParamType.STATUS_LIST, "statuses"),),
+    world_free=True,
 )
 class UidMock(Leaf):
     STATE = (StateField("n", np.int64, 0),)
@@ -42,7 +46,10 @@ class UidMock(Leaf):
 
 
 @leaf_spec(
-    "Flaky", NodeKind.ACTION, "Test", "Raises for some (uid, tick) pairs, else RUNNING/SUCCESS",
+    "Flaky",
+    NodeKind.ACTION,
+    "Test",
+    "Raises for some (uid, tick) pairs, else RUNNING/SUCCESS",
     params=(ParamSpec("period", ParamType.INT, "raise when (uid + n) % period == 0"),),
     world_free=True,
 )
@@ -64,8 +71,11 @@ register_leaf(REGISTRY, Flaky)
 
 status_lists = st.lists(st.sampled_from(STATUSES), min_size=1, max_size=4)
 leaf = st.one_of(
-    st.builds(lambda s, by: ("Mock", {"statuses": s, "by": by}, []), status_lists,
-              st.sampled_from(["run", "tick"])),
+    st.builds(
+        lambda s, by: ("Mock", {"statuses": s, "by": by}, []),
+        status_lists,
+        st.sampled_from(["run", "tick"]),
+    ),
     st.builds(lambda s: ("UidMock", {"statuses": s}, []), status_lists),
     st.builds(lambda p: ("Flaky", {"period": p}, []), st.integers(2, 5)),
 )
@@ -74,24 +84,43 @@ leaf = st.one_of(
 def _composite(children: st.SearchStrategy[Any]) -> st.SearchStrategy[Any]:
     kids = st.lists(children, min_size=1, max_size=4)
     return st.one_of(
-        st.builds(lambda c, m: ("PrioritySelector", {"mode": m}, c), kids,
-                  st.sampled_from(["resume", "reevaluate"])),
+        st.builds(
+            lambda c, m: ("PrioritySelector", {"mode": m}, c),
+            kids,
+            st.sampled_from(["resume", "reevaluate"]),
+        ),
         st.builds(lambda c: ("Sequence", {}, c), kids),
-        st.builds(lambda c, n: ("Loop", {} if n is None else {"count": n}, c), kids,
-                  st.one_of(st.none(), st.integers(1, 3))),
-        kids.flatmap(lambda c: st.builds(
-            lambda w: ("RandomSelector", {} if w is None else {"weights": w}, c),
-            st.one_of(st.none(), st.lists(st.integers(1, 4).map(float), min_size=len(c),
-                                          max_size=len(c)))))
-        ,
-        kids.flatmap(lambda c: st.builds(
-            lambda t: ("Concurrent", {"failure_threshold": t}, c), st.integers(1, len(c)))),
-        st.builds(lambda c, s: ("ForceStatus", {"status": s}, [c]), children,
-                  st.sampled_from(["SUCCESS", "FAILED"])),
+        st.builds(
+            lambda c, n: ("Loop", {} if n is None else {"count": n}, c),
+            kids,
+            st.one_of(st.none(), st.integers(1, 3)),
+        ),
+        kids.flatmap(
+            lambda c: st.builds(
+                lambda w: ("RandomSelector", {} if w is None else {"weights": w}, c),
+                st.one_of(
+                    st.none(),
+                    st.lists(st.integers(1, 4).map(float), min_size=len(c), max_size=len(c)),
+                ),
+            )
+        ),
+        kids.flatmap(
+            lambda c: st.builds(
+                lambda t: ("Concurrent", {"failure_threshold": t}, c), st.integers(1, len(c))
+            )
+        ),
+        st.builds(
+            lambda c, s: ("ForceStatus", {"status": s}, [c]),
+            children,
+            st.sampled_from(["SUCCESS", "FAILED"]),
+        ),
         st.builds(lambda c: ("FailAsRunning", {}, [c]), children),
         st.builds(lambda c, a: ("Retry", {"attempts": a}, [c]), children, st.integers(1, 3)),
-        st.builds(lambda c, p: ("Cooldown", {"period": p}, [c]), children,
-                  st.sampled_from([0.0, 0.1, 0.25, 0.5])),
+        st.builds(
+            lambda c, p: ("Cooldown", {"period": p}, [c]),
+            children,
+            st.sampled_from([0.0, 0.1, 0.25, 0.5]),
+        ),
         st.builds(lambda c: ("Log", {}, [c]), children),
         st.builds(lambda c: ("Breakpoint", {}, [c]), children),
     )
@@ -104,8 +133,9 @@ def _to_data(spec: Any, counter: list[int]) -> NodeData:
     type_name, params, children = spec
     counter[0] += 1
     node_id = f"n{counter[0]}"
-    return NodeData(node_id, type_name, params=dict(params),
-                    children=[_to_data(c, counter) for c in children])
+    return NodeData(
+        node_id, type_name, params=dict(params), children=[_to_data(c, counter) for c in children]
+    )
 
 
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
@@ -137,7 +167,8 @@ def test_agents_together_equal_agents_alone(
             mine = alone.tick(dt, agents=[0] if schedule[t, a] else [])
             assert mine.visited(0) == [tuple(v) for v in recorder.visited]
             assert mine.aborted_ids(0) == sorted(
-                recorder.aborted, key=lambda i: alone.tree.node(i).index)
+                recorder.aborted, key=lambda i: alone.tree.node(i).index
+            )
             assert got[t].visited(a) == mine.visited(0), (a, t)
             assert got[t].aborted_ids(a) == mine.aborted_ids(0), (a, t)
             assert got[t].status_of(a) == mine.status_of(0)

@@ -10,8 +10,9 @@ from btstudio.bt import Status, TreeRunner
 
 def _picks(seed: int, agents: int, ticks: int, weights: list[float] | None = None) -> np.ndarray:
     params = {} if weights is None else {"weights": weights}
-    root = N("r", "RandomSelector", M("a", "SUCCESS"), M("b", "SUCCESS"), M("c", "SUCCESS"),
-             **params)
+    root = N(
+        "r", "RandomSelector", M("a", "SUCCESS"), M("b", "SUCCESS"), M("c", "SUCCESS"), **params
+    )
     runner = TreeRunner(build(root), agents, seed=seed)
     out = []
     for _ in range(ticks):
@@ -37,8 +38,12 @@ def test_weights_set_the_odds_and_zero_weight_is_never_picked() -> None:
 
 
 def test_a_running_pick_is_ticked_again_without_a_new_pick() -> None:
-    root = N("r", "RandomSelector",
-             M("a", "RUNNING", "RUNNING", "SUCCESS"), M("b", "RUNNING", "RUNNING", "SUCCESS"))
+    root = N(
+        "r",
+        "RandomSelector",
+        M("a", "RUNNING", "RUNNING", "SUCCESS"),
+        M("b", "RUNNING", "RUNNING", "SUCCESS"),
+    )
     for seed in range(5):
         runner = TreeRunner(build(root), 1, seed=seed)
         ticks = trace(root, 4, runner=runner)
@@ -65,8 +70,13 @@ def test_agent_draws_do_not_depend_on_the_population() -> None:
 
 
 def test_concurrent_ticks_every_child_and_runs_while_any_runs() -> None:
-    root = N("c", "Concurrent", M("a", "SUCCESS"), M("b", "RUNNING", "SUCCESS"),
-             M("d", "RUNNING", "RUNNING", "SUCCESS"))
+    root = N(
+        "c",
+        "Concurrent",
+        M("a", "SUCCESS"),
+        M("b", "RUNNING", "SUCCESS"),
+        M("d", "RUNNING", "RUNNING", "SUCCESS"),
+    )
     assert trace(root, 3) == [
         ("RUNNING", [("c", "RUNNING"), ("a", "SUCCESS"), ("b", "RUNNING"), ("d", "RUNNING")], []),
         ("RUNNING", [("c", "RUNNING"), ("a", "SUCCESS"), ("b", "SUCCESS"), ("d", "RUNNING")], []),
@@ -78,14 +88,33 @@ def test_concurrent_ticks_every_child_and_runs_while_any_runs() -> None:
 
 
 def test_concurrent_fails_at_threshold_and_aborts_running_children() -> None:
-    root = N("c", "Concurrent", M("a", "RUNNING"), M("b", "RUNNING", "FAILED"),
-             M("d", "FAILED"), M("e", "RUNNING"), failure_threshold=2)
+    root = N(
+        "c",
+        "Concurrent",
+        M("a", "RUNNING"),
+        M("b", "RUNNING", "FAILED"),
+        M("d", "FAILED"),
+        M("e", "RUNNING"),
+        failure_threshold=2,
+    )
     assert trace(root, 2) == [
-        ("RUNNING", [("c", "RUNNING"), ("a", "RUNNING"), ("b", "RUNNING"), ("d", "FAILED"),
-                     ("e", "RUNNING")], []),
+        (
+            "RUNNING",
+            [
+                ("c", "RUNNING"),
+                ("a", "RUNNING"),
+                ("b", "RUNNING"),
+                ("d", "FAILED"),
+                ("e", "RUNNING"),
+            ],
+            [],
+        ),
         # second failure at d: e is not ticked; a and e (still RUNNING) are aborted
-        ("FAILED", [("c", "FAILED"), ("a", "RUNNING"), ("b", "FAILED"), ("d", "FAILED")],
-         ["a", "e"]),
+        (
+            "FAILED",
+            [("c", "FAILED"), ("a", "RUNNING"), ("b", "FAILED"), ("d", "FAILED")],
+            ["a", "e"],
+        ),
     ]
 
 
@@ -95,8 +124,7 @@ def test_concurrent_default_threshold_is_one() -> None:
 
 
 def test_concurrent_error_returns_error_at_once_and_aborts_the_others() -> None:
-    root = N("c", "Concurrent", M("a", "RUNNING"), M("b", "RUNNING", "ERROR"),
-             M("d", "RUNNING"))
+    root = N("c", "Concurrent", M("a", "RUNNING"), M("b", "RUNNING", "ERROR"), M("d", "RUNNING"))
     assert trace(root, 2) == [
         ("RUNNING", [("c", "RUNNING"), ("a", "RUNNING"), ("b", "RUNNING"), ("d", "RUNNING")], []),
         ("ERROR", [("c", "ERROR"), ("a", "RUNNING"), ("b", "ERROR")], ["a", "d"]),

@@ -7,14 +7,23 @@ from bt_support import M, N, trace
 
 def test_sequence_succeeds_when_all_children_succeed() -> None:
     root = N("s", "Sequence", M("a", "SUCCESS"), M("b", "SUCCESS"))
-    assert trace(root, 2) == [
-        ("SUCCESS", [("s", "SUCCESS"), ("a", "SUCCESS"), ("b", "SUCCESS")], []),
-    ] * 2
+    assert (
+        trace(root, 2)
+        == [
+            ("SUCCESS", [("s", "SUCCESS"), ("a", "SUCCESS"), ("b", "SUCCESS")], []),
+        ]
+        * 2
+    )
 
 
 def test_sequence_returns_running_at_once_and_resumes_at_that_child() -> None:
-    root = N("s", "Sequence", M("a", "SUCCESS"), M("b", "RUNNING", "RUNNING", "SUCCESS"),
-             M("c", "SUCCESS"))
+    root = N(
+        "s",
+        "Sequence",
+        M("a", "SUCCESS"),
+        M("b", "RUNNING", "RUNNING", "SUCCESS"),
+        M("c", "SUCCESS"),
+    )
     assert trace(root, 4) == [
         ("RUNNING", [("s", "RUNNING"), ("a", "SUCCESS"), ("b", "RUNNING")], []),
         ("RUNNING", [("s", "RUNNING"), ("b", "RUNNING")], []),
@@ -39,9 +48,13 @@ def test_sequence_error_returns_error_at_once() -> None:
 
 def test_loop_restarts_after_last_child_and_reports_running() -> None:
     root = N("l", "Loop", M("a", "SUCCESS"), M("b", "SUCCESS"))
-    assert trace(root, 2) == [
-        ("RUNNING", [("l", "RUNNING"), ("a", "SUCCESS"), ("b", "SUCCESS")], []),
-    ] * 2
+    assert (
+        trace(root, 2)
+        == [
+            ("RUNNING", [("l", "RUNNING"), ("a", "SUCCESS"), ("b", "SUCCESS")], []),
+        ]
+        * 2
+    )
 
 
 def test_loop_with_count_succeeds_after_that_many_rounds() -> None:

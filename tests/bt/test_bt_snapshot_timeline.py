@@ -10,10 +10,16 @@ from btstudio.bt import Status, TreeRunner
 from btstudio.bt.timeline import Timeline
 
 ROOT = N(
-    "p", "PrioritySelector",
+    "p",
+    "PrioritySelector",
     N("c", "Cooldown", M("alarm", "FAILED", "FAILED", "SUCCESS", by="tick"), period=0.3),
-    N("r", "RandomSelector", M("x", "RUNNING", "SUCCESS"), M("y", "RUNNING", "RUNNING", "SUCCESS"),
-      weights=[1.0, 2.0]),
+    N(
+        "r",
+        "RandomSelector",
+        M("x", "RUNNING", "SUCCESS"),
+        M("y", "RUNNING", "RUNNING", "SUCCESS"),
+        weights=[1.0, 2.0],
+    ),
 )
 
 

@@ -9,9 +9,22 @@ import pytest
 
 from btstudio.cli.main import main
 
-FIELDS = ["aquarium", "seed", "seconds", "ticks", "dt", "fish", "wall_s", "ticks_per_s",
-          "us_per_fish_tick", "nan_count", "outside_tank", "obstacle_penetrations",
-          "max_corner_stuck_s", "species"]
+FIELDS = [
+    "aquarium",
+    "seed",
+    "seconds",
+    "ticks",
+    "dt",
+    "fish",
+    "wall_s",
+    "ticks_per_s",
+    "us_per_fish_tick",
+    "nan_count",
+    "outside_tank",
+    "obstacle_penetrations",
+    "max_corner_stuck_s",
+    "species",
+]
 TIMING = ("wall_s", "ticks_per_s", "us_per_fish_tick")
 
 

@@ -66,7 +66,8 @@ def test_output_is_one_json_object_per_tick(tree_file: Path, capsys) -> None:  #
     assert (code, err) == (0, "")
     assert _sorted_aborts(out) == EXPECTED
     assert [list(json.loads(line)) for line in out.splitlines()] == [
-        ["tick", "time", "status", "visited", "aborted"]] * 3
+        ["tick", "time", "status", "visited", "aborted"]
+    ] * 3
 
 
 def test_defaults_are_ten_ticks_dt_point_one(tree_file: Path, capsys) -> None:  # type: ignore[no-untyped-def]
@@ -86,8 +87,9 @@ def test_seed_drives_random_selectors_and_world_leaves_fail(tmp_path: Path, caps
     path = tmp_path / "r.yaml"
     path.write_text(
         "btstudio: tree/1\nname: r\nroot:\n  id: r\n  type: RandomSelector\n  children:\n"
-        + "".join(f"    - {{id: c{i}, type: Mock, params: {{statuses: [SUCCESS]}}}}\n"
-                  for i in range(4)),
+        + "".join(
+            f"    - {{id: c{i}, type: Mock, params: {{statuses: [SUCCESS]}}}}\n" for i in range(4)
+        ),
         encoding="utf-8",
     )
     picks = {}
@@ -100,12 +102,14 @@ def test_seed_drives_random_selectors_and_world_leaves_fail(tmp_path: Path, caps
     from btstudio.engine.node_types import make_registry
 
     needs_world = next(  # any shipped leaf that needs a world (a fish condition)
-        s.type_name for s in make_registry()
+        s.type_name
+        for s in make_registry()
         if s.kind.is_leaf and not s.extra.get("world_free") and not s.params
     )
     world = tmp_path / "w.yaml"
-    world.write_text(f"btstudio: tree/1\nname: w\nroot:\n  id: h\n  type: {needs_world}\n",
-                     encoding="utf-8")
+    world.write_text(
+        f"btstudio: tree/1\nname: w\nroot:\n  id: h\n  type: {needs_world}\n", encoding="utf-8"
+    )
     code, out, _ = _run(capsys, str(world), "--ticks", "1")
     assert code == 0
     assert json.loads(out)["visited"] == [["h", "FAILED"]]
@@ -113,8 +117,7 @@ def test_seed_drives_random_selectors_and_world_leaves_fail(tmp_path: Path, caps
 
 def test_invalid_file_prints_located_lines_and_exits_1(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
     bad = tmp_path / "bad.yaml"
-    bad.write_text("btstudio: tree/1\nname: x\nroot:\n  id: r\n  type: Sequenz\n",
-                   encoding="utf-8")
+    bad.write_text("btstudio: tree/1\nname: x\nroot:\n  id: r\n  type: Sequenz\n", encoding="utf-8")
     code, out, err = _run(capsys, str(bad))
     assert (code, out) == (1, "")
     assert err == f"{bad}:5:9: [node 'r'] unknown node type 'Sequenz'; did you mean 'Sequence'?\n"
@@ -141,13 +144,15 @@ def test_usage_errors_exit_2(tree_file: Path, capsys, argv, message) -> None:  #
 def test_real_process_bytes_and_no_traceback(tree_file: Path, tmp_path: Path) -> None:
     done = subprocess.run(
         [sys.executable, "-m", "btstudio", "trace", str(tree_file), "--ticks", "3"],
-        capture_output=True, check=False,
+        capture_output=True,
+        check=False,
     )
     assert done.returncode == 0 and done.stderr == b""
     assert _sorted_aborts(done.stdout.decode()).encode() == EXPECTED.encode()
     missing = subprocess.run(
         [sys.executable, "-m", "btstudio", "trace", str(tmp_path / "none.yaml")],
-        capture_output=True, check=False,
+        capture_output=True,
+        check=False,
     )
     assert missing.returncode == 1
     assert b"Traceback" not in missing.stderr and missing.stderr.count(b"\n") == 1
@@ -162,6 +167,7 @@ def test_help_imports_only_the_chosen_command() -> None:
         "build_parser(only=_chosen_command(['trace', 'x.yaml']));"
         "print(sorted(m for m in sys.modules if m.startswith('btstudio.cli.cmd_')))"
     )
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                         check=True).stdout.strip()
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True
+    ).stdout.strip()
     assert out == "['btstudio.cli.cmd_trace']"

@@ -34,8 +34,9 @@ def work(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
 
 
 def test_valid_files_exit_0_silently(capsys: pytest.CaptureFixture[str]) -> None:
-    code, out, err = _run(capsys, str(ROOT / "trees" / "example_patrol.yaml"),
-                          str(DATA / "valid_all_builtins.yaml"))
+    code, out, err = _run(
+        capsys, str(ROOT / "trees" / "example_patrol.yaml"), str(DATA / "valid_all_builtins.yaml")
+    )
     assert (code, out, err) == (0, "", "")
 
 
@@ -59,9 +60,19 @@ def test_directory_stands_for_its_yaml_files(capsys: pytest.CaptureFixture[str])
     code, out, err = _run(capsys, str(DATA))
     assert code == 1
     files = {line.split(":")[0] for line in out.splitlines()}
-    assert files == {str(DATA / f"{name}.yaml") for name in (
-        "bad_arity", "bad_duplicate_id", "bad_id", "bad_missing_root", "bad_params",
-        "bad_unknown_key", "bad_unknown_type", "bad_version")}
+    assert files == {
+        str(DATA / f"{name}.yaml")
+        for name in (
+            "bad_arity",
+            "bad_duplicate_id",
+            "bad_id",
+            "bad_missing_root",
+            "bad_params",
+            "bad_unknown_key",
+            "bad_unknown_type",
+            "bad_version",
+        )
+    }
     count = len(list(DATA.glob("*.yaml")))
     assert err == f"btstudio validate: {len(out.splitlines())} problems in 8 of {count} files\n"
 
@@ -113,7 +124,9 @@ def test_a_folder_without_yaml_files_is_refused(
 ) -> None:
     (tmp_path / "notes.txt").write_text("not a tree\n", encoding="utf-8")
     assert _run(capsys, str(tmp_path)) == (
-        1, "", f"{tmp_path}: the folder has no .yaml files to check\n"
+        1,
+        "",
+        f"{tmp_path}: the folder has no .yaml files to check\n",
     )
 
 
@@ -156,8 +169,9 @@ def test_real_process_exit_codes_and_no_traceback(tmp_path: Path) -> None:
     command = [exe] if exe else [sys.executable, "-m", "btstudio"]
     bomb = tmp_path / "bomb.yaml"
     bomb.write_text("btstudio: tree/1\nname: t\nroot: " + "[" * 3000 + "\n")
-    result = subprocess.run([*command, "validate", str(bomb)], capture_output=True, text=True,
-                            timeout=120)
+    result = subprocess.run(
+        [*command, "validate", str(bomb)], capture_output=True, text=True, timeout=120
+    )
     assert result.returncode == 1
     # libyaml's scanner stops at its own limit (1000 levels) before we see level 128.
     column = 1006 if yaml.__with_libyaml__ else 135

@@ -27,21 +27,40 @@ from btstudio.engine.node_types import make_registry
 
 def shape(node: NodeData) -> object:
     """Ids, types, params and ui of a subtree as nested tuples (for exact comparison)."""
-    return (node.id, node.type, node.name, sorted(node.params.items()), sorted(node.ui.items()),
-            [shape(c) for c in node.children])
+    return (
+        node.id,
+        node.type,
+        node.name,
+        sorted(node.params.items()),
+        sorted(node.ui.items()),
+        [shape(c) for c in node.children],
+    )
 
 
 def make_doc() -> TreeDocument:
-    root = NodeData("root", "PrioritySelector", children=[
-        NodeData("flee", "Sequence", children=[
-            NodeData("m1", "Mock", params={"statuses": ["SUCCESS"]}),
-            NodeData("m2", "Mock", params={"statuses": ["RUNNING"]}),
-        ]),
-        NodeData("retry", "Retry", params={"attempts": 2}, children=[
-            NodeData("m3", "Mock", params={"statuses": ["FAILED"]}),
-        ]),
-        NodeData("idle", "Mock", params={"statuses": ["RUNNING"]}),
-    ])
+    root = NodeData(
+        "root",
+        "PrioritySelector",
+        children=[
+            NodeData(
+                "flee",
+                "Sequence",
+                children=[
+                    NodeData("m1", "Mock", params={"statuses": ["SUCCESS"]}),
+                    NodeData("m2", "Mock", params={"statuses": ["RUNNING"]}),
+                ],
+            ),
+            NodeData(
+                "retry",
+                "Retry",
+                params={"attempts": 2},
+                children=[
+                    NodeData("m3", "Mock", params={"statuses": ["FAILED"]}),
+                ],
+            ),
+            NodeData("idle", "Mock", params={"statuses": ["RUNNING"]}),
+        ],
+    )
     tree = TreeData("t", root, steering={"cruise": {"combiner": "weighted_sum", "behaviours": []}})
     return TreeDocument(tree, make_registry())
 
@@ -242,8 +261,15 @@ def test_rename_profile_updates_references() -> None:
     from btstudio.registry import NodeKind, NodeSpec, ParamSpec, ParamType
 
     registry = make_registry()
-    registry.register(NodeSpec("Swim", NodeKind.ACTION, "Fish", "swim",
-                               params=(ParamSpec("profile", ParamType.PROFILE, "p"),)))
+    registry.register(
+        NodeSpec(
+            "Swim",
+            NodeKind.ACTION,
+            "Fish",
+            "swim",
+            params=(ParamSpec("profile", ParamType.PROFILE, "p"),),
+        )
+    )
     swim = NodeData("s", "Swim", params={"profile": "cruise"})
     root = NodeData("root", "Sequence", children=[swim])
     doc = TreeDocument(TreeData("t", root, steering={"a": {}, "cruise": {}, "z": {}}), registry)

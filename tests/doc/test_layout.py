@@ -9,11 +9,15 @@ from btstudio.doc.tree_data import NodeData
 
 
 def tree() -> NodeData:
-    return NodeData("r", "S", children=[
-        NodeData("a", "S", children=[NodeData(f"a{i}", "M") for i in (1, 2, 3)]),
-        NodeData("b", "M"),
-        NodeData("c", "S", children=[NodeData("c1", "M", children=[NodeData("c11", "M")])]),
-    ])
+    return NodeData(
+        "r",
+        "S",
+        children=[
+            NodeData("a", "S", children=[NodeData(f"a{i}", "M") for i in (1, 2, 3)]),
+            NodeData("b", "M"),
+            NodeData("c", "S", children=[NodeData("c1", "M", children=[NodeData("c11", "M")])]),
+        ],
+    )
 
 
 def size(node: NodeData) -> tuple[float, float]:
@@ -21,8 +25,12 @@ def size(node: NodeData) -> tuple[float, float]:
 
 
 def overlaps(r1, r2, gap=0.0) -> bool:  # type: ignore[no-untyped-def]
-    return not (r1[0] + r1[2] + gap <= r2[0] or r2[0] + r2[2] + gap <= r1[0]
-                or r1[1] + r1[3] <= r2[1] or r2[1] + r2[3] <= r1[1])
+    return not (
+        r1[0] + r1[2] + gap <= r2[0]
+        or r2[0] + r2[2] + gap <= r1[0]
+        or r1[1] + r1[3] <= r2[1]
+        or r2[1] + r2[3] <= r1[1]
+    )
 
 
 def test_top_down_exact_positions_and_no_overlap() -> None:
@@ -130,5 +138,7 @@ def test_cache_gives_the_same_layout_after_edits() -> None:
     fresh = tidy_layout(root, sized).rects
     assert tidy_layout(root, sized, cache=cache).rects == fresh
     assert fresh["a3"][2] == 500.0
-    assert tidy_layout(root, sized, Orientation.LEFT_RIGHT, cache=cache).rects == tidy_layout(
-        root, sized, Orientation.LEFT_RIGHT).rects
+    assert (
+        tidy_layout(root, sized, Orientation.LEFT_RIGHT, cache=cache).rects
+        == tidy_layout(root, sized, Orientation.LEFT_RIGHT).rects
+    )

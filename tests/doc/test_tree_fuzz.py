@@ -15,16 +15,56 @@ from btstudio.yamlio import LoadError
 REGISTRY = make_registry()
 EXAMPLE = (Path(__file__).resolve().parents[2] / "trees" / "example_patrol.yaml").read_bytes()
 
-_KEYS = st.sampled_from([
-    "btstudio", "name", "description", "root", "steering", "id", "type", "params",
-    "children", "ui", "x-a", "statuses", "by", "mode", "weights", "count", "attempts",
-    "period", "condition", "behaviours", "combiner", "other",
-])
+_KEYS = st.sampled_from(
+    [
+        "btstudio",
+        "name",
+        "description",
+        "root",
+        "steering",
+        "id",
+        "type",
+        "params",
+        "children",
+        "ui",
+        "x-a",
+        "statuses",
+        "by",
+        "mode",
+        "weights",
+        "count",
+        "attempts",
+        "period",
+        "condition",
+        "behaviours",
+        "combiner",
+        "other",
+    ]
+)
 _SCALARS = (
-    st.none() | st.booleans() | st.integers(-5, 5) | st.integers() | st.floats(allow_nan=True)
+    st.none()
+    | st.booleans()
+    | st.integers(-5, 5)
+    | st.integers()
+    | st.floats(allow_nan=True)
     | st.sampled_from([10**400, -(10**400), 2**1023, "9" * 5000])
-    | st.sampled_from(["tree/1", "Mock", "Sequence", "Retry", "RandomSelector", "Breakpoint",
-                       "SUCCESS", "RUNNING", "resume", "agent == 1", "a", "", "x y"])
+    | st.sampled_from(
+        [
+            "tree/1",
+            "Mock",
+            "Sequence",
+            "Retry",
+            "RandomSelector",
+            "Breakpoint",
+            "SUCCESS",
+            "RUNNING",
+            "resume",
+            "agent == 1",
+            "a",
+            "",
+            "x y",
+        ]
+    )
 )
 _DATA = st.recursive(
     _SCALARS,
@@ -51,10 +91,13 @@ def test_random_structures_never_crash(data: object) -> None:
 
 
 @settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(st.lists(st.tuples(st.integers(0, len(EXAMPLE) - 1), st.binary(max_size=3)),
-                min_size=1, max_size=4))
+@given(
+    st.lists(
+        st.tuples(st.integers(0, len(EXAMPLE) - 1), st.binary(max_size=3)), min_size=1, max_size=4
+    )
+)
 def test_mutated_files_never_crash(edits: list[tuple[int, bytes]]) -> None:
     data = bytearray(EXAMPLE)
     for position, replacement in edits:
-        data[position:position + len(replacement)] = replacement
+        data[position : position + len(replacement)] = replacement
     _load(bytes(data))

@@ -44,9 +44,14 @@ def test_2800_deep_block_nesting() -> None:
 
 def test_reasonably_deep_trees_still_load() -> None:
     depth = 60
-    source = HEAD + "root: " + "".join(
-        f"{{id: n{i}, type: Log, children: [" for i in range(depth)
-    ) + "{id: leaf, type: Mock, params: {statuses: [SUCCESS]}}" + "]}" * depth + "\n"
+    source = (
+        HEAD
+        + "root: "
+        + "".join(f"{{id: n{i}, type: Log, children: [" for i in range(depth))
+        + "{id: leaf, type: Mock, params: {statuses: [SUCCESS]}}"
+        + "]}" * depth
+        + "\n"
+    )
     tree = loads_tree(source, REGISTRY)
     assert len(list(tree.nodes())) == depth + 1
 
@@ -97,8 +102,9 @@ def test_huge_file_refused_without_parsing(tmp_path: Path) -> None:
 
 def test_many_nodes_refused(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setattr(located_module, "MAX_EVENTS", 1000)
-    children = ", ".join(f"{{id: m{i}, type: Mock, params: {{statuses: [SUCCESS]}}}}"
-                         for i in range(200))
+    children = ", ".join(
+        f"{{id: m{i}, type: Mock, params: {{statuses: [SUCCESS]}}}}" for i in range(200)
+    )
     (line,) = _lines(HEAD + f"root: {{id: r, type: Sequence, children: [{children}]}}\n")
     assert line.endswith("file has more than 1000 YAML nodes")
 
@@ -116,6 +122,11 @@ def test_large_legitimate_tree_loads() -> None:
         f"  - {{id: m{i}, type: Mock, name: 'leaf {i}', params: {{statuses: [SUCCESS, RUNNING]}}}}"
         for i in range(3000)
     )
-    tree = loads_tree(HEAD + "root:\n id: r\n type: Sequence\n children:\n" +
-                      children.replace(",\n", "\n") + "\n", REGISTRY)
+    tree = loads_tree(
+        HEAD
+        + "root:\n id: r\n type: Sequence\n children:\n"
+        + children.replace(",\n", "\n")
+        + "\n",
+        REGISTRY,
+    )
     assert len(tree.root.children) == 3000 and tree.root.children[-1].name == "leaf 2999"

@@ -30,8 +30,7 @@ def one(source: str | bytes) -> str:
 @pytest.mark.skipif(not yaml.__with_libyaml__, reason="the message text is libyaml's")
 def test_bad_yaml() -> None:
     assert one(HEAD + "root: {id: a, type: Mock\n") == (
-        "t.yaml:4:1: invalid YAML: did not find expected ',' or '}' "
-        "(while parsing a flow mapping)"
+        "t.yaml:4:1: invalid YAML: did not find expected ',' or '}' (while parsing a flow mapping)"
     )
 
 
@@ -79,8 +78,9 @@ def test_bad_name_and_root_kinds() -> None:
 
 
 def test_yaml_boolean_hint_for_text() -> None:
-    assert one("btstudio: tree/1\nname: off\nroot: {id: a, type: Mock, params: "
-               "{statuses: [SUCCESS]}}\n") == (
+    assert one(
+        "btstudio: tree/1\nname: off\nroot: {id: a, type: Mock, params: {statuses: [SUCCESS]}}\n"
+    ) == (
         "t.yaml:2:7: 'name' must be text, got off (YAML reads this as a boolean; "
         "put it in quotes if you meant text)"
     )
@@ -95,20 +95,34 @@ def test_node_id_missing() -> None:
 @pytest.mark.parametrize(
     ("written", "message"),
     [
-        ("'9lives'", "node id '9lives' is not valid: use letters, digits, '_', '.' or '-', "
-                     "starting with a letter or '_'"),
-        ("'a b'", "node id 'a b' is not valid: use letters, digits, '_', '.' or '-', "
-                  "starting with a letter or '_'"),
-        ("''", "node id '' is not valid: use letters, digits, '_', '.' or '-', "
-               "starting with a letter or '_'"),
+        (
+            "'9lives'",
+            "node id '9lives' is not valid: use letters, digits, '_', '.' or '-', "
+            "starting with a letter or '_'",
+        ),
+        (
+            "'a b'",
+            "node id 'a b' is not valid: use letters, digits, '_', '.' or '-', "
+            "starting with a letter or '_'",
+        ),
+        (
+            "''",
+            "node id '' is not valid: use letters, digits, '_', '.' or '-', "
+            "starting with a letter or '_'",
+        ),
         ("12", "node id must be text, got 12"),
-        ("null", "node id must be text, got null (YAML reads this as nothing (null); "
-                 "put it in quotes if you meant text)"),
+        (
+            "null",
+            "node id must be text, got null (YAML reads this as nothing (null); "
+            "put it in quotes if you meant text)",
+        ),
     ],
 )
 def test_node_id_malformed(written: str, message: str) -> None:
-    assert one(HEAD + f"root: {{id: {written}, type: Mock, params: {{statuses: [SUCCESS]}}}}\n") \
+    assert (
+        one(HEAD + f"root: {{id: {written}, type: Mock, params: {{statuses: [SUCCESS]}}}}\n")
         == f"t.yaml:3:12: {message}"
+    )
 
 
 def test_valid_id_characters() -> None:
@@ -320,12 +334,18 @@ def test_steering_must_be_a_mapping() -> None:
 
 def test_problems_carry_node_id_and_field() -> None:
     with pytest.raises(LoadError) as info:
-        loads_tree(HEAD + "root: {id: a, type: Retry, params: {attempts: x}, children: "
-                          "[{id: b, type: Mock, params: {statuses: [SUCCESS]}}]}\n",
-                   REGISTRY, "t.yaml")
+        loads_tree(
+            HEAD + "root: {id: a, type: Retry, params: {attempts: x}, children: "
+            "[{id: b, type: Mock, params: {statuses: [SUCCESS]}}]}\n",
+            REGISTRY,
+            "t.yaml",
+        )
     (problem,) = info.value.problems
     assert (problem.node_id, problem.field, problem.line, problem.column) == (
-        "a", "params.attempts", 3, 47
+        "a",
+        "params.attempts",
+        3,
+        47,
     )
 
 

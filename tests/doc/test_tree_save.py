@@ -16,8 +16,10 @@ from btstudio.engine.node_types import make_registry
 REGISTRY = make_registry()
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLE = ROOT / "trees" / "example_patrol.yaml"
-VALID = [*sorted((ROOT / "trees").glob("*.yaml")),
-         *sorted((ROOT / "tests" / "data" / "trees").glob("valid_*.yaml"))]
+VALID = [
+    *sorted((ROOT / "trees").glob("*.yaml")),
+    *sorted((ROOT / "tests" / "data" / "trees").glob("valid_*.yaml")),
+]
 
 
 def _mock(node_id: str, **extra: Any) -> NodeData:
@@ -35,8 +37,10 @@ def test_layout_and_key_order_are_canonical() -> None:
             params={},
             ui={"x": 10, "y": -2.5, "comment": "null"},
             extras={"x-b": 1, "x-a": [1, "two"]},
-            children=[_mock("a"), NodeData("b", "Mock", params={"statuses": ["RUNNING", "SUCCESS"],
-                                                                "by": "tick"})],
+            children=[
+                _mock("a"),
+                NodeData("b", "Mock", params={"statuses": ["RUNNING", "SUCCESS"], "by": "tick"}),
+            ],
         ),
         steering={"calm": {"combiner": "running_sum", "behaviours": [{"type": "wander"}]}},
         extras={"x-tool": {"version": 2}},
@@ -92,17 +96,68 @@ def test_hand_written_file_keeps_its_meaning_and_then_is_stable(path: Path) -> N
 
 
 RISKY = [
-    "yes", "No", "on", "OFF", "y", "n", "true", "null", "~", "", " ", "1.0", "1e3", "-1",
-    "0o17", "0x1F", "0b101", "1_000", "12:30", ".inf", "-.Inf", ".nan", ".5", "+3",
-    "2001-12-14", "a: b", "#x", "- x", "@x", "`x", "!x", "&x", "*x", "%x", "[x]", "{x}",
-    "x #y", "it's", '"q"', "Schwärme 🐟", "tab\there", "bell\x07", "two\nlines", "end \n",
-    "\n", "trailing space ", " leading", "x,y", "?", ":", "-", "|", ">", "\u2028", "\ufeffbom",
+    "yes",
+    "No",
+    "on",
+    "OFF",
+    "y",
+    "n",
+    "true",
+    "null",
+    "~",
+    "",
+    " ",
+    "1.0",
+    "1e3",
+    "-1",
+    "0o17",
+    "0x1F",
+    "0b101",
+    "1_000",
+    "12:30",
+    ".inf",
+    "-.Inf",
+    ".nan",
+    ".5",
+    "+3",
+    "2001-12-14",
+    "a: b",
+    "#x",
+    "- x",
+    "@x",
+    "`x",
+    "!x",
+    "&x",
+    "*x",
+    "%x",
+    "[x]",
+    "{x}",
+    "x #y",
+    "it's",
+    '"q"',
+    "Schwärme 🐟",
+    "tab\there",
+    "bell\x07",
+    "two\nlines",
+    "end \n",
+    "\n",
+    "trailing space ",
+    " leading",
+    "x,y",
+    "?",
+    ":",
+    "-",
+    "|",
+    ">",
+    "\u2028",
+    "\ufeffbom",
 ]
 
 
 def test_strings_yaml_would_misread_stay_strings() -> None:
-    root = _mock("root", ui={f"k{i}": text for i, text in enumerate(RISKY)},
-                 extras={"x-list": RISKY})
+    root = _mock(
+        "root", ui={f"k{i}": text for i, text in enumerate(RISKY)}, extras={"x-list": RISKY}
+    )
     tree = TreeData(name="yes", description="1.0", root=root)
     saved = dump_tree(tree)
     again = loads_tree(saved, REGISTRY)
@@ -157,16 +212,13 @@ def test_save_is_atomic_and_replaces(tmp_path: Path) -> None:
 
 
 _SCALARS = (
-    st.none()
-    | st.booleans()
-    | st.integers()
-    | st.floats(allow_nan=False)
-    | st.text(max_size=12)
+    st.none() | st.booleans() | st.integers() | st.floats(allow_nan=False) | st.text(max_size=12)
 )
 _VALUES = st.recursive(
     _SCALARS,
-    lambda inner: st.lists(inner, max_size=4) | st.dictionaries(st.text(max_size=6), inner,
-                                                                 max_size=4),
+    lambda inner: (
+        st.lists(inner, max_size=4) | st.dictionaries(st.text(max_size=6), inner, max_size=4)
+    ),
     max_leaves=12,
 )
 _WORDS = st.text(alphabet="abcXYZ:#-'\",.!?äß0123", min_size=1, max_size=12)
@@ -182,11 +234,17 @@ def _trees(draw: st.DrawFn) -> TreeData:
             node_id,
             "Mock",
             name=draw(st.none() | st.text(max_size=10)),
-            params={"statuses": draw(st.lists(st.sampled_from(["SUCCESS", "FAILED", "RUNNING"]),
-                                              min_size=1, max_size=3))},
+            params={
+                "statuses": draw(
+                    st.lists(
+                        st.sampled_from(["SUCCESS", "FAILED", "RUNNING"]), min_size=1, max_size=3
+                    )
+                )
+            },
             ui=draw(st.dictionaries(st.text(max_size=6), _VALUES, max_size=3)),
-            extras=draw(st.dictionaries(st.text(max_size=5).map(lambda k: "x-" + k), _VALUES,
-                                        max_size=2)),
+            extras=draw(
+                st.dictionaries(st.text(max_size=5).map(lambda k: "x-" + k), _VALUES, max_size=2)
+            ),
         )
         for node_id in ids[1:]
     ]
@@ -194,10 +252,12 @@ def _trees(draw: st.DrawFn) -> TreeData:
     return TreeData(
         name=draw(st.text(min_size=1, max_size=10).filter(str.strip)),
         root=root,
-        description=draw(st.none() | st.text(max_size=30) | _PROSE | st.text(min_size=81,
-                                                                               max_size=200)),
-        extras=draw(st.dictionaries(st.text(max_size=5).map(lambda k: "x-" + k), _VALUES,
-                                    max_size=2)),
+        description=draw(
+            st.none() | st.text(max_size=30) | _PROSE | st.text(min_size=81, max_size=200)
+        ),
+        extras=draw(
+            st.dictionaries(st.text(max_size=5).map(lambda k: "x-" + k), _VALUES, max_size=2)
+        ),
     )
 
 

@@ -18,8 +18,15 @@ DATA = ROOT / "tests" / "data" / "trees"
 # Every tree the project ships, plus the hand-written valid test files.
 VALID = [*sorted((ROOT / "trees").glob("*.yaml")), *sorted(DATA.glob("valid_*.yaml"))]
 # Broken files the schema can see (duplicate ids and cross-checks need `btstudio validate`).
-BROKEN = ["bad_unknown_type", "bad_arity", "bad_params", "bad_unknown_key", "bad_version",
-          "bad_missing_root", "bad_id"]
+BROKEN = [
+    "bad_unknown_type",
+    "bad_arity",
+    "bad_params",
+    "bad_unknown_key",
+    "bad_version",
+    "bad_missing_root",
+    "bad_id",
+]
 
 
 @pytest.fixture(scope="module")
@@ -55,42 +62,54 @@ def test_every_registered_type_has_a_definition() -> None:
     assert retry["required"] == ["params", "children"]
     assert retry["properties"]["children"] == {"type": "array", "minItems": 1, "maxItems": 1}
     assert retry["properties"]["params"]["properties"]["attempts"] == {
-        "type": "integer", "minimum": 1, "description": "failures allowed in total",
+        "type": "integer",
+        "minimum": 1,
+        "description": "failures allowed in total",
         "markdownDescription": "failures allowed in total (`int`; required; range >= 1)",
     }
 
 
 @pytest.mark.parametrize("path", VALID, ids=lambda p: p.name)
-def test_schema_accepts_valid_files(validator: jsonschema.Draft202012Validator,
-                                    path: Path) -> None:
+def test_schema_accepts_valid_files(validator: jsonschema.Draft202012Validator, path: Path) -> None:
     assert _errors(validator, load_located(path).data) == []
 
 
 @pytest.mark.parametrize("name", BROKEN)
-def test_schema_rejects_broken_files(validator: jsonschema.Draft202012Validator,
-                                     name: str) -> None:
+def test_schema_rejects_broken_files(validator: jsonschema.Draft202012Validator, name: str) -> None:
     assert _errors(validator, load_located(DATA / f"{name}.yaml").data) != []
 
 
 @pytest.mark.parametrize(
     ("node", "expected"),
     [
-        ("{id: a, type: Loop, params: {count: null}, children: [{id: b, type: Mock, "
-         "params: {statuses: [SUCCESS]}}]}", []),
+        (
+            "{id: a, type: Loop, params: {count: null}, children: [{id: b, type: Mock, "
+            "params: {statuses: [SUCCESS]}}]}",
+            [],
+        ),
         ("{id: a, type: Mock, params: {statuses: [SUCCESS]}, x-anything: [1], ui: {x: 1}}", []),
-        ("{id: a, type: Mock, params: {statuses: [MAYBE]}}", ["'MAYBE' is not one of "
-                                                               "['SUCCESS', 'RUNNING', 'FAILED', "
-                                                               "'ERROR']"]),
+        (
+            "{id: a, type: Mock, params: {statuses: [MAYBE]}}",
+            ["'MAYBE' is not one of ['SUCCESS', 'RUNNING', 'FAILED', 'ERROR']"],
+        ),
         ("{id: a, type: Mock}", ["'params' is a required property"]),
-        ("{id: a, type: Mock, params: {statuses: [SUCCESS]}, children: [{id: b, type: Mock, "
-         "params: {statuses: [SUCCESS]}}]}",
-         ["[{'id': 'b', 'type': 'Mock', 'params': {'statuses': ['SUCCESS']}}] is expected "
-          "to be empty"]),
-        ("{id: a, type: Cooldown, params: {period: -1}, children: [{id: b, type: Mock, "
-         "params: {statuses: [SUCCESS]}}]}", ["-1 is less than the minimum of 0.0"]),
+        (
+            "{id: a, type: Mock, params: {statuses: [SUCCESS]}, children: [{id: b, type: Mock, "
+            "params: {statuses: [SUCCESS]}}]}",
+            [
+                "[{'id': 'b', 'type': 'Mock', 'params': {'statuses': ['SUCCESS']}}] is expected "
+                "to be empty"
+            ],
+        ),
+        (
+            "{id: a, type: Cooldown, params: {period: -1}, children: [{id: b, type: Mock, "
+            "params: {statuses: [SUCCESS]}}]}",
+            ["-1 is less than the minimum of 0.0"],
+        ),
     ],
 )
-def test_schema_checks_nodes(validator: jsonschema.Draft202012Validator, node: str,
-                             expected: list[str]) -> None:
+def test_schema_checks_nodes(
+    validator: jsonschema.Draft202012Validator, node: str, expected: list[str]
+) -> None:
     data = loads_located(f"btstudio: tree/1\nname: t\nroot: {node}\n").data
     assert _errors(validator, data) == expected

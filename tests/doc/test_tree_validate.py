@@ -20,8 +20,10 @@ def _mock(node_id: str, *statuses: str) -> NodeData:
 
 
 def test_valid_trees_have_no_problems() -> None:
-    for path in [ROOT / "trees" / "example_patrol.yaml",
-                 *sorted((ROOT / "tests" / "data" / "trees").glob("valid_*.yaml"))]:
+    for path in [
+        ROOT / "trees" / "example_patrol.yaml",
+        *sorted((ROOT / "tests" / "data" / "trees").glob("valid_*.yaml")),
+    ]:
         assert validate_tree(load_tree(path, REGISTRY), REGISTRY) == [], path
 
 
@@ -35,8 +37,9 @@ def test_problems_name_node_and_field() -> None:
                 NodeData("retry", "Retry", params={"attempts": 0}, children=[_mock("a")]),
                 NodeData("a", "Mock", params={"statuses": ["SUCCESS"], "speed": 2}),
                 NodeData("x y", "Sequense", children=[_mock("b")]),
-                NodeData("pick", "RandomSelector", params={"weights": [1.0, 2.0]},
-                         children=[_mock("c")]),
+                NodeData(
+                    "pick", "RandomSelector", params={"weights": [1.0, 2.0]}, children=[_mock("c")]
+                ),
                 NodeData("deco", "Log"),
             ],
         ),
@@ -44,14 +47,34 @@ def test_problems_name_node_and_field() -> None:
     assert validate_tree(tree, REGISTRY, file="t.yaml") == [
         Problem("t.yaml", 0, 0, "'attempts' must be >= 1, got 0", "retry", "params.attempts"),
         Problem("t.yaml", 0, 0, "duplicate node id 'a'; used by another node", "a", "id"),
-        Problem("t.yaml", 0, 0, "unknown parameter 'speed' for Mock (expected: statuses, by)",
-                "a", "params.speed"),
-        Problem("t.yaml", 0, 0, "node id 'x y' is not valid: use letters, digits, '_', '.' or "
-                "'-', starting with a letter or '_'", None, "id"),
-        Problem("t.yaml", 0, 0, "unknown node type 'Sequense'; did you mean 'Sequence'?", None,
-                "type"),
-        Problem("t.yaml", 0, 0, "'weights' needs one entry per child (1), got 2", "pick",
-                "params.weights"),
+        Problem(
+            "t.yaml",
+            0,
+            0,
+            "unknown parameter 'speed' for Mock (expected: statuses, by)",
+            "a",
+            "params.speed",
+        ),
+        Problem(
+            "t.yaml",
+            0,
+            0,
+            "node id 'x y' is not valid: use letters, digits, '_', '.' or "
+            "'-', starting with a letter or '_'",
+            None,
+            "id",
+        ),
+        Problem(
+            "t.yaml", 0, 0, "unknown node type 'Sequense'; did you mean 'Sequence'?", None, "type"
+        ),
+        Problem(
+            "t.yaml",
+            0,
+            0,
+            "'weights' needs one entry per child (1), got 2",
+            "pick",
+            "params.weights",
+        ),
         Problem("t.yaml", 0, 0, "Log takes exactly 1 child, has none", "deco", "children"),
     ]
 
@@ -73,8 +96,10 @@ def test_tree_level_fields() -> None:
 
 
 def test_breakpoint_condition_checked_in_memory() -> None:
-    tree = TreeData(name="t", root=NodeData("bp", "Breakpoint", params={"condition": "agent =="},
-                                            children=[_mock("a")]))
+    tree = TreeData(
+        name="t",
+        root=NodeData("bp", "Breakpoint", params={"condition": "agent =="}, children=[_mock("a")]),
+    )
     (problem,) = validate_tree(tree, REGISTRY)
     assert (problem.node_id, problem.field) == ("bp", "params.condition")
     assert problem.message.startswith("condition 'agent ==': not a valid condition")
@@ -85,9 +110,12 @@ def test_same_checks_as_loading() -> None:
     _, loaded = read_tree(path, REGISTRY)
     tree = TreeData(
         name="bad_params",
-        root=NodeData("root", "Cooldown", params={"period": -1},
-                      children=[NodeData("a", "Mock", params={"statuses": ["SUCCESS"],
-                                                               "by": "sometimes"})]),
+        root=NodeData(
+            "root",
+            "Cooldown",
+            params={"period": -1},
+            children=[NodeData("a", "Mock", params={"statuses": ["SUCCESS"], "by": "sometimes"})],
+        ),
     )
     in_memory = validate_tree(tree, REGISTRY, file=str(path))
     assert [(p.message, p.node_id, p.field) for p in in_memory] == [
@@ -102,16 +130,24 @@ def test_read_tree_returns_tree_and_problems_for_the_editor() -> None:
     assert [str(p) for p in problems] == [
         f"{path}:5:9: [node 'root'] unknown node type 'Sequense'; did you mean 'Sequence'?"
     ]
-    tree, problems = read_tree(ROOT / "tests" / "data" / "trees" / "bad_missing_root.yaml",
-                               REGISTRY)
+    tree, problems = read_tree(
+        ROOT / "tests" / "data" / "trees" / "bad_missing_root.yaml", REGISTRY
+    )
     assert tree is None and len(problems) == 1
 
 
 def _swim_registry() -> Registry:
     registry = Registry()
     register_builtins(registry)
-    registry.register(NodeSpec("Swim", NodeKind.ACTION, "Test", "swims",
-                               params=(ParamSpec("profile", ParamType.PROFILE, "p", "school"),)))
+    registry.register(
+        NodeSpec(
+            "Swim",
+            NodeKind.ACTION,
+            "Test",
+            "swims",
+            params=(ParamSpec("profile", ParamType.PROFILE, "p", "school"),),
+        )
+    )
     return registry
 
 

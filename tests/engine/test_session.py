@@ -62,8 +62,10 @@ def test_hot_reload_keeps_state_by_node_id_and_resets_agents_of_vanished_nodes()
     assert travelling and others
     old = s.trees[TREE.name]
     old_running = {n.id: old.runner.state.running[n.index].copy() for n in old.tree.nodes}
-    old_fields = {n.id: {k: v.copy() for k, v in old.runner.state.fields[n.index].items()}
-                  for n in old.tree.nodes}
+    old_fields = {
+        n.id: {k: v.copy() for k, v in old.runner.state.fields[n.index].items()}
+        for n in old.tree.nodes
+    }
     edited = old.data.clone()
     rest = edited.find("rest")
     assert rest is not None
@@ -77,8 +79,9 @@ def test_hot_reload_keeps_state_by_node_id_and_resets_agents_of_vanished_nodes()
     for node in slot.tree.nodes:
         if node.id in ("rest",):
             continue  # changed children: its running agents were reset
-        assert np.array_equal(state.running[node.index][others],
-                              old_running[node.id][others]), node.id
+        assert np.array_equal(state.running[node.index][others], old_running[node.id][others]), (
+            node.id
+        )
         for key, values in state.fields[node.index].items():
             assert np.array_equal(values[others], old_fields[node.id][key][others]), node.id
     assert slot.tree.node("swim_in_school").leaf.params["max_duration"] == 30.0
@@ -124,8 +127,7 @@ def test_actions_switch_the_steering_profile_on_start_not_every_tick() -> None:
     slot = s.trees[TREE.name]
     action = s.actions()[0]
     profile = s.world.intents.profile[0]
-    assert s.steering.names()[profile] == f"{TREE.name}/" + slot.tree.node(action).params[
-        "profile"]
+    assert s.steering.names()[profile] == f"{TREE.name}/" + slot.tree.node(action).params["profile"]
     s.world.intents.profile[0] = 0  # someone else (the studio) changed it mid-action
     s.step()
     assert s.actions()[0] == action  # still the same running action ...

@@ -30,8 +30,12 @@ def _session(tree: TreeData | None = None) -> Session:
 
 def _state(s: Session) -> tuple[np.ndarray, ...]:
     f = s.world.fish
-    return (f.position.copy(), f.velocity.copy(), s.fish_world.needs.hunger.copy(),
-            np.array([s.tick, s.world.rng.integers(1 << 30)]))
+    return (
+        f.position.copy(),
+        f.velocity.copy(),
+        s.fish_world.needs.hunger.copy(),
+        np.array([s.tick, s.world.rng.integers(1 << 30)]),
+    )
 
 
 def _same(a: tuple[np.ndarray, ...], b: tuple[np.ndarray, ...]) -> None:
@@ -48,7 +52,12 @@ def test_a_conditional_breakpoint_pauses_before_its_child_for_that_fish_only() -
     loc = dbg.location
     assert loc is not None
     assert (loc.tree, loc.node_id, loc.kind, loc.fish, loc.tick) == (
-        "community_fish", "bp", "breakpoint", (2,), 0)
+        "community_fish",
+        "bp",
+        "breakpoint",
+        (2,),
+        0,
+    )
     assert loc.describe() == "community_fish › bp (breakpoint) · fish 2"
     # paused before the child: the root and bp are entered, flee is not yet
     assert dbg.statuses(2) == {}  # nothing has returned yet

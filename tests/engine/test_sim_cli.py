@@ -11,11 +11,31 @@ from btstudio.cli.main import main
 from btstudio.engine.user_events import load_events
 from btstudio.yamlio import LoadError
 
-BASE_FIELDS = {"seed", "seconds", "ticks", "dt", "fish", "wall_s", "ticks_per_s",
-               "us_per_fish_tick", "nan_count", "outside_tank", "obstacle_penetrations",
-               "max_corner_stuck_s", "species"}
-SPECIES_FIELDS = {"count", "polarization", "nnd_body_lengths", "depth_band_share", "branches",
-                  "food_eaten", "flee_events", "chases"}
+BASE_FIELDS = {
+    "seed",
+    "seconds",
+    "ticks",
+    "dt",
+    "fish",
+    "wall_s",
+    "ticks_per_s",
+    "us_per_fish_tick",
+    "nan_count",
+    "outside_tank",
+    "obstacle_penetrations",
+    "max_corner_stuck_s",
+    "species",
+}
+SPECIES_FIELDS = {
+    "count",
+    "polarization",
+    "nnd_body_lengths",
+    "depth_band_share",
+    "branches",
+    "food_eaten",
+    "flee_events",
+    "chases",
+}
 TIMING = ("wall_s", "ticks_per_s", "us_per_fish_tick")
 
 
@@ -60,16 +80,19 @@ def test_sim_with_a_bad_events_file_prints_located_lines(
 
 def test_events_files_are_read_in_time_order_with_ticks(tmp_path: Path) -> None:
     path = tmp_path / "e.yaml"
-    path.write_text("- {time: 2.0, type: tap, point: [0.1, 0.2, 0.45]}\n"
-                    "- {time: 0.25, type: drop_food, point: [0.5, 0.4, 0.2], count: 3}\n",
-                    encoding="utf-8")
+    path.write_text(
+        "- {time: 2.0, type: tap, point: [0.1, 0.2, 0.45]}\n"
+        "- {time: 0.25, type: drop_food, point: [0.5, 0.4, 0.2], count: 3}\n",
+        encoding="utf-8",
+    )
     events = load_events(path, dt=0.1)
     assert [(e.tick, e.type, e.count) for e in events] == [(3, "drop_food", 3), (20, "tap", 5)]
     path.write_text("- {time: 1, type: feed, point: [0, 0, 0]}\n", encoding="utf-8")
     with pytest.raises(LoadError) as err:
         load_events(path, dt=0.1)
     assert str(err.value.problems[0]).endswith(
-        "1:19: event type must be one of drop_food, tap, got 'feed'")
+        "1:19: event type must be one of drop_food, tap, got 'feed'"
+    )
 
 
 def test_a_tree_whose_root_is_a_leaf_is_its_own_one_branch(

@@ -10,8 +10,11 @@ from scenarios import build_session, of_species, place
 def test_hungry_fish_reach_dropped_food_and_eat_it() -> None:
     s = build_session([("dwarf_gourami", 3), ("ram_cichlid", 2)], seed=1)
     s.fish_world.needs.hunger[:] = 0.95
-    place(s, range(5), [[0.4, 0.3, 0.2], [0.5, 0.35, 0.25], [0.7, 0.3, 0.2],
-                        [0.6, 0.15, 0.3], [0.8, 0.2, 0.2]])
+    place(
+        s,
+        range(5),
+        [[0.4, 0.3, 0.2], [0.5, 0.35, 0.25], [0.7, 0.3, 0.2], [0.6, 0.15, 0.3], [0.8, 0.2, 0.2]],
+    )
     s.drop_food([0.6, 0.4, 0.22], count=6)
     eaten_before = s.world.food.alive_count
     for _ in range(600):  # 30 s

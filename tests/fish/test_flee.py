@@ -6,8 +6,13 @@ from __future__ import annotations
 import numpy as np
 from scenarios import build_session, place
 
-POPULATION = [("neon_tetra", 10), ("kuhli_loach", 3), ("bristlenose_pleco", 2),
-              ("ram_cichlid", 2), ("dwarf_gourami", 2)]
+POPULATION = [
+    ("neon_tetra", 10),
+    ("kuhli_loach", 3),
+    ("bristlenose_pleco", 2),
+    ("ram_cichlid", 2),
+    ("dwarf_gourami", 2),
+]
 TAP = (0.6, 0.25, 0.45)  # on the front glass
 
 

@@ -73,11 +73,13 @@ def test_the_navigator_rebuilds_when_the_layout_changes() -> None:
 def test_fish_reach_a_rest_place_behind_decoration_in_95_percent_of_trials() -> None:
     reached, trials = 0, 0
     for seed in (1, 2):
-        s = build_session([("neon_tetra", 10)], hour=1.0, seed=seed, decorations=(CAVE,),
-                          rest_places=(HIDDEN,))
+        s = build_session(
+            [("neon_tetra", 10)], hour=1.0, seed=seed, decorations=(CAVE,), rest_places=(HIDDEN,)
+        )
         rng = np.random.default_rng(seed)
-        starts = np.column_stack([rng.uniform(0.1, 1.1, 10), rng.uniform(0.1, 0.4, 10),
-                                  rng.uniform(0.3, 0.42, 10)])
+        starts = np.column_stack(
+            [rng.uniform(0.1, 1.1, 10), rng.uniform(0.1, 0.4, 10), rng.uniform(0.3, 0.42, 10)]
+        )
         place(s, range(10), starts, velocity=[0.0, 0.0, 0.02])
         arrived = np.zeros(10, dtype=bool)
         for _ in range(600):  # 30 s
@@ -90,8 +92,7 @@ def test_fish_reach_a_rest_place_behind_decoration_in_95_percent_of_trials() -> 
 
 
 def test_moving_decoration_rebuilds_the_fields_the_fish_follow() -> None:
-    s = build_session([("neon_tetra", 1)], hour=1.0, decorations=(CAVE,),
-                      rest_places=(HIDDEN,))
+    s = build_session([("neon_tetra", 1)], hour=1.0, decorations=(CAVE,), rest_places=(HIDDEN,))
     place(s, [0], [[0.6, 0.1, 0.4]])
     s.step()
     s.step()

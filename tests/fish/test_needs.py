@@ -43,8 +43,9 @@ def test_outside_its_hours_an_awake_fish_gets_sleepy_and_eating_lowers_hunger() 
     assert needs.fatigue[1] < 0.02  # the nocturnal pleco is active at night
     before = needs.hunger.copy()
     needs.eat(np.array([0, 0]), t)  # two pellets
-    assert np.isclose(needs.hunger[0],
-                      max(0.0, before[0] - 2 * SPECIES["neon_tetra"].needs["pellet_satiation"]))
+    assert np.isclose(
+        needs.hunger[0], max(0.0, before[0] - 2 * SPECIES["neon_tetra"].needs["pellet_satiation"])
+    )
     assert needs.hunger[1] == before[1]
 
 

@@ -18,8 +18,9 @@ def _mates(species: np.ndarray, pos: np.ndarray, k: int) -> tuple[np.ndarray, np
 
 
 @pytest.mark.parametrize("seed", range(6))
-def test_all_pairs_and_tree_give_identical_mates(seed: int, monkeypatch: pytest.MonkeyPatch
-                                                 ) -> None:
+def test_all_pairs_and_tree_give_identical_mates(
+    seed: int, monkeypatch: pytest.MonkeyPatch
+) -> None:
     rng = np.random.default_rng(seed)
     n = int(rng.integers(2, 60))
     species = rng.integers(0, 3, n)
@@ -32,8 +33,9 @@ def test_all_pairs_and_tree_give_identical_mates(seed: int, monkeypatch: pytest.
     assert np.array_equal(brute[0], tree[0])  # bit-identical distances
     assert np.array_equal(brute[1], tree[1])
     others = brute[1] >= 0
-    assert (species[brute[1][others]] == np.broadcast_to(species[:, None], others.shape)[
-        others]).all()
+    assert (
+        species[brute[1][others]] == np.broadcast_to(species[:, None], others.shape)[others]
+    ).all()
     assert not (brute[1] == np.arange(n)[:, None]).any()
 
 

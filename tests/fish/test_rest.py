@@ -20,8 +20,9 @@ def _run(hour: float, seconds: float = 40.0):
 def _at_rest_place(s, fish: np.ndarray) -> np.ndarray:
     fw = s.fish_world
     place = fw.rest_place[fish]
-    d = np.linalg.norm(s.world.fish.position[fish] - fw.rest_place_position(np.maximum(place, 0)),
-                       axis=1)
+    d = np.linalg.norm(
+        s.world.fish.position[fish] - fw.rest_place_position(np.maximum(place, 0)), axis=1
+    )
     return (place >= 0) & (d < fw.rest_place_radius(np.maximum(place, 0)) + 0.03)
 
 

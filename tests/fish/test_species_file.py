@@ -39,12 +39,21 @@ def test_btstudio_validate_accepts_the_species_folder(capsys: pytest.CaptureFixt
     ("old", "new", "message"),
     [
         ("max_speed: 0.16", "max_speed: fast", "physics: 'max_speed' must be a number, got 'fast'"),
-        ("depth_band: [40, 90]", "depth_band: [90, 40]",
-         "'depth_band' must be [low, high] with low <= high"),
-        ("rest: {kind: plants}", "rest: {kind: sofa}",
-         "rest: 'kind' must be one of bottom, plants, crevice, shade, surface, got 'sofa'"),
-        ("schedule: {active: [7.5, 20.5]}", "schedule: {active: [7.5, 25]}",
-         "'schedule.active' values must be 0 .. 24"),
+        (
+            "depth_band: [40, 90]",
+            "depth_band: [90, 40]",
+            "'depth_band' must be [low, high] with low <= high",
+        ),
+        (
+            "rest: {kind: plants}",
+            "rest: {kind: sofa}",
+            "rest: 'kind' must be one of bottom, plants, crevice, shade, surface, got 'sofa'",
+        ),
+        (
+            "schedule: {active: [7.5, 20.5]}",
+            "schedule: {active: [7.5, 25]}",
+            "'schedule.active' values must be 0 .. 24",
+        ),
         ("hunger_rate: 0.004", "hunger_rat: 0.004", "unknown key 'hunger_rat' in needs"),
         ("btstudio: species/1", "btstudio: species/9", "'species/9'"),
     ],
@@ -58,8 +67,11 @@ def test_bad_species_files_give_located_one_line_messages(
     path.write_text(text, encoding="utf-8")
     with pytest.raises(LoadError) as err:
         load_species(path)
-    line = next(i for i, t in enumerate(text.splitlines(), 1) if new.split(":")[0].strip() in t
-                and new.split(":")[1].strip()[:3] in t)
+    line = next(
+        i
+        for i, t in enumerate(text.splitlines(), 1)
+        if new.split(":")[0].strip() in t and new.split(":")[1].strip()[:3] in t
+    )
     first = err.value.problems[0]
     assert first.line == line and message in first.message
     assert main(["validate", str(path)]) == 1

@@ -110,8 +110,11 @@ def test_cross_checks_run_with_child_count(registry: Registry) -> None:
         (ParamType.DURATION, -1, "'p' must be >= 0, got -1"),
         (ParamType.BOOL, "yes", "'p' must be true or false, got 'yes'"),
         (ParamType.STATUS_LIST, [], "'p' must be a non-empty list of statuses"),
-        (ParamType.STATUS_LIST, ["SUCCESS", "OK"], "'p' must be one of SUCCESS, RUNNING, "
-         "FAILED, ERROR, got 'OK'"),
+        (
+            ParamType.STATUS_LIST,
+            ["SUCCESS", "OK"],
+            "'p' must be one of SUCCESS, RUNNING, FAILED, ERROR, got 'OK'",
+        ),
         (ParamType.POINT, [1, 2], "'p' must be a point [x, y, z], got [1, 2]"),
         (ParamType.POINT, [10**400, 0, 0], "'p' is too large a number"),
         (ParamType.POINT, [0.0, float("nan"), 0], "'p' must be a finite number, got nan"),

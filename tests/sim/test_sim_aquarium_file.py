@@ -56,33 +56,57 @@ tank: {width: 1.0, height: 0.5, depth: 0.4}
 """
 
 BAD = [
-    ("btstudio: aquarium/2\nname: t\ntank: {width: 1, height: 1, depth: 1}\n",
-     "t.yaml:1:11: expected 'btstudio: aquarium/1', got 'aquarium/2'"),
-    (BASE + "tanks: 3\n", "t.yaml:4:1: unknown key 'tanks' in an aquarium file (expected: "
-     "btstudio, clock, decoration, description, dt, name, population, rest_places, seed, "
-     "tank)"),
-    ("btstudio: aquarium/1\nname: t\ntank: {width: -1, height: 0.5, depth: 0.4}\n",
-     "t.yaml:3:15: tank width must be > 0, got -1"),
-    (BASE + "decoration:\n  - {id: r, kind: boulder, spheres: [{at: [0.5, 0, 0.2], "
-     "radius: 0.1}]}\n",
-     "t.yaml:5:19: decoration 'kind' must be one of rock, root, plant, ornament, got 'boulder'"),
-    (BASE + "decoration:\n  - {id: r, kind: rock, spheres: [{at: [0.5, 0, 0.2], radius: 0}]}\n",
-     "t.yaml:5:63: sphere radius must be > 0, got 0"),
-    (BASE + "decoration:\n  - {id: r, kind: rock, spheres: [{at: [1.5, 0, 0.2], radius: 0.1}]}\n",
-     "t.yaml:5:40: sphere centre x = 1.5 is outside the tank (0 .. 1)"),
-    (BASE + "decoration:\n  - {id: r, kind: rock, spheres: []}\n",
-     "t.yaml:5:34: 'spheres' needs at least one sphere"),
-    (BASE + "rest_places:\n  - {id: a, kind: bed, at: [0.5, 0, 0.2]}\n",
-     "t.yaml:5:19: rest place 'kind' must be one of bottom, plants, crevice, shade, surface, "
-     "got 'bed'"),
-    (BASE + "rest_places:\n  - {id: a, kind: bottom, at: [0.5, 0, 0.2]}\n"
-     "  - {id: a, kind: shade, at: [0.5, 0, 0.2]}\n",
-     "t.yaml:6:10: duplicate id 'a' (first used at line 5, column 10)"),
-    (BASE + "population:\n  - {species: shark, count: 3}\n",
-     "t.yaml:5:15: unknown species 'shark' (known: bristlenose_pleco, dwarf_gourami, "
-     "kuhli_loach, neon_tetra, ram_cichlid)"),
-    (BASE + "population:\n  - {species: neon_tetra, count: -3}\n",
-     "t.yaml:5:34: 'count' must be >= 0, got -3"),
+    (
+        "btstudio: aquarium/2\nname: t\ntank: {width: 1, height: 1, depth: 1}\n",
+        "t.yaml:1:11: expected 'btstudio: aquarium/1', got 'aquarium/2'",
+    ),
+    (
+        BASE + "tanks: 3\n",
+        "t.yaml:4:1: unknown key 'tanks' in an aquarium file (expected: "
+        "btstudio, clock, decoration, description, dt, name, population, rest_places, seed, "
+        "tank)",
+    ),
+    (
+        "btstudio: aquarium/1\nname: t\ntank: {width: -1, height: 0.5, depth: 0.4}\n",
+        "t.yaml:3:15: tank width must be > 0, got -1",
+    ),
+    (
+        BASE + "decoration:\n  - {id: r, kind: boulder, spheres: [{at: [0.5, 0, 0.2], "
+        "radius: 0.1}]}\n",
+        "t.yaml:5:19: decoration 'kind' must be one of rock, root, plant, ornament, got 'boulder'",
+    ),
+    (
+        BASE + "decoration:\n  - {id: r, kind: rock, spheres: [{at: [0.5, 0, 0.2], radius: 0}]}\n",
+        "t.yaml:5:63: sphere radius must be > 0, got 0",
+    ),
+    (
+        BASE
+        + "decoration:\n  - {id: r, kind: rock, spheres: [{at: [1.5, 0, 0.2], radius: 0.1}]}\n",
+        "t.yaml:5:40: sphere centre x = 1.5 is outside the tank (0 .. 1)",
+    ),
+    (
+        BASE + "decoration:\n  - {id: r, kind: rock, spheres: []}\n",
+        "t.yaml:5:34: 'spheres' needs at least one sphere",
+    ),
+    (
+        BASE + "rest_places:\n  - {id: a, kind: bed, at: [0.5, 0, 0.2]}\n",
+        "t.yaml:5:19: rest place 'kind' must be one of bottom, plants, crevice, shade, surface, "
+        "got 'bed'",
+    ),
+    (
+        BASE + "rest_places:\n  - {id: a, kind: bottom, at: [0.5, 0, 0.2]}\n"
+        "  - {id: a, kind: shade, at: [0.5, 0, 0.2]}\n",
+        "t.yaml:6:10: duplicate id 'a' (first used at line 5, column 10)",
+    ),
+    (
+        BASE + "population:\n  - {species: shark, count: 3}\n",
+        "t.yaml:5:15: unknown species 'shark' (known: bristlenose_pleco, dwarf_gourami, "
+        "kuhli_loach, neon_tetra, ram_cichlid)",
+    ),
+    (
+        BASE + "population:\n  - {species: neon_tetra, count: -3}\n",
+        "t.yaml:5:34: 'count' must be >= 0, got -3",
+    ),
     (BASE + "clock: {day_length: 0}\n", "t.yaml:4:21: clock day_length must be > 0, got 0"),
 ]
 

@@ -41,11 +41,13 @@ def test_coincident_fish_still_exclude_themselves() -> None:
 
 
 def test_obstacles_and_food_in_range() -> None:
-    rocks = [Decoration("a", "rock", (Sphere((0.2, 0.1, 0.2), 0.05),)),
-             Decoration("b", "plant", (Sphere((0.8, 0.1, 0.2), 0.03),
-                                       Sphere((0.8, 0.15, 0.2), 0.03)))]
-    w = World.from_arrays([[0.3, 0.1, 0.2], [0.8, 0.2, 0.2]], None,
-                          BUILTIN_SPECIES["neon_tetra"], decorations=rocks)
+    rocks = [
+        Decoration("a", "rock", (Sphere((0.2, 0.1, 0.2), 0.05),)),
+        Decoration("b", "plant", (Sphere((0.8, 0.1, 0.2), 0.03), Sphere((0.8, 0.15, 0.2), 0.03))),
+    ]
+    w = World.from_arrays(
+        [[0.3, 0.1, 0.2], [0.8, 0.2, 0.2]], None, BUILTIN_SPECIES["neon_tetra"], decorations=rocks
+    )
     radar = Radar(max_obstacles=2)
     idx, dist = radar.obstacles_near(w.fish.position, w.obstacles, reach=0.1)
     assert sorted(i for i in idx[0] if i < 3) == [0]

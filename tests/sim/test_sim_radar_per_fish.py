@@ -8,8 +8,9 @@ import pytest
 from btstudio.sim.radar import Radar, kdtree_neighbours
 
 
-def _cut(full_index: np.ndarray, full_dist: np.ndarray, radii: np.ndarray, n: int
-         ) -> tuple[np.ndarray, np.ndarray]:
+def _cut(
+    full_index: np.ndarray, full_dist: np.ndarray, radii: np.ndarray, n: int
+) -> tuple[np.ndarray, np.ndarray]:
     inside = full_dist < radii[:, None]
     return np.where(inside, full_index, n), np.where(inside, full_dist, np.inf)
 

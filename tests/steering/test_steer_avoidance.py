@@ -9,8 +9,14 @@ from steer_support import FISH, MF, context, world
 from btstudio.steering.behaviours.avoidance import obstacle_avoidance
 from btstudio.steering.profile import BehaviourEntry
 
-ENTRY = BehaviourEntry.of("obstacle_avoidance", min_length=0.05, look_ahead=1.0,
-                          lateral_gain=1.0, braking=0.1, clearance=0.01)
+ENTRY = BehaviourEntry.of(
+    "obstacle_avoidance",
+    min_length=0.05,
+    look_ahead=1.0,
+    lateral_gain=1.0,
+    braking=0.1,
+    clearance=0.01,
+)
 P = [0.2, 0.25, 0.2]
 V = [0.1, 0.0, 0.0]
 R = 0.03

@@ -29,6 +29,7 @@ def fake(monkeypatch):
         def fn(ctx, idx, entry):
             calls[name].append(sorted(int(i) for i in idx))
             return table[name][idx] * MF
+
         return fn
 
     for name in table:
@@ -43,8 +44,10 @@ def _combine(profile: SteeringProfile, w=None):
 
 
 def _profile(combiner: str, **weights) -> SteeringProfile:
-    rows = tuple(E(name, weight=weights.get(name, 1.0), accumulator=1.0, probability=1.0)
-                 for name in ("seek", "flee", "wander"))
+    rows = tuple(
+        E(name, weight=weights.get(name, 1.0), accumulator=1.0, probability=1.0)
+        for name in ("seek", "flee", "wander")
+    )
     return SteeringProfile("t", rows, combiner=combiner)
 
 
@@ -91,9 +94,11 @@ def test_dithering_probability_one_takes_first_nonzero(fake) -> None:
 
 
 def test_dithering_is_seeded_and_respects_probabilities(fake) -> None:
-    rows = (E("seek", probability=0.5, accumulator=1.0),
-            E("flee", probability=0.5, accumulator=1.0),
-            E("wander", probability=1.0, accumulator=1.0))
+    rows = (
+        E("seek", probability=0.5, accumulator=1.0),
+        E("flee", probability=0.5, accumulator=1.0),
+        E("wander", probability=1.0, accumulator=1.0),
+    )
     profile = SteeringProfile("d", rows, combiner="dithering")
 
     def run(seed: int) -> np.ndarray:
@@ -105,8 +110,9 @@ def test_dithering_is_seeded_and_respects_probabilities(fake) -> None:
     assert not np.array_equal(a, c)
     picked_seek = np.isclose(a[:, 0, 0], 0.8 * MF).mean()
     assert 0.25 < picked_seek < 0.75  # about half the steps
-    never = SteeringProfile("n", (E("seek", probability=0.0, accumulator=1.0),),
-                            combiner="dithering")
+    never = SteeringProfile(
+        "n", (E("seek", probability=0.0, accumulator=1.0),), combiner="dithering"
+    )
     assert_allclose(_combine(never)[0], 0.0)
 
 

@@ -61,8 +61,9 @@ CORNERS = [
 ]
 
 
-@pytest.mark.parametrize(("name", "pos", "heading", "prov", "turn"), CORNERS,
-                         ids=[c[0] for c in CORNERS])
+@pytest.mark.parametrize(
+    ("name", "pos", "heading", "prov", "turn"), CORNERS, ids=[c[0] for c in CORNERS]
+)
 def test_corner_decision_turning_and_braking_force(name, pos, heading, prov, turn) -> None:
     h = np.array(heading, dtype=float)
     h /= np.linalg.norm(h)
@@ -99,10 +100,13 @@ def test_corner_decision_is_kept_without_re_deciding() -> None:
     assert w.fish.corner_turn[0] == 0
 
 
-CRUISE = SteeringProfile("cruise", (
-    E("containment"),
-    E("wander", weight=1.0, radius=0.0),  # radius 0: pure forward thrust
-))
+CRUISE = SteeringProfile(
+    "cruise",
+    (
+        E("containment"),
+        E("wander", weight=1.0, radius=0.0),  # radius 0: pure forward thrust
+    ),
+)
 
 
 def _angular_momentum(w: World) -> float:
@@ -171,8 +175,11 @@ def test_two_thousand_fish_ten_thousand_steps_never_leave_the_tank() -> None:
     for _ in range(10_000):
         system.step(w)
         f = w.fish
-        outside += int(np.count_nonzero(
-            (f.position - f.radius[:, None] < 0.0) | (f.position + f.radius[:, None] > TANK.size)
-        ))
+        outside += int(
+            np.count_nonzero(
+                (f.position - f.radius[:, None] < 0.0)
+                | (f.position + f.radius[:, None] > TANK.size)
+            )
+        )
     assert outside == 0
     assert np.isfinite(w.fish.position).all()

@@ -41,8 +41,10 @@ def test_cohesion_steers_to_the_centre_of_neighbours_in_view() -> None:
 
 
 def test_alignment_steers_toward_mean_heading() -> None:
-    w = world([[0.5, 0.25, 0.2], [0.55, 0.25, 0.2], [0.5, 0.25, 0.25]],
-              [V, [0.0, 0.0, 0.1], [0.0, 0.0, 0.1]])
+    w = world(
+        [[0.5, 0.25, 0.2], [0.55, 0.25, 0.2], [0.5, 0.25, 0.25]],
+        [V, [0.0, 0.0, 0.1], [0.0, 0.0, 0.1]],
+    )
     force = run(alignment, w, E("alignment", radius=0.1, fov_deg=360.0), radius=0.1)
     # fish 0: mean forward of 1, 2 = (0, 0, 1); minus own (1, 0, 0)
     assert_allclose(force[0], [-MF, 0.0, MF])

@@ -64,12 +64,16 @@ def test_default_profiles_round_trip() -> None:
 
 
 BAD = [
-    ("      - {type: sepration}\n", "4:16: unknown steering behaviour 'sepration' (did you mean "
-     "'separation'?)"),
+    (
+        "      - {type: sepration}\n",
+        "4:16: unknown steering behaviour 'sepration' (did you mean 'separation'?)",
+    ),
     ("      - {type: wander, accumulator: 0}\n", "4:37: 'accumulator' must be > 0 and <= 1, got 0"),
     ("      - {type: wander, weight: -1}\n", "4:32: 'weight' must be 0 .. 1000, got -1"),
-    ("      - {type: wander, radious: 2}\n", "4:24: unknown parameter 'radious' for 'wander' "
-     "(did you mean 'radius'?)"),
+    (
+        "      - {type: wander, radious: 2}\n",
+        "4:24: unknown parameter 'radious' for 'wander' (did you mean 'radius'?)",
+    ),
     ("      - {type: cohesion, fov_deg: 400}\n", "4:35: 'fov_deg' must be 0 .. 360, got 400"),
     ("      - {type: cohesion, radius: near}\n", "4:34: 'radius' must be a number, got 'near'"),
     ("      - wander\n", "4:9: a behaviour entry must be a mapping with 'type'"),
@@ -86,19 +90,23 @@ def test_located_errors(row: str, message: str) -> None:
 
 
 def test_profile_level_errors() -> None:
-    text = ("steering:\n  p:\n    combiner: average\n    max_force: 0\n    speed: 2\n"
-            "    behaviours: []\n  q:\n    behaviours:\n      - {type: wander}\n"
-            "      - {type: wander}\n")
+    text = (
+        "steering:\n  p:\n    combiner: average\n    max_force: 0\n    speed: 2\n"
+        "    behaviours: []\n  q:\n    behaviours:\n      - {type: wander}\n"
+        "      - {type: wander}\n"
+    )
     profiles, problems = _parse(text)
     assert list(profiles) == []
     got = [str(p) for p in problems]
     assert "t.yaml:5:5: unknown key 'speed' in steering profile 'p'" in got
-    assert ("t.yaml:3:15: combiner must be one of running_sum, weighted_sum, dithering, "
-            "got 'average'") in got
+    assert (
+        "t.yaml:3:15: combiner must be one of running_sum, weighted_sum, dithering, got 'average'"
+    ) in got
     assert "t.yaml:4:16: max_force must be a number > 0 and <= 100, got 0" in got
     assert "t.yaml:6:17: 'behaviours' must be a non-empty list" in got
-    assert ("t.yaml:10:16: behaviour 'wander' appears twice in profile 'q' (first as "
-            "entry 1)") in got
+    assert (
+        "t.yaml:10:16: behaviour 'wander' appears twice in profile 'q' (first as entry 1)"
+    ) in got
 
 
 def test_catalogue_describes_every_implemented_behaviour() -> None:

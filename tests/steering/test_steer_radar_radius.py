@@ -16,8 +16,7 @@ def _mixed_world(n: int = 400, seed: int = 2) -> tuple[World, SteeringSystem]:
     pos = rng.random((n, 3)) * (tank.size - 0.1) + 0.05
     heading = rng.normal(size=(n, 3))
     heading /= np.linalg.norm(heading, axis=1, keepdims=True)
-    w = World.from_arrays(pos, heading * 0.05, BUILTIN_SPECIES["neon_tetra"], tank=tank,
-                          seed=seed)
+    w = World.from_arrays(pos, heading * 0.05, BUILTIN_SPECIES["neon_tetra"], tank=tank, seed=seed)
     system = SteeringSystem(default_profiles())
     names = ["school", "roam", "bottom", "seek", "flee", "pause"]
     w.intents.profile[:] = [system.index_of(names[i % len(names)]) for i in range(n)]

@@ -13,17 +13,21 @@ from btstudio.steering.reference_oo import OOSimulation
 def test_reference_and_vectorised_steps_agree() -> None:
     rng = np.random.default_rng(8)
     n = 12
-    pos = np.column_stack([rng.uniform(0.4, 0.8, n), rng.uniform(0.2, 0.4, n),
-                           rng.uniform(0.15, 0.3, n)])
+    pos = np.column_stack(
+        [rng.uniform(0.4, 0.8, n), rng.uniform(0.2, 0.4, n), rng.uniform(0.15, 0.3, n)]
+    )
     heading = rng.normal(size=(n, 3))
     heading /= np.linalg.norm(heading, axis=1, keepdims=True)
     rock = Decoration("r", "rock", (Sphere((0.6, 0.28, 0.22), 0.03),))
     tetra = BUILTIN_SPECIES["neon_tetra"]
     school = default_profiles()["school"]
     # no wander jitter (the two use different random streams); everything else as shipped
-    rows = tuple(BehaviourEntry.of("wander", weight=e.weight, accumulator=e.accumulator,
-                                   rate=0.0) if e.type == "wander" else e
-                 for e in school.behaviours)
+    rows = tuple(
+        BehaviourEntry.of("wander", weight=e.weight, accumulator=e.accumulator, rate=0.0)
+        if e.type == "wander"
+        else e
+        for e in school.behaviours
+    )
     profile = SteeringProfile("school", rows)
 
     def fresh() -> World:

@@ -19,8 +19,9 @@ TETRA = BUILTIN_SPECIES["neon_tetra"]
 
 def _school(seed: int = 3, n: int = 30) -> World:
     rng = np.random.default_rng(seed)
-    pos = np.column_stack([rng.uniform(0.1, 1.1, n), rng.uniform(0.22, 0.43, n),
-                           rng.uniform(0.05, 0.4, n)])
+    pos = np.column_stack(
+        [rng.uniform(0.1, 1.1, n), rng.uniform(0.22, 0.43, n), rng.uniform(0.05, 0.4, n)]
+    )
     heading = rng.normal(size=(n, 3))
     heading[:, 1] = 0.0
     heading /= np.linalg.norm(heading, axis=1, keepdims=True)
@@ -55,8 +56,9 @@ def test_school_polarizes_within_sixty_seconds() -> None:
 
 def test_without_flocking_polarization_stays_low() -> None:
     school = default_profiles()["school"]
-    lone = SteeringProfile("lone", tuple(e for e in school.behaviours
-                                         if e.type not in ("cohesion", "alignment")))
+    lone = SteeringProfile(
+        "lone", tuple(e for e in school.behaviours if e.type not in ("cohesion", "alignment"))
+    )
     pol = _run_polarization(lone)
     assert pol[300:].mean() <= 0.4
 

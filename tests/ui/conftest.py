@@ -95,16 +95,30 @@ def make_window(qtbot, dialogs: Dialogs, settings_path: Path, tmp_path: Path):  
 
 def sample_tree() -> TreeData:
     """A small tree with every kind of node and one steering profile."""
-    root = NodeData("root", "PrioritySelector", name="Root", children=[
-        NodeData("flee", "Sequence", children=[
-            NodeData("scared", "Mock", params={"statuses": ["FAILED"]}),
-            NodeData("run", "Mock", params={"statuses": ["RUNNING"]}),
-        ]),
-        NodeData("retry", "Retry", params={"attempts": 2}, children=[
-            NodeData("try_it", "Mock", params={"statuses": ["FAILED", "SUCCESS"]}),
-        ]),
-        NodeData("idle", "Mock", params={"statuses": ["RUNNING"]}),
-    ])
+    root = NodeData(
+        "root",
+        "PrioritySelector",
+        name="Root",
+        children=[
+            NodeData(
+                "flee",
+                "Sequence",
+                children=[
+                    NodeData("scared", "Mock", params={"statuses": ["FAILED"]}),
+                    NodeData("run", "Mock", params={"statuses": ["RUNNING"]}),
+                ],
+            ),
+            NodeData(
+                "retry",
+                "Retry",
+                params={"attempts": 2},
+                children=[
+                    NodeData("try_it", "Mock", params={"statuses": ["FAILED", "SUCCESS"]}),
+                ],
+            ),
+            NodeData("idle", "Mock", params={"statuses": ["RUNNING"]}),
+        ],
+    )
     return TreeData("sample", root, description="for the studio tests")
 
 

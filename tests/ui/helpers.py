@@ -38,7 +38,12 @@ def drag(tab: EditorTab, start: QPoint, end: QPoint, steps: int = 6) -> None:
 def drop_type(tab: EditorTab, type_name: str, point: QPoint) -> bool:
     """Deliver a palette drop (the palette's own mime data) to the canvas drop handler."""
     mime = palette_mime(type_name)
-    event = QDropEvent(QPointF(point), Qt.DropAction.CopyAction, mime,
-                       Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier)
+    event = QDropEvent(
+        QPointF(point),
+        Qt.DropAction.CopyAction,
+        mime,
+        Qt.MouseButton.LeftButton,
+        Qt.KeyboardModifier.NoModifier,
+    )
     tab.view.dropEvent(event)
     return event.isAccepted()

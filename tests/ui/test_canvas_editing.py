@@ -19,8 +19,9 @@ def keys(window, sequence: str) -> None:  # type: ignore[no-untyped-def]
 
 def test_palette_drop_onto_node_adds_child_and_undo(window) -> None:  # type: ignore[no-untyped-def]
     tab = window.tab()
-    assert drop_type(tab, "Wait" if "Wait" in tab.doc.registry else "Pause",
-                     node_point(tab, "flee"))
+    assert drop_type(
+        tab, "Wait" if "Wait" in tab.doc.registry else "Pause", node_point(tab, "flee")
+    )
     new_id = tab.doc.children_ids("flee")[-1]
     assert tab.doc.node(new_id).type in ("Wait", "Pause")
     assert new_id in tab.scene.items_by_id and tab.scene.items_by_id[new_id].isVisible()
@@ -235,7 +236,9 @@ def test_incremental_layout_matches_a_fresh_layout(window) -> None:  # type: ign
         lambda: tab.push(SetName("sprint", "x" * 40)),  # hidden while collapsed
         lambda: (tab.select(["flee"]), tab.toggle_collapse()),
         lambda: tab.wrap_selected("Log"),
-        tab.undo, tab.undo, tab.redo,
+        tab.undo,
+        tab.undo,
+        tab.redo,
     ]
     for step in steps:
         step()
@@ -245,9 +248,14 @@ def test_incremental_layout_matches_a_fresh_layout(window) -> None:  # type: ign
 def test_arrow_keys_walk_the_tree(window) -> None:  # type: ignore[no-untyped-def]
     tab = window.tab()
     click(tab, node_point(tab, "root"))
-    for key, expected in ((Qt.Key.Key_Down, "flee"), (Qt.Key.Key_Right, "retry"),
-                          (Qt.Key.Key_Down, "try_it"), (Qt.Key.Key_Up, "retry"),
-                          (Qt.Key.Key_Left, "flee"), (Qt.Key.Key_Left, "flee")):
+    for key, expected in (
+        (Qt.Key.Key_Down, "flee"),
+        (Qt.Key.Key_Right, "retry"),
+        (Qt.Key.Key_Down, "try_it"),
+        (Qt.Key.Key_Up, "retry"),
+        (Qt.Key.Key_Left, "flee"),
+        (Qt.Key.Key_Left, "flee"),
+    ):
         QTest.keyClick(tab.view, key)
         assert tab.selected() == [expected]
 
@@ -295,20 +303,29 @@ def test_middle_drag_pans_and_wheel_zooms(window) -> None:  # type: ignore[no-un
     view.ensure_scene_rect()
     before = view.mapToScene(QPoint(0, 0))
     viewport = view.viewport()
-    QTest.mousePress(viewport, Qt.MouseButton.MiddleButton, Qt.KeyboardModifier.NoModifier,
-                     QPoint(300, 300))
+    QTest.mousePress(
+        viewport, Qt.MouseButton.MiddleButton, Qt.KeyboardModifier.NoModifier, QPoint(300, 300)
+    )
     QTest.mouseMove(viewport, QPoint(340, 320))
     QTest.mouseMove(viewport, QPoint(380, 340))
-    QTest.mouseRelease(viewport, Qt.MouseButton.MiddleButton, Qt.KeyboardModifier.NoModifier,
-                       QPoint(380, 340))
+    QTest.mouseRelease(
+        viewport, Qt.MouseButton.MiddleButton, Qt.KeyboardModifier.NoModifier, QPoint(380, 340)
+    )
     after = view.mapToScene(QPoint(0, 0))
     assert round((before.x() - after.x()) * view.zoom) == 80
     assert round((before.y() - after.y()) * view.zoom) == 40
     assert len(tab.stack) == 0 and tab.selected() == []
     zoom = view.zoom
-    wheel = QWheelEvent(QPointF(200, 200), QPointF(view.mapToGlobal(QPoint(200, 200))),
-                        QPoint(0, 0), QPoint(0, 120), Qt.MouseButton.NoButton,
-                        Qt.KeyboardModifier.NoModifier, Qt.ScrollPhase.NoScrollPhase, False)
+    wheel = QWheelEvent(
+        QPointF(200, 200),
+        QPointF(view.mapToGlobal(QPoint(200, 200))),
+        QPoint(0, 0),
+        QPoint(0, 120),
+        Qt.MouseButton.NoButton,
+        Qt.KeyboardModifier.NoModifier,
+        Qt.ScrollPhase.NoScrollPhase,
+        False,
+    )
     view.wheelEvent(wheel)
     assert abs(view.zoom / zoom - 1.15) < 1e-6
 
@@ -318,7 +335,10 @@ def test_debugger_statuses_colour_cards(window) -> None:  # type: ignore[no-unty
     tab.set_statuses({"root": "RUNNING", "flee": "FAILED"})
     items = tab.scene.items_by_id
     assert (items["root"].status, items["flee"].status, items["idle"].status) == (
-        "RUNNING", "FAILED", None)
+        "RUNNING",
+        "FAILED",
+        None,
+    )
     image = tab.view.grab().toImage()
     point = tab.view.mapFromScene(items["flee"].scenePos()) + QPointF(2, 30).toPoint()
     assert image.pixelColor(point).name() == "#e5534b"
@@ -368,8 +388,12 @@ def test_drop_onto_collapsed_node_expands_it_in_the_same_step(window) -> None:  
 
 def test_double_click_selects_and_focuses_the_name(window) -> None:  # type: ignore[no-untyped-def]
     tab = window.tab()
-    QTest.mouseDClick(tab.view.viewport(), Qt.MouseButton.LeftButton,
-                      Qt.KeyboardModifier.NoModifier, node_point(tab, "retry"))
+    QTest.mouseDClick(
+        tab.view.viewport(),
+        Qt.MouseButton.LeftButton,
+        Qt.KeyboardModifier.NoModifier,
+        node_point(tab, "retry"),
+    )
     assert tab.selected() == ["retry"]
     assert window.inspector.node_id == "retry"
     QTest.qWait(50)

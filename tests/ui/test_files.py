@@ -14,8 +14,9 @@ from btstudio.engine.node_types import make_registry
 Button = QMessageBox.StandardButton
 
 
-def test_save_and_reopen_gives_identical_document_and_bytes(window, tree_file, tmp_path,
-                                                             dialogs) -> None:  # type: ignore[no-untyped-def]
+def test_save_and_reopen_gives_identical_document_and_bytes(
+    window, tree_file, tmp_path, dialogs
+) -> None:  # type: ignore[no-untyped-def]
     tab = window.tab()
     original = tree_file.read_bytes()
     assert tab.text().encode("utf-8") == original  # untouched document dumps the same bytes

@@ -124,8 +124,9 @@ def test_problems_shown_and_clickable(window) -> None:  # type: ignore[no-untype
     assert item.text(0) == "empty" and "child" in item.text(2)
     assert tab.scene.items_by_id["empty"].problems
     rect = panel.visualItemRect(item)
-    QTest.mouseClick(panel.viewport(), Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier,
-                     rect.center())
+    QTest.mouseClick(
+        panel.viewport(), Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, rect.center()
+    )
     assert tab.selected() == ["empty"]
     assert window.inspector.node_id == "empty"
     assert window.inspector.problem_label.isVisibleTo(window.inspector)
@@ -169,5 +170,7 @@ def test_edit_a_parameter_of_several_nodes_at_once(window) -> None:  # type: ign
     assert tab.doc.node("scared").params["statuses"] == ["FAILED"]
     assert tab.doc.node("idle").params["statuses"] == ["RUNNING"]
     click(tab, node_point(tab, "retry"), Qt.KeyboardModifier.ControlModifier)
-    assert not inspector.editors and "3 nodes of 2 types" in inspector.widget().findChild(
-        QLabel, "inspectorEmpty").text()
+    assert (
+        not inspector.editors
+        and "3 nodes of 2 types" in inspector.widget().findChild(QLabel, "inspectorEmpty").text()
+    )

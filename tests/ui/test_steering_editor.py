@@ -10,19 +10,28 @@ from btstudio.ui.steering_table import COLUMNS
 
 
 def steering_tree() -> TreeData:
-    root = NodeData("root", "PrioritySelector", children=[
-        NodeData("run_away", "Flee", params={"profile": "escape"}),
-        NodeData("roam", "Wander", params={"profile": "escape"}),
-        NodeData("idle", "Mock", params={"statuses": ["RUNNING"]}),
-    ])
+    root = NodeData(
+        "root",
+        "PrioritySelector",
+        children=[
+            NodeData("run_away", "Flee", params={"profile": "escape"}),
+            NodeData("roam", "Wander", params={"profile": "escape"}),
+            NodeData("idle", "Mock", params={"statuses": ["RUNNING"]}),
+        ],
+    )
     steering = {
-        "escape": {"combiner": "running_sum", "behaviours": [
-            {"type": "containment", "weight": 2.0, "accumulator": 1.0},
-            {"type": "flee", "weight": 1.0, "accumulator": 0.5},
-            {"type": "wander", "weight": 0.3, "accumulator": 0.2},
-        ]},
-        "calm": {"combiner": "weighted_sum", "behaviours": [
-            {"type": "wander", "weight": 1.0, "accumulator": 1.0}]},
+        "escape": {
+            "combiner": "running_sum",
+            "behaviours": [
+                {"type": "containment", "weight": 2.0, "accumulator": 1.0},
+                {"type": "flee", "weight": 1.0, "accumulator": 0.5},
+                {"type": "wander", "weight": 0.3, "accumulator": 0.2},
+            ],
+        },
+        "calm": {
+            "combiner": "weighted_sum",
+            "behaviours": [{"type": "wander", "weight": 1.0, "accumulator": 1.0}],
+        },
     }
     return TreeData("steer", root, steering=steering)
 
@@ -103,7 +112,9 @@ def test_cells_validate_and_commit(make_window, tmp_path) -> None:  # type: igno
 def test_behaviour_params_and_used_by(make_window, tmp_path) -> None:  # type: ignore[no-untyped-def]
     window, tab, editor = open_steering(make_window, tmp_path)
     assert [editor.used_by.item(i).text() for i in range(editor.used_by.count())] == [
-        "run_away", "roam"]
+        "run_away",
+        "roam",
+    ]
     editor.table.selectRow(2)
     assert set(editor.param_editors)  # wander has its own parameters
     name, param_editor = next(iter(editor.param_editors.items()))

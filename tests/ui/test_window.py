@@ -73,8 +73,9 @@ def test_render_window_writes_the_studio(tmp_path, tree_file) -> None:  # type: 
     render_window(out, tree_file, size=(1200, 800), with_aquarium=False)
     image = QImage(str(out))
     assert (image.width(), image.height()) == (1200, 800)
-    colours = {QColor(image.pixel(x, y)).name() for x in range(0, 1200, 7)
-               for y in range(0, 800, 7)}
+    colours = {
+        QColor(image.pixel(x, y)).name() for x in range(0, 1200, 7) for y in range(0, 800, 7)
+    }
     assert "#1e2127" in colours  # canvas background
     kinds = {"#3f7fd9", "#9c6ade", "#36a86f"}  # composite, decorator, action headers
     darker = {QColor(c).darker(115).name() for c in kinds}
@@ -108,8 +109,12 @@ def test_shortcut_help_lists_live_shortcuts(make_window, dialogs) -> None:  # ty
     window.action_map["shortcuts"].trigger()
     kind, title, text = dialogs.shown[-1]
     assert kind == "information" and title == "Keyboard shortcuts"
-    for keys, what in (("F9", "Toggle Breakpoint"), ("Ctrl+G", "Sequence"),
-                       ("Ctrl+Z", "Undo"), ("Ctrl+Space", "Add Node")):
+    for keys, what in (
+        ("F9", "Toggle Breakpoint"),
+        ("Ctrl+G", "Sequence"),
+        ("Ctrl+Z", "Undo"),
+        ("Ctrl+Space", "Add Node"),
+    ):
         assert f"<b>{keys}</b>" in text and what in text
 
 
@@ -121,8 +126,12 @@ def test_history_panel_jumps_between_steps(window) -> None:  # type: ignore[no-u
     tab.push(SetName("flee", "Run!"))
     tab.push(SetParam("retry", "attempts", 4))
     panel = window.history
-    assert panel.texts() == ["(opened)", "set attempts of retry", "name flee",
-                             "set attempts of retry"]
+    assert panel.texts() == [
+        "(opened)",
+        "set attempts of retry",
+        "name flee",
+        "set attempts of retry",
+    ]
     assert panel.currentRow() == 3
     panel.itemClicked.emit(panel.item(1))
     assert tab.doc.node("retry").params["attempts"] == 3 and tab.doc.node("flee").name is None

@@ -173,7 +173,10 @@ def test_raw_text_of_implicit_booleans_and_nulls() -> None:
     assert doc.data == {"a": True, "b": None, "c": [None, 1, "on", False]}
     assert doc.raw == {("a",): "yes", ("b",): "(empty)", ("c", 0): "~", ("c", 3): "Off"}
     assert [doc.as_written(p) for p in [("a",), ("c", 1), ("c", 2), ("zz",)]] == [
-        "yes", "1", "'on'", "?"
+        "yes",
+        "1",
+        "'on'",
+        "?",
     ]
     assert doc.sub(("c",)).raw == {(0,): "~", (3,): "Off"}
 

@@ -16,7 +16,11 @@ from btstudio.fish.leaves.resting import RESTING_LEAVES
 from btstudio.registry import Registry
 
 FISH_LEAVES: tuple[type[Leaf], ...] = (
-    *CONDITION_LEAVES, *MOVING_LEAVES, *FEEDING_LEAVES, *RESTING_LEAVES, *FIGHTING_LEAVES,
+    *CONDITION_LEAVES,
+    *MOVING_LEAVES,
+    *FEEDING_LEAVES,
+    *RESTING_LEAVES,
+    *FIGHTING_LEAVES,
 )
 
 

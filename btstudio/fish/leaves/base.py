@@ -25,8 +25,10 @@ ACTIONS = "Fish/Actions"
 def profile_param(default: str) -> ParamSpec:
     """The ``profile`` parameter of an action: a profile of the tree's ``steering:``."""
     return ParamSpec(
-        "profile", ParamType.PROFILE,
-        "steering profile (priority table) switched on when the action starts", default,
+        "profile",
+        ParamType.PROFILE,
+        "steering profile (priority table) switched on when the action starts",
+        default,
     )
 
 

@@ -22,10 +22,19 @@ F = ParamType.FLOAT
 
 
 @condition(
-    "IsPanicking", CONDITIONS,
+    "IsPanicking",
+    CONDITIONS,
     "Succeeds when the perceived threat (a tap, a chasing rival) exceeds the panic threshold.",
-    (ParamSpec("sensitivity", F, "multiplier on the perceived threat (1 = the species')",
-               1.0, 0.0, 10.0),),
+    (
+        ParamSpec(
+            "sensitivity",
+            F,
+            "multiplier on the perceived threat (1 = the species')",
+            1.0,
+            0.0,
+            10.0,
+        ),
+    ),
     key_params=("sensitivity",),
 )
 def is_panicking(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any:
@@ -38,7 +47,8 @@ def is_panicking(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> 
 
 
 @condition(
-    "IsFoodInterestingEnough", CONDITIONS,
+    "IsFoodInterestingEnough",
+    CONDITIONS,
     "Succeeds when a pellet lies within the fish's food-interest radius (hunger vs distance); "
     "remembers the nearest such pellet as the food target.",
     (ParamSpec("radius_scale", F, "multiplier on the species' interest radius", 1.0, 0.0, 10.0),),
@@ -58,7 +68,9 @@ def is_food_interesting(ctx: TickContext, agents: IntArray, params: dict[str, An
 
 
 @condition(
-    "IsHungry", CONDITIONS, "Succeeds when hunger is above a threshold.",
+    "IsHungry",
+    CONDITIONS,
+    "Succeeds when hunger is above a threshold.",
     (ParamSpec("threshold", F, "hunger level (0..1)", 0.5, 0.0, 1.0),),
     key_params=("threshold",),
 )
@@ -68,10 +80,14 @@ def is_hungry(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any
 
 
 @condition(
-    "IsTired", CONDITIONS,
+    "IsTired",
+    CONDITIONS,
     "Succeeds when fatigue is above the species' tired threshold (or the given one).",
-    (ParamSpec("threshold", F, "fatigue level; none: the species' tired_threshold", None,
-               0.0, 1.0),),
+    (
+        ParamSpec(
+            "threshold", F, "fatigue level; none: the species' tired_threshold", None, 0.0, 1.0
+        ),
+    ),
     key_params=("threshold",),
 )
 def is_tired(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any:
@@ -83,7 +99,8 @@ def is_tired(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any:
 
 
 @condition(
-    "IsRestTime", CONDITIONS,
+    "IsRestTime",
+    CONDITIONS,
     "Succeeds outside the species' active hours (by day for nocturnal species).",
 )
 def is_rest_time(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any:
@@ -92,7 +109,8 @@ def is_rest_time(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> 
 
 
 @condition(
-    "IsRivalTooClose", CONDITIONS,
+    "IsRivalTooClose",
+    CONDITIONS,
     "Succeeds when the fish is territorial and a fish of its species is within its rival "
     "radius; remembers that rival.",
     (ParamSpec("radius_scale", F, "multiplier on the species' rival radius", 1.0, 0.0, 10.0),),
@@ -110,7 +128,8 @@ def is_rival_too_close(ctx: TickContext, agents: IntArray, params: dict[str, Any
 
 
 @condition(
-    "IsStrongerThanRival", CONDITIONS,
+    "IsStrongerThanRival",
+    CONDITIONS,
     "Succeeds when the fish's fighting strength (less fatigue) beats its rival's.",
     (ParamSpec("margin", F, "how much stronger it must be (fraction)", 0.0, 0.0, 10.0),),
     key_params=("margin",),
@@ -127,7 +146,8 @@ def is_stronger(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> A
 
 
 @condition(
-    "IsFitToFight", CONDITIONS,
+    "IsFitToFight",
+    CONDITIONS,
     "Succeeds unless the fish is too tired or too stressed to fight (tired fish avoid fights).",
     (ParamSpec("max_stress", F, "stress above which it avoids fights", 0.6, 0.0, 1.0),),
     key_params=("max_stress",),
@@ -141,7 +161,8 @@ def is_fit_to_fight(ctx: TickContext, agents: IntArray, params: dict[str, Any]) 
 
 
 @condition(
-    "HasLostSchool", CONDITIONS,
+    "HasLostSchool",
+    CONDITIONS,
     "Succeeds for a schooling fish with fewer than its species' min_neighbours school mates "
     "within lost_radius.",
     (ParamSpec("radius_scale", F, "multiplier on the species' lost radius", 1.0, 0.0, 10.0),),
@@ -164,7 +185,8 @@ def is_schooling(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> 
 
 
 @condition(
-    "IsOutsideDepthBand", CONDITIONS,
+    "IsOutsideDepthBand",
+    CONDITIONS,
     "Succeeds when the fish is outside its species' depth band by more than a margin.",
     (ParamSpec("margin", F, "tolerance in percent of the tank height", 0.0, 0.0, 100.0),),
     key_params=("margin",),
@@ -178,6 +200,15 @@ def is_outside_band(ctx: TickContext, agents: IntArray, params: dict[str, Any]) 
 
 
 CONDITION_LEAVES = (
-    is_panicking, is_food_interesting, is_hungry, is_tired, is_rest_time, is_rival_too_close,
-    is_stronger, is_fit_to_fight, has_lost_school, is_schooling, is_outside_band,
+    is_panicking,
+    is_food_interesting,
+    is_hungry,
+    is_tired,
+    is_rest_time,
+    is_rival_too_close,
+    is_stronger,
+    is_fit_to_fight,
+    has_lost_school,
+    is_schooling,
+    is_outside_band,
 )

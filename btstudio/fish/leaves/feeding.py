@@ -32,14 +32,18 @@ def _target_alive(base: FishWorld, fish: np.ndarray) -> tuple[np.ndarray, np.nda
 
 
 @leaf_spec(
-    "SwimToFood", NodeKind.ACTION, ACTIONS,
+    "SwimToFood",
+    NodeKind.ACTION,
+    ACTIONS,
     "Swims to the food target; the hungrier, the faster.",
     "Switches to `profile` and seeks the pellet chosen by IsFoodInterestingEnough at "
     "speed factor base_speed + hunger_gain x hunger. Succeeds within biting reach; fails "
     "when the pellet is gone.",
-    (profile_param("feed"),
-     ParamSpec("base_speed", F, "speed factor of a barely hungry fish", 0.8, 0.0, 5.0),
-     ParamSpec("hunger_gain", F, "extra speed factor per unit of hunger", 0.8, 0.0, 5.0)),
+    (
+        profile_param("feed"),
+        ParamSpec("base_speed", F, "speed factor of a barely hungry fish", 0.8, 0.0, 5.0),
+        ParamSpec("hunger_gain", F, "extra speed factor per unit of hunger", 0.8, 0.0, 5.0),
+    ),
     key_params=("profile",),
 )
 class SwimToFood(FishAction):
@@ -60,7 +64,9 @@ class SwimToFood(FishAction):
 
 
 @leaf_spec(
-    "Eat", NodeKind.ACTION, ACTIONS,
+    "Eat",
+    NodeKind.ACTION,
+    ACTIONS,
     "Eats the food target if it is within reach; hunger drops by the species' satiation.",
     "Succeeds when the pellet was eaten (counted in food_eaten), fails when it is out of "
     "reach or already gone (another fish was quicker).",

@@ -63,15 +63,20 @@ class _Attack(FishAction):
 
 
 @leaf_spec(
-    "Chase", NodeKind.ACTION, ACTIONS,
+    "Chase",
+    NodeKind.ACTION,
+    ACTIONS,
     "Chases the rival off for several seconds.",
     "Switches to `profile` and pursues the rival found by IsRivalTooClose (the chased fish "
     "feels threatened). Succeeds after `duration` x (0.5 + the species' aggression) or "
     "once the rival is `chase_off` rival radii away; fails without a rival. Counted in "
     "chases.",
-    (profile_param("chase"), speed_param(1.3),
-     ParamSpec("duration", D, "longest chase (s)", 4.0),
-     ParamSpec("chase_off", F, "rival driven this many rival radii away = done", 3.0, 0.0)),
+    (
+        profile_param("chase"),
+        speed_param(1.3),
+        ParamSpec("duration", D, "longest chase (s)", 4.0),
+        ParamSpec("chase_off", F, "rival driven this many rival radii away = done", 3.0, 0.0),
+    ),
     key_params=("profile", "duration"),
 )
 class Chase(_Attack):
@@ -83,12 +88,17 @@ class Chase(_Attack):
 
 
 @leaf_spec(
-    "FeintAttack", NodeKind.ACTION, ACTIONS,
+    "FeintAttack",
+    NodeKind.ACTION,
+    ACTIONS,
     "A short dash at the rival that stops short of contact.",
     "Like Chase but brief (`duration` ~ 1 s) and faster. Counted in feints.",
-    (profile_param("feint"), speed_param(1.6),
-     ParamSpec("duration", D, "length of the dash (s)", 0.8),
-     ParamSpec("chase_off", F, "rival driven this many rival radii away = done", 2.0, 0.0)),
+    (
+        profile_param("feint"),
+        speed_param(1.6),
+        ParamSpec("duration", D, "length of the dash (s)", 0.8),
+        ParamSpec("chase_off", F, "rival driven this many rival radii away = done", 2.0, 0.0),
+    ),
     key_params=("profile", "duration"),
 )
 class FeintAttack(_Attack):
@@ -96,13 +106,18 @@ class FeintAttack(_Attack):
 
 
 @leaf_spec(
-    "AvoidRival", NodeKind.ACTION, ACTIONS,
+    "AvoidRival",
+    NodeKind.ACTION,
+    ACTIONS,
     "The weaker or tired fish keeps out of a fight by evading the rival.",
     "Switches to `profile` and evades the rival; succeeds once it is `distance` rival "
     "radii away or after `duration`; fails without a rival.",
-    (profile_param("evade"), speed_param(1.1),
-     ParamSpec("duration", D, "longest evasion (s)", 3.0),
-     ParamSpec("distance", F, "safe distance in rival radii", 2.0, 0.0)),
+    (
+        profile_param("evade"),
+        speed_param(1.1),
+        ParamSpec("duration", D, "longest evasion (s)", 3.0),
+        ParamSpec("distance", F, "safe distance in rival radii", 2.0, 0.0),
+    ),
     key_params=("profile",),
 )
 class AvoidRival(FishAction):
@@ -117,8 +132,9 @@ class AvoidRival(FishAction):
         dist, has = _rival_distance(base, f)
         base.sim.intents.evade_index[f] = np.where(has, base.rival[f], -1)
         safe = dist > self.params["distance"] * base.traits["rivalry.rival_radius"][f]
-        late = timed_out(ctx, self.memory(ctx)["started"][agents],
-                         np.full(len(agents), self.params["duration"]))
+        late = timed_out(
+            ctx, self.memory(ctx)["started"][agents], np.full(len(agents), self.params["duration"])
+        )
         return np.where(~has, FAILED, np.where(safe | late, SUCCESS, RUNNING))
 
 

@@ -24,13 +24,18 @@ from btstudio.registry import NodeKind, ParamSpec, ParamType
 
 F = ParamType.FLOAT
 D = ParamType.DURATION
-_CLOCK = (StateField("started", np.float64, 0.0), StateField("duration", np.float64, 0.0),
-          StateField("draws", np.int64, 0, reset_on_start=False))
+_CLOCK = (
+    StateField("started", np.float64, 0.0),
+    StateField("duration", np.float64, 0.0),
+    StateField("draws", np.int64, 0, reset_on_start=False),
+)
 
 
 def _durations() -> tuple[ParamSpec, ParamSpec]:
-    return (ParamSpec("min_duration", D, "shortest run (s)", 4.0),
-            ParamSpec("max_duration", D, "longest run (s)", 12.0))
+    return (
+        ParamSpec("min_duration", D, "shortest run (s)", 4.0),
+        ParamSpec("max_duration", D, "longest run (s)", 12.0),
+    )
 
 
 class _Timed(FishAction):
@@ -54,16 +59,20 @@ class _Timed(FishAction):
 
 
 @leaf_spec(
-    "Flee", NodeKind.ACTION, ACTIONS,
+    "Flee",
+    NodeKind.ACTION,
+    ACTIONS,
     "Flees from the perceived threat; the greater the threat, the faster.",
     "Switches to `profile` and flees from the threat's source (a tap point, a chaser) at "
     "speed factor 1 + speed_gain x threat, which fades with the threat. Succeeds after "
     "at least `min_duration` once the fish no longer panics (the threat it feels - less "
     "with distance and time - fell below its panic threshold). Counts a flee event per "
     "start.",
-    (profile_param("flee"),
-     ParamSpec("speed_gain", F, "extra speed factor per unit of threat", 1.2, 0.0, 10.0),
-     ParamSpec("min_duration", D, "flee at least this long (s)", 1.0)),
+    (
+        profile_param("flee"),
+        ParamSpec("speed_gain", F, "extra speed factor per unit of threat", 1.2, 0.0, 10.0),
+        ParamSpec("min_duration", D, "flee at least this long (s)", 1.0),
+    ),
     key_params=("profile", "speed_gain"),
 )
 class Flee(FishAction):
@@ -89,13 +98,18 @@ class Flee(FishAction):
         self._speed(base, f)
         felt = level * (1.0 + t["panic.stress_sensitivity"][f] * base.needs.stress[f])
         calm = felt < t["panic.threshold"][f]
-        long_enough = timed_out(ctx, self.memory(ctx)["started"][agents],
-                                np.full(len(agents), self.params["min_duration"]))
+        long_enough = timed_out(
+            ctx,
+            self.memory(ctx)["started"][agents],
+            np.full(len(agents), self.params["min_duration"]),
+        )
         return np.where(calm & long_enough, SUCCESS, RUNNING)
 
 
 @leaf_spec(
-    "Pause", NodeKind.ACTION, ACTIONS,
+    "Pause",
+    NodeKind.ACTION,
+    ACTIONS,
     "Stops and hangs still in the water for a while.",
     "Switches to `profile` with a very low speed factor, so drag brings the fish to a "
     "standstill; succeeds after a random time in [min_duration, max_duration].",
@@ -107,7 +121,9 @@ class Pause(_Timed):
 
 
 @leaf_spec(
-    "Wander", NodeKind.ACTION, ACTIONS,
+    "Wander",
+    NodeKind.ACTION,
+    ACTIONS,
     "Roams the tank looking for food and variety.",
     "Switches to `profile` (wander, level, containment, avoidance) and succeeds after a "
     "random time in [min_duration, max_duration].",
@@ -119,7 +135,9 @@ class Wander(_Timed):
 
 
 @leaf_spec(
-    "School", NodeKind.ACTION, ACTIONS,
+    "School",
+    NodeKind.ACTION,
+    ACTIONS,
     "Swims with the school: close, parallel, in step.",
     "Switches to `profile` (separation, cohesion, alignment with their own radius and field "
     "of view) and succeeds after a random time in [min_duration, max_duration].",
@@ -131,12 +149,17 @@ class School(_Timed):
 
 
 @leaf_spec(
-    "WaitForSchool", NodeKind.ACTION, ACTIONS,
+    "WaitForSchool",
+    NodeKind.ACTION,
+    ACTIONS,
     "A fish that lost its school stops and waits to be picked up.",
     "Switches to `profile` at a crawl; succeeds as soon as enough school mates are back "
     "within the species' lost radius; fails after `timeout` seconds.",
-    (profile_param("wait"), speed_param(0.05),
-     ParamSpec("timeout", D, "give up waiting after this long (s)", 20.0)),
+    (
+        profile_param("wait"),
+        speed_param(0.05),
+        ParamSpec("timeout", D, "give up waiting after this long (s)", 20.0),
+    ),
     key_params=("profile", "timeout"),
 )
 class WaitForSchool(FishAction):
@@ -150,13 +173,16 @@ class WaitForSchool(FishAction):
         t = base.traits
         need = t["schooling.min_neighbours"][f]
         near = base.perception.mates_within(f, t["schooling.lost_radius"][f], int(need.max()))
-        late = timed_out(ctx, self.memory(ctx)["started"][agents],
-                         np.full(len(agents), self.params["timeout"]))
+        late = timed_out(
+            ctx, self.memory(ctx)["started"][agents], np.full(len(agents), self.params["timeout"])
+        )
         return np.where(near >= need, SUCCESS, np.where(late, FAILED, RUNNING))
 
 
 @leaf_spec(
-    "KeepDepthBand", NodeKind.ACTION, ACTIONS,
+    "KeepDepthBand",
+    NodeKind.ACTION,
+    ACTIONS,
     "Swims back into the species' depth band.",
     "Switches to `profile` and seeks a point ahead at the middle of the band; succeeds "
     "once the fish is inside the band.",

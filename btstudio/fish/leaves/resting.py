@@ -23,8 +23,9 @@ from btstudio.registry import NodeKind, ParamSpec, ParamType
 F = ParamType.FLOAT
 
 
-def choose_rest_places(ctx: TickContext, leaf: Any, agents: IntArray, base: FishWorld,
-                       fish: np.ndarray) -> None:
+def choose_rest_places(
+    ctx: TickContext, leaf: Any, agents: IntArray, base: FishWorld, fish: np.ndarray
+) -> None:
     """Give each fish a rest place of its species' kind and a spot (rest point) in it.
 
     Schooling fish of one species share the place nearest their school's centre (they
@@ -56,8 +57,9 @@ def choose_rest_places(ctx: TickContext, leaf: Any, agents: IntArray, base: Fish
             if held.size:
                 choice = np.full(fresh.size, np.bincount(held).argmax())
             else:
-                choice = np.full(fresh.size, places[np.argmin(
-                    np.linalg.norm(centres - centre, axis=1))])
+                choice = np.full(
+                    fresh.size, places[np.argmin(np.linalg.norm(centres - centre, axis=1))]
+                )
         else:
             d = np.linalg.norm(pos[fresh][:, None, :] - centres[None, :, :], axis=2)
             choice = places[np.argmin(d, axis=1)]
@@ -69,8 +71,9 @@ def choose_rest_places(ctx: TickContext, leaf: Any, agents: IntArray, base: Fish
         radius = base.rest_place_radius(base.rest_place[placed]) * 0.6
         angle = 2 * np.pi * u[:, 0]
         r = radius * np.sqrt(u[:, 1])
-        offset = np.stack([r * np.cos(angle), (u[:, 2] - 0.5) * 0.3 * radius,
-                           r * np.sin(angle)], axis=1)
+        offset = np.stack(
+            [r * np.cos(angle), (u[:, 2] - 0.5) * 0.3 * radius, r * np.sin(angle)], axis=1
+        )
         point = base.rest_place_position(base.rest_place[placed]) + offset
         base.rest_point[placed] = base.sim.tank.clamp_inside(
             point, base.sim.fish.radius[placed] + 0.005
@@ -78,15 +81,22 @@ def choose_rest_places(ctx: TickContext, leaf: Any, agents: IntArray, base: Fish
 
 
 @leaf_spec(
-    "GoToRestPlace", NodeKind.ACTION, ACTIONS,
+    "GoToRestPlace",
+    NodeKind.ACTION,
+    ACTIONS,
     "Finds the way to a rest place of the species' kind, around decoration.",
     "Switches to `profile` and follows the navigation flow field toward the chosen rest "
     "place (a geodesic distance field over the tank layout: no dead ends), seeking the "
     "waypoint about `lookahead` metres ahead on its path; seeks the spot itself once "
     "close. Succeeds on arrival; fails when the tank has no rest place of that kind.",
-    (profile_param("go_rest"), speed_param(0.8),
-     ParamSpec("lookahead", F, "how far along the path to aim (m, in grid cells)", 0.05, 0.0, 1.0),
-     ParamSpec("arrive", F, "arrival distance from the spot (m)", 0.03, 0.0, 1.0)),
+    (
+        profile_param("go_rest"),
+        speed_param(0.8),
+        ParamSpec(
+            "lookahead", F, "how far along the path to aim (m, in grid cells)", 0.05, 0.0, 1.0
+        ),
+        ParamSpec("arrive", F, "arrival distance from the spot (m)", 0.03, 0.0, 1.0),
+    ),
     key_params=("profile",),
 )
 class GoToRestPlace(FishAction):
@@ -122,8 +132,10 @@ def rest_headings(base: FishWorld, fish: np.ndarray) -> np.ndarray:
     of the mates resting at the same place (so the school rests aligned), else its own."""
     fwd = base.sim.fish.forward[fish].copy()
     fwd[:, 1] = 0.0
-    schools = base.traits.flag("schooling.schools")[fish] & base.traits.flag(
-        "schooling.rest_aligned")[fish]
+    schools = (
+        base.traits.flag("schooling.schools")[fish]
+        & base.traits.flag("schooling.rest_aligned")[fish]
+    )
     if schools.any():
         all_fwd = base.sim.fish.forward.copy()
         all_fwd[:, 1] = 0.0
@@ -145,7 +157,9 @@ def rest_headings(base: FishWorld, fish: np.ndarray) -> np.ndarray:
 
 
 @leaf_spec(
-    "Rest", NodeKind.ACTION, ACTIONS,
+    "Rest",
+    NodeKind.ACTION,
+    ACTIONS,
     "Rests at its spot, levelled, aligned with resting school mates, until rested.",
     "Marks the fish as resting (fatigue recovers) and switches to `profile` (balance to "
     "level the body, alignment, a slow hold on the rest spot). Runs while it is the "
@@ -166,8 +180,9 @@ class Rest(FishAction):
         spot = base.rest_point[f].copy()
         heading = rest_headings(base, f)
         away = np.linalg.norm((pos - spot)[:, [0, 2]], axis=1)
-        radius = np.maximum(base.rest_place_radius(np.maximum(base.rest_place[f], 0)) * 0.6,
-                            fish.body_length[f])
+        radius = np.maximum(
+            base.rest_place_radius(np.maximum(base.rest_place[f], 0)) * 0.6, fish.body_length[f]
+        )
         radius = np.where(base.rest_place[f] >= 0, radius, fish.body_length[f])
         # inside the spot: creep along the (shared) level heading; outside: back to the spot
         target = np.where((away < radius)[:, None], pos + heading * 0.05, spot)

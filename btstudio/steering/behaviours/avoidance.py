@@ -28,15 +28,17 @@ from btstudio.steering.profile import BehaviourEntry
 from btstudio.steering.row_params import RowParams
 
 
-def avoidance_length(ctx: SteerContext, idx: IntArray,
-                     entry: BehaviourEntry | RowParams) -> FloatArray:
+def avoidance_length(
+    ctx: SteerContext, idx: IntArray, entry: BehaviourEntry | RowParams
+) -> FloatArray:
     """Cylinder length of each fish in ``idx``."""
     p = RowParams.of(entry, len(idx))
     return p["min_length"] + p["look_ahead"] * ctx.speed[idx]
 
 
-def obstacle_avoidance(ctx: SteerContext, idx: IntArray,
-                       entry: BehaviourEntry | RowParams) -> FloatArray:
+def obstacle_avoidance(
+    ctx: SteerContext, idx: IntArray, entry: BehaviourEntry | RowParams
+) -> FloatArray:
     entry = RowParams.of(entry, len(idx))
     obstacles = ctx.world.obstacles
     m = len(obstacles)
@@ -50,19 +52,41 @@ def obstacle_avoidance(ctx: SteerContext, idx: IntArray,
         ctx.debug.avoidance_length[idx] = length
     near = np.asarray(valid.any(axis=1))
     if near.all():
-        out[:] = _avoid(ctx, idx, cand, valid, length, entry["clearance"],
-                        entry["lateral_gain"], entry["braking"])
+        out[:] = _avoid(
+            ctx,
+            idx,
+            cand,
+            valid,
+            length,
+            entry["clearance"],
+            entry["lateral_gain"],
+            entry["braking"],
+        )
     elif near.any():  # only fish with a sphere in reach can get a force
         sub = near.nonzero()[0]
-        out[sub] = _avoid(ctx, idx[sub], cand[sub], valid[sub], length[sub],
-                          entry["clearance"][sub], entry["lateral_gain"][sub],
-                          entry["braking"][sub])
+        out[sub] = _avoid(
+            ctx,
+            idx[sub],
+            cand[sub],
+            valid[sub],
+            length[sub],
+            entry["clearance"][sub],
+            entry["lateral_gain"][sub],
+            entry["braking"][sub],
+        )
     return out
 
 
-def _avoid(ctx: SteerContext, idx: IntArray, cand: IntArray, valid: np.ndarray,
-           length: FloatArray, clearance: FloatArray, lateral_gain: FloatArray,
-           braking: FloatArray) -> FloatArray:
+def _avoid(
+    ctx: SteerContext,
+    idx: IntArray,
+    cand: IntArray,
+    valid: np.ndarray,
+    length: FloatArray,
+    clearance: FloatArray,
+    lateral_gain: FloatArray,
+    braking: FloatArray,
+) -> FloatArray:
     """The avoidance force of fish ``idx`` with candidate spheres ``cand`` (see above)."""
     obstacles = ctx.world.obstacles
     out = np.zeros((len(idx), 3))
@@ -87,8 +111,9 @@ def _avoid(ctx: SteerContext, idx: IntArray, cand: IntArray, valid: np.ndarray,
         j = pick[rows]
         lat = lateral[rows, j]
         ld = lat_d[rows, j]
-        side = np.where(ld[:, None] > 1e-9, -lat / np.maximum(ld, 1e-12)[:, None],
-                        -left_of(f[rows]))
+        side = np.where(
+            ld[:, None] > 1e-9, -lat / np.maximum(ld, 1e-12)[:, None], -left_of(f[rows])
+        )
         big_r = radii[rows, j]
         gap = ahead[rows, j] - big_r
         lm = length[rows]

@@ -37,8 +37,7 @@ from btstudio.steering.profile import BehaviourEntry
 from btstudio.steering.row_params import RowParams
 
 
-def containment(ctx: SteerContext, idx: IntArray,
-                entry: BehaviourEntry | RowParams) -> FloatArray:
+def containment(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry | RowParams) -> FloatArray:
     prm = RowParams.of(entry, len(idx))
     world = ctx.world
     centre = world.tank.centre
@@ -68,8 +67,16 @@ def containment(ctx: SteerContext, idx: IntArray,
 
 
 def _corner_escape(
-    ctx: SteerContext, idx: IntArray, prm: RowParams, escape: np.ndarray, q: FloatArray,
-    f: FloatArray, half: FloatArray, tip: FloatArray, body: FloatArray, gain: FloatArray,
+    ctx: SteerContext,
+    idx: IntArray,
+    prm: RowParams,
+    escape: np.ndarray,
+    q: FloatArray,
+    f: FloatArray,
+    half: FloatArray,
+    tip: FloatArray,
+    body: FloatArray,
+    gain: FloatArray,
     push: FloatArray,
 ) -> FloatArray:
     """Replace the horizontal wall force of fish in a corner by the kept turn (+ braking)."""

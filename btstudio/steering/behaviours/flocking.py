@@ -26,7 +26,10 @@ from btstudio.steering.row_params import RowParams
 
 
 def neighbours_in_view(
-    ctx: SteerContext, idx: IntArray, radius: float | FloatArray, fov_deg: float | FloatArray,
+    ctx: SteerContext,
+    idx: IntArray,
+    radius: float | FloatArray,
+    fov_deg: float | FloatArray,
     same_species: bool | np.ndarray = False,
 ) -> tuple[IntArray, FloatArray, FloatArray, BoolArray]:
     """``(neighbour_index, offset, distance, mask)`` for the fish ``idx``.
@@ -50,8 +53,9 @@ def neighbours_in_view(
     return nb, offset, dist, mask
 
 
-def _view(ctx: SteerContext, idx: IntArray, p: RowParams
-          ) -> tuple[IntArray, FloatArray, FloatArray, BoolArray]:
+def _view(
+    ctx: SteerContext, idx: IntArray, p: RowParams
+) -> tuple[IntArray, FloatArray, FloatArray, BoolArray]:
     return neighbours_in_view(ctx, idx, p["radius"], p["fov_deg"], p.flag("same_species"))
 
 
@@ -84,8 +88,7 @@ def alignment(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry | RowParam
     return out
 
 
-def separation(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry | RowParams
-               ) -> FloatArray:
+def separation(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry | RowParams) -> FloatArray:
     p = RowParams.of(entry, len(idx))
     _, offset, dist, mask = _view(ctx, idx, p)
     _record(ctx, p, idx, mask)

@@ -21,8 +21,9 @@ def _steer_to(ctx: SteerContext, idx: IntArray, desired: FloatArray) -> FloatArr
     return (desired - ctx.velocity[idx]) * scale[:, None]
 
 
-def seek_points(ctx: SteerContext, idx: IntArray, target: FloatArray,
-                slowing_radius: float | FloatArray = 0.0) -> FloatArray:
+def seek_points(
+    ctx: SteerContext, idx: IntArray, target: FloatArray, slowing_radius: float | FloatArray = 0.0
+) -> FloatArray:
     """Seek ``target`` rows (NaN rows give zero); arrival slow-down inside the radius."""
     ok = ~np.isnan(target[:, 0])
     out = np.zeros((len(idx), 3))
@@ -39,8 +40,9 @@ def seek_points(ctx: SteerContext, idx: IntArray, target: FloatArray,
     return out
 
 
-def flee_points(ctx: SteerContext, idx: IntArray, target: FloatArray,
-                panic_radius: float | FloatArray = 0.0) -> FloatArray:
+def flee_points(
+    ctx: SteerContext, idx: IntArray, target: FloatArray, panic_radius: float | FloatArray = 0.0
+) -> FloatArray:
     """Flee ``target`` rows (NaN rows, or beyond ``panic_radius`` when > 0, give zero)."""
     ok = ~np.isnan(target[:, 0])
     away = np.zeros((len(idx), 3))
@@ -55,8 +57,9 @@ def flee_points(ctx: SteerContext, idx: IntArray, target: FloatArray,
     return out
 
 
-def predicted_positions(ctx: SteerContext, idx: IntArray, target: IntArray,
-                        max_prediction: float | FloatArray = np.inf) -> FloatArray:
+def predicted_positions(
+    ctx: SteerContext, idx: IntArray, target: IntArray, max_prediction: float | FloatArray = np.inf
+) -> FloatArray:
     """Future position of each target fish: ``p_t + v_t * T``, NaN rows for no target.
 
     ``T = distance / (own max speed + target speed)`` (SEED-NOTES 3), capped.
@@ -89,8 +92,7 @@ def flee(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry | RowParams) ->
 
 def pursuit(ctx: SteerContext, idx: IntArray, entry: BehaviourEntry | RowParams) -> FloatArray:
     p = RowParams.of(entry, len(idx))
-    future = predicted_positions(ctx, idx, ctx.world.intents.pursue_index[idx],
-                                 p["max_prediction"])
+    future = predicted_positions(ctx, idx, ctx.world.intents.pursue_index[idx], p["max_prediction"])
     return seek_points(ctx, idx, future)
 
 

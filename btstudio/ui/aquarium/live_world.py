@@ -236,6 +236,7 @@ class LiveAquarium:
             out[i] = f"{sp[f.species[i]]} #{i}: {names[int(self.world.intents.profile[i])]}"
         return out
 
+
 def _point(p: np.ndarray) -> tuple[float, float, float]:
     a = np.asarray(p, float).reshape(3)
     return (float(a[0]), float(a[1]), float(a[2]))

@@ -51,8 +51,12 @@ def _sibling_line(layout: LayoutResult, node_id: str, after: bool) -> Line:
 
 
 def find_drop_target(
-    doc: TreeDocument, layout: LayoutResult, x: float, y: float,
-    exclude: set[str] = frozenset(), incoming: int = 1,  # type: ignore[assignment]
+    doc: TreeDocument,
+    layout: LayoutResult,
+    x: float,
+    y: float,
+    exclude: set[str] = frozenset(),
+    incoming: int = 1,  # type: ignore[assignment]
 ) -> DropTarget | None:
     """The target under scene point ``(x, y)``; ``exclude``: dragged subtrees' ids."""
     top_down = layout.orientation is Orientation.TOP_DOWN

@@ -62,8 +62,11 @@ class NodeItem(QGraphicsItem):
     @classmethod
     def fonts(cls) -> tuple[QFont, QFont, QFont]:
         if cls._fonts is None:
-            cls._fonts = (theme.ui_font(8.0, bold=True), theme.ui_font(9.5, bold=True),
-                          theme.ui_font(8.0))
+            cls._fonts = (
+                theme.ui_font(8.0, bold=True),
+                theme.ui_font(9.5, bold=True),
+                theme.ui_font(8.0),
+            )
             cls._metrics = tuple(QFontMetricsF(f) for f in cls._fonts)  # type: ignore[assignment]
         return cls._fonts
 
@@ -118,8 +121,10 @@ class NodeItem(QGraphicsItem):
         self.hidden_count = sum(1 for _ in node.walk()) - 1 if self.collapsed else 0
         self.comment = str(node.ui.get("comment") or "")
         advance = self.text_width
-        widths = [advance(0, f"\u25a6  {self.type_text}    00") + 2 * PAD + 8,
-                  advance(1, self.title) + 2 * PAD + 12]
+        widths = [
+            advance(0, f"\u25a6  {self.type_text}    00") + 2 * PAD + 8,
+            advance(1, self.title) + 2 * PAD + 12,
+        ]
         widths += [advance(2, ln) + 2 * PAD + 12 for ln in self.lines]
         width = min(MAX_W, max(MIN_W, *widths))
         height = HEADER_H + PAD / 2 + LINE_H + 2 + LINE_H * len(self.lines) + PAD / 2
@@ -194,17 +199,26 @@ class NodeItem(QGraphicsItem):
         painter.fillRect(rect, body)
         painter.fillRect(QRectF(0, 0, rect.width(), HEADER_H), colour.darker(115))
         if self.status in theme.STATUS_COLOURS:
-            painter.fillRect(QRectF(0, HEADER_H, 6, rect.height() - HEADER_H),
-                             theme.STATUS_COLOURS[self.status])
-        outline = (theme.SELECTION if self.isSelected() else theme.DROP if self.drop_highlight
-                   else theme.ERROR if self.problems else None)
+            painter.fillRect(
+                QRectF(0, HEADER_H, 6, rect.height() - HEADER_H), theme.STATUS_COLOURS[self.status]
+            )
+        outline = (
+            theme.SELECTION
+            if self.isSelected()
+            else theme.DROP
+            if self.drop_highlight
+            else theme.ERROR
+            if self.problems
+            else None
+        )
         if outline is not None:
             painter.setPen(QPen(outline, 4.0))
             painter.setBrush(Qt.BrushStyle.NoBrush)
             painter.drawRect(rect)
 
-    def paint(self, painter: QPainter, option: QStyleOptionGraphicsItem,
-              widget: QWidget | None = None) -> None:
+    def paint(
+        self, painter: QPainter, option: QStyleOptionGraphicsItem, widget: QWidget | None = None
+    ) -> None:
         rect = self._rect
         colour = theme.kind_colour(self.kind)
         body = theme.NODE_BODY_SELECTED if self.isSelected() else theme.NODE_BODY
@@ -228,42 +242,52 @@ class NodeItem(QGraphicsItem):
         painter.setPen(QPen(QColor("#ffffff")))
         painter.setFont(head)
         glyph = theme.KIND_GLYPHS.get(self.kind, "!")
-        painter.drawText(QRectF(PAD, 0, rect.width() - 2 * PAD, HEADER_H),
-                         Qt.AlignmentFlag.AlignVCenter | Qt.AlignmentFlag.AlignLeft,
-                         f"{glyph}  {self.type_text}")
+        painter.drawText(
+            QRectF(PAD, 0, rect.width() - 2 * PAD, HEADER_H),
+            Qt.AlignmentFlag.AlignVCenter | Qt.AlignmentFlag.AlignLeft,
+            f"{glyph}  {self.type_text}",
+        )
         if self.order is not None:
-            painter.drawText(QRectF(PAD, 0, rect.width() - 2 * PAD, HEADER_H),
-                             Qt.AlignmentFlag.AlignVCenter | Qt.AlignmentFlag.AlignRight,
-                             str(self.order))
+            painter.drawText(
+                QRectF(PAD, 0, rect.width() - 2 * PAD, HEADER_H),
+                Qt.AlignmentFlag.AlignVCenter | Qt.AlignmentFlag.AlignRight,
+                str(self.order),
+            )
         y = HEADER_H + PAD / 2
         painter.setPen(QPen(theme.TEXT))
         painter.setFont(title)
         m_head, m_title, m_small = self.metrics()
-        elide = m_title.elidedText(self.title, Qt.TextElideMode.ElideRight,
-                                                rect.width() - 2 * PAD)
-        painter.drawText(QRectF(PAD, y, rect.width() - 2 * PAD, LINE_H + 2),
-                         Qt.AlignmentFlag.AlignVCenter, elide)
+        elide = m_title.elidedText(self.title, Qt.TextElideMode.ElideRight, rect.width() - 2 * PAD)
+        painter.drawText(
+            QRectF(PAD, y, rect.width() - 2 * PAD, LINE_H + 2), Qt.AlignmentFlag.AlignVCenter, elide
+        )
         y += LINE_H + 2
         painter.setFont(small)
         painter.setPen(QPen(theme.TEXT_DIM))
         metrics = m_small
         for line in self.lines:
             text = metrics.elidedText(line, Qt.TextElideMode.ElideRight, rect.width() - 2 * PAD)
-            painter.drawText(QRectF(PAD, y, rect.width() - 2 * PAD, LINE_H),
-                             Qt.AlignmentFlag.AlignVCenter, text)
+            painter.drawText(
+                QRectF(PAD, y, rect.width() - 2 * PAD, LINE_H), Qt.AlignmentFlag.AlignVCenter, text
+            )
             y += LINE_H
         if self.comment:
             painter.setPen(QPen(theme.COMMENT))
             painter.setFont(self.comment_font())
-            text = metrics.elidedText(f"\u201c{self.comment}\u201d", Qt.TextElideMode.ElideRight,
-                                      rect.width() - 2 * PAD)
-            painter.drawText(QRectF(PAD, y, rect.width() - 2 * PAD, LINE_H),
-                             Qt.AlignmentFlag.AlignVCenter, text)
+            text = metrics.elidedText(
+                f"\u201c{self.comment}\u201d", Qt.TextElideMode.ElideRight, rect.width() - 2 * PAD
+            )
+            painter.drawText(
+                QRectF(PAD, y, rect.width() - 2 * PAD, LINE_H), Qt.AlignmentFlag.AlignVCenter, text
+            )
             painter.setFont(small)
         if self.collapsed:
             painter.setPen(QPen(colour.lighter(130)))
-            painter.drawText(QRectF(0, rect.height() - 14, rect.width(), 12),
-                             Qt.AlignmentFlag.AlignCenter, f"\u25bc +{self.hidden_count}")
+            painter.drawText(
+                QRectF(0, rect.height() - 14, rect.width(), 12),
+                Qt.AlignmentFlag.AlignCenter,
+                f"\u25bc +{self.hidden_count}",
+            )
         # Outline: selection > drop target > problem > kind.
         painter.setBrush(Qt.BrushStyle.NoBrush)
         if self.isSelected():

@@ -60,8 +60,9 @@ class EdgeLayer(QGraphicsItem):
             rect = rect.united(QRectF(a, b).normalized().adjusted(-6, -6, 6, 6))
         return rect
 
-    def paint(self, painter: QPainter, option: QStyleOptionGraphicsItem,
-              widget: QWidget | None = None) -> None:
+    def paint(
+        self, painter: QPainter, option: QStyleOptionGraphicsItem, widget: QWidget | None = None
+    ) -> None:
         if self._lines is None:
             self._lines = [QLineF(*s) for s in self.segments]
         painter.setPen(QPen(theme.EDGE, 1.6))
@@ -177,8 +178,9 @@ class TreeScene(QGraphicsScene):
     def relayout(self) -> None:
         """Place every card by the tidy layout and redraw the edges."""
         items = self.items_by_id
-        self.layout = tidy_layout(self.doc.root, lambda n: items[n.id].size, self.orientation,
-                                  cache=self.layout_cache)
+        self.layout = tidy_layout(
+            self.doc.root, lambda n: items[n.id].size, self.orientation, cache=self.layout_cache
+        )
         placed = self._placed
         for node_id, rect in self.layout.rects.items():
             item = items[node_id]

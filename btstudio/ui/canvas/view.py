@@ -120,7 +120,7 @@ class TreeView(QGraphicsView):
             return
         steps = event.angleDelta().y() / 120.0
         if steps:
-            self.zoom_by(1.15 ** steps)
+            self.zoom_by(1.15**steps)
 
     def drawBackground(self, painter: QPainter, rect: QRectF | QRect) -> None:  # noqa: N802
         rect = QRectF(rect)
@@ -159,8 +159,9 @@ class TreeView(QGraphicsView):
             if item is not None:
                 self._press = (self.mapToScene(event.position().toPoint()), item)
                 if not item.isSelected():
-                    if not event.modifiers() & (Qt.KeyboardModifier.ControlModifier
-                                                | Qt.KeyboardModifier.ShiftModifier):
+                    if not event.modifiers() & (
+                        Qt.KeyboardModifier.ControlModifier | Qt.KeyboardModifier.ShiftModifier
+                    ):
                         self.tree_scene.clearSelection()
                     item.setSelected(True)
                 elif event.modifiers() & Qt.KeyboardModifier.ControlModifier:
@@ -279,8 +280,9 @@ class TreeView(QGraphicsView):
         self._show_target(target)
 
     def _target_at(self, pos: QPointF, exclude: set[str], incoming: int) -> DropTarget | None:
-        return find_drop_target(self.tree_scene.doc, self.tree_scene.layout, pos.x(), pos.y(),
-                                exclude, incoming)
+        return find_drop_target(
+            self.tree_scene.doc, self.tree_scene.layout, pos.x(), pos.y(), exclude, incoming
+        )
 
     def _show_target(self, target: DropTarget | None) -> None:
         onto = self.tree_scene.items_by_id.get(target.onto) if target and target.onto else None

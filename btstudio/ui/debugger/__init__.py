@@ -17,8 +17,7 @@ def install(window: Any, panel: Any) -> DebuggerDock | None:
         return None
     view = panel.view
     dock = DebuggerDock(window, source, view.run_on_source, view.play, view.select)
-    window.add_dock(dock, "Debugger", Qt.DockWidgetArea.BottomDockWidgetArea,
-                    name="dock.debugger")
+    window.add_dock(dock, "Debugger", Qt.DockWidgetArea.BottomDockWidgetArea, name="dock.debugger")
     window.debugger_dock = dock
     return dock
 

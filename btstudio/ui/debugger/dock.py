@@ -80,12 +80,18 @@ class DebuggerDock(QWidget):
         bar = QToolBar(self)
         self.continue_action = self._action("Continue", "Resume the run", self.resume, "F5")
         self.pause_action = self._action("Pause", "Hold the run after this step", self.pause)
-        self.step_node_action = self._action("Step node", "Advance one node event",
-                                             self.step_node, "F11")
-        self.step_tick_action = self._action("Step tick", "Finish this tick, stop after the "
-                                             "next", self.step_tick, "F10")
-        for action in (self.continue_action, self.pause_action, self.step_node_action,
-                       self.step_tick_action):
+        self.step_node_action = self._action(
+            "Step node", "Advance one node event", self.step_node, "F11"
+        )
+        self.step_tick_action = self._action(
+            "Step tick", "Finish this tick, stop after the next", self.step_tick, "F10"
+        )
+        for action in (
+            self.continue_action,
+            self.pause_action,
+            self.step_node_action,
+            self.step_tick_action,
+        ):
             bar.addAction(action)
         self.break_box = QCheckBox("Break on Breakpoint nodes")
         self.break_box.setChecked(True)
@@ -94,8 +100,9 @@ class DebuggerDock(QWidget):
         self.location_label.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
         self.location_label.setWordWrap(True)
         self.timeline_label = QLabel("timeline")
-        self.live_action = self._action("Live", "Show the current tick on the canvas again",
-                                        self.show_live)
+        self.live_action = self._action(
+            "Live", "Show the current tick on the canvas again", self.show_live
+        )
         self.live_action.setEnabled(False)
         live_bar = QToolBar(self)
         live_bar.addAction(self.live_action)
@@ -177,8 +184,10 @@ class DebuggerDock(QWidget):
             action.setEnabled(snap.paused)
         self.pause_action.setEnabled(not snap.paused)
         self.timeline_label.setText(
-            "select a fish to see its timeline" if snap.fish is None
-            else f"fish #{snap.fish} · {snap.tree} · last {len(snap.ticks)} ticks")
+            "select a fish to see its timeline"
+            if snap.fish is None
+            else f"fish #{snap.fish} · {snap.tree} · last {len(snap.ticks)} ticks"
+        )
         self._show_timeline()
         if loc is not None and loc.node_id is not None and loc != self._shown_location:
             self._jump_to(loc, snap)
@@ -231,8 +240,9 @@ class DebuggerDock(QWidget):
             return
         self.pinned = column
         self.live_action.setEnabled(True)
-        self.timeline_label.setText(f"fish #{snap.fish} · tick {int(snap.ticks[column])} "
-                                    f"on the canvas")
+        self.timeline_label.setText(
+            f"fish #{snap.fish} · tick {int(snap.ticks[column])} on the canvas"
+        )
         self._set_canvas(snap.tree, snap.tick_statuses(column))
 
     def show_live(self) -> None:

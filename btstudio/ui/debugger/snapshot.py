@@ -56,8 +56,16 @@ def take_snapshot(debugger: SessionDebugger, fish: int | None, ticks: int = 120)
     kept = timeline.ticks[-ticks:].copy()
     statuses = {nid: Status(v).name for nid, v in debugger.statuses(fish).items()}
     return DebugSnapshot(
-        debugger.paused, location, session.tick, fish, slot.name,
-        tuple(n.id for n in nodes), labels, statuses, kept, status,
+        debugger.paused,
+        location,
+        session.tick,
+        fish,
+        slot.name,
+        tuple(n.id for n in nodes),
+        labels,
+        statuses,
+        kept,
+        status,
     )
 
 

@@ -104,31 +104,50 @@ class TimelineView(QWidget):
         font.setPointSizeF(8.0)
         p.setFont(font)
         if not self.labels:
-            p.drawText(self.rect(), Qt.AlignmentFlag.AlignCenter,
-                       "select a fish in the aquarium to see its timeline")
+            p.drawText(
+                self.rect(),
+                Qt.AlignmentFlag.AlignCenter,
+                "select a fish in the aquarium to see its timeline",
+            )
             return
         cw = self.cell_width()
         n = len(self.ticks)
         if n:
-            p.drawText(QRectF(LABEL_W, 0, 80, HEADER_H), Qt.AlignmentFlag.AlignLeft,
-                       f"tick {int(self.ticks[0])}")
-            p.drawText(QRectF(self.width() - 82, 0, 80, HEADER_H), Qt.AlignmentFlag.AlignRight,
-                       f"tick {int(self.ticks[-1])}")
+            p.drawText(
+                QRectF(LABEL_W, 0, 80, HEADER_H),
+                Qt.AlignmentFlag.AlignLeft,
+                f"tick {int(self.ticks[0])}",
+            )
+            p.drawText(
+                QRectF(self.width() - 82, 0, 80, HEADER_H),
+                Qt.AlignmentFlag.AlignRight,
+                f"tick {int(self.ticks[-1])}",
+            )
         for row, label in enumerate(self.labels):
             y = HEADER_H + row * ROW_H
             p.setPen(TEXT)
-            p.drawText(QRectF(4, y, LABEL_W - 8, ROW_H),
-                       Qt.AlignmentFlag.AlignVCenter | Qt.AlignmentFlag.AlignLeft, label)
+            p.drawText(
+                QRectF(4, y, LABEL_W - 8, ROW_H),
+                Qt.AlignmentFlag.AlignVCenter | Qt.AlignmentFlag.AlignLeft,
+                label,
+            )
             p.fillRect(QRectF(LABEL_W, y + ROW_H - 1, self.width() - LABEL_W, 1), GRID)
             if not n or row >= self.history.shape[1]:
                 continue
             column = self.history[:, row]
             for code, colour in COLOURS.items():
                 for col in np.flatnonzero(column == code).tolist():
-                    p.fillRect(QRectF(LABEL_W + col * cw, y + 2, max(cw - 1, 1.5), ROW_H - 4),
-                               colour)
+                    p.fillRect(
+                        QRectF(LABEL_W + col * cw, y + 2, max(cw - 1, 1.5), ROW_H - 4), colour
+                    )
         if self.picked is not None:
             p.setPen(PICK)
-            p.drawRect(QRectF(LABEL_W + self.picked * cw, HEADER_H,
-                              max(cw - 1, 1.5), ROW_H * len(self.labels) - 1))
+            p.drawRect(
+                QRectF(
+                    LABEL_W + self.picked * cw,
+                    HEADER_H,
+                    max(cw - 1, 1.5),
+                    ROW_H * len(self.labels) - 1,
+                )
+            )
         p.end()

@@ -29,8 +29,9 @@ def bp_tree(tmp_path: Path) -> Path:
     """community_fish with its Flee branch behind ``Breakpoint bp (agent == 2)``."""
     tree = load_tree(ROOT / "trees" / "community_fish.yaml", make_registry())
     flee = tree.root.children[0]
-    tree.root.children[0] = NodeData("bp", "Breakpoint", params={"condition": "agent == 2"},
-                                     children=[flee])
+    tree.root.children[0] = NodeData(
+        "bp", "Breakpoint", params={"condition": "agent == 2"}, children=[flee]
+    )
     path = tmp_path / "community_fish.yaml"
     save_tree(path, tree)
     return path
@@ -162,7 +163,8 @@ def test_f9_on_a_node_hot_reloads_and_the_fish_stop_there(make_window, qtbot) ->
 
 
 def test_the_threaded_live_run_stops_while_paused_and_goes_on_after_continue(
-        make_window, bp_tree: Path, qtbot) -> None:  # type: ignore[no-untyped-def]
+    make_window, bp_tree: Path, qtbot
+) -> None:  # type: ignore[no-untyped-def]
     from btstudio.ui.aquarium.panel import install
     from btstudio.ui.aquarium.session_source import SessionSource
     from btstudio.ui.debugger import install as install_debugger
