@@ -215,3 +215,101 @@ def toggle_breakpoint(doc: TreeDocument, node_id: str) -> tuple[Command, str]:
         return UnwrapNode(node_id), doc.node(node_id).children[0].id
     command, _wrapper = wrap(doc, [node_id], "Breakpoint")
     return command, node_id
+
+
+# -- weighted RandomSelectors keep one weight per child --------------------------------
+
+WEIGHTED = "RandomSelector"
+STRUCTURAL = (AddNode, RemoveNode, MoveNode, WrapNodes, UnwrapNode)
+
+
+def _weighted(doc: TreeDocument) -> dict[str, tuple[list[str], list[float]]]:
+    """Every RandomSelector with ``weights``: (child ids, weights)."""
+    out: dict[str, tuple[list[str], list[float]]] = {}
+    for node in doc.nodes():
+        weights = node.params.get("weights")
+        if node.type == WEIGHTED and isinstance(weights, list):
+            out[node.id] = ([c.id for c in node.children], [float(w) for w in weights])
+    return out
+
+
+def followed_weights(
+    doc: TreeDocument, before_ids: list[str], before_weights: list[float], node_id: str
+) -> list[float]:
+    """The weights of ``node_id``'s children now, from those they had before an edit.
+
+    A child that stayed keeps its weight (whatever its new place). New children that
+    stand where old children went (between the same kept neighbours) share those old
+    children's summed weight — a wrap keeps the weight on the wrapper, an unwrap shares
+    it among the lifted children; a child added where nothing went gets the mean of the
+    old weights. Deleted children take their weight with them.
+    """
+    old = dict(zip(before_ids, before_weights, strict=False))
+    fallback = sum(before_weights) / len(before_weights) if before_weights else 1.0
+    children = [c.id for c in doc.node(node_id).children]
+    kept = [c for c in children if c in old]
+    runs: dict[tuple[str | None, str | None], list[str]] = {}  # (prev, next kept) -> new
+    previous: str | None = None
+    for k, child in enumerate(children):
+        if child in old:
+            previous = child
+            continue
+        following = next((c for c in children[k + 1 :] if c in old), None)
+        runs.setdefault((previous, following), []).append(child)
+    weights: dict[str, float] = {c: old[c] for c in kept}
+    for (prev, following), new in runs.items():
+        lo = before_ids.index(prev) + 1 if prev is not None else 0
+        hi = before_ids.index(following) if following is not None else len(before_ids)
+        gone = [i for i in before_ids[lo:hi] if i not in children]
+        if gone:
+            total = sum(old[g] for g in gone)
+            weights.update({c: total / len(new) for c in new})
+        else:
+            weights.update({c: fallback for c in new})
+    return [weights[c] for c in children]
+
+
+class FollowWeights(Command):
+    """A structural edit plus the ``weights`` updates it implies, as one undo step."""
+
+    def __init__(self, inner: Command):
+        self.inner = inner
+        self.text = inner.text
+        self.merge_key = inner.merge_key
+        self._sets: list[SetParam] = []
+
+    def do(self, doc: TreeDocument) -> None:
+        before = _weighted(doc)
+        self.inner.do(doc)
+        self._sets = []
+        for node_id, (ids, weights) in before.items():
+            if node_id not in doc:
+                continue
+            now = [c.id for c in doc.node(node_id).children]
+            if now == ids and len(weights) == len(ids):
+                continue
+            new = followed_weights(doc, ids, weights, node_id)
+            command = SetParam(node_id, "weights", new)
+            command.do(doc)
+            self._sets.append(command)
+
+    def undo(self, doc: TreeDocument) -> None:
+        for command in reversed(self._sets):
+            command.undo(doc)
+        self.inner.undo(doc)
+
+    def merge(self, other: Command) -> bool:
+        return False
+
+
+def _structural(command: Command) -> bool:
+    if isinstance(command, Macro):
+        return any(_structural(c) for c in command.commands)
+    return isinstance(command, STRUCTURAL)
+
+
+def keep_weights(doc: TreeDocument, command: Command) -> Command:
+    """``command``, wrapped so weighted RandomSelectors keep one weight per child."""
+    if isinstance(command, FollowWeights) or not _structural(command) or not _weighted(doc):
+        return command
+    return FollowWeights(command)

@@ -97,8 +97,8 @@ class EditorTab(QWidget):
     # ------------------------------------------------------------------ commands
     def push(self, command: Command) -> bool:
         """Run ``command`` as one undo step; a refused edit becomes a status message."""
-        try:
-            self.stack.push(command)
+        try:  # weighted RandomSelectors keep one weight per child, in the same step
+            self.stack.push(edits.keep_weights(self.doc, command))
         except EditError as exc:
             self.message.emit(str(exc))
             return False

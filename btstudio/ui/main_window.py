@@ -1,10 +1,16 @@
-"""The studio's main window: tree tabs in the centre, panels docked around them.
+"""The studio's main window: tree canvas and aquarium side by side, panels around them.
 
-Docks (palette, inspector, steering table, problems, plus whatever others add with
-:meth:`MainWindow.add_dock`, such as the aquarium and the debugger) remember their
-layout through QSettings. Files open in tabs; a file that fails to load opens nothing
-and its located errors are shown; closing asks about unsaved changes; unsaved work is
-autosaved to recovery files and offered back after a crash.
+The arrangement (:mod:`btstudio.ui.window_layout`): the tree tabs and the aquarium are
+the two main panes of the central splitter; the palette is a narrow dock on the left;
+Inspector and Steering (and whatever :meth:`MainWindow.add_side_tab` adds) are tabs of
+the right strip; Problems, Debugger, History (and :meth:`MainWindow.add_bottom_tab`) are
+tabs of the bottom strip, folded to its tab row until something needs showing. The
+layout is remembered through QSettings (a layout of an older version is reset). Standing
+problems appear as banners and in Problems (:mod:`btstudio.ui.notifications`).
+
+Files open in tabs; a file that fails to load opens nothing and its located errors are
+shown; closing asks about unsaved changes; unsaved work is autosaved to recovery files
+and offered back after a crash.
 """
 
 from __future__ import annotations
@@ -31,6 +37,7 @@ from PySide6.QtWidgets import (
     QMenu,
     QMessageBox,
     QTabWidget,
+    QVBoxLayout,
     QWidget,
 )
 
@@ -44,16 +51,25 @@ from btstudio.ui.editor_tab import EditorTab
 from btstudio.ui.history_panel import HistoryPanel
 from btstudio.ui.inspector import Inspector
 from btstudio.ui.menus import build_context_menu, build_menus, shortcut_table
+from btstudio.ui.notifications import Notices, classify
 from btstudio.ui.palette import Palette
 from btstudio.ui.quick_add import QuickAdd
 from btstudio.ui.steering_editor import SteeringEditor
 from btstudio.ui.validation_panel import ValidationPanel
 from btstudio.ui.window_files import WindowFiles
+from btstudio.ui.window_layout import (
+    EXPANDED_BOTTOM,
+    LAYOUT_VERSION,
+    CentralSplit,
+    PanelTabs,
+)
 
 ORGANISATION = "btstudio"
 APPLICATION = "btstudio"
 AUTOSAVE_MS = 30_000
 Area = Qt.DockWidgetArea
+MIN_SIZE = (1100, 680)  # the window fits a 1200x720 screen
+CENTRAL_PANES = ("dock.aquarium",)  # panels placed beside the canvas, not docked
 
 
 def default_recovery_dir() -> Path:
@@ -91,6 +107,7 @@ class MainWindow(WindowFiles):
         self.debugger_dock: Any = None  # the step-debugger dock (btstudio.ui.debugger)
         self.selected_fish: int | None = None
         self._layout_restored = False
+        self._problems_shown = 0  # rows listed in Problems when last looked at
         self._default_state: QByteArray | None = None
         saved = str(self.settings.value("view/orientation", Orientation.TOP_DOWN.value))
         self.orientation = (
@@ -98,27 +115,44 @@ class MainWindow(WindowFiles):
         )
         self.setObjectName("btstudio.main")
         self.setDockNestingEnabled(True)
+        self.setCorner(Qt.Corner.BottomLeftCorner, Area.LeftDockWidgetArea)
+        self.setCorner(Qt.Corner.BottomRightCorner, Area.RightDockWidgetArea)
         self.tabs = QTabWidget()
+        self.tabs.setObjectName("tabs.trees")
         self.tabs.setDocumentMode(True)
         self.tabs.setTabsClosable(True)
         self.tabs.setMovable(True)
         self.tabs.tabCloseRequested.connect(self.close_tab)
         self.tabs.currentChanged.connect(self._tab_switched)
-        self.setCentralWidget(self.tabs)
+        self.split = CentralSplit(self.tabs)
+        self.notices = Notices()
+        central = QWidget()
+        central.setObjectName("central")
+        column = QVBoxLayout(central)
+        column.setContentsMargins(0, 0, 0, 0)
+        column.setSpacing(0)
+        column.addWidget(self.notices)
+        column.addWidget(self.split, 1)
+        self.setCentralWidget(central)
         self.node_palette = Palette(self.registry)
         self.inspector = Inspector()
         self.steering = SteeringEditor()
         self.problems = ValidationPanel()
-        self.add_dock(self.node_palette, "Palette", Area.LeftDockWidgetArea, "dock.palette")
-        self.add_dock(self.inspector, "Inspector", Area.RightDockWidgetArea, "dock.inspector")
-        self.add_dock(self.steering, "Steering", Area.RightDockWidgetArea, "dock.steering")
-        self.add_dock(self.problems, "Problems", Area.BottomDockWidgetArea, "dock.problems")
         self.history = HistoryPanel()
-        self.add_dock(self.history, "History", Area.BottomDockWidgetArea, "dock.history")
-        self.tabifyDockWidget(self.docks["dock.problems"], self.docks["dock.history"])
-        self.docks["dock.problems"].raise_()
-        self.tabifyDockWidget(self.docks["dock.inspector"], self.docks["dock.steering"])
-        self.docks["dock.inspector"].raise_()
+        self.side = PanelTabs("tabs.side")
+        self.bottom = PanelTabs("tabs.bottom", collapsible=True)
+        self.add_dock(self.node_palette, "Palette", Area.LeftDockWidgetArea, "dock.palette")
+        self._strip_dock(self.side, "Inspector · Steering", Area.RightDockWidgetArea, "dock.side")
+        self._strip_dock(
+            self.bottom, "Problems · Debugger · History", Area.BottomDockWidgetArea, "dock.bottom"
+        )
+        self.add_side_tab(self.inspector, "Inspector", "inspector")
+        self.add_side_tab(self.steering, "Steering", "steering")
+        self.add_bottom_tab(self.problems, "Problems", "problems")
+        self.add_bottom_tab(self.history, "History", "history")
+        self.bottom.setCurrentWidget(self.problems)
+        self.bottom.set_collapsed(True)
+        self.bottom.collapsed_changed.connect(self._bottom_folded)
         build_menus(self)
         for dock in self.docks.values():
             self.docks_menu.addAction(dock.toggleViewAction())
@@ -126,16 +160,14 @@ class MainWindow(WindowFiles):
         self.problems.node_clicked.connect(lambda i: self.on_tab("select_node", i))
         self.steering.select_node.connect(lambda i: self.on_tab("select_node", i))
         self.steering.message.connect(self.show_message)
+        self.notices.changed.connect(self.problems.set_notices)
+        self.notices.changed.connect(lambda _n: self._open_on_problems())
         self.status = QLabel()
         self.statusBar().addPermanentWidget(self.status)
         self._refresh_recent()
+        self.setMinimumSize(MIN_SIZE[0], MIN_SIZE[1])
         self.resize(1600, 1000)
-        self.resizeDocks(
-            [self.docks["dock.palette"], self.docks["dock.inspector"]],
-            [230, 340],
-            Qt.Orientation.Horizontal,
-        )
-        self.resizeDocks([self.docks["dock.problems"]], [140], Qt.Orientation.Vertical)
+        self._default_sizes()
         self._default_state = self.saveState()
         self.autosave_timer = QTimer(self)
         self.autosave_timer.setInterval(autosave_ms)
@@ -150,10 +182,15 @@ class MainWindow(WindowFiles):
         title: str,
         area: Area = Area.RightDockWidgetArea,
         name: str | None = None,
-    ) -> QDockWidget:
-        """Dock ``widget`` (e.g. the aquarium view or debugger); its place is remembered."""
+    ) -> QDockWidget | None:
+        """Dock ``widget``; its place is remembered. The aquarium (title "Aquarium") is
+        not docked: it becomes the central pane beside the tree canvas (``None``)."""
+        name = name or f"dock.{title.lower().replace(' ', '_')}"
+        if name in CENTRAL_PANES:
+            self.place_aquarium(widget)
+            return None
         dock = QDockWidget(title, self)
-        dock.setObjectName(name or f"dock.{title.lower().replace(' ', '_')}")
+        dock.setObjectName(name)
         dock.setWidget(widget)
         dock.setFeatures(
             QDockWidget.DockWidgetFeature.DockWidgetMovable
@@ -168,34 +205,113 @@ class MainWindow(WindowFiles):
             self.restoreState(self._saved_state())
         return dock
 
+    def _strip_dock(self, strip: PanelTabs, title: str, area: Area, name: str) -> None:
+        dock = self.add_dock(strip, title, area, name)
+        assert dock is not None
+        dock.setTitleBarWidget(QWidget())  # the strip's own tabs are its title
+        dock.setFeatures(QDockWidget.DockWidgetFeature.DockWidgetClosable)
+
+    def add_bottom_tab(self, widget: QWidget, title: str, name: str) -> QWidget:
+        """One call for a new bottom panel (Log, Debugger, …): a tab of the bottom strip."""
+        return self.bottom.add_page(widget, title, name)
+
+    def add_side_tab(self, widget: QWidget, title: str, name: str) -> QWidget:
+        """One call for a new right-side panel (e.g. a fish inspector): a tab beside the
+        Inspector and Steering."""
+        return self.side.add_page(widget, title, name)
+
+    def show_panel(self, name: str) -> bool:
+        """Bring panel ``name`` (a side or bottom tab) to the front; False if unknown."""
+        for strip, dock in ((self.side, "dock.side"), (self.bottom, "dock.bottom")):
+            if name in strip.pages:
+                self.docks[dock].show()
+                strip.open(name)
+                if strip is self.bottom:
+                    self._bottom_folded(False)
+                return True
+        return False
+
+    def _bottom_folded(self, collapsed: bool) -> None:
+        if not collapsed:  # once the strip's size limits are lifted, give it its height
+            QTimer.singleShot(0, self._open_bottom)
+
+    def _open_bottom(self) -> None:
+        dock = self.docks["dock.bottom"]
+        if not self.bottom.collapsed and dock.height() < EXPANDED_BOTTOM * 0.6:
+            self.resizeDocks([dock], [EXPANDED_BOTTOM], Qt.Orientation.Vertical)
+
+    def place_aquarium(self, widget: QWidget) -> None:
+        """The aquarium panel becomes the right main pane (see :class:`CentralSplit`)."""
+        self.split.set_aquarium(widget)
+
+    def maximise_pane(self, pane: str) -> None:
+        """Toggle the tree canvas or the aquarium filling the central area."""
+        self.split.maximise(pane)
+
+    def _default_sizes(self) -> None:
+        self.resizeDocks(
+            [self.docks["dock.palette"], self.docks["dock.side"]],
+            [170, 330],
+            Qt.Orientation.Horizontal,
+        )
+        self.split.balance()
+
     def _saved_state(self) -> QByteArray:
         value = self.settings.value("window/state")
         return value if isinstance(value, QByteArray) else QByteArray()
 
     def restore_layout(self) -> None:
-        """Apply the remembered geometry and dock layout (called when first shown)."""
+        """Apply the remembered geometry and layout (called when first shown).
+
+        A layout saved by another version of the arrangement is not restored (its docks
+        would land in places that no longer exist): it is dropped and the default kept.
+        """
+        self._layout_restored = True
+        version = self.settings.value("window/layout_version")
+        if str(version) != str(LAYOUT_VERSION):
+            if self.settings.contains("window/state"):
+                for key in ("window/state", "window/geometry", "window/split_share"):
+                    self.settings.remove(key)
+                self.show_message("the saved panel layout was from an older version: reset")
+            return
         geometry = self.settings.value("window/geometry")
         if isinstance(geometry, QByteArray) and not geometry.isEmpty():
             self.restoreGeometry(geometry)
         state = self._saved_state()
-        if not state.isEmpty():
-            self.restoreState(state)
-        self._layout_restored = True
+        if not state.isEmpty() and not self.restoreState(state):
+            self.restoreState(self._default_state or QByteArray())
+        self.split.restore_share(self.settings.value("window/split_share"))
+        self.docks["dock.side"].show()  # the strips are the window's frame, never lost
+        self.docks["dock.bottom"].show()
 
     def save_layout(self) -> None:
+        self.split.restore()
+        self.settings.setValue("window/layout_version", LAYOUT_VERSION)
         self.settings.setValue("window/geometry", self.saveGeometry())
         self.settings.setValue("window/state", self.saveState())
+        self.settings.setValue("window/split_share", round(self.split.share, 4))
         self.settings.setValue("view/orientation", self.orientation.value)
         self.settings.sync()
 
     def reset_layout(self) -> None:
         if self._default_state is not None:
             self.restoreState(self._default_state)
+        self.split.restore()
+        self.split.balance()
 
     def showEvent(self, event) -> None:  # noqa: N802
         if not self._layout_restored:
             self.restore_layout()
         super().showEvent(event)
+
+    # ------------------------------------------------------------------ notices
+    def notify(self, key: str, text: str, level: str = "error") -> None:
+        """A standing problem (see :mod:`btstudio.ui.notifications`): banner + Problems."""
+        self.notices.raise_notice(key, text, level)
+        self.statusBar().showMessage(text, 6000)
+
+    def resolve(self, key: str) -> None:
+        self.notices.resolve(key)
 
     # ------------------------------------------------------------------ tabs
     def tab(self, index: int | None = None) -> EditorTab | None:
@@ -264,6 +380,7 @@ class MainWindow(WindowFiles):
             self.problems.set_problems(tab.problems)
         else:
             self.problems.set_problems([])
+        self._open_on_problems()
         self._refresh_find(tab)
         self._update_title()
         self.current_tab_changed.emit(tab)
@@ -277,6 +394,14 @@ class MainWindow(WindowFiles):
             self.problems.set_problems(problems)
             self.inspector.set_problems(problems)
             self._refresh_find(tab)
+            self._open_on_problems()
+
+    def _open_on_problems(self) -> None:
+        """Problems appeared (none were listed before): the bottom strip opens on them."""
+        count = self.problems.count()
+        if count and not self._problems_shown:
+            self.show_panel("problems")
+        self._problems_shown = count
 
     def _refresh_find(self, tab: EditorTab | None) -> None:
         """Offer the front tree's ids and names in the Find box (after edits settle)."""
@@ -314,6 +439,15 @@ class MainWindow(WindowFiles):
             )
 
     def show_message(self, text: str) -> None:
+        """A transient status message; one that means a standing problem (or its end)
+        raises (or resolves) a notice."""
+        kind = classify(text)
+        if kind is not None:
+            key, level, what = kind
+            if what == "raise":
+                self.notify(key, text, level)
+                return
+            self.resolve(key)
         self.statusBar().showMessage(text, 6000)
 
     def closeEvent(self, event: QCloseEvent) -> None:  # noqa: N802 - Qt API
@@ -382,8 +516,7 @@ class MainWindow(WindowFiles):
 
     def focus_rename(self, name: bool = False) -> None:
         """F2 edits the id (references follow); a double-click edits the display name."""
-        self.docks["dock.inspector"].show()
-        self.docks["dock.inspector"].raise_()
+        self.show_panel("inspector")
         edit = self.inspector.name_edit if name else self.inspector.id_edit
         if edit is not None:
             edit.setFocus()

@@ -151,15 +151,14 @@ def build_menus(w: MainWindow) -> None:
     )
 
     view = bar.addMenu("&View")
-    view.addAction(
-        _action(
-            w,
-            "fit",
-            "&Fit Tree",
-            lambda: w.on_view("fit"),
-            [QKeySequence("F"), QKeySequence("Ctrl+0")],
-        )
-    )
+    view.addAction(_action(w, "fit", "&Fit Tree", lambda: w.on_view("fit"), QKeySequence("Ctrl+0")))
+    # plain F fits the tree only while the canvas has focus (the aquarium's F follows
+    # the selected fish): an action on the tree tabs, not the window
+    fit_key = QAction("Fit Tree (canvas focused)", w.tabs)
+    fit_key.setShortcut(QKeySequence("F"))
+    fit_key.setShortcutContext(Qt.ShortcutContext.WidgetWithChildrenShortcut)
+    fit_key.triggered.connect(lambda _checked=False: w.on_view("fit"))
+    w.tabs.addAction(fit_key)
     view.addAction(
         _action(
             w,
@@ -224,6 +223,26 @@ def build_menus(w: MainWindow) -> None:
     )
     view.addAction(_action(w, "find", "&Find Node…", w.focus_find, Std.Find))
     view.addSeparator()
+    view.addAction(
+        _action(
+            w,
+            "maximise_canvas",
+            "Maximise Tree &Canvas",
+            lambda: w.maximise_pane("canvas"),
+            QKeySequence("Ctrl+Shift+1"),
+            "the tree canvas fills the centre (again: both panes)",
+        )
+    )
+    view.addAction(
+        _action(
+            w,
+            "maximise_aquarium",
+            "Maximise A&quarium",
+            lambda: w.maximise_pane("aquarium"),
+            QKeySequence("Ctrl+Shift+2"),
+            "the aquarium fills the centre (again: both panes)",
+        )
+    )
     w.docks_menu = view.addMenu("&Panels")
     view.addAction(_action(w, "reset_layout", "Reset Panel Layout", w.reset_layout))
 
@@ -314,6 +333,7 @@ def build_context_menu(w: MainWindow, node_id: str | None) -> QMenu:
 
 
 CANVAS_KEYS = (
+    ("F (canvas focused)", "fit the tree"),
     ("Arrow keys", "select parent / child / sibling"),
     ("Middle drag, Space + drag", "pan"),
     ("Wheel", "zoom at the pointer"),

@@ -1,10 +1,15 @@
-"""The validation panel: live problems of the open document; a click selects the node."""
+"""The validation panel: live problems of the open document; a click selects the node.
+
+Standing notices of the studio (reload refused, save failed, tree running nowhere —
+:mod:`btstudio.ui.notifications`) are listed above the tree's own problems until resolved.
+"""
 
 from __future__ import annotations
 
 from PySide6.QtCore import Qt, Signal
 from PySide6.QtWidgets import QTreeWidget, QTreeWidgetItem, QWidget
 
+from btstudio.ui.notifications import Notice
 from btstudio.yamlio import Problem
 
 NODE_ROLE = Qt.ItemDataRole.UserRole + 1
@@ -24,19 +29,33 @@ class ValidationPanel(QTreeWidget):
         self.setColumnWidth(0, 140)
         self.setColumnWidth(1, 130)
         self.problems: list[Problem] = []
+        self.notices: list[Notice] = []
         self.itemClicked.connect(self._clicked)
         self.itemActivated.connect(self._clicked)
+
+    def set_notices(self, notices: list[Notice]) -> None:
+        """The studio's standing notices (listed first, until resolved)."""
+        self.notices = list(notices)
+        self.set_problems(self.problems)
 
     def set_problems(self, problems: list[Problem]) -> None:
         self.problems = list(problems)
         self.clear()
+        total = len(problems) + len(self.notices)
         self.setHeaderLabels(
             [
                 "node",
                 "field",
-                f"problem ({len(problems)})" if problems else "problem — none, the tree is valid",
+                f"problem ({total})" if total else "problem — none, the tree is valid",
             ]
         )
+        for n in self.notices:
+            item = QTreeWidgetItem(["(studio)", n.key, n.text])
+            item.setToolTip(2, n.text)
+            item.setForeground(
+                0, Qt.GlobalColor.yellow if n.level != "error" else Qt.GlobalColor.red
+            )
+            self.addTopLevelItem(item)
         for p in problems:
             item = QTreeWidgetItem([p.node_id or "(tree)", p.field or "", p.message])
             item.setData(0, NODE_ROLE, p.node_id)
@@ -45,7 +64,11 @@ class ValidationPanel(QTreeWidget):
             self.addTopLevelItem(item)
 
     def messages(self) -> list[str]:
-        return [p.message for p in self.problems]
+        return [n.text for n in self.notices] + [p.message for p in self.problems]
+
+    def count(self) -> int:
+        """Rows listed: notices plus the tree's problems."""
+        return len(self.notices) + len(self.problems)
 
     def _clicked(self, item: QTreeWidgetItem, _column: int = 0) -> None:
         node_id = item.data(0, NODE_ROLE)

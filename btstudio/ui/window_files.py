@@ -51,6 +51,12 @@ class WindowFiles(QMainWindow):
     def show_message(self, text: str) -> None:
         raise NotImplementedError
 
+    def notify(self, key: str, text: str, level: str = "error") -> None:
+        raise NotImplementedError
+
+    def resolve(self, key: str) -> None:
+        raise NotImplementedError
+
     def _tab_state(self, tab: EditorTab) -> None:
         raise NotImplementedError
 
@@ -107,11 +113,14 @@ class WindowFiles(QMainWindow):
     def save_tab(self, tab: EditorTab, path: str | Path | None = None) -> bool:
         if path is None and tab.doc.path is None:
             return self.save_as_dialog(tab)
+        key = f"save:{id(tab)}"
         try:
             saved = tab.save(path)
         except OSError as exc:
-            QMessageBox.critical(self, "Save failed", f"{exc}")
+            # non-modal: the banner and the Problems row stay until a save succeeds
+            self.notify(key, f"save failed — {tab.title} is not saved: {exc}")
             return False
+        self.resolve(key)
         self.recovery.discard(self._recovery_key(tab))
         self._add_recent(saved)
         self.show_message(f"saved {saved}")

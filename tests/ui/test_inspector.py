@@ -114,11 +114,12 @@ def test_rename_id_and_name(window) -> None:  # type: ignore[no-untyped-def]
     assert "flee" in tab.doc and inspector.node_id == "flee"
 
 
-def test_problems_shown_and_clickable(window) -> None:  # type: ignore[no-untyped-def]
+def test_problems_shown_and_clickable(window, qtbot) -> None:  # type: ignore[no-untyped-def]
     tab = window.tab()
     tab.push(AddNode("root", NodeData("empty", "Sequence")))
     tab.revalidate()
     panel = window.problems
+    qtbot.waitUntil(lambda: panel.viewport().height() > 60)  # the bottom strip opened
     assert panel.topLevelItemCount() == 1
     item = panel.topLevelItem(0)
     assert item.text(0) == "empty" and "child" in item.text(2)

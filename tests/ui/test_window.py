@@ -47,25 +47,34 @@ def test_dock_layout_is_remembered(make_window) -> None:  # type: ignore[no-unty
     dock = first.docks["dock.palette"]
     assert first.dockWidgetArea(dock) == Area.LeftDockWidgetArea
     first.addDockWidget(Area.RightDockWidgetArea, dock)
-    first.docks["dock.problems"].hide()
+    dock.hide()
     first.close()
     second = make_window()
     assert second.dockWidgetArea(second.docks["dock.palette"]) == Area.RightDockWidgetArea
-    assert not second.docks["dock.problems"].isVisible()
+    assert not second.docks["dock.palette"].isVisible()
     second.action_map["reset_layout"].trigger()
     assert second.dockWidgetArea(second.docks["dock.palette"]) == Area.LeftDockWidgetArea
 
 
 def test_add_dock_for_other_panels(make_window) -> None:  # type: ignore[no-untyped-def]
     window = make_window()
-    dock = window.add_dock(QLabel("fish"), "Aquarium", Area.RightDockWidgetArea, "dock.aquarium")
-    assert window.docks["dock.aquarium"] is dock and dock.widget().text() == "fish"
+    dock = window.add_dock(QLabel("plots"), "Plots", Area.RightDockWidgetArea, "dock.plots")
+    assert dock is not None
+    assert window.docks["dock.plots"] is dock and dock.widget().text() == "plots"
     assert dock.toggleViewAction() in window.docks_menu.actions()
     window.addDockWidget(Area.BottomDockWidgetArea, dock)
     window.close()
     again = make_window()
-    late = again.add_dock(QLabel("fish"), "Aquarium", Area.RightDockWidgetArea, "dock.aquarium")
-    assert again.dockWidgetArea(late) == Area.BottomDockWidgetArea
+    late = again.add_dock(QLabel("plots"), "Plots", Area.RightDockWidgetArea, "dock.plots")
+    assert late is not None and again.dockWidgetArea(late) == Area.BottomDockWidgetArea
+
+
+def test_the_aquarium_is_not_docked_but_the_pane_beside_the_canvas(make_window) -> None:  # type: ignore[no-untyped-def]
+    window = make_window()
+    fish = QLabel("fish")
+    assert window.add_dock(fish, "Aquarium", Area.RightDockWidgetArea) is None
+    assert window.split.aquarium is fish and window.split.indexOf(fish) == 1
+    assert "dock.aquarium" not in window.docks
 
 
 def test_render_window_writes_the_studio(tmp_path, tree_file) -> None:  # type: ignore[no-untyped-def]

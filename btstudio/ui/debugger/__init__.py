@@ -17,7 +17,11 @@ def install(window: Any, panel: Any) -> DebuggerDock | None:
         return None
     view = panel.view
     dock = DebuggerDock(window, source, view.run_on_source, view.play, view.select)
-    window.add_dock(dock, "Debugger", Qt.DockWidgetArea.BottomDockWidgetArea, name="dock.debugger")
+    add_tab = getattr(window, "add_bottom_tab", None)
+    if callable(add_tab):  # the studio's bottom strip, beside Problems and History
+        add_tab(dock, "Debugger", "debugger")
+    else:
+        window.add_dock(dock, "Debugger", Qt.DockWidgetArea.BottomDockWidgetArea, "dock.debugger")
     window.debugger_dock = dock
     return dock
 

@@ -183,11 +183,15 @@ class DebuggerDock(QWidget):
         for action in (self.continue_action,):
             action.setEnabled(snap.paused)
         self.pause_action.setEnabled(not snap.paused)
-        self.timeline_label.setText(
-            "select a fish to see its timeline"
-            if snap.fish is None
-            else f"fish #{snap.fish} · {snap.tree} · last {len(snap.ticks)} ticks"
-        )
+        if self.pinned is not None and self.pinned < len(snap.ticks):
+            # a picked tick keeps its label until another tick (or Live) is chosen
+            self.timeline_label.setText(self._pinned_text(snap, self.pinned))
+        else:
+            self.timeline_label.setText(
+                "select a fish to see its timeline"
+                if snap.fish is None
+                else f"fish #{snap.fish} · {snap.tree} · last {len(snap.ticks)} ticks"
+            )
         self._show_timeline()
         if loc is not None and loc.node_id is not None and loc != self._shown_location:
             self._jump_to(loc, snap)
@@ -216,6 +220,9 @@ class DebuggerDock(QWidget):
 
     def _jump_to(self, loc: PauseLocation, snap: DebugSnapshot) -> None:
         """Bring the stopped tree to the front, select the node and the fish."""
+        show = getattr(self.studio, "show_panel", None)
+        if callable(show):
+            show("debugger")  # the bottom strip opens on the stopped run
         tab = self._tab_for(loc.tree)
         if tab is None:
             return
@@ -240,10 +247,12 @@ class DebuggerDock(QWidget):
             return
         self.pinned = column
         self.live_action.setEnabled(True)
-        self.timeline_label.setText(
-            f"fish #{snap.fish} · tick {int(snap.ticks[column])} on the canvas"
-        )
+        self.timeline_label.setText(self._pinned_text(snap, column))
         self._set_canvas(snap.tree, snap.tick_statuses(column))
+
+    @staticmethod
+    def _pinned_text(snap: DebugSnapshot, column: int) -> str:
+        return f"fish #{snap.fish} · tick {int(snap.ticks[column])} on the canvas"
 
     def show_live(self) -> None:
         """Stop showing a picked tick; the canvas follows the run again."""

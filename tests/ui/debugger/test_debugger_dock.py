@@ -56,7 +56,7 @@ def studio(make_window, bp_tree: Path):  # type: ignore[no-untyped-def]
 
 def test_a_breakpoint_pauses_the_live_session_and_the_dock_shows_where(studio) -> None:  # type: ignore[no-untyped-def]
     window, tab, src, panel, dock = studio
-    assert "dock.debugger" in window.docks
+    assert window.bottom.pages["debugger"] is dock
     src.step()
     assert src.paused
     t = src.time
