@@ -23,6 +23,7 @@ from btstudio.bt.node import Node
 from btstudio.bt.runner import TickSummary, TreeRunner
 from btstudio.bt.snapshot import RunnerSnapshot
 from btstudio.bt.status import NOT_VISITED, Status, status_name
+from btstudio.bt.subtree_node import SUBTREE_SPEC, SubTree
 from btstudio.bt.timeline import Timeline
 from btstudio.bt.tree import BuildError, BuildProblem, NodeLike, Tree
 from btstudio.registry import Registry
@@ -52,6 +53,7 @@ def register_builtins(registry: Registry) -> None:
     for spec in BUILTIN_SPECS:
         extra = {**spec.extra, "world_free": True}
         registry.register(dataclasses.replace(spec, factory=FACTORIES[spec.type_name], extra=extra))
+    registry.register(dataclasses.replace(SUBTREE_SPEC, factory=SubTree))
 
 
 __all__ = [

@@ -114,11 +114,12 @@ def _build_node(
         problems.append(BuildProblem(data.id, f"unknown node type '{data.type}'{more}"))
         return None
     spec = registry.get(data.type)
-    if not spec.children.accepts(len(data.children)):
+    arity = spec.extra.get("runtime_arity", spec.children)  # SubTree: a leaf in the file only
+    if not arity.accepts(len(data.children)):
         problems.append(
             BuildProblem(
                 data.id,
-                f"{spec.type_name} takes {spec.children.describe()}, got {len(data.children)}",
+                f"{spec.type_name} takes {arity.describe()}, got {len(data.children)}",
             )
         )
         return None

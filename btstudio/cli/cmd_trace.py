@@ -14,7 +14,7 @@ import sys
 from btstudio.bt import BuildError
 from btstudio.bt.trace import trace_lines
 from btstudio.cli.errors import CliError
-from btstudio.doc.tree_file import load_tree
+from btstudio.doc.tree_file import load_expanded_tree
 from btstudio.engine.node_types import make_registry
 from btstudio.yamlio import LoadError
 
@@ -49,7 +49,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     registry = make_registry()
     try:
-        tree = load_tree(args.tree, registry)
+        tree = load_expanded_tree(args.tree, registry)
     except LoadError as exc:
         raise CliError(exc.lines(), 1) from None
     try:

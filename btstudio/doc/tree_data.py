@@ -48,13 +48,18 @@ class NodeData:
 
 @dataclass
 class TreeData:
-    """A whole tree file: name, description, root node, steering profiles, extras."""
+    """A whole tree file: name, description, root node, steering profiles, extras.
+
+    ``source`` is the file it was read from (``None``: in memory); ``SubTree`` paths are
+    resolved relative to its folder. It is not part of the file's content.
+    """
 
     name: str
     root: NodeData
     description: str | None = None
     steering: dict[str, Any] = field(default_factory=dict)
     extras: dict[str, Any] = field(default_factory=dict)
+    source: str | None = field(default=None, compare=False)
 
     def nodes(self) -> Iterator[NodeData]:
         return self.root.walk()

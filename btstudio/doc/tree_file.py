@@ -1,5 +1,8 @@
 """Tree files (FORMATS.md §1): the one import for loading, saving, validating and schema.
 
+- A file's problems include those of the files its ``SubTree`` nodes name, each at its
+  own place (:mod:`btstudio.doc.subtree`); :func:`load_expanded_tree` gives the run-time
+  tree (SubTree nodes resolved, ids prefixed), what the engine and ``trace`` run.
 - :func:`load_tree` / :func:`loads_tree` raise :class:`~btstudio.yamlio.LoadError` with
   every problem found (``file:line:col: [node 'id'] message``); files are never modified.
 - :func:`read_tree` returns ``(tree or None, problems)`` for an editor that opens a file
@@ -14,25 +17,29 @@
 
 from __future__ import annotations
 
-from btstudio.doc.tree_load import (
-    load_tree,
-    loads_tree,
-    read_located_tree,
-    read_tree,
-    validate_tree_file,
-)
+import os
+
+from btstudio.doc.subtree import Resolved, resolve_file, resolve_tree
+from btstudio.doc.tree_data import TreeData
+from btstudio.doc.tree_load import loads_tree, read_located_tree
 from btstudio.doc.tree_save import dump_tree, save_tree, tree_to_data
 from btstudio.doc.tree_schema import SCHEMA_PATH, schema_text, shipped_tree_schema, tree_schema
 from btstudio.doc.tree_validate import ID_PATTERN, valid_id, validate_tree
+from btstudio.registry import Registry
+from btstudio.yamlio import Problem
 
 __all__ = [
     "ID_PATTERN",
     "SCHEMA_PATH",
+    "Resolved",
     "dump_tree",
+    "load_expanded_tree",
     "load_tree",
     "loads_tree",
     "read_located_tree",
     "read_tree",
+    "resolve_file",
+    "resolve_tree",
     "save_tree",
     "schema_text",
     "shipped_tree_schema",
@@ -42,3 +49,33 @@ __all__ = [
     "validate_tree",
     "validate_tree_file",
 ]
+
+
+def read_tree(
+    path: str | os.PathLike[str], registry: Registry
+) -> tuple[TreeData | None, list[Problem]]:
+    """The tree as written (``None`` if unreadable) and every problem of the file and of
+    the files it includes; for an editor that opens a file with problems anyway."""
+    resolved = resolve_file(path, registry)
+    return resolved.tree, resolved.problems
+
+
+def load_tree(path: str | os.PathLike[str], registry: Registry) -> TreeData:
+    """The tree as written (SubTree nodes are leaves); :class:`LoadError` with every
+    problem of the file and of the files it includes. The files are never modified."""
+    resolved = resolve_file(path, registry)
+    if resolved.problems or resolved.tree is None:
+        resolved.raise_problems()
+    assert resolved.tree is not None
+    return resolved.tree
+
+
+def load_expanded_tree(path: str | os.PathLike[str], registry: Registry) -> TreeData:
+    """The run-time tree of a file: SubTree nodes resolved (FORMATS.md §2.1)."""
+    return resolve_file(path, registry).raise_problems()
+
+
+def validate_tree_file(path: str | os.PathLike[str], registry: Registry) -> list[Problem]:
+    """Every problem of the tree file at ``path`` and of the files it includes
+    (``btstudio validate``'s ``tree/1``)."""
+    return resolve_file(path, registry).problems

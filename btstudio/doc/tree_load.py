@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import difflib
 import os
+from collections.abc import Iterable
 from typing import Any
 
 from btstudio.doc.tree_data import FORMAT_TAG, NodeData, TreeData
@@ -55,9 +56,12 @@ def _unknown_key(key: Any, allowed: tuple[str, ...], where: str) -> str:
 class _TreeReader:
     """One pass over a located document, building nodes and reporting structure problems."""
 
-    def __init__(self, located: Located, registry: Registry) -> None:
+    def __init__(
+        self, located: Located, registry: Registry, included_profiles: Iterable[str] = ()
+    ) -> None:
         self.located = located
         self.registry = registry
+        self.included_profiles = tuple(included_profiles)
         self.loc = FileLocator(located)
         self.skip: set[tuple[int, str]] = set()
 
@@ -106,7 +110,7 @@ class _TreeReader:
             steering=steering if isinstance(steering, dict) else {},
             extras={k: v for k, v in data.items() if isinstance(k, str) and k.startswith("x-")},
         )
-        check_nodes(tree, self.registry, self.loc, self.skip)
+        check_nodes(tree, self.registry, self.loc, self.skip, self.included_profiles)
         return tree
 
     def report_top(self, field: Field, message: str, key: bool = False) -> None:
@@ -226,13 +230,15 @@ class _TreeReader:
 
 
 def read_located_tree(
-    located: Located, registry: Registry
+    located: Located, registry: Registry, included_profiles: Iterable[str] = ()
 ) -> tuple[TreeData | None, list[Problem]]:
     """Every problem of a parsed tree file, and the tree (``None`` if too broken to build).
 
-    For the editor: a file with problems can still be opened and shown.
+    For the editor: a file with problems can still be opened and shown. Only this file
+    is checked; ``included_profiles`` are the steering profile names its ``SubTree``
+    files provide (see :mod:`btstudio.doc.subtree`, which checks those files).
     """
-    reader = _TreeReader(located, registry)
+    reader = _TreeReader(located, registry, included_profiles)
     tree = reader.read()
     problems = sorted(reader.loc.problems, key=lambda p: (p.line, p.column))
     return tree, problems

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import difflib
 import re
+from collections.abc import Iterable
 from typing import Any
 
 from btstudio.bt.expression import check_expression
@@ -61,10 +62,11 @@ def id_problem(node_id: str) -> str:
     )
 
 
-def known_profiles(tree: TreeData) -> set[str]:
-    """Profile names a PROFILE parameter may use: the tree's ``steering:`` section plus the
-    steering layer's built-in profiles (which tree files may override by name)."""
-    names = set(default_profile_names())
+def known_profiles(tree: TreeData, included: Iterable[str] = ()) -> set[str]:
+    """Profile names a PROFILE parameter may use: the tree's ``steering:`` section, the
+    profiles of the files it includes (``included``) and the steering layer's built-in
+    profiles (which tree files may override by name)."""
+    names = set(default_profile_names()) | set(included)
     if isinstance(tree.steering, dict):
         names.update(name for name in tree.steering if isinstance(name, str))
     return names
@@ -84,6 +86,7 @@ def check_nodes(
     registry: Registry,
     locator: Locator,
     skip: frozenset[tuple[int, str]] | set[tuple[int, str]] = frozenset(),
+    included_profiles: Iterable[str] = (),
 ) -> None:
     """Check every node's id, type, arity and parameters.
 
@@ -92,7 +95,7 @@ def check_nodes(
     missing, or not text), so they are neither checked nor reported twice.
     """
     first_seen: dict[str, NodeData] = {}
-    profiles = known_profiles(tree)
+    profiles = known_profiles(tree, included_profiles)
     for node in tree.nodes():
         if (id(node), "id") not in skip:
             _check_id(node, first_seen, locator)
@@ -218,7 +221,12 @@ def check_tree_fields(tree: TreeData, locator: Locator) -> None:
                 locator.report(node, (key,), f"extra key {key!r} must start with 'x-'")
 
 
-def validate_tree(tree: TreeData, registry: Registry, file: str = "<tree>") -> list[Problem]:
+def validate_tree(
+    tree: TreeData,
+    registry: Registry,
+    file: str = "<tree>",
+    included_profiles: Iterable[str] = (),
+) -> list[Problem]:
     """Every problem of an in-memory tree, each with ``node_id`` and ``field`` set.
 
     Runs the same checks as loading a file (ids, types, arity, parameters and their
@@ -226,6 +234,6 @@ def validate_tree(tree: TreeData, registry: Registry, file: str = "<tree>") -> l
     """
     locator = Locator(file)
     check_tree_fields(tree, locator)
-    check_nodes(tree, registry, locator)
+    check_nodes(tree, registry, locator, included_profiles=included_profiles)
     locator.problems.extend(check_steering_data(tree.steering, file))
     return locator.problems

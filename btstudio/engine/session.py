@@ -324,6 +324,22 @@ class Session:
             self.debugger.after_reload(slot)
         return vanished
 
+    def reload_included(self, path: str | Path, data: TreeData) -> dict[str, list[str]]:
+        """Swap in an edited tree file that running trees include (SubTree, FORMATS.md
+        §2.1): every tree using ``path`` is rebuilt, keeping state by prefixed node id.
+        Returns the ids of vanished nodes by tree name (trees not using it are absent)."""
+        if self.debugger is not None and self.debugger.in_step:
+            self.debugger.after_step(lambda: self.reload_included(path, data))
+            return {}
+        out: dict[str, list[str]] = {}
+        for name, slot in self.trees.items():
+            if slot.uses(path):
+                out[name] = slot.reload_included(path, data)
+                self.stats.tree_changed(slot)
+                if self.debugger is not None:
+                    self.debugger.after_reload(slot)
+        return out
+
 
 def slot_action(slot: TreeSlot, agent: int) -> str | None:
     """The running leaf of ``agent`` in ``slot``, else the last leaf it visited."""

@@ -12,17 +12,24 @@ node with its id exists in the new tree with the same type and the same child id
 agent that was RUNNING in a node that vanished or changed is aborted in the old tree
 (its stop hooks run, so e.g. a resting fish stops resting) and starts the new tree
 fresh; every other agent keeps its state of every kept node.
+
+``SubTree`` nodes (FORMATS.md §2.1) are resolved here, against the tree's ``source``
+file and :attr:`TreeSlot.overrides` (edited, maybe unsaved, included files): the
+runtime tree is the expanded one, so state is kept by prefixed id. :attr:`includes`
+lists every file the tree includes; :meth:`reload_included` swaps in an edited one.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import os
 from typing import Any
 
 import numpy as np
 
 from btstudio.bt import Tree, TreeRunner
 from btstudio.bt.node import Node
+from btstudio.doc.subtree import file_key, resolve_tree
 from btstudio.doc.tree_data import TreeData
 from btstudio.fish.fish_world import FishWorld
 from btstudio.registry import Registry
@@ -66,8 +73,11 @@ class TreeSlot:
         self.steering = steering
         self.seed = seed
         self.data = data.clone()
-        self.tree = Tree.build(self.data.root, registry)
-        self.profile_ids = self._install_profiles(self.data)
+        self.overrides: dict[str, TreeData] = {}
+        self.includes: tuple[str, ...] = ()
+        expanded = self._expand(self.data)
+        self.tree = Tree.build(expanded.root, registry)
+        self.profile_ids = self._install_profiles(expanded)
         self.runner = TreeRunner(
             self.tree,
             len(self.fish),
@@ -80,6 +90,30 @@ class TreeSlot:
     @property
     def name(self) -> str:
         return self.data.name
+
+    def _expand(self, data: TreeData) -> TreeData:
+        """The run-time tree of ``data`` (LoadError if a SubTree reference is broken)."""
+        resolved = resolve_tree(data, self.registry, self.overrides)
+        expanded = resolved.raise_problems()
+        self.includes = resolved.files
+        return expanded
+
+    def uses(self, path: str | os.PathLike[str]) -> bool:
+        """Whether this tree includes the tree file ``path`` (at any depth)."""
+        return file_key(path) in self.includes
+
+    def reload_included(self, path: str | os.PathLike[str], data: TreeData) -> list[str]:
+        """Swap in an edited included file ``path`` (see :meth:`reload`)."""
+        previous = self.overrides.get(file_key(path))
+        self.overrides[file_key(path)] = data.clone()
+        try:
+            return self.reload(self.data)
+        except Exception:
+            if previous is None:
+                del self.overrides[file_key(path)]
+            else:
+                self.overrides[file_key(path)] = previous
+            raise
 
     def _install_profiles(self, data: TreeData) -> dict[str, int]:
         profiles = tree_profiles(data)
@@ -102,8 +136,14 @@ class TreeSlot:
 
     def reload(self, data: TreeData) -> list[str]:
         """Swap in an edited tree (see the module docstring); returns ids of vanished nodes."""
-        new_tree = Tree.build(data.root, self.registry)
-        profile_ids = self._install_profiles(data)
+        includes = self.includes
+        try:
+            expanded = self._expand(data)
+        except LoadError:
+            self.includes = includes
+            raise
+        new_tree = Tree.build(expanded.root, self.registry)
+        profile_ids = self._install_profiles(expanded)
         old_tree, old_state = self.tree, self.runner.state
         kept: dict[int, int] = {}
         for node in old_tree.nodes:

@@ -41,6 +41,7 @@ def test_builtins_are_all_registered_with_their_kinds(registry: Registry) -> Non
         "Breakpoint": NodeKind.DECORATOR,
         "Log": NodeKind.DECORATOR,
         "Mock": NodeKind.ACTION,
+        "SubTree": NodeKind.ACTION,
     }
 
 
@@ -49,7 +50,7 @@ def test_registering_twice_is_refused_unless_replacing(registry: Registry) -> No
     with pytest.raises(ValueError, match="already registered"):
         registry.register(spec)
     registry.register(spec, replace=True)
-    assert len(registry) == 13
+    assert len(registry) == 14
 
 
 def test_unknown_type_raises_and_suggests(registry: Registry) -> None:
