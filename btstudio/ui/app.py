@@ -56,8 +56,16 @@ def dock_aquarium(window: MainWindow) -> bool:
         window.show_message(f"aquarium view unavailable: {type(exc).__name__}: {exc}")
         return False
     from btstudio.ui.debugger import install as install_debugger
+    from btstudio.ui.steering_live import LiveFeed
 
     install_debugger(window, panel)  # step-debugging the session the aquarium runs
+    window.steering_feed = LiveFeed(  # the steering table's live column
+        window,
+        panel.view.source,
+        panel.view.run_on_source,
+        window.steering.set_live,
+        window.steering.isVisible,
+    )
     return True
 
 

@@ -105,6 +105,7 @@ class MainWindow(WindowFiles):
         self.fish_source: Any = None  # what the aquarium shows (may offer running_path)
         self.aquarium_panel: Any = None  # the docked aquarium (set by its install)
         self.debugger_dock: Any = None  # the step-debugger dock (btstudio.ui.debugger)
+        self.steering_feed: Any = None  # live forces of the selected fish (steering_live)
         self.selected_fish: int | None = None
         self._layout_restored = False
         self._problems_shown = 0  # rows listed in Problems when last looked at

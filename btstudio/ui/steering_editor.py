@@ -15,6 +15,7 @@ from typing import Any
 from PySide6.QtCore import Qt, Signal
 from PySide6.QtWidgets import (
     QAbstractItemView,
+    QCheckBox,
     QComboBox,
     QFormLayout,
     QHBoxLayout,
@@ -37,7 +38,10 @@ from btstudio.doc.document import EditError, TreeDocument
 from btstudio.steering.catalogue import BEHAVIOURS
 from btstudio.steering.profile import COMBINERS
 from btstudio.ui.param_editors import ParamEditor, make_editor
+from btstudio.ui.steering_live import SteeringLive
 from btstudio.ui.steering_table import COLUMNS, BarDelegate, SteeringTableModel
+
+MIN_ROWS = 8  # the priority table always shows this many rows
 
 
 def _button(text: str, tip: str) -> QToolButton:
@@ -67,6 +71,14 @@ class SteeringEditor(QWidget):
         top.addWidget(self.profile_combo, 1)
         for b in (self.add_profile_btn, self.rename_profile_btn, self.remove_profile_btn):
             top.addWidget(b)
+        self.live_label = QLabel("select a fish in the aquarium: its live forces show here")
+        self.live_label.setObjectName("steering.live")
+        self.live_label.setWordWrap(True)
+        self.live_label.setStyleSheet("color: #9ab;")
+        self.follow_fish = QCheckBox("Show the selected fish's profile")
+        self.follow_fish.setChecked(True)
+        self.follow_fish.setToolTip("switch the table to the profile the selected fish is using")
+        self.live: SteeringLive | None = None
         self.combiner = QComboBox()
         self.combiner.addItems(list(COMBINERS))
         self.max_force = QLineEdit()
@@ -90,11 +102,13 @@ class SteeringEditor(QWidget):
         self.table.horizontalHeader().setStretchLastSection(True)
         self.table.setAlternatingRowColors(True)
         self._bars = [  # kept referenced: a view does not own its delegates
+            BarDelegate("#e0a030", self.model.live_scale, self.table),
             BarDelegate("#36a86f", self.model.max_weight, self.table),
             BarDelegate("#3f7fd9", lambda: 1.0, self.table),
             BarDelegate("#9c6ade", lambda: 1.0, self.table),
         ]
-        for column, bar in zip(("weight", "accumulator", "probability"), self._bars, strict=True):
+        bar_columns = ("now", "weight", "accumulator", "probability")
+        for column, bar in zip(bar_columns, self._bars, strict=True):
             self.table.setItemDelegateForColumn(COLUMNS.index(column), bar)
         self.add_combo = QComboBox()
         self.add_btn = QPushButton("Add")
@@ -110,7 +124,12 @@ class SteeringEditor(QWidget):
         self.params_box = QFormLayout()
         self.params_title = QLabel()
         self.used_by = QListWidget()
-        self.used_by.setMaximumHeight(90)
+        self.used_by.setMaximumHeight(64)
+        self.table.setMinimumHeight(
+            self.table.verticalHeader().defaultSectionSize() * MIN_ROWS
+            + self.table.horizontalHeader().sizeHint().height()
+            + 4
+        )
         self.error = QLabel()
         self.error.setStyleSheet("color: #ef5350;")
         self.error.setWordWrap(True)
@@ -119,6 +138,8 @@ class SteeringEditor(QWidget):
         layout.setContentsMargins(6, 6, 6, 6)
         layout.addLayout(top)
         layout.addLayout(settings)
+        layout.addWidget(self.live_label)
+        layout.addWidget(self.follow_fish)
         layout.addWidget(self.table, 1)
         layout.addLayout(rows)
         layout.addWidget(self.error)
@@ -143,6 +164,30 @@ class SteeringEditor(QWidget):
         self.used_by.itemActivated.connect(lambda item: self.select_node.emit(item.text()))
         self.used_by.itemClicked.connect(lambda item: self.select_node.emit(item.text()))
         self.bind(None, None)
+
+    # ------------------------------------------------------------------ live
+    def set_live(self, live: SteeringLive | None) -> None:
+        """The selected fish's steering this step (the table's "now" column)."""
+        self.live = live
+        if live is None:
+            self.live_label.setText("select a fish in the aquarium: its live forces show here")
+            self.model.set_live(None)
+            return
+        names = self.doc.profile_names() if self.doc is not None else []
+        if self.follow_fish.isChecked() and live.profile in names and live.profile != self.current:
+            self.show_profile(live.profile)
+        active = [r for r in live.rows if not r.cut and r.force > 0]
+        steering = max(active, key=lambda r: r.force).behaviour if active else None
+        if live.profile == self.current:
+            self.live_label.setText(
+                f"fish #{live.fish} · tick {live.tick} · steered by <b>{steering or 'nothing'}</b>"
+            )
+            self.model.set_live(list(live.rows))
+        else:
+            self.live_label.setText(
+                f"fish #{live.fish} uses profile <b>{live.profile}</b>, not this one"
+            )
+            self.model.set_live(None)
 
     # ------------------------------------------------------------------ binding
     def bind(self, doc: TreeDocument | None, push: Callable[[Command], object] | None) -> None:
@@ -202,6 +247,8 @@ class SteeringEditor(QWidget):
         self.add_profile_btn.setEnabled(self.doc is not None)
         row = self.table.currentIndex().row()
         self.model.set_profile(self.profile() if has else None)
+        if self.live is not None and self.live.profile == self.current:
+            self.model.set_live(list(self.live.rows))
         if has:
             profile = self.profile()
             self.combiner.setCurrentText(str(profile.get("combiner", "running_sum")))

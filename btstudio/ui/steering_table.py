@@ -1,6 +1,8 @@
 """The priority table of one steering profile as a Qt model (drag to reorder).
 
-Rows are the profile's behaviours, highest priority first. The model reads the
+Rows are the profile's behaviours, highest priority first. The "now" column is live:
+for the selected fish (when it uses this profile) the row's force this step, and rows
+the combiner's budget cut off are greyed (:mod:`btstudio.ui.steering_live`). The model reads the
 document's plain profile data and turns every edit (a cell, a row drag) into a new
 profile pushed as one :class:`~btstudio.doc.commands.SetProfile` command.
 """
@@ -26,12 +28,15 @@ from PySide6.QtGui import QColor, QPainter
 from PySide6.QtWidgets import QStyledItemDelegate, QStyleOptionViewItem
 
 from btstudio.steering.catalogue import BEHAVIOURS
+from btstudio.ui.steering_live import LiveRow
 
 ROW_MIME = "application/x-btstudio-steering-row"
-COLUMNS = ("#", "behaviour", "weight", "accumulator", "probability", "parameters")
+COLUMNS = ("#", "behaviour", "now", "weight", "accumulator", "probability", "parameters")
 HEADERS = {"accumulator": "accum.", "probability": "prob.", "parameters": "params"}
 HEADER_TIPS = {
     "#": "priority: 1 is evaluated first",
+    "now": "the selected fish, this step: the behaviour's weighted force (N); greyed = "
+    "the combiner's budget cut it off (not steering)",
     "weight": "scales the behaviour's force (>= 0)",
     "accumulator": "force low-pass per step, (0, 1]; 1 = raw force",
     "probability": "chance the behaviour is evaluated (dithering combiner), [0, 1]",
@@ -68,6 +73,13 @@ def check_field(key: str, text: Any) -> float:
     return value
 
 
+def newtons(force: float) -> str:
+    """A force for the live column: mN for the small fish, N otherwise."""
+    if force == 0:
+        return "0"
+    return f"{force * 1000:.3g} mN" if abs(force) < 0.1 else f"{force:.3g} N"
+
+
 def param_summary(entry: dict[str, Any]) -> str:
     keys = [k for k in entry if k not in ("type", *FIELD_RULES)]
     return ", ".join(
@@ -84,10 +96,27 @@ class SteeringTableModel(QAbstractTableModel):
         super().__init__()
         self.apply = apply
         self.profile: dict[str, Any] = {}
+        self.live: list[LiveRow] | None = None  # per row, when the fish uses this profile
+
+    def set_live(self, rows: list[LiveRow] | None) -> None:
+        """The selected fish's rows this step (same order as the table), or None."""
+        if rows is not None and [r.behaviour for r in rows] != self.order():
+            rows = None  # the fish runs another version of the profile (edit pending)
+        if rows == self.live:
+            return
+        self.live = rows
+        if self.rows:
+            self.dataChanged.emit(
+                self.index(0, 0), self.index(len(self.rows) - 1, len(COLUMNS) - 1)
+            )
+
+    def live_scale(self) -> float:
+        return max((r.force for r in self.live or () if not r.cut), default=0.0)
 
     def set_profile(self, profile: dict[str, Any] | None) -> None:
         self.beginResetModel()
         self.profile = copy.deepcopy(profile) if isinstance(profile, dict) else {}
+        self.live = None
         self.endResetModel()
 
     @property
@@ -125,6 +154,11 @@ class SteeringTableModel(QAbstractTableModel):
             return None
         entry = self.rows[index.row()]
         column = COLUMNS[index.column()]
+        live = self.live[index.row()] if self.live is not None else None
+        if column == "now":
+            return self._live_data(live, role)
+        if role == Qt.ItemDataRole.ForegroundRole and live is not None and live.cut:
+            return QColor("#6b7280")
         if role in (Qt.ItemDataRole.DisplayRole, Qt.ItemDataRole.EditRole):
             if column == "#":
                 return index.row() + 1
@@ -138,6 +172,24 @@ class SteeringTableModel(QAbstractTableModel):
             spec = BEHAVIOURS.get(str(entry.get("type")))
             return spec.doc if spec is not None else "unknown steering behaviour"
         if role == Qt.ItemDataRole.TextAlignmentRole and column in ("#", *FIELD_RULES):
+            return int(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
+        return None
+
+    @staticmethod
+    def _live_data(live: LiveRow | None, role: int) -> Any:
+        if role == Qt.ItemDataRole.DisplayRole:
+            return "" if live is None else ("cut" if live.cut else newtons(live.force))
+        if role == Qt.ItemDataRole.EditRole:
+            return None if live is None or live.cut else live.force
+        if role == Qt.ItemDataRole.ForegroundRole and live is not None and live.cut:
+            return QColor("#6b7280")
+        if role == Qt.ItemDataRole.ToolTipRole and live is not None:
+            return (
+                "cut off: the combiner's budget was spent before this row"
+                if live.cut
+                else f"steering with {newtons(live.force)} this step"
+            )
+        if role == Qt.ItemDataRole.TextAlignmentRole:
             return int(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
         return None
 
