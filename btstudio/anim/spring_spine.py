@@ -20,7 +20,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.linalg import expm
 
 from btstudio.anim.gait import SpringTuning, drive_signal
 
@@ -29,6 +28,8 @@ LATTICE = 24  # phase steps per drive cycle; a multiple of 12 (drive switches ev
 
 def _transition(tuning: SpringTuning, segments: int, h: float) -> tuple[np.ndarray, np.ndarray]:
     """Exact one-step matrices (Phi, Gamma) of the chain for phase step ``h``."""
+    from scipy.linalg import expm  # here, not at the top: tree validation never needs it
+
     s = segments
     a = np.zeros((2 * s + 1, 2 * s + 1))
     a[:s, s : 2 * s] = np.eye(s)

@@ -27,6 +27,7 @@ import math
 from pathlib import Path
 
 from btstudio.cli.errors import CliError
+from btstudio.project_files import DEFAULT_AQUARIUM, SPECIES_DIR
 from btstudio.sim.aquarium_file import load_aquarium
 from btstudio.sim.radar import METHODS
 from btstudio.sim.species_params import BUILTIN_SPECIES, SpeciesPhysics
@@ -35,9 +36,7 @@ from btstudio.steering.defaults import default_profiles
 from btstudio.steering.headless import run_headless
 from btstudio.yamlio import LoadError, atomic_write_text
 
-ROOT = Path(__file__).resolve().parents[2]
-DEFAULT_AQUARIUM = ROOT / "resources" / "aquariums" / "community.yaml"
-DEFAULT_SPECIES = ROOT / "species"
+DEFAULT_SPECIES = SPECIES_DIR
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:

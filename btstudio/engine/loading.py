@@ -1,7 +1,7 @@
 """Finding and loading a session's inputs: aquarium, species files, tree files.
 
 Defaults are the project's own data: ``resources/aquariums/community.yaml``, the
-``species/`` and ``trees/`` folders at the top of the checkout. Every loader raises
+``species/`` and ``trees/`` folders (found by :mod:`btstudio.project_files`). Every loader raises
 :class:`~btstudio.yamlio.LoadError` with located problems.
 """
 
@@ -13,14 +13,10 @@ from btstudio.doc.tree_data import TreeData
 from btstudio.doc.tree_file import load_tree
 from btstudio.engine.node_types import make_registry
 from btstudio.fish.species import Species, load_species_dir
+from btstudio.project_files import DEFAULT_AQUARIUM, SPECIES_DIR, TREES_DIR
 from btstudio.registry import Registry
 from btstudio.sim.aquarium import Aquarium
 from btstudio.sim.aquarium_file import load_aquarium
-
-PROJECT_ROOT = Path(__file__).resolve().parents[2]
-SPECIES_DIR = PROJECT_ROOT / "species"
-TREES_DIR = PROJECT_ROOT / "trees"
-DEFAULT_AQUARIUM = PROJECT_ROOT / "resources" / "aquariums" / "community.yaml"
 
 
 def load_trees(folder: str | Path, registry: Registry) -> dict[str, TreeData]:

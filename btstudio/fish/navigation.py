@@ -28,10 +28,12 @@ from __future__ import annotations
 import hashlib
 from dataclasses import dataclass, field
 from itertools import product
+from typing import TYPE_CHECKING
 
 import numpy as np
-from scipy import ndimage, sparse
-from scipy.sparse import csgraph
+
+if TYPE_CHECKING:  # scipy is imported where it is used: validating a tree never needs it
+    from scipy import sparse
 
 _OFFSETS = np.array([o for o in product((-1, 0, 1), repeat=3) if o != (0, 0, 0)], dtype=np.int64)
 
@@ -135,6 +137,8 @@ class NavGrid:
     def _edges(self) -> sparse.csr_matrix:
         if self._graph is not None:
             return self._graph
+        from scipy import sparse
+
         shape = np.asarray(self.shape)
         n = int(np.prod(shape))
         free = self.free
@@ -183,6 +187,8 @@ class NavGrid:
         """For every cell, the index (3,) of the nearest free cell (itself when free)."""
         if self._escape is None:
             if self.free.any():
+                from scipy import ndimage
+
                 _, inds = ndimage.distance_transform_edt(
                     ~self.free, sampling=self.cell_size, return_indices=True
                 )
@@ -202,6 +208,8 @@ class NavGrid:
         start = self.nearest_free(goal)
         shape = self.shape
         flat_start = int(np.ravel_multi_index(tuple(start), shape))
+        from scipy.sparse import csgraph
+
         dist = csgraph.dijkstra(self._edges(), directed=False, indices=flat_start)
         dist = dist.reshape(shape)
         dist[~self.free] = np.inf

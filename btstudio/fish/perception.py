@@ -9,11 +9,15 @@ questions nobody asks. :meth:`Perception.invalidate` starts a new step.
 
 from __future__ import annotations
 
-import numpy as np
-from scipy.spatial import cKDTree
+from typing import TYPE_CHECKING
 
-from btstudio.sim.radar import query_own_points
+import numpy as np
+
+from btstudio.sim.radar import kd_tree, query_own_points
 from btstudio.sim.vecmath import einsum
+
+if TYPE_CHECKING:
+    from scipy.spatial import cKDTree
 
 IntArray = np.ndarray
 BRUTE_FORCE_MAX = 48  # up to this many fish of a species, all pairs beat building a tree
@@ -58,7 +62,7 @@ class Perception:
     def _tree(self, species: int) -> cKDTree | None:
         if species not in self._trees:
             members = self._members[species]
-            self._trees[species] = cKDTree(self._positions[members]) if members.size > 1 else None
+            self._trees[species] = kd_tree(self._positions[members]) if members.size > 1 else None
         return self._trees[species]
 
     def nearest_mates(self, fish: IntArray, k: int = 1) -> tuple[np.ndarray, np.ndarray]:
@@ -146,7 +150,7 @@ def nearest_food(
         return np.full(n, np.inf), np.full(n, -1, dtype=np.int64)
     pellets = food_positions[live]
     if live.size > 64:
-        d, j = cKDTree(pellets).query(positions, k=1)
+        d, j = kd_tree(pellets).query(positions, k=1)
         return np.asarray(d, dtype=float), live[np.asarray(j, dtype=np.int64)]
     diff = positions[:, None, :] - pellets[None, :, :]
     d2 = einsum("ijk,ijk->ij", diff, diff)

@@ -21,13 +21,16 @@ Results use a sentinel for "no neighbour": index ``n`` (the fish count) and dist
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 from btstudio.sim.decoration import Obstacles
 from btstudio.sim.food import FoodPellets
 from btstudio.sim.vecmath import FloatArray, IntArray, einsum
+
+if TYPE_CHECKING:
+    from scipy.spatial import cKDTree
 
 METHODS = ("kdtree", "grid")
 
@@ -49,6 +52,14 @@ def padded(values: FloatArray, fill: float = 0.0) -> FloatArray:
     """``values`` with one extra row of ``fill`` so sentinel indices can be gathered."""
     pad = np.full((1, *values.shape[1:]), fill, dtype=values.dtype)
     return np.concatenate([values, pad], axis=0)
+
+
+def kd_tree(points: FloatArray, **options: bool) -> cKDTree:
+    """scipy's ``cKDTree`` of ``points``; scipy.spatial is imported on first use, so
+    commands that never query neighbours (``btstudio validate``) start without it."""
+    from scipy.spatial import cKDTree
+
+    return cKDTree(points, **options)
 
 
 def query_own_points(tree: cKDTree, k: int, **kwargs: object) -> tuple[FloatArray, IntArray]:
@@ -87,7 +98,7 @@ def kdtree_neighbours(positions: FloatArray, radius: float | FloatArray, k: int)
         return _empty_scan(n, max(k, 0), r_max)
     kk = min(k + 1, n)
     # an unbalanced, non-compacted tree builds ~2x faster and queries as fast here
-    tree = cKDTree(positions, balanced_tree=False, compact_nodes=False)
+    tree = kd_tree(positions, balanced_tree=False, compact_nodes=False)
     if radii.ndim == 0:
         dist, idx = query_own_points(tree, kk, distance_upper_bound=r_max)
     else:
@@ -207,7 +218,7 @@ class Radar:
         if m == 0 or n == 0:
             return np.full((n, 0), m, dtype=np.int64), np.full((n, 0), np.inf)
         if self._obstacle_key != id(obstacles) or self._obstacle_tree is None:
-            self._obstacle_tree = cKDTree(obstacles.centres)
+            self._obstacle_tree = kd_tree(obstacles.centres)
             self._obstacle_key = id(obstacles)
         dist, idx = self._obstacle_tree.query(
             positions, k=k, distance_upper_bound=reach + obstacles.max_radius
@@ -230,7 +241,7 @@ class Radar:
         if n == 0 or alive.size == 0:
             return np.full(n, -1, dtype=np.int64), np.full(n, np.inf)
         r = np.broadcast_to(np.asarray(radius, dtype=float), (n,))
-        tree = cKDTree(food.position[alive])
+        tree = kd_tree(food.position[alive])
         dist, idx = tree.query(positions, k=1, distance_upper_bound=float(r.max()))
         dist = np.asarray(dist, dtype=float).reshape(n)
         idx = np.asarray(idx, dtype=np.int64).reshape(n)

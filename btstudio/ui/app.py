@@ -8,6 +8,7 @@ from pathlib import Path
 
 from PySide6.QtWidgets import QApplication
 
+from btstudio.project_files import TREES_DIR
 from btstudio.ui import theme
 from btstudio.ui.main_window import APPLICATION, ORGANISATION, MainWindow
 
@@ -35,11 +36,11 @@ def default_tree(trees_dir: Path) -> Path | None:
 
 
 def find_trees_dir() -> Path:
-    """``trees/`` in the working directory, else the one beside the package sources."""
+    """``trees/`` in the working directory, else the shipped one."""
     here = Path.cwd() / "trees"
     if here.is_dir():
         return here
-    return Path(__file__).resolve().parents[2] / "trees"
+    return TREES_DIR
 
 
 def dock_aquarium(window: MainWindow) -> bool:

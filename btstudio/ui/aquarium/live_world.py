@@ -20,6 +20,7 @@ from btstudio.anim.fins import FinParams
 from btstudio.anim.locomotion import Locomotion, LocomotionDebug, Pose
 from btstudio.anim.spine_params import SpineParams
 from btstudio.fish.species import Species, load_species_dir
+from btstudio.project_files import DEFAULT_AQUARIUM, SPECIES_DIR
 from btstudio.render.frame import FrameInput
 from btstudio.render.from_world import decorations as world_decorations
 from btstudio.render.from_world import frame_input, overlay_data, species_looks
@@ -32,9 +33,6 @@ from btstudio.steering.debug import StepDebug
 from btstudio.steering.defaults import default_profiles
 from btstudio.steering.system import SteeringSystem
 
-ROOT = Path(__file__).resolve().parents[3]
-DEFAULT_AQUARIUM = ROOT / "resources" / "aquariums" / "community.yaml"
-SPECIES_DIR = ROOT / "species"
 TAP_SECONDS = 2.5
 
 

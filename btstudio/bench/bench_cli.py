@@ -1,0 +1,67 @@
+"""Start-up benchmarks (``cli.*``): whole ``btstudio`` processes, timed from outside.
+
+Goals (issue 11): ``btstudio validate`` on one small tree <= 0.5 s, ``btstudio --help``
+<= 0.2 s. Each figure is the median wall time of a fresh interpreter running the command
+(``python -c`` calling :func:`btstudio.cli.main.main`). The baseline is the same command
+with the eager imports forced first, i.e. the start-up before commands imported only what
+they use (the scipy modules that navigation, perception, the radar and the spine imported
+at the top). ``--help`` imported only the parser before too, so its baseline is the floor
+instead: a bare interpreter (``python -c pass``); its ratio (< 1) says how much of the
+start-up is Python's own. ratio = baseline time / ours.
+"""
+
+from __future__ import annotations
+
+import statistics
+import subprocess
+import sys
+import time
+from collections.abc import Iterator, Sequence
+
+from btstudio.bench.harness import BenchContext, Record, benchmark
+from btstudio.project_files import TREES_DIR
+
+SMALL_TREE = TREES_DIR / "example_patrol.yaml"
+EAGER_SCIPY = "import scipy.linalg, scipy.ndimage, scipy.sparse.csgraph, scipy.spatial\n"
+
+
+def _program(argv: Sequence[str], prelude: str = "") -> list[str]:
+    """A fresh interpreter that runs ``prelude`` and then ``btstudio ARGV``."""
+    code = (
+        f"{prelude}import sys\nfrom btstudio.cli.main import main\nsys.exit(main({list(argv)!r}))\n"
+    )
+    return [sys.executable, "-c", code]
+
+
+def _wall_seconds(command: list[str]) -> float:
+    start = time.perf_counter()
+    result = subprocess.run(command, capture_output=True, text=True, timeout=120)
+    elapsed = time.perf_counter() - start
+    if result.returncode != 0:
+        raise RuntimeError(f"{command[-1].splitlines()[-1]}: exit {result.returncode}")
+    return elapsed
+
+
+def _figure(
+    ctx: BenchContext, name: str, argv: Sequence[str], baseline: tuple[str, list[str]], goal: str
+) -> Record:
+    """Ours and the baseline in turn (so drift of a shared machine hits both alike), each
+    the median of whole-process runs after one warm-up run of each."""
+    ours_cmd, base_cmd = _program(argv), baseline[1]
+    for command in (ours_cmd, base_cmd):  # warm the file cache and the bytecode
+        _wall_seconds(command)
+    ours, base = [], []
+    for _ in range(5 if ctx.quick else 11):
+        ours.append(_wall_seconds(ours_cmd))
+        base.append(_wall_seconds(base_cmd))
+    t, b = statistics.median(ours), statistics.median(base)
+    return Record(name, t * 1000, "ms", baseline[0], b * 1000, b / t, goal)
+
+
+@benchmark("cli.startup")
+def bench_startup(ctx: BenchContext) -> Iterator[Record]:
+    validate = ["validate", str(SMALL_TREE)]
+    eager = ("eager imports", _program(validate, EAGER_SCIPY))
+    yield _figure(ctx, "cli.validate_small_tree", validate, eager, "<= 500 ms")
+    bare = ("bare python", [sys.executable, "-c", "pass"])
+    yield _figure(ctx, "cli.help", ["--help"], bare, "<= 200 ms")

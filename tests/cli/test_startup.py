@@ -1,0 +1,66 @@
+"""Commands import only what they use: ``validate`` loads no scipy, ``--help`` no numpy.
+
+What is imported is checked (not how long it takes; the times are ``cli.*`` figures of
+``btstudio bench``).
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from btstudio.bench import bench_cli
+from btstudio.bench.harness import BenchContext, discover
+from btstudio.project_files import TREES_DIR
+
+PROBE = """
+import json, sys
+from btstudio.cli.main import main
+try:
+    code = main({argv!r})
+except SystemExit as exc:
+    code = exc.code
+print(json.dumps([code, sorted(sys.modules)]))
+"""
+
+
+def _modules_after(argv: list[str]) -> tuple[int, list[str]]:
+    result = subprocess.run(
+        [sys.executable, "-c", PROBE.format(argv=argv)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    code, modules = json.loads(result.stdout.splitlines()[-1])
+    return code, modules
+
+
+def _roots(modules: list[str]) -> set[str]:
+    return {name.split(".")[0] for name in modules}
+
+
+def test_validate_imports_neither_scipy_nor_qt() -> None:
+    code, modules = _modules_after(["validate", str(TREES_DIR / "community_fish.yaml")])
+    assert code == 0
+    assert _roots(modules).isdisjoint({"scipy", "PySide6", "OpenGL", "pyqtgraph"})
+    assert "btstudio.engine.node_types" in modules  # it did check the tree
+
+
+def test_help_imports_no_numpy_and_no_command_but_its_own() -> None:
+    code, modules = _modules_after(["--help"])
+    assert code == 0
+    assert "numpy" not in _roots(modules)
+    commands = [m for m in modules if m.startswith("btstudio.cli.cmd_")]
+    assert commands == ["btstudio.cli.cmd_studio"]
+
+
+def test_startup_figures_are_whole_process_medians_with_a_baseline() -> None:
+    assert "cli.startup" in discover()
+    bare = ("bare python", [sys.executable, "-c", "pass"])
+    record = bench_cli._figure(BenchContext(quick=True), "cli.help", ["--help"], bare, "goal")
+    assert record.name == "cli.help" and record.unit == "ms" and record.baseline == "bare python"
+    assert record.value > 0 and record.baseline_value is not None and record.baseline_value > 0
+    assert record.ratio == pytest.approx(record.baseline_value / record.value)
