@@ -13,10 +13,11 @@ By default the fish run their behaviour trees through the engine session (each s
 its file's ``tree:``, default ``trees/community_fish.yaml``); ``--tree FILE`` makes every
 species run that tree, ``--events FILE`` replays user events (a YAML/JSON list of
 ``{time, type: drop_food|tap, point, strength}``), ``--animate`` also runs the
-locomotion, and ``--steering-only`` swims every fish under its species' default steering
-profile without trees (the original run). With trees the report adds per species
-``branches``, ``food_eaten``, ``flee_events``, ``chases`` (and ``feints``); see
-:mod:`btstudio.engine.sim_report`.
+locomotion, ``--record OUT`` also writes a recording that ``btstudio replay`` re-runs
+(:mod:`btstudio.engine.recording`), and ``--steering-only`` swims every fish under its
+species' default steering profile without trees (the original run). With trees the
+report adds per species ``branches``, ``food_eaten``, ``flee_events``, ``chases`` (and
+``feints``) and ``state_hash``; see :mod:`btstudio.engine.sim_report`.
 """
 
 from __future__ import annotations
@@ -70,6 +71,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--animate", action="store_true", help="also run the locomotion")
     parser.add_argument(
+        "--record", metavar="OUT", default=None, help="also write a recording (.btrec) of the run"
+    )
+    parser.add_argument(
         "--steering-only",
         action="store_true",
         help="no trees: every fish under its species' default profile",
@@ -116,6 +120,8 @@ def run(args: argparse.Namespace) -> int:
         raise CliError("btstudio: usage error: --seed must be >= 0", 2)
     if not args.steering_only:
         return _run_with_trees(args)
+    if args.record:
+        raise CliError("btstudio: usage error: --record needs the trees (not --steering-only)", 2)
     table = _species_table(args.species)
     try:
         aquarium = load_aquarium(args.aquarium, known_species=table.keys())
@@ -125,6 +131,9 @@ def run(args: argparse.Namespace) -> int:
     world = World.from_aquarium(aquarium, seed=seed, fish_count=args.fish, species_table=table)
     report = run_headless(world, args.seconds, default_profiles(), seed, radar_method=args.radar)
     report["aquarium"] = aquarium.name
+    from btstudio.engine.state_hash import state_hash
+
+    report["state_hash"] = state_hash(world)
     return _emit(report, args.json)
 
 
@@ -157,5 +166,8 @@ def _run_with_trees(args: argparse.Namespace) -> int:
         raise CliError(exc.lines(), 1) from None
     except KeyError as exc:
         raise CliError(f"btstudio sim: {exc.args[0]}", 1) from None
-    report = run_session_report(session, args.seconds)
-    return _emit(report, args.json)
+    if not args.record:
+        return _emit(run_session_report(session, args.seconds), args.json)
+    from btstudio.cli.cmd_replay import record_run
+
+    return _emit(record_run(args, session), args.json)

@@ -22,6 +22,7 @@ COMMANDS: dict[str, str] = {
     "trace": "run a tree for one agent with no world; print one JSON line per tick",
     "schema": "print the JSON Schema of the tree format",
     "sim": "run an aquarium headless and print a JSON metrics report",
+    "replay": "re-run a recording (sim --record) and print the report it printed",
     "shot": "render the aquarium (or with --window the studio) offscreen to a PNG",
     "bench": "run the benchmark suite",
     "studio": "open the studio (the default when no command is given)",

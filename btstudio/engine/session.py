@@ -105,6 +105,7 @@ class Session:
             )
         self.pending: list[UserEvent] = sorted(events, key=lambda e: e.tick)
         self.events: list[UserEvent] = []  # everything that happened, for replay
+        self.reloads: list[tuple[int, TreeData]] = []  # (tick, tree) hot reloads, for replay
         self.errors: list[tuple[str, LeafError]] = []
         self.stats = SessionStats(self)
         self.last_debug: StepDebug | None = None
@@ -319,6 +320,7 @@ class Session:
             self.debugger.after_step(lambda: self.reload_tree(data))
             return []
         vanished = slot.reload(data)
+        self.reloads.append((self.tick, slot.data))
         self.stats.tree_changed(slot)
         if self.debugger is not None:
             self.debugger.after_reload(slot)

@@ -9,23 +9,33 @@ polarization, nnd_body_lengths, depth_band_share``) and adds per species:
   root (``flee``, ``feed``, ``rest``, ``fight``, ``wander`` for the default tree);
 * ``food_eaten``, ``flee_events``, ``chases`` (and ``feints``) - counts over its fish;
 
-plus ``trees`` (species -> tree name), ``events`` (user events applied) and
-``leaf_errors`` (leaf exceptions isolated as ERROR). Same seed, same events: same
+plus ``trees`` (species -> tree name), ``events`` (user events applied),
+``leaf_errors`` (leaf exceptions isolated as ERROR) and ``state_hash`` (SHA-256 of the
+world's state at the end, :mod:`btstudio.engine.state_hash`). Same seed, same events: same
 report except the three timing fields.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 from btstudio.engine.session import Session
+from btstudio.engine.state_hash import state_hash
 from btstudio.steering.headless import timed_run
 
 
-def run_session_report(session: Session, seconds: float, nnd_every: int = 10) -> dict[str, Any]:
-    """Step ``session`` for ``seconds`` and return the metrics report."""
+def run_session_report(
+    session: Session,
+    seconds: float,
+    nnd_every: int = 10,
+    step: Callable[[], object] | None = None,
+) -> dict[str, Any]:
+    """Step ``session`` for ``seconds`` (through ``step``, default ``session.step``: a
+    recorder or a replayer) and return the metrics report."""
     world = session.world
-    report = timed_run(world, session.step, seconds, session.aquarium.name, session.seed, nnd_every)
+    run = step or session.step
+    report = timed_run(world, run, seconds, session.aquarium.name, session.seed, nnd_every)
     species = report["species"]
     for k, sp in enumerate(world.species):
         entry = species[sp.name]
@@ -36,4 +46,5 @@ def run_session_report(session: Session, seconds: float, nnd_every: int = 10) ->
     }
     report["events"] = len(session.events)
     report["leaf_errors"] = len(session.errors)
+    report["state_hash"] = state_hash(session)
     return report
