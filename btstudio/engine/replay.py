@@ -16,7 +16,9 @@ pending events). Same inputs, same steps: the same run, bit for bit.
 from __future__ import annotations
 
 import os
+import shutil
 import tempfile
+import weakref
 from pathlib import Path
 
 from btstudio.doc.tree_data import TreeData
@@ -134,9 +136,13 @@ def _renamed(exc: LoadError, folder: str, archive: str) -> LoadError:
 
 
 def session_from_recording(rec: Recording, name: str = "<recording>") -> Session:
-    """A fresh session at tick 0 built from the recorded texts (LoadError if bad)."""
-    with tempfile.TemporaryDirectory(prefix="btrec-") as folder:
-        root = Path(folder)
+    """A fresh session at tick 0 built from the recorded texts (LoadError if bad).
+
+    The texts are written to a private temporary folder that lives as long as the
+    session (tree files that include others resolve them there on hot reload)."""
+    folder = tempfile.mkdtemp(prefix="btrec-")
+    root = Path(folder)
+    try:
         for sub in ("aquarium", "species", "trees"):
             (root / sub).mkdir()
         for source in (rec.aquarium, *rec.species, *rec.trees):
@@ -148,31 +154,29 @@ def session_from_recording(rec: Recording, name: str = "<recording>") -> Session
             )
         except LoadError as exc:
             raise _renamed(exc, folder, name) from None
-    if abs(aquarium.dt - rec.dt) > 1e-12:
-        raise LoadError(
-            [
-                Problem(
-                    f"{name}!recording.yaml",
-                    0,
-                    0,
-                    f"dt {rec.dt} differs from its aquarium's {aquarium.dt}",
-                )
-            ]
-        )
-    try:
-        return Session(
-            aquarium,
-            species,
-            trees,
-            seed=rec.seed,
-            fish_count=rec.fish,
-            tree_for=tree_for or None,
-            events=rec.events,
-            animate=rec.animate,
-            radar_method=rec.radar,
-        )
-    except KeyError as exc:
-        raise LoadError([Problem(f"{name}!recording.yaml", 0, 0, str(exc.args[0]))]) from None
+        manifest = f"{name}!recording.yaml"
+        if abs(aquarium.dt - rec.dt) > 1e-12:
+            message = f"dt {rec.dt} differs from its aquarium's {aquarium.dt}"
+            raise LoadError([Problem(manifest, 0, 0, message)])
+        try:
+            session = Session(
+                aquarium,
+                species,
+                trees,
+                seed=rec.seed,
+                fish_count=rec.fish,
+                tree_for=tree_for or None,
+                events=rec.events,
+                animate=rec.animate,
+                radar_method=rec.radar,
+            )
+        except KeyError as exc:
+            raise LoadError([Problem(manifest, 0, 0, str(exc.args[0]))]) from None
+    except BaseException:
+        shutil.rmtree(folder, ignore_errors=True)
+        raise
+    weakref.finalize(session, shutil.rmtree, folder, True)
+    return session
 
 
 class Replayer:
