@@ -47,7 +47,7 @@ class _CommitTextEdit(QPlainTextEdit):
         super().__init__(text)
         self._commit = commit
 
-    def focusOutEvent(self, event: QFocusEvent) -> None:  # noqa: N802 - Qt API
+    def focusOutEvent(self, event: QFocusEvent) -> None:
         self._commit(self.toPlainText())
         super().focusOutEvent(event)
 

@@ -300,7 +300,7 @@ class MainWindow(WindowFiles):
         self.split.restore()
         self.split.balance()
 
-    def showEvent(self, event) -> None:  # noqa: N802
+    def showEvent(self, event) -> None:
         if not self._layout_restored:
             self.restore_layout()
         super().showEvent(event)
@@ -451,7 +451,7 @@ class MainWindow(WindowFiles):
             self.resolve(key)
         self.statusBar().showMessage(text, 6000)
 
-    def closeEvent(self, event: QCloseEvent) -> None:  # noqa: N802 - Qt API
+    def closeEvent(self, event: QCloseEvent) -> None:
         for tab in self.all_tabs():
             if not self.confirm_close(tab):
                 event.ignore()

@@ -19,7 +19,7 @@ Std = QKeySequence.StandardKey
 
 def _action(
     window: MainWindow, name: str, text: str, slot, shortcut=None, tip: str = ""
-) -> QAction:  # noqa: E501
+) -> QAction:
     action = QAction(text, window)
     action.setObjectName(name)
     if shortcut is not None:

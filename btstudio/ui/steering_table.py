@@ -131,16 +131,16 @@ class SteeringTableModel(QAbstractTableModel):
         return [str(r.get("type")) for r in self.rows]
 
     # ------------------------------------------------------------------ Qt model
-    def rowCount(self, parent: Index = QModelIndex()) -> int:  # noqa: N802, B008
+    def rowCount(self, parent: Index = QModelIndex()) -> int:  # noqa: B008
         return 0 if parent.isValid() else len(self.rows)
 
-    def columnCount(self, parent: Index = QModelIndex()) -> int:  # noqa: N802, B008
+    def columnCount(self, parent: Index = QModelIndex()) -> int:  # noqa: B008
         return len(COLUMNS)
 
     def headerData(
         self,
         section: int,
-        orientation: Qt.Orientation,  # noqa: N802
+        orientation: Qt.Orientation,
         role: int = Qt.ItemDataRole.DisplayRole,
     ) -> Any:
         if orientation == Qt.Orientation.Horizontal and role == Qt.ItemDataRole.DisplayRole:
@@ -207,7 +207,7 @@ class SteeringTableModel(QAbstractTableModel):
     def setData(
         self,
         index: Index,
-        value: Any,  # noqa: N802 - Qt API
+        value: Any,
         role: int = Qt.ItemDataRole.EditRole,
     ) -> bool:
         column = COLUMNS[index.column()]
@@ -224,16 +224,16 @@ class SteeringTableModel(QAbstractTableModel):
         return True
 
     # ------------------------------------------------------------------ drag reorder
-    def supportedDropActions(self) -> Qt.DropAction:  # noqa: N802 - Qt API
+    def supportedDropActions(self) -> Qt.DropAction:
         return Qt.DropAction.MoveAction
 
-    def supportedDragActions(self) -> Qt.DropAction:  # noqa: N802 - Qt API
+    def supportedDragActions(self) -> Qt.DropAction:
         return Qt.DropAction.MoveAction
 
-    def mimeTypes(self) -> list[str]:  # noqa: N802 - Qt API
+    def mimeTypes(self) -> list[str]:
         return [ROW_MIME]
 
-    def mimeData(self, indexes: list[QModelIndex]) -> QMimeData:  # type: ignore[override]  # noqa: N802
+    def mimeData(self, indexes: list[QModelIndex]) -> QMimeData:  # type: ignore[override]
         rows = sorted({i.row() for i in indexes if i.isValid()})
         mime = QMimeData()
         mime.setData(ROW_MIME, json.dumps(rows).encode("utf-8"))
@@ -243,7 +243,7 @@ class SteeringTableModel(QAbstractTableModel):
         self,
         data: QMimeData,
         action: Qt.DropAction,
-        row: int,  # noqa: N802
+        row: int,
         column: int,
         parent: Index,
     ) -> bool:

@@ -55,7 +55,7 @@ class CentralSplit(QSplitter):
         if self.maximised is None and len(sizes) == 2 and sum(sizes) > 0:
             self.share = sizes[1] / sum(sizes)
 
-    def resizeEvent(self, event: QResizeEvent) -> None:  # noqa: N802 - Qt API
+    def resizeEvent(self, event: QResizeEvent) -> None:
         """Keep the panes' proportions (Qt would hand all the change to one pane)."""
         super().resizeEvent(event)
         if self.maximised is None:

@@ -12,12 +12,12 @@ from btstudio.registry import Registry
 Tick = tuple[str, list[tuple[str, str]], list[str]]
 
 
-def N(node_id: str, type_name: str, *children: NodeData, **params: Any) -> NodeData:  # noqa: N802
+def N(node_id: str, type_name: str, *children: NodeData, **params: Any) -> NodeData:
     """A node of tree data: ``N("s", "Sequence", N("a", "Mock", statuses=["SUCCESS"]))``."""
     return NodeData(node_id, type_name, params=params, children=list(children))
 
 
-def M(node_id: str, *statuses: str, by: str = "run") -> NodeData:  # noqa: N802
+def M(node_id: str, *statuses: str, by: str = "run") -> NodeData:
     """A Mock leaf returning ``statuses`` in turn."""
     params: dict[str, Any] = {"statuses": list(statuses)}
     if by != "run":
@@ -107,5 +107,5 @@ def probe_registry() -> Registry:
     return registry
 
 
-def P(node_id: str, *statuses: str) -> NodeData:  # noqa: N802
+def P(node_id: str, *statuses: str) -> NodeData:
     return NodeData(node_id, "Probe", params={"statuses": list(statuses)})

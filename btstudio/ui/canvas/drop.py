@@ -11,6 +11,7 @@ tests share one rule:
 
 from __future__ import annotations
 
+from collections.abc import Set as AbstractSet
 from dataclasses import dataclass
 
 from btstudio.doc.document import TreeDocument
@@ -33,7 +34,7 @@ def _inside(rect: tuple[float, float, float, float], x: float, y: float) -> bool
     return rect[0] <= x <= rect[0] + rect[2] and rect[1] <= y <= rect[1] + rect[3]
 
 
-def _accepts(doc: TreeDocument, node_id: str, exclude: set[str], incoming: int) -> bool:
+def _accepts(doc: TreeDocument, node_id: str, exclude: AbstractSet[str], incoming: int) -> bool:
     limit = doc.max_children(node_id)
     if limit is None:
         return True
@@ -55,8 +56,8 @@ def find_drop_target(
     layout: LayoutResult,
     x: float,
     y: float,
-    exclude: set[str] = frozenset(),
-    incoming: int = 1,  # type: ignore[assignment]
+    exclude: AbstractSet[str] = frozenset(),
+    incoming: int = 1,
 ) -> DropTarget | None:
     """The target under scene point ``(x, y)``; ``exclude``: dragged subtrees' ids."""
     top_down = layout.orientation is Orientation.TOP_DOWN

@@ -142,7 +142,7 @@ class NodeItem(QGraphicsItem):
         if self._in_scene:
             self.update()
 
-    def hoverEnterEvent(self, event: QGraphicsSceneHoverEvent) -> None:  # noqa: N802
+    def hoverEnterEvent(self, event: QGraphicsSceneHoverEvent) -> None:
         if self._tip_stale:  # tooltips are built on demand: opening 500 nodes stays fast
             self.setToolTip(self._tooltip(self._node, self._spec))
             self._tip_stale = False
@@ -150,7 +150,7 @@ class NodeItem(QGraphicsItem):
         self.update()
         super().hoverEnterEvent(event)
 
-    def hoverLeaveEvent(self, event: QGraphicsSceneHoverEvent) -> None:  # noqa: N802
+    def hoverLeaveEvent(self, event: QGraphicsSceneHoverEvent) -> None:
         self.hovered = False
         self.update()
         super().hoverLeaveEvent(event)
@@ -183,7 +183,7 @@ class NodeItem(QGraphicsItem):
             self.update()
 
     # ------------------------------------------------------------------ geometry
-    def boundingRect(self) -> QRectF:  # noqa: N802 - Qt API
+    def boundingRect(self) -> QRectF:
         return self._rect.adjusted(-4, -4, 4, 4)
 
     def shape(self) -> QPainterPath:

@@ -53,7 +53,7 @@ class EdgeLayer(QGraphicsItem):
         self.indicator = line
         self.update()
 
-    def boundingRect(self) -> QRectF:  # noqa: N802 - Qt API
+    def boundingRect(self) -> QRectF:
         rect = self._bounds.adjusted(-4, -4, 4, 4)
         if self.indicator is not None:
             a, b = self.indicator

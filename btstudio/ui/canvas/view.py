@@ -114,7 +114,7 @@ class TreeView(QGraphicsView):
         rect = self.tree_scene.itemsBoundingRect().adjusted(-2000, -2000, 2000, 2000)
         self.setSceneRect(rect.united(self.sceneRect()))
 
-    def wheelEvent(self, event: QWheelEvent) -> None:  # noqa: N802 - Qt API
+    def wheelEvent(self, event: QWheelEvent) -> None:
         if event.modifiers() & Qt.KeyboardModifier.ShiftModifier:
             super().wheelEvent(event)
             return
@@ -122,7 +122,7 @@ class TreeView(QGraphicsView):
         if steps:
             self.zoom_by(1.15**steps)
 
-    def drawBackground(self, painter: QPainter, rect: QRectF | QRect) -> None:  # noqa: N802
+    def drawBackground(self, painter: QPainter, rect: QRectF | QRect) -> None:
         rect = QRectF(rect)
         painter.fillRect(rect, theme.BACKGROUND)
         if self.zoom < 0.35:
@@ -140,14 +140,14 @@ class TreeView(QGraphicsView):
                 painter.drawLine(QPointF(rect.left(), y), QPointF(rect.right(), y))
                 y += step
 
-    def showEvent(self, event) -> None:  # noqa: N802
+    def showEvent(self, event) -> None:
         super().showEvent(event)
         if not self._fitted:
             self._fitted = True
             self.fit_readable()
 
     # ------------------------------------------------------------------ mouse
-    def mousePressEvent(self, event: QMouseEvent) -> None:  # noqa: N802 - Qt API
+    def mousePressEvent(self, event: QMouseEvent) -> None:
         if event.button() == Qt.MouseButton.MiddleButton or (
             event.button() == Qt.MouseButton.LeftButton and self._space
         ):
@@ -170,7 +170,7 @@ class TreeView(QGraphicsView):
                 return
         super().mousePressEvent(event)
 
-    def mouseDoubleClickEvent(self, event: QMouseEvent) -> None:  # noqa: N802 - Qt API
+    def mouseDoubleClickEvent(self, event: QMouseEvent) -> None:
         item = self.tree_scene.node_at(self.mapToScene(event.position().toPoint()))
         if item is not None and event.button() == Qt.MouseButton.LeftButton:
             self.tree_scene.select_ids([item.node_id])
@@ -178,7 +178,7 @@ class TreeView(QGraphicsView):
             return
         super().mouseDoubleClickEvent(event)
 
-    def mouseMoveEvent(self, event: QMouseEvent) -> None:  # noqa: N802 - Qt API
+    def mouseMoveEvent(self, event: QMouseEvent) -> None:
         if self._pan_from is not None:
             delta = event.position().toPoint() - self._pan_from
             self._pan_from = event.position().toPoint()
@@ -197,7 +197,7 @@ class TreeView(QGraphicsView):
             return
         super().mouseMoveEvent(event)
 
-    def mouseReleaseEvent(self, event: QMouseEvent) -> None:  # noqa: N802 - Qt API
+    def mouseReleaseEvent(self, event: QMouseEvent) -> None:
         if self._pan_from is not None:
             self._pan_from = None
             self.viewport().unsetCursor()
@@ -211,7 +211,7 @@ class TreeView(QGraphicsView):
             return
         super().mouseReleaseEvent(event)
 
-    def keyPressEvent(self, event: QKeyEvent) -> None:  # noqa: N802 - Qt API
+    def keyPressEvent(self, event: QKeyEvent) -> None:
         if event.key() == Qt.Key.Key_Space and not event.isAutoRepeat():
             self._space = True
             self.viewport().setCursor(Qt.CursorShape.OpenHandCursor)
@@ -237,7 +237,7 @@ class TreeView(QGraphicsView):
         }
         return keys.get(Qt.Key(event.key()))
 
-    def contextMenuEvent(self, event: QContextMenuEvent) -> None:  # noqa: N802 - Qt API
+    def contextMenuEvent(self, event: QContextMenuEvent) -> None:
         if self.context_menu is None:
             return
         item = self.tree_scene.node_at(self.mapToScene(event.pos()))
@@ -247,7 +247,7 @@ class TreeView(QGraphicsView):
         if menu is not None:
             menu.exec(event.globalPos())
 
-    def keyReleaseEvent(self, event: QKeyEvent) -> None:  # noqa: N802 - Qt API
+    def keyReleaseEvent(self, event: QKeyEvent) -> None:
         if event.key() == Qt.Key.Key_Space and not event.isAutoRepeat():
             self._space = False
             self.viewport().unsetCursor()
@@ -337,13 +337,13 @@ class TreeView(QGraphicsView):
         self.tree_scene.select_ids(ids)
 
     # ------------------------------------------------------------------ palette drops
-    def dragEnterEvent(self, event: QDragEnterEvent) -> None:  # noqa: N802 - Qt API
+    def dragEnterEvent(self, event: QDragEnterEvent) -> None:
         if event.mimeData().hasFormat(NODE_TYPE_MIME):
             event.acceptProposedAction()
         else:
             super().dragEnterEvent(event)
 
-    def dragMoveEvent(self, event: QDragMoveEvent) -> None:  # noqa: N802 - Qt API
+    def dragMoveEvent(self, event: QDragMoveEvent) -> None:
         if event.mimeData().hasFormat(NODE_TYPE_MIME):
             target = self._target_at(self.mapToScene(event.position().toPoint()), set(), 1)
             self._show_target(target)
@@ -354,11 +354,11 @@ class TreeView(QGraphicsView):
         else:
             super().dragMoveEvent(event)
 
-    def dragLeaveEvent(self, event) -> None:  # noqa: N802
+    def dragLeaveEvent(self, event) -> None:
         self._show_target(None)
         super().dragLeaveEvent(event)
 
-    def dropEvent(self, event: QDropEvent) -> None:  # noqa: N802 - Qt API
+    def dropEvent(self, event: QDropEvent) -> None:
         if not event.mimeData().hasFormat(NODE_TYPE_MIME):
             super().dropEvent(event)
             return

@@ -41,7 +41,7 @@ class TimelineView(QWidget):
         self.setMinimumHeight(HEADER_H + 4 * ROW_H)
         self.setMouseTracking(False)
 
-    def sizeHint(self) -> QSize:  # noqa: N802 - Qt API
+    def sizeHint(self) -> QSize:
         return QSize(420, HEADER_H + ROW_H * max(len(self.labels), 4) + 2)
 
     def set_data(self, labels: tuple[str, ...], ticks: np.ndarray, history: np.ndarray) -> None:
@@ -89,14 +89,14 @@ class TimelineView(QWidget):
             return True
         return super().event(event)
 
-    def mousePressEvent(self, event: QMouseEvent) -> None:  # noqa: N802 - Qt API
+    def mousePressEvent(self, event: QMouseEvent) -> None:
         col = self.column_at(event.position().x())
         if col is not None and event.button() == Qt.MouseButton.LeftButton:
             self.picked = col
             self.update()
             self.tickClicked.emit(col)
 
-    def paintEvent(self, event: QPaintEvent) -> None:  # noqa: N802 - Qt API
+    def paintEvent(self, event: QPaintEvent) -> None:
         p = QPainter(self)
         p.fillRect(self.rect(), BACKGROUND)
         p.setPen(TEXT)

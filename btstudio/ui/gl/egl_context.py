@@ -73,7 +73,7 @@ class HeadlessContext:
             display = eglGetPlatformDisplayEXT(
                 EGL_PLATFORM_SURFACELESS_MESA, EGL.EGL_DEFAULT_DISPLAY, None
             )
-        except Exception as exc:  # noqa: BLE001 - any failure means: no headless EGL here
+        except Exception as exc:
             raise EglError(f"no surfaceless EGL display: {exc}") from exc
         if not display:
             raise EglError("no surfaceless EGL display")

@@ -80,7 +80,8 @@ class AquariumRenderer:
         gl.glViewport(0, 0, width, height)
         light = geo.lighting
         gl.glDisable(gl.GL_CULL_FACE)
-        gl.glClearColor(*(float(c) for c in light.background), 1.0)
+        red, green, blue = (float(c) for c in light.background)
+        gl.glClearColor(red, green, blue, 1.0)
         gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
 
         if self.gradient:  # a full-screen pass: ~15 ms at 1280×720 on llvmpipe, so optional

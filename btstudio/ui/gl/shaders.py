@@ -134,7 +134,8 @@ class Program:
     def set_matrix(self, name: str, matrix) -> None:
         import numpy as np
 
-        gl.glUniformMatrix4fv(self.location(name), 1, gl.GL_TRUE, np.asarray(matrix, np.float32))
+        values = np.asarray(matrix, np.float32).tolist()  # a sequence: typed in every PyOpenGL
+        gl.glUniformMatrix4fv(self.location(name), 1, gl.GL_TRUE, values)
 
     def set_vec3(self, name: str, value) -> None:
         gl.glUniform3f(self.location(name), *(float(v) for v in value))
