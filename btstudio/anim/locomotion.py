@@ -1,21 +1,26 @@
-"""The animation entry point: per-fish spine, path and fin state, one update per frame.
+"""The animation entry point: every fish's spine, path and fins, one compiled pass per frame.
 
-One :class:`Locomotion` serves all fish of one species (one spine layout: segment count
-and bone fractions are species constants; body length varies per fish). Each frame::
+One :class:`Locomotion` serves a whole population, any mix of species: fish are padded
+to the largest segment count, their species settings become rows of per-fish parameter
+arrays, and one kernel call (:func:`.kernels.update_frame`) animates them all::
 
+    loco = Locomotion(spine, fins, rng, lengths, positions, forwards)  # first species
+    rows = loco.add_fish(lengths2, positions2, forwards2, spine=spine2, fins=fins2)
     pose = loco.update(positions, velocities, forwards, dt)   # arrays (fish, 3)
+    pose.rows(rows[0], rows[-1] + 1, spine2.segments)          # one species' views
+
+Per fish and frame:
 
 1. the speed (smoothed) sets the tail-beat frequency and amplitude (:mod:`.gait`);
 2. the lateral wave advances - spring/mass chain (default), travelling-sine reference,
-   or none (``path`` mode) - per fish (:meth:`set_mode`);
-3. the head's path gets new support points and is smoothed (:mod:`.path_buffer`,
-   :mod:`.path_smoothing`);
+   or none (``path`` mode) - per fish (:meth:`Locomotion.set_mode`);
+3. the head's path gets new support points and is smoothed;
 4. the wave, blended by a percentage that drops in tight turns, is laid onto the path
-   and the curve bender places the joints (:mod:`.curve_bender`), then the stiffness
-   flattens the joint angles;
+   and the curve bender places the joints, then the stiffness flattens the joint angles;
 5. segment frames and fin angles follow.
 
 Positions are the snout (joint 0); metres and seconds, y up unless ``up`` is given.
+The algorithm is the one of the numpy reference (:mod:`.reference`, the tests' oracle).
 """
 
 from __future__ import annotations
@@ -26,62 +31,48 @@ from typing import Any
 
 import numpy as np
 
-from btstudio.anim.curve_bender import bend, stiffen, unit_tangent, vertex_frames
-from btstudio.anim.fins import FinAngles, FinOscillators, FinParams
-from btstudio.anim.gait import SpringTuning, beat_frequency, tail_amplitude
-from btstudio.anim.path_buffer import PathBuffer
+from btstudio.anim import kernels as k
+from btstudio.anim import path_kernels as pk
+from btstudio.anim.fins import FinAngles, FinParams
+from btstudio.anim.gait import SpringTuning
+from btstudio.anim.layout import SpineLayout, parameter_row
 from btstudio.anim.path_smoothing import subdivide
-from btstudio.anim.segment_frames import segment_frames
-from btstudio.anim.sine_spine import sine_offsets
+from btstudio.anim.pose import LocomotionDebug, Pose
 from btstudio.anim.spine_params import MODES, SpineParams
-from btstudio.anim.spring_spine import SpringSpine
-from btstudio.anim.vec import einsum
+from btstudio.anim.spring_spine import LATTICE
+
+__all__ = ["FishBlock", "Locomotion", "LocomotionDebug", "Pose"]
 
 WORLD_UP = np.array([0.0, 1.0, 0.0])
-BLEND_TIME = 0.25  # seconds: time constant of the turn-dependent blend
-TRIM_MARGIN = 4  # support points kept beyond the tail's section
-CHUNK = 1024  # fish bent at once; larger populations go in chunks (cache locality)
 
 
-@dataclass
-class Pose:
-    """One frame of animation output for every fish of a :class:`Locomotion`."""
-
-    joints: np.ndarray  # (fish, S+1, 3), snout first
-    forward: np.ndarray  # (fish, S, 3) per segment, toward the head
-    side: np.ndarray  # (fish, S, 3) fish's right
-    up: np.ndarray  # (fish, S, 3)
-    fins: FinAngles
-    frequency: np.ndarray  # (fish,) tail-beat frequency, Hz
-    amplitude: np.ndarray  # (fish,) target peak-to-peak tail excursion, metres
-    blend: np.ndarray  # (fish,) share of the lateral wave applied, 0..1
-
-
-@dataclass
-class LocomotionDebug:
-    """What the overlays draw for one fish (all in world coordinates)."""
-
-    support_points: np.ndarray  # (n, 3): head, then stored points newest first
-    support_count: int
-    path: np.ndarray  # (m, 3) the polyline the spheres were intersected with
-    sphere_centres: np.ndarray  # (S, 3) joints before stiffening, head first
-    sphere_radii: np.ndarray  # (S,) bone lengths
-    lateral_offsets: np.ndarray  # (S,) applied offsets of joints 1..S, metres
-    joints: np.ndarray  # (S+1, 3) final joints
-    blend: float
-    frequency: float
-    mode: str
-
-
-def _as_rows(value: np.ndarray | None, n: int, default: np.ndarray) -> np.ndarray:
-    if value is None:
-        return np.broadcast_to(default, (n, 3))
-    out = np.asarray(value, dtype=float)
-    return np.broadcast_to(out, (n, 3)) if out.ndim == 1 else out
+# per-fish state: name -> (dtype, trailing shape kind); "S" = segments, "2S", "S+1", "cap"
+_FISH_ARRAYS: dict[str, tuple[type, str]] = {
+    "layout": (np.int64, ""),
+    "segs": (np.int64, ""),
+    "body_length": (np.float64, ""),
+    "bones": (np.float64, "S"),
+    "params": (np.float64, "P"),
+    "mode": (np.int64, ""),
+    "speed": (np.float64, ""),
+    "blend": (np.float64, ""),
+    "turn": (np.float64, ""),
+    "x": (np.float64, "2S"),
+    "lattice": (np.int64, ""),
+    "frac": (np.float64, ""),
+    "z": (np.float64, "S"),
+    "ring": (np.float64, "cap"),
+    "newest": (np.int64, ""),
+    "count": (np.int64, ""),
+    "capacity": (np.int64, ""),
+    "spacing": (np.float64, ""),
+    "pect": (np.float64, ""),
+    "dors": (np.float64, ""),
+}
 
 
 class Locomotion:
-    """Animation state of the fish of one species, vectorised over fish and segments."""
+    """Animation state of a population (any mix of spine layouts), one kernel per frame."""
 
     def __init__(
         self,
@@ -95,116 +86,193 @@ class Locomotion:
         self.spine = spine
         self.fin_params = fins
         self.rng = rng
-        self.tuning = SpringTuning.from_params(spine)
-        self.segments = spine.segments
-        fractions = spine.bone_array
-        spacing_frac = 0.5 * float(fractions.min())
-        self.capacity = int(math.ceil(1.7 / spacing_frac)) + 8
-        eff = spacing_frac / (2.0 if spine.smoothing else 1.0)
-        # sections searched per bone: the arc of a bone bent round a tight turn
-        # Path vertices searched per bone: skip those within 0.7 bone lengths of arc (they
-        # are inside its sphere), reach 1.3 bone lengths (the arc of a bone bent round a
-        # turn of radius ~0.6 bone lengths; tighter turns fall back to the last window
-        # section, lengths still exact).
-        self.windows: list[tuple[int, int]] = []
-        for f in fractions:
-            skip = max(0, int(math.floor(0.7 * float(f) / eff)) - 1)
-            self.windows.append((skip, int(math.ceil(1.3 * float(f) / eff)) + 2 - skip))
-        self._spacing_frac = spacing_frac
-        self.body_length = np.zeros(0)
-        self.bones = np.zeros((0, self.segments))
-        self.speed = np.zeros(0)
-        self.blend = np.zeros(0)
-        self.turn = np.zeros(0)
-        self.mode = np.zeros(0, dtype=np.int64)
-        self.spring = SpringSpine(self.tuning, self.segments)
-        self.paths = PathBuffer(self.capacity)
-        self.fins = FinOscillators(fins)
+        self.layouts: list[SpineLayout] = []
+        self._layout_of: dict[SpineParams, int] = {}
+        self.s_max = 0
+        self.cap_max = 0
+        self._state: dict[str, np.ndarray] = {}
+        self._tables: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+        self._world_up = np.zeros((0, 3))
         self._last: dict[str, Any] = {}
+        self._layout(spine)
         if body_lengths is not None:
             n = len(body_lengths)
             pos = np.zeros((n, 3)) if positions is None else positions
             fwd = np.tile([1.0, 0.0, 0.0], (n, 1)) if forwards is None else forwards
             self.add_fish(body_lengths, pos, fwd)
 
-    @property
-    def theta(self) -> np.ndarray:
-        """Drive phase per fish (radians): the tail-beat clock every wave model uses."""
-        return self.spring.phase
+    # -- layout -----------------------------------------------------------------------
+
+    def _layout(self, spine: SpineParams) -> int:
+        """Index of ``spine``'s layout, adding (and re-padding to) it if new."""
+        if spine in self._layout_of:
+            return self._layout_of[spine]
+        lay = SpineLayout.of(spine)
+        self.layouts.append(lay)
+        self._layout_of[spine] = len(self.layouts) - 1
+        s_max = max(self.s_max, spine.segments)
+        cap_max = max(self.cap_max, lay.capacity)
+        if self._state:
+            self._repad(s_max, cap_max)
+        else:
+            self._state = {
+                name: np.zeros((0, *self._trail(kind, s_max, cap_max)), dtype)
+                for name, (dtype, kind) in _FISH_ARRAYS.items()
+            }
+        self.s_max, self.cap_max = s_max, cap_max
+        self._tables = None
+        return len(self.layouts) - 1
+
+    @staticmethod
+    def _trail(kind: str, s: int, cap: int) -> tuple[int, ...]:
+        return {
+            "": (),
+            "S": (s,),
+            "2S": (2 * s,),
+            "P": (k.N_PARAMS,),
+            "cap": (cap, 3),
+        }[kind]
+
+    def _repad(self, s_max: int, cap_max: int) -> None:
+        for name, (_, kind) in _FISH_ARRAYS.items():
+            old = self._state[name]
+            shape = (old.shape[0], *self._trail(kind, s_max, cap_max))
+            if shape != old.shape:
+                new = np.zeros(shape, old.dtype)
+                new[tuple(slice(0, d) for d in old.shape)] = old
+                self._state[name] = new
+
+    def _build_tables(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Per-layout windows, powers of the exact step and their drive inputs, padded."""
+        n_lay, s, size = len(self.layouts), self.s_max, 2 * self.s_max
+        windows = np.zeros((n_lay, s, 2), np.int64)
+        powers = np.zeros((n_lay, LATTICE + 1, size, size))
+        inputs = np.zeros((n_lay, LATTICE, LATTICE + 1, size))
+        for i, lay in enumerate(self.layouts):
+            m = 2 * lay.spine.segments
+            windows[i, : lay.spine.segments] = lay.windows
+            powers[i, :, :m, :m] = lay.spring._powers_t.transpose(0, 2, 1)
+            inputs[i, :, :, :m] = lay.spring._inputs
+        return windows, powers, inputs
+
+    # -- population ---------------------------------------------------------------------
+
+    def __getattr__(self, name: str) -> np.ndarray:
+        state = self.__dict__.get("_state")
+        if state is not None and name in state:
+            return state[name]
+        raise AttributeError(name)
 
     @property
     def n_fish(self) -> int:
-        return int(self.body_length.shape[0])
+        return int(self._state["segs"].shape[0])
+
+    @property
+    def segments(self) -> int:
+        """Width of the pose: the largest segment count of the population."""
+        return self.s_max
+
+    @property
+    def tuning(self) -> SpringTuning:
+        """Spring tuning of the first species."""
+        return self.layouts[0].tuning
+
+    @property
+    def theta(self) -> np.ndarray:
+        """Drive phase per fish (radians): the tail-beat clock every wave model uses."""
+        return (self._state["lattice"] + self._state["frac"]) * (2.0 * math.pi / LATTICE)
 
     def add_fish(
-        self, body_lengths: np.ndarray, positions: np.ndarray, forwards: np.ndarray
+        self,
+        body_lengths: np.ndarray,
+        positions: np.ndarray,
+        forwards: np.ndarray,
+        spine: SpineParams | None = None,
+        fins: FinParams | None = None,
     ) -> np.ndarray:
-        """Append fish lying straight behind ``positions`` along ``-forwards``; their indices."""
+        """Append fish (of ``spine``/``fins``, default the first species') lying straight
+        behind ``positions`` along ``-forwards``; returns their indices."""
+        spine = self.spine if spine is None else spine
+        fins = self.fin_params if fins is None else fins
+        li = self._layout(spine)
+        lay = self.layouts[li]
         lengths = np.asarray(body_lengths, dtype=float).reshape(-1)
         n = lengths.shape[0]
         pos = np.asarray(positions, dtype=float).reshape(n, 3)
         fwd = np.asarray(forwards, dtype=float).reshape(n, 3)
         fwd = fwd / np.linalg.norm(fwd, axis=1, keepdims=True)
         start = self.n_fish
-        self.body_length = np.concatenate([self.body_length, lengths])
-        self.bones = np.concatenate([self.bones, lengths[:, None] * self.spine.bone_array[None]])
-        self.speed = np.concatenate([self.speed, np.zeros(n)])
-        self.blend = np.concatenate([self.blend, np.full(n, self.spine.blend / 100.0)])
-        self.turn = np.concatenate([self.turn, np.zeros(n)])
-        self.mode = np.concatenate([self.mode, np.full(n, MODES.index(self.spine.mode))])
-        self.spring.add(self.rng.uniform(0.0, 2 * math.pi, n))
-        self.paths.add(pos, fwd, self._spacing_frac * lengths)
-        self.fins.add(self.rng.uniform(0.0, 2 * math.pi, n))
+        new: dict[str, np.ndarray] = {
+            name: np.zeros((n, *self._trail(kind, self.s_max, self.cap_max)), dtype)
+            for name, (dtype, kind) in _FISH_ARRAYS.items()
+        }
+        seg = spine.segments
+        new["layout"][:] = li
+        new["segs"][:] = seg
+        new["body_length"][:] = lengths
+        new["bones"][:, :seg] = lengths[:, None] * spine.bone_array[None]
+        new["params"][:] = parameter_row(spine, fins, lay.tuning)[None]
+        new["mode"][:] = MODES.index(spine.mode)
+        new["blend"][:] = spine.blend / 100.0
+        steps = np.mod(self.rng.uniform(0.0, 2 * math.pi, n), 2 * math.pi) / (
+            2.0 * math.pi / LATTICE
+        )
+        new["lattice"][:] = np.floor(steps).astype(np.int64) % LATTICE
+        new["frac"][:] = steps - np.floor(steps)
+        new["capacity"][:] = lay.capacity
+        new["spacing"][:] = lay.spacing_frac * lengths
+        fin_phase = self.rng.uniform(0.0, 2 * math.pi, n)
+        new["pect"][:] = fin_phase
+        new["dors"][:] = fin_phase * 0.5
+        for name in _FISH_ARRAYS:
+            self._state[name] = np.concatenate([self._state[name], new[name]])
         self._last = {}
-        return np.arange(start, start + n)
+        idx = np.arange(start, start + n)
+        self._reseed(idx, pos, fwd)
+        return idx
+
+    def _reseed(self, idx: np.ndarray, heads: np.ndarray, forwards: np.ndarray) -> None:
+        """Straight "virtual past" behind ``heads``: slot s lies (cap - s) spacings back."""
+        st = self._state
+        for row, i in enumerate(idx.tolist()):
+            cap = int(st["capacity"][i])
+            back = (cap - np.arange(cap))[:, None].astype(float)
+            st["ring"][i, :cap] = heads[row] - forwards[row] * back * st["spacing"][i]
+            st["newest"][i] = cap - 1
+            st["count"][i] = cap
 
     def remove_fish(self, indices: np.ndarray) -> None:
         """Delete fish ``indices``; later fish move down, keeping their order."""
         keep = np.ones(self.n_fish, dtype=bool)
         keep[np.asarray(indices, dtype=np.int64)] = False
-        for name in ("body_length", "bones", "speed", "blend", "turn", "mode"):
-            setattr(self, name, getattr(self, name)[keep])
-        self.spring.remove(keep)
-        self.paths.remove(keep)
-        self.fins.remove(keep)
+        for name in _FISH_ARRAYS:
+            self._state[name] = self._state[name][keep]
         self._last = {}
 
     def reset(self, indices: np.ndarray, positions: np.ndarray, forwards: np.ndarray) -> None:
         """Teleport fish: straight body behind ``positions``, spine at rest."""
-        idx = np.asarray(indices, dtype=np.int64)
+        idx = np.asarray(indices, dtype=np.int64).reshape(-1)
         fwd = np.asarray(forwards, dtype=float).reshape(len(idx), 3)
         fwd = fwd / np.linalg.norm(fwd, axis=1, keepdims=True)
-        self.paths.reseed(idx, np.asarray(positions, dtype=float).reshape(len(idx), 3), fwd)
-        self.spring.rest(idx)
+        self._reseed(idx, np.asarray(positions, dtype=float).reshape(len(idx), 3), fwd)
+        self._state["x"][idx] = 0.0
+        self._state["z"][idx] = 0.0
 
     def set_mode(self, indices: np.ndarray | slice, mode: str) -> None:
         """Choose the lateral wave model (``spring``, ``sine`` or ``path``) of fish."""
         if mode not in MODES:
             raise ValueError(f"mode must be one of {', '.join(MODES)}, got {mode!r}")
-        self.mode[indices] = MODES.index(mode)
+        self._state["mode"][indices] = MODES.index(mode)
 
-    def _offsets(self, half_tail: np.ndarray) -> np.ndarray:
-        spring_on = self.mode == 0
-        if spring_on.all():
-            return self.spring.z
-        out = np.zeros((self.n_fish, self.segments))
-        out[spring_on] = self.spring.z[spring_on]
-        sine_on = self.mode == 1
-        if sine_on.any():
-            out[sine_on] = sine_offsets(
-                self.tuning,
-                self.segments,
-                self.theta[sine_on],
-                half_tail[sine_on],
-                self.spine.tail_gain,
-            )
-        return out
+    def kick(self, fish: int, node: int, offset: float, velocity: float = 0.0) -> None:
+        """Displace one spine node (for tests and the debugger's 'poke the tail')."""
+        st = self._state
+        s = int(st["segs"][fish])
+        st["x"][fish, node] += offset
+        st["x"][fish, s + node] += velocity
+        st["z"][fish, node] += offset
 
-    def _turn_factor(self) -> np.ndarray:
-        p = self.spine
-        span = p.turn_blend_end - p.turn_blend_start
-        drop = np.clip((np.degrees(self.turn) - p.turn_blend_start) / span, 0.0, 1.0)
-        return 1.0 - drop * (1.0 - p.turn_blend_min / 100.0)
+    # -- the frame ----------------------------------------------------------------------
 
     def update(
         self,
@@ -218,90 +286,51 @@ class Locomotion:
         n = self.n_fish
         if n == 0:
             return self._empty_pose()
-        pos = np.asarray(positions, dtype=float)
-        fwd = np.asarray(forwards, dtype=float)
-        ups = _as_rows(up, n, WORLD_UP)
-        p = self.spine
-        speed_now = np.sqrt(einsum("ij,ij->i", velocities, velocities))
-        alpha = 1.0 if p.speed_smoothing <= 0 else 1.0 - math.exp(-dt / p.speed_smoothing)
-        self.speed += alpha * (speed_now - self.speed)
-        u = self.speed / self.body_length
-        freq = beat_frequency(p, u)
-        half_tail = 0.5 * tail_amplitude(p, u) * self.body_length
-        dtheta = 2.0 * math.pi * freq * dt
-        self.spring.advance(dtheta, half_tail * self.tuning.drive_scale)
-        beta = 1.0 - math.exp(-dt / BLEND_TIME)
-        self.blend += beta * (p.blend / 100.0 * self._turn_factor() - self.blend)
-        offsets = self._offsets(half_tail) * self.blend[:, None]
-
-        self.paths.push(pos)
-        raw, raw_count = self.paths.logical(pos)
-        centre = np.empty((n, self.segments + 1, 3))
-        sections = np.empty((n, self.segments + 1), dtype=np.int64)
-        geos = []
-        for start in range(0, n, CHUNK):  # chunks keep the gathers inside the CPU caches
-            c = slice(start, min(start + CHUNK, n))
-            geos.append(
-                self._bend_chunk(
-                    c, raw, raw_count, offsets, fwd, ups, up is None, (centre, sections)
-                )
-            )
-        tail_raw = sections[:, -1] // 2 if p.smoothing else sections[:, -1]
-        self.paths.trim(tail_raw + 2 + TRIM_MARGIN)
-        joints = stiffen(centre, self.bones, p.stiffness)
-        seg_fwd, seg_side, seg_up = segment_frames(joints, ups)
-        lag = np.where(self.mode == 0, self.segments, self.segments - 1) * self.tuning.stage_lag
-        fins = self.fins.update(u, self.theta - lag, dt)
+        if self._tables is None:
+            self._tables = self._build_tables()
+        windows, powers, inputs = self._tables
+        pos = np.ascontiguousarray(positions, dtype=np.float64).reshape(n, 3)
+        vel = np.ascontiguousarray(velocities, dtype=np.float64).reshape(n, 3)
+        fwd = np.ascontiguousarray(forwards, dtype=np.float64).reshape(n, 3)
+        if up is None:
+            if self._world_up.shape[0] != n:
+                self._world_up = np.tile(WORLD_UP, (n, 1))
+            ups = self._world_up
+        else:
+            ups = np.ascontiguousarray(np.broadcast_to(np.asarray(up, dtype=np.float64), (n, 3)))
+        s, st = self.s_max, self._state
+        joints = np.empty((n, s + 1, 3))
+        seg_fwd, seg_side, seg_up = (np.empty((n, s, 3)) for _ in range(3))
+        fins = np.empty((n, 5))
+        freq, amplitude = np.empty(n), np.empty(n)
+        centre = np.empty((n, s + 1, 3))
+        offsets = np.zeros((n, s))
+        raw_count = np.empty(n, np.int64)
+        k.update_frame(
+            pos, vel, fwd, ups, up is None, float(dt),
+            st["layout"], st["segs"], st["body_length"], st["bones"], st["params"], st["mode"],
+            windows, powers, inputs,
+            st["speed"], st["blend"], st["turn"], st["x"], st["lattice"], st["frac"], st["z"],
+            st["ring"], st["newest"], st["count"], st["capacity"], st["spacing"],
+            st["pect"], st["dors"],
+            joints, seg_fwd, seg_side, seg_up, fins, freq, amplitude,
+            centre, offsets, raw_count,
+        )  # fmt: skip
         self._last = {
-            "raw": raw,
+            "head": pos.copy(),
             "raw_count": raw_count,
-            "paths": geos,
-            "chunk": CHUNK,
             "centre": centre,
             "offsets": offsets,
             "joints": joints,
             "freq": freq,
         }
+        fin_angles = FinAngles(fins[:, 0], fins[:, 1], fins[:, 2], fins[:, 3], fins[:, 4])
         return Pose(
-            joints, seg_fwd, seg_side, seg_up, fins, freq, 2.0 * half_tail, self.blend.copy()
+            joints, seg_fwd, seg_side, seg_up, fin_angles, freq, amplitude, st["blend"].copy()
         )
 
-    def _bend_chunk(
-        self,
-        c: slice,
-        raw: np.ndarray,
-        raw_count: np.ndarray,
-        offsets: np.ndarray,
-        fwd: np.ndarray,
-        ups: np.ndarray,
-        world_up: bool,
-        out: tuple[np.ndarray, np.ndarray],
-    ) -> tuple[np.ndarray, np.ndarray]:
-        """Smooth, frame and bend the fish of slice ``c``: fills ``out`` and the turn angle.
-
-        Returns the chunk's path geometry (6, fish, m) and valid vertex counts (debug).
-        """
-        raw, raw_count, fwd = raw[:, c], raw_count[c], fwd[c]
-        n = raw.shape[1]
-        if self.spine.smoothing:
-            geo = np.empty((6, n, 2 * raw.shape[2] - 1))
-            count = subdivide(raw, raw_count, geo[:3])
-        else:
-            geo = np.empty((6, n, raw.shape[2]))
-            geo[:3] = raw
-            count = raw_count
-        tangents = vertex_frames(geo, count, fwd, ups[c], world_up=world_up)
-        joints, sections = bend(geo, count, offsets[c], self.bones[c], fwd, self.windows)
-        out[0][c] = joints
-        out[1][c] = sections
-        head_tangent = unit_tangent(tangents, np.zeros(n, dtype=np.int64), fwd)
-        tail_tangent = unit_tangent(tangents, sections[:, -1], fwd)
-        cos_turn = np.clip(einsum("ij,ij->i", head_tangent, tail_tangent), -1.0, 1.0)
-        self.turn[c] = np.arccos(cos_turn)
-        return geo, count
-
     def _empty_pose(self) -> Pose:
-        s = self.segments
+        s = self.s_max
         none = np.zeros(0)
         fins = FinAngles(none, none.copy(), none.copy(), none.copy(), none.copy())
         frame = np.zeros((0, s, 3))
@@ -320,20 +349,60 @@ class Locomotion:
         """Overlay data of fish ``fish`` from the last :meth:`update`."""
         if not self._last:
             raise RuntimeError("debug() needs an update() first")
-        last = self._last
+        last, st = self._last, self._state
+        if not 0 <= fish < self.n_fish:
+            raise IndexError(fish)
+        s = int(st["segs"][fish])
         rc = int(last["raw_count"][fish])
-        chunk = last["chunk"]
-        geo, count = last["paths"][fish // chunk]
-        pc = int(count[fish % chunk])
-        return LocomotionDebug(
-            support_points=last["raw"][:, fish, :rc].T.copy(),
-            support_count=rc,
-            path=geo[:3, fish % chunk, :pc].T.copy(),
-            sphere_centres=last["centre"][fish, :-1].copy(),
-            sphere_radii=self.bones[fish].copy(),
-            lateral_offsets=last["offsets"][fish].copy(),
-            joints=last["joints"][fish].copy(),
-            blend=float(self.blend[fish]),
-            frequency=float(last["freq"][fish]),
-            mode=MODES[int(self.mode[fish])],
+        raw = np.empty((self.cap_max + 1, 3))
+        pk.logical_path(
+            st["ring"][fish],
+            int(st["newest"][fish]),
+            rc - 1,
+            int(st["capacity"][fish]),
+            last["head"][fish],
+            raw,
         )
+        support = raw[:rc].copy()
+        if st["params"][fish, k.P_SMOOTHING] > 0.5:
+            out = np.empty((3, 1, 2 * rc - 1))
+            subdivide(support.T[:, None, :], np.array([rc]), out)
+            path = out[:, 0].T.copy()
+        else:
+            path = support.copy()
+        return LocomotionDebug(
+            support_points=support,
+            support_count=rc,
+            path=path,
+            sphere_centres=last["centre"][fish, :s].copy(),
+            sphere_radii=st["bones"][fish, :s].copy(),
+            lateral_offsets=last["offsets"][fish, :s].copy(),
+            joints=last["joints"][fish, : s + 1].copy(),
+            blend=float(st["blend"][fish]),
+            frequency=float(last["freq"][fish]),
+            mode=MODES[int(st["mode"][fish])],
+        )
+
+
+@dataclass
+class FishBlock:
+    """One species' contiguous rows ``start:stop`` of a population :class:`Locomotion`."""
+
+    loco: Locomotion
+    start: int
+    stop: int
+    segments: int
+
+    @property
+    def n_fish(self) -> int:
+        return self.stop - self.start
+
+    def pose(self, pose: Pose) -> Pose | None:
+        """This block's part of a population pose (views), None when it has no fish."""
+        return pose.rows(self.start, self.stop, self.segments) if self.n_fish else None
+
+    def debug(self, fish: int) -> LocomotionDebug:
+        """Overlay data of the block's fish ``fish`` (local index) from the last update."""
+        if not 0 <= fish < self.n_fish:
+            raise IndexError(fish)
+        return self.loco.debug(self.start + fish)

@@ -4,20 +4,23 @@ The baseline is the same algorithm written as a plain per-fish Python loop over 
 (:class:`ScalarLocomotion`: spring/mass spine on the same phase lattice, support points,
 B-spline smoothing, offset sphere intersection, stiffness, frames and fins), run in the
 same process on the same swim. ``tests/anim`` checks that it gives the same joints as
-the vectorised :class:`~btstudio.anim.locomotion.Locomotion`, so the ratio compares like
-with like. The baseline is timed on at most ``BASELINE_FISH`` fish (its cost per fish
-does not depend on the count).
+the compiled :class:`~btstudio.anim.locomotion.Locomotion` and the numpy reference
+(:class:`~btstudio.anim.reference.ReferenceLocomotion`, the previous vectorised version,
+timed as ``anim.update.numpy.*``), so the ratios compare like with like. The baseline is
+timed on at most ``BASELINE_FISH`` fish (its cost per fish does not depend on the count).
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Callable, Iterator
+from typing import Any
 
 import numpy as np
 
 from btstudio.anim.fins import FinParams
 from btstudio.anim.locomotion import Locomotion
+from btstudio.anim.reference import ReferenceLocomotion
 from btstudio.anim.spine_params import SpineParams
 from btstudio.bench.harness import BenchContext, Record, benchmark
 
@@ -46,7 +49,7 @@ def _unit(v: Vec, fallback: Vec) -> Vec:
 class ScalarLocomotion:
     """The per-fish Python-loop version of :class:`Locomotion` (spring mode, no Qt)."""
 
-    def __init__(self, loco: Locomotion) -> None:
+    def __init__(self, loco: ReferenceLocomotion) -> None:
         """Copy the state of ``loco`` (just built, before any update)."""
         self.p = loco.spine
         self.fp = loco.fin_params
@@ -270,10 +273,13 @@ class SwimInputs:
         return self.pos, vel, fwd
 
 
-def make_pair(n: int, seed: int = 0, smoothing: bool = True) -> tuple[Locomotion, SwimInputs]:
-    """A Locomotion of ``n`` default 7-segment fish and the swim that drives it."""
+def make_pair(
+    n: int, seed: int = 0, smoothing: bool = True, reference: bool = False
+) -> tuple[Any, SwimInputs]:
+    """A Locomotion (or the numpy reference) of ``n`` default 7-segment fish and its swim."""
     swim = SwimInputs(n, seed)
-    loco = Locomotion(
+    cls = ReferenceLocomotion if reference else Locomotion
+    loco = cls(
         SpineParams(smoothing=smoothing),
         FinParams(),
         np.random.default_rng(seed),
@@ -284,25 +290,31 @@ def make_pair(n: int, seed: int = 0, smoothing: bool = True) -> tuple[Locomotion
     return loco, swim
 
 
-def _frame(loco: Locomotion | ScalarLocomotion, swim: SwimInputs) -> Callable[[], object]:
+def _frame(loco: Any, swim: SwimInputs) -> Callable[[], object]:
     return lambda: loco.update(*swim.step(), DT)
+
+
+def _settled(n: int, smoothing: bool, reference: bool = False) -> tuple[Any, SwimInputs]:
+    loco, swim = make_pair(n, smoothing=smoothing, reference=reference)
+    for _ in range(30):  # settle the gait and the paths
+        loco.update(*swim.step(), DT)
+    return loco, swim
 
 
 @benchmark("anim.update")
 def bench_update(ctx: BenchContext) -> Iterator[Record]:
-    """µs per fish of one animation frame, vectorised vs the per-fish Python loop.
+    """µs per fish of one animation frame, compiled vs the per-fish Python loop.
 
     Default species settings (spline smoothing on); ``anim.update.unsmoothed`` repeats
-    500 fish with smoothing off (half the path vertices) for comparison.
+    500 fish with smoothing off (half the path vertices); ``anim.update.numpy`` is the
+    previous vectorised numpy version on the same swim, with the compiled one as ratio.
     """
     cases = [(50, True), (500, True), (5000, True), (500, False)]
     for n, smoothing in cases:
-        loco, swim = make_pair(n, smoothing=smoothing)
-        for _ in range(30):  # settle the gait and the paths
-            loco.update(*swim.step(), DT)
-        ours = ctx.median_seconds(_frame(loco, swim), number=3 if ctx.quick else 10)
+        loco, swim = _settled(n, smoothing)
+        ours = ctx.median_seconds(_frame(loco, swim), number=10 if ctx.quick else 30)
         m = min(n, BASELINE_FISH // (4 if ctx.quick else 1))
-        base_loco, base_swim = make_pair(m, smoothing=smoothing)
+        base_loco, base_swim = make_pair(m, smoothing=smoothing, reference=True)
         scalar = ScalarLocomotion(base_loco)
         for _ in range(5):
             scalar.update(*base_swim.step(), DT)
@@ -316,5 +328,16 @@ def bench_update(ctx: BenchContext) -> Iterator[Record]:
             baseline="python loop",
             baseline_value=base_us,
             ratio=base_us / us,
-            goal="<= 10 us/fish" if n == 500 else None,
+            goal="<= 3 us/fish" if n == 500 else None,
         )
+        if smoothing and n in (50, 500):
+            ref_loco, ref_swim = _settled(n, smoothing, reference=True)
+            ref = ctx.median_seconds(_frame(ref_loco, ref_swim), number=3 if ctx.quick else 10)
+            yield Record(
+                f"anim.update.numpy.{n}_fish",
+                ref / n * 1e6,
+                "us/fish",
+                baseline="compiled",
+                baseline_value=us,
+                ratio=us / (ref / n * 1e6),
+            )

@@ -32,7 +32,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from btstudio.anim.locomotion import Locomotion, Pose
+from btstudio.anim.locomotion import FishBlock, Locomotion, Pose
 from btstudio.bt.context import LeafError
 from btstudio.bt.runner import TickSummary
 from btstudio.doc.tree_data import TreeData
@@ -111,9 +111,11 @@ class Session:
         self.last_debug: StepDebug | None = None
         self.debugger: SessionDebugger | None = None
         self.animate = animate
-        self.locomotion: list[Locomotion] = []
+        self.animation: Locomotion | None = None  # every fish, one pass per step
+        self.locomotion: list[FishBlock] = []  # its rows per species
         self.poses: list[Pose | None] = []
         self._species_rows: list[np.ndarray] = []
+        self._anim_rows = np.zeros(0, dtype=np.int64)
         if animate:
             self._build_locomotion()
 
@@ -140,25 +142,26 @@ class Session:
         return cls(aquarium, species, trees, **kwargs)  # type: ignore[arg-type]
 
     def _build_locomotion(self) -> None:
-        """One Locomotion per species. Animation draws from a child of the world's
-        generator (``spawn`` consumes no numbers), so turning animation on or off never
-        changes the simulation itself."""
+        """One Locomotion for every fish, species after species (each species one
+        contiguous block, so its pose is a view of the population's). Animation draws
+        from a child of the world's generator (``spawn`` consumes no numbers), so turning
+        animation on or off never changes the simulation itself."""
         f = self.world.fish
         anim_rng = self.world.rng.spawn(1)[0]
         self._species_rows = [np.flatnonzero(f.species == s) for s in range(len(self.species))]
         for s, sp in enumerate(self.species):
             rows = self._species_rows[s]
+            if self.animation is None:
+                self.animation = Locomotion(sp.spine, sp.fins, anim_rng)
+            idx = self.animation.add_fish(
+                f.body_length[rows], self.snouts(rows), f.forward[rows], sp.spine, sp.fins
+            )
+            start = int(idx[0]) if idx.size else self.animation.n_fish
             self.locomotion.append(
-                Locomotion(
-                    sp.spine,
-                    sp.fins,
-                    anim_rng,
-                    body_lengths=f.body_length[rows],
-                    positions=self.snouts(rows),
-                    forwards=f.forward[rows],
-                )
+                FishBlock(self.animation, start, start + idx.size, sp.spine.segments)
             )
             self.poses.append(None)
+        self._anim_rows = np.concatenate([np.zeros(0, np.int64), *self._species_rows])
 
     # -- user events ------------------------------------------------------------------
 
@@ -258,13 +261,13 @@ class Session:
         return f.position[rows] + f.forward[rows] * (0.5 * f.body_length[rows])[:, None]
 
     def _animate(self) -> None:
-        f = self.world.fish
-        for s, loco in enumerate(self.locomotion):
-            rows = self._species_rows[s]  # a fish's species never changes
-            if rows.size:
-                self.poses[s] = loco.update(
-                    self.snouts(rows), f.velocity[rows], f.forward[rows], self.world.dt
-                )
+        if self.animation is None or not self._anim_rows.size:
+            return
+        f, rows = self.world.fish, self._anim_rows  # a fish's species never changes
+        pose = self.animation.update(
+            self.snouts(rows), f.velocity[rows], f.forward[rows], self.world.dt
+        )
+        self.poses = [block.pose(pose) for block in self.locomotion]
 
     # -- what the view reads ----------------------------------------------------------
 

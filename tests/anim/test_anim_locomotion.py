@@ -9,6 +9,7 @@ import pytest
 from anim_swim import DT, Swimmer, beat_frequency, make
 
 from btstudio.anim.fins import FinOscillators, FinParams
+from btstudio.anim.spine_params import SpineParams, default_bones
 
 L = 0.05
 
@@ -184,15 +185,20 @@ def test_explicit_world_up_equals_the_default() -> None:
     np.testing.assert_allclose(pa.side, pb.side, atol=1e-12)
 
 
-def test_chunked_bending_equals_one_pass(monkeypatch: pytest.MonkeyPatch) -> None:
-    import btstudio.anim.locomotion as locomotion
-
-    whole_loco = make(5, L, seed=3)
-    whole = _run(whole_loco, 80, yaw=2.0)
-    monkeypatch.setattr(locomotion, "CHUNK", 2)
-    chunked_loco = make(5, L, seed=3)
-    chunked = _run(chunked_loco, 80, yaw=2.0)
-    np.testing.assert_array_equal(whole[-1].joints, chunked[-1].joints)
-    a, b = whole_loco.debug(3), chunked_loco.debug(3)
-    np.testing.assert_array_equal(a.path, b.path)
-    np.testing.assert_array_equal(a.support_points, b.support_points)
+def test_species_added_later_widen_the_pose_and_keep_earlier_fish() -> None:
+    alone = make(2, L, seed=3)
+    mixed = make(2, L, seed=3)
+    mixed.add_fish(
+        np.array([0.04]),
+        np.array([[0, 0, 1.0]]),
+        np.array([[1.0, 0, 0]]),
+        spine=SpineParams(segments=9, bones=default_bones(9)),
+    )
+    sa, sm = Swimmer(alone), Swimmer(mixed)
+    for _ in range(80):
+        pa = sa.step(np.full(2, 2 * L), np.full(2, 2.0))
+        pm = sm.step(np.full(3, 2 * L), np.full(3, 2.0))
+    assert pm.joints.shape == (3, 10, 3) and mixed.segments == 9
+    np.testing.assert_array_equal(pm.rows(0, 2, 7).joints, pa.joints)
+    np.testing.assert_array_equal(mixed.debug(1).path, alone.debug(1).path)
+    assert mixed.debug(2).joints.shape == (10, 3)

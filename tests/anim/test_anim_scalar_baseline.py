@@ -1,4 +1,4 @@
-"""The benchmark's per-fish Python loop is the same algorithm: it gives the same joints."""
+"""The benchmark's per-fish Python loop is the same algorithm as the numpy reference."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ from btstudio.bench.bench_anim import DT, ScalarLocomotion, make_pair
 
 @pytest.mark.parametrize("smoothing", [True, False])
 def test_python_loop_baseline_matches_the_vectorised_update(smoothing: bool) -> None:
-    loco, swim = make_pair(6, seed=5, smoothing=smoothing)
+    loco, swim = make_pair(6, seed=5, smoothing=smoothing, reference=True)
     scalar = ScalarLocomotion(loco)
     for frame in range(150):
         if frame == 60:

@@ -57,17 +57,17 @@ def test_tail_disturbance_never_reaches_the_head() -> None:
     speed = np.array([CRUISE * 0.05])
     for i in range(400):
         if i == 100:
-            poked.spring.kick(0, poked.segments - 1, 0.01, 0.02)
+            poked.kick(0, poked.segments - 1, 0.01, 0.02)
         if i == 200:
-            poked.spring.kick(0, 3, 0.005)
+            poked.kick(0, 3, 0.005)
         pa = a.step(speed, np.array([0.3]))
         pb = b.step(speed, np.array([0.3]))
         # joints 0..S-1 depend only on nodes before the tail node
         if i >= 100:
             k = 3 if i >= 200 else poked.segments - 1
-            np.testing.assert_array_equal(quiet.spring.z[0, :k], poked.spring.z[0, :k])
+            np.testing.assert_array_equal(quiet.z[0, :k], poked.z[0, :k])
             np.testing.assert_array_equal(pa.joints[0, : k + 1], pb.joints[0, : k + 1])
-    assert not np.array_equal(quiet.spring.z, poked.spring.z)
+    assert not np.array_equal(quiet.z, poked.z)
 
 
 def test_chain_coupling_is_one_way_in_the_exact_step() -> None:
@@ -156,7 +156,7 @@ def test_no_standing_wave_over_a_sweep_of_speeds() -> None:
     for i in range(640):
         sw.step(speeds * 0.05, np.zeros(len(speeds)))
         if i >= 240:
-            zs.append(loco.spring.z.copy())
+            zs.append(loco.z.copy())
             ph.append(loco.theta.copy())
     z, p = np.array(zs), np.unwrap(np.array(ph), axis=0)
     assert np.abs(z[:, 0]).max() < 1e-9  # at rest there is no wave at all
@@ -174,7 +174,7 @@ def test_speed_ramp_keeps_one_travelling_mode() -> None:
         u = 0.5 + 4.0 * i / 1200  # steady acceleration, frequency rising all the time
         sw.step(np.array([u * 0.05]), np.zeros(1))
         if i >= 600:
-            zs.append(loco.spring.z[0].copy())
+            zs.append(loco.z[0].copy())
             ph.append(loco.theta[0])
     z = np.array(zs)
     z = z / np.linspace(1, 1.1, len(z))[:, None]  # amplitude rises slightly over the window

@@ -1,0 +1,275 @@
+"""The compiled animation frame: gait, spine, path, bender, stiffness, frames and fins.
+
+One call of :func:`update_frame` advances every fish of a :class:`~.locomotion.Locomotion`
+(all species at once): per fish it runs the same algorithm, in the same floating-point
+order where it matters, as the vectorised numpy reference (:mod:`.reference`) and the
+per-fish Python loop of the benchmark, which the tests hold it to (1e-9).
+
+Layout (Python only lays out data): fish are padded to the largest segment count
+``S_max``; ``segs[i]`` is fish ``i``'s own count and only its first ``segs[i]`` bones,
+offsets and joints ``0..segs[i]`` are meaningful (padded joints repeat the tail, padded
+frames the last segment's). Per-fish scalar parameters are the columns of ``params``
+(the ``P_*`` indices below); the spring matrices and bender windows are per layout
+(``layout[i]`` indexes them). Ring buffers are padded to the largest capacity.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from btstudio.anim import path_kernels as pk
+
+# columns of the per-fish parameter matrix
+P_STROUHAL = 0
+P_TAIL_AMPLITUDE = 1
+P_HALF_SPEED = 2
+P_MAX_FREQUENCY = 3
+P_BLEND = 4
+P_TURN_START = 5
+P_TURN_END = 6
+P_TURN_MIN = 7
+P_STIFFNESS = 8
+P_SMOOTHING = 9
+P_SPEED_SMOOTHING = 10
+P_STAGE_LAG = 11
+P_DRIVE_SCALE = 12
+P_TAIL_GAIN = 13
+P_CRUISE = 14
+P_PECT_ANGLE = 15  # pairs: [at rest, at cruise]
+P_PECT_AMPLITUDE = 17
+P_PECT_RATE = 19
+P_PECT_PHASE = 21
+P_DORSAL_ANGLE = 22
+P_DORSAL_AMPLITUDE = 24
+P_DORSAL_RATE = 26
+P_CAUDAL_AMPLITUDE = 28
+P_CAUDAL_LAG = 30
+N_PARAMS = 31
+
+LATTICE = 24
+BLEND_TIME = 0.25  # seconds: time constant of the turn-dependent blend
+TRIM_MARGIN = 4  # support points kept beyond the tail's section
+_EPS = 1e-12
+_TWO_PI = 2.0 * math.pi
+_STEP_PHASE = 2.0 * math.pi / LATTICE
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _lerp(params: np.ndarray, col: int, s: float) -> float:
+    a = params[col]
+    return a + (params[col + 1] - a) * s
+
+
+@njit(cache=True, nogil=True)
+def _advance_spring(
+    x: np.ndarray,
+    tmp: np.ndarray,
+    lat: int,
+    steps: int,
+    drive: float,
+    size: int,
+    powers: np.ndarray,
+    inputs: np.ndarray,
+) -> int:
+    """``steps`` lattice steps of one chain (``Phi^k`` at once, k <= LATTICE); new lattice."""
+    while steps > 0:
+        k = min(steps, LATTICE)
+        pk = powers[k]
+        gk = inputs[lat, k]
+        for r in range(size):
+            acc = 0.0
+            for c in range(size):
+                acc += pk[r, c] * x[c]
+            tmp[r] = acc + drive * gk[r]
+        for r in range(size):
+            x[r] = tmp[r]
+        lat = (lat + k) % LATTICE
+        steps -= k
+    return lat
+
+
+@njit(cache=True, nogil=True)
+def update_frame(
+    pos: np.ndarray,
+    vel: np.ndarray,
+    fwd: np.ndarray,
+    ups: np.ndarray,
+    world_up: bool,
+    dt: float,
+    layout: np.ndarray,
+    segs: np.ndarray,
+    length: np.ndarray,
+    bones: np.ndarray,
+    params: np.ndarray,
+    mode: np.ndarray,
+    windows: np.ndarray,
+    powers: np.ndarray,
+    inputs: np.ndarray,
+    speed: np.ndarray,
+    blend: np.ndarray,
+    turn: np.ndarray,
+    x: np.ndarray,
+    lattice: np.ndarray,
+    frac: np.ndarray,
+    z: np.ndarray,
+    ring: np.ndarray,
+    newest: np.ndarray,
+    count: np.ndarray,
+    capacity: np.ndarray,
+    spacing: np.ndarray,
+    pect: np.ndarray,
+    dors: np.ndarray,
+    joints: np.ndarray,
+    seg_fwd: np.ndarray,
+    seg_side: np.ndarray,
+    seg_up: np.ndarray,
+    fins: np.ndarray,
+    freq: np.ndarray,
+    amplitude: np.ndarray,
+    centre: np.ndarray,
+    offsets: np.ndarray,
+    raw_count: np.ndarray,
+) -> None:
+    """Advance every fish by ``dt``; state arrays in place, pose into the output arrays.
+
+    ``fins`` columns: pectoral left, pectoral right, dorsal raise, dorsal, caudal.
+    """
+    n = pos.shape[0]
+    s_max = bones.shape[1]
+    cap_max = ring.shape[1]
+    raw = np.empty((cap_max + 1, 3))
+    smooth = np.empty((2 * cap_max + 1, 3))
+    tangent = np.empty((2 * cap_max + 1, 3))
+    side = np.empty((2 * cap_max + 1, 3))
+    rel = np.empty((max(2 * cap_max + 3, windows[:, :, 1].max() + 2), 3))
+    tmp = np.empty(2 * s_max)
+    small = np.empty(3)
+    d = np.empty((s_max, 3))
+    perp = np.empty((s_max, 3))
+    cs = np.empty((s_max, 2))
+    beta = 1.0 - math.exp(-dt / BLEND_TIME)
+    rad = math.pi / 180.0
+    for i in range(n):
+        p = params[i]
+        s = segs[i]
+        lay = layout[i]
+        body = length[i]
+        # gait: smoothed speed -> tail-beat frequency and amplitude
+        sm = p[P_SPEED_SMOOTHING]
+        alpha = 1.0 if sm <= 0 else 1.0 - math.exp(-dt / sm)
+        v = vel[i]
+        speed_now = math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
+        speed[i] += alpha * (speed_now - speed[i])
+        u = speed[i] / body
+        uc = max(u, 0.0)
+        amax, uh = p[P_TAIL_AMPLITUDE], p[P_HALF_SPEED]
+        f = min(p[P_STROUHAL] * (uc + uh) / amax, p[P_MAX_FREQUENCY])
+        half_tail = 0.5 * (amax * uc / (uc + uh)) * body
+        freq[i] = f
+        amplitude[i] = 2.0 * half_tail
+        # spring spine on the phase lattice
+        dtheta = 2.0 * math.pi * f * dt
+        drive = half_tail * p[P_DRIVE_SCALE]
+        total = frac[i] + dtheta / _STEP_PHASE
+        steps = int(math.floor(total))
+        frac[i] = total - steps
+        size = 2 * s
+        xi = x[i]
+        lat = _advance_spring(xi, tmp, lattice[i], steps, drive, size, powers[lay], inputs[lay])
+        lattice[i] = lat
+        phi = powers[lay, 1]
+        gam = inputs[lay, lat, 1]  # one step's input from this lattice point = level * gamma
+        fr = frac[i]
+        for r in range(s):
+            acc = 0.0
+            for c in range(size):
+                acc += phi[r, c] * xi[c]
+            ahead = acc + drive * gam[r]
+            z[i, r] = xi[r] + fr * (ahead - xi[r])
+        theta = (lat + fr) * _STEP_PHASE
+        # blend, dropping in tight turns (last frame's turn)
+        span = p[P_TURN_END] - p[P_TURN_START]
+        drop = min(max((turn[i] * (180.0 / math.pi) - p[P_TURN_START]) / span, 0.0), 1.0)
+        factor = 1.0 - drop * (1.0 - p[P_TURN_MIN] / 100.0)
+        blend[i] += beta * (p[P_BLEND] / 100.0 * factor - blend[i])
+        b = blend[i]
+        m = mode[i]
+        lag = p[P_STAGE_LAG]
+        if m == 0:
+            for j in range(s):
+                offsets[i, j] = z[i, j] * b
+        elif m == 1:
+            gain = (p[P_TAIL_GAIN] - 1.0) / max(s - 1, 1)
+            top = 1.0 + gain * (s - 1)
+            for j in range(s):
+                prof = (1.0 + gain * j) / top
+                offsets[i, j] = (half_tail * prof) * math.sin(theta - lag * j) * b
+        else:
+            for j in range(s):
+                offsets[i, j] = 0.0
+        # the path: new support points, head first, optionally smoothed
+        cap = capacity[i]
+        ri = ring[i]
+        nw, cnt = pk.push(ri, newest[i], count[i], cap, spacing[i], pos[i])
+        newest[i] = nw
+        nraw = pk.logical_path(ri, nw, cnt, cap, pos[i], raw)
+        raw_count[i] = nraw
+        smoothing = p[P_SMOOTHING] > 0.5
+        if smoothing:
+            npath = pk.subdivide_path(raw, nraw, smooth)
+            path = smooth
+        else:
+            npath = nraw
+            path = raw
+        fi = fwd[i]
+        pk.frames(path, npath, fi, ups[i], world_up, tangent, side, small)
+        ci = centre[i]
+        tail = pk.bend(path, side, npath, s, offsets[i], bones[i], fi, windows[lay], ci, rel)
+        for j in range(s + 1, s_max + 1):
+            for c in range(3):
+                ci[j, c] = ci[s, c]
+        # turn over the body: head tangent against the tail section's tangent
+        hx, hy, hz = tangent[0, 0], tangent[0, 1], tangent[0, 2]
+        hn = math.sqrt(hx * hx + hy * hy + hz * hz)
+        if hn <= _EPS:
+            hx, hy, hz = fi[0], fi[1], fi[2]
+        else:
+            hx, hy, hz = hx / max(hn, _EPS), hy / max(hn, _EPS), hz / max(hn, _EPS)
+        qx, qy, qz = tangent[tail, 0], tangent[tail, 1], tangent[tail, 2]
+        qn = math.sqrt(qx * qx + qy * qy + qz * qz)
+        if qn <= _EPS:
+            qx, qy, qz = fi[0], fi[1], fi[2]
+        else:
+            qx, qy, qz = qx / max(qn, _EPS), qy / max(qn, _EPS), qz / max(qn, _EPS)
+        turn[i] = math.acos(min(max(hx * qx + hy * qy + hz * qz, -1.0), 1.0))
+        tail_raw = tail // 2 if smoothing else tail
+        count[i] = min(max(tail_raw + 2 + TRIM_MARGIN - 1, 1), cnt)
+        # stiffness, frames
+        ji = joints[i]
+        pk.stiffen(ci, bones[i], s, p[P_STIFFNESS], ji, d, perp, cs)
+        for j in range(s + 1, s_max + 1):
+            for c in range(3):
+                ji[j, c] = ji[s, c]
+        pk.segment_frames(ji, s, ups[i], seg_fwd[i], seg_side[i], seg_up[i], small)
+        for j in range(s, s_max):
+            for c in range(3):
+                seg_fwd[i, j, c] = seg_fwd[i, s - 1, c]
+                seg_side[i, j, c] = seg_side[i, s - 1, c]
+                seg_up[i, j, c] = seg_up[i, s - 1, c]
+        # fins
+        tail_phase = theta - (s if m == 0 else s - 1) * lag
+        sf = min(max(u / p[P_CRUISE], 0.0), 1.0)
+        pect[i] = (pect[i] + _TWO_PI * _lerp(p, P_PECT_RATE, sf) * dt) % _TWO_PI
+        dors[i] = (dors[i] + _TWO_PI * _lerp(p, P_DORSAL_RATE, sf) * dt) % _TWO_PI
+        mean = _lerp(p, P_PECT_ANGLE, sf) * rad
+        amp = _lerp(p, P_PECT_AMPLITUDE, sf) * rad
+        fins[i, 0] = max(mean + amp * math.sin(pect[i]), 0.0)
+        fins[i, 1] = max(mean + amp * math.sin(pect[i] + p[P_PECT_PHASE] * rad), 0.0)
+        fins[i, 2] = _lerp(p, P_DORSAL_ANGLE, sf) * rad
+        fins[i, 3] = _lerp(p, P_DORSAL_AMPLITUDE, sf) * rad * math.sin(dors[i])
+        fins[i, 4] = (
+            _lerp(p, P_CAUDAL_AMPLITUDE, sf) * rad * math.sin(tail_phase - p[P_CAUDAL_LAG] * rad)
+        )
