@@ -87,7 +87,6 @@ class Locomotion:
         self.fin_params = fins
         self.rng = rng
         self.layouts: list[SpineLayout] = []
-        self._layout_of: dict[SpineParams, int] = {}
         self.s_max = 0
         self.cap_max = 0
         self._state: dict[str, np.ndarray] = {}
@@ -105,11 +104,11 @@ class Locomotion:
 
     def _layout(self, spine: SpineParams) -> int:
         """Index of ``spine``'s layout, adding (and re-padding to) it if new."""
-        if spine in self._layout_of:
-            return self._layout_of[spine]
+        for i, known in enumerate(self.layouts):
+            if known.spine == spine:
+                return i
         lay = SpineLayout.of(spine)
         self.layouts.append(lay)
-        self._layout_of[spine] = len(self.layouts) - 1
         s_max = max(self.s_max, spine.segments)
         cap_max = max(self.cap_max, lay.capacity)
         if self._state:
