@@ -5,7 +5,9 @@ description: >-
   needs, highest first - Flee (panic interrupts everything), Feed (food worth the
   distance, guarded every tick), Rest (rest time or tired: find the way to a rest place,
   rest levelled), Fight (stronger rivals chase or feint, weaker or tired ones keep away),
-  Wander (wait for a lost school, keep the depth band, school or roam, pause).
+  Wander (wait for a lost school, keep the depth band, school or roam, pause). Below the
+  panic guard, Wander, Roam and Fight-or-avoid re-plan at intervals (`every`), resuming
+  the running action in between.
 root:
   id: root
   type: PrioritySelector
@@ -58,6 +60,7 @@ root:
             - id: fight_or_avoid
               type: PrioritySelector
               name: Fight or avoid
+              params: {every: 0.5}
               children:
                 - id: attack
                   type: Sequence
@@ -76,7 +79,7 @@ root:
     - id: wander
       type: PrioritySelector
       name: Wander
-      params: {mode: reevaluate}
+      params: {mode: reevaluate, every: 1.0}
       children:
         - id: lost_school
           type: Sequence
@@ -97,6 +100,7 @@ root:
         - id: roam
           type: PrioritySelector
           name: Roam
+          params: {every: 1.0}
           children:
             - id: school_roam
               type: Sequence

@@ -14,12 +14,13 @@ import dataclasses
 from btstudio.bt import composites, decorators, leaves
 from btstudio.bt.agent_state import AgentState, StateField
 from btstudio.bt.builtin_specs import BUILTIN_SPECS
-from btstudio.bt.context import LeafError, LogRecord, TickContext
+from btstudio.bt.context import LeafError, TickContext
 from btstudio.bt.debugger import Debugger, StopPoint
 from btstudio.bt.events import Event, EventKind
 from btstudio.bt.expression import check_expression, compile_expression
 from btstudio.bt.leaves import AgentLeaf, Leaf, condition, leaf_spec, register_leaf
 from btstudio.bt.node import Node
+from btstudio.bt.run_log import LogRecord, RunLog
 from btstudio.bt.runner import TickSummary, TreeRunner
 from btstudio.bt.snapshot import RunnerSnapshot
 from btstudio.bt.status import NOT_VISITED, Status, status_name
@@ -41,6 +42,7 @@ FACTORIES: dict[str, type] = {
     "Limit": decorators.Limit,
     "Breakpoint": decorators.Breakpoint,
     "Log": decorators.Log,
+    "Inverter": decorators.Inverter,
     "Mock": leaves.Mock,
 }
 
@@ -70,6 +72,7 @@ __all__ = [
     "LogRecord",
     "Node",
     "NodeLike",
+    "RunLog",
     "RunnerSnapshot",
     "StateField",
     "Status",

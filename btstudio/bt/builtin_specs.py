@@ -51,6 +51,20 @@ def _threshold_fits_children(
     return []
 
 
+def _every_needs_reevaluate(
+    params: Mapping[str, Any], child_count: int
+) -> list[tuple[str | None, str]]:
+    if params.get("every", 0.0) > 0 and params.get("mode") == "resume":
+        return [
+            (
+                "every",
+                f"'every' ({params['every']:g}) needs mode: reevaluate; a resume selector "
+                "always resumes its running child",
+            )
+        ]
+    return []
+
+
 def _condition_is_safe(params: Mapping[str, Any], child_count: int) -> list[tuple[str | None, str]]:
     text = params.get("condition")
     if text is None:
@@ -67,7 +81,10 @@ BUILTIN_SPECS: tuple[NodeSpec, ...] = (
         "Ticks children in order until one succeeds or runs.",
         "Returns the first child's SUCCESS or RUNNING; FAILED if all fail. `reevaluate` "
         "starts at the first child every tick and aborts a previously running child that "
-        "is not running again; `resume` returns straight to the running child.",
+        "is not running again; `resume` returns straight to the running child. With "
+        "`every` > 0 (reevaluate only) a full evaluation happens at most every `every` "
+        "seconds while a child is RUNNING; the ticks in between resume at that child "
+        "(interval re-planning: put urgent guards above such a selector).",
         (
             ParamSpec(
                 "mode",
@@ -77,8 +94,16 @@ BUILTIN_SPECS: tuple[NodeSpec, ...] = (
                 default="reevaluate",
                 choices=("reevaluate", "resume"),
             ),
+            ParamSpec(
+                "every",
+                ParamType.DURATION,
+                "interval re-planning (reevaluate only): after a full evaluation, resume the "
+                "running child for this many seconds of simulation time (0: every tick)",
+                default=0.0,
+            ),
         ),
         key_params=("mode",),
+        check=_every_needs_reevaluate,
     ),
     NodeSpec(
         "Sequence",
@@ -215,8 +240,11 @@ BUILTIN_SPECS: tuple[NodeSpec, ...] = (
         "Log",
         NodeKind.DECORATOR,
         DEBUG,
-        "Records the child's status each tick to the run's log.",
-        "Otherwise transparent.",
+        "Writes the child's status to the run's log.",
+        "Otherwise transparent: when the child returns, writes a record (node, status, "
+        "level, message) for that agent - with `when: change` only when the status differs "
+        "from the one the child returned the previous time this node was ticked for that "
+        "agent (the first time always; aborts do not reset it), with `when: tick` every time.",
         (
             ParamSpec(
                 "level",
@@ -225,8 +253,23 @@ BUILTIN_SPECS: tuple[NodeSpec, ...] = (
                 "info",
                 choices=("debug", "info", "warning"),
             ),
+            ParamSpec("message", ParamType.STRING, "text written with each record", None),
+            ParamSpec(
+                "when",
+                ParamType.ENUM,
+                "change: only when the child's status changed for that agent; tick: every time",
+                "change",
+                choices=("change", "tick"),
+            ),
         ),
-        key_params=("level",),
+        key_params=("level", "when"),
+    ),
+    NodeSpec(
+        "Inverter",
+        NodeKind.DECORATOR,
+        CONTROL,
+        "Swaps the child's SUCCESS and FAILED.",
+        "SUCCESS is reported as FAILED and FAILED as SUCCESS; RUNNING and ERROR pass through.",
     ),
     NodeSpec(
         "Mock",

@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 from btstudio.bt.agent_state import IntArray, StateField
-from btstudio.bt.context import TickContext
+from btstudio.bt.context import TIME_EPSILON, TickContext
 from btstudio.bt.node import AbortGen, Node, TickGen
 from btstudio.bt.status import (
     ERROR,
@@ -155,12 +155,23 @@ class Loop(Node):
 
 
 class PrioritySelector(Node):
-    """Children in order until one succeeds or runs; ``resume`` or ``reevaluate`` mode."""
+    """Children in order until one succeeds or runs; ``resume`` or ``reevaluate`` mode.
 
-    STATE = (StateField("running_child", np.intp, -1),)
+    With ``every`` > 0 (reevaluate only) the thesis's interval re-planning: a tick that
+    starts at the first child is a full evaluation at time t0 (kept in ``planned_at``);
+    until t0 + ``every`` the ticks resume at the RUNNING child as ``resume`` does; the
+    first tick at or after it, and any tick when the node starts or has no RUNNING
+    child, is a full evaluation again.
+    """
+
+    STATE = (
+        StateField("running_child", np.intp, -1),
+        StateField("planned_at", np.float64, -np.inf),
+    )
 
     def setup(self) -> None:
         self.resume = self.params.get("mode", "reevaluate") == "resume"
+        self.every = 0.0 if self.resume else float(self.params.get("every") or 0.0)
 
     def update(self, ctx: TickContext, agents: IntArray, starting: np.ndarray | None) -> TickGen:
         running_child = ctx.state.fields[self.index]["running_child"]
@@ -168,11 +179,27 @@ class PrioritySelector(Node):
         n = len(agents)
         out = filled(n, FAILED)
         now = filled(n, -1)
-        start_at = np.maximum(previous, 0) if self.resume else np.zeros(n, dtype=np.intp)
+        if self.resume:
+            start_at = np.maximum(previous, 0)
+        elif self.every > 0:
+            start_at = self._plan(ctx, agents, previous)
+        else:
+            start_at = np.zeros(n, dtype=np.intp)
         yield from _run_in_order(self, ctx, agents, start_at, NOT_FAILED, out, now)
         yield from _abort_left_behind(self, ctx, agents, previous, now)
         running_child[agents] = now
         return out
+
+    def _plan(self, ctx: TickContext, agents: IntArray, previous: np.ndarray) -> np.ndarray:
+        """Where each agent starts under ``every``: its RUNNING child while its last full
+        evaluation is recent, else the first child (a full evaluation, stamped now)."""
+        planned_at = ctx.state.fields[self.index]["planned_at"]
+        due = ctx.time + TIME_EPSILON - self.every  # full evaluation when planned_at <= due
+        keep = (previous >= 0) & (planned_at[agents] > due)
+        if count_true(keep) == len(agents):
+            return previous
+        planned_at[agents[~keep]] = ctx.time
+        return np.where(keep, previous, 0)
 
 
 class RandomSelector(Node):

@@ -2,10 +2,11 @@
 
 Public for leaves: ``time`` (simulation seconds, after this tick's step), ``dt``,
 ``tick`` (1 for the first tick), ``rng`` (the run's seeded ``numpy.random.Generator``),
-``world`` (opaque: whatever the engine passes, e.g. the fish arrays), ``log`` (records
-of Log nodes), ``errors`` (exceptions isolated to ERROR statuses), :meth:`memory` (a
-leaf's per-agent arrays) and :meth:`agent_uniform` (per-agent random streams).
-The remaining attributes are the runtime's bookkeeping for the current tick.
+``world`` (opaque: whatever the engine passes, e.g. the fish arrays), ``log`` (the
+bounded :class:`~btstudio.bt.run_log.RunLog` that Log nodes write to), ``errors``
+(exceptions isolated to ERROR statuses), :meth:`memory` (a leaf's per-agent arrays)
+and :meth:`agent_uniform` (per-agent random streams). The remaining attributes are the
+runtime's bookkeeping for the current tick.
 """
 
 from __future__ import annotations
@@ -18,21 +19,12 @@ import numpy.typing as npt
 
 from btstudio.bt import random_streams
 from btstudio.bt.agent_state import AgentState, IntArray
+from btstudio.bt.run_log import RunLog
 
 if TYPE_CHECKING:
     from btstudio.bt.node import Node
 
-
-@dataclass(frozen=True)
-class LogRecord:
-    """What a Log node saw this tick: the child's status for each agent that reached it."""
-
-    tick: int
-    time: float
-    node_id: str
-    level: str
-    agents: IntArray
-    statuses: npt.NDArray[np.intp]
+TIME_EPSILON = 1e-9  # simulation times are sums of dt: compare them with a tolerance
 
 
 @dataclass(frozen=True)
@@ -57,7 +49,7 @@ class TickContext:
     time: float = 0.0
     dt: float = 0.0
     tick: int = 0
-    log: list[LogRecord] = field(default_factory=list)
+    log: RunLog = field(default_factory=RunLog)
     errors: list[LeafError] = field(default_factory=list)
     listening: bool = False  # someone consumes events: materialise them
     debugging: bool = False  # a debugger drives the tick: Breakpoint nodes report

@@ -9,22 +9,23 @@ from __future__ import annotations
 import numpy as np
 
 from btstudio.bt.agent_state import IntArray, StateField
-from btstudio.bt.context import LogRecord, TickContext
+from btstudio.bt.context import TIME_EPSILON, TickContext
 from btstudio.bt.events import Event, EventKind
 from btstudio.bt.expression import compile_expression, evaluate_for_agents
 from btstudio.bt.node import Node, TickGen
+from btstudio.bt.run_log import LogRecord
 from btstudio.bt.status import (
     FAILED,
     FINISHED,
     IS_FAILED,
+    NOT_VISITED,
     RUNNING,
     Status,
     count_true,
     filled,
     mapping,
+    status_name,
 )
-
-TIME_EPSILON = 1e-9  # simulation times are sums of dt: compare with a tolerance
 
 
 class Decorator(Node):
@@ -51,6 +52,16 @@ class FailAsRunning(Decorator):
     """A FAILED child is reported as RUNNING (it starts again next tick)."""
 
     TABLE = mapping(FAILED=Status.RUNNING)
+
+    def update(self, ctx: TickContext, agents: IntArray, starting: np.ndarray | None) -> TickGen:
+        st = yield from self.child.tick(ctx, agents)
+        return self.TABLE[st]
+
+
+class Inverter(Decorator):
+    """SUCCESS is reported as FAILED and FAILED as SUCCESS; RUNNING and ERROR pass."""
+
+    TABLE = mapping(SUCCESS=Status.FAILED, FAILED=Status.SUCCESS)
 
     def update(self, ctx: TickContext, agents: IntArray, starting: np.ndarray | None) -> TickGen:
         st = yield from self.child.tick(ctx, agents)
@@ -168,13 +179,31 @@ class Breakpoint(Decorator):
 
 
 class Log(Decorator):
-    """Records the child's status for each agent to ``ctx.log``; otherwise transparent."""
+    """Writes a record per agent to ``ctx.log`` when the child returns (``when: tick``)
+    or only when its status differs from last time (``when: change``); transparent."""
+
+    STATE = (StateField("last", np.intp, NOT_VISITED, reset_on_start=False),)
 
     def setup(self) -> None:
         super().setup()
-        self.level = str(self.params.get("level", "info"))
+        self.level = str(self.params.get("level") or "info")
+        self.message = str(self.params.get("message") or "")
+        self.on_change = self.params.get("when", "change") == "change"
 
     def update(self, ctx: TickContext, agents: IntArray, starting: np.ndarray | None) -> TickGen:
         st = yield from self.child.tick(ctx, agents)
-        ctx.log.append(LogRecord(ctx.tick, ctx.time, self.id, self.level, agents.copy(), st.copy()))
+        who, statuses = agents, st
+        if self.on_change:
+            last = ctx.state.fields[self.index]["last"]
+            changed = last[agents] != st
+            if not count_true(changed):
+                return st
+            last[agents] = st
+            if count_true(changed) != len(agents):
+                who, statuses = agents[changed], st[changed]
+        tick, time, write = ctx.tick, ctx.time, ctx.log.write
+        for agent, status in zip(who.tolist(), statuses.tolist(), strict=True):
+            write(
+                LogRecord(tick, time, agent, self.id, status_name(status), self.level, self.message)
+            )
         return st

@@ -21,8 +21,9 @@ from typing import Any
 import numpy as np
 
 from btstudio.bt.agent_state import AgentState, IntArray
-from btstudio.bt.context import LeafError, LogRecord, TickContext
+from btstudio.bt.context import LeafError, TickContext
 from btstudio.bt.events import Event
+from btstudio.bt.run_log import LogRecord, RunLog
 from btstudio.bt.snapshot import RunnerSnapshot
 from btstudio.bt.status import NOT_VISITED, SUMMARY_DTYPE, Status, StatusArray, status_name
 from btstudio.bt.tree import Tree
@@ -131,10 +132,14 @@ class TreeRunner:
         """Ids of the nodes RUNNING for ``agent`` (preorder: the active branch)."""
         return [self.tree.nodes[i].id for i in np.flatnonzero(self.state.running[:, agent])]
 
+    @property
+    def log(self) -> RunLog:
+        """The Log nodes' records not drained yet (bounded; see :class:`RunLog`)."""
+        return self.ctx.log
+
     def drain_log(self) -> list[LogRecord]:
-        """The Log nodes' records since the last call (the runner forgets them)."""
-        records, self.ctx.log = self.ctx.log, []
-        return records
+        """The Log nodes' records since the last call, in write order (then forgotten)."""
+        return self.ctx.log.drain()
 
     def drain_errors(self) -> list[LeafError]:
         """Leaf exceptions (turned into ERROR) since the last call."""

@@ -2,8 +2,9 @@
 
 Only built-in and world-free leaves (Mock) act; every other leaf returns FAILED. Each
 tick becomes one JSON object with keys in the fixed order tick, time, status, visited,
-aborted; ``visited`` comes from the tick's ENTERED/RETURNED events (entry order) and
-``aborted`` from its ABORTED events.
+aborted (and log); ``visited`` comes from the tick's ENTERED/RETURNED events (entry
+order), ``aborted`` from its ABORTED events, and ``log`` - only on ticks where Log nodes
+wrote - lists their records in write order.
 """
 
 from __future__ import annotations
@@ -61,13 +62,17 @@ def trace_records(
         recorder.clear()
         summary = runner.tick(dt)
         status = summary.status_of(0)
-        yield {
+        record: dict[str, Any] = {
             "tick": tick,
             "time": round(tick * dt, TIME_DIGITS),
             "status": status.name if status is not None else "NONE",
             "visited": [list(v) for v in recorder.visited],
             "aborted": list(recorder.aborted),
         }
+        log = [r.to_dict() for r in runner.drain_log() if r.agent == 0]
+        if log:
+            record["log"] = log
+        yield record
 
 
 def trace_lines(

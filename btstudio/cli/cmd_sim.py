@@ -13,8 +13,10 @@ By default the fish run their behaviour trees through the engine session (each s
 its file's ``tree:``, default ``trees/community_fish.yaml``); ``--tree FILE`` makes every
 species run that tree, ``--events FILE`` replays user events (a YAML/JSON list of
 ``{time, type: drop_food|tap, point, strength}``), ``--animate`` also runs the
-locomotion, ``--record OUT`` also writes a recording that ``btstudio replay`` re-runs
-(:mod:`btstudio.engine.recording`), and ``--steering-only`` swims every fish under its
+locomotion, ``--log FILE`` writes the trees' ``Log`` records as JSON lines
+``{tick, time, fish, tree, node, status, level, message}``, ``--record OUT`` also
+writes a recording that ``btstudio replay`` re-runs (:mod:`btstudio.engine.recording`),
+and ``--steering-only`` swims every fish under its
 species' default steering profile without trees (the original run). With trees the
 report adds per species ``branches``, ``food_eaten``, ``flee_events``, ``chases`` (and
 ``feints``) and ``state_hash``; see :mod:`btstudio.engine.sim_report`.
@@ -26,6 +28,7 @@ import argparse
 import json
 import math
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 from btstudio.cli.errors import CliError
 from btstudio.project_files import DEFAULT_AQUARIUM, SPECIES_DIR
@@ -36,6 +39,9 @@ from btstudio.sim.world import World
 from btstudio.steering.defaults import default_profiles
 from btstudio.steering.headless import run_headless
 from btstudio.yamlio import LoadError, atomic_write_text
+
+if TYPE_CHECKING:
+    from btstudio.engine.session import Session
 
 DEFAULT_SPECIES = SPECIES_DIR
 
@@ -72,6 +78,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--animate", action="store_true", help="also run the locomotion")
     parser.add_argument(
         "--record", metavar="OUT", default=None, help="also write a recording (.btrec) of the run"
+    )
+    parser.add_argument(
+        "--log",
+        metavar="FILE",
+        default=None,
+        help="write the trees' Log records there, one JSON object per line",
     )
     parser.add_argument(
         "--steering-only",
@@ -141,7 +153,6 @@ def _run_with_trees(args: argparse.Namespace) -> int:
     """The default run: behaviour trees drive the fish through the engine session."""
     from btstudio.engine.loading import load_session_inputs
     from btstudio.engine.session import Session
-    from btstudio.engine.sim_report import run_session_report
     from btstudio.engine.user_events import load_events
 
     if args.species and not Path(args.species).is_dir():
@@ -166,8 +177,25 @@ def _run_with_trees(args: argparse.Namespace) -> int:
         raise CliError(exc.lines(), 1) from None
     except KeyError as exc:
         raise CliError(f"btstudio sim: {exc.args[0]}", 1) from None
+    if not args.log:
+        return _emit(_report(args, session), args.json)
+    from btstudio.engine.tree_log import JsonLinesWriter
+
+    try:
+        with open(args.log, "w", encoding="utf-8") as stream:
+            session.log.sinks.append(JsonLinesWriter(stream))
+            report = _report(args, session)
+    except OSError as exc:
+        raise CliError(f"btstudio sim: cannot write '{args.log}': {exc.strerror}", 1) from None
+    return _emit(report, args.json)
+
+
+def _report(args: argparse.Namespace, session: Session) -> dict[str, Any]:
+    """Run ``session`` for the report (through a recorder with ``--record``)."""
+    from btstudio.engine.sim_report import run_session_report
+
     if not args.record:
-        return _emit(run_session_report(session, args.seconds), args.json)
+        return run_session_report(session, args.seconds)
     from btstudio.cli.cmd_replay import record_run
 
-    return _emit(record_run(args, session), args.json)
+    return record_run(args, session)

@@ -37,6 +37,7 @@ from btstudio.bt.context import LeafError
 from btstudio.bt.runner import TickSummary
 from btstudio.doc.tree_data import TreeData
 from btstudio.engine.session_stats import SessionStats
+from btstudio.engine.tree_log import SessionLog
 from btstudio.engine.tree_slot import TreeSlot
 from btstudio.engine.user_events import UserEvent
 from btstudio.fish.fish_world import FishWorld
@@ -108,6 +109,7 @@ class Session:
         self.reloads: list[tuple[int, TreeData]] = []  # (tick, tree) hot reloads, for replay
         self.errors: list[tuple[str, LeafError]] = []
         self.stats = SessionStats(self)
+        self.log = SessionLog()  # the trees' Log records, per fish (bounded)
         self.last_debug: StepDebug | None = None
         self.debugger: SessionDebugger | None = None
         self.animate = animate
@@ -220,6 +222,7 @@ class Session:
         if slot.runner.ctx.errors:
             self.errors.extend((name, e) for e in slot.runner.ctx.errors)
             del slot.runner.ctx.errors[:]
+        self.log.collect(name, slot)
         self.stats.record(slot, summary)
 
     def end_step(self, debug: bool = False) -> StepDebug | None:

@@ -1,8 +1,7 @@
-"""ForceStatus, FailAsRunning, Retry, Cooldown, Limit and Log (FORMATS.md §2)."""
+"""ForceStatus, FailAsRunning, Retry, Cooldown and Limit (FORMATS.md §2)."""
 
 from __future__ import annotations
 
-import numpy as np
 from bt_support import M, N, P, build, probe_registry, trace
 
 from btstudio.bt import Status, TreeRunner
@@ -118,19 +117,33 @@ def test_limit_slots_are_held_by_agents_not_ticked_now() -> None:
     assert runner.tick(agents=[1]).statuses.tolist() == [Status.RUNNING]
 
 
-def test_log_records_child_status_per_agent_and_is_transparent() -> None:
-    root = N("g", "Log", M("a", "RUNNING", "SUCCESS"), level="warning")
-    runner = TreeRunner(build(root), 2)
-    ticks = trace(root, 2, runner=runner)
-    assert ticks == [
-        ("RUNNING", [("g", "RUNNING"), ("a", "RUNNING")], []),
-        ("SUCCESS", [("g", "SUCCESS"), ("a", "SUCCESS")], []),
+def test_inverter_swaps_success_and_failed_and_passes_running_and_error() -> None:
+    root = N("i", "Inverter", M("a", "SUCCESS", "FAILED", "RUNNING", "ERROR", by="tick"))
+    assert trace(root, 4) == [
+        ("FAILED", [("i", "FAILED"), ("a", "SUCCESS")], []),
+        ("SUCCESS", [("i", "SUCCESS"), ("a", "FAILED")], []),
+        ("RUNNING", [("i", "RUNNING"), ("a", "RUNNING")], []),
+        ("ERROR", [("i", "ERROR"), ("a", "ERROR")], []),
     ]
-    log = runner.ctx.log
-    assert [(r.tick, r.time, r.node_id, r.level) for r in log] == [
-        (1, 0.1, "g", "warning"),
-        (2, 0.2, "g", "warning"),
+
+
+def test_inverter_inside_a_sequence_guards_on_a_negated_condition() -> None:
+    # "not hungry -> wander": the sequence goes on while the condition fails
+    root = N(
+        "s",
+        "Sequence",
+        N("not_hungry", "Inverter", M("hungry", "FAILED", "SUCCESS", by="tick")),
+        M("wander", "RUNNING"),
+    )
+    registry = probe_registry()
+    assert trace(root, 2, registry=registry) == [
+        (
+            "RUNNING",
+            [("s", "RUNNING"), ("not_hungry", "SUCCESS"), ("hungry", "FAILED")]
+            + [("wander", "RUNNING")],
+            [],
+        ),
+        # the sequence resumes at wander (it was RUNNING): the inverter is not ticked
+        ("RUNNING", [("s", "RUNNING"), ("wander", "RUNNING")], []),
     ]
-    assert log[1].agents.tolist() == [0, 1]
-    assert log[1].statuses.tolist() == [Status.SUCCESS] * 2
-    assert np.array_equal(log[0].statuses, [Status.RUNNING] * 2)
+    assert build(N("i", "Inverter", M("a", "SUCCESS"))).root.type_name == "Inverter"

@@ -89,6 +89,11 @@ def _composite(children: st.SearchStrategy[Any]) -> st.SearchStrategy[Any]:
             kids,
             st.sampled_from(["resume", "reevaluate"]),
         ),
+        st.builds(
+            lambda c, e: ("PrioritySelector", {"every": e}, c),
+            kids,
+            st.sampled_from([0.0, 0.2, 0.3, 0.5]),
+        ),
         st.builds(lambda c: ("Sequence", {}, c), kids),
         st.builds(
             lambda c, n: ("Loop", {} if n is None else {"count": n}, c),
@@ -121,7 +126,12 @@ def _composite(children: st.SearchStrategy[Any]) -> st.SearchStrategy[Any]:
             children,
             st.sampled_from([0.0, 0.1, 0.25, 0.5]),
         ),
-        st.builds(lambda c: ("Log", {}, [c]), children),
+        st.builds(
+            lambda c, w: ("Log", {"when": w, "message": "m"}, [c]),
+            children,
+            st.sampled_from(["change", "tick"]),
+        ),
+        st.builds(lambda c: ("Inverter", {}, [c]), children),
         st.builds(lambda c: ("Breakpoint", {}, [c]), children),
     )
 
@@ -173,5 +183,7 @@ def test_agents_together_equal_agents_alone(
             assert got[t].aborted_ids(a) == mine.aborted_ids(0), (a, t)
             assert got[t].status_of(a) == mine.status_of(0)
         assert (together.state.running[:, a] == alone.state.running[:, 0]).all()
+        mine_log = [(r.tick, r.node_id, r.status) for r in alone.drain_log()]
+        assert [(r.tick, r.node_id, r.status) for r in together.log if r.agent == a] == mine_log
         mine_errors = [(e.tick, e.node_id) for e in alone.ctx.errors]
         assert [(e.tick, e.node_id) for e in together.ctx.errors if e.agent == a] == mine_errors

@@ -40,6 +40,7 @@ def test_builtins_are_all_registered_with_their_kinds(registry: Registry) -> Non
         "Limit": NodeKind.DECORATOR,
         "Breakpoint": NodeKind.DECORATOR,
         "Log": NodeKind.DECORATOR,
+        "Inverter": NodeKind.DECORATOR,
         "Mock": NodeKind.ACTION,
         "SubTree": NodeKind.ACTION,
     }
@@ -47,10 +48,11 @@ def test_builtins_are_all_registered_with_their_kinds(registry: Registry) -> Non
 
 def test_registering_twice_is_refused_unless_replacing(registry: Registry) -> None:
     spec = registry.get("Sequence")
+    count = len(registry)
     with pytest.raises(ValueError, match="already registered"):
         registry.register(spec)
     registry.register(spec, replace=True)
-    assert len(registry) == 14
+    assert len(registry) == count and registry.names().count("Sequence") == 1
 
 
 def test_unknown_type_raises_and_suggests(registry: Registry) -> None:
@@ -84,11 +86,11 @@ def test_arity_by_kind() -> None:
 def test_check_params_merges_defaults_and_reports_problems(registry: Registry) -> None:
     spec = registry.get("PrioritySelector")
     values, problems = spec.check_params({})
-    assert values == {"mode": "reevaluate"} and problems == []
+    assert values == {"mode": "reevaluate", "every": 0.0} and problems == []
     _, problems = spec.check_params({"mode": "sideways", "speed": 3})
     assert problems == [
         ("mode", "'mode' must be one of reevaluate, resume, got 'sideways'"),
-        ("speed", "unknown parameter 'speed' for PrioritySelector (expected: mode)"),
+        ("speed", "unknown parameter 'speed' for PrioritySelector (expected: mode, every)"),
     ]
     _, problems = registry.get("Retry").check_params({})
     assert problems == [(None, "missing required parameter 'attempts' (int)")]
