@@ -19,6 +19,7 @@ import numpy.typing as npt
 
 from btstudio.bt import random_streams
 from btstudio.bt.agent_state import AgentState, IntArray
+from btstudio.bt.run_log import LogRecord as LogRecord  # re-exported (older imports)
 from btstudio.bt.run_log import RunLog
 
 if TYPE_CHECKING:
