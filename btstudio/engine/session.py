@@ -332,6 +332,15 @@ class Session:
             self.debugger.after_reload(slot)
         return vanished
 
+    def assign_tree(
+        self, data: TreeData, fish: Iterable[int] = (), species: Iterable[str] = ()
+    ) -> dict[str, list[int]]:
+        """Run ``data`` on ``fish`` / all fish of ``species`` from now on (the studio's
+        "Run on"; see :mod:`btstudio.engine.tree_assignment`). Returns fish per tree."""
+        from btstudio.engine.tree_assignment import assign_tree
+
+        return assign_tree(self, data, fish, species)
+
     def reload_included(self, path: str | Path, data: TreeData) -> dict[str, list[str]]:
         """Swap in an edited tree file that running trees include (SubTree, FORMATS.md
         §2.1): every tree using ``path`` is rebuilt, keeping state by prefixed node id.

@@ -67,6 +67,12 @@ def dock_aquarium(window: MainWindow) -> bool:
         window.steering.set_live,
         window.steering.isVisible,
     )
+    if getattr(panel.view.source, "session", None) is not None:
+        from btstudio.ui.run_on import RunOn
+
+        window.run_on = RunOn(
+            window, panel.view.source, panel.view.run_on_source, window.split.header
+        )
     return True
 
 

@@ -106,6 +106,7 @@ class MainWindow(WindowFiles):
         self.aquarium_panel: Any = None  # the docked aquarium (set by its install)
         self.debugger_dock: Any = None  # the step-debugger dock (btstudio.ui.debugger)
         self.steering_feed: Any = None  # live forces of the selected fish (steering_live)
+        self.run_on: Any = None  # which species / fish run each tree (btstudio.ui.run_on)
         self.selected_fish: int | None = None
         self._layout_restored = False
         self._problems_shown = 0  # rows listed in Problems when last looked at
@@ -308,8 +309,8 @@ class MainWindow(WindowFiles):
     # ------------------------------------------------------------------ notices
     def notify(self, key: str, text: str, level: str = "error") -> None:
         """A standing problem (see :mod:`btstudio.ui.notifications`): banner + Problems."""
-        self.notices.raise_notice(key, text, level)
-        self.statusBar().showMessage(text, 6000)
+        if self.notices.raise_notice(key, text, level):
+            self.statusBar().showMessage(text, 6000)
 
     def resolve(self, key: str) -> None:
         self.notices.resolve(key)
@@ -398,8 +399,11 @@ class MainWindow(WindowFiles):
             self._open_on_problems()
 
     def _open_on_problems(self) -> None:
-        """Problems appeared (none were listed before): the bottom strip opens on them."""
-        count = self.problems.count()
+        """Problems (or error notices) appeared where none were: the bottom strip opens
+        on them."""
+        count = len(self.problems.problems) + sum(
+            1 for n in self.problems.notices if n.level == "error"
+        )  # warnings (e.g. "runs nowhere") have their banner; they do not open the strip
         if count and not self._problems_shown:
             self.show_panel("problems")
         self._problems_shown = count
@@ -417,10 +421,18 @@ class MainWindow(WindowFiles):
     def _tab_state(self, tab: EditorTab) -> None:
         index = self.tabs.indexOf(tab)
         if index >= 0:
-            self.tabs.setTabText(index, tab.title + ("*" if tab.dirty else ""))
-            self.tabs.setTabToolTip(index, str(tab.doc.path or "not saved yet"))
+            runs = self.run_on.fish_of(tab.doc.tree.name) if self.run_on is not None else True
+            nowhere = "" if runs else " · runs nowhere"
+            self.tabs.setTabText(index, tab.title + ("*" if tab.dirty else "") + nowhere)
+            where = f"\n{self.run_on.describe(tab.doc.tree.name)}" if self.run_on else ""
+            self.tabs.setTabToolTip(index, str(tab.doc.path or "not saved yet") + where)
         if tab is self.tab():
             self._update_title()
+
+    def refresh_tabs(self) -> None:
+        """Re-label every tab (title, dirty mark, where its tree runs)."""
+        for tab in self.all_tabs():
+            self._tab_state(tab)
 
     def _update_title(self) -> None:
         tab = self.tab()

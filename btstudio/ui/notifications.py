@@ -80,16 +80,21 @@ class Notices(QWidget):
         self.setObjectName("notices")
         self.standing: dict[str, Notice] = {}
         self._banners: dict[str, _Banner] = {}
+        self._dismissed: dict[str, Notice] = {}  # banners closed by the user
         self._column = QVBoxLayout(self)
         self._column.setContentsMargins(0, 0, 0, 0)
         self._column.setSpacing(1)
         self.hide()
 
-    def raise_notice(self, key: str, text: str, level: str = "error") -> Notice:
-        """Show (or update) notice ``key``; it stays until :meth:`resolve`."""
+    def raise_notice(self, key: str, text: str, level: str = "error") -> bool:
+        """Show (or update) notice ``key``; it stays until :meth:`resolve`. False when
+        nothing changed (the same notice stands; a banner the user closed stays closed)."""
         notice = Notice(key, text, level)
-        if self.standing.get(key) == notice and key in self._banners:
-            return notice
+        if self.standing.get(key) == notice and (
+            key in self._banners or self._dismissed.get(key) == notice
+        ):
+            return False
+        self._dismissed.pop(key, None)
         self.standing[key] = notice
         self._drop_banner(key)
         banner = _Banner(notice, self.dismiss)
@@ -97,19 +102,22 @@ class Notices(QWidget):
         self._column.addWidget(banner)
         self.show()
         self.changed.emit(self.notices())
-        return notice
+        return True
 
     def resolve(self, key: str) -> bool:
         """The condition is over: remove the banner and the Problems row."""
         if key not in self.standing:
             return False
         del self.standing[key]
+        self._dismissed.pop(key, None)
         self._drop_banner(key)
         self.changed.emit(self.notices())
         return True
 
     def dismiss(self, key: str) -> None:
         """Hide the banner only; the notice stays listed until resolved."""
+        if key in self.standing:
+            self._dismissed[key] = self.standing[key]
         self._drop_banner(key)
 
     def notices(self) -> list[Notice]:

@@ -7,12 +7,14 @@ tests patch so that no modal dialog ever blocks a run.
 
 from __future__ import annotations
 
+import re
 import time
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 from PySide6.QtWidgets import QFileDialog, QMainWindow, QMessageBox
 
+from btstudio.doc.commands import SetMeta
 from btstudio.doc.document import TreeDocument
 from btstudio.doc.recovery import RecoveryStore
 from btstudio.doc.tree_file import read_located_tree, read_tree
@@ -26,6 +28,7 @@ if TYPE_CHECKING:
     from btstudio.registry import Registry
 
 MAX_RECENT = 10
+GENERATED_NAME = re.compile(r"untitled(_\d+)?")  # what New Tree names a tree
 
 
 class WindowFiles(QMainWindow):
@@ -140,10 +143,20 @@ class WindowFiles(QMainWindow):
         if not path:
             return False
         old_key = self._recovery_key(tab)
+        self._name_from_file(tab, Path(path))
         ok = self.save_tab(tab, path)
         if ok:
             self.recovery.discard(old_key)
         return ok
+
+    @staticmethod
+    def _name_from_file(tab: EditorTab, path: Path) -> None:
+        """Save As names the tree after the new file, unless the designer named it:
+        a generated name (``untitled``, ``untitled_2``) or the old file's stem follows."""
+        name = tab.doc.tree.name
+        old_stem = tab.doc.path.stem if tab.doc.path is not None else None
+        if name != path.stem and (GENERATED_NAME.fullmatch(name) or name == old_stem):
+            tab.push(SetMeta("name", path.stem))
 
     # ------------------------------------------------------------------ closing
     def confirm_close(self, tab: EditorTab) -> bool:

@@ -21,6 +21,7 @@ from PySide6.QtWidgets import (
     QSplitter,
     QStackedWidget,
     QTabWidget,
+    QVBoxLayout,
     QWidget,
 )
 
@@ -39,10 +40,17 @@ class CentralSplit(QSplitter):
         self.setHandleWidth(5)
         self.canvas = canvas
         self.addWidget(canvas)
-        self.aquarium: QWidget = QLabel("no aquarium (OpenGL unavailable or not started)")
-        self.aquarium.setAlignment(Qt.AlignmentFlag.AlignCenter)
-        self.aquarium.setObjectName("aquarium.placeholder")
-        self.addWidget(self.aquarium)
+        placeholder = QLabel("no aquarium (OpenGL unavailable or not started)")
+        placeholder.setAlignment(Qt.AlignmentFlag.AlignCenter)
+        placeholder.setObjectName("aquarium.placeholder")
+        self.aquarium: QWidget = placeholder  # the aquarium panel itself
+        self.pane: QWidget = placeholder  # what the splitter holds (header + panel)
+        self.header = QLabel()
+        self.header.setObjectName("aquarium.header")
+        self.header.setWordWrap(True)
+        self.header.setStyleSheet("padding: 2px 6px; color: #cbd5e1;")
+        self.header.setToolTip("which tree each species runs (Run on ▾ beside the tree tabs)")
+        self.addWidget(placeholder)
         self.setStretchFactor(0, 1)
         self.setStretchFactor(1, 1)
         self.maximised: str | None = None  # "canvas" or "aquarium"
@@ -62,14 +70,22 @@ class CentralSplit(QSplitter):
             self.balance(self.share)
 
     def set_aquarium(self, widget: QWidget) -> None:
-        """Put the aquarium panel in the right pane (replacing the placeholder)."""
-        old = self.aquarium
-        widget.setMinimumWidth(min(widget.minimumWidth(), 240) or 240)
+        """Put the aquarium panel in the right pane (replacing the placeholder), under
+        a header line that says which tree each species runs (:attr:`header`)."""
+        old = self.pane
         widget.setSizePolicy(QSizePolicy.Policy.Expanding, QSizePolicy.Policy.Expanding)
-        self.replaceWidget(1, widget)
+        pane = QWidget()
+        pane.setObjectName("pane.aquarium")
+        pane.setMinimumWidth(240)
+        column = QVBoxLayout(pane)
+        column.setContentsMargins(0, 0, 0, 0)
+        column.setSpacing(0)
+        column.addWidget(self.header)
+        column.addWidget(widget, 1)
+        self.replaceWidget(1, pane)
         old.hide()
         old.deleteLater()
-        self.aquarium = widget
+        self.aquarium, self.pane = widget, pane
         self.balance()
 
     def restore_share(self, share: object) -> None:
@@ -97,12 +113,12 @@ class CentralSplit(QSplitter):
             self._sizes_before = self.sizes()
         self.maximised = pane
         self.canvas.setVisible(pane == "canvas")
-        self.aquarium.setVisible(pane == "aquarium")
+        self.pane.setVisible(pane == "aquarium")
 
     def restore(self) -> None:
         self.maximised = None
         self.canvas.setVisible(True)
-        self.aquarium.setVisible(True)
+        self.pane.setVisible(True)
         if self._sizes_before and sum(self._sizes_before) > 0:
             self.setSizes(self._sizes_before)
 

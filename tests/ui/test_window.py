@@ -73,7 +73,8 @@ def test_the_aquarium_is_not_docked_but_the_pane_beside_the_canvas(make_window) 
     window = make_window()
     fish = QLabel("fish")
     assert window.add_dock(fish, "Aquarium", Area.RightDockWidgetArea) is None
-    assert window.split.aquarium is fish and window.split.indexOf(fish) == 1
+    assert window.split.aquarium is fish and window.split.indexOf(window.split.pane) == 1
+    assert fish.parent() is window.split.pane
     assert "dock.aquarium" not in window.docks
 
 
