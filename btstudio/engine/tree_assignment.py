@@ -166,7 +166,7 @@ def _add_slot(session: Session, data: TreeData, fish: np.ndarray) -> None:
     session.trees[data.name] = slot
     session.stats.tree_changed(slot)
     if session.debugger is not None:
-        session.debugger._attach(slot, [])  # noqa: SLF001 - a new slot, no stop points yet
+        session.debugger._attach(slot, [])  # a new slot: no stop points yet
 
 
 def _remove_slot(session: Session, name: str) -> None:
