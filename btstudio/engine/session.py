@@ -26,7 +26,7 @@ errors are collected in :attr:`Session.errors` and the simulation goes on.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -107,6 +107,7 @@ class Session:
         self.pending: list[UserEvent] = sorted(events, key=lambda e: e.tick)
         self.events: list[UserEvent] = []  # everything that happened, for replay
         self.reloads: list[tuple[int, TreeData]] = []  # (tick, tree) hot reloads, for replay
+        self.step_listeners: list[Callable[[], None]] = []  # after each step (recorders)
         self.errors: list[tuple[str, LeafError]] = []
         self.stats = SessionStats(self)
         self.log = SessionLog()  # the trees' Log records, per fish (bounded)
@@ -235,6 +236,8 @@ class Session:
         self.last_debug = record
         if self.animate:
             self._animate()
+        for listener in self.step_listeners:
+            listener()
         return record
 
     # -- debugging ------------------------------------------------------------------------

@@ -222,9 +222,11 @@ def _item_path(entry: Entry, key: Any) -> str:
     return f"{entry.path}[{key!r}]" if entry.kind == "dict" else f"{entry.path}[{key}]"
 
 
-def capture(
-    root: Any, skip: frozenset[str] = frozenset({"debugger"}), previous: Snapshot | None = None
-) -> Snapshot:
+WIRING = frozenset({"debugger", "observers", "tick_listeners", "step_listeners", "debugging"})
+"""Attributes that connect observers (debuggers, timelines, recorders), not state."""
+
+
+def capture(root: Any, skip: frozenset[str] = WIRING, previous: Snapshot | None = None) -> Snapshot:
     """Snapshot ``root``'s evolving state (attributes named in ``skip`` are left out).
 
     With ``previous`` (an earlier snapshot of the same root) arrays that did not change

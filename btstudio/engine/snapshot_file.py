@@ -27,12 +27,12 @@ from typing import Any
 
 import numpy as np
 
-from btstudio.engine.snapshot import Entry, Snapshot, _Restore, capture
+from btstudio.engine.snapshot import WIRING, Entry, Snapshot, _Restore, capture
 
 MAX_INDEX_BYTES = 64 * 1024 * 1024
 MAX_ARRAYS = 100_000
 _DTYPE_KINDS = "biufc"
-_NOT_RESTORED = frozenset({"debugger", "_facts_key", "_obstacle_key"})  # id()-based keys
+_NOT_RESTORED = WIRING | {"_facts_key", "_obstacle_key"}  # and the id()-based cache keys
 
 
 class SnapshotError(ValueError):
@@ -169,7 +169,7 @@ class _FileRestore:
     """Maps a payload's paths onto a live session and restores through :class:`_Restore`."""
 
     def __init__(self, root: Any, index: dict[str, Any], arrays: list[np.ndarray]) -> None:
-        self.live = capture(root, frozenset({"debugger"}))
+        self.live = capture(root)
         self.by_path = {e.path: e.obj for e in self.live.entries}
         self.statics: dict[str, Any] = {}
         for entry in self.live.entries:

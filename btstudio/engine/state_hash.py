@@ -18,13 +18,11 @@ from typing import Any
 
 import numpy as np
 
-from btstudio.engine.snapshot import Enc, Snapshot, capture
+from btstudio.engine.snapshot import WIRING, Enc, Snapshot, capture
 
 # Not state: inputs (pending events), the debugger and the optional debug record, and
 # lazily built caches (their keys are id()s, which differ between identical sessions).
-HASH_SKIP = frozenset(
-    {"debugger", "pending", "last_debug", "_facts_key", "_obstacle_key", "_obstacle_tree"}
-)
+HASH_SKIP = WIRING | {"pending", "last_debug", "_facts_key", "_obstacle_key", "_obstacle_tree"}
 
 
 def _value(h: Any, value: Any) -> None:
