@@ -7,8 +7,8 @@ import numpy as np
 
 from btstudio.engine.session import Session
 from btstudio.engine.state_hash import state_hash
-from btstudio.engine.time_machine import TimeMachine
 from btstudio.engine.tick_history import SERIES
+from btstudio.engine.time_machine import TimeMachine
 
 
 def _session(fish: int = 16) -> Session:
