@@ -37,6 +37,7 @@ Enc = tuple[Any, ...]
 """One encoded value: ``(kind, ...)`` - see :func:`capture`'s encoder."""
 
 MISSING = object()
+_SHARE_BYTES = 8192  # smaller arrays are copied: cheaper than comparing them
 
 
 def _static_types() -> tuple[type, ...]:
@@ -162,12 +163,12 @@ class _Capture:
 
     def _copy(self, value: np.ndarray, path: str) -> np.ndarray:
         """A frozen copy of ``value``, or the previous snapshot's equal one (shared)."""
-        before = self.previous.get(path)
+        before = self.previous.get(path) if value.nbytes >= _SHARE_BYTES else None
         if (
             before is not None
             and before.shape == value.shape
             and before.dtype == value.dtype
-            and np.array_equal(before, value, equal_nan=value.dtype.kind in "fc")
+            and before.tobytes() == value.tobytes()
         ):
             return before
         out = value.copy()
