@@ -341,3 +341,56 @@ def bench_update(ctx: BenchContext) -> Iterator[Record]:
                 baseline_value=us,
                 ratio=us / (ref / n * 1e6),
             )
+
+
+@benchmark("anim.skin")
+def bench_skin(ctx: BenchContext) -> Iterator[Record]:
+    """µs per fish of CPU skinning (tetra mesh, high detail, fins moving): the compiled
+    kernel of ``FishBatch.skin`` vs the previous numpy matrix form (``spine_stack`` +
+    ``skin_into``, one BLAS product per group, one BLAS thread) on the same poses."""
+    from btstudio.render.blas import blas_threads
+    from btstudio.render.fish_mesh import build_rest_mesh
+    from btstudio.render.fish_shape import PLANS
+    from btstudio.render.skinning import FishBatch, SkinMatrices, skin_into, spine_stack
+
+    mesh = build_rest_mesh(PLANS["tetra"])
+    for n in (50, 500):
+        loco, swim = _settled(n, True)
+        pose = loco.update(*swim.step(), DT)
+        f = pose.fins
+        angles = np.stack([f.pectoral_left, f.pectoral_right, f.dorsal, f.caudal], axis=1)
+        frames = (pose.forward, pose.side, pose.up)
+        batch = FishBatch([mesh], [(0, np.arange(n), pose.joints.shape[1])])
+        mats = SkinMatrices.build(mesh, pose.joints.shape[1])
+        out_pos = np.empty((mesh.vertex_count, n * 3), np.float32)
+        out_norm = np.empty_like(out_pos)
+
+        def kernel(
+            b: FishBatch = batch,
+            j: np.ndarray = pose.joints,
+            fr: tuple[np.ndarray, np.ndarray, np.ndarray] = frames,
+            a: np.ndarray = angles,
+        ) -> None:
+            b.skin([j], [fr], [a])
+
+        def matrix_form(
+            j: np.ndarray = pose.joints,
+            fr: tuple[np.ndarray, np.ndarray, np.ndarray] = frames,
+            a: np.ndarray = angles,
+            m: SkinMatrices = mats,
+            out: tuple[np.ndarray, np.ndarray] = (out_pos, out_norm),
+        ) -> None:
+            x_pos, x_norm = spine_stack(j, fr)
+            skin_into(m, x_pos, x_norm, a, out[0], out[1])
+
+        with blas_threads(1):
+            ours = ctx.median_seconds(kernel, number=3 if ctx.quick else 10)
+            base = ctx.median_seconds(matrix_form, number=3 if ctx.quick else 10)
+        yield Record(
+            f"anim.skin.{n}_fish",
+            ours / n * 1e6,
+            "us/fish",
+            baseline="numpy matrix form",
+            baseline_value=base / n * 1e6,
+            ratio=base / ours,
+        )

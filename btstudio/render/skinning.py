@@ -2,9 +2,12 @@
 
 Every rest vertex (:class:`~btstudio.render.fish_mesh.RestMesh`) sits at a spine parameter
 ``t`` with an offset in the local (forward, side, up) frame, so a skinned position is a
-linear function of the joints and the length-scaled joint frames: skinning all fish is
-one matrix product per species group (``(V, 4J) @ (4J, F·3)``) plus the fin rotations,
-which are linear in cos/sin of the fin angles. No per-fish Python loop.
+linear function of the joints and the length-scaled joint frames. :class:`FishBatch`
+and :func:`skin` skin with the compiled kernel (:mod:`.skin_kernels`, one call per
+species group); the matrix form here (:class:`SkinMatrices`, :func:`spine_stack`,
+:func:`skin_into`: one product ``(V, 4J) @ (4J, F·3)`` per group plus the fin rotations,
+linear in cos/sin of the fin angles) is its numpy reference, kept for the tests and
+the benchmark. No per-fish Python loop in either.
 """
 
 from __future__ import annotations
@@ -14,6 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from btstudio.render.fish_mesh import _FIN_ANGLE, _ROTATE_ABOUT_UP, RestMesh
+from btstudio.render.skin_kernels import SkinTable, skin_group
 
 Array = np.ndarray
 
@@ -182,13 +186,36 @@ def skin(
     """
     joints = np.asarray(joints, float)
     fish, joint_count, _ = joints.shape
-    matrices = SkinMatrices.build(mesh, joint_count)
-    x_pos, x_norm = spine_stack(joints, frames)
     v = mesh.vertex_count
-    pos = np.empty((v, fish * 3), np.float32)
-    nrm = np.empty((v, fish * 3), np.float32)
-    skin_into(matrices, x_pos, x_norm, fin_angles, pos, nrm)
-    return (pos.reshape(v, fish, 3).transpose(1, 0, 2), nrm.reshape(v, fish, 3).transpose(1, 0, 2))
+    pos = np.empty((v, fish, 3), np.float32)
+    nrm = np.empty((v, fish, 3), np.float32)
+    skin_table_into(SkinTable.build(mesh, joint_count), joints, frames, fin_angles, pos, nrm)
+    return pos.transpose(1, 0, 2), nrm.transpose(1, 0, 2)
+
+
+def skin_table_into(
+    table: SkinTable,
+    joints: Array,
+    frames: tuple[Array, Array, Array] | None,
+    fin_angles: Array | None,
+    out_pos: Array,
+    out_norm: Array,
+) -> None:
+    """Skin with the compiled kernel into ``out_* (V, F, 3)`` float32 (vertex-major)."""
+    joints = np.ascontiguousarray(joints, dtype=np.float64)
+    fish, jc, _ = joints.shape
+    if frames is None:
+        stacked = np.zeros((fish, 3, jc - 1, 3))
+    else:
+        stacked = np.ascontiguousarray(np.stack(frames, axis=1), dtype=np.float64)
+    angles = (
+        np.zeros((fish, 4)) if fin_angles is None else np.ascontiguousarray(fin_angles, np.float64)
+    )
+    skin_group(
+        joints, stacked, frames is not None, angles,
+        table.joint, table.frac, table.offset, table.normal,
+        table.fin_column, table.fin_sign, table.fin_rot, out_pos, out_norm,
+    )  # fmt: skip
 
 
 class FishBatch:
@@ -203,7 +230,7 @@ class FishBatch:
     def __init__(self, meshes: list[RestMesh], groups: list[tuple[int, Array, int]]) -> None:
         """``groups``: (species index, global fish indices, joint count) per group."""
         self.meshes = meshes
-        self.groups: list[tuple[int, Array, SkinMatrices, int]] = []  # species, fish, mats, base
+        self.groups: list[tuple[int, Array, SkinTable, int]] = []  # species, fish, table, base
         colours, indices = [], []
         base = 0
         for s, fish, joint_count in groups:
@@ -211,7 +238,7 @@ class FishBatch:
             n = len(fish)
             if n == 0:
                 continue
-            self.groups.append((s, np.asarray(fish), SkinMatrices.build(mesh, joint_count), base))
+            self.groups.append((s, np.asarray(fish), SkinTable.build(mesh, joint_count), base))
             colours.append(np.repeat(mesh.colour.astype(np.float32), n, axis=0))
             tri = mesh.triangles.astype(np.int64)
             local = tri[None, :, :] * n + np.arange(n)[:, None, None]
@@ -230,14 +257,13 @@ class FishBatch:
         fin_angles: list[Array | None],
     ) -> tuple[Array, Array]:
         """Skin every group (arguments in group order); the batch's (N, 3) positions/normals."""
-        for (s, fish, matrices, base), j, fr, fa in zip(
+        for (s, fish, table, base), j, fr, fa in zip(
             self.groups, joints, frames, fin_angles, strict=True
         ):
-            x_pos, x_norm = spine_stack(j, fr)
             n = self.meshes[s].vertex_count * len(fish)
-            pos = self.positions[base : base + n].reshape(-1, len(fish) * 3)
-            nrm = self.normals[base : base + n].reshape(-1, len(fish) * 3)
-            skin_into(matrices, x_pos, x_norm, fa, pos, nrm)
+            pos = self.positions[base : base + n].reshape(-1, len(fish), 3)
+            nrm = self.normals[base : base + n].reshape(-1, len(fish), 3)
+            skin_table_into(table, j, fr, fa, pos, nrm)
         return self.positions, self.normals
 
     def fish_vertices(self, index: int) -> Array:
