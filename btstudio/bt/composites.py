@@ -12,9 +12,13 @@ ufunc comparisons, which keeps small populations (one agent in ``trace``) cheap.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from typing import Any
+
 import numpy as np
 
 from btstudio.bt.agent_state import IntArray, StateField
+from btstudio.bt.builtin import COMPOSITES, builtin
 from btstudio.bt.context import TIME_EPSILON, TickContext
 from btstudio.bt.node import AbortGen, Node, TickGen
 from btstudio.bt.status import (
@@ -30,6 +34,7 @@ from btstudio.bt.status import (
     count_true,
     filled,
 )
+from btstudio.registry import NodeKind, NodeSpec, ParamSpec, ParamType
 
 _TRUE = np.ones(1, dtype=bool)
 _FALSE = np.zeros(1, dtype=bool)
@@ -113,6 +118,61 @@ def _run_in_order(
     return alive
 
 
+def _every_needs_reevaluate(
+    params: Mapping[str, Any], child_count: int
+) -> list[tuple[str | None, str]]:
+    if params.get("every", 0.0) > 0 and params.get("mode") == "resume":
+        return [
+            (
+                "every",
+                f"'every' ({params['every']:g}) needs mode: reevaluate; a resume selector "
+                "always resumes its running child",
+            )
+        ]
+    return []
+
+
+def _weights_match_children(
+    params: Mapping[str, Any], child_count: int
+) -> list[tuple[str | None, str]]:
+    weights = params.get("weights")
+    if weights is None:
+        return []
+    problems: list[tuple[str | None, str]] = []
+    if len(weights) != child_count:
+        problems.append(
+            ("weights", f"'weights' needs one entry per child ({child_count}), got {len(weights)}")
+        )
+    elif sum(weights) <= 0:
+        problems.append(("weights", "'weights' must not all be zero"))
+    return problems
+
+
+def _threshold_fits_children(
+    params: Mapping[str, Any], child_count: int
+) -> list[tuple[str | None, str]]:
+    if params["failure_threshold"] > child_count:
+        return [
+            (
+                "failure_threshold",
+                f"'failure_threshold' ({params['failure_threshold']}) exceeds the number of "
+                f"children ({child_count})",
+            )
+        ]
+    return []
+
+
+@builtin(
+    NodeSpec(
+        "Sequence",
+        NodeKind.COMPOSITE,
+        COMPOSITES,
+        "Ticks children in order; fails at the first failure.",
+        "RUNNING is returned at once and the next tick resumes at that child; SUCCESS when "
+        "every child succeeded; FAILED at once when a child fails (then it restarts at the "
+        "first child).",
+    )
+)
 class Sequence(Node):
     """Children in order; RUNNING returns at once and resumes there; FAILED at once."""
 
@@ -128,6 +188,19 @@ class Sequence(Node):
         return out
 
 
+@builtin(
+    NodeSpec(
+        "Loop",
+        NodeKind.COMPOSITE,
+        COMPOSITES,
+        "A sequence that starts over after its last child.",
+        "When the last child succeeds it returns RUNNING and restarts at the first child "
+        "next tick; FAILED when a child fails; with `count`, SUCCESS after that many full "
+        "iterations.",
+        (ParamSpec("count", ParamType.INT, "iterations before SUCCESS (none: forever)", None, 1),),
+        key_params=("count",),
+    )
+)
 class Loop(Node):
     """A Sequence that starts over after its last child; SUCCESS after ``count`` rounds."""
 
@@ -154,6 +227,39 @@ class Loop(Node):
         return out
 
 
+@builtin(
+    NodeSpec(
+        "PrioritySelector",
+        NodeKind.COMPOSITE,
+        COMPOSITES,
+        "Ticks children in order until one succeeds or runs.",
+        "Returns the first child's SUCCESS or RUNNING; FAILED if all fail. `reevaluate` "
+        "starts at the first child every tick and aborts a previously running child that "
+        "is not running again; `resume` returns straight to the running child. With "
+        "`every` > 0 (reevaluate only) a full evaluation happens at most every `every` "
+        "seconds while a child is RUNNING; the ticks in between resume at that child "
+        "(interval re-planning: put urgent guards above such a selector).",
+        (
+            ParamSpec(
+                "mode",
+                ParamType.ENUM,
+                "reevaluate: restart at the first child each tick; resume: go back to the "
+                "running child",
+                default="reevaluate",
+                choices=("reevaluate", "resume"),
+            ),
+            ParamSpec(
+                "every",
+                ParamType.DURATION,
+                "interval re-planning (reevaluate only): after a full evaluation, resume the "
+                "running child for this many seconds of simulation time (0: every tick)",
+                default=0.0,
+            ),
+        ),
+        key_params=("mode",),
+        check=_every_needs_reevaluate,
+    )
+)
 class PrioritySelector(Node):
     """Children in order until one succeeds or runs; ``resume`` or ``reevaluate`` mode.
 
@@ -202,6 +308,27 @@ class PrioritySelector(Node):
         return np.where(keep, previous, 0)
 
 
+@builtin(
+    NodeSpec(
+        "RandomSelector",
+        NodeKind.COMPOSITE,
+        COMPOSITES,
+        "Picks one child at random (seeded, weighted).",
+        "Returns the picked child's status; while it is RUNNING it is ticked again "
+        "directly, without a new pick.",
+        (
+            ParamSpec(
+                "weights",
+                ParamType.FLOAT_LIST,
+                "relative chance of each child (none: equal)",
+                None,
+                0.0,
+            ),
+        ),
+        key_params=("weights",),
+        check=_weights_match_children,
+    )
+)
 class RandomSelector(Node):
     """Picks one child per agent (seeded, weighted, per-agent streams) and returns its
     status; a RUNNING pick is ticked again directly until it finishes."""
@@ -234,6 +361,27 @@ class RandomSelector(Node):
         return out
 
 
+@builtin(
+    NodeSpec(
+        "Concurrent",
+        NodeKind.COMPOSITE,
+        COMPOSITES,
+        "Ticks every child every tick.",
+        "FAILED as soon as `failure_threshold` children failed this tick (running ones are "
+        "aborted); else RUNNING if any child runs; else SUCCESS. Put guard conditions first.",
+        (
+            ParamSpec(
+                "failure_threshold",
+                ParamType.INT,
+                "how many failed children fail the node",
+                1,
+                1,
+            ),
+        ),
+        key_params=("failure_threshold",),
+        check=_threshold_fits_children,
+    )
+)
 class Concurrent(Node):
     """Every child every tick; FAILED once ``failure_threshold`` children failed."""
 

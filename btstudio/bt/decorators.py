@@ -6,12 +6,16 @@ effects that must be handled explicitly, not retried or masked.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from typing import Any
+
 import numpy as np
 
 from btstudio.bt.agent_state import IntArray, StateField
+from btstudio.bt.builtin import CONTROL, DEBUG, FILTERS, builtin
 from btstudio.bt.context import TIME_EPSILON, TickContext
 from btstudio.bt.events import Event, EventKind
-from btstudio.bt.expression import compile_expression, evaluate_for_agents
+from btstudio.bt.expression import check_expression, compile_expression, evaluate_for_agents
 from btstudio.bt.node import Node, TickGen
 from btstudio.bt.run_log import LogRecord
 from btstudio.bt.status import (
@@ -26,6 +30,7 @@ from btstudio.bt.status import (
     mapping,
     status_name,
 )
+from btstudio.registry import REQUIRED, NodeKind, NodeSpec, ParamSpec, ParamType
 
 
 class Decorator(Node):
@@ -35,6 +40,33 @@ class Decorator(Node):
         self.child = self.children[0]
 
 
+def _condition_is_safe(params: Mapping[str, Any], child_count: int) -> list[tuple[str | None, str]]:
+    text = params.get("condition")
+    if text is None:
+        return []
+    error = check_expression(text)
+    return [("condition", error)] if error else []
+
+
+@builtin(
+    NodeSpec(
+        "ForceStatus",
+        NodeKind.DECORATOR,
+        CONTROL,
+        "Reports a fixed status when the child finishes.",
+        "When the child returns SUCCESS or FAILED, returns `status`; RUNNING passes through.",
+        (
+            ParamSpec(
+                "status",
+                ParamType.STATUS,
+                "the status to report",
+                REQUIRED,
+                choices=("SUCCESS", "FAILED"),
+            ),
+        ),
+        key_params=("status",),
+    )
+)
 class ForceStatus(Decorator):
     """When the child finishes (SUCCESS or FAILED) report ``status``; RUNNING passes."""
 
@@ -48,6 +80,15 @@ class ForceStatus(Decorator):
         return self.table[st]
 
 
+@builtin(
+    NodeSpec(
+        "FailAsRunning",
+        NodeKind.DECORATOR,
+        CONTROL,
+        "Reports a failed child as RUNNING.",
+        "A FAILED child is reported as RUNNING and starts again next tick.",
+    )
+)
 class FailAsRunning(Decorator):
     """A FAILED child is reported as RUNNING (it starts again next tick)."""
 
@@ -58,16 +99,18 @@ class FailAsRunning(Decorator):
         return self.TABLE[st]
 
 
-class Inverter(Decorator):
-    """SUCCESS is reported as FAILED and FAILED as SUCCESS; RUNNING and ERROR pass."""
-
-    TABLE = mapping(SUCCESS=Status.FAILED, FAILED=Status.SUCCESS)
-
-    def update(self, ctx: TickContext, agents: IntArray, starting: np.ndarray | None) -> TickGen:
-        st = yield from self.child.tick(ctx, agents)
-        return self.TABLE[st]
-
-
+@builtin(
+    NodeSpec(
+        "Retry",
+        NodeKind.DECORATOR,
+        CONTROL,
+        "Restarts a failing child up to a number of attempts.",
+        "When the child fails, reports RUNNING and starts it again next tick, up to "
+        "`attempts` failures in total; then FAILED. SUCCESS passes through.",
+        (ParamSpec("attempts", ParamType.INT, "failures allowed in total", REQUIRED, 1),),
+        key_params=("attempts",),
+    )
+)
 class Retry(Decorator):
     """A failing child is restarted next tick (reporting RUNNING) until ``attempts``
     failures in total since this node started; then FAILED."""
@@ -90,6 +133,18 @@ class Retry(Decorator):
         return st
 
 
+@builtin(
+    NodeSpec(
+        "Cooldown",
+        NodeKind.DECORATOR,
+        FILTERS,
+        "Blocks the child for a period after it finished.",
+        "After the child finishes, for `period` seconds of simulation time it returns "
+        "FAILED without ticking the child.",
+        (ParamSpec("period", ParamType.DURATION, "seconds of simulation time", REQUIRED),),
+        key_params=("period",),
+    )
+)
 class Cooldown(Decorator):
     """After the child finishes, FAILED without ticking it for ``period`` seconds of
     simulation time (an abort does not start the cooldown)."""
@@ -119,6 +174,18 @@ class Cooldown(Decorator):
         return out
 
 
+@builtin(
+    NodeSpec(
+        "Limit",
+        NodeKind.DECORATOR,
+        FILTERS,
+        "Caps how many agents may run the child at once.",
+        "Across all agents sharing the tree, at most `max_running` may have the child "
+        "RUNNING; an agent beyond that gets FAILED without ticking the child.",
+        (ParamSpec("max_running", ParamType.INT, "agents allowed at once", REQUIRED, 1),),
+        key_params=("max_running",),
+    )
+)
 class Limit(Decorator):
     """At most ``max_running`` agents of the population may have the child RUNNING.
 
@@ -145,6 +212,27 @@ class Limit(Decorator):
         return out
 
 
+@builtin(
+    NodeSpec(
+        "Breakpoint",
+        NodeKind.DECORATOR,
+        DEBUG,
+        "Pauses the run before the child while a debugger is attached.",
+        "When reached while a debugger is attached (and `condition` holds), pauses before "
+        "ticking the child; without a debugger it is transparent.",
+        (
+            ParamSpec("enabled", ParamType.BOOL, "whether the breakpoint is armed", True),
+            ParamSpec(
+                "condition",
+                ParamType.EXPRESSION,
+                "only pause when this holds, e.g. `agent == 3 and time > 10`",
+                None,
+            ),
+        ),
+        key_params=("enabled", "condition"),
+        check=_condition_is_safe,
+    )
+)
 class Breakpoint(Decorator):
     """Reports a BREAKPOINT event (a debugger pauses there) before ticking the child,
     for the agents where it is enabled and ``condition`` holds; else transparent."""
@@ -178,6 +266,36 @@ class Breakpoint(Decorator):
         return (yield from self.child.tick(ctx, agents))
 
 
+@builtin(
+    NodeSpec(
+        "Log",
+        NodeKind.DECORATOR,
+        DEBUG,
+        "Writes the child's status to the run's log.",
+        "Otherwise transparent: when the child returns, writes a record (node, status, "
+        "level, message) for that agent - with `when: change` only when the status differs "
+        "from the one the child returned the previous time this node was ticked for that "
+        "agent (the first time always; aborts do not reset it), with `when: tick` every time.",
+        (
+            ParamSpec(
+                "level",
+                ParamType.ENUM,
+                "log level of the records",
+                "info",
+                choices=("debug", "info", "warning"),
+            ),
+            ParamSpec("message", ParamType.STRING, "text written with each record", None),
+            ParamSpec(
+                "when",
+                ParamType.ENUM,
+                "change: only when the child's status changed for that agent; tick: every time",
+                "change",
+                choices=("change", "tick"),
+            ),
+        ),
+        key_params=("level", "when"),
+    )
+)
 class Log(Decorator):
     """Writes a record per agent to ``ctx.log`` when the child returns (``when: tick``)
     or only when its status differs from last time (``when: change``); transparent."""
@@ -207,3 +325,22 @@ class Log(Decorator):
                 LogRecord(tick, time, agent, self.id, status_name(status), self.level, self.message)
             )
         return st
+
+
+@builtin(
+    NodeSpec(
+        "Inverter",
+        NodeKind.DECORATOR,
+        CONTROL,
+        "Swaps the child's SUCCESS and FAILED.",
+        "SUCCESS is reported as FAILED and FAILED as SUCCESS; RUNNING and ERROR pass through.",
+    )
+)
+class Inverter(Decorator):
+    """SUCCESS is reported as FAILED and FAILED as SUCCESS; RUNNING and ERROR pass."""
+
+    TABLE = mapping(SUCCESS=Status.FAILED, FAILED=Status.SUCCESS)
+
+    def update(self, ctx: TickContext, agents: IntArray, starting: np.ndarray | None) -> TickGen:
+        st = yield from self.child.tick(ctx, agents)
+        return self.TABLE[st]

@@ -25,6 +25,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from btstudio.bt.agent_state import IntArray, StateField
+from btstudio.bt.builtin import TESTING, builtin
 from btstudio.bt.context import LeafError, TickContext
 from btstudio.bt.events import Event, EventKind
 from btstudio.bt.node import Node, TickGen
@@ -40,7 +41,7 @@ from btstudio.bt.status import (
     count_true,
     filled,
 )
-from btstudio.registry import NodeKind, NodeSpec, ParamSpec, Registry
+from btstudio.registry import NodeKind, NodeSpec, ParamSpec, ParamType, Registry
 
 
 class Leaf:
@@ -230,6 +231,29 @@ class LeafNode(Node):
         self._guarded(ctx, "on_abort", agents)
 
 
+@builtin(
+    NodeSpec(
+        "Mock",
+        NodeKind.ACTION,
+        TESTING,
+        "Returns scripted statuses (for dry runs and tests).",
+        "Returns `statuses[i]`, where i counts the ticks since this leaf last started "
+        "(`by: run`) or since the run began (`by: tick`); after the list it keeps "
+        "returning the last entry.",
+        (
+            ParamSpec("statuses", ParamType.STATUS_LIST, "the statuses to return in turn"),
+            ParamSpec(
+                "by",
+                ParamType.ENUM,
+                "count ticks since this leaf started (run) or since the run began (tick)",
+                "run",
+                choices=("run", "tick"),
+            ),
+        ),
+        key_params=("statuses", "by"),
+        extra={"world_free": True},
+    )
+)
 class Mock(Leaf):
     """``statuses[i]``: i counts ticks since this leaf started (``by: run``) or since the
     agent's run began (``by: tick``); the last entry repeats."""

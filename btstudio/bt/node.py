@@ -19,6 +19,7 @@ from btstudio.bt.agent_state import IntArray, StateField
 from btstudio.bt.context import TickContext
 from btstudio.bt.events import Event, EventKind
 from btstudio.bt.status import IS_RUNNING, RUNNING, StatusArray, count_true
+from btstudio.registry import NodeSpec
 
 TickGen = Generator[Event, None, StatusArray]
 AbortGen = Generator[Event, None, None]
@@ -31,6 +32,7 @@ class Node:
     """Base of every runtime node (composites, decorators and the leaf wrapper)."""
 
     STATE: ClassVar[tuple[StateField, ...]] = ()
+    SPEC: ClassVar[NodeSpec | None] = None  # the node type's spec (set by ``@builtin``)
 
     def __init__(
         self,

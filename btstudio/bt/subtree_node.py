@@ -12,6 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from btstudio.bt.agent_state import IntArray
+from btstudio.bt.builtin import builtin
 from btstudio.bt.context import TickContext
 from btstudio.bt.decorators import Decorator
 from btstudio.bt.node import Node, TickGen
@@ -43,6 +44,7 @@ SUBTREE_SPEC = NodeSpec(
 )
 
 
+@builtin(SUBTREE_SPEC)
 class SubTree(Decorator):
     """The resolved SubTree node: transparent, its only child the referenced root."""
 
