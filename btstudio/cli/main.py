@@ -24,6 +24,8 @@ COMMANDS: dict[str, str] = {
     "sim": "run an aquarium headless and print a JSON metrics report",
     "replay": "re-run a recording (sim --record) and print the report it printed",
     "shot": "render the aquarium (or with --window the studio) offscreen to a PNG",
+    "test": "run behaviour scenarios over many seeds and check their expectations",
+    "sweep": "vary species or steering parameters over a scenario; CSV and plots",
     "bench": "run the benchmark suite",
     "studio": "open the studio (the default when no command is given)",
 }
