@@ -76,3 +76,22 @@ def evaluate(exp: Expectation, probe: ProbeSeries) -> float | None:
     if worst is not None and not math.isfinite(worst):
         return None
     return None if worst is None else round(worst, 9)
+
+
+def whole_run_metrics(probe: ProbeSeries) -> dict[str, float]:
+    """Every metric over the whole run for every species and all fish, keyed
+    ``metric.species`` (``metric[branch].species`` for the branch metrics) — the
+    columns of a sweep's CSV."""
+    out: dict[str, float] = {}
+    whos: list[str | None] = [*probe.species, None]
+    for name, spec in METRICS.items():
+        branches = sorted(probe.branches) if spec.needs_branch else [None]
+        for who in whos:
+            if spec.all_fish_only and who is not None:
+                continue
+            for branch in branches:
+                exp = Expectation(name, who, "at_least", 0.0, branch=branch)
+                value = evaluate(exp, probe)
+                label = f"{name}[{branch}]" if branch else name
+                out[f"{label}.{who or 'all'}"] = math.nan if value is None else value
+    return out

@@ -6,6 +6,7 @@ the same result in this process, a local worker pool or a Dask cluster.
 from __future__ import annotations
 
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -16,7 +17,8 @@ from btstudio.engine.loading import TREES_DIR, load_trees
 from btstudio.engine.node_types import make_registry
 from btstudio.engine.session import Session
 from btstudio.fish.species import load_species_dir
-from btstudio.scenario.evaluate import evaluate, windows
+from btstudio.scenario.evaluate import evaluate, whole_run_metrics, windows
+from btstudio.scenario.overrides import apply_species, apply_steering
 from btstudio.scenario.probe import Probe, ProbeSeries
 from btstudio.scenario.scenario_file import Scenario, load_scenario
 
@@ -28,6 +30,7 @@ class Job:
     scenario: str
     seed: int
     index: int = 0
+    overrides: tuple[tuple[str, float], ...] = ()
 
 
 @dataclass
@@ -55,10 +58,13 @@ class JobResult:
         return self.error is None and all(self.passed)
 
 
-def build_session(scenario: Scenario, seed: int) -> Session:
-    """The engine session a scenario runs on ``seed`` (no animation: metrics only)."""
+def build_session(
+    scenario: Scenario, seed: int, overrides: Sequence[tuple[str, float]] = ()
+) -> Session:
+    """The engine session a scenario runs on ``seed`` (no animation: metrics only), with
+    the sweep's parameter ``overrides`` applied (:mod:`btstudio.scenario.overrides`)."""
     registry = make_registry()
-    species = load_species_dir(scenario.species_dir)
+    species = apply_species(load_species_dir(scenario.species_dir), overrides)
     trees = load_trees(TREES_DIR, registry)
     tree_for: dict[str, str] = {}
     for name, path in scenario.tree_files.items():
@@ -75,6 +81,9 @@ def build_session(scenario: Scenario, seed: int) -> Session:
         events=scenario.events,
         animate=False,
     )
+    changed = apply_steering(session.steering.profiles, overrides)
+    if changed:
+        session.steering.set_profiles(changed)
     f = session.world.fish
     for s, sp in enumerate(session.species):
         levels = scenario.start_needs.get(sp.name, {})
@@ -84,10 +93,12 @@ def build_session(scenario: Scenario, seed: int) -> Session:
     return session
 
 
-def run_scenario(scenario: Scenario, seed: int) -> tuple[JobResult, ProbeSeries]:
+def run_scenario(
+    scenario: Scenario, seed: int, overrides: Sequence[tuple[str, float]] = ()
+) -> tuple[JobResult, ProbeSeries]:
     """Run ``scenario`` on ``seed``; the result and the sampled series."""
     start = time.perf_counter()
-    session = build_session(scenario, seed)
+    session = build_session(scenario, seed, overrides)
     probe = Probe(session)
     ticks = int(round(scenario.seconds / session.world.dt))
     for _ in range(ticks):
@@ -121,5 +132,7 @@ def run_scenario(scenario: Scenario, seed: int) -> tuple[JobResult, ProbeSeries]
 def run_job(job: Job) -> JobResult:
     """Load the job's scenario and run it (what every executor calls)."""
     scenario = load_scenario(Path(job.scenario))
-    result, _ = run_scenario(scenario, job.seed)
+    result, series = run_scenario(scenario, job.seed, job.overrides)
+    if job.overrides:
+        result.extra = whole_run_metrics(series)
     return result
