@@ -103,38 +103,49 @@ def _section_of(key: str, parts: list[str]) -> str:
 def apply_steering(
     profiles: Sequence[SteeringProfile], overrides: Sequence[tuple[str, float]]
 ) -> list[SteeringProfile]:
-    """The profiles changed by the ``steering.*`` overrides (only those changed)."""
+    """The profiles changed by the ``steering.*`` overrides (only those changed).
+
+    PROFILE is a profile's name as a tree names it (``school``: every tree's ``school``,
+    registered as ``<tree>/school``) or its full ``<tree>/<profile>`` name.
+    """
     by_name = {p.name: p for p in profiles}
     changed: dict[str, SteeringProfile] = {}
     for key, value in overrides:
         parts = key.split(".")
         if parts[0] != "steering":
             continue
-        if len(parts) < 3 or parts[1] not in by_name:
+        targets = [n for n in by_name if len(parts) > 1 and parts[1] in (n, n.split("/")[-1])]
+        if len(parts) < 3 or not targets:
+            short = sorted({n.split("/")[-1] for n in by_name})
             raise OverrideError(
                 f"'{key}': expected steering.PROFILE.BEHAVIOUR.PARAM with "
-                f"PROFILE one of {', '.join(sorted(by_name))}"
+                f"PROFILE one of {', '.join(short)}"
             )
-        profile = changed.get(parts[1], by_name[parts[1]])
-        if len(parts) == 3 and parts[2] == "max_force":
-            changed[parts[1]] = dataclasses.replace(profile, max_force=float(value))
-            continue
-        if len(parts) != 4:
-            raise OverrideError(f"'{key}': expected steering.PROFILE.BEHAVIOUR.PARAM")
-        entry = profile.entry(parts[2])
-        if entry is None:
-            names = ", ".join(e.type for e in profile.behaviours)
-            raise OverrideError(
-                f"'{key}': profile '{parts[1]}' has no behaviour '{parts[2]}' (it has {names})"
-            )
-        changed[parts[1]] = dataclasses.replace(
-            profile,
-            behaviours=tuple(
-                _with_value(key, e, parts[3], value) if e is entry else e
-                for e in profile.behaviours
-            ),
-        )
+        for target in targets:
+            profile = changed.get(target, by_name[target])
+            changed[target] = _with_override(key, parts, profile, value)
     return list(changed.values())
+
+
+def _with_override(
+    key: str, parts: list[str], profile: SteeringProfile, value: float
+) -> SteeringProfile:
+    if len(parts) == 3 and parts[2] == "max_force":
+        return dataclasses.replace(profile, max_force=float(value))
+    if len(parts) != 4:
+        raise OverrideError(f"'{key}': expected steering.PROFILE.BEHAVIOUR.PARAM")
+    entry = profile.entry(parts[2])
+    if entry is None:
+        names = ", ".join(e.type for e in profile.behaviours)
+        raise OverrideError(
+            f"'{key}': profile '{parts[1]}' has no behaviour '{parts[2]}' (it has {names})"
+        )
+    return dataclasses.replace(
+        profile,
+        behaviours=tuple(
+            _with_value(key, e, parts[3], value) if e is entry else e for e in profile.behaviours
+        ),
+    )
 
 
 def _with_value(key: str, entry: BehaviourEntry, name: str, value: float) -> BehaviourEntry:
