@@ -13,10 +13,11 @@ from pathlib import Path
 import numpy as np
 
 from btstudio.doc.tree_file import load_tree
-from btstudio.engine.loading import TREES_DIR, load_trees
+from btstudio.engine.loading import load_trees
 from btstudio.engine.node_types import make_registry
 from btstudio.engine.session import Session
 from btstudio.fish.species import load_species_dir
+from btstudio.project_files import TREES_DIR
 from btstudio.scenario.evaluate import evaluate, whole_run_metrics, windows
 from btstudio.scenario.overrides import apply_species, apply_steering
 from btstudio.scenario.probe import Probe, ProbeSeries

@@ -36,9 +36,9 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from btstudio.engine.loading import DEFAULT_AQUARIUM, SPECIES_DIR
 from btstudio.engine.user_events import EVENT_TYPES, UserEvent, parse_events
 from btstudio.fish.species import Species, load_species_dir
+from btstudio.project_files import DEFAULT_AQUARIUM, SPECIES_DIR
 from btstudio.scenario.metrics import METRICS
 from btstudio.sim.aquarium import Aquarium, ClockSettings, PopulationEntry
 from btstudio.sim.aquarium_file import load_aquarium

@@ -1,7 +1,7 @@
-"""Where the shipped scenarios are: ``resources/scenarios`` of the project."""
+"""Where the shipped scenarios are: ``resources/scenarios`` (inside the wheel too)."""
 
 from __future__ import annotations
 
-from btstudio.engine.loading import PROJECT_ROOT
+from btstudio.project_files import RESOURCES_DIR
 
-SCENARIOS_DIR = PROJECT_ROOT / "resources" / "scenarios"
+SCENARIOS_DIR = RESOURCES_DIR / "scenarios"
