@@ -21,8 +21,9 @@ A ten-line example (also a test of this plugin)::
 
     def test_tetras_eat(scenario_run):
         check = scenario_run({
-            "btstudio": "scenario/1", "name": "tetras eat",
-            "needs": {"neon_tetra": {"hunger": 0.9}}, "seconds": 20, "seeds": 2,
+            "btstudio": "scenario/1", "name": "tetras eat", "seconds": 10, "seeds": 2,
+            "fish": {"neon_tetra": 6, "kuhli_loach": 0, "ram_cichlid": 0},
+            "needs": {"neon_tetra": {"hunger": 0.9}},
             "events": [{"time": 1, "type": "drop_food", "point": [0.6, 0.48, 0.2],
                         "count": 20}],
             "expect": [{"species": "neon_tetra", "metric": "food_eaten", "at_least": 1}],

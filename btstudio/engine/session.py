@@ -42,6 +42,7 @@ from btstudio.engine.tree_slot import TreeSlot
 from btstudio.engine.user_events import UserEvent
 from btstudio.fish.fish_world import FishWorld
 from btstudio.fish.species import Species, species_physics
+from btstudio.fish.start_needs import apply_start_levels
 from btstudio.registry import Registry
 from btstudio.sim.aquarium import Aquarium
 from btstudio.sim.radar import Radar
@@ -85,6 +86,7 @@ class Session:
         self.world = World.from_aquarium(aquarium, self.seed, fish_count, physics)
         self.species = [species[s.name] for s in self.world.species]
         self.fish_world = FishWorld(self.world, self.species, self.world.rng)
+        apply_start_levels(self.fish_world.needs, aquarium.population)
         self.steering = SteeringSystem(default_profiles(), Radar(method=radar_method))
         self.world.intents.profile[:] = [
             self.steering.index_of(self.world.species[s].default_profile)

@@ -10,8 +10,6 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import numpy as np
-
 from btstudio.doc.tree_file import load_tree
 from btstudio.engine.loading import load_trees
 from btstudio.engine.node_types import make_registry
@@ -85,12 +83,6 @@ def build_session(
     changed = apply_steering(session.steering.profiles, overrides)
     if changed:
         session.steering.set_profiles(changed)
-    f = session.world.fish
-    for s, sp in enumerate(session.species):
-        levels = scenario.start_needs.get(sp.name, {})
-        rows = np.flatnonzero(f.species == s)
-        for need, value in levels.items():
-            getattr(session.fish_world.needs, need)[rows] = value
     return session
 
 

@@ -208,6 +208,7 @@ def parse_scenario(
     aquarium = _with_start_hour(ck, top, aquarium)
     trees = _tree_files(ck, top, folder, species)
     needs = _start_needs(ck, top, species)
+    aquarium = _with_start_needs(aquarium, needs)
     seconds = (
         ck.number(("seconds",), "'seconds'", 0.0, MAX_SECONDS, exclusive_min=True)
         if "seconds" in top
@@ -270,7 +271,7 @@ def _with_population(
     counts = ck.mapping(("fish",), "'fish'", optional=tuple(species))
     if counts is None:
         return aquarium
-    entries = {p.species: p.count for p in aquarium.population}
+    wanted: dict[str, int] = {}
     for name in counts:
         if name not in species:
             continue
@@ -286,9 +287,17 @@ def _with_population(
                 f"0 .. {MAX_FISH_PER_SPECIES}, got {value!r}",
             )
             continue
-        entries[name] = value
-    population = tuple(PopulationEntry(n, c) for n, c in entries.items())
-    return dataclasses.replace(aquarium, population=population)
+        wanted[name] = value
+    population: list[PopulationEntry] = []
+    for entry in aquarium.population:
+        if entry.species in wanted:
+            # the species' first entry takes the count, any further entries none
+            entry = dataclasses.replace(entry, count=wanted.pop(entry.species))
+        elif any(p.species == entry.species for p in population) and entry.species in counts:
+            entry = dataclasses.replace(entry, count=0)
+        population.append(entry)
+    population.extend(PopulationEntry(name, count) for name, count in wanted.items())
+    return dataclasses.replace(aquarium, population=tuple(population))
 
 
 def _with_start_hour(ck: Checker, top: dict[str, Any], aquarium: Aquarium) -> Aquarium:
@@ -335,6 +344,18 @@ def _start_needs(
                 if value is not None:
                     out.setdefault(name, {})[need] = value
     return out
+
+
+def _with_start_needs(aquarium: Aquarium, needs: Mapping[str, Mapping[str, float]]) -> Aquarium:
+    """The population entries with the scenario's start need levels merged in."""
+    if not needs:
+        return aquarium
+    population = []
+    for entry in aquarium.population:
+        levels = dict(entry.start)
+        levels.update(needs.get(entry.species, {}))
+        population.append(dataclasses.replace(entry, start=tuple(sorted(levels.items()))))
+    return dataclasses.replace(aquarium, population=tuple(population))
 
 
 def _seeds(ck: Checker, top: dict[str, Any]) -> tuple[int, ...] | None:

@@ -14,10 +14,13 @@ from btstudio.sim.tank import Tank
 
 @dataclass(frozen=True)
 class PopulationEntry:
-    """``count`` fish of species ``species`` (a species name)."""
+    """``count`` fish of species ``species`` (a species name); ``start`` sets the need
+    levels (``hunger``, ``stress``, ``fatigue`` in 0..1) these fish start with instead of
+    the drawn defaults."""
 
     species: str
     count: int
+    start: tuple[tuple[str, float], ...] = ()
 
 
 @dataclass(frozen=True)

@@ -20,6 +20,7 @@ front glass at z = depth)::
         # kind: bottom | plants | crevice | shade | surface; radius optional (0.05)
     population:                   # optional list
       - {species: neon_tetra, count: 20}
+      - {species: dwarf_gourami, count: 3, start: {hunger: 0.8}}   # start need levels
 
 Keys starting with ``x-`` are ignored (tool data). Every problem is reported as
 ``file:line:col: message`` through :class:`btstudio.yamlio.Problem`.
@@ -218,7 +219,7 @@ def _population(ck: Checker, known: Collection[str] | None) -> list[PopulationEn
     out: list[PopulationEntry] = []
     for i, _ in enumerate(items or []):
         base: Path = ("population", i)
-        data = ck.mapping(base, "a population entry", ("species", "count"))
+        data = ck.mapping(base, "a population entry", ("species", "count"), ("start",))
         if data is None:
             continue
         choices = sorted(known) if known is not None else None
@@ -229,9 +230,28 @@ def _population(ck: Checker, known: Collection[str] | None) -> list[PopulationEn
             )
             species = None
         count = ck.integer((*base, "count"), "'count'", minimum=0) if "count" in data else None
-        if species is not None and count is not None:
-            out.append(PopulationEntry(species, count))
+        start = _start_levels(ck, (*base, "start")) if "start" in data else ()
+        if species is not None and count is not None and start is not None:
+            out.append(PopulationEntry(species, count, start))
     return out
+
+
+START_NEEDS = ("hunger", "stress", "fatigue")
+
+
+def _start_levels(ck: Checker, path: Path) -> tuple[tuple[str, float], ...] | None:
+    """``start: {hunger: 0.8}``: need levels in 0..1 the entry's fish start with."""
+    levels = ck.mapping(path, "'start'", optional=START_NEEDS)
+    if levels is None:
+        return None
+    out: list[tuple[str, float]] = []
+    for name in START_NEEDS:
+        if name in levels:
+            value = ck.number((*path, name), f"'{name}'", 0.0, 1.0)
+            if value is None:
+                return None
+            out.append((name, value))
+    return tuple(out)
 
 
 def discover_species_names(path: str | os.PathLike[str], levels: int = 3) -> set[str]:
