@@ -43,8 +43,10 @@ def _series() -> ProbeSeries:
     )
 
 
-def _exp(metric: str, species: str | None = "a", window: Window = Window(), **kw: object):
-    return Expectation(metric, species, "at_least", 0.0, window, **kw)  # type: ignore[arg-type]
+def _exp(
+    metric: str, species: str | None = "a", window: Window | None = None, **kw: object
+) -> Expectation:
+    return Expectation(metric, species, "at_least", 0.0, window or Window(), **kw)  # type: ignore[arg-type]
 
 
 def test_a_count_is_the_increase_inside_the_window() -> None:
