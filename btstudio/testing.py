@@ -108,9 +108,9 @@ def session() -> Callable[..., Session]:
     """Build an engine session: ``session(aquarium=None, species=None, tree=None, seed=0)``."""
 
     def make(
-        aquarium: str | os.PathLike[str] | None = None,
-        species: str | os.PathLike[str] | None = None,
-        tree: str | os.PathLike[str] | None = None,
+        aquarium: str | Path | None = None,
+        species: str | Path | None = None,
+        tree: str | Path | None = None,
         seed: int = 0,
         animate: bool = False,
     ) -> Session:
