@@ -313,6 +313,19 @@ class EditorTab(QWidget):
         """Colour the cards by run status (SUCCESS/RUNNING/FAILED/ERROR), for the debugger."""
         self.scene.set_statuses(statuses)
 
+    def show_running_leaf(self, statuses: dict[str, str]) -> str | None:
+        """Scroll the canvas so the deepest RUNNING leaf (else the last visited leaf)
+        is in view; returns its id."""
+        leaves = [n.id for n in self.doc.nodes() if not n.children and n.id in statuses]
+        running = [i for i in leaves if statuses[i] == "RUNNING"]
+        chosen = running or leaves
+        target = chosen[-1] if chosen else None
+        item = self.scene.items_by_id.get(target) if target is not None else None
+        if item is None or not item.isVisible():
+            return None
+        self.view.ensureVisible(item, 60, 60)
+        return target
+
     # ------------------------------------------------------------------ search
     def find_next(self, text: str) -> str | None:
         """Select and show the next node whose id, name or type contains ``text``."""

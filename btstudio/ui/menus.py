@@ -222,6 +222,15 @@ def build_menus(w: MainWindow) -> None:
         )
     )
     view.addAction(_action(w, "find", "&Find Node…", w.focus_find, Std.Find))
+    follow = _action(
+        w,
+        "follow_running",
+        "Keep Running Leaf in &View",
+        lambda: None,
+        tip="scroll the canvas to the selected fish's running leaf each tick",
+    )
+    follow.setCheckable(True)
+    view.addAction(follow)
     view.addSeparator()
     view.addAction(
         _action(

@@ -44,6 +44,19 @@ STATUS_COLOURS: dict[str, QColor] = {
 }
 
 
+BREAKPOINT = QColor("#e53935")
+
+
+def blend(base: QColor, over: QColor, amount: float) -> QColor:
+    """``base`` with ``amount`` (0..1) of ``over`` mixed in."""
+    a = max(0.0, min(1.0, amount))
+    return QColor(
+        int(base.red() * (1 - a) + over.red() * a),
+        int(base.green() * (1 - a) + over.green() * a),
+        int(base.blue() * (1 - a) + over.blue() * a),
+    )
+
+
 def kind_colour(kind: NodeKind | None) -> QColor:
     return KIND_COLOURS.get(kind, KIND_COLOURS[None])
 

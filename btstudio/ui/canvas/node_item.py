@@ -22,7 +22,10 @@ LINE_H = 15.0
 PAD = 8.0
 MIN_W = 120.0
 MAX_W = 260.0
-LOD_TEXT = 0.35  # below this zoom, cards are drawn without text
+LOD_TEXT = 0.35  # below this zoom, cards are drawn with their title only
+OVERVIEW_TITLE_PX = 11.0  # on-screen height of that title
+STATUS_TINT = 0.38  # how much of the status colour goes into a card's body
+DIMMED_OPACITY = 0.35  # cards the selected fish did not visit this tick
 
 
 def format_value(value: Any) -> str:
@@ -50,6 +53,8 @@ class NodeItem(QGraphicsItem):
         self.setZValue(1.0)
         self.problems: list[str] = []
         self.status: str | None = None
+        self.dimmed = False  # statuses are shown and this node was not visited
+        self.breakpoint: str | None = None  # None | "plain" | "conditional" | "disabled"
         self.order: int | None = None
         self.hidden_count = 0
         self.drop_highlight = False
@@ -172,9 +177,17 @@ class NodeItem(QGraphicsItem):
             self._tip_stale = True
             self.update()
 
-    def set_status(self, status: str | None) -> None:
-        if status != self.status:
+    def set_status(self, status: str | None, dimmed: bool = False) -> None:
+        """This tick's status (tints the card, Groot-style); ``dimmed``: not visited."""
+        if status != self.status or dimmed != self.dimmed:
             self.status = status
+            self.dimmed = dimmed
+            self.update()
+
+    def set_breakpoint(self, marker: str | None) -> None:
+        """The debugger's breakpoint marker on this card (not part of the tree)."""
+        if marker != self.breakpoint:
+            self.breakpoint = marker
             self.update()
 
     def set_drop_highlight(self, on: bool) -> None:
@@ -184,7 +197,9 @@ class NodeItem(QGraphicsItem):
 
     # ------------------------------------------------------------------ geometry
     def boundingRect(self) -> QRectF:
-        return self._rect.adjusted(-4, -4, 4, 4)
+        # the problem badge and the breakpoint marker stick out of the card by 7 px:
+        # they must lie inside, or their pixels stay behind after a repaint
+        return self._rect.adjusted(-9, -9, 9, 9)
 
     def shape(self) -> QPainterPath:
         path = QPainterPath()
@@ -192,12 +207,23 @@ class NodeItem(QGraphicsItem):
         return path
 
     # ------------------------------------------------------------------ drawing
-    def _paint_overview(self, painter: QPainter, colour: QColor, body: QColor) -> None:
-        """Zoomed far out text is unreadable: draw the card as coloured blocks only."""
+    def _paint_overview(self, painter: QPainter, colour: QColor, body: QColor, lod: float) -> None:
+        """Zoomed far out the card's small text is unreadable: draw it as coloured blocks
+        with only its title, in a font that stays about 11 px high on screen."""
         rect = self._rect
         painter.setPen(Qt.PenStyle.NoPen)
         painter.fillRect(rect, body)
         painter.fillRect(QRectF(0, 0, rect.width(), HEADER_H), colour.darker(115))
+        if lod > 0.08:
+            font = QFont(self.fonts()[1])
+            font.setPixelSize(max(1, int(OVERVIEW_TITLE_PX / lod)))
+            painter.setFont(font)
+            painter.setPen(QPen(theme.TEXT))
+            metrics = QFontMetricsF(font)
+            text = metrics.elidedText(self.title, Qt.TextElideMode.ElideRight, rect.width() - 4)
+            painter.drawText(
+                rect.adjusted(2, HEADER_H / 2, -2, 0), Qt.AlignmentFlag.AlignCenter, text
+            )
         if self.status in theme.STATUS_COLOURS:
             painter.fillRect(
                 QRectF(0, HEADER_H, 6, rect.height() - HEADER_H), theme.STATUS_COLOURS[self.status]
@@ -222,8 +248,14 @@ class NodeItem(QGraphicsItem):
         rect = self._rect
         colour = theme.kind_colour(self.kind)
         body = theme.NODE_BODY_SELECTED if self.isSelected() else theme.NODE_BODY
-        if option.levelOfDetailFromTransform(painter.worldTransform()) < LOD_TEXT:
-            self._paint_overview(painter, colour, body)
+        if self.status in theme.STATUS_COLOURS:  # tinted by this tick's status
+            body = theme.blend(body, theme.STATUS_COLOURS[self.status], STATUS_TINT)
+        if self.dimmed:
+            painter.setOpacity(DIMMED_OPACITY)
+        lod = option.levelOfDetailFromTransform(painter.worldTransform())
+        if lod < LOD_TEXT:
+            self._paint_overview(painter, colour, body, lod)
+            self._paint_breakpoint(painter)
             return
         painter.setRenderHint(QPainter.RenderHint.Antialiasing, True)
         painter.setPen(Qt.PenStyle.NoPen)
@@ -292,6 +324,8 @@ class NodeItem(QGraphicsItem):
         painter.setBrush(Qt.BrushStyle.NoBrush)
         if self.isSelected():
             pen = QPen(theme.SELECTION, 2.5)
+        elif self.status in theme.STATUS_COLOURS:
+            pen = QPen(theme.STATUS_COLOURS[self.status], 2.5)
         elif self.drop_highlight:
             pen = QPen(theme.DROP, 2.5)
         elif self.problems:
@@ -310,3 +344,23 @@ class NodeItem(QGraphicsItem):
             painter.setPen(QPen(QColor("#ffffff")))
             painter.setFont(head)
             painter.drawText(badge, Qt.AlignmentFlag.AlignCenter, "!")
+        self._paint_breakpoint(painter)
+
+    def _paint_breakpoint(self, painter: QPainter) -> None:
+        """A red dot on the card's top-left corner (ring: disabled; "?": conditional)."""
+        if self.breakpoint is None:
+            return
+        painter.setOpacity(1.0)
+        painter.setRenderHint(QPainter.RenderHint.Antialiasing, True)
+        dot = QRectF(-7, -7, 16, 16)
+        if self.breakpoint == "disabled":
+            painter.setPen(QPen(theme.BREAKPOINT, 2.0))
+            painter.setBrush(Qt.BrushStyle.NoBrush)
+        else:
+            painter.setPen(QPen(QColor("#ffffff"), 1.2))
+            painter.setBrush(QBrush(theme.BREAKPOINT))
+        painter.drawEllipse(dot)
+        if self.breakpoint == "conditional":
+            painter.setPen(QPen(QColor("#ffffff")))
+            painter.setFont(self.fonts()[0])
+            painter.drawText(dot, Qt.AlignmentFlag.AlignCenter, "?")

@@ -35,6 +35,13 @@ class EdgeLayer(QGraphicsItem):
         self._bounds = QRectF()
         self.setZValue(0.0)
         self.indicator: tuple[QPointF, QPointF] | None = None
+        self.hot: list[tuple[str, tuple[float, ...]]] = []  # (status, segment) drawn on top
+
+    def set_hot(self, hot: list[tuple[str, tuple[float, ...]]]) -> None:
+        """Edges of the selected fish's path this tick, by the child's status."""
+        if hot != self.hot:
+            self.hot = hot
+            self.update()
 
     def set_segments(self, segments: list[tuple[float, float, float, float]]) -> None:
         self.prepareGeometryChange()
@@ -67,6 +74,11 @@ class EdgeLayer(QGraphicsItem):
             self._lines = [QLineF(*s) for s in self.segments]
         painter.setPen(QPen(theme.EDGE, 1.6))
         painter.drawLines(self._lines)
+        for status, seg in self.hot:
+            colour = theme.STATUS_COLOURS.get(status, theme.EDGE)
+            width = 4.0 if status == "RUNNING" else 2.6
+            painter.setPen(QPen(colour, width, Qt.PenStyle.SolidLine, Qt.PenCapStyle.RoundCap))
+            painter.drawLine(QLineF(*seg))
         if self.indicator is not None:
             painter.setRenderHint(QPainter.RenderHint.Antialiasing, True)
             painter.setPen(QPen(theme.DROP, 4.0, Qt.PenStyle.SolidLine, Qt.PenCapStyle.RoundCap))
@@ -77,6 +89,7 @@ class TreeScene(QGraphicsScene):
     """Cards and edges of ``doc``; emits ``layout_changed`` after each relayout."""
 
     layout_changed = Signal()
+    statuses_shown = Signal(bool)  # a fish's statuses appeared on / left the cards
 
     def __init__(self, doc: TreeDocument, orientation: Orientation = Orientation.TOP_DOWN):
         super().__init__()
@@ -87,6 +100,7 @@ class TreeScene(QGraphicsScene):
         self.layout_cache = LayoutCache()
         self.layout = LayoutResult()
         self.edges = EdgeLayer()
+        self.statuses: dict[str, str] = {}  # shown on the cards (set_statuses)
         self.addItem(self.edges)
         self.setBackgroundBrush(QBrush(theme.BACKGROUND))
         self.setItemIndexMethod(QGraphicsScene.ItemIndexMethod.NoIndex)
@@ -261,6 +275,8 @@ class TreeScene(QGraphicsScene):
                 for ex, ey in ends:
                     add((mid, ey, ex, ey))
         self.edges.set_segments(segments)
+        if self.statuses:
+            self.edges.set_hot(self._hot_edges(self.statuses))
 
     # ------------------------------------------------------------------ selection
     def selected_ids(self) -> list[str]:
@@ -288,6 +304,39 @@ class TreeScene(QGraphicsScene):
             item.set_problems(by_node.get(node_id, []))
 
     def set_statuses(self, statuses: dict[str, str | None]) -> None:
-        """Colour cards by run status (the debugger calls this); missing ids are cleared."""
+        """Tint cards by this tick's status (the debugger calls this): visited cards in
+        their status colour, the others dimmed, and the edges into visited nodes drawn
+        in the child's status colour (the running path stands out). ``{}`` clears."""
+        shown = {k: v for k, v in statuses.items() if v}
+        if bool(shown) != bool(self.statuses):
+            self.statuses_shown.emit(bool(shown))
+        self.statuses = shown
         for node_id, item in self.items_by_id.items():
-            item.set_status(statuses.get(node_id))
+            item.set_status(shown.get(node_id), dimmed=bool(shown) and node_id not in shown)
+        self.edges.set_hot(self._hot_edges(shown))
+
+    def _hot_edges(self, shown: dict[str, str]) -> list[tuple[str, tuple[float, ...]]]:
+        """(status, segment) for each parent→child elbow whose child was visited."""
+        rects = self.layout.rects
+        out: list[tuple[str, tuple[float, ...]]] = []
+        top_down = self.orientation is Orientation.TOP_DOWN
+        for node in self.doc.nodes():
+            kids = [c for c in node.children if c.id in shown and c.id in rects]
+            if not kids or node.id not in shown or node.id not in rects or is_collapsed(node):
+                continue
+            px, py, pw, ph = rects[node.id]
+            every = [rects[c.id] for c in node.children if c.id in rects]
+            for child in kids:
+                q = rects[child.id]
+                status = shown[child.id]
+                if top_down:
+                    sx, sy, ex, ey = px + pw / 2, py + ph, q[0] + q[2] / 2, q[1]
+                    mid = sy + max(14.0, (min(r[1] for r in every) - sy) / 2)
+                    out += [(status, (sx, sy, sx, mid)), (status, (sx, mid, ex, mid))]
+                    out.append((status, (ex, mid, ex, ey)))
+                else:
+                    sx, sy, ex, ey = px + pw, py + ph / 2, q[0], q[1] + q[3] / 2
+                    mid = sx + max(14.0, (min(r[0] for r in every) - sx) / 2)
+                    out += [(status, (sx, sy, mid, sy)), (status, (mid, sy, mid, ey))]
+                    out.append((status, (mid, ey, ex, ey)))
+        return out

@@ -18,6 +18,7 @@ from PySide6.QtGui import (
     QMouseEvent,
     QPainter,
     QPen,
+    QResizeEvent,
     QWheelEvent,
 )
 from PySide6.QtWidgets import QGraphicsView, QMenu
@@ -28,8 +29,11 @@ from btstudio.doc.document import EditError
 from btstudio.doc.layout import Orientation
 from btstudio.ui import theme
 from btstudio.ui.canvas.drop import DropTarget, find_drop_target
+from btstudio.ui.canvas.minimap import Minimap, StatusLegend
 from btstudio.ui.canvas.node_item import NodeItem
 from btstudio.ui.canvas.scene import TreeScene
+
+READABLE_ZOOM = 0.5  # Fit Tree never zooms out further: card titles stay readable
 
 NODE_TYPE_MIME = "application/x-btstudio-node-type"
 DRAG_THRESHOLD = 6
@@ -63,6 +67,9 @@ class TreeView(QGraphicsView):
         self._fitted = False
         self.navigate: Callable[[str], object] | None = None  # arrow keys (set by the tab)
         self.context_menu: Callable[[str | None], QMenu | None] | None = None
+        self.minimap = Minimap(self)
+        self.legend = StatusLegend(self)
+        scene.statuses_shown.connect(self.legend.setVisible)
 
     # ------------------------------------------------------------------ zoom / pan
     @property
@@ -72,12 +79,18 @@ class TreeView(QGraphicsView):
     def set_zoom(self, factor: float) -> None:
         factor = max(0.1, min(4.0, factor))
         self.scale(factor / self.zoom, factor / self.zoom)
+        self.minimap.refit()
 
     def zoom_by(self, step: float) -> None:
         self.set_zoom(self.zoom * step)
 
     def fit(self) -> None:
-        """Show the whole tree (never magnified above 120 %)."""
+        """Fit Tree: the whole tree when it fits at a readable zoom, else the top of it
+        at that zoom (the minimap shows the rest); never magnified above 120 %."""
+        self.fit_readable(READABLE_ZOOM)
+
+    def fit_all(self) -> None:
+        """Show the whole tree, however small (never magnified above 120 %)."""
         rect = self.tree_scene.itemsBoundingRect().adjusted(-40, -40, 40, 40)
         if rect.isEmpty():
             return
@@ -90,7 +103,7 @@ class TreeView(QGraphicsView):
     def fit_readable(self, min_zoom: float = 0.6) -> None:
         """Fit the tree, but never below ``min_zoom``: a big tree opens at a readable
         size with its root at the top, as Groot2 and Unreal open large graphs."""
-        self.fit()
+        self.fit_all()
         if self.zoom >= min_zoom:
             return
         self.set_zoom(min_zoom)
@@ -139,6 +152,16 @@ class TreeView(QGraphicsView):
             while y < rect.bottom():
                 painter.drawLine(QPointF(rect.left(), y), QPointF(rect.right(), y))
                 y += step
+
+    def resizeEvent(self, event: QResizeEvent) -> None:
+        super().resizeEvent(event)
+        self.minimap.place()
+        self.legend.place()
+        self.minimap.refit()
+
+    def scrollContentsBy(self, dx: int, dy: int) -> None:
+        super().scrollContentsBy(dx, dy)
+        self.minimap.viewport().update()
 
     def showEvent(self, event) -> None:
         super().showEvent(event)

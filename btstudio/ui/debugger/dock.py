@@ -60,6 +60,7 @@ class DebuggerDock(QWidget):
         self._incoming: DebugSnapshot | None = None
         self._shown_location: PauseLocation | None = None
         self.pinned: int | None = None  # timeline column shown on the canvas
+        self._canvas_tree: str | None = None  # the tree whose cards show statuses
         self._build()
         self.timer = QTimer(self)
         self.timer.setInterval(POLL_MS)
@@ -198,8 +199,11 @@ class DebuggerDock(QWidget):
         self._shown_location = loc
         if self.pinned is not None and self.pinned < len(snap.ticks):
             self._set_canvas(snap.tree, snap.tick_statuses(self.pinned))
-        elif snap.paused and loc is not None and loc.node_id is not None:
+        elif snap.fish is not None:  # live: the selected fish's statuses of this tick
             self._set_canvas(snap.tree, snap.statuses)
+            self._follow_leaf(snap.tree, snap.statuses)
+        elif self._canvas_tree is not None:
+            self._set_canvas(None, {})
 
     def _show_timeline(self) -> None:
         """The snapshot's history: every node, or those visited in the kept ticks."""
@@ -236,9 +240,21 @@ class DebuggerDock(QWidget):
             tab.select([loc.node_id], jump=True)
 
     def _set_canvas(self, tree: str | None, statuses: dict[str, str]) -> None:
+        """Statuses on the tab of ``tree``; every other tab's cards are cleared."""
+        self._canvas_tree = tree
         tab = self._tab_for(tree)
+        for other in self.studio.all_tabs():
+            if other is not tab and other.scene.statuses:
+                other.set_statuses({})
         if tab is not None:
             tab.set_statuses({k: v for k, v in statuses.items() if k in tab.doc})
+
+    def _follow_leaf(self, tree: str | None, statuses: dict[str, str]) -> None:
+        """View ▸ Keep Running Leaf in View: scroll the canvas to the running leaf."""
+        action = getattr(self.studio, "action_map", {}).get("follow_running")
+        tab = self._tab_for(tree)
+        if action is not None and action.isChecked() and tab is not None:
+            tab.show_running_leaf(statuses)
 
     def show_tick(self, column: int) -> None:
         """A timeline column was clicked: that tick's statuses go on the canvas."""
