@@ -110,3 +110,17 @@ def beat_frequency(params: SpineParams, speed_bl: np.ndarray) -> np.ndarray:
     u = np.maximum(speed_bl, 0.0)
     f = params.strouhal * (u + params.half_amplitude_speed) / params.tail_amplitude
     return np.minimum(f, params.max_frequency)
+
+
+def wave_gain(params: SpineParams) -> float:
+    """Gain on the lateral wave that undoes the stiffness's flattening of it.
+
+    The stiffness scales every joint angle by ``1 - stiffness`` (:func:`.curve_bender.stiffen`)
+    so that a turn bends the body less; for the small angles of the body wave the joint
+    angles are linear in the lateral offsets, so the same flattening would shrink the
+    wave by ``1 - stiffness`` as well (the rendered tail beat fell below the gait's
+    amplitude and Strouhal number). Laying the wave on with ``1 / (1 - stiffness)``
+    gives the flattened path bend plus the gait's own wave: stiffness flattens only the
+    bend.
+    """
+    return 1.0 / (1.0 - params.stiffness)

@@ -47,7 +47,8 @@ P_DORSAL_AMPLITUDE = 24
 P_DORSAL_RATE = 26
 P_CAUDAL_AMPLITUDE = 28
 P_CAUDAL_LAG = 30
-N_PARAMS = 31
+P_WAVE_GAIN = 31
+N_PARAMS = 32
 
 LATTICE = 24
 BLEND_TIME = 0.25  # seconds: time constant of the turn-dependent blend
@@ -92,6 +93,31 @@ def _advance_spring(
 
 
 @njit(cache=True, nogil=True)
+def measure_beat(beat: np.ndarray, lateral: float, dt: float, past: float, dtheta: float) -> None:
+    """Track the drawn tail beat: its lateral excursion over each drive cycle.
+
+    ``lateral`` is the tail joint's offset from the snout along the path's side vector
+    at the head; ``past`` the drive phase beyond the cycle's end if the cycle ended in
+    this frame (else negative), ``dtheta`` the frame's phase advance. At a cycle's end the
+    cycle's peak-to-peak excursion and its duration (the end time interpolated inside
+    the frame) become the achieved amplitude and frequency.
+    """
+    beat[0] = min(beat[0], lateral)
+    beat[1] = max(beat[1], lateral)
+    if past < 0.0 or dtheta <= 0.0:
+        beat[2] += dt
+        return
+    after = dt * min(past / dtheta, 1.0)  # time from the cycle's end to now
+    period = beat[2] + dt - after
+    if beat[1] >= beat[0] and period > 0.0 and not math.isnan(beat[2]):
+        beat[3] = beat[1] - beat[0]
+        beat[4] = 1.0 / period
+    beat[0] = lateral
+    beat[1] = lateral
+    beat[2] = after
+
+
+@njit(cache=True, nogil=True)
 def update_frame(
     pos: np.ndarray,
     vel: np.ndarray,
@@ -132,10 +158,14 @@ def update_frame(
     centre: np.ndarray,
     offsets: np.ndarray,
     raw_count: np.ndarray,
+    beat: np.ndarray,
 ) -> None:
     """Advance every fish by ``dt``; state arrays in place, pose into the output arrays.
 
     ``fins`` columns: pectoral left, pectoral right, dorsal raise, dorsal, caudal.
+    ``beat`` columns (the tail beat as drawn, see :func:`measure_beat`): lowest and
+    highest lateral tail excursion of the running beat, its time so far, then the last
+    complete beat's peak-to-peak excursion (m) and frequency (Hz).
     """
     n = pos.shape[0]
     s_max = bones.shape[1]
@@ -178,7 +208,8 @@ def update_frame(
         frac[i] = total - steps
         size = 2 * s
         xi = x[i]
-        lat = _advance_spring(xi, tmp, lattice[i], steps, drive, size, powers[lay], inputs[lay])
+        lat_before = lattice[i]
+        lat = _advance_spring(xi, tmp, lat_before, steps, drive, size, powers[lay], inputs[lay])
         lattice[i] = lat
         phi = powers[lay, 1]
         gam = inputs[lay, lat, 1]  # one step's input from this lattice point = level * gamma
@@ -195,7 +226,7 @@ def update_frame(
         drop = min(max((turn[i] * (180.0 / math.pi) - p[P_TURN_START]) / span, 0.0), 1.0)
         factor = 1.0 - drop * (1.0 - p[P_TURN_MIN] / 100.0)
         blend[i] += beta * (p[P_BLEND] / 100.0 * factor - blend[i])
-        b = blend[i]
+        b = blend[i] * p[P_WAVE_GAIN]
         m = mode[i]
         lag = p[P_STAGE_LAG]
         if m == 0:
@@ -254,6 +285,11 @@ def update_frame(
             for c in range(3):
                 ji[j, c] = ji[s, c]
         pk.segment_frames(ji, s, ups[i], seg_fwd[i], seg_side[i], seg_up[i], small)
+        lateral = 0.0
+        for c in range(3):
+            lateral += (ji[s, c] - ji[0, c]) * side[0, c]
+        past = (lat + frac[i]) if lat_before + steps >= LATTICE else -1.0
+        measure_beat(beat[i], lateral, dt, past * _STEP_PHASE, dtheta)
         for j in range(s, s_max):
             for c in range(3):
                 seg_fwd[i, j, c] = seg_fwd[i, s - 1, c]

@@ -14,7 +14,7 @@ import numpy as np
 
 from btstudio.anim import kernels as k
 from btstudio.anim.fins import FinParams
-from btstudio.anim.gait import SpringTuning
+from btstudio.anim.gait import SpringTuning, wave_gain
 from btstudio.anim.spine_params import SpineParams
 from btstudio.anim.spring_spine import SpringSpine
 
@@ -71,6 +71,7 @@ def parameter_row(spine: SpineParams, fins: FinParams, tuning: SpringTuning) -> 
     row[k.P_STAGE_LAG] = tuning.stage_lag
     row[k.P_DRIVE_SCALE] = tuning.drive_scale
     row[k.P_TAIL_GAIN] = spine.tail_gain
+    row[k.P_WAVE_GAIN] = wave_gain(spine)
     row[k.P_CRUISE] = fins.cruise_speed
     for col, pair in (
         (k.P_PECT_ANGLE, fins.pectoral_angle),

@@ -68,6 +68,7 @@ _FISH_ARRAYS: dict[str, tuple[type, str]] = {
     "spacing": (np.float64, ""),
     "pect": (np.float64, ""),
     "dors": (np.float64, ""),
+    "beat": (np.float64, "beat"),
 }
 
 
@@ -130,6 +131,7 @@ class Locomotion:
             "2S": (2 * s,),
             "P": (k.N_PARAMS,),
             "cap": (cap, 3),
+            "beat": (5,),
         }[kind]
 
     def _repad(self, s_max: int, cap_max: int) -> None:
@@ -223,6 +225,7 @@ class Locomotion:
         fin_phase = self.rng.uniform(0.0, 2 * math.pi, n)
         new["pect"][:] = fin_phase
         new["dors"][:] = fin_phase * 0.5
+        new["beat"][:] = [np.inf, -np.inf, np.nan, np.nan, np.nan]  # nothing drawn yet
         for name in _FISH_ARRAYS:
             self._state[name] = np.concatenate([self._state[name], new[name]])
         self._last = {}
@@ -313,7 +316,7 @@ class Locomotion:
             st["ring"], st["newest"], st["count"], st["capacity"], st["spacing"],
             st["pect"], st["dors"],
             joints, seg_fwd, seg_side, seg_up, fins, freq, amplitude,
-            centre, offsets, raw_count,
+            centre, offsets, raw_count, st["beat"],
         )  # fmt: skip
         self._last = {
             "head": pos.copy(),
@@ -324,8 +327,18 @@ class Locomotion:
             "freq": freq,
         }
         fin_angles = FinAngles(fins[:, 0], fins[:, 1], fins[:, 2], fins[:, 3], fins[:, 4])
+        beat = st["beat"]
         return Pose(
-            joints, seg_fwd, seg_side, seg_up, fin_angles, freq, amplitude, st["blend"].copy()
+            joints,
+            seg_fwd,
+            seg_side,
+            seg_up,
+            fin_angles,
+            freq,
+            amplitude,
+            st["blend"].copy(),
+            beat[:, 3].copy(),
+            beat[:, 4].copy(),
         )
 
     def _empty_pose(self) -> Pose:
@@ -339,6 +352,8 @@ class Locomotion:
             frame.copy(),
             frame.copy(),
             fins,
+            none.copy(),
+            none.copy(),
             none.copy(),
             none.copy(),
             none.copy(),

@@ -30,6 +30,9 @@ class Pose:
     frequency: np.ndarray  # (fish,) tail-beat frequency, Hz
     amplitude: np.ndarray  # (fish,) target peak-to-peak tail excursion, metres
     blend: np.ndarray  # (fish,) share of the lateral wave applied, 0..1
+    # the tail beat as drawn, over the last complete drive cycle (NaN before the first):
+    tail_amplitude: np.ndarray  # (fish,) peak-to-peak lateral tail excursion, metres
+    tail_frequency: np.ndarray  # (fish,) beats per second, Hz
 
     def rows(self, start: int, stop: int, segments: int) -> Pose:
         """Fish ``start:stop`` cut to ``segments`` bones: views, no copies."""
@@ -45,6 +48,8 @@ class Pose:
             self.frequency[c],
             self.amplitude[c],
             self.blend[c],
+            self.tail_amplitude[c],
+            self.tail_frequency[c],
         )
 
 

@@ -32,7 +32,7 @@ import numpy as np
 
 from btstudio.anim.curve_bender import bend, stiffen, unit_tangent, vertex_frames
 from btstudio.anim.fins import FinAngles, FinOscillators, FinParams
-from btstudio.anim.gait import SpringTuning, beat_frequency, tail_amplitude
+from btstudio.anim.gait import SpringTuning, beat_frequency, tail_amplitude, wave_gain
 from btstudio.anim.path_buffer import PathBuffer
 from btstudio.anim.path_smoothing import subdivide
 from btstudio.anim.pose import LocomotionDebug, Pose
@@ -207,7 +207,7 @@ class ReferenceLocomotion:
         self.spring.advance(dtheta, half_tail * self.tuning.drive_scale)
         beta = 1.0 - math.exp(-dt / BLEND_TIME)
         self.blend += beta * (p.blend / 100.0 * self._turn_factor() - self.blend)
-        offsets = self._offsets(half_tail) * self.blend[:, None]
+        offsets = self._offsets(half_tail) * (self.blend * wave_gain(p))[:, None]
 
         self.paths.push(pos)
         raw, raw_count = self.paths.logical(pos)
@@ -237,8 +237,18 @@ class ReferenceLocomotion:
             "joints": joints,
             "freq": freq,
         }
+        unmeasured = np.full(n, np.nan)  # the reference does not measure the drawn beat
         return Pose(
-            joints, seg_fwd, seg_side, seg_up, fins, freq, 2.0 * half_tail, self.blend.copy()
+            joints,
+            seg_fwd,
+            seg_side,
+            seg_up,
+            fins,
+            freq,
+            2.0 * half_tail,
+            self.blend.copy(),
+            unmeasured,
+            unmeasured.copy(),
         )
 
     def _bend_chunk(
@@ -286,6 +296,8 @@ class ReferenceLocomotion:
             frame.copy(),
             frame.copy(),
             fins,
+            none.copy(),
+            none.copy(),
             none.copy(),
             none.copy(),
             none.copy(),

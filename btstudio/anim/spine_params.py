@@ -24,7 +24,9 @@ Keys of the ``spine:`` section of a species file (all optional; defaults in brac
                                #   to drop [20]
       turn_blend_end: 90       # bend at which the blend reached its minimum [90]
       turn_blend_min: 25       # the minimum, percent of `blend` [25]
-      stiffness: 0.15          # fraction by which every joint angle is flattened, 0..0.95
+      stiffness: 0.15          # fraction by which the path's bend over the body is
+                               #   flattened (the body wave keeps the gait's amplitude:
+                               #   it is laid on with 1 / (1 - stiffness)), 0..0.95
       smoothing: true          # smooth the travelled path with a cubic B-spline [true]
       speed_smoothing: 0.15    # time constant (s) of the speed the gait follows [0.15]
 

@@ -104,7 +104,7 @@ class ScalarLocomotion:
         drop = min(max((math.degrees(f["turn"]) - p.turn_blend_start) / span, 0.0), 1.0)
         target = p.blend / 100.0 * (1.0 - drop * (1.0 - p.turn_blend_min / 100.0))
         f["blend"] += (1.0 - math.exp(-dt / 0.25)) * (target - f["blend"])
-        offsets = [zi * f["blend"] for zi in z]
+        offsets = [zi * (f["blend"] * (1.0 / (1.0 - p.stiffness))) for zi in z]
         path = self._push_and_path(f, pos)
         if p.smoothing:
             path = self._subdivide(path)
