@@ -87,6 +87,8 @@ class Recording:
     events: list[UserEvent] = field(default_factory=list)
     reloads: list[Reload] = field(default_factory=list)
     snapshots: dict[int, bytes] = field(default_factory=dict)  # tick -> npz payload
+    focus_tick: int | None = None  # where a viewer should open (e.g. a scenario failure)
+    focus_note: str = ""  # why (e.g. the failed expectation)
 
     @property
     def duration(self) -> float:
@@ -130,6 +132,11 @@ class Recording:
             "snapshots": [
                 {"tick": t, "file": f"snapshots/{t:09d}.npz"} for t in sorted(self.snapshots)
             ],
+            **(
+                {"focus": {"tick": self.focus_tick, "note": self.focus_note}}
+                if self.focus_tick is not None
+                else {}
+            ),
         }
 
     def to_bytes(self) -> bytes:
@@ -291,7 +298,7 @@ def load_recording(path: str | os.PathLike[str], with_snapshots: bool = True) ->
         )
         raise LoadError(m.problems)
     known = {"format", "version", "seed", "dt", "fish", "radar", "animate", "ticks", "seconds",
-             "state_hash", "files", "events", "reloads", "snapshots"}  # fmt: skip
+             "state_hash", "files", "events", "reloads", "snapshots", "focus"}  # fmt: skip
     for key in data:
         if key not in known:
             m.fail((key,), f"unknown key '{key}' in a recording manifest", key=True)
@@ -352,6 +359,7 @@ def load_recording(path: str | os.PathLike[str], with_snapshots: bool = True) ->
         tick = m.integer(m.get(raw, here, "tick"), (*here, "tick"), 0, ticks)
         member = m.member(m.get(raw, here, "file"), (*here, "file"), "snapshots")
         snapshot_items.append((tick, member))
+    focus_tick, focus_note = _focus(m, data.get("focus"), ticks)
     if m.problems:
         raise LoadError(m.problems[:1])
     assert seed is not None and dt is not None and aq is not None
@@ -376,4 +384,21 @@ def load_recording(path: str | os.PathLike[str], with_snapshots: bool = True) ->
         events=sorted((e for e in events if e is not None), key=lambda e: e.tick),
         reloads=sorted(reloads, key=lambda r: r.tick),
         snapshots=snapshots,
+        focus_tick=focus_tick,
+        focus_note=focus_note,
     )
+
+
+def _focus(m: _Manifest, raw: Any, ticks: int) -> tuple[int | None, str]:
+    """The optional ``focus: {tick, note}``: where a viewer opens the recording."""
+    if raw is None:
+        return None, ""
+    if not isinstance(raw, dict) or set(raw) - {"tick", "note"}:
+        m.fail(("focus",), "'focus' must be a mapping {tick, note}")
+        return None, ""
+    tick = m.integer(m.get(raw, ("focus",), "tick"), ("focus", "tick"), 0, ticks)
+    note = raw.get("note", "")
+    if not isinstance(note, str) or len(note) > 1000:
+        m.fail(("focus", "note"), "'note' must be a text of at most 1000 characters")
+        note = ""
+    return tick, note

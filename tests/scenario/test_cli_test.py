@@ -144,3 +144,48 @@ def test_sweep_refuses_unknown_parameters(
     )
     assert main(["sweep", str(path), "--vary", "steering.school.cohesion=1:2"]) == 2
     assert "must read KEY=LO:HI:STEPS" in capsys.readouterr().err
+
+
+def test_record_failures_writes_a_recording_that_replays_to_the_failing_value(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from btstudio.engine.recording import load_recording
+    from btstudio.engine.replay import Replayer, session_from_recording
+    from btstudio.scenario.evaluate import evaluate
+    from btstudio.scenario.probe import Probe
+    from btstudio.scenario.scenario_file import load_scenario
+
+    body = f"""fish: {ONLY_TETRAS}
+seconds: 2
+seeds: [1]
+needs: {{neon_tetra: {{hunger: 0.7}}}}
+start_hour: 23
+events:
+  - {{time: 0.5, type: tap, point: [0.6, 0.3, 0.45], strength: 2}}
+expect:
+  - {{species: neon_tetra, metric: flee_events, at_least: 1}}
+  - {{name: low flee share, species: neon_tetra, metric: share_in_branch, branch: flee,
+     at_most: 0}}
+"""
+    path = write_scenario(tmp_path, body, "rec.yaml")
+    folder = tmp_path / "failures"
+    assert main(["test", str(path), "--workers", "1", "--record-failures", str(folder)]) == 1
+    out = capsys.readouterr().out.splitlines()
+    failed = [line for line in out if line.startswith("FAIL")]
+    assert len(failed) == 1 and "low flee share" in failed[0]
+    recorded = folder / "rec-seed1.btrec"
+    assert out[-1] == f"recording of a failing run: {recorded}"
+    rec = load_recording(recorded)
+    assert rec.focus_tick == 60 and "low flee share" in rec.focus_note  # end of the 2 s window
+    session = session_from_recording(rec, str(recorded))
+    assert session.aquarium.clock.start_hour == 23
+    assert float(session.fish_world.needs.hunger.min()) == 0.7
+    replayer = Replayer(session, rec, str(recorded))
+    probe = Probe(session)
+    for _ in range(rec.ticks):
+        replayer.step()
+        probe.sample()
+    scenario = load_scenario(path)
+    value = evaluate(scenario.expectations[1], probe.series())
+    worst = failed[0].split("worst ")[1].split(" (seed")[0]
+    assert value is not None and f"{value:g}" == worst
