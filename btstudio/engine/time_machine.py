@@ -256,6 +256,32 @@ class TimeMachine:
         """One tick back (Shift+F10)."""
         return self.seek(self.session.tick - 1)
 
+    def step_back_event(self) -> int:
+        """One node event back (Shift+F11) with the debugger attached: re-run the step
+        up to the event before the one the session is paused at (at a step boundary: the
+        last event of the previous step). Returns the events stepped through."""
+        s = self.session
+        debugger = s.debugger
+        if debugger is None:
+            self.step_back()
+            return 0
+        if debugger.in_step:
+            tick, here = s.tick, debugger.location
+        else:
+            tick, here = s.tick - 1, None
+        tick = max(tick, self.branch.first)
+        self.seek(tick)
+        count = 0
+        while True:  # count the events of that step up to ``here`` (or its end)
+            debugger.step_node()
+            count += 1
+            if not debugger.in_step or debugger.location == here:
+                break
+        self.seek(tick)
+        for _ in range(count - 1):
+            debugger.step_node()
+        return count - 1
+
     def switch(self, branch: Branch) -> None:
         """Make ``branch`` current and show its head."""
         self.branch = branch

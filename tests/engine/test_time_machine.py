@@ -129,3 +129,28 @@ def test_memory_budget_drops_the_oldest_snapshots() -> None:
     assert machine.branch.history.ticks()[0] == 25
     machine.seek(0)
     assert s.tick == 25
+
+
+def test_step_back_one_node_event_with_the_debugger() -> None:
+    s = _session()
+    machine = TimeMachine(s, every=10)
+    debugger = s.attach_debugger()
+    for _ in range(12):
+        s.step()
+    debugger.pause()
+    debugger.step_node()
+    debugger.step_node()
+    debugger.step_node()
+    third = debugger.location
+    debugger.step_node()
+    assert debugger.in_step and debugger.location != third
+    machine.step_back_event()
+    assert debugger.in_step and debugger.location == third and s.tick == 12
+    machine.step_back_event()
+    machine.step_back_event()
+    first_event = debugger.location
+    assert first_event is not None and debugger.in_step
+    machine.step_back_event()  # back from the first event: the step's start
+    assert s.tick == 12 and not debugger.in_step
+    machine.step_back_event()  # and from there: the last event of the previous step
+    assert s.tick == 11 and debugger.in_step and debugger.location != first_event
