@@ -60,6 +60,9 @@ def dock_aquarium(window: MainWindow) -> bool:
     from btstudio.ui.steering_live import LiveFeed
 
     install_debugger(window, panel)  # step-debugging the session the aquarium runs
+    from btstudio.ui.timetravel import install as install_time_travel
+
+    install_time_travel(window, panel)  # always-on recording, rewind, fish inspector
     window.steering_feed = LiveFeed(  # the steering table's live column
         window,
         panel.view.source,

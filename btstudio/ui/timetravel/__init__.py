@@ -1,0 +1,93 @@
+"""Time travel in the studio: the always-on recording of the aquarium's session, the
+"Time travel" scrubber tab, the "Fish" inspector tab, Shift+F10 / Shift+F11, and
+File > Save Recording.
+
+:func:`install` wires them into the main window for the session the aquarium panel runs.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from PySide6.QtGui import QAction, QKeySequence
+from PySide6.QtWidgets import QFileDialog, QMenu
+
+from btstudio.ui.timetravel.controller import TimeTravel, TravelState
+from btstudio.ui.timetravel.fish_inspector import FishInspector
+from btstudio.ui.timetravel.scrubber import Scrubber, TimeTravelPanel
+
+
+def _file_menu(window: Any) -> QMenu | None:
+    for action in window.menuBar().actions():
+        menu = action.menu()
+        if isinstance(menu, QMenu) and action.text().replace("&", "") == "File":
+            return menu
+    return None
+
+
+def _action(window: Any, text: str, key: str, slot: Any) -> QAction:
+    action = QAction(text, window)
+    if key:
+        action.setShortcut(QKeySequence(key))
+    action.triggered.connect(slot)
+    window.addAction(action)
+    return action
+
+
+def save_recording(window: Any, travel: TimeTravel, path: str | None = None) -> bool:
+    """File > Save Recording: the current timeline from tick 0 as a ``.btrec``."""
+    if path is None:
+        path, _ = QFileDialog.getSaveFileName(
+            window, "Save Recording", str(Path.cwd() / "session.btrec"), "Recordings (*.btrec)"
+        )
+        if not path:
+            return False
+    try:
+        rec = travel.recording()
+        if rec is None:
+            window.show_message("nothing recorded yet")
+            return False
+        rec.save(path)
+    except (OSError, ValueError) as exc:
+        window.show_message(f"cannot save the recording: {exc}")
+        return False
+    window.show_message(f"recording saved: {path} ({rec.ticks} ticks)")
+    return True
+
+
+def install(window: Any, panel: Any) -> TimeTravel | None:
+    """Record the aquarium panel's session; add the Time travel and Fish tabs and the
+    commands. ``None`` when the aquarium runs no engine session."""
+    source = panel.view.source
+    if getattr(source, "session", None) is None:
+        return None
+    from btstudio.engine.replay import read_sources
+
+    try:
+        sources = read_sources()
+    except Exception:  # noqa: BLE001 - unreadable project files: record without saving
+        sources = None
+    travel = TimeTravel(window, source, panel.view.run_on_source, panel.view.play, sources)
+    timeline = TimeTravelPanel(travel)
+    inspector = FishInspector(travel)
+    window.add_bottom_tab(timeline, "Time travel", "timetravel")
+    window.add_side_tab(inspector, "Fish", "fish")
+    window.time_travel = travel
+    window.time_travel_panel = timeline
+    window.fish_inspector = inspector
+    _action(window, "Step Back Tick", "Shift+F10", travel.step_back)
+    _action(window, "Step Back Event", "Shift+F11", travel.step_back_event)
+    menu = _file_menu(window)
+    save = _action(window, "Save &Recording…", "", lambda: save_recording(window, travel))
+    if menu is not None:
+        actions = menu.actions()
+        if len(actions) > 2:
+            menu.insertAction(actions[-2], save)  # before Close Tab / Quit
+        else:
+            menu.addAction(save)
+    window.action_map["save_recording"] = save
+    return travel
+
+
+__all__ = ["FishInspector", "Scrubber", "TimeTravel", "TimeTravelPanel", "TravelState", "install"]

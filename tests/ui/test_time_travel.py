@@ -1,0 +1,117 @@
+"""The studio's time travel: the scrubber seeks the live session, Shift+F10 steps back,
+the fish inspector shows the engine's values, Save Recording writes a replayable file."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PySide6.QtCore import QPoint, Qt
+from PySide6.QtGui import QAction, QKeySequence
+from PySide6.QtTest import QTest
+
+from btstudio.engine.recording import load_recording
+from btstudio.engine.replay import Replayer, session_from_recording
+from btstudio.engine.state_hash import state_hash
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def _press(window, key: str) -> None:  # type: ignore[no-untyped-def]
+    bound = [a for a in window.findChildren(QAction) if a.shortcut() == QKeySequence(key)]
+    assert len(bound) == 1, f"{key}: {[a.text() for a in bound]}"
+    bound[0].trigger()
+
+
+@pytest.fixture
+def studio(make_window):  # type: ignore[no-untyped-def]
+    from btstudio.ui.aquarium.panel import install
+    from btstudio.ui.aquarium.session_source import SessionSource
+    from btstudio.ui.debugger import install as install_debugger
+    from btstudio.ui.timetravel import install as install_time_travel
+
+    window = make_window()
+    window.open_file(ROOT / "trees" / "community_fish.yaml")
+    src = SessionSource.from_files(seed=4, fish_count=8)
+    panel = install(window, src, threaded=False)
+    panel.view.pause()  # the test steps the run itself
+    dock = install_debugger(window, panel)
+    dock.timer.stop()
+    travel = install_time_travel(window, panel)
+    assert travel is not None
+    travel.timer.stop()
+    return window, src, travel
+
+
+def test_scrubbing_shows_the_tick_and_step_back_round_trips(studio) -> None:  # type: ignore[no-untyped-def]
+    window, src, travel = studio
+    session = src.session
+    hashes = {}
+    for _ in range(40):
+        src.step()
+        hashes[session.tick] = state_hash(session)
+    travel.refresh()
+    panel = window.bottom.pages["timetravel"]
+    assert panel.scrubber.head == 40 and "tick 40" in panel.label.text()
+    scrubber = panel.scrubber
+    scrubber.resize(600, 34)
+    x = int(scrubber.x_of(13))
+    QTest.mouseClick(scrubber, Qt.MouseButton.LeftButton, pos=QPoint(x, 17))
+    assert session.tick == 13 and state_hash(session) == hashes[13]
+    assert src.paused  # held at the shown tick
+    _press(window, "Shift+F10")
+    assert session.tick == 12 and state_hash(session) == hashes[12]
+    travel.replay_from_here()
+    for _ in range(28):
+        session.step()
+    assert session.tick == 40 and state_hash(session) == hashes[40]
+    travel.refresh()
+    assert "live" in panel.label.text()
+
+
+def test_the_fish_inspector_shows_the_engine_values(studio) -> None:  # type: ignore[no-untyped-def]
+    window, src, travel = studio
+    for _ in range(15):
+        src.step(debug=True)
+    window.select_fish(3)
+    travel.refresh()
+    inspector = window.side.pages["fish"]
+    sections = {
+        inspector.tree.topLevelItem(i).text(0): inspector.tree.topLevelItem(i)
+        for i in range(inspector.tree.topLevelItemCount())
+    }
+    needs = {
+        sections["Needs"].child(i).text(0): sections["Needs"].child(i).text(1)
+        for i in range(sections["Needs"].childCount())
+    }
+    hunger = src.session.fish_world.needs.hunger[3]
+    assert needs["hunger"] == f"{hunger:.3f}"
+    action = sections["Action"].child(0).text(1)
+    assert action == src.session.action_of(3)
+    ticks, values = inspector.curves["hunger"].getData()
+    assert ticks[-1] == 15
+    assert values[-1] == pytest.approx(np.float32(hunger))
+    assert inspector.cursors[0].value() == 15
+
+
+def test_save_recording_replays_to_the_same_state(studio, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    from btstudio.ui.timetravel import save_recording
+
+    window, src, travel = studio
+    session = src.session
+    for _ in range(10):
+        src.step()
+    src.drop_food(np.array([0.4, 0.3, 0.2]))
+    for _ in range(10):
+        src.step()
+    end = state_hash(session)
+    path = tmp_path / "studio.btrec"
+    assert save_recording(window, travel, str(path))
+    rec = load_recording(path)
+    assert rec.ticks == 20 and [e.tick for e in rec.events] == [10]
+    replay = session_from_recording(rec)
+    replayer = Replayer(replay, rec)
+    for _ in range(rec.ticks):
+        replayer.step()
+    assert state_hash(replay) == end
