@@ -7,7 +7,9 @@ last heading when it stops). ``provenance`` is the position provenance vector
 the way the fish has been going lately (thesis 5.5.2.1). ``wander`` is the point on the
 unit wander sphere of each fish. ``corner_turn`` is the corner-escape decision
 (+1 turn left / counter-clockwise seen from above, -1 right, 0 none), kept until the turn
-is done. Per-behaviour force accumulators live in ``steer_acc[behaviour_slot]``.
+is done. Per-behaviour force accumulators live in ``steer_acc[behaviour_slot]``; the
+compiled steering pass sees them as one ``(slots, n, 3)`` block
+(:meth:`FishState.accumulator_block`) whose rows *are* the ``steer_acc`` arrays.
 """
 
 from __future__ import annotations
@@ -40,6 +42,8 @@ class FishState:
     wander: FloatArray
     corner_turn: IntArray
     steer_acc: dict[str, FloatArray] = field(default_factory=dict)
+    _block: FloatArray | None = field(default=None, init=False, repr=False, compare=False)
+    _block_names: tuple[str, ...] = field(default=(), init=False, repr=False, compare=False)
 
     @property
     def n(self) -> int:
@@ -95,10 +99,33 @@ class FishState:
             self.steer_acc[slot] = acc
         return acc
 
+    def accumulator_block(self, names: tuple[str, ...]) -> FloatArray:
+        """The accumulators of ``names`` as one ``(len(names), n, 3)`` array.
+
+        Built once (from the existing arrays, zeros for missing ones); afterwards
+        ``steer_acc[name]`` is the block's row, so both views stay the same data. A
+        ``steer_acc`` entry replaced from outside is picked up by a rebuild.
+        """
+        block = self._block
+        if block is not None and self._block_names == names:
+            acc = self.steer_acc
+            if all(acc.get(k) is not None and acc[k].base is block for k in names):
+                return block
+        block = np.zeros((len(names), self.n, 3))
+        for s, name in enumerate(names):
+            old = self.steer_acc.get(name)
+            if old is not None:
+                block[s] = old
+            self.steer_acc[name] = block[s]
+        self._block, self._block_names = block, names
+        return block
+
     def copy(self) -> FishState:
         """A deep copy (for snapshots and determinism checks)."""
         fields: dict[str, Any] = {
-            k: np.array(v, copy=True) for k, v in vars(self).items() if k != "steer_acc"
+            k: np.array(v, copy=True)
+            for k, v in vars(self).items()
+            if k not in ("steer_acc", "_block", "_block_names")
         }
         out = FishState(**fields)
         out.steer_acc = {k: v.copy() for k, v in self.steer_acc.items()}

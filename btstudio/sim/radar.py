@@ -27,6 +27,7 @@ import numpy as np
 
 from btstudio.sim.decoration import Obstacles
 from btstudio.sim.food import FoodPellets
+from btstudio.sim.radar_kernels import compact_neighbours
 from btstudio.sim.vecmath import FloatArray, IntArray, einsum
 
 if TYPE_CHECKING:
@@ -46,6 +47,14 @@ class NeighbourScan:
     @property
     def valid(self) -> np.ndarray:
         return np.isfinite(self.distance)
+
+
+def neighbour_csr(scan: NeighbourScan) -> tuple[IntArray, IntArray, FloatArray]:
+    """``(start, neighbour, distance)``: the scan's real neighbours in CSR form, nearest
+    first per fish (``start[i] .. start[i + 1]``; see :mod:`radar_kernels`)."""
+    index = np.ascontiguousarray(scan.index, dtype=np.int64)
+    distance = np.ascontiguousarray(scan.distance, dtype=np.float64)
+    return compact_neighbours(index, distance)
 
 
 def padded(values: FloatArray, fill: float = 0.0) -> FloatArray:

@@ -26,6 +26,7 @@ from btstudio.sim.decoration import Decoration, Obstacles, RestPlace
 from btstudio.sim.fish_state import FishState
 from btstudio.sim.food import FoodPellets
 from btstudio.sim.intents import Intents
+from btstudio.sim.motion_kernels import integrate_fish
 from btstudio.sim.species_params import BUILTIN_SPECIES, SpeciesPhysics
 from btstudio.sim.tank import Tank
 from btstudio.sim.vecmath import FloatArray, IntArray, einsum
@@ -173,7 +174,36 @@ class World:
         return self.fish.max_speed * np.maximum(self.intents.speed_factor, 1e-3)
 
     def integrate(self, force: FloatArray) -> None:
-        """Apply one steering force per fish for one step (drag, move, face, provenance)."""
+        """Apply one steering force per fish for one step (drag, move, face, provenance).
+
+        Compiled (:func:`btstudio.sim.motion_kernels.integrate_fish`); the fish get new
+        arrays (nothing that holds the previous step's arrays sees them change).
+        """
+        f = self.fish
+        force = np.ascontiguousarray(force, dtype=np.float64)
+        velocity, position = np.empty_like(f.velocity), np.empty_like(f.position)
+        forward, provenance = np.empty_like(f.forward), np.empty_like(f.provenance)
+        integrate_fish(
+            force,
+            np.ascontiguousarray(f.velocity),
+            np.ascontiguousarray(f.position),
+            np.ascontiguousarray(f.forward),
+            np.ascontiguousarray(f.provenance),
+            f.mass,
+            f.max_speed,
+            f.max_force,
+            np.ascontiguousarray(self.intents.speed_factor, dtype=np.float64),
+            self.dt,
+            self.provenance_a,
+            velocity,
+            position,
+            forward,
+            provenance,
+        )
+        f.velocity, f.position, f.forward, f.provenance = velocity, position, forward, provenance
+
+    def integrate_numpy(self, force: FloatArray) -> None:
+        """:meth:`integrate` as array expressions (the kernel's test oracle)."""
         f = self.fish
         dt = self.dt
         k = f.max_force / self.max_speed_now()

@@ -3,6 +3,20 @@
 Filled only when a step is run with ``debug=True`` (the fast path computes none of
 it). Arrays have one row per fish; rows of fish a behaviour did not run for are zero
 (forces) or NaN / -1 (geometry), and ``computed[name]`` says which rows ran.
+
+Per fish and per priority slot of its profile (row ``j`` of the fish's own table; the
+steering-table editor shows them as live columns):
+
+* ``row_force[i, j]`` - the magnitude of the row's weighted, accumulated force this
+  step (``|weight * F_acc|``, newtons, before any truncation); NaN where the row was not
+  computed this step (budget already spent, dithering already decided or roll failed,
+  or no such row).
+* ``row_cut[i, j]`` - True where the running sum's budget cut the row off: the row
+  whose addition was shortened to fill the remaining budget, and every lower row of the
+  fish's table, which was then not computed. Always False under ``weighted_sum`` (its
+  total is truncated as a whole) and ``dithering`` (no budget).
+
+Both have shape ``(n, depth)`` with ``depth`` the longest table in use.
 """
 
 from __future__ import annotations
@@ -31,6 +45,8 @@ class StepDebug:
     radar_fov_deg: dict[str, FloatArray] = field(default_factory=dict)
     neighbour_count: dict[str, IntArray] = field(default_factory=dict)
     profile: IntArray = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
+    row_force: FloatArray = field(default_factory=lambda: np.zeros((0, 0)))
+    row_cut: BoolArray = field(default_factory=lambda: np.zeros((0, 0), dtype=bool))
 
     @classmethod
     def empty(cls, n: int) -> StepDebug:

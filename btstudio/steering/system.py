@@ -1,9 +1,10 @@
 """The steering system: profiles, the per-step radar pass, combining, integration.
 
 Each fish swims under the profile ``world.intents.profile[i]`` (an index into
-:attr:`SteeringSystem.profiles`; use :meth:`SteeringSystem.index_of` to map names). A
-step groups the fish by profile and evaluates each group's priority table vectorised, so
-different profiles for different fish cost one pass per profile, not per fish::
+:attr:`SteeringSystem.profiles`; use :meth:`SteeringSystem.index_of` to map names). The
+profiles are compiled into flat tables (:mod:`steering.tables`) and one compiled pass
+(:mod:`steering.kernels`) computes every fish under its own profile, so a step is a
+handful of kernel calls whatever the mix of profiles::
 
     system = SteeringSystem(default_profiles())
     world.intents.profile[:] = system.index_of("school")
@@ -21,13 +22,13 @@ from collections.abc import Iterable, Mapping
 
 import numpy as np
 
-from btstudio.sim.radar import Radar
-from btstudio.sim.vecmath import FloatArray
+from btstudio.sim.radar import NeighbourScan, Radar
+from btstudio.sim.vecmath import FloatArray, IntArray
 from btstudio.sim.world import World
-from btstudio.steering.combiners import combine_profiles
-from btstudio.steering.context import SteerContext
 from btstudio.steering.debug import StepDebug
 from btstudio.steering.profile import SteeringProfile
+from btstudio.steering.run import run_kernels
+from btstudio.steering.tables import COMBINER_CODES, ProfileTables, compile_profiles
 
 PER_FISH_RADIUS_FROM = 300  # fish; below, one radar query per radius costs more than it saves
 
@@ -45,6 +46,8 @@ class SteeringSystem:
         self.last_debug: StepDebug | None = None
         self._facts_key: tuple[int, ...] | None = None
         self._facts_cache: list[tuple[float, tuple[float, float] | None]] = []
+        self._tables: ProfileTables | None = None
+        self._draws: IntArray = np.zeros(0, dtype=np.int64)
         self.set_profiles(profiles)
 
     def set_profiles(
@@ -63,9 +66,19 @@ class SteeringSystem:
         merged.extend(by_name.values())
         self.profiles = merged
 
-    def _facts(self) -> list[tuple[float, tuple[float, float] | None]]:
+    def facts(self) -> list[tuple[float, tuple[float, float] | None]]:
         """Per profile: neighbour radius and ``(min_length, look_ahead)`` of its obstacle
         avoidance (``None`` without one); recomputed when the profile list changes."""
+        self._refresh()
+        return self._facts_cache
+
+    def tables(self) -> ProfileTables:
+        """The compiled tables of the current profile list (see :mod:`steering.tables`)."""
+        self._refresh()
+        assert self._tables is not None
+        return self._tables
+
+    def _refresh(self) -> None:
         key = tuple(id(p) for p in self.profiles)
         if self._facts_key != key:
             facts: list[tuple[float, tuple[float, float] | None]] = []
@@ -77,8 +90,10 @@ class SteeringSystem:
                     else (float(entry.param("min_length")), float(entry.param("look_ahead")))
                 )
                 facts.append((p.neighbour_radius(), cylinder))
+            self._tables = compile_profiles(self.profiles)
+            t = self._tables
+            self._draws = 3 * t.uses_wander + t.depth * (t.combiner == COMBINER_CODES["dithering"])
             self._facts_cache, self._facts_key = facts, key
-        return self._facts_cache
 
     def names(self) -> list[str]:
         return [p.name for p in self.profiles]
@@ -90,27 +105,30 @@ class SteeringSystem:
                 return i
         raise KeyError(f"unknown steering profile '{name}' (known: {', '.join(self.names())})")
 
-    def forces(self, world: World, debug: bool = False) -> tuple[FloatArray, StepDebug | None]:
-        """The combined steering force of every fish, and the debug record if asked."""
-        n = world.fish.n
-        record = StepDebug.empty(n) if debug else None
-        out = np.zeros((n, 3))
-        if n == 0:
-            return out, record
+    def profile_indices(self, world: World) -> IntArray:
+        """Each fish's profile index (out-of-range intents fall back to profile 0)."""
         profile_of = np.asarray(world.intents.profile, dtype=np.int64)
-        profile_of = np.where((profile_of >= 0) & (profile_of < len(self.profiles)), profile_of, 0)
-        used = np.unique(profile_of).tolist()
-        facts = self._facts()
+        return np.where((profile_of >= 0) & (profile_of < len(self.profiles)), profile_of, 0)
+
+    def neighbour_scan(
+        self, world: World, profile_of: IntArray, used: list[int]
+    ) -> NeighbourScan | None:
+        """The radar's neighbour scan for this step (``None`` when no profile flocks)."""
+        facts = self.facts()
         radii = [facts[u][0] for u in used]
         radius = max(radii)
-        scan = None
-        if radius > 0:
-            # each fish looks as far as its own profile needs (see Radar.neighbours);
-            # the answers are the same, so small populations keep the one query
-            per_fish: float | FloatArray = radius
-            if min(radii) < radius and n >= PER_FISH_RADIUS_FROM:
-                per_fish = np.array([f[0] for f in facts])[profile_of]
-            scan = self.radar.neighbours(world.fish.position, per_fish)
+        if radius <= 0:
+            return None
+        # each fish looks as far as its own profile needs (see Radar.neighbours);
+        # the answers are the same, so small populations keep the one query
+        per_fish: float | FloatArray = radius
+        if min(radii) < radius and world.fish.n >= PER_FISH_RADIUS_FROM:
+            per_fish = self.tables().radius[profile_of]
+        return self.radar.neighbours(world.fish.position, per_fish)
+
+    def obstacle_candidates(self, world: World, used: list[int]) -> IntArray:
+        """Candidate obstacle spheres per fish for the longest avoidance cylinder in use."""
+        facts = self.facts()
         reach = 0.0
         top_speed: float | None = None
         for u in used:
@@ -121,13 +139,21 @@ class SteeringSystem:
                 reach = max(reach, cylinder[0] + cylinder[1] * top_speed)
         if reach > 0 and len(world.obstacles):
             reach += float(world.fish.radius.max())
-            obstacle_index, _ = self.radar.obstacles_near(
-                world.fish.position, world.obstacles, reach
-            )
-        else:
-            obstacle_index = np.zeros((n, 0), dtype=np.int64)
-        ctx = SteerContext.build(world, scan, obstacle_index, record)
-        out[:] = combine_profiles(ctx, np.arange(n), profile_of, self.profiles)
+            index, _ = self.radar.obstacles_near(world.fish.position, world.obstacles, reach)
+            return np.ascontiguousarray(index, dtype=np.int64)
+        return np.zeros((world.fish.n, 0), dtype=np.int64)
+
+    def forces(self, world: World, debug: bool = False) -> tuple[FloatArray, StepDebug | None]:
+        """The combined steering force of every fish, and the debug record if asked."""
+        n = world.fish.n
+        record = StepDebug.empty(n) if debug else None
+        if n == 0:
+            return np.zeros((0, 3)), record
+        profile_of = self.profile_indices(world)
+        used = np.unique(profile_of).tolist()
+        scan = self.neighbour_scan(world, profile_of, used)
+        candidates = self.obstacle_candidates(world, used)
+        out = run_kernels(world, self.tables(), profile_of, scan, candidates, record, self._draws)
         if record is not None:
             record.combined = out.copy()
             record.profile = profile_of.copy()

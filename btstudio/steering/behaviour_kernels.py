@@ -1,0 +1,409 @@
+"""The steering behaviours for one fish, compiled (called by :mod:`steering.kernels`).
+
+Each function computes one behaviour's raw force for fish ``i`` from the world arrays
+and its row's parameters ``prm`` (catalogue order, see :mod:`steering.tables`) and
+returns it as three floats. The formulas are those documented in
+:mod:`btstudio.steering.behaviours` and are written in the same operation order as the
+vectorised numpy versions there (which the tests keep as the oracle), so the results
+are bit-identical to them, not merely close. Debug geometry is written only when
+``debug`` is set.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from btstudio.sim.radar_kernels import in_view
+from btstudio.sim.vecmath import FloatArray, IntArray
+
+EPS = 1e-12
+Vec = tuple[float, float, float]
+
+
+@njit(cache=True, nogil=True)
+def dot3(a0: float, a1: float, a2: float, b0: float, b1: float, b2: float) -> float:
+    """A 3-vector dot product summed as numpy's ``einsum("ij,ij->i")`` sums it here.
+
+    Its SIMD loop adds ``(a0 b0 + a2 b2) + a1 b1``; summing in that order keeps the
+    kernels bit-identical to the array code (measured, tests/steering/test_steer_kernels).
+    """
+    return (a0 * b0 + a2 * b2) + a1 * b1
+
+
+@njit(cache=True, nogil=True)
+def norm3(x: float, y: float, z: float) -> float:
+    """``|v|`` as :func:`vecmath.lengths` computes it (see :func:`dot3`)."""
+    return math.sqrt(dot3(x, y, z, x, y, z))
+
+
+@njit(cache=True, nogil=True)
+def normalized(x: float, y: float, z: float) -> Vec:
+    """Unit vector (zero stays zero): ``v * (1 / |v|)`` as :func:`vecmath.normalized`."""
+    n = norm3(x, y, z)
+    s = 1.0 / max(n, EPS) if n > EPS else 0.0
+    return x * s, y * s, z * s
+
+
+@njit(cache=True, nogil=True)
+def _sign(x: float) -> float:
+    if x > 0.0:
+        return 1.0
+    if x < 0.0:
+        return -1.0
+    return x  # 0 (or NaN) as np.sign
+
+
+@njit(cache=True, nogil=True)
+def containment(
+    i: int,
+    prm: FloatArray,
+    position: FloatArray,
+    forward: FloatArray,
+    speed: float,
+    radius: float,
+    max_force: float,
+    centre: FloatArray,
+    provenance: FloatArray,
+    corner_turn: IntArray,
+    group_escape: bool,
+    debug: bool,
+    dbg_tip: FloatArray,
+    dbg_pen: FloatArray,
+) -> Vec:
+    """Wall feeler push with the corner escape (``behaviours.containment``)."""
+    base = prm[0]
+    length = max(base + prm[1] * speed, 1e-6)
+    bm = max(base * 0.5, 1e-6)
+    gain = max_force * prm[2]
+    f0, f1, f2 = forward[i, 0], forward[i, 1], forward[i, 2]
+    h0, h1, h2 = centre[0] - radius, centre[1] - radius, centre[2] - radius
+    q0, q1, q2 = position[i, 0] - centre[0], position[i, 1] - centre[1], position[i, 2] - centre[2]
+    t0, t1, t2 = q0 + f0 * length, q1 + f1 * length, q2 + f2 * length
+    tip0 = max(abs(t0) - h0, 0.0) * _sign(t0) / length
+    tip1 = max(abs(t1) - h1, 0.0) * _sign(t1) / length
+    tip2 = max(abs(t2) - h2, 0.0) * _sign(t2) / length
+    body0 = max(abs(q0) - (h0 - bm), 0.0) * _sign(q0) / bm
+    body1 = max(abs(q1) - (h1 - bm), 0.0) * _sign(q1) / bm
+    body2 = max(abs(q2) - (h2 - bm), 0.0) * _sign(q2) / bm
+    p0 = (tip0 if abs(tip0) >= abs(body0) else body0) * -gain
+    p1 = (tip1 if abs(tip1) >= abs(body1) else body1) * -gain
+    p2 = (tip2 if abs(tip2) >= abs(body2) else body2) * -gain
+    if group_escape:
+        zone = prm[3]
+        in_corner = (abs(q0) - (h0 - zone) > 0.0) and (abs(q2) - (h2 - zone) > 0.0)
+        in_corner = in_corner and prm[4] > 0.5
+        turn = corner_turn[i]
+        if in_corner or turn != 0:
+            side_tip = max(abs(tip0), abs(tip2))
+            active = in_corner and side_tip > 0.0
+            if not active:
+                turn = 0
+            elif turn == 0:
+                v0, v2 = provenance[i, 0], provenance[i, 2]
+                if abs(v0) + abs(v2) < 1e-15:
+                    v0, v2 = f0, f2
+                turn = 1 if q2 * v0 - q0 * v2 >= 0.0 else -1
+            corner_turn[i] = turn
+            if turn != 0:
+                ratio = max(side_tip, max(abs(body0), abs(body2)))
+                l0, _, l2 = normalized(f2, 0.0, -f0)
+                s = float(turn) * gain * ratio
+                along = min(dot3(p0, 0.0, p2, f0, f1, f2), 0.0)
+                p0 = l0 * s + f0 * along
+                p2 = l2 * s + f2 * along
+    if debug:
+        dbg_tip[i, 0] = t0 + centre[0]
+        dbg_tip[i, 1] = t1 + centre[1]
+        dbg_tip[i, 2] = t2 + centre[2]
+        dbg_pen[i] = max(max(abs(tip0) * length, abs(tip1) * length), abs(tip2) * length)
+    return p0, p1, p2
+
+
+@njit(cache=True, nogil=True)
+def avoidance(
+    i: int,
+    prm: FloatArray,
+    position: FloatArray,
+    forward: FloatArray,
+    speed: float,
+    radius: float,
+    max_force: float,
+    centres: FloatArray,
+    radii: FloatArray,
+    candidates: IntArray,
+    debug: bool,
+    dbg_length: FloatArray,
+    dbg_threat: IntArray,
+) -> Vec:
+    """Cylinder test against candidate spheres, soft barrier (``behaviours.avoidance``)."""
+    m = radii.shape[0]
+    kc = candidates.shape[1]
+    if m == 0 or kc == 0:
+        return 0.0, 0.0, 0.0
+    length = prm[0] + prm[1] * speed
+    if debug:
+        dbg_length[i] = length
+    clearance = max(prm[4], 1e-6)
+    body = radius + clearance
+    f0, f1, f2 = forward[i, 0], forward[i, 1], forward[i, 2]
+    best_a = np.inf
+    best_j = -1
+    b_lat0 = b_lat1 = b_lat2 = b_ld = b_r = b_reach = 0.0
+    deep = -np.inf
+    d_l0 = d_l1 = d_l2 = d_dist = 0.0
+    for j in range(kc):
+        c = candidates[i, j]
+        if c >= m:
+            continue
+        l0 = centres[c, 0] - position[i, 0]
+        l1 = centres[c, 1] - position[i, 1]
+        l2 = centres[c, 2] - position[i, 2]
+        ahead = dot3(l0, l1, l2, f0, f1, f2)
+        a0, a1, a2 = l0 - ahead * f0, l1 - ahead * f1, l2 - ahead * f2
+        lat_d = norm3(a0, a1, a2)
+        big_r = radii[c]
+        reach = big_r + body
+        if ahead >= 0.0 and ahead <= length + big_r and lat_d <= reach and ahead < best_a:
+            best_a, best_j = ahead, j
+            b_lat0, b_lat1, b_lat2, b_ld, b_r, b_reach = a0, a1, a2, lat_d, big_r, reach
+        dist = norm3(l0, l1, l2)
+        depth = reach - dist
+        if depth > deep:
+            deep = depth
+            d_l0, d_l1, d_l2, d_dist = l0, l1, l2, dist
+    o0 = o1 = o2 = 0.0
+    if best_j >= 0:
+        if b_ld > 1e-9:
+            s = max(b_ld, 1e-12)
+            s0, s1, s2 = -b_lat0 / s, -b_lat1 / s, -b_lat2 / s
+        else:
+            s0, s1, s2 = normalized(f2, 0.0, -f0)
+            s0, s1, s2 = -s0, -s1, -s2
+        lm = length
+        prox = lm / max(best_a - b_r, lm / 10.0)
+        overlap = (b_reach - b_ld) / b_reach
+        lat_scale = max_force * prm[2] * overlap * prox
+        brake = max_force * prm[3] * prox
+        o0 = s0 * lat_scale + -f0 * brake
+        o1 = s1 * lat_scale + -f1 * brake
+        o2 = s2 * lat_scale + -f2 * brake
+        if debug:
+            dbg_threat[i] = candidates[i, best_j]
+    if deep > 0.0:
+        s = max(d_dist, 1e-12)
+        scale = max_force * 2.0 * deep / clearance
+        o0 += -d_l0 / s * scale
+        o1 += -d_l1 / s * scale
+        o2 += -d_l2 / s * scale
+    return o0, o1, o2
+
+
+@njit(cache=True, nogil=True)
+def steer_to(
+    i: int, d0: float, d1: float, d2: float, velocity: FloatArray, mf: float, ms: float
+) -> Vec:
+    """``(desired - velocity) * max_force / max_speed``."""
+    scale = mf / ms
+    return (
+        (d0 - velocity[i, 0]) * scale,
+        (d1 - velocity[i, 1]) * scale,
+        (d2 - velocity[i, 2]) * scale,
+    )
+
+
+@njit(cache=True, nogil=True)
+def seek_point(
+    i: int,
+    t0: float,
+    t1: float,
+    t2: float,
+    slow: float,
+    position: FloatArray,
+    velocity: FloatArray,
+    mf: float,
+    ms: float,
+) -> Vec:
+    """Seek a point (NaN: none) with arrival inside ``slow`` (``targets.seek_points``)."""
+    if np.isnan(t0):
+        return 0.0, 0.0, 0.0
+    o0, o1, o2 = t0 - position[i, 0], t1 - position[i, 1], t2 - position[i, 2]
+    speed = ms
+    if slow > 0:
+        arrive = min(norm3(o0, o1, o2) / max(slow, 1e-12), 1.0)
+        speed = speed * arrive
+    u0, u1, u2 = normalized(o0, o1, o2)
+    return steer_to(i, u0 * speed, u1 * speed, u2 * speed, velocity, mf, ms)
+
+
+@njit(cache=True, nogil=True)
+def flee_point(
+    i: int,
+    t0: float,
+    t1: float,
+    t2: float,
+    panic: float,
+    position: FloatArray,
+    velocity: FloatArray,
+    mf: float,
+    ms: float,
+) -> Vec:
+    """Flee a point (NaN: none), only within ``panic`` when > 0 (``targets.flee_points``)."""
+    if np.isnan(t0):
+        return 0.0, 0.0, 0.0
+    a0, a1, a2 = position[i, 0] - t0, position[i, 1] - t1, position[i, 2] - t2
+    if panic > 0 and not norm3(a0, a1, a2) < panic:
+        return 0.0, 0.0, 0.0
+    u0, u1, u2 = normalized(a0, a1, a2)
+    return steer_to(i, u0 * ms, u1 * ms, u2 * ms, velocity, mf, ms)
+
+
+@njit(cache=True, nogil=True)
+def predicted(
+    i: int,
+    t: int,
+    cap: float,
+    position: FloatArray,
+    velocity: FloatArray,
+    speed: FloatArray,
+    ms: float,
+) -> Vec:
+    """Future position of target fish ``t`` (NaN for none; ``targets.predicted_positions``)."""
+    if t < 0 or t >= position.shape[0] or t == i:
+        return np.nan, np.nan, np.nan
+    o0, o1, o2 = (
+        position[t, 0] - position[i, 0],
+        position[t, 1] - position[i, 1],
+        (position[t, 2] - position[i, 2]),
+    )
+    horizon = min(norm3(o0, o1, o2) / (ms + speed[t]), cap)
+    return (
+        position[t, 0] + velocity[t, 0] * horizon,
+        position[t, 1] + velocity[t, 1] * horizon,
+        position[t, 2] + velocity[t, 2] * horizon,
+    )
+
+
+@njit(cache=True, nogil=True)
+def flocking(
+    code: int,
+    i: int,
+    prm: FloatArray,
+    position: FloatArray,
+    forward: FloatArray,
+    species: IntArray,
+    nb_start: IntArray,
+    nb_index: IntArray,
+    nb_dist: FloatArray,
+    mf: float,
+) -> tuple[float, float, float, int]:
+    """Separation (6), cohesion (7), alignment (8) or swarming (9); also the count seen."""
+    radius = prm[0]
+    cos_half = prm[8]
+    kin = prm[2] > 0.5
+    s0 = s1 = s2 = 0.0
+    count = 0
+    for e in range(nb_start[i], nb_start[i + 1]):
+        k = nb_index[e]
+        d = nb_dist[e]
+        if not in_view(i, k, d, position, forward, species, radius, cos_half, kin):
+            continue
+        count += 1
+        if code == 8:
+            s0 += forward[k, 0]
+            s1 += forward[k, 1]
+            s2 += forward[k, 2]
+            continue
+        o0 = position[k, 0] - position[i, 0]
+        o1 = position[k, 1] - position[i, 1]
+        o2 = position[k, 2] - position[i, 2]
+        if code == 6:
+            dd = max(d, 1e-6)
+            w = 1.0 / (dd * dd)
+            s0 += w * o0
+            s1 += w * o1
+            s2 += w * o2
+        elif code == 7:
+            s0 += o0
+            s1 += o1
+            s2 += o2
+        else:
+            dd = max(d, 1e-6)
+            r = dd / prm[3]
+            n, m = prm[6], prm[7]
+            mag = -n * prm[4] / r ** (n + 1.0) + m * prm[5] / r ** (m + 1.0)
+            s0 += mag * (-o0 / dd)
+            s1 += mag * (-o1 / dd)
+            s2 += mag * (-o2 / dd)
+    if code == 6:
+        k6 = mf * radius
+        return -s0 * k6, -s1 * k6, -s2 * k6, count
+    if code == 7:
+        c = float(max(count, 1))
+        k7 = mf / radius
+        return s0 / c * k7, s1 / c * k7, s2 / c * k7, count
+    if code == 8:
+        if count == 0:
+            return 0.0, 0.0, 0.0, 0
+        c = float(count)
+        return (
+            (s0 / c - forward[i, 0]) * mf,
+            (s1 / c - forward[i, 1]) * mf,
+            (s2 / c - forward[i, 2]) * mf,
+            count,
+        )
+    return s0 * mf, s1 * mf, s2 * mf, count
+
+
+@njit(cache=True, nogil=True)
+def level(
+    i: int,
+    prm: FloatArray,
+    position: FloatArray,
+    band_low: FloatArray,
+    band_high: FloatArray,
+    height: float,
+    mf: float,
+) -> Vec:
+    """Vertical push back into the depth band (``attitude.level``)."""
+    low = band_low[i] if np.isnan(prm[2]) else prm[2]
+    high = band_high[i] if np.isnan(prm[3]) else prm[3]
+    y = position[i, 1]
+    below = max(low * height - y, 0.0)
+    above = max(y - high * height, 0.0)
+    return 0.0, (below - above) * (mf * prm[1] / prm[0]), 0.0
+
+
+@njit(cache=True, nogil=True)
+def wander(
+    i: int,
+    prm: FloatArray,
+    u0: float,
+    u1: float,
+    u2: float,
+    forward: FloatArray,
+    provenance: FloatArray,
+    wander_point: FloatArray,
+    mf: float,
+) -> Vec:
+    """Jitter the wander point by the pre-drawn uniforms ``u`` (``targets.wander``)."""
+    rate = prm[2]
+    w0 = wander_point[i, 0] + (-1.0 + 2.0 * u0) * rate
+    w1 = wander_point[i, 1] + (-1.0 + 2.0 * u1) * rate
+    w2 = wander_point[i, 2] + (-1.0 + 2.0 * u2) * rate
+    bias = prm[4]
+    if bias > 0:
+        v0, v1, v2 = normalized(provenance[i, 0], provenance[i, 1], provenance[i, 2])
+        br = bias * rate
+        w0, w1, w2 = w0 + v0 * br, w1 + v1 * br, w2 + v2 * br
+    w0, w1, w2 = normalized(w0, w1, w2)
+    wander_point[i, 0] = w0
+    wander_point[i, 1] = w1
+    wander_point[i, 2] = w2
+    t0 = forward[i, 0] * prm[0] + w0 * prm[1]
+    t1 = (forward[i, 1] * prm[0] + w1 * prm[1]) * prm[3]
+    t2 = forward[i, 2] * prm[0] + w2 * prm[1]
+    n0, n1, n2 = normalized(t0, t1, t2)
+    return n0 * mf, n1 * mf, n2 * mf

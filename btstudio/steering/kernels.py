@@ -1,0 +1,250 @@
+"""The compiled steering pass: every fish, every profile, the three combiners, one call.
+
+:func:`steer_all` walks the priority slots of the compiled profile tables
+(:mod:`steering.tables`) and, slot by slot, every fish whose profile has a row there:
+it computes the row's behaviour (:mod:`steering.behaviour_kernels`), low-passes it
+through the fish's per-behaviour accumulator, weights it and hands it to the fish's
+combiner (weighted truncated sum, truncated running sum that stops computing a fish's
+lower priorities once its budget is spent, or prioritised dithering). The semantics are
+those of :mod:`btstudio.steering.combiners`.
+
+The walk goes combiner by combiner, slot by slot and, within a slot, behaviour by
+behaviour in name order, fish in index order: exactly the order the vectorised
+combiners evaluated their groups in. That order matters for the random numbers only:
+they are drawn by numpy *before* the call (``rand``, standard uniforms from the world's
+generator) and consumed here in that order, so the stream is the one the vectorised code
+drew (wander: three per computed fish; dithering: one roll per undecided fish and row).
+The call returns how many it consumed; the caller rewinds the generator to exactly that.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from btstudio.sim.vecmath import BoolArray, FloatArray, IntArray
+from btstudio.steering.behaviour_kernels import (
+    avoidance,
+    containment,
+    flee_point,
+    flocking,
+    level,
+    norm3,
+    predicted,
+    seek_point,
+    wander,
+)
+
+# behaviour codes: the catalogue's order (steering.tables.NAMES)
+CONTAINMENT, AVOIDANCE, EVADE, FLEE, SEEK, PURSUIT = 0, 1, 2, 3, 4, 5
+SEPARATION, COHESION, ALIGNMENT, SWARMING, LEVEL, WANDER, BALANCE = 6, 7, 8, 9, 10, 11, 12
+WEIGHTED, RUNNING, DITHERING = 0, 1, 2
+
+
+@njit(cache=True, nogil=True)
+def _behaviour(
+    code: int,
+    i: int,
+    prm: FloatArray,
+    group_escape: bool,
+    u0: float,
+    u1: float,
+    u2: float,
+    world_f: tuple[FloatArray, ...],
+    world_i: tuple[IntArray, ...],
+    tank: FloatArray,
+    debug: bool,
+    dbg_f: tuple[FloatArray, ...],
+    dbg_i: tuple[IntArray, ...],
+) -> tuple[float, float, float]:
+    """The raw force of behaviour ``code`` for fish ``i`` (dispatch)."""
+    position, velocity, forward, speed, max_speed, max_force, radius = world_f[:7]
+    band_low, band_high, provenance, wander_point, seek_target, flee_target = world_f[7:13]
+    centres, radii, nb_dist = world_f[13:]
+    species, corner_turn, pursue, evade, candidates, nb_start, nb_index = world_i
+    tip, pen, length, cone_r, cone_fov = dbg_f
+    threat, cone_n = dbg_i
+    mf = max_force[i]
+    ms = max_speed[i]
+    if code == CONTAINMENT:
+        return containment(
+            i, prm, position, forward, speed[i], radius[i], mf, tank, provenance,
+            corner_turn, group_escape, debug, tip, pen,
+        )  # fmt: skip
+    if code == AVOIDANCE:
+        return avoidance(
+            i, prm, position, forward, speed[i], radius[i], mf, centres, radii, candidates,
+            debug, length, threat,
+        )  # fmt: skip
+    if code == FLEE:
+        t = flee_target
+        return flee_point(i, t[i, 0], t[i, 1], t[i, 2], prm[0], position, velocity, mf, ms)
+    if code == SEEK:
+        t = seek_target
+        return seek_point(i, t[i, 0], t[i, 1], t[i, 2], prm[0], position, velocity, mf, ms)
+    if code == PURSUIT:
+        p0, p1, p2 = predicted(i, pursue[i], prm[0], position, velocity, speed, ms)
+        return seek_point(i, p0, p1, p2, 0.0, position, velocity, mf, ms)
+    if code == EVADE:
+        p0, p1, p2 = predicted(i, evade[i], np.inf, position, velocity, speed, ms)
+        return flee_point(i, p0, p1, p2, prm[0], position, velocity, mf, ms)
+    if code >= SEPARATION and code <= SWARMING:
+        f0, f1, f2, count = flocking(
+            code, i, prm, position, forward, species, nb_start, nb_index, nb_dist, mf
+        )
+        if debug:
+            cone_r[code, i] = prm[0]
+            cone_fov[code, i] = prm[1]
+            cone_n[code, i] = count
+        return f0, f1, f2
+    if code == LEVEL:
+        return level(i, prm, position, band_low, band_high, tank[3], mf)
+    if code == WANDER:
+        return wander(i, prm, u0, u1, u2, forward, provenance, wander_point, mf)
+    return 0.0, -forward[i, 1] * mf * prm[0], 0.0  # BALANCE
+
+
+@njit(cache=True, nogil=True)
+def _truncate(x: float, y: float, z: float, limit: float) -> tuple[float, float, float]:
+    n = norm3(x, y, z)
+    s = limit / max(n, 1e-12) if n > limit else 1.0
+    return x * s, y * s, z * s
+
+
+@njit(cache=True, nogil=True)
+def steer_all(
+    profile_of: IntArray,
+    tables_i: tuple[IntArray, ...],
+    tables_f: tuple[FloatArray, ...],
+    world_f: tuple[FloatArray, ...],
+    world_i: tuple[IntArray, ...],
+    tank: FloatArray,
+    acc: FloatArray,
+    rand: FloatArray,
+    out: FloatArray,
+    debug: bool,
+    dbg_f: tuple[FloatArray, ...],
+    dbg_i: tuple[IntArray, ...],
+    dbg_acc: FloatArray,
+    dbg_computed: BoolArray,
+    row_force: FloatArray,
+    row_cut: BoolArray,
+) -> int:
+    """Every fish's combined force into ``out``; returns the random numbers consumed.
+
+    ``acc[code, i]`` are the accumulators (updated); with ``debug`` the accumulated force
+    of each computed row goes to ``dbg_acc[code, i]`` (``dbg_computed`` marks it), the
+    row's weighted magnitude to ``row_force[i, slot]`` and whether the running sum's
+    budget cut the row off (shortened, or not computed because it was spent) to
+    ``row_cut[i, slot]``.
+    """
+    row_start, combiner, code_of, slot_types, slot_raw = tables_i
+    multiplier, weight, accum, probability, params = tables_f
+    max_force = world_f[5]
+    n = profile_of.shape[0]
+    depth = slot_types.shape[0]
+    members = np.empty(n, dtype=np.int64)
+    live = np.zeros(n, dtype=np.bool_)  # running sum: still in budget; dithering: undecided
+    cursor = 0
+    for i in range(n):
+        out[i, 0] = 0.0
+        out[i, 1] = 0.0
+        out[i, 2] = 0.0
+    for comb in range(3):
+        present = False
+        for i in range(n):
+            live[i] = combiner[profile_of[i]] == comb
+            present = present or live[i]
+        if not present:
+            continue
+        for j in range(depth):
+            for s in range(slot_types.shape[1]):
+                code = slot_types[j, s]
+                if code < 0:
+                    break
+                # the group: fish of this combiner, in play, with `code` at slot j
+                m = 0
+                all_raw = True
+                escape = False
+                for i in range(n):
+                    if not live[i]:
+                        continue
+                    p = profile_of[i]
+                    r = row_start[p] + j
+                    if r >= row_start[p + 1] or code_of[r] != code:
+                        continue
+                    if comb == DITHERING:
+                        roll = rand[cursor] < probability[r]
+                        cursor += 1
+                        if not roll:
+                            continue
+                    members[m] = i
+                    m += 1
+                    all_raw = all_raw and accum[r] >= 1.0
+                    escape = escape or params[r, 4] > 0.5
+                if m == 0:
+                    continue
+                raw_only = slot_raw[j, code] == 1 or (slot_raw[j, code] == -1 and all_raw)
+                for g in range(m):
+                    i = members[g]
+                    p = profile_of[i]
+                    r = row_start[p] + j
+                    u0 = u1 = u2 = 0.0
+                    if code == WANDER:
+                        u0, u1, u2 = rand[cursor], rand[cursor + 1], rand[cursor + 2]
+                        cursor += 3
+                    x, y, z = _behaviour(
+                        code, i, params[r], code == CONTAINMENT and escape, u0, u1, u2,
+                        world_f, world_i, tank, debug, dbg_f, dbg_i,
+                    )  # fmt: skip
+                    if not raw_only:
+                        a = accum[r]
+                        x = acc[code, i, 0] + (x - acc[code, i, 0]) * a
+                        y = acc[code, i, 1] + (y - acc[code, i, 1]) * a
+                        z = acc[code, i, 2] + (z - acc[code, i, 2]) * a
+                    acc[code, i, 0] = x
+                    acc[code, i, 1] = y
+                    acc[code, i, 2] = z
+                    if debug:
+                        dbg_acc[code, i, 0] = x
+                        dbg_acc[code, i, 1] = y
+                        dbg_acc[code, i, 2] = z
+                        dbg_computed[code, i] = True
+                    w = weight[r]
+                    x, y, z = x * w, y * w, z * w
+                    size = norm3(x, y, z)
+                    if debug:
+                        row_force[i, j] = size
+                    limit = max_force[i] * multiplier[p]
+                    if comb == WEIGHTED:
+                        out[i, 0] += x
+                        out[i, 1] += y
+                        out[i, 2] += z
+                    elif comb == RUNNING:
+                        o0, o1, o2 = out[i, 0], out[i, 1], out[i, 2]
+                        remaining = limit - norm3(o0, o1, o2)
+                        if size < remaining:
+                            out[i, 0] = o0 + x
+                            out[i, 1] = o1 + y
+                            out[i, 2] = o2 + z
+                        else:
+                            k = max(remaining, 0.0) / max(size, 1e-300)
+                            out[i, 0] = o0 + x * k
+                            out[i, 1] = o1 + y * k
+                            out[i, 2] = o2 + z * k
+                            live[i] = False
+                            if debug:
+                                for jj in range(j, row_start[p + 1] - row_start[p]):
+                                    row_cut[i, jj] = True
+                    elif size > 1e-12 * limit:  # dithering: a non-zero force decides
+                        out[i, 0], out[i, 1], out[i, 2] = _truncate(x, y, z, limit)
+                        live[i] = False
+        if comb == WEIGHTED:
+            for i in range(n):
+                p = profile_of[i]
+                if combiner[p] == WEIGHTED:
+                    limit = max_force[i] * multiplier[p]
+                    out[i, 0], out[i, 1], out[i, 2] = _truncate(
+                        out[i, 0], out[i, 1], out[i, 2], limit
+                    )
+    return cursor
