@@ -42,8 +42,6 @@ class FishState:
     wander: FloatArray
     corner_turn: IntArray
     steer_acc: dict[str, FloatArray] = field(default_factory=dict)
-    _block: FloatArray | None = field(default=None, init=False, repr=False, compare=False)
-    _block_names: tuple[str, ...] = field(default=(), init=False, repr=False, compare=False)
 
     @property
     def n(self) -> int:
@@ -102,30 +100,52 @@ class FishState:
     def accumulator_block(self, names: tuple[str, ...]) -> FloatArray:
         """The accumulators of ``names`` as one ``(len(names), n, 3)`` array.
 
-        Built once (from the existing arrays, zeros for missing ones); afterwards
-        ``steer_acc[name]`` is the block's row, so both views stay the same data. A
-        ``steer_acc`` entry replaced from outside is picked up by a rebuild.
+        The ``steer_acc`` arrays of those names are rows of the block (views), so both
+        are the same data; the block is found again through them (no extra attribute,
+        so snapshots and state hashes see exactly ``steer_acc``). Rows of names not in
+        ``steer_acc`` are zero, as a new accumulator is. Arrays put into ``steer_acc``
+        from outside (a restored snapshot, a copy) are taken over by a rebuild.
+        Call :meth:`adopt_accumulators` after a pass that computed new ones.
         """
-        block = self._block
-        if block is not None and self._block_names == names:
-            acc = self.steer_acc
-            if all(acc.get(k) is not None and acc[k].base is block for k in names):
-                return block
-        block = np.zeros((len(names), self.n, 3))
-        for s, name in enumerate(names):
-            old = self.steer_acc.get(name)
-            if old is not None:
-                block[s] = old
-            self.steer_acc[name] = block[s]
-        self._block, self._block_names = block, names
+        acc = self.steer_acc
+        block: FloatArray | None = None
+        for name in names:
+            value = acc.get(name)
+            if value is not None:
+                block = value.base if isinstance(value.base, np.ndarray) else None
+                break
+        shape = (len(names), self.n, 3)
+        if block is None or block.shape != shape or not block.flags.c_contiguous:
+            block = None
+        else:
+            row = self.n * 3 * block.itemsize
+            base = block.ctypes.data
+            for s, name in enumerate(names):
+                value = acc.get(name)
+                if value is None:
+                    block[s] = 0.0
+                elif value.base is not block or value.ctypes.data != base + s * row:
+                    block = None
+                    break
+        if block is None:
+            block = np.zeros(shape)
+            for s, name in enumerate(names):
+                if name in acc:
+                    block[s] = acc[name]
+                    acc[name] = block[s]  # same key: the dict keeps its order
         return block
+
+    def adopt_accumulators(self, block: FloatArray, names: tuple[str, ...], new: list[str]) -> None:
+        """Give the names ``new`` (of the block's ``names``) their ``steer_acc`` rows, in
+        the order given (the order a dict of accumulators created on first use has)."""
+        for name in new:
+            if name not in self.steer_acc:
+                self.steer_acc[name] = block[names.index(name)]
 
     def copy(self) -> FishState:
         """A deep copy (for snapshots and determinism checks)."""
         fields: dict[str, Any] = {
-            k: np.array(v, copy=True)
-            for k, v in vars(self).items()
-            if k not in ("steer_acc", "_block", "_block_names")
+            k: np.array(v, copy=True) for k, v in vars(self).items() if k != "steer_acc"
         }
         out = FishState(**fields)
         out.steer_acc = {k: v.copy() for k, v in self.steer_acc.items()}

@@ -129,6 +129,7 @@ def steer_all(
     dbg_computed: BoolArray,
     row_force: FloatArray,
     row_cut: BoolArray,
+    first: IntArray,
 ) -> int:
     """Every fish's combined force into ``out``; returns the random numbers consumed.
 
@@ -136,7 +137,8 @@ def steer_all(
     of each computed row goes to ``dbg_acc[code, i]`` (``dbg_computed`` marks it), the
     row's weighted magnitude to ``row_force[i, slot]`` and whether the running sum's
     budget cut the row off (shortened, or not computed because it was spent) to
-    ``row_cut[i, slot]``.
+    ``row_cut[i, slot]``. ``first[code]`` (-1 on entry) gets the rank at which behaviour
+    ``code`` was first computed this step (its accumulator is created in that order).
     """
     row_start, combiner, code_of, slot_types, slot_raw = tables_i
     multiplier, weight, accum, probability, params = tables_f
@@ -146,6 +148,7 @@ def steer_all(
     members = np.empty(n, dtype=np.int64)
     live = np.zeros(n, dtype=np.bool_)  # running sum: still in budget; dithering: undecided
     cursor = 0
+    ranked = 0
     for i in range(n):
         out[i, 0] = 0.0
         out[i, 1] = 0.0
@@ -184,6 +187,9 @@ def steer_all(
                     escape = escape or params[r, 4] > 0.5
                 if m == 0:
                     continue
+                if first[code] < 0:
+                    first[code] = ranked
+                    ranked += 1
                 raw_only = slot_raw[j, code] == 1 or (slot_raw[j, code] == -1 and all_raw)
                 for g in range(m):
                     i = members[g]

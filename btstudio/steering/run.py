@@ -125,6 +125,7 @@ def run_kernels(
         dbg_computed = np.zeros((0, 0), dtype=np.bool_)
         row_force = z2
         row_cut = np.zeros((0, 0), dtype=np.bool_)
+    first = np.full(t, -1, dtype=np.int64)
     tables_i = (
         tables.row_start,
         tables.combiner,
@@ -156,7 +157,10 @@ def run_kernels(
         dbg_computed,
         row_force,
         row_cut,
+        first,
     )
+    if len(f.steer_acc) < t and first.max() >= 0:
+        f.adopt_accumulators(acc, NAMES, [NAMES[c] for c in np.argsort(first) if first[c] >= 0])
     _rewind(world, state, drawn, int(used))
     if record is not None:
         _fill_record(record, dbg_f, dbg_i, dbg_acc, dbg_computed, row_force, row_cut)

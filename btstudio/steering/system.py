@@ -28,7 +28,7 @@ from btstudio.sim.world import World
 from btstudio.steering.debug import StepDebug
 from btstudio.steering.profile import SteeringProfile
 from btstudio.steering.run import run_kernels
-from btstudio.steering.tables import COMBINER_CODES, ProfileTables, compile_profiles
+from btstudio.steering.tables import ProfileTables, compiled
 
 PER_FISH_RADIUS_FROM = 300  # fish; below, one radar query per radius costs more than it saves
 
@@ -46,8 +46,6 @@ class SteeringSystem:
         self.last_debug: StepDebug | None = None
         self._facts_key: tuple[int, ...] | None = None
         self._facts_cache: list[tuple[float, tuple[float, float] | None]] = []
-        self._tables: ProfileTables | None = None
-        self._draws: IntArray = np.zeros(0, dtype=np.int64)
         self.set_profiles(profiles)
 
     def set_profiles(
@@ -74,9 +72,7 @@ class SteeringSystem:
 
     def tables(self) -> ProfileTables:
         """The compiled tables of the current profile list (see :mod:`steering.tables`)."""
-        self._refresh()
-        assert self._tables is not None
-        return self._tables
+        return compiled(self.profiles)[0]
 
     def _refresh(self) -> None:
         key = tuple(id(p) for p in self.profiles)
@@ -90,9 +86,6 @@ class SteeringSystem:
                     else (float(entry.param("min_length")), float(entry.param("look_ahead")))
                 )
                 facts.append((p.neighbour_radius(), cylinder))
-            self._tables = compile_profiles(self.profiles)
-            t = self._tables
-            self._draws = 3 * t.uses_wander + t.depth * (t.combiner == COMBINER_CODES["dithering"])
             self._facts_cache, self._facts_key = facts, key
 
     def names(self) -> list[str]:
@@ -153,7 +146,8 @@ class SteeringSystem:
         used = np.unique(profile_of).tolist()
         scan = self.neighbour_scan(world, profile_of, used)
         candidates = self.obstacle_candidates(world, used)
-        out = run_kernels(world, self.tables(), profile_of, scan, candidates, record, self._draws)
+        tables, draws = compiled(self.profiles)
+        out = run_kernels(world, tables, profile_of, scan, candidates, record, draws)
         if record is not None:
             record.combined = out.copy()
             record.profile = profile_of.copy()

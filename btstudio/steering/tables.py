@@ -65,6 +65,25 @@ class ProfileTables:
         return int(self.slot_types.shape[0])
 
 
+_CACHE: dict[tuple[int, ...], tuple[Sequence[SteeringProfile], ProfileTables, IntArray]] = {}
+
+
+def compiled(profiles: Sequence[SteeringProfile]) -> tuple[ProfileTables, IntArray]:
+    """The tables of ``profiles`` and, per profile, the most random numbers one of its fish
+    uses per step (3 for wander, one roll per row under dithering); cached while the same
+    profile objects are in use (kept out of the objects a snapshot walks)."""
+    key = tuple(id(p) for p in profiles)
+    hit = _CACHE.get(key)
+    if hit is None:
+        if len(_CACHE) > 32:
+            _CACHE.clear()
+        t = compile_profiles(profiles)
+        draws = 3 * t.uses_wander + t.depth * (t.combiner == COMBINER_CODES["dithering"])
+        hit = (list(profiles), t, draws.astype(np.int64))  # keeps the ids unique
+        _CACHE[key] = hit
+    return hit[1], hit[2]
+
+
 def compile_profiles(profiles: Sequence[SteeringProfile]) -> ProfileTables:
     """The tables of ``profiles`` (index = profile index)."""
     rows = [e for p in profiles for e in p.behaviours]
