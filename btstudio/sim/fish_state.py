@@ -115,18 +115,19 @@ class FishState:
                 block = value.base if isinstance(value.base, np.ndarray) else None
                 break
         shape = (len(names), self.n, 3)
-        if block is None or block.shape != shape or not block.flags.c_contiguous:
-            block = None
-        else:
-            row = self.n * 3 * block.itemsize
-            base = block.ctypes.data
+        if block is not None and block.shape == shape and block.flags.c_contiguous:
+            found: FloatArray = block
+            row = self.n * 3 * found.itemsize
+            base = found.ctypes.data
             for s, name in enumerate(names):
                 value = acc.get(name)
                 if value is None:
-                    block[s] = 0.0
-                elif value.base is not block or value.ctypes.data != base + s * row:
+                    found[s] = 0.0
+                elif value.base is not found or value.ctypes.data != base + s * row:
                     block = None
                     break
+        else:
+            block = None
         if block is None:
             block = np.zeros(shape)
             for s, name in enumerate(names):

@@ -1,7 +1,7 @@
 """The steering behaviours for one fish, compiled (called by :mod:`steering.kernels`).
 
 Each function computes one behaviour's raw force for fish ``i`` from the world arrays
-and its row's parameters ``prm`` (catalogue order, see :mod:`steering.tables`) and
+and its row's parameters ``prm[r]`` (catalogue order, see :mod:`steering.tables`) and
 returns it as three floats. The formulas are those documented in
 :mod:`btstudio.steering.behaviours` and are written in the same operation order as the
 vectorised numpy versions there (which the tests keep as the oracle), so the results
@@ -23,7 +23,7 @@ EPS = 1e-12
 Vec = tuple[float, float, float]
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, inline="always")
 def dot3(a0: float, a1: float, a2: float, b0: float, b1: float, b2: float) -> float:
     """A 3-vector dot product summed as numpy's ``einsum("ij,ij->i")`` sums it here.
 
@@ -33,13 +33,13 @@ def dot3(a0: float, a1: float, a2: float, b0: float, b1: float, b2: float) -> fl
     return (a0 * b0 + a2 * b2) + a1 * b1
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, inline="always")
 def norm3(x: float, y: float, z: float) -> float:
     """``|v|`` as :func:`vecmath.lengths` computes it (see :func:`dot3`)."""
     return math.sqrt(dot3(x, y, z, x, y, z))
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, inline="always")
 def normalized(x: float, y: float, z: float) -> Vec:
     """Unit vector (zero stays zero): ``v * (1 / |v|)`` as :func:`vecmath.normalized`."""
     n = norm3(x, y, z)
@@ -47,7 +47,7 @@ def normalized(x: float, y: float, z: float) -> Vec:
     return x * s, y * s, z * s
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, inline="always")
 def _sign(x: float) -> float:
     if x > 0.0:
         return 1.0
@@ -56,10 +56,11 @@ def _sign(x: float) -> float:
     return x  # 0 (or NaN) as np.sign
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, inline="always")
 def containment(
     i: int,
     prm: FloatArray,
+    r: int,
     position: FloatArray,
     forward: FloatArray,
     speed: float,
@@ -74,10 +75,10 @@ def containment(
     dbg_pen: FloatArray,
 ) -> Vec:
     """Wall feeler push with the corner escape (``behaviours.containment``)."""
-    base = prm[0]
-    length = max(base + prm[1] * speed, 1e-6)
+    base = prm[r, 0]
+    length = max(base + prm[r, 1] * speed, 1e-6)
     bm = max(base * 0.5, 1e-6)
-    gain = max_force * prm[2]
+    gain = max_force * prm[r, 2]
     f0, f1, f2 = forward[i, 0], forward[i, 1], forward[i, 2]
     h0, h1, h2 = centre[0] - radius, centre[1] - radius, centre[2] - radius
     q0, q1, q2 = position[i, 0] - centre[0], position[i, 1] - centre[1], position[i, 2] - centre[2]
@@ -92,9 +93,9 @@ def containment(
     p1 = (tip1 if abs(tip1) >= abs(body1) else body1) * -gain
     p2 = (tip2 if abs(tip2) >= abs(body2) else body2) * -gain
     if group_escape:
-        zone = prm[3]
+        zone = prm[r, 3]
         in_corner = (abs(q0) - (h0 - zone) > 0.0) and (abs(q2) - (h2 - zone) > 0.0)
-        in_corner = in_corner and prm[4] > 0.5
+        in_corner = in_corner and prm[r, 4] > 0.5
         turn = corner_turn[i]
         if in_corner or turn != 0:
             side_tip = max(abs(tip0), abs(tip2))
@@ -122,10 +123,11 @@ def containment(
     return p0, p1, p2
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, inline="always")
 def avoidance(
     i: int,
     prm: FloatArray,
+    r: int,
     position: FloatArray,
     forward: FloatArray,
     speed: float,
@@ -143,10 +145,10 @@ def avoidance(
     kc = candidates.shape[1]
     if m == 0 or kc == 0:
         return 0.0, 0.0, 0.0
-    length = prm[0] + prm[1] * speed
+    length = prm[r, 0] + prm[r, 1] * speed
     if debug:
         dbg_length[i] = length
-    clearance = max(prm[4], 1e-6)
+    clearance = max(prm[r, 4], 1e-6)
     body = radius + clearance
     f0, f1, f2 = forward[i, 0], forward[i, 1], forward[i, 2]
     best_a = np.inf
@@ -185,8 +187,8 @@ def avoidance(
         lm = length
         prox = lm / max(best_a - b_r, lm / 10.0)
         overlap = (b_reach - b_ld) / b_reach
-        lat_scale = max_force * prm[2] * overlap * prox
-        brake = max_force * prm[3] * prox
+        lat_scale = max_force * prm[r, 2] * overlap * prox
+        brake = max_force * prm[r, 3] * prox
         o0 = s0 * lat_scale + -f0 * brake
         o1 = s1 * lat_scale + -f1 * brake
         o2 = s2 * lat_scale + -f2 * brake
@@ -201,7 +203,7 @@ def avoidance(
     return o0, o1, o2
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, inline="always")
 def steer_to(
     i: int, d0: float, d1: float, d2: float, velocity: FloatArray, mf: float, ms: float
 ) -> Vec:
@@ -214,7 +216,7 @@ def steer_to(
     )
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, inline="always")
 def seek_point(
     i: int,
     t0: float,
@@ -238,7 +240,7 @@ def seek_point(
     return steer_to(i, u0 * speed, u1 * speed, u2 * speed, velocity, mf, ms)
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, inline="always")
 def flee_point(
     i: int,
     t0: float,
@@ -260,7 +262,7 @@ def flee_point(
     return steer_to(i, u0 * ms, u1 * ms, u2 * ms, velocity, mf, ms)
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, inline="always")
 def predicted(
     i: int,
     t: int,
@@ -286,11 +288,12 @@ def predicted(
     )
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, inline="always")
 def flocking(
     code: int,
     i: int,
     prm: FloatArray,
+    r: int,
     position: FloatArray,
     forward: FloatArray,
     species: IntArray,
@@ -300,9 +303,9 @@ def flocking(
     mf: float,
 ) -> tuple[float, float, float, int]:
     """Separation (6), cohesion (7), alignment (8) or swarming (9); also the count seen."""
-    radius = prm[0]
-    cos_half = prm[8]
-    kin = prm[2] > 0.5
+    radius = prm[r, 0]
+    cos_half = prm[r, 8]
+    kin = prm[r, 2] > 0.5
     s0 = s1 = s2 = 0.0
     count = 0
     for e in range(nb_start[i], nb_start[i + 1]):
@@ -331,9 +334,9 @@ def flocking(
             s2 += o2
         else:
             dd = max(d, 1e-6)
-            r = dd / prm[3]
-            n, m = prm[6], prm[7]
-            mag = -n * prm[4] / r ** (n + 1.0) + m * prm[5] / r ** (m + 1.0)
+            rs = dd / prm[r, 3]
+            n, m = prm[r, 6], prm[r, 7]
+            mag = -n * prm[r, 4] / rs ** (n + 1.0) + m * prm[r, 5] / rs ** (m + 1.0)
             s0 += mag * (-o0 / dd)
             s1 += mag * (-o1 / dd)
             s2 += mag * (-o2 / dd)
@@ -357,10 +360,11 @@ def flocking(
     return s0 * mf, s1 * mf, s2 * mf, count
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, inline="always")
 def level(
     i: int,
     prm: FloatArray,
+    r: int,
     position: FloatArray,
     band_low: FloatArray,
     band_high: FloatArray,
@@ -368,18 +372,19 @@ def level(
     mf: float,
 ) -> Vec:
     """Vertical push back into the depth band (``attitude.level``)."""
-    low = band_low[i] if np.isnan(prm[2]) else prm[2]
-    high = band_high[i] if np.isnan(prm[3]) else prm[3]
+    low = band_low[i] if np.isnan(prm[r, 2]) else prm[r, 2]
+    high = band_high[i] if np.isnan(prm[r, 3]) else prm[r, 3]
     y = position[i, 1]
     below = max(low * height - y, 0.0)
     above = max(y - high * height, 0.0)
-    return 0.0, (below - above) * (mf * prm[1] / prm[0]), 0.0
+    return 0.0, (below - above) * (mf * prm[r, 1] / prm[r, 0]), 0.0
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, inline="always")
 def wander(
     i: int,
     prm: FloatArray,
+    r: int,
     u0: float,
     u1: float,
     u2: float,
@@ -389,11 +394,11 @@ def wander(
     mf: float,
 ) -> Vec:
     """Jitter the wander point by the pre-drawn uniforms ``u`` (``targets.wander``)."""
-    rate = prm[2]
+    rate = prm[r, 2]
     w0 = wander_point[i, 0] + (-1.0 + 2.0 * u0) * rate
     w1 = wander_point[i, 1] + (-1.0 + 2.0 * u1) * rate
     w2 = wander_point[i, 2] + (-1.0 + 2.0 * u2) * rate
-    bias = prm[4]
+    bias = prm[r, 4]
     if bias > 0:
         v0, v1, v2 = normalized(provenance[i, 0], provenance[i, 1], provenance[i, 2])
         br = bias * rate
@@ -402,8 +407,8 @@ def wander(
     wander_point[i, 0] = w0
     wander_point[i, 1] = w1
     wander_point[i, 2] = w2
-    t0 = forward[i, 0] * prm[0] + w0 * prm[1]
-    t1 = (forward[i, 1] * prm[0] + w1 * prm[1]) * prm[3]
-    t2 = forward[i, 2] * prm[0] + w2 * prm[1]
+    t0 = forward[i, 0] * prm[r, 0] + w0 * prm[r, 1]
+    t1 = (forward[i, 1] * prm[r, 0] + w1 * prm[r, 1]) * prm[r, 3]
+    t2 = forward[i, 2] * prm[r, 0] + w2 * prm[r, 1]
     n0, n1, n2 = normalized(t0, t1, t2)
     return n0 * mf, n1 * mf, n2 * mf

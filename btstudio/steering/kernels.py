@@ -42,69 +42,6 @@ WEIGHTED, RUNNING, DITHERING = 0, 1, 2
 
 
 @njit(cache=True, nogil=True)
-def _behaviour(
-    code: int,
-    i: int,
-    prm: FloatArray,
-    group_escape: bool,
-    u0: float,
-    u1: float,
-    u2: float,
-    world_f: tuple[FloatArray, ...],
-    world_i: tuple[IntArray, ...],
-    tank: FloatArray,
-    debug: bool,
-    dbg_f: tuple[FloatArray, ...],
-    dbg_i: tuple[IntArray, ...],
-) -> tuple[float, float, float]:
-    """The raw force of behaviour ``code`` for fish ``i`` (dispatch)."""
-    position, velocity, forward, speed, max_speed, max_force, radius = world_f[:7]
-    band_low, band_high, provenance, wander_point, seek_target, flee_target = world_f[7:13]
-    centres, radii, nb_dist = world_f[13:]
-    species, corner_turn, pursue, evade, candidates, nb_start, nb_index = world_i
-    tip, pen, length, cone_r, cone_fov = dbg_f
-    threat, cone_n = dbg_i
-    mf = max_force[i]
-    ms = max_speed[i]
-    if code == CONTAINMENT:
-        return containment(
-            i, prm, position, forward, speed[i], radius[i], mf, tank, provenance,
-            corner_turn, group_escape, debug, tip, pen,
-        )  # fmt: skip
-    if code == AVOIDANCE:
-        return avoidance(
-            i, prm, position, forward, speed[i], radius[i], mf, centres, radii, candidates,
-            debug, length, threat,
-        )  # fmt: skip
-    if code == FLEE:
-        t = flee_target
-        return flee_point(i, t[i, 0], t[i, 1], t[i, 2], prm[0], position, velocity, mf, ms)
-    if code == SEEK:
-        t = seek_target
-        return seek_point(i, t[i, 0], t[i, 1], t[i, 2], prm[0], position, velocity, mf, ms)
-    if code == PURSUIT:
-        p0, p1, p2 = predicted(i, pursue[i], prm[0], position, velocity, speed, ms)
-        return seek_point(i, p0, p1, p2, 0.0, position, velocity, mf, ms)
-    if code == EVADE:
-        p0, p1, p2 = predicted(i, evade[i], np.inf, position, velocity, speed, ms)
-        return flee_point(i, p0, p1, p2, prm[0], position, velocity, mf, ms)
-    if code >= SEPARATION and code <= SWARMING:
-        f0, f1, f2, count = flocking(
-            code, i, prm, position, forward, species, nb_start, nb_index, nb_dist, mf
-        )
-        if debug:
-            cone_r[code, i] = prm[0]
-            cone_fov[code, i] = prm[1]
-            cone_n[code, i] = count
-        return f0, f1, f2
-    if code == LEVEL:
-        return level(i, prm, position, band_low, band_high, tank[3], mf)
-    if code == WANDER:
-        return wander(i, prm, u0, u1, u2, forward, provenance, wander_point, mf)
-    return 0.0, -forward[i, 1] * mf * prm[0], 0.0  # BALANCE
-
-
-@njit(cache=True, nogil=True)
 def _truncate(x: float, y: float, z: float, limit: float) -> tuple[float, float, float]:
     n = norm3(x, y, z)
     s = limit / max(n, 1e-12) if n > limit else 1.0
@@ -142,7 +79,14 @@ def steer_all(
     """
     row_start, combiner, code_of, slot_types, slot_raw = tables_i
     multiplier, weight, accum, probability, params = tables_f
-    max_force = world_f[5]
+    # unpacked once: per-fish calls get plain arrays (no tuple handling per call)
+    position, velocity, forward, speed, max_speed, max_force, radius = world_f[:7]
+    band_low, band_high, provenance, wander_point, seek_target, flee_target = world_f[7:13]
+    centres, radii, nb_dist = world_f[13:]
+    species, corner_turn, pursue, evade, candidates, nb_start, nb_index = world_i
+    tip, pen, length, cone_r, cone_fov = dbg_f
+    threat, cone_n = dbg_i
+    height = tank[3]
     n = profile_of.shape[0]
     depth = slot_types.shape[0]
     members = np.empty(n, dtype=np.int64)
@@ -195,14 +139,57 @@ def steer_all(
                     i = members[g]
                     p = profile_of[i]
                     r = row_start[p] + j
-                    u0 = u1 = u2 = 0.0
-                    if code == WANDER:
+                    mf = max_force[i]
+                    ms = max_speed[i]
+                    if code == CONTAINMENT:
+                        x, y, z = containment(
+                            i, params, r, position, forward, speed[i], radius[i], mf, tank,
+                            provenance, corner_turn, escape, debug, tip, pen,
+                        )  # fmt: skip
+                    elif code == AVOIDANCE:
+                        x, y, z = avoidance(
+                            i, params, r, position, forward, speed[i], radius[i], mf, centres,
+                            radii, candidates, debug, length, threat,
+                        )  # fmt: skip
+                    elif code == FLEE:
+                        t0, t1, t2 = flee_target[i, 0], flee_target[i, 1], flee_target[i, 2]
+                        x, y, z = flee_point(
+                            i, t0, t1, t2, params[r, 0], position, velocity, mf, ms
+                        )
+                    elif code == SEEK:
+                        t0, t1, t2 = seek_target[i, 0], seek_target[i, 1], seek_target[i, 2]
+                        x, y, z = seek_point(
+                            i, t0, t1, t2, params[r, 0], position, velocity, mf, ms
+                        )
+                    elif code == PURSUIT:
+                        t0, t1, t2 = predicted(
+                            i, pursue[i], params[r, 0], position, velocity, speed, ms
+                        )
+                        x, y, z = seek_point(i, t0, t1, t2, 0.0, position, velocity, mf, ms)
+                    elif code == EVADE:
+                        t0, t1, t2 = predicted(i, evade[i], np.inf, position, velocity, speed, ms)
+                        x, y, z = flee_point(
+                            i, t0, t1, t2, params[r, 0], position, velocity, mf, ms
+                        )
+                    elif code >= SEPARATION and code <= SWARMING:
+                        x, y, z, count = flocking(
+                            code, i, params, r, position, forward, species, nb_start, nb_index,
+                            nb_dist, mf,
+                        )  # fmt: skip
+                        if debug:
+                            cone_r[code, i] = params[r, 0]
+                            cone_fov[code, i] = params[r, 1]
+                            cone_n[code, i] = count
+                    elif code == LEVEL:
+                        x, y, z = level(i, params, r, position, band_low, band_high, height, mf)
+                    elif code == WANDER:
                         u0, u1, u2 = rand[cursor], rand[cursor + 1], rand[cursor + 2]
                         cursor += 3
-                    x, y, z = _behaviour(
-                        code, i, params[r], code == CONTAINMENT and escape, u0, u1, u2,
-                        world_f, world_i, tank, debug, dbg_f, dbg_i,
-                    )  # fmt: skip
+                        x, y, z = wander(
+                            i, params, r, u0, u1, u2, forward, provenance, wander_point, mf
+                        )
+                    else:  # BALANCE
+                        x, y, z = 0.0, -forward[i, 1] * mf * params[r, 0], 0.0
                     if not raw_only:
                         a = accum[r]
                         x = acc[code, i, 0] + (x - acc[code, i, 0]) * a
