@@ -223,7 +223,9 @@ def _item_path(entry: Entry, key: Any) -> str:
     return f"{entry.path}[{key!r}]" if entry.kind == "dict" else f"{entry.path}[{key}]"
 
 
-WIRING = frozenset({"debugger", "observers", "tick_listeners", "step_listeners", "debugging"})
+WIRING = frozenset(
+    {"debugger", "observers", "tick_listeners", "step_listeners", "debugging", "sinks"}
+)
 """Attributes that connect observers (debuggers, timelines, recorders), not state."""
 
 

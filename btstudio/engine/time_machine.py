@@ -24,6 +24,7 @@ from dataclasses import dataclass, field
 from btstudio.doc.tree_data import TreeData
 from btstudio.engine.recording import Recording, Reload, SourceFile
 from btstudio.engine.session import Session
+from btstudio.engine.session_log import LogRing
 from btstudio.engine.snapshot import Snapshot, capture, restore
 from btstudio.engine.tick_history import TickHistory, take_record
 from btstudio.engine.user_events import UserEvent
@@ -85,6 +86,10 @@ class TimeMachine:
         self.branch.reloads = list(session.reloads)
         self.branches: list[Branch] = [self.branch]
         self.forked: list[Callable[[Branch, Branch], None]] = []  # (old, new) listeners
+        self.log = LogRing()  # the trees' Log records by tick, for the Log panel
+        session_log = getattr(session, "log", None)
+        if session_log is not None and hasattr(session_log, "sinks"):
+            session_log.sinks.append(self.log.add)
         self._seeking = False
         self._last: Snapshot | None = None
         self._snapshot_now()
@@ -92,8 +97,12 @@ class TimeMachine:
         session.step_listeners.append(self.after_step)
 
     def close(self) -> None:
+        """Stop recording (the branches stay)."""
         if self.after_step in self.session.step_listeners:
             self.session.step_listeners.remove(self.after_step)
+        sinks = getattr(getattr(self.session, "log", None), "sinks", [])
+        if self.log.add in sinks:
+            sinks.remove(self.log.add)
 
     # -- recording -----------------------------------------------------------------------
 
@@ -113,6 +122,7 @@ class TimeMachine:
             self._sync(s.tick - 1)
         b, tick = self.branch, s.tick
         b.history.add(take_record(s))
+        self.log.commit(s)
         if tick > b.head:
             b.head = tick
             b.events = [*s.events, *s.pending]
@@ -190,6 +200,7 @@ class TimeMachine:
         )
         self.branch = new
         self.branches.append(new)
+        self.log.drop_after(start)
         for listener in self.forked:
             listener(old, new)
         return new

@@ -154,3 +154,34 @@ def test_step_back_one_node_event_with_the_debugger() -> None:
     assert s.tick == 12 and not debugger.in_step
     machine.step_back_event()  # and from there: the last event of the previous step
     assert s.tick == 11 and debugger.in_step and debugger.location != first_event
+
+
+def test_log_records_are_kept_once_per_tick_and_a_fork_forgets_the_old_future(
+    tmp_path: object,
+) -> None:
+    from btstudio.doc.tree_data import NodeData
+
+    s = _session(fish=4)
+    data = s.trees["community_fish"].data.clone()
+    data.root.children[0] = NodeData(
+        "flee_log",
+        "Log",
+        params={"when": "tick", "level": "info"},
+        children=[data.root.children[0]],
+    )
+    s.reload_tree(data)
+    machine = TimeMachine(s, every=5)
+    for _ in range(10):
+        s.step()
+    rows = list(machine.log.entries)
+    assert len(rows) == 40 and [r.tick for r in rows[::4]] == list(range(1, 11))
+    assert {r.fish for r in rows} == {0, 1, 2, 3} and {r.node for r in rows} == {"flee_log"}
+    machine.seek(3)
+    s.step()
+    s.step()  # ticks 4 and 5 again: not logged twice
+    assert len(machine.log.entries) == 40
+    s.drop_food([0.4, 0.4, 0.3])
+    machine.sync()  # an event while rewound: a fork at tick 5
+    assert machine.branch.start == 5 and max(r.tick for r in machine.log.entries) == 5
+    s.step()
+    assert max(r.tick for r in machine.log.entries) == 6 and len(machine.log.entries) == 24

@@ -115,3 +115,64 @@ def test_save_recording_replays_to_the_same_state(studio, tmp_path: Path) -> Non
     for _ in range(rec.ticks):
         replayer.step()
     assert state_hash(replay) == end
+
+
+@pytest.fixture
+def log_studio(make_window, tmp_path: Path):  # type: ignore[no-untyped-def]
+    from btstudio.doc.tree_data import NodeData
+    from btstudio.doc.tree_file import load_tree, save_tree
+    from btstudio.engine.node_types import make_registry
+    from btstudio.ui.aquarium.panel import install
+    from btstudio.ui.aquarium.session_source import SessionSource
+    from btstudio.ui.timetravel import install as install_time_travel
+
+    tree = load_tree(ROOT / "trees" / "community_fish.yaml", make_registry())
+    first = tree.root.children[0]
+    tree.root.children[0] = NodeData(
+        "flee_log",
+        "Log",
+        params={"level": "warning", "message": "flee checked", "when": "tick"},
+        children=[first],
+    )
+    path = tmp_path / "community_fish.yaml"
+    save_tree(path, tree)
+    window = make_window()
+    tab = window.open_file(path)
+    src = SessionSource.from_files(tree=path, seed=4, fish_count=5)
+    panel = install(window, src, threaded=False)
+    panel.view.pause()
+    travel = install_time_travel(window, panel)
+    assert travel is not None
+    travel.timer.stop()
+    return window, tab, src, travel
+
+
+def test_the_log_panel_filters_and_clicks_through(log_studio) -> None:  # type: ignore[no-untyped-def]
+    window, tab, src, travel = log_studio
+    for _ in range(6):
+        src.step()
+    travel.refresh()
+    log = window.bottom.pages["log"]
+    assert log.count.text() == "30 of 30 records"
+    assert {e.node for e in log.shown} == {"flee_log"} and {e.level for e in log.shown} == {
+        "warning"
+    }
+    log.fish_filter.setText("3")
+    assert len(log.shown) == 6 and {e.fish for e in log.shown} == {3}
+    assert [e.tick for e in log.shown] == [1, 2, 3, 4, 5, 6]
+    log.text_filter.setText("no such text")
+    assert log.shown == [] and log.count.text() == "0 of 30 records"
+    log.text_filter.setText("flee")
+    log.level_filter.setCurrentText("warning")
+    assert len(log.shown) == 6
+    log.open_row(1)  # fish 3 at tick 2
+    assert src.session.tick == 2 and window.selected_fish == 3
+    assert tab.scene.selected_ids() == ["flee_log"]
+    # the replayed ticks are not logged twice
+    travel.replay_from_here()
+    for _ in range(4):
+        src.session.step()
+    travel.refresh()
+    log.fish_filter.setText("")
+    log.text_filter.setText("")
+    assert log.count.text() == "30 of 30 records"

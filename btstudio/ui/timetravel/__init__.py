@@ -1,5 +1,6 @@
 """Time travel in the studio: the always-on recording of the aquarium's session, the
-"Time travel" scrubber tab, the "Fish" inspector tab, Shift+F10 / Shift+F11, and
+"Time travel" scrubber tab, the "Log" tab, the "Fish" inspector tab, Shift+F10 /
+Shift+F11, and
 File > Save Recording.
 
 :func:`install` wires them into the main window for the session the aquarium panel runs.
@@ -15,6 +16,7 @@ from PySide6.QtWidgets import QFileDialog, QMenu
 
 from btstudio.ui.timetravel.controller import TimeTravel, TravelState
 from btstudio.ui.timetravel.fish_inspector import FishInspector
+from btstudio.ui.timetravel.log_panel import LogPanel
 from btstudio.ui.timetravel.scrubber import Scrubber, TimeTravelPanel
 
 
@@ -71,11 +73,14 @@ def install(window: Any, panel: Any) -> TimeTravel | None:
     travel = TimeTravel(window, source, panel.view.run_on_source, panel.view.play, sources)
     timeline = TimeTravelPanel(travel)
     inspector = FishInspector(travel)
+    log = LogPanel(window, travel)
     window.add_bottom_tab(timeline, "Time travel", "timetravel")
+    window.add_bottom_tab(log, "Log", "log")
     window.add_side_tab(inspector, "Fish", "fish")
     window.time_travel = travel
     window.time_travel_panel = timeline
     window.fish_inspector = inspector
+    window.log_panel = log
     _action(window, "Step Back Tick", "Shift+F10", travel.step_back)
     _action(window, "Step Back Event", "Shift+F11", travel.step_back_event)
     menu = _file_menu(window)
@@ -90,4 +95,12 @@ def install(window: Any, panel: Any) -> TimeTravel | None:
     return travel
 
 
-__all__ = ["FishInspector", "Scrubber", "TimeTravel", "TimeTravelPanel", "TravelState", "install"]
+__all__ = [
+    "FishInspector",
+    "LogPanel",
+    "Scrubber",
+    "TimeTravel",
+    "TimeTravelPanel",
+    "TravelState",
+    "install",
+]

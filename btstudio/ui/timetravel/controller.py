@@ -21,6 +21,7 @@ from PySide6.QtCore import QObject, QTimer, Signal
 
 from btstudio.engine.fish_facts import FishFacts, fish_facts
 from btstudio.engine.recording import Recording
+from btstudio.engine.session_log import LogEntry
 from btstudio.engine.tick_history import SERIES
 from btstudio.engine.time_machine import TimeMachine
 
@@ -44,9 +45,13 @@ class TravelState:
     fish: int | None = None
     facts: FishFacts | None = None
     series: dict[str, tuple[np.ndarray, np.ndarray]] = field(default_factory=dict)
+    log: list[LogEntry] | None = None  # None: unchanged since the last state
+    log_dropped: int = 0
 
 
-def take_state(machine: TimeMachine, fish: int | None, series_key: Any) -> TravelState:
+def take_state(
+    machine: TimeMachine, fish: int | None, series_key: Any, log_total: int = -1
+) -> TravelState:
     s, b = machine.session, machine.branch
     debugger = s.debugger
     state = TravelState(
@@ -61,6 +66,8 @@ def take_state(machine: TimeMachine, fish: int | None, series_key: Any) -> Trave
         reload_ticks=[t for t, _d in b.reloads],
         nbytes=machine.nbytes,
         fish=fish,
+        log=list(machine.log.entries) if machine.log.total != log_total else None,
+        log_dropped=machine.log.dropped,
     )
     if fish is not None and 0 <= fish < s.world.fish.n:
         state.facts = fish_facts(s, fish)
@@ -93,6 +100,7 @@ class TimeTravel(QObject):
         self._incoming: TravelState | None = None
         self._seek_target: int | None = None
         self._series_key: tuple[Any, ...] | None = None
+        self._log_total = -1
         self._run(lambda: self._create(sources))
         self.timer = QTimer(self)
         self.timer.setInterval(POLL_MS)
@@ -114,7 +122,8 @@ class TimeTravel(QObject):
             b = machine.branch
             key = (fish, id(b), b.head // 15, b.first)
             series_key = key if key != self._series_key else None
-            self._incoming = take_state(machine, fish, series_key)
+            self._incoming = take_state(machine, fish, series_key, self._log_total)
+            self._log_total = machine.log.total
             if series_key is not None:
                 self._series_key = key
 
