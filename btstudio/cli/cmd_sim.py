@@ -3,10 +3,9 @@
 Options: ``--aquarium FILE`` (default: the shipped community aquarium), ``--seconds S``
 (simulated time, default 60), ``--seed K`` (default: the aquarium's seed), ``--fish N``
 (scales the population to N fish, keeping the species mix), ``--json OUT`` (also write
-the report there), ``--species DIR`` (species files for the fish's physics; default the
-project's ``species/`` folder when present, else the built-in table), ``--radar``
-(``kdtree`` or ``grid``). The report fields are documented in
-:mod:`btstudio.steering.headless`; the same inputs give the same report except
+the report there), ``--species DIR`` (species files; default the project's ``species/``
+folder), ``--radar`` (``kdtree`` or ``grid``). The report fields are documented in
+:mod:`btstudio.engine.run_metrics`; the same inputs give the same report except
 ``wall_s``, ``ticks_per_s`` and ``us_per_fish_tick``.
 
 By default the fish run their behaviour trees through the engine session (each species
@@ -16,10 +15,10 @@ species run that tree, ``--events FILE`` replays user events (a YAML/JSON list o
 locomotion, ``--log FILE`` writes the trees' ``Log`` records as JSON lines
 ``{tick, time, fish, tree, node, status, level, message}``, ``--record OUT`` also
 writes a recording that ``btstudio replay`` re-runs (:mod:`btstudio.engine.recording`),
-and ``--steering-only`` swims every fish under its
-species' default steering profile without trees (the original run). With trees the
-report adds per species ``branches``, ``food_eaten``, ``flee_events``, ``chases`` (and
-``feints``) and ``state_hash``; see :mod:`btstudio.engine.sim_report`.
+and ``--steering-only`` runs the session without trees: every fish swims under its
+species' default steering profile. With trees the report adds per species
+``branches``, ``food_eaten``, ``flee_events``, ``chases`` (and ``feints``); every report
+ends with ``state_hash``; see :mod:`btstudio.engine.sim_report`.
 """
 
 from __future__ import annotations
@@ -31,19 +30,12 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from btstudio.cli.errors import CliError
-from btstudio.project_files import DEFAULT_AQUARIUM, SPECIES_DIR
-from btstudio.sim.aquarium_file import load_aquarium
+from btstudio.project_files import DEFAULT_AQUARIUM
 from btstudio.sim.radar import METHODS
-from btstudio.sim.species_params import BUILTIN_SPECIES, SpeciesPhysics
-from btstudio.sim.world import World
-from btstudio.steering.defaults import default_profiles
-from btstudio.steering.headless import run_headless
 from btstudio.yamlio import LoadError, atomic_write_text
 
 if TYPE_CHECKING:
     from btstudio.engine.session import Session
-
-DEFAULT_SPECIES = SPECIES_DIR
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -92,25 +84,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
 
 
-def _species_table(folder: str | None) -> dict[str, SpeciesPhysics]:
-    path = Path(folder) if folder else DEFAULT_SPECIES
-    if not path.is_dir():
-        if folder:
-            raise CliError(f"btstudio sim: species folder '{folder}' does not exist", 1)
-        return dict(BUILTIN_SPECIES)
-    try:
-        from btstudio.fish.species import load_species_dir, species_physics
-    except ImportError:  # the fish layer is not part of this build
-        return dict(BUILTIN_SPECIES)
-    try:
-        loaded = load_species_dir(path)
-    except LoadError as exc:
-        raise CliError(exc.lines(), 1) from None
-    table = dict(BUILTIN_SPECIES)
-    table.update({name: species_physics(s) for name, s in loaded.items()})
-    return table
-
-
 def _emit(report: dict[str, object], json_path: str | None) -> int:
     """Print the report as JSON (and write it to ``json_path`` when given)."""
     text = json.dumps(report, indent=2) + "\n"
@@ -130,37 +103,29 @@ def run(args: argparse.Namespace) -> int:
         raise CliError("btstudio: usage error: --fish must be >= 0", 2)
     if args.seed is not None and args.seed < 0:
         raise CliError("btstudio: usage error: --seed must be >= 0", 2)
-    if not args.steering_only:
-        return _run_with_trees(args)
-    if args.record:
+    if args.steering_only and args.record:
         raise CliError("btstudio: usage error: --record needs the trees (not --steering-only)", 2)
-    table = _species_table(args.species)
-    try:
-        aquarium = load_aquarium(args.aquarium, known_species=table.keys())
-    except LoadError as exc:
-        raise CliError(exc.lines(), 1) from None
-    seed = aquarium.seed if args.seed is None else args.seed
-    world = World.from_aquarium(aquarium, seed=seed, fish_count=args.fish, species_table=table)
-    report = run_headless(world, args.seconds, default_profiles(), seed, radar_method=args.radar)
-    report["aquarium"] = aquarium.name
-    from btstudio.engine.state_hash import state_hash
-
-    report["state_hash"] = state_hash(world)
-    return _emit(report, args.json)
+    return _run_session(args)
 
 
-def _run_with_trees(args: argparse.Namespace) -> int:
-    """The default run: behaviour trees drive the fish through the engine session."""
-    from btstudio.engine.loading import load_session_inputs
+def _run_session(args: argparse.Namespace) -> int:
+    """Run the engine session (behaviour trees drive the fish unless ``--steering-only``)."""
+    from btstudio.doc.tree_data import TreeData
+    from btstudio.engine.loading import load_session_inputs, load_world_inputs
     from btstudio.engine.session import Session
     from btstudio.engine.user_events import load_events
 
     if args.species and not Path(args.species).is_dir():
         raise CliError(f"btstudio sim: species folder '{args.species}' does not exist", 1)
     try:
-        aquarium, species, trees, tree_for = load_session_inputs(
-            args.aquarium, args.species or None, None, args.tree
-        )
+        if args.steering_only:
+            aquarium, species = load_world_inputs(args.aquarium, args.species or None)
+            trees: dict[str, TreeData] = {}
+            tree_for: dict[str, str] = {}
+        else:
+            aquarium, species, trees, tree_for = load_session_inputs(
+                args.aquarium, args.species or None, None, args.tree
+            )
         events = load_events(args.events, aquarium.dt) if args.events else []
         session = Session(
             aquarium,
@@ -172,6 +137,7 @@ def _run_with_trees(args: argparse.Namespace) -> int:
             events=events,
             animate=args.animate,
             radar_method=args.radar,
+            steering_only=args.steering_only,
         )
     except LoadError as exc:
         raise CliError(exc.lines(), 1) from None

@@ -28,6 +28,15 @@ def load_trees(folder: str | Path, registry: Registry) -> dict[str, TreeData]:
     return trees
 
 
+def load_world_inputs(
+    aquarium_path: str | Path | None = None, species_dir: str | Path | None = None
+) -> tuple[Aquarium, dict[str, Species]]:
+    """(aquarium, species by name): what a session needs besides its trees."""
+    species = load_species_dir(species_dir or SPECIES_DIR)
+    aquarium = load_aquarium(aquarium_path or DEFAULT_AQUARIUM, known_species=species.keys())
+    return aquarium, species
+
+
 def load_session_inputs(
     aquarium_path: str | Path | None = None,
     species_dir: str | Path | None = None,
@@ -40,8 +49,7 @@ def load_session_inputs(
     With ``tree_path`` every species runs that tree (the sim's ``--tree``).
     """
     registry = registry or make_registry()
-    species = load_species_dir(species_dir or SPECIES_DIR)
-    aquarium = load_aquarium(aquarium_path or DEFAULT_AQUARIUM, known_species=species.keys())
+    aquarium, species = load_world_inputs(aquarium_path, species_dir)
     tree_for: dict[str, str] = {}
     if tree_path is not None:
         data = load_tree(tree_path, registry)

@@ -12,13 +12,20 @@ A :class:`Session` advances the aquarium in fixed steps of ``dt``::
     session.action_of(fish)                     # id of the leaf a fish is running
     session.fish_world.needs.hunger             # hunger / stress / fatigue arrays
 
-One step (ARCHITECTURE.md "Intents, then physics"): pending user events are applied;
-the fish world refreshes perception (threats felt now, fresh spatial caches); every
+One step (ARCHITECTURE.md "Intents, then physics") has three phases
+(:mod:`btstudio.engine.session_step`): :meth:`Session.start_step` applies the pending
+user events and refreshes perception (threats felt now, fresh spatial caches); every
 tree ticks all its fish (leaves write intents: steering profile, targets, speed
-factor); the steering system computes each fish's force from its profile; the world
-integrates and moves food and clock; needs advance; locomotion follows the new
-positions. Randomness comes from the world's one seeded generator and the trees'
-seeded per-agent streams: the same seed and events give the same run.
+factor); :meth:`~btstudio.engine.session_step.SessionStep.finish` has the steering
+system compute each fish's force from its profile, the world integrate and move food
+and clock, needs advance and locomotion follow the new positions. A step debugger
+(:class:`~btstudio.engine.session_debugger.SessionDebugger`) drives the same phases.
+Randomness comes from the world's one seeded generator and the trees' seeded
+per-agent streams: the same seed and events give the same run.
+
+``steering_only=True`` runs no trees and no needs: every fish swims under its species'
+default steering profile (``btstudio sim --steering-only``, and what the studio shows,
+with the reason, when the trees cannot be loaded).
 
 A leaf that raises returns ERROR for that fish only (the bt runtime isolates it); the
 errors are collected in :attr:`Session.errors` and the simulation goes on.
@@ -28,7 +35,6 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Mapping
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -37,6 +43,7 @@ from btstudio.bt.context import LeafError
 from btstudio.bt.runner import TickSummary
 from btstudio.doc.tree_data import TreeData
 from btstudio.engine.session_stats import SessionStats
+from btstudio.engine.session_step import SessionStep, StepDriver
 from btstudio.engine.tree_log import SessionLog
 from btstudio.engine.tree_slot import TreeSlot
 from btstudio.engine.user_events import UserEvent
@@ -48,11 +55,8 @@ from btstudio.sim.aquarium import Aquarium
 from btstudio.sim.radar import Radar
 from btstudio.sim.world import World
 from btstudio.steering.debug import StepDebug
-from btstudio.steering.defaults import default_profiles
+from btstudio.steering.defaults import assign_default_profiles, default_profiles
 from btstudio.steering.system import SteeringSystem
-
-if TYPE_CHECKING:
-    from btstudio.engine.session_debugger import SessionDebugger
 
 DEFAULT_TREE = "community_fish"
 
@@ -74,6 +78,7 @@ class Session:
         events: Iterable[UserEvent] = (),
         animate: bool = True,
         radar_method: str = "kdtree",
+        steering_only: bool = False,
     ) -> None:
         if registry is None:
             from btstudio.engine.node_types import make_registry
@@ -85,17 +90,19 @@ class Session:
         physics = {name: species_physics(sp) for name, sp in species.items()}
         self.world = World.from_aquarium(aquarium, self.seed, fish_count, physics)
         self.species = [species[s.name] for s in self.world.species]
-        self.fish_world = FishWorld(self.world, self.species, self.world.rng)
+        self.steering_only = bool(steering_only)
+        # without trees nothing reads the fish layer's state: it must not draw numbers
+        # from the world's generator either (spawn consumes none), so the run is the
+        # plain steering run
+        fish_rng = self.world.rng.spawn(1)[0] if self.steering_only else self.world.rng
+        self.fish_world = FishWorld(self.world, self.species, fish_rng)
         apply_start_levels(self.fish_world.needs, aquarium.population)
         self.steering = SteeringSystem(default_profiles(), Radar(method=radar_method))
-        self.world.intents.profile[:] = [
-            self.steering.index_of(self.world.species[s].default_profile)
-            for s in self.world.fish.species
-        ]
+        assign_default_profiles(self.world, self.steering)
         self.trees: dict[str, TreeSlot] = {}
         self.tree_of_species: list[str] = []
         overrides = dict(tree_for or {})
-        for sp in self.species:
+        for sp in [] if self.steering_only else self.species:
             name = overrides.get(sp.name) or sp.tree or default_tree
             if name not in trees:
                 raise KeyError(f"species '{sp.name}' runs tree '{name}', which is not loaded")
@@ -111,10 +118,10 @@ class Session:
         self.reloads: list[tuple[int, TreeData]] = []  # (tick, tree) hot reloads, for replay
         self.step_listeners: list[Callable[[], None]] = []  # after each step (recorders)
         self.errors: list[tuple[str, LeafError]] = []
-        self.stats = SessionStats(self)
+        self.stats = SessionStats(self.world, self.fish_world, self.trees.values())
         self.log = SessionLog()  # the trees' Log records, per fish (bounded)
         self.last_debug: StepDebug | None = None
-        self.debugger: SessionDebugger | None = None
+        self.debugger: StepDriver | None = None  # a step debugger, when one is attached
         self.animate = animate
         self.animation: Locomotion | None = None  # every fish, one pass per step
         self.locomotion: list[FishBlock] = []  # its rows per species
@@ -123,6 +130,7 @@ class Session:
         self._anim_rows = np.zeros(0, dtype=np.int64)
         if animate:
             self._build_locomotion()
+            self._animate()  # a pose from the start: a view draws the fish before any step
 
     # -- construction from files ----------------------------------------------------
 
@@ -136,9 +144,13 @@ class Session:
         tree_path: str | Path | None = None,
         **kwargs: object,
     ) -> Session:
-        """Load aquarium, species and tree files (defaults: the project's own)."""
-        from btstudio.engine.loading import load_session_inputs
+        """Load aquarium, species and tree files (defaults: the project's own); with
+        ``steering_only=True`` no tree is loaded."""
+        from btstudio.engine.loading import load_session_inputs, load_world_inputs
 
+        if kwargs.get("steering_only"):
+            aquarium, species = load_world_inputs(aquarium_path, species_dir)
+            return cls(aquarium, species, {}, **kwargs)  # type: ignore[arg-type]
         aquarium, species, trees, tree_for = load_session_inputs(
             aquarium_path, species_dir, trees_dir, tree_path
         )
@@ -203,54 +215,47 @@ class Session:
     def step(self, debug: bool = False) -> StepDebug | None:
         """Advance one fixed step; with ``debug`` also keep the steering debug record.
 
-        With a debugger attached (:meth:`attach_debugger`) the trees tick through it: the
-        step may return *paused* (``self.debugger.paused``) with the rest of the step left
-        to the debugger's ``resume`` / ``step_node`` / ``step_tick``.
+        With a step debugger attached (``SessionDebugger.attach(session)``) the step runs
+        through it and may return *paused* (``self.debugger.paused``), the rest of the step
+        left to the debugger's ``resume`` / ``step_node`` / ``step_tick``.
         """
         if self.debugger is not None:
             return self.debugger.step(debug)
-        self.begin_step()
-        for name, slot in self.trees.items():
-            self.tree_ticked(name, slot, slot.tick(self.world.dt))
-        return self.end_step(debug)
+        step = self.start_step(debug)
+        dt = self.world.dt
+        while (slot := step.next_tree) is not None:
+            step.tree_ticked(slot.tick(dt))
+        return step.finish()
 
-    def begin_step(self) -> None:
-        """First phase of a step: due user events, then fresh perception."""
+    def start_step(self, debug: bool = False) -> SessionStep:
+        """The first phase of a step: due user events, then fresh perception. Returns the
+        step, whose trees tick next (:mod:`btstudio.engine.session_step`)."""
         while self.pending and self.pending[0].tick <= self.tick:
             self._apply(self.pending.pop(0))
-        self.fish_world.begin_step()
+        if not self.steering_only:
+            self.fish_world.begin_step()
+        return SessionStep(list(self.trees.values()), self._tree_ticked, self._finish_step, debug)
 
-    def tree_ticked(self, name: str, slot: TreeSlot, summary: TickSummary) -> None:
+    def _tree_ticked(self, slot: TreeSlot, summary: TickSummary) -> None:
         """Book-keeping after one tree ticked: its leaf errors and the statistics."""
-        if slot.runner.ctx.errors:
-            self.errors.extend((name, e) for e in slot.runner.ctx.errors)
-            del slot.runner.ctx.errors[:]
-        self.log.collect(name, slot)
+        self.errors.extend((slot.name, e) for e in slot.runner.drain_errors())
+        self.log.collect(slot.name, slot)
         self.stats.record(slot, summary)
 
-    def end_step(self, debug: bool = False) -> StepDebug | None:
-        """Last phase of a step (after every tree ticked): steering, physics, needs,
+    def _finish_step(self, debug: bool) -> StepDebug | None:
+        """The last phase of a step (after every tree ticked): steering, physics, needs,
         animation."""
         force, record = self.steering.forces(self.world, debug)
         self.world.integrate(force)
         self.world.advance()
-        self.fish_world.end_step()
+        if not self.steering_only:
+            self.fish_world.end_step()
         self.last_debug = record
         if self.animate:
             self._animate()
         for listener in self.step_listeners:
             listener()
         return record
-
-    # -- debugging ------------------------------------------------------------------------
-
-    def attach_debugger(self, timeline_ticks: int = 600) -> SessionDebugger:
-        """Tick the trees through a :class:`SessionDebugger` from now on (idempotent)."""
-        if self.debugger is None:
-            from btstudio.engine.session_debugger import SessionDebugger
-
-            self.debugger = SessionDebugger(self, timeline_ticks)
-        return self.debugger
 
     def detach_debugger(self) -> None:
         """Finish a paused step and tick the trees directly again."""
@@ -262,6 +267,25 @@ class Session:
         """Step for ``seconds`` of simulated time."""
         for _ in range(int(round(seconds / self.world.dt))):
             self.step()
+
+    def set_time_of_day(self, hour: float) -> None:
+        """Make it ``hour`` o'clock now (the light and the fish's active hours follow);
+        simulated time itself does not jump."""
+        clock = self.world.clock
+        clock.start_hour = (float(hour) - 24.0 * clock.time / clock.day_length) % 24.0
+
+    def steering_debug(self) -> StepDebug | None:
+        """The steering debug record of the current state (the last step's when it kept
+        one), computed without changing the run."""
+        record = self.last_debug
+        if record is not None and record.n == self.world.fish.n:
+            return record
+        world = self.world
+        fish, rng_state = world.fish.copy(), world.rng.bit_generator.state
+        record = self.steering.forces(world, debug=True)[1]
+        world.fish, world.rng.bit_generator.state = fish, rng_state  # leave the run untouched
+        self.last_debug = record
+        return record
 
     def snouts(self, rows: np.ndarray) -> np.ndarray:
         """Snout positions (joint 0 of the spine) of the fish ``rows``."""

@@ -1,11 +1,13 @@
 """Step-debugging a whole session: pause the aquarium inside a tree's tick.
 
-A :class:`SessionDebugger` (``session.attach_debugger()``) keeps one bt
+A :class:`SessionDebugger` (``SessionDebugger.attach(session)``) keeps one bt
 :class:`~btstudio.bt.debugger.Debugger` and one :class:`~btstudio.bt.timeline.Timeline`
 per tree slot. ``session.step()`` then ticks the trees through the debuggers; when one
 stops (a Breakpoint node reached by some fish, honouring its ``enabled`` and
 ``condition``; or a stop point before/after a node) the step returns *paused* in the
-middle of that tree's tick. The rest of the step — the other nodes of that tick, the other
+middle of that tree's tick. The debugger drives the session's step phases
+(:mod:`btstudio.engine.session_step`) like the plain step does, only pulling each tree's
+events one at a time. The rest of the step — the other nodes of that tick, the other
 trees, then steering, physics, needs and animation — is done by :meth:`resume` (to the
 next pause or the end of the step), :meth:`step_node` (one event) or :meth:`step_tick`
 (finish this step, run the next one, hold at its end). A hot reload while paused
@@ -24,18 +26,37 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 import numpy as np
 
 from btstudio.bt.debugger import Debugger, StopPoint
 from btstudio.bt.events import Event
+from btstudio.bt.runner import TickSummary
 from btstudio.bt.timeline import Timeline
+from btstudio.engine.session import Session
+from btstudio.engine.session_step import SessionStep
 from btstudio.engine.tree_slot import TreeSlot
 from btstudio.steering.debug import StepDebug
 
-if TYPE_CHECKING:
-    from btstudio.engine.session import Session
+# how one tree's tick is pulled: (the event it stopped at, or None with the tick's summary)
+Pull = Callable[[Debugger, float], tuple[Event | None, TickSummary | None]]
+
+
+def _to_stop(dbg: Debugger, dt: float) -> tuple[Event | None, TickSummary | None]:
+    """Run the tree's tick to its next stop (or its end)."""
+    event = dbg.resume(dt)
+    return event, dbg.last_summary
+
+
+def _one_event(dbg: Debugger, dt: float) -> tuple[Event | None, TickSummary | None]:
+    """Advance the tree's tick by one event."""
+    event = dbg.step(dt)
+    return event, dbg.last_summary
+
+
+def _to_end(dbg: Debugger, dt: float) -> tuple[Event | None, TickSummary | None]:
+    """Finish the tree's tick ignoring stops."""
+    return None, dbg.finish_tick() if dbg.in_tick else dbg.runner.tick(dt)
 
 
 @dataclass(frozen=True)
@@ -59,6 +80,18 @@ class PauseLocation:
 class SessionDebugger:
     """Pausable stepping of a :class:`~btstudio.engine.session.Session`."""
 
+    @classmethod
+    def attach(cls, session: Session, timeline_ticks: int = 600) -> SessionDebugger:
+        """The session's debugger, attached now when it has none (idempotent): from now
+        on ``session.step()`` runs through it."""
+        if isinstance(session.debugger, SessionDebugger):
+            return session.debugger
+        if session.debugger is not None:
+            raise RuntimeError("another step driver is attached to this session")
+        debugger = cls(session, timeline_ticks)
+        session.debugger = debugger
+        return debugger
+
     def __init__(self, session: Session, timeline_ticks: int = 600) -> None:
         self.session = session
         self.timeline_ticks = timeline_ticks
@@ -68,7 +101,7 @@ class SessionDebugger:
         for slot in session.trees.values():
             self._attach(slot, [])
         self.held = False
-        self._slot_pos: int | None = None  # index of the slot ticking; None: between steps
+        self._step: SessionStep | None = None  # the suspended step; None: between steps
         self._steering_debug = False
         self._event: Event | None = None
         self._event_slot: str | None = None
@@ -86,7 +119,7 @@ class SessionDebugger:
     def close(self) -> None:
         """Finish a paused step and release every runner."""
         if self.in_step:
-            self._run("finish")
+            self._run(_to_end)
         self.held = False
         for name, dbg in self.debuggers.items():
             dbg.detach()
@@ -96,7 +129,7 @@ class SessionDebugger:
     @property
     def in_step(self) -> bool:
         """Whether a step is suspended inside a tree's tick."""
-        return self._slot_pos is not None
+        return self._step is not None
 
     @property
     def paused(self) -> bool:
@@ -171,7 +204,7 @@ class SessionDebugger:
         if self.paused:
             raise RuntimeError("the session is paused: resume, step_node or step_tick")
         self._start(debug)
-        return self._run("resume")
+        return self._run(_to_stop)
 
     def pause(self) -> None:
         """Hold the run at the next step boundary (now, when between steps)."""
@@ -183,14 +216,14 @@ class SessionDebugger:
         if self.held and not self.in_step:
             self.held = False
             return None
-        return self._run("resume")
+        return self._run(_to_stop)
 
     def step_node(self) -> StepDebug | None:
         """Advance by one event of a tree's tick (starting a step when held)."""
         if not self.in_step:
             self.held = False
             self._start(self._steering_debug)
-        result = self._run("node")
+        result = self._run(_one_event)
         if not self.in_step:
             self.held = True  # the step ended on this event: stay paused at its end
         return result
@@ -199,44 +232,35 @@ class SessionDebugger:
         """Finish this step (ignoring stops), then run the next one and hold at its end
         (a stop inside it still pauses there)."""
         if self.in_step:
-            self._run("finish")
+            self._run(_to_end)
         self.held = False
         self._start(self._steering_debug)
-        result = self._run("resume")
+        result = self._run(_to_stop)
         if not self.in_step:
             self.held = True
         return result
 
     def _start(self, debug: bool) -> None:
-        self.session.begin_step()
         self._steering_debug = debug
-        self._slot_pos = 0
+        self._step = self.session.start_step(debug)
 
-    def _run(self, mode: str) -> StepDebug | None:
-        """Pull events: ``resume`` to a stop, ``node`` one event, ``finish`` to the end.
-        Ends the step (steering, physics, animation) once every tree has ticked."""
-        session = self.session
-        slots = list(session.trees.values())
-        dt = session.world.dt
-        assert self._slot_pos is not None
+    def _run(self, pull: Pull) -> StepDebug | None:
+        """Pull the trees' events with ``pull`` until one stops (the step stays
+        suspended) or every tree ticked; then end the step (steering, physics,
+        animation) and run the calls waiting for its end."""
+        step = self._step
+        assert step is not None
+        dt = self.session.world.dt
         self._event = self._event_slot = None
-        while self._slot_pos < len(slots):
-            slot = slots[self._slot_pos]
-            dbg = self.debuggers[slot.name]
-            if mode == "finish":
-                summary = dbg.finish_tick() if dbg.in_tick else dbg.runner.tick(dt)
-                event = None
-            else:
-                event = dbg.step(dt) if mode == "node" else dbg.resume(dt)
-                summary = dbg.last_summary
+        while (slot := step.next_tree) is not None:
+            event, summary = pull(self.debuggers[slot.name], dt)
             if event is not None:
                 self._event, self._event_slot = event, slot.name
                 return None
             assert summary is not None
-            session.tree_ticked(slot.name, slot, summary)
-            self._slot_pos += 1
-        self._slot_pos = None
-        record = session.end_step(self._steering_debug)
+            step.tree_ticked(summary)
+        self._step = None
+        record = step.finish()
         calls, self._after_step = self._after_step, []
         for call in calls:
             call()

@@ -8,25 +8,27 @@ when the root failed). Counts of ``food_eaten``, ``flee_events``, ``chases`` and
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from collections.abc import Iterable
 
 import numpy as np
 
+from btstudio.bt.runner import TickSummary
 from btstudio.bt.status import RUNNING, SUCCESS
-
-if TYPE_CHECKING:
-    from btstudio.engine.session import Session
-    from btstudio.engine.tree_slot import TreeSlot
+from btstudio.engine.tree_slot import TreeSlot
+from btstudio.fish.fish_world import FishWorld
+from btstudio.sim.world import World
 
 
 class SessionStats:
-    """Accumulates branch shares per species over the steps of a session."""
+    """Accumulates branch shares per species over the steps of a session's world."""
 
-    def __init__(self, session: Session) -> None:
-        self.session = session
-        self.branch_ticks: dict[int, dict[str, int]] = {s: {} for s in range(len(session.species))}
+    def __init__(self, world: World, fish_world: FishWorld, slots: Iterable[TreeSlot]) -> None:
+        self.world = world
+        self.fish_world = fish_world
+        self.n_species = len(world.species)
+        self.branch_ticks: dict[int, dict[str, int]] = {s: {} for s in range(self.n_species)}
         self._rows: dict[str, tuple[list[str], np.ndarray]] = {}
-        for slot in session.trees.values():
+        for slot in slots:
             self.tree_changed(slot)
 
     def tree_changed(self, slot: TreeSlot) -> None:
@@ -37,15 +39,15 @@ class SessionStats:
             np.array([n.index for n in nodes], dtype=np.intp),
         )
 
-    def record(self, slot: TreeSlot, summary: Any) -> None:
+    def record(self, slot: TreeSlot, summary: TickSummary) -> None:
         """Count which branch each of the slot's fish was in this tick."""
         names, rows = self._rows[slot.name]
         status = summary.node_status[rows][:, summary.agents]
         active = (status == SUCCESS) | (status == RUNNING)
         which = np.where(active.any(axis=0), np.argmax(active, axis=0), len(names))
-        species = self.session.world.fish.species[slot.fish[summary.agents]]
+        species = self.world.fish.species[slot.fish[summary.agents]]
         labels = [*names, "none"]
-        counts = np.zeros((len(self.session.species), len(labels)), dtype=np.int64)
+        counts = np.zeros((self.n_species, len(labels)), dtype=np.int64)
         np.add.at(counts, (species, which), 1)
         for s, row in enumerate(counts):
             target = self.branch_ticks[s]
@@ -61,6 +63,6 @@ class SessionStats:
 
     def counts(self, species: int) -> dict[str, int]:
         """food_eaten, flee_events, chases, feints summed over the species' fish."""
-        fw = self.session.fish_world
-        mask = self.session.world.fish.species == species
+        fw = self.fish_world
+        mask = self.world.fish.species == species
         return {name: int(arr[mask].sum()) for name, arr in fw.counters.items()}

@@ -1,9 +1,10 @@
 """``btstudio sim`` with behaviour trees: run a session headless and build its report.
 
-The report keeps every field of the steering-only run (:mod:`btstudio.steering.headless`:
-``seed, seconds, ticks, dt, fish, wall_s, ticks_per_s, us_per_fish_tick, nan_count,
+Every run reports the run metrics (:mod:`btstudio.engine.run_metrics`: ``aquarium, seed,
+seconds, ticks, dt, fish, wall_s, ticks_per_s, us_per_fish_tick, nan_count,
 outside_tank, obstacle_penetrations, max_corner_stuck_s`` and per species ``count,
-polarization, nnd_body_lengths, depth_band_share``) and adds per species:
+polarization, nnd_body_lengths, depth_band_share``); a session with trees (not
+``steering_only``) adds per species:
 
 * ``branches`` - share of the species' fish-ticks in each top-level branch of its tree's
   root (``flee``, ``feed``, ``rest``, ``fight``, ``wander`` for the default tree);
@@ -20,9 +21,9 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
+from btstudio.engine.run_metrics import timed_run
 from btstudio.engine.session import Session
 from btstudio.engine.state_hash import state_hash
-from btstudio.steering.headless import timed_run
 
 
 def run_session_report(
@@ -36,6 +37,9 @@ def run_session_report(
     world = session.world
     run = step or session.step
     report = timed_run(world, run, seconds, session.aquarium.name, session.seed, nnd_every)
+    if session.steering_only:  # without trees the world is the whole evolving state
+        report["state_hash"] = state_hash(world)
+        return report
     species = report["species"]
     for k, sp in enumerate(world.species):
         entry = species[sp.name]

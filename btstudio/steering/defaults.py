@@ -5,7 +5,7 @@ behaviours of the thesis's default priority order - containment, obstacle avoida
 separation, cohesion, alignment, level, wander - with species-typical weights and radii
 (``bottom`` ranks level right after the safety behaviours, so that a crowd of loaches
 cannot spend the force budget before the depth band is kept); ``btstudio
-sim`` swims every fish under its species' default until trees drive them. The action
+sim --steering-only`` swims every fish under its species' default. The action
 profiles (``seek``, ``arrive``, ``flee``, ``pursue``, ``rest``, ``pause``) are what action
 leaves switch to; tree and species files may override any of them by name.
 """
@@ -13,8 +13,15 @@ leaves switch to; tree and species files may override any of them by name.
 from __future__ import annotations
 
 from functools import cache
+from typing import TYPE_CHECKING
+
+import numpy as np
 
 from btstudio.steering.profile import BehaviourEntry, SteeringProfile
+
+if TYPE_CHECKING:
+    from btstudio.sim.world import World
+    from btstudio.steering.system import SteeringSystem
 
 E = BehaviourEntry.of
 
@@ -140,3 +147,18 @@ def default_profiles() -> dict[str, SteeringProfile]:
         ),
     )
     return {p.name: p for p in profiles}
+
+
+def assign_default_profiles(world: World, system: SteeringSystem) -> None:
+    """Set each fish's profile intent to its species' default (``roam`` if unknown)."""
+    names = system.names()
+    fallback = "roam" if "roam" in names else names[0]
+    table = np.array(
+        [
+            system.index_of(s.default_profile if s.default_profile in names else fallback)
+            for s in world.species
+        ],
+        dtype=np.int64,
+    )
+    if world.fish.n:
+        world.intents.profile = table[world.fish.species]

@@ -10,6 +10,7 @@ from scenarios import TREE, build_session
 
 from btstudio.doc.tree_data import NodeData, TreeData
 from btstudio.engine.session import Session
+from btstudio.engine.session_debugger import SessionDebugger
 
 POP = [("neon_tetra", 5)]
 
@@ -45,7 +46,7 @@ def _same(a: tuple[np.ndarray, ...], b: tuple[np.ndarray, ...]) -> None:
 
 def test_a_conditional_breakpoint_pauses_before_its_child_for_that_fish_only() -> None:
     s = _session(_tree_with_breakpoint(condition="agent == 2"))
-    dbg = s.attach_debugger()
+    dbg = SessionDebugger.attach(s)
     before = s.world.fish.position.copy()
     s.step()
     assert dbg.paused and dbg.in_step
@@ -68,7 +69,7 @@ def test_a_conditional_breakpoint_pauses_before_its_child_for_that_fish_only() -
 
 def test_step_node_advances_one_event() -> None:
     s = _session(_tree_with_breakpoint(condition="agent == 2"))
-    dbg = s.attach_debugger()
+    dbg = SessionDebugger.attach(s)
     s.step()
     dbg.step_node()
     loc = dbg.location
@@ -87,7 +88,7 @@ def test_step_node_advances_one_event() -> None:
 def test_resume_completes_the_step_and_the_run_equals_one_without_a_debugger() -> None:
     plain = _session(_tree_with_breakpoint(condition="agent == 2"))
     debugged = _session(_tree_with_breakpoint(condition="agent == 2"))
-    dbg = debugged.attach_debugger()
+    dbg = SessionDebugger.attach(debugged)
     pauses = 0
     for _ in range(30):
         plain.step()
@@ -108,7 +109,7 @@ def test_resume_completes_the_step_and_the_run_equals_one_without_a_debugger() -
 def test_an_attached_debugger_that_never_pauses_gives_the_identical_run() -> None:
     plain = _session()
     debugged = _session()
-    dbg = debugged.attach_debugger()
+    dbg = SessionDebugger.attach(debugged)
     dbg.break_before("community_fish", "flee_threat", fish=[0])  # fish 0 never panics
     for _ in range(40):
         plain.step()
@@ -119,12 +120,12 @@ def test_an_attached_debugger_that_never_pauses_gives_the_identical_run() -> Non
 
 def test_disabled_breakpoints_and_the_toggle_never_pause() -> None:
     s = _session(_tree_with_breakpoint(enabled=False))
-    dbg = s.attach_debugger()
+    dbg = SessionDebugger.attach(s)
     for _ in range(10):
         s.step()
         assert not dbg.paused
     t = _session(_tree_with_breakpoint())
-    dbg = t.attach_debugger()
+    dbg = SessionDebugger.attach(t)
     dbg.set_break_on_breakpoints(False)
     for _ in range(10):
         t.step()
@@ -134,7 +135,7 @@ def test_disabled_breakpoints_and_the_toggle_never_pause() -> None:
 
 def test_step_tick_finishes_and_holds_at_the_end_of_the_next_step() -> None:
     s = _session(_tree_with_breakpoint(condition="agent == 2"))
-    dbg = s.attach_debugger()
+    dbg = SessionDebugger.attach(s)
     s.step()
     dbg.set_break_on_breakpoints(False)
     dbg.step_tick()
@@ -149,7 +150,7 @@ def test_step_tick_finishes_and_holds_at_the_end_of_the_next_step() -> None:
 
 def test_stop_points_for_one_fish_pause_before_and_after_a_node() -> None:
     s = _session()
-    dbg = s.attach_debugger()
+    dbg = SessionDebugger.attach(s)
     dbg.break_after("community_fish", "panic_check", fish=[3])
     s.step()
     loc = dbg.location
@@ -165,7 +166,7 @@ def test_stop_points_for_one_fish_pause_before_and_after_a_node() -> None:
 
 def test_the_timeline_records_each_tick_of_the_selected_fish() -> None:
     s = _session()
-    dbg = s.attach_debugger(timeline_ticks=8)
+    dbg = SessionDebugger.attach(s, timeline_ticks=8)
     for _ in range(12):
         s.step()
     timeline, agent = dbg.timeline(1)
@@ -178,7 +179,7 @@ def test_the_timeline_records_each_tick_of_the_selected_fish() -> None:
 
 def test_hot_reload_while_paused_waits_for_the_end_of_the_step() -> None:
     s = _session(_tree_with_breakpoint(condition="agent == 2"))
-    dbg = s.attach_debugger()
+    dbg = SessionDebugger.attach(s)
     dbg.break_before("community_fish", "panic_check")
     s.step()
     assert dbg.in_step
@@ -202,7 +203,7 @@ def test_hot_reload_while_paused_waits_for_the_end_of_the_step() -> None:
 
 def test_the_timeline_keeps_its_history_across_a_reload_with_the_same_nodes() -> None:
     s = _session()
-    dbg = s.attach_debugger()
+    dbg = SessionDebugger.attach(s)
     for _ in range(5):
         s.step()
     edited = TREE.clone()

@@ -19,15 +19,15 @@ import numpy as np  # noqa: E402
 from btstudio.render.camera import preset, project  # noqa: E402
 from btstudio.render.frame import FishFrame, SpeciesLook  # noqa: E402
 from btstudio.render.overlays import OverlaySelection  # noqa: E402
-from btstudio.ui.aquarium.live_world import LiveAquarium  # noqa: E402
 from btstudio.ui.aquarium.offscreen import OffscreenRenderer  # noqa: E402
+from btstudio.ui.aquarium.session_source import SessionSource  # noqa: E402
 
 W, H = 640, 360
 PURE = [(1.0, 0.05, 0.05), (0.05, 1.0, 0.05), (0.05, 0.05, 1.0), (1.0, 1.0, 0.05), (1.0, 0.05, 1.0)]
 
 
 def main(out: str) -> None:
-    live = LiveAquarium(seed=3)
+    live = SessionSource.from_files(seed=3)
     live.run(1.0)
     renderer = OffscreenRenderer(W, H, samples=0)
     camera = preset("front", live.tank_size, aspect=W / H)

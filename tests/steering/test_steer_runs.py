@@ -10,7 +10,7 @@ import pytest
 from btstudio.sim import BUILTIN_SPECIES, Tank, World
 from btstudio.sim.aquarium_file import load_aquarium
 from btstudio.steering import SteeringProfile, SteeringSystem, default_profiles
-from btstudio.steering.headless import assign_default_profiles
+from btstudio.steering.defaults import assign_default_profiles
 
 ROOT = Path(__file__).resolve().parents[2]
 COMMUNITY = ROOT / "resources" / "aquariums" / "community.yaml"

@@ -8,10 +8,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
+from btstudio.engine.aquarium_source import AquariumSource
 from btstudio.render.blas import blas_threads
 from btstudio.render.camera import Camera, preset, project_labels
 from btstudio.render.frame import FrameInput
@@ -72,7 +72,7 @@ def shot(
     follow: int | None = None,
     size: tuple[int, int] = (1280, 720),
     view: str = "front",
-    source: Any = None,
+    source: AquariumSource | None = None,
     tree: str | Path | None = None,
 ) -> ShotResult:
     """Run the aquarium for ``seconds`` and render one frame (written to ``out`` if given).
@@ -95,15 +95,14 @@ def _shot(
     follow: int | None,
     size: tuple[int, int],
     view: str,
-    source: Any,
+    source: AquariumSource,
 ) -> ShotResult:
     live = source
     live.run(seconds)
     width, height = size
-    if follow is not None and not 0 <= follow < live.world.fish.n:
-        raise ValueError(
-            f"--follow {follow}: there are {live.world.fish.n} fish (0..{live.world.fish.n - 1})"
-        )
+    n = live.session.world.fish.n
+    if follow is not None and not 0 <= follow < n:
+        raise ValueError(f"--follow {follow}: there are {n} fish (0..{n - 1})")
     scope = "selected" if follow is not None else "all"
     selection = OverlaySelection(overlays, scope=scope) if overlays else None
     frame = live.frame(selection, selected=follow)

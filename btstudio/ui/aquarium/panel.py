@@ -2,22 +2,29 @@
 
 Toolbar: play/pause, single step, speed, tools (select / feed / tap), camera presets and
 follow, overlay toggles, the overlay scope (selected fish / its species / all), and the
-frame-rate readout. :func:`install` docks the panel into the studio's ``MainWindow`` and
-forwards fish selection to the tree canvas when the window offers a hook for it.
+frame-rate readout. When the behaviour trees could not be started, the panel says so
+in a warning line above the view (the fish then swim under their default steering).
+:func:`install` docks the panel into the studio's ``MainWindow`` and forwards fish
+selection to the tree canvas.
 """
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING
 
 from PySide6.QtCore import Qt
 from PySide6.QtGui import QAction, QActionGroup, QKeySequence
 from PySide6.QtWidgets import QComboBox, QLabel, QMenu, QToolBar, QToolButton, QVBoxLayout, QWidget
 
+from btstudio.engine.aquarium_source import AquariumSource
 from btstudio.render.camera import PRESETS
 from btstudio.render.overlay_data import OVERLAYS
-from btstudio.ui.aquarium.live_world import LiveAquarium
+from btstudio.ui.aquarium.session_source import SessionSource
 from btstudio.ui.aquarium.view import TOOLS, AquariumView
+
+if TYPE_CHECKING:
+    from btstudio.ui.aquarium.studio_link import StudioLink
+    from btstudio.ui.main_window import MainWindow
 
 SPEEDS = (0.25, 0.5, 1.0, 2.0, 4.0, 8.0)
 OVERLAY_TITLES = {
@@ -39,13 +46,16 @@ class AquariumPanel(QWidget):
     """The view with its toolbar (see the module docstring)."""
 
     def __init__(
-        self, source: Any = None, parent: QWidget | None = None, threaded: bool = False
+        self,
+        source: AquariumSource | None = None,
+        parent: QWidget | None = None,
+        threaded: bool = False,
     ) -> None:
         super().__init__(parent)
         self.view = AquariumView(
             source if source is not None else default_source(), self, threaded=threaded
         )
-        self.link: Any = None
+        self.link: StudioLink | None = None
         # two rows, so the panel stays usable in a narrow dock: run controls, then tools/view
         self.toolbar = QToolBar("Aquarium", self)
         self.toolbar.setToolButtonStyle(Qt.ToolButtonStyle.ToolButtonTextOnly)
@@ -55,11 +65,16 @@ class AquariumPanel(QWidget):
         self._build_toolbar()
         self.status = QLabel("", self)
         self.status.setStyleSheet("color: #9ab; padding: 1px 6px;")
+        self.problem = QLabel(self.view.source.problem or "", self)
+        self.problem.setWordWrap(True)
+        self.problem.setStyleSheet("background: #5a3a10; color: #ffd9a0; padding: 3px 6px;")
+        self.problem.setVisible(self.view.source.problem is not None)
         layout = QVBoxLayout(self)
         layout.setContentsMargins(0, 0, 0, 0)
         layout.setSpacing(0)
         layout.addWidget(self.toolbar)
         layout.addWidget(self.view_bar)
+        layout.addWidget(self.problem)
         layout.addWidget(self.view, 1)
         layout.addWidget(self.status)
         self.view.fishSelected.connect(self._on_selected)
@@ -188,26 +203,21 @@ class AquariumPanel(QWidget):
         if index < 0:
             self.status.setText("")
             return
-        world = self.view.source.world
-        name = world.species_names()[int(world.fish.species[index])]
-        self.status.setText(f"Selected fish #{index} ({name})")
+        self.status.setText(f"Selected fish {self.view.source.describe_fish(index)}")
 
 
-def default_source(tree: str | None = None) -> Any:
-    """The engine session on the project's aquarium and trees, or a tree-less run.
+def default_source(tree: str | None = None) -> SessionSource:
+    """The engine session on the project's aquarium and trees.
 
-    Falls back to :class:`LiveAquarium` (steering only) when the session cannot be built,
-    e.g. while the default tree file is missing or invalid.
+    When the trees cannot be loaded (e.g. the default tree file is missing or invalid)
+    the session runs steering-only and its ``problem`` says why; the panel shows it.
     """
-    try:
-        from btstudio.ui.aquarium.session_source import SessionSource
-
-        return SessionSource.from_files(tree=tree)
-    except Exception:  # noqa: BLE001 - a broken tree must not keep the aquarium away
-        return LiveAquarium()
+    return SessionSource.from_files(tree=tree, fallback=True)
 
 
-def install(window: Any, source: Any = None, threaded: bool = True) -> AquariumPanel:
+def install(
+    window: MainWindow, source: AquariumSource | None = None, threaded: bool = True
+) -> AquariumPanel:
     """Dock an aquarium panel into the studio's main window and wire it to the editor.
 
     Selection goes to ``window.select_fish(index)`` (the tree canvas then highlights the
@@ -222,9 +232,9 @@ def install(window: Any, source: Any = None, threaded: bool = True) -> AquariumP
     panel = AquariumPanel(source, threaded=threaded)
     window.add_dock(panel, "Aquarium", Qt.DockWidgetArea.RightDockWidgetArea)
     window.fish_source = source
-    hook = getattr(window, "select_fish", None)
-    if callable(hook):
-        panel.view.fishSelected.connect(lambda i: hook(None if i < 0 else i))
+    panel.view.fishSelected.connect(lambda i: window.select_fish(None if i < 0 else i))
     panel.link = StudioLink(window, source, panel.view.run_on_source)
+    if source.problem is not None:
+        window.show_message(f"aquarium: {source.problem}")
     window.aquarium_panel = panel  # the debugger dock drives this panel's session
     return panel

@@ -1,11 +1,14 @@
-"""The aquarium view's source backed by the engine session (trees, needs, user events).
+"""The aquarium view's source: the engine session (trees, needs, user events) to draw.
 
-:class:`SessionSource` adapts :class:`btstudio.engine.session.Session` to the small
-protocol the view and ``btstudio shot`` drive (``dt``, ``time``, ``tank_size``,
-``world``, ``step``, ``run``, ``frame``, ``drop_food``, ``tap_glass``, ``fish_radii``),
-and offers ``running_path(fish)`` so the studio's tree canvas can highlight the nodes a
-selected fish is running. Food and taps go through the session's user-event API, so they
-are recorded (``session.events``) and replayable.
+:class:`SessionSource` implements :class:`~btstudio.engine.aquarium_source.AquariumSource`
+for a :class:`btstudio.engine.session.Session`: the frames the view and ``btstudio shot``
+draw, the user tools, and ``running_path(fish)`` so the studio's tree canvas can
+highlight the nodes a selected fish is running. Food and taps go through the session's
+user-event API, so they are recorded (``session.events``) and replayable.
+
+:meth:`SessionSource.from_files` with ``fallback=True`` (the studio) starts a
+steering-only session when the trees cannot be loaded, and keeps the reason in
+:attr:`SessionSource.problem` for the view to show.
 """
 
 from __future__ import annotations
@@ -25,13 +28,15 @@ from btstudio.render.from_world import tank_view as world_tank_view
 from btstudio.render.overlays import OverlaySelection
 from btstudio.sim.world import World
 from btstudio.steering.debug import StepDebug
+from btstudio.yamlio import LoadError
 
 
 class SessionSource:
     """A running engine session seen by the aquarium view (see the module docstring)."""
 
-    def __init__(self, session: Session) -> None:
-        self.session = session
+    def __init__(self, session: Session, problem: str | None = None) -> None:
+        self._session = session
+        self._problem = problem
         names = self.world.species_names()
         self.looks = species_looks(names, {sp.name: sp.appearance for sp in session.species})
         self._scenery = (
@@ -39,8 +44,6 @@ class SessionSource:
             world_decorations(self.world),
             world_rest_places(self.world),
         )
-        self._debug: StepDebug | None = None
-        self._debug_tick = -1
 
     @classmethod
     def from_files(
@@ -49,19 +52,50 @@ class SessionSource:
         tree: str | Path | None = None,
         seed: int | None = None,
         fish_count: int | None = None,
+        steering_only: bool = False,
+        fallback: bool = False,
     ) -> SessionSource:
-        """The project's aquarium/species/trees (or the given files) as a live source."""
-        kwargs: dict[str, object] = {}
+        """The project's aquarium/species/trees (or the given files) as a live source.
+
+        With ``fallback``, trees that cannot be loaded or built give a steering-only
+        session whose :attr:`problem` says why (errors in the aquarium or species files
+        still raise: without them there is nothing to show).
+        """
+        kwargs: dict[str, object] = {"steering_only": steering_only}
         if seed is not None:
             kwargs["seed"] = seed
         if fish_count is not None:
             kwargs["fish_count"] = fish_count
-        return cls(Session.from_files(aquarium, tree_path=tree, **kwargs))  # type: ignore[arg-type]
+        try:
+            return cls(Session.from_files(aquarium, tree_path=tree, **kwargs))  # type: ignore[arg-type]
+        except (LoadError, KeyError, ValueError) as exc:
+            if not fallback or steering_only:
+                raise
+            problem = _describe(exc)
+        kwargs["steering_only"] = True
+        session = Session.from_files(aquarium, **kwargs)  # type: ignore[arg-type]
+        return cls(session, f"behaviour trees not running: {problem}")
 
-    # -- protocol ---------------------------------------------------------------------
+    # -- AquariumSource ---------------------------------------------------------------
+    @property
+    def session(self) -> Session:
+        return self._session
+
+    @property
+    def problem(self) -> str | None:
+        return self._problem
+
     @property
     def world(self) -> World:
         return self.session.world
+
+    @property
+    def tick(self) -> int:
+        return self.session.tick
+
+    @property
+    def hour(self) -> float:
+        return float(self.world.clock.hour)
 
     @property
     def dt(self) -> float:
@@ -86,11 +120,18 @@ class SessionSource:
     def fish_radii(self) -> np.ndarray:
         return self.world.fish.radius
 
-    def drop_food(self, point: np.ndarray, count: int = 6) -> None:
+    def drop_food(self, point: np.ndarray, count: int = 5) -> None:
         self.session.drop_food(np.asarray(point, float), count)
 
     def tap_glass(self, point: np.ndarray, strength: float = 1.0) -> None:
         self.session.tap_glass(np.asarray(point, float), strength)
+
+    def set_time_of_day(self, hour: float) -> None:
+        self.session.set_time_of_day(hour)
+
+    def describe_fish(self, fish: int) -> str:
+        names = self.world.species_names()
+        return f"#{fish} {names[int(self.world.fish.species[fish])]}"
 
     @property
     def paused(self) -> bool:
@@ -107,6 +148,8 @@ class SessionSource:
 
     def running_path(self, fish: int) -> list[str]:
         """Ids of the nodes the fish is running (root first), for the tree canvas."""
+        if self.session.steering_only:
+            return []
         slot, agent = self.session.slot_of_fish(fish)
         return slot.runner.running_path(agent)
 
@@ -120,19 +163,6 @@ class SessionSource:
             if pose is not None and rows.size:
                 out.append((s, rows, pose))
         return out
-
-    def _step_debug(self) -> StepDebug | None:
-        record = self.session.last_debug
-        if record is not None and record.n == self.world.fish.n:
-            return record
-        if self._debug_tick == self.session.tick and self._debug is not None:
-            return self._debug
-        world = self.world
-        fish, rng_state = world.fish.copy(), world.rng.bit_generator.state
-        self._debug = self.session.steering.forces(world, debug=True)[1]
-        world.fish, world.rng.bit_generator.state = fish, rng_state  # leave the run untouched
-        self._debug_tick = self.session.tick
-        return self._debug
 
     def _bender(self, wanted: np.ndarray) -> dict[int, LocomotionDebug]:
         species = self.world.fish.species
@@ -155,8 +185,9 @@ class SessionSource:
         needs = self.session.fish_world.needs
         out = [""] * self.world.fish.n
         for i in wanted.tolist():
+            action = "steering only" if self.session.steering_only else self.session.action_of(i)
             out[i] = (
-                f"{names[int(species[i])]} #{i}: {self.session.action_of(i) or '-'}\n"
+                f"{names[int(species[i])]} #{i}: {action or '-'}\n"
                 f"hunger {needs.hunger[i]:.2f}  stress {needs.stress[i]:.2f}  "
                 f"fatigue {needs.fatigue[i]:.2f}"
             )
@@ -171,7 +202,18 @@ class SessionSource:
             wanted = selection.fish_indices(self.world.fish.species, selected)
             bender = self._bender(wanted) if "bender" in selection.enabled and len(wanted) else None
             labels = self._labels(wanted) if "labels" in selection.enabled else None
-            overlays = overlay_data(self.world, self._step_debug(), bender, labels)
+            overlays = overlay_data(self.world, self.session.steering_debug(), bender, labels)
         return frame_input(
             self.world, self.looks, self._groups(), overlays, selected, self._scenery
         )
+
+
+def _describe(exc: BaseException) -> str:
+    """The first located line of a load error, else the exception's message."""
+    if isinstance(exc, LoadError):
+        lines = exc.lines()
+        more = f" (and {len(lines) - 1} more)" if len(lines) > 1 else ""
+        return (lines[0] + more) if lines else str(exc)
+    if isinstance(exc, KeyError) and exc.args:
+        return str(exc.args[0])
+    return str(exc) or type(exc).__name__

@@ -1,6 +1,6 @@
 """Running the simulation on a worker thread so the editor never waits for it (Qt-free).
 
-The thread owns the source (session or live aquarium): it runs fixed steps at the rate
+The thread owns the source (the engine session): it runs fixed steps at the rate
 the :class:`SimClock` asks for (wall time × speed), applies the user's tool actions
 between steps, and after each batch of steps publishes a complete, consistent
 :class:`~btstudio.render.frame.FrameInput` for the view to draw. The view only ever reads
@@ -15,8 +15,8 @@ from __future__ import annotations
 import threading
 import time
 from collections.abc import Callable
-from typing import Any
 
+from btstudio.engine.aquarium_source import AquariumSource
 from btstudio.render.blas import blas_threads
 from btstudio.render.frame import FrameInput
 from btstudio.render.overlays import OverlaySelection
@@ -29,7 +29,7 @@ IDLE_SLEEP_S = 0.004
 class SimThread:
     """The worker; ``request`` queues a call on the source (food, tap, one step)."""
 
-    def __init__(self, source: Any, clock: SimClock) -> None:
+    def __init__(self, source: AquariumSource, clock: SimClock) -> None:
         self.source = source
         self.clock = clock
         self.selection: OverlaySelection | None = None
@@ -82,7 +82,7 @@ class SimThread:
                         call()
                     now = time.perf_counter()
                     steps = self.clock.steps_for(now - last)
-                    if getattr(self.source, "paused", False):  # a debugger holds the run
+                    if self.source.paused:  # a debugger holds the run
                         steps = 0
                         self.clock.drop_backlog()
                     last = now

@@ -10,11 +10,18 @@
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import Any
+from typing import TYPE_CHECKING
 
 from PySide6.QtCore import QObject, QTimer, Signal
 
 from btstudio.doc import events as ev
+from btstudio.doc.document import TreeDocument
+from btstudio.doc.tree_data import TreeData
+from btstudio.engine.aquarium_source import AquariumSource
+from btstudio.engine.session import Session
+
+if TYPE_CHECKING:
+    from btstudio.ui.main_window import MainWindow
 
 RELOAD_DELAY_MS = 400
 
@@ -31,30 +38,27 @@ class StudioLink(QObject):
 
     def __init__(
         self,
-        window: Any,
-        source: Any,
+        window: MainWindow | None,
+        source: AquariumSource | None,
         run_on_source: Callable[[Callable[[], None]], None] | None = None,
     ) -> None:
         super().__init__(window)
         self.window = window
         self.source = source
         self._run = run_on_source or (lambda call: call())
-        show = getattr(window, "show_message", None)
-        if callable(show):
-            self.message.connect(show)
+        if window is not None:
+            self.message.connect(window.show_message)
         self.reloads: list[str] = []  # names of trees reloaded (for tests and the status bar)
-        self._doc: Any = None
+        self._doc: TreeDocument | None = None
         self._timer = QTimer(self)
         self._timer.setSingleShot(True)
         self._timer.setInterval(RELOAD_DELAY_MS)
         self._timer.timeout.connect(self.reload_now)
-        signal = getattr(window, "current_tab_changed", None)
-        if signal is not None:
-            signal.connect(lambda _tab: self.follow(window.current_document()))
-        current = getattr(window, "current_document", None)
-        self.follow(current() if callable(current) else None)
+        if window is not None:
+            window.current_tab_changed.connect(lambda _tab: self.follow(window.current_document()))
+            self.follow(window.current_document())
 
-    def follow(self, doc: Any) -> None:
+    def follow(self, doc: TreeDocument | None) -> None:
         """Listen to ``doc`` (the front tab's document) instead of the previous one."""
         if self._doc is not None:
             self._doc.events.disconnect(self._changed)
@@ -80,15 +84,17 @@ class StudioLink(QObject):
         The reload itself happens on the source's thread; ``reloads`` lists the tree names
         once done (at once when the source runs on this thread).
         """
-        session = getattr(self.source, "session", None)
         doc = self._doc
-        if session is None or doc is None or doc.tree.name not in session.trees:
+        if self.source is None or doc is None:
             return False
-        tree = doc.tree.clone() if hasattr(doc.tree, "clone") else doc.tree
+        session = self.source.session
+        if doc.tree.name not in session.trees:
+            return False
+        tree = doc.tree.clone()
         self._run(lambda: self._reload(session, tree))
         return True
 
-    def _reload(self, session: Any, tree: Any) -> None:
+    def _reload(self, session: Session, tree: TreeData) -> None:
         try:
             vanished = session.reload_tree(tree)
         except Exception as exc:  # noqa: BLE001 - an invalid edit must not stop the run

@@ -22,6 +22,7 @@ from PySide6.QtCore import QCoreApplication, QPointF, Qt, QTimer, Signal
 from PySide6.QtGui import QColor, QMouseEvent, QPainter, QSurfaceFormat, QWheelEvent
 from PySide6.QtOpenGLWidgets import QOpenGLWidget
 
+from btstudio.engine.aquarium_source import AquariumSource
 from btstudio.render.blas import blas_threads
 from btstudio.render.camera import Camera, pixel_ray, preset, project_labels
 from btstudio.render.frame import FrameInput
@@ -31,7 +32,6 @@ from btstudio.render.scene import SceneBuilder, SceneGeometry
 from btstudio.ui.aquarium.clock import SimClock
 from btstudio.ui.aquarium.follow import follow_camera
 from btstudio.ui.aquarium.labels import paint_labels
-from btstudio.ui.aquarium.live_world import LiveAquarium
 from btstudio.ui.aquarium.sim_thread import SimThread
 
 if TYPE_CHECKING:
@@ -76,13 +76,13 @@ class AquariumView(QOpenGLWidget):
     glassTapped = Signal(float, float, float, float)
     statsChanged = Signal(str)
 
-    def __init__(self, source: Any = None, parent: Any = None, threaded: bool = False) -> None:
+    def __init__(self, source: AquariumSource, parent: Any = None, threaded: bool = False) -> None:
         """``threaded``: run the simulation on a worker thread (:mod:`.sim_thread`)."""
         super().__init__(parent)
         self.setFormat(gl_format())
         self.setMinimumSize(320, 200)
         self.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
-        self.source: Any = source if source is not None else LiveAquarium()
+        self.source = source
         self.clock = SimClock(self.source.dt)
         self.sim: SimThread | None = SimThread(self.source, self.clock) if threaded else None
         if self.sim is not None:  # never leave the worker running after the view or the app
@@ -222,7 +222,7 @@ class AquariumView(QOpenGLWidget):
             t1 = t0
         else:
             steps = self.clock.steps_for(wall)
-            if getattr(self.source, "paused", False):  # a debugger holds the run
+            if self.source.paused:  # a debugger holds the run
                 steps = 0
                 self.clock.drop_backlog()
             debug = bool(self.overlays)

@@ -11,9 +11,9 @@ from btstudio.ui.debugger.dock import DebuggerDock
 
 def install(window: Any, panel: Any) -> DebuggerDock | None:
     """Dock a debugger for the session the aquarium ``panel`` shows; ``None`` when that
-    source has no engine session (e.g. the steering-only live aquarium)."""
+    session runs no trees (steering only)."""
     source = panel.view.source
-    if getattr(source, "session", None) is None:
+    if source.session.steering_only:
         return None
     view = panel.view
     dock = DebuggerDock(window, source, view.run_on_source, view.play, view.select)

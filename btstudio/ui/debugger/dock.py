@@ -55,7 +55,7 @@ class DebuggerDock(QWidget):
         self._run = run_on_source or (lambda call: call())
         self._play = play
         self._select_in_view = select_in_view
-        self.debugger: SessionDebugger = source.session.attach_debugger(TIMELINE_TICKS * 5)
+        self.debugger = SessionDebugger.attach(source.session, TIMELINE_TICKS * 5)
         self.snapshot: DebugSnapshot | None = None
         self._incoming: DebugSnapshot | None = None
         self._shown_location: PauseLocation | None = None

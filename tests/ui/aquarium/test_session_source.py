@@ -91,7 +91,7 @@ def test_feed_click_is_a_recorded_session_event(qtbot) -> None:  # type: ignore[
     event = src.events[-1]
     assert event.type == "drop_food"
     assert np.linalg.norm(np.array(event.point)[[0, 2]] - target[[0, 2]]) < 0.01
-    assert src.world.food.alive_count == 6
+    assert src.world.food.alive_count == 5  # the engine's default drop
 
 
 def test_studio_selection_highlights_running_nodes_and_edits_hot_reload(make_window) -> None:  # type: ignore[no-untyped-def]
@@ -112,3 +112,81 @@ def test_studio_selection_highlights_running_nodes_and_edits_hot_reload(make_win
     assert panel.link.reloads == ["community_fish"]
     assert src.session.trees["community_fish"].data.root.id == tab.doc.root.id
     preset("front", src.tank_size)
+
+
+def test_frame_groups_every_fish_by_species_with_their_joint_counts() -> None:
+    src = SessionSource.from_files(seed=5)
+    src.step()
+    frame = src.frame()
+    world = src.world
+    assert frame.fish.count == world.fish.n
+    assert np.array_equal(frame.fish.species, world.fish.species)
+    counts = {world.species_names()[g.species]: g.joints.shape[1] for g in frame.fish.groups}
+    assert counts["kuhli_loach"] == 11 and counts["neon_tetra"] == 8  # 10 and 7 segments
+    assert [d.kind for d in frame.decorations].count("plant") == 3
+    assert frame.overlays is None
+
+
+def test_asking_for_overlays_does_not_change_the_run() -> None:
+    a, b = SessionSource.from_files(seed=9), SessionSource.from_files(seed=9)
+    selection = OverlaySelection(frozenset({"forces", "radar", "bender", "labels"}), "all")
+    for _ in range(5):
+        a.step()
+        b.step()
+        b.frame(selection, 0)  # computes a steering debug record for the current state
+    assert np.array_equal(a.world.fish.position, b.world.fish.position)
+    assert np.array_equal(a.session.fish_world.needs.hunger, b.session.fish_world.needs.hunger)
+
+
+def test_tools_are_recorded_events_that_replay_identically() -> None:
+    from btstudio.engine.session import Session
+
+    a = SessionSource.from_files(seed=11)
+    a.step()
+    a.drop_food(np.array([0.4, 0.5, 0.2]))
+    a.step()
+    a.tap_glass(np.array([0.6, 0.25, 0.45]), 2.0)
+    for _ in range(10):
+        a.step()
+    assert [(e.type, e.tick) for e in a.events] == [("drop_food", 1), ("tap", 2)]
+    b = Session.from_files(seed=11, events=list(a.events))
+    b.run(12 * b.world.dt)
+    assert np.array_equal(a.world.fish.position, b.world.fish.position)
+    assert np.array_equal(a.world.food.position, b.world.food.position)
+
+
+def test_dropped_food_is_drawn_sinking_to_the_sand() -> None:
+    src = SessionSource.from_files(seed=12, steering_only=True)  # nobody eats it
+    src.drop_food(np.array([0.9, 0.5, 0.3]), 3)
+    src.step()
+    top = src.frame().food
+    assert len(top) == 3 and np.all(top[:, 1] > 0.4)
+    src.run(20.0)
+    settled = src.frame().food
+    assert len(settled) >= 1 and np.all(settled[:, 1] < top[:, 1].min())
+
+
+def test_a_broken_tree_starts_steering_only_and_says_why(tmp_path: Path, qtbot) -> None:  # type: ignore[no-untyped-def]
+    from btstudio.ui.aquarium.panel import AquariumPanel
+
+    bad = tmp_path / "community_fish.yaml"
+    bad.write_text("btstudio: tree/1\nname: community_fish\nroot: {id: r, type: Nope}\n")
+    with pytest.raises(Exception):  # noqa: B017 - without fallback the error is raised
+        SessionSource.from_files(tree=bad)
+    src = SessionSource.from_files(tree=bad, seed=3, fallback=True)
+    assert src.session.steering_only and src.session.trees == {}
+    assert src.problem is not None
+    assert src.problem.startswith("behaviour trees not running: ")
+    assert "community_fish.yaml:3" in src.problem and "Nope" in src.problem
+    before = src.world.fish.position.copy()
+    src.run(0.5)
+    assert not np.array_equal(before, src.world.fish.position)  # the fish still swim
+    assert src.running_path(0) == []
+    panel = AquariumPanel(src)
+    qtbot.addWidget(panel)
+    panel.show()
+    qtbot.waitExposed(panel)
+    assert panel.problem.isVisible() and panel.problem.text() == src.problem
+    good = AquariumPanel(SessionSource.from_files(seed=3, fish_count=4))
+    qtbot.addWidget(good)
+    assert good.problem.text() == "" and good.view.source.problem is None

@@ -22,10 +22,10 @@ root:
 def test_only_behaviour_edits_schedule_a_reload(qtbot) -> None:  # type: ignore[no-untyped-def]
     registry = make_registry()
     doc = TreeDocument(loads_tree(TREE, registry, "t.yaml"), registry)
-    link = StudioLink(None, source=object())
+    link = StudioLink(None, source=None)
     link.follow(doc)
     assert link.pending  # following a new front document reloads it
-    link.reload_now()  # the stub source has no session: nothing runs
+    link.reload_now()  # no source: nothing runs
     link._timer.stop()
     doc.apply_ui("wait", "pos", [10.0, 20.0])
     doc.apply_ui("root", "collapsed", True)

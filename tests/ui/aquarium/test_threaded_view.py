@@ -4,12 +4,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from btstudio.ui.aquarium.live_world import LiveAquarium
 from btstudio.ui.aquarium.panel import AquariumPanel
+from btstudio.ui.aquarium.session_source import SessionSource
 
 
 def test_threaded_view_advances_the_run_and_queues_tools(qtbot) -> None:  # type: ignore[no-untyped-def]
-    source = LiveAquarium(seed=7)
+    source = SessionSource.from_files(seed=7, fish_count=12)
     panel = AquariumPanel(source, threaded=True)
     qtbot.addWidget(panel)
     panel.view.setFixedSize(480, 270)
@@ -28,8 +28,7 @@ def test_threaded_view_advances_the_run_and_queues_tools(qtbot) -> None:  # type
     assert np.isclose(source.time - t, source.dt)
     view.set_tool("feed")
     assert view.click(240, 135) is not None
-    view.step_once()  # the live aquarium applies tool events before its next step
-    qtbot.waitUntil(lambda: any(e.kind == "food" for e in source.events), timeout=10000)
+    qtbot.waitUntil(lambda: any(e.type == "drop_food" for e in source.events), timeout=10000)
     assert source.world.food.alive_count > 0
     view.set_overlay("velocity", True)
     serial = view.sim.latest()[1]

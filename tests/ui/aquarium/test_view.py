@@ -9,15 +9,15 @@ from PySide6.QtGui import QImage
 from PySide6.QtTest import QTest
 
 from btstudio.render.camera import project
-from btstudio.ui.aquarium.live_world import LiveAquarium
 from btstudio.ui.aquarium.panel import AquariumPanel
+from btstudio.ui.aquarium.session_source import SessionSource
 
 W, H = 800, 450
 
 
 @pytest.fixture
 def panel(qtbot):  # type: ignore[no-untyped-def]
-    p = AquariumPanel(LiveAquarium(seed=4))
+    p = AquariumPanel(SessionSource.from_files(seed=4))
     qtbot.addWidget(p)
     p.view.setFixedSize(W, H)
     p.show()
@@ -83,7 +83,7 @@ def test_feed_drops_food_where_clicked(panel) -> None:  # type: ignore[no-untype
     assert food.alive_count > 0
     xz = food.position[food.alive][:, [0, 2]]
     assert np.linalg.norm(xz.mean(axis=0) - target[[0, 2]]) < 0.02
-    assert view.source.events[-1].kind == "food"
+    assert view.source.events[-1].type == "drop_food"
 
 
 def test_tap_on_the_glass_makes_near_fish_flee(panel) -> None:  # type: ignore[no-untyped-def]
@@ -93,14 +93,14 @@ def test_tap_on_the_glass_makes_near_fish_flee(panel) -> None:  # type: ignore[n
     fish = int(np.argmax(source.world.fish.position[:, 2]))
     glass = source.world.fish.position[fish].copy()
     glass[2] = source.world.tank.depth
-    calm = LiveAquarium(seed=4)
+    calm = SessionSource.from_files(seed=4)
     QTest.mouseClick(
         view, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.ShiftModifier, _pixel(view, glass)
     )
     event = source.events[-1] if source.events else None
     view.step_once()
     event = source.events[-1]
-    assert event.kind == "tap" and event.strength == 2.0
+    assert event.type == "tap" and event.strength == 2.0
     hit = np.asarray(event.point)
     assert hit[2] == pytest.approx(source.world.tank.depth)
     assert np.linalg.norm(hit[:2] - glass[:2]) < 0.01

@@ -1,7 +1,7 @@
-"""A headless simulation run and its metrics report (behind ``btstudio sim``).
+"""The metrics report of a headless run (what ``btstudio sim`` prints), sampled per step.
 
-Every fish swims under its species' default steering profile (until behaviour trees
-drive fish). Per tick the run counts, over all fish:
+The report is about the whole simulation (trees, steering, physics), so it lives with the
+engine that runs it. Per tick :class:`Metrics` counts, over all fish:
 
 * ``nan_count`` - fish-ticks with a non-finite position or velocity;
 * ``outside_tank`` - fish-ticks with the body sphere poking through glass, bottom or surface;
@@ -30,23 +30,6 @@ from scipy.spatial import cKDTree
 
 from btstudio.sim.radar import Radar, padded
 from btstudio.sim.world import World
-from btstudio.steering.profile import SteeringProfile
-from btstudio.steering.system import SteeringSystem
-
-
-def assign_default_profiles(world: World, system: SteeringSystem) -> None:
-    """Set each fish's profile intent to its species' default (``roam`` if unknown)."""
-    names = system.names()
-    fallback = "roam" if "roam" in names else names[0]
-    table = np.array(
-        [
-            system.index_of(s.default_profile if s.default_profile in names else fallback)
-            for s in world.species
-        ],
-        dtype=np.int64,
-    )
-    if world.fish.n:
-        world.intents.profile = table[world.fish.species]
 
 
 class Metrics:
@@ -171,17 +154,3 @@ def timed_run(
         "max_corner_stuck_s": round(metrics.longest * world.dt, 4),
         "species": metrics.species_report(),
     }
-
-
-def run_headless(
-    world: World,
-    seconds: float,
-    profiles: dict[str, SteeringProfile],
-    seed: int,
-    radar_method: str = "kdtree",
-    nnd_every: int = 10,
-) -> dict[str, Any]:
-    """Run ``world`` for ``seconds`` under the species' default profiles; the report."""
-    system = SteeringSystem(profiles, Radar(method=radar_method))
-    assign_default_profiles(world, system)
-    return timed_run(world, lambda: system.step(world), seconds, None, seed, nnd_every)
