@@ -44,6 +44,7 @@ def test_a_leaf_that_raises_returns_error_for_that_fish_only_and_the_sim_goes_on
     assert {e.agent for _, e in s.errors} == {2}
     assert all("boom" in e.message and e.node_id == "explode" for _, e in s.errors)
     slot = s.trees[tree.name]
+    assert slot.runner.drain_errors() == []  # the session drained them each step
     summary = slot.runner.last_summary
     root = summary.node_status[0]
     assert root[2] == 4  # ERROR
