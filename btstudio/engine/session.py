@@ -130,7 +130,6 @@ class Session:
         self._anim_rows = np.zeros(0, dtype=np.int64)
         if animate:
             self._build_locomotion()
-            self._animate()  # a pose from the start: a view draws the fish before any step
 
     # -- construction from files ----------------------------------------------------
 

@@ -20,7 +20,7 @@ import numpy as np
 from btstudio.anim.locomotion import LocomotionDebug, Pose
 from btstudio.engine.session import Session
 from btstudio.engine.user_events import UserEvent
-from btstudio.render.frame import FrameInput
+from btstudio.render.frame import FishGroup, FrameInput
 from btstudio.render.from_world import decorations as world_decorations
 from btstudio.render.from_world import frame_input, overlay_data, species_looks
 from btstudio.render.from_world import rest_places as world_rest_places
@@ -203,9 +203,27 @@ class SessionSource:
             bender = self._bender(wanted) if "bender" in selection.enabled and len(wanted) else None
             labels = self._labels(wanted) if "labels" in selection.enabled else None
             overlays = overlay_data(self.world, self.session.steering_debug(), bender, labels)
-        return frame_input(
+        frame = frame_input(
             self.world, self.looks, self._groups(), overlays, selected, self._scenery
         )
+        frame.fish.groups.extend(self._unposed())
+        return frame
+
+    def _unposed(self) -> list[FishGroup]:
+        """Fish of species without an animation pose yet (before the first step, or with
+        animation off) drawn as straight spines along their heading."""
+        f = self.world.fish
+        out = []
+        for s, sp in enumerate(self.session.species):
+            rows = np.flatnonzero(f.species == s)
+            if not rows.size or self.session.pose_of_species(s) is not None:
+                continue
+            along = np.linspace(0.0, 1.0, sp.spine.segments + 1)
+            snouts = self.session.snouts(rows)
+            back = f.forward[rows] * f.body_length[rows][:, None]
+            joints = snouts[:, None, :] - along[None, :, None] * back[:, None, :]
+            out.append(FishGroup(s, rows, joints))
+        return out
 
 
 def _describe(exc: BaseException) -> str:
