@@ -50,15 +50,8 @@ class SteeringLive:
 
 
 def _record(session: Any) -> StepDebug:
-    record = session.last_debug
-    if record is not None and record.n == session.world.fish.n:
-        return record
-    world = session.world
-    fish, rng_state = world.fish.copy(), world.rng.bit_generator.state
-    try:
-        return session.steering.forces(world, debug=True)[1]
-    finally:  # leave the run untouched
-        world.fish, world.rng.bit_generator.state = fish, rng_state
+    record: StepDebug = session.steering_debug()  # leaves the run untouched
+    return record
 
 
 def steering_live(session: Any, fish: int) -> SteeringLive | None:

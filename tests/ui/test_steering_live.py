@@ -32,12 +32,14 @@ def _fake_session() -> SimpleNamespace:
     record.record_force("seek", np.array([1]), np.array([[0.0, 0.0, 2.0]]))
     record.computed["wander"] = np.zeros(2, dtype=bool)  # budget spent before wander
     record.forces["wander"] = np.zeros((2, 3))
-    return SimpleNamespace(
+    session = SimpleNamespace(
         last_debug=record,
         world=SimpleNamespace(fish=SimpleNamespace(n=2)),
         steering=SimpleNamespace(profiles=[profile]),
         tick=7,
     )
+    session.steering_debug = lambda: session.last_debug  # Session.steering_debug
+    return session
 
 
 def test_live_rows_are_the_weighted_forces_and_the_rows_cut_off() -> None:
