@@ -64,7 +64,7 @@ def test_no_module_outside_the_engine_builds_or_steps_a_world() -> None:
     offenders = []
     for path in sorted((ROOT / "btstudio").rglob("*.py")):
         rel = path.relative_to(ROOT / "btstudio").as_posix()
-        if rel.split("/")[0] not in ("ui", "cli", "bench", "doc", "render"):
+        if rel.split("/")[0] not in ("ui", "cli", "bench", "scenario", "doc", "render"):
             continue  # the engine itself, and the layers it is made of
         if rel in _LAYER_BENCHMARKS:
             continue

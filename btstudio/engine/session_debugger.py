@@ -271,6 +271,16 @@ class SessionDebugger:
         """Run ``call`` once the suspended step has ended (e.g. a hot reload)."""
         self._after_step.append(call)
 
+    def slot_added(self, slot: TreeSlot) -> None:
+        """Debug a slot that joined the session (no stop points yet)."""
+        self._attach(slot, [])
+
+    def slot_removed(self, name: str) -> None:
+        """Release the debugger and timeline of a slot that left the session."""
+        if name in self.debuggers:
+            self.debuggers.pop(name).detach()
+            self.timelines.pop(name).detach()
+
     def after_reload(self, slot: TreeSlot) -> None:
         """Re-attach to the slot's new runner, keeping stop points whose nodes remain;
         the timeline keeps its history when the nodes are the same (a parameter edit)."""

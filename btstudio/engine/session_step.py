@@ -88,6 +88,22 @@ class StepDriver(Protocol):
         """The slot's tree was swapped (hot reload): follow its new runner."""
         ...
 
+    def slot_added(self, slot: TreeSlot) -> None:
+        """A tree slot joined the session (a tree assigned to some fish)."""
+        ...
+
+    def slot_removed(self, name: str) -> None:
+        """The tree slot ``name`` left the session."""
+        ...
+
+    def resume(self) -> StepDebug | None:
+        """Run on to the next pause or the end of the step (releasing a hold)."""
+        ...
+
+    def pause(self) -> None:
+        """Hold the run at the next step boundary."""
+        ...
+
     def close(self) -> None:
         """Finish a suspended step and let the session step on its own again."""
         ...

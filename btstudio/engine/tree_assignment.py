@@ -166,13 +166,11 @@ def _add_slot(session: Session, data: TreeData, fish: np.ndarray) -> None:
     session.trees[data.name] = slot
     session.stats.tree_changed(slot)
     if session.debugger is not None:
-        session.debugger._attach(slot, [])  # a new slot: no stop points yet
+        session.debugger.slot_added(slot)  # a new slot: no stop points yet
 
 
 def _remove_slot(session: Session, name: str) -> None:
     slot = session.trees.pop(name)
     slot.runner.reset_agents(np.arange(len(slot.fish)), stop_hooks=True)
-    debugger = session.debugger
-    if debugger is not None and name in debugger.debuggers:
-        debugger.debuggers.pop(name).detach()
-        debugger.timelines.pop(name).detach()
+    if session.debugger is not None:
+        session.debugger.slot_removed(name)

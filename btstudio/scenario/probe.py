@@ -16,9 +16,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from btstudio.engine.run_metrics import Metrics
 from btstudio.engine.session import Session
 from btstudio.scenario.metrics import METRICS
-from btstudio.steering.headless import Metrics
 
 NEEDS = ("hunger", "stress", "fatigue")
 _COUNTERS = ("food_eaten", "flee_events", "chases", "feints")

@@ -7,6 +7,7 @@ import numpy as np
 from scenarios import build_session
 
 from btstudio.doc.tree_data import NodeData, TreeData
+from btstudio.engine.session_debugger import SessionDebugger
 from btstudio.engine.tree_assignment import owners, release_tree
 
 
@@ -84,7 +85,7 @@ def test_same_assignment_same_run() -> None:
 
 def test_with_a_debugger_attached_the_new_tree_is_debuggable() -> None:
     s = session()
-    debugger = s.attach_debugger()
+    debugger = SessionDebugger.attach(s)
     s.assign_tree(probe_tree(), fish=[1, 4])
     debugger.break_before("probe", "probe_wander", fish=[4])
     s.step()
