@@ -63,6 +63,7 @@ def dock_aquarium(window: MainWindow) -> bool:
     from btstudio.ui.timetravel import install as install_time_travel
 
     install_time_travel(window, panel)  # always-on recording, rewind, fish inspector
+    window.breakpoints.attach(panel.view.source, panel.view.run_on_source)
     window.steering_feed = LiveFeed(  # the steering table's live column
         window,
         panel.view.source,

@@ -223,8 +223,9 @@ class EditorTab(QWidget):
             return True
         return False
 
-    def toggle_breakpoint(self) -> bool:
-        """F9: wrap the selected node in a Breakpoint decorator, or remove it again."""
+    def toggle_breakpoint_node(self) -> bool:
+        """Wrap the selected node in a ``Breakpoint`` node (in the file), or remove it
+        again. F9 instead sets a breakpoint that is debugger state only."""
         sel = clipboard.top_level(self.doc, self.selected())
         if len(sel) != 1:
             self.message.emit("select one node to toggle its breakpoint")

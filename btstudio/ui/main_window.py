@@ -47,6 +47,7 @@ from btstudio.doc.layout import Orientation
 from btstudio.doc.recovery import RecoveryStore
 from btstudio.engine.node_types import make_registry
 from btstudio.registry import Registry
+from btstudio.ui.breakpoints import Breakpoints
 from btstudio.ui.editor_tab import EditorTab
 from btstudio.ui.history_panel import HistoryPanel
 from btstudio.ui.inspector import Inspector
@@ -107,6 +108,7 @@ class MainWindow(WindowFiles):
         self.debugger_dock: Any = None  # the step-debugger dock (btstudio.ui.debugger)
         self.steering_feed: Any = None  # live forces of the selected fish (steering_live)
         self.run_on: Any = None  # which species / fish run each tree (btstudio.ui.run_on)
+        self.breakpoints = Breakpoints(self)  # F9 markers: debugger state, not the tree
         self.selected_fish: int | None = None
         self._layout_restored = False
         self._problems_shown = 0  # rows listed in Problems when last looked at
@@ -366,6 +368,8 @@ class MainWindow(WindowFiles):
         tab.view.node_activated.connect(  # after the click sequence has settled
             lambda _node_id: QTimer.singleShot(0, lambda: self.focus_rename(name=True))
         )
+        tab.scene.layout_changed.connect(lambda t=tab: self.breakpoints.show(t))
+        self.breakpoints.show(tab)
         index = self.tabs.addTab(tab, doc.title)
         self.tabs.setCurrentIndex(index)
         self._tab_state(tab)
@@ -522,6 +526,18 @@ class MainWindow(WindowFiles):
         at = QCursor.pos() if inside else tab.view.mapToGlobal(tab.view.rect().center())
         self.quick_add.popup(at)
         return self.quick_add
+
+    def toggle_breakpoint(self) -> bool | None:
+        """F9: a breakpoint marker on the selected card, or off again (the tree and its
+        file stay as they are); None when there is no single node selected."""
+        tab = self.tab()
+        sel = tab.selected() if tab is not None else []
+        if tab is None or len(sel) != 1:
+            self.show_message("select one node to toggle its breakpoint")
+            return None
+        added = self.breakpoints.toggle(tab, sel[0])
+        self.show_message(f"breakpoint {'set on' if added else 'removed from'} '{sel[0]}'")
+        return added
 
     def focus_find(self) -> None:
         self.find_box.setFocus()

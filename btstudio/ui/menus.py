@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from PySide6.QtCore import Qt
 from PySide6.QtGui import QAction, QActionGroup, QKeySequence
-from PySide6.QtWidgets import QCompleter, QLineEdit, QMenu, QToolBar
+from PySide6.QtWidgets import QCompleter, QInputDialog, QLineEdit, QMenu, QToolBar
 
 from btstudio.doc.layout import Orientation
 from btstudio.registry import NodeKind
@@ -127,8 +127,18 @@ def build_menus(w: MainWindow) -> None:
             w,
             "toggle_breakpoint",
             "Toggle &Breakpoint",
-            lambda: w.on_tab("toggle_breakpoint"),
+            w.toggle_breakpoint,
             QKeySequence("F9"),
+            "a breakpoint marker on the card: debugger state, the tree file is unchanged",
+        )
+    )
+    edit.addAction(
+        _action(
+            w,
+            "breakpoint_node",
+            "Insert Breakpoint &Node",
+            lambda: w.on_tab("toggle_breakpoint_node"),
+            tip="wrap the node in a Breakpoint node (saved in the tree file)",
         )
     )
     edit.addAction(
@@ -313,6 +323,9 @@ def build_context_menu(w: MainWindow, node_id: str | None) -> QMenu:
                 action.setToolTip(spec.doc)
                 action.triggered.connect(lambda _c=False, t=spec.type_name: w.on_tab("add_node", t))
         menu.addMenu(w.wrap_menu)
+        tab = w.tab()
+        if tab is not None and node_id in w.breakpoints.of(tab.doc):
+            breakpoint_menu(w, menu, tab, node_id)
         for name in (
             "unwrap",
             "toggle_breakpoint",
@@ -339,6 +352,51 @@ def build_context_menu(w: MainWindow, node_id: str | None) -> QMenu:
             else:
                 menu.addAction(acts[name])
     return menu
+
+
+def breakpoint_menu(w: MainWindow, menu: QMenu, tab: Any, node_id: str) -> QMenu:
+    """The breakpoint marker's menu: condition, one fish, enable, remove."""
+    bp = w.breakpoints.of(tab.doc)[node_id]
+    sub = menu.addMenu("Breakpoint")
+    sub.setObjectName("menu.breakpoint")
+
+    def update(**changes: Any) -> None:
+        problem = w.breakpoints.update(tab, node_id, **changes)
+        if problem:
+            w.show_message(problem)
+
+    def ask_condition() -> None:
+        text, ok = QInputDialog.getText(
+            w,
+            "Breakpoint condition",
+            "Pause only when (agent, time, tick, dt, status; e.g. status == FAILED):",
+            text=bp.condition,
+        )
+        if ok:
+            update(condition=text.strip())
+
+    def ask_fish() -> None:
+        text, ok = QInputDialog.getText(
+            w, "Breakpoint fish", "Pause only for fish number:", text=str(bp.fish or "")
+        )
+        if ok:
+            try:
+                update(fish=int(text) if text.strip() else None)
+            except ValueError:
+                w.show_message(f"not a fish number: {text!r}")
+
+    sub.addAction("Condition…", ask_condition).setObjectName("bp.condition")
+    sub.addAction("Only for Fish…", ask_fish).setObjectName("bp.fish")
+    selected = w.selected_fish
+    if selected is not None:
+        sub.addAction(f"Only for the Selected Fish #{selected}", lambda: update(fish=selected))
+    if bp.fish is not None or bp.condition:
+        sub.addAction("Any Fish, No Condition", lambda: update(fish=None, condition=""))
+    sub.addAction(
+        "Disable" if bp.enabled else "Enable", lambda: update(enabled=not bp.enabled)
+    ).setObjectName("bp.enable")
+    sub.addAction("Remove", lambda: w.breakpoints.remove(tab, node_id)).setObjectName("bp.remove")
+    return sub
 
 
 CANVAS_KEYS = (

@@ -263,11 +263,11 @@ def test_arrow_keys_walk_the_tree(window) -> None:  # type: ignore[no-untyped-de
 def test_f9_toggles_a_breakpoint_and_unwrap(window) -> None:  # type: ignore[no-untyped-def]
     tab = window.tab()
     click(tab, node_point(tab, "idle"))
+    keys(window, "F9")  # a marker, not a node: the tree is unchanged
+    assert tab.doc.parent_id("idle") == "root" and not tab.dirty
+    assert tab.scene.items_by_id["idle"].breakpoint == "plain" and tab.selected() == ["idle"]
     keys(window, "F9")
-    bp = tab.doc.parent_id("idle")
-    assert tab.doc.node(bp).type == "Breakpoint" and tab.selected() == ["idle"]
-    keys(window, "F9")
-    assert tab.doc.parent_id("idle") == "root" and bp not in tab.doc
+    assert tab.scene.items_by_id["idle"].breakpoint is None
     click(tab, node_point(tab, "flee"))
     keys(window, "Ctrl+Shift+G")
     assert tab.doc.children_ids("root") == ["scared", "run", "retry", "idle"]

@@ -24,12 +24,14 @@ from PySide6.QtWidgets import (
     QHBoxLayout,
     QLabel,
     QScrollArea,
+    QSplitter,
     QToolBar,
     QVBoxLayout,
     QWidget,
 )
 
 from btstudio.engine.session_debugger import PauseLocation, SessionDebugger
+from btstudio.ui.debugger.breakpoint_list import BreakpointList
 from btstudio.ui.debugger.snapshot import DebugSnapshot, take_snapshot
 from btstudio.ui.debugger.timeline_view import TimelineView
 
@@ -120,13 +122,23 @@ class DebuggerDock(QWidget):
         head.addWidget(self.timeline_label, 1)
         head.addWidget(self.visited_box)
         head.addWidget(live_bar)
-        layout = QVBoxLayout(self)
+        left = QWidget()
+        layout = QVBoxLayout(left)
         layout.setContentsMargins(4, 2, 4, 4)
         layout.addWidget(bar)
         layout.addWidget(self.break_box)
         layout.addWidget(self.location_label)
         layout.addLayout(head)
         layout.addWidget(scroll, 1)
+        self.breakpoint_list = BreakpointList(self.studio)
+        split = QSplitter(Qt.Orientation.Horizontal)
+        split.addWidget(left)
+        split.addWidget(self.breakpoint_list)
+        split.setStretchFactor(0, 3)
+        split.setStretchFactor(1, 1)
+        outer = QVBoxLayout(self)
+        outer.setContentsMargins(0, 0, 0, 0)
+        outer.addWidget(split)
 
     # -- commands (run on the simulation's thread) ------------------------------------
     def resume(self) -> None:

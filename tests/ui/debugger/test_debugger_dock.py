@@ -129,35 +129,47 @@ def test_clicking_a_tick_in_the_timeline_shows_its_statuses_on_the_canvas(studio
     assert timeline.history.shape == (10, len(visited)) and timeline.history.all(axis=0).any()
 
 
-def test_f9_on_a_node_hot_reloads_and_the_fish_stop_there(make_window, qtbot) -> None:  # type: ignore[no-untyped-def]
+def test_f9_sets_a_breakpoint_without_touching_the_tree_and_the_fish_stop_there(
+    make_window, qtbot, tmp_path: Path
+) -> None:  # type: ignore[no-untyped-def]
     from btstudio.ui.aquarium.panel import install
     from btstudio.ui.aquarium.session_source import SessionSource
+    from btstudio.ui.breakpoints import sidecar_path
     from btstudio.ui.debugger import install as install_debugger
 
+    path = tmp_path / "community_fish.yaml"
+    path.write_bytes((ROOT / "trees" / "community_fish.yaml").read_bytes())
+    before = path.read_bytes()
     window = make_window()
-    tab = window.open_file(ROOT / "trees" / "community_fish.yaml")
-    src = SessionSource.from_files(seed=4, fish_count=6)
+    tab = window.open_file(path)
+    src = SessionSource.from_files(tree=path, seed=4, fish_count=6)
     panel = install(window, src, threaded=False)
     panel.view.pause()
     dock = install_debugger(window, panel)
     assert dock is not None
     dock.timer.stop()
+    window.breakpoints.attach(src, panel.view.run_on_source)
+    window.breakpoints.timer.stop()
     src.step()
     assert not src.paused
     tab.select(["panic_check"])
     _press(window, "F9")
-    bp = tab.doc.parent_id("panic_check")
-    assert bp is not None and tab.doc.node(bp).type == "Breakpoint"
-    assert panel.link.reload_now()
+    assert not tab.dirty and tab.stack.can_undo() is False  # the document is untouched
+    assert all(n.type != "Breakpoint" for n in tab.doc.nodes())
+    assert path.read_bytes() == before  # the tree file's bytes are unchanged
+    assert "panic_check" in sidecar_path(path).read_text(encoding="utf-8")
+    assert tab.scene.items_by_id["panic_check"].breakpoint == "plain"
+    assert dock.breakpoint_list.rows() == [("community_fish › panic_check", "any", "")]
     src.step()
     assert src.paused
     dock.refresh()
     loc = dock.debugger.location
-    assert loc is not None and (loc.node_id, loc.kind) == (bp, "breakpoint")
-    assert tab.selected() == [bp] and window.selected_fish == loc.fish[0]
+    assert loc is not None and (loc.node_id, loc.kind) == ("panic_check", "entered")
+    assert tab.selected() == ["panic_check"] and window.selected_fish == loc.fish[0]
+    assert len(dock.snapshot.ticks) >= 1  # no reload: the timeline was kept
     _press(window, "F11")  # Step node
     loc = dock.debugger.location
-    assert loc is not None and (loc.node_id, loc.kind) == ("panic_check", "entered")
+    assert loc is not None and loc.node_id is not None and loc.kind in ("returned", "entered")
     _press(window, "F5")  # Continue
     assert not src.paused and src.session.tick == 2
 
