@@ -23,6 +23,7 @@ import numpy as np
 from btstudio.bt.debugger import StopPoint
 from btstudio.bt.events import Event
 from btstudio.bt.expression import compile_expression, evaluate_for_agents
+from btstudio.engine.session_debugger import SessionDebugger
 
 if TYPE_CHECKING:
     from btstudio.engine.session import Session
@@ -79,7 +80,9 @@ def sync_stops(session: Session, tree: str, wanted: Iterable[StudioBreakpoint]) 
     Stop points set by other means (``break_before`` …) are left alone."""
     debugger = session.debugger
     slot = session.trees.get(tree)
-    if debugger is None or slot is None or tree not in debugger.debuggers:
+    if not isinstance(debugger, SessionDebugger) or slot is None:
+        return []
+    if tree not in debugger.debuggers:
         return []
     dbg = debugger.debuggers[tree]
     dbg.stop_points[:] = [p for p in dbg.stop_points if not isinstance(p, ConditionalStop)]

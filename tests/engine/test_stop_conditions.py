@@ -9,6 +9,7 @@ from btstudio.bt import Leaf, leaf_spec, register_leaf
 from btstudio.bt.status import FAILED, SUCCESS
 from btstudio.doc.tree_data import NodeData, TreeData
 from btstudio.engine.node_types import make_registry
+from btstudio.engine.session_debugger import SessionDebugger
 from btstudio.engine.stop_conditions import StudioBreakpoint, sync_stops
 from btstudio.registry import NodeKind
 
@@ -55,7 +56,7 @@ def _pauses(s, steps: int = 6) -> list[tuple[int, ...]]:  # type: ignore[no-unty
 
 def test_a_breakpoint_with_a_fish_filter_fires_only_for_that_fish() -> None:
     s = _session()
-    s.attach_debugger()
+    SessionDebugger.attach(s)
     assert sync_stops(s, "split", [StudioBreakpoint("w_odd", fish=2)]) == []
     assert _pauses(s) == []  # fish 2 is even: it never reaches w_odd
     assert sync_stops(s, "split", [StudioBreakpoint("w_odd", fish=3)]) == []
@@ -66,7 +67,7 @@ def test_a_breakpoint_with_a_fish_filter_fires_only_for_that_fish() -> None:
 
 def test_a_condition_in_the_breakpoint_language() -> None:
     s = _session()
-    s.attach_debugger()
+    SessionDebugger.attach(s)
     sync_stops(s, "split", [StudioBreakpoint("w_even", condition="tick >= 4")])
     s.step()
     ticks = []
@@ -80,7 +81,7 @@ def test_a_condition_in_the_breakpoint_language() -> None:
 
 def test_sync_replaces_only_its_own_stop_points_and_reports_what_it_cannot_set() -> None:
     s = _session()
-    debugger = s.attach_debugger()
+    debugger = SessionDebugger.attach(s)
     own = debugger.break_before("split", "root")
     problems = sync_stops(
         s,
