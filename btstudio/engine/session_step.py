@@ -104,6 +104,15 @@ class StepDriver(Protocol):
         """Hold the run at the next step boundary."""
         ...
 
+    def step_node(self) -> StepDebug | None:
+        """Advance by one event of a tree's tick (starting a step when held)."""
+        ...
+
+    @property
+    def location(self) -> object:
+        """Where the run is paused (``None`` when it is not); compared by equality."""
+        ...
+
     def close(self) -> None:
         """Finish a suspended step and let the session step on its own again."""
         ...

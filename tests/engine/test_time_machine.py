@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from btstudio.engine.session import Session
+from btstudio.engine.session_debugger import SessionDebugger
 from btstudio.engine.state_hash import state_hash
 from btstudio.engine.tick_history import SERIES
 from btstudio.engine.time_machine import TimeMachine
@@ -134,7 +135,7 @@ def test_memory_budget_drops_the_oldest_snapshots() -> None:
 def test_step_back_one_node_event_with_the_debugger() -> None:
     s = _session()
     machine = TimeMachine(s, every=10)
-    debugger = s.attach_debugger()
+    debugger = SessionDebugger.attach(s)
     for _ in range(12):
         s.step()
     debugger.pause()
