@@ -176,3 +176,35 @@ def test_the_log_panel_filters_and_clicks_through(log_studio) -> None:  # type: 
     log.fish_filter.setText("")
     log.text_filter.setText("")
     assert log.count.text() == "30 of 30 records"
+
+
+def test_the_population_view_counts_the_fish_in_every_node(studio) -> None:  # type: ignore[no-untyped-def]
+    window, src, travel = studio
+    for _ in range(12):
+        src.step()
+    window.time_travel_panel.population_box.setChecked(True)
+    assert window.action_map["population_view"].isChecked()
+    travel.refresh()
+    view = window.population_view
+    slot = src.session.trees["community_fish"]
+    root = slot.tree.root
+    badges = view.badges
+    assert badges[root.id].count == badges[root.id].total == len(slot.fish) == 8
+    status = slot.runner.last_summary.node_status
+    for node in slot.tree.nodes:
+        if node.id in badges:
+            assert badges[node.id].count == int((status[node.index] != 0).sum())
+    # the root's children partition nothing, but every fish ends in exactly one running
+    # or last-visited leaf: the leaves' counts cover the population
+    leaves = [n for n in slot.tree.nodes if not n.children and n.id in badges]
+    assert sum(badges[n.id].count for n in leaves) >= len(slot.fish)
+    branch = root.children[-1]
+    members = badges[branch.id].members
+    assert members and all(slot.fish.tolist().count(f) == 1 for f in members)
+    menu = badges[branch.id].fish_menu()
+    assert [a.data() for a in menu.actions()] == members
+    badges[branch.id].choose(members[0])
+    assert window.selected_fish == members[0]
+    assert 0 < badges[root.id].heat <= 1.0
+    window.action_map["population_view"].setChecked(False)
+    assert view.badges == {}

@@ -17,13 +17,14 @@ from PySide6.QtWidgets import QFileDialog, QMenu
 from btstudio.ui.timetravel.controller import TimeTravel, TravelState
 from btstudio.ui.timetravel.fish_inspector import FishInspector
 from btstudio.ui.timetravel.log_panel import LogPanel
+from btstudio.ui.timetravel.population import PopulationView
 from btstudio.ui.timetravel.scrubber import Scrubber, TimeTravelPanel
 
 
-def _file_menu(window: Any) -> QMenu | None:
+def _menu(window: Any, title: str) -> QMenu | None:
     for action in window.menuBar().actions():
         menu = action.menu()
-        if isinstance(menu, QMenu) and action.text().replace("&", "") == "File":
+        if isinstance(menu, QMenu) and action.text().replace("&", "") == title:
             return menu
     return None
 
@@ -81,9 +82,41 @@ def install(window: Any, panel: Any) -> TimeTravel | None:
     window.time_travel_panel = timeline
     window.fish_inspector = inspector
     window.log_panel = log
+
+    def choose(fish: int) -> None:
+        window.select_fish(fish)
+        view = getattr(getattr(window, "aquarium_panel", None), "view", None)
+        if view is not None and hasattr(view, "select"):
+            view.select(fish)
+
+    population = PopulationView(window, choose)
+    window.population_view = population
+
+    def set_population(on: bool) -> None:
+        population.set_enabled(on)
+        travel.population_tree = population.tree_name() if on else None
+        timeline.population_box.setChecked(on)
+        toggle.setChecked(on)
+        travel.refresh()
+
+    def on_state(state: TravelState) -> None:
+        if population.enabled:
+            travel.population_tree = population.tree_name()
+            population.show(state.population)
+
+    travel.changed.connect(on_state)
+    timeline.population_box.toggled.connect(set_population)
+    toggle = _action(window, "&Population View", "", lambda: None)
+    toggle.setCheckable(True)
+    toggle.toggled.connect(set_population)
+    view_menu = _menu(window, "View")
+    if view_menu is not None:
+        view_menu.addSeparator()
+        view_menu.addAction(toggle)
+    window.action_map["population_view"] = toggle
     _action(window, "Step Back Tick", "Shift+F10", travel.step_back)
     _action(window, "Step Back Event", "Shift+F11", travel.step_back_event)
-    menu = _file_menu(window)
+    menu = _menu(window, "File")
     save = _action(window, "Save &Recording…", "", lambda: save_recording(window, travel))
     if menu is not None:
         actions = menu.actions()

@@ -47,6 +47,7 @@ class TravelState:
     series: dict[str, tuple[np.ndarray, np.ndarray]] = field(default_factory=dict)
     log: list[LogEntry] | None = None  # None: unchanged since the last state
     log_dropped: int = 0
+    population: Any = None  # population.Population of the front tree (population view on)
 
 
 def take_state(
@@ -101,6 +102,7 @@ class TimeTravel(QObject):
         self._seek_target: int | None = None
         self._series_key: tuple[Any, ...] | None = None
         self._log_total = -1
+        self.population_tree: str | None = None  # the population view's tree, when on
         self._run(lambda: self._create(sources))
         self.timer = QTimer(self)
         self.timer.setInterval(POLL_MS)
@@ -122,7 +124,12 @@ class TimeTravel(QObject):
             b = machine.branch
             key = (fish, id(b), b.head // 15, b.first)
             series_key = key if key != self._series_key else None
-            self._incoming = take_state(machine, fish, series_key, self._log_total)
+            state = take_state(machine, fish, series_key, self._log_total)
+            if self.population_tree is not None:
+                from btstudio.ui.timetravel.population import population_of
+
+                state.population = population_of(machine, self.population_tree)
+            self._incoming = state
             self._log_total = machine.log.total
             if series_key is not None:
                 self._series_key = key

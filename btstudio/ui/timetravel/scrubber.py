@@ -14,6 +14,7 @@ from typing import Any
 from PySide6.QtCore import QRectF, Qt, Signal
 from PySide6.QtGui import QColor, QMouseEvent, QPainter, QPaintEvent, QPen
 from PySide6.QtWidgets import (
+    QCheckBox,
     QComboBox,
     QHBoxLayout,
     QLabel,
@@ -137,6 +138,8 @@ class TimeTravelPanel(QWidget):
         self.discard = self._button(
             "Discard", "Forget the selected timeline (not the current one)", self._discard
         )
+        self.population_box = QCheckBox("Population view")
+        self.population_box.setToolTip("On every card: how many fish are in that node this tick")
         row = QHBoxLayout()
         for w in (self.back, self.back_event, self.replay, self.live):
             row.addWidget(w)
@@ -144,6 +147,7 @@ class TimeTravelPanel(QWidget):
         row.addWidget(QLabel("Timeline:"))
         row.addWidget(self.branches, 1)
         row.addWidget(self.discard)
+        row.addWidget(self.population_box)
         layout = QVBoxLayout(self)
         layout.setContentsMargins(6, 4, 6, 4)
         layout.addLayout(row)
