@@ -110,7 +110,10 @@ class StatusLegend(QLabel):
         self.hide()
 
     def place(self) -> None:
-        self.move(MARGIN, MARGIN)
+        """Bottom-left (the tree's root is at the top, the minimap bottom-right)."""
+        parent = self.parentWidget()
+        if parent is not None:
+            self.move(MARGIN, parent.height() - self.height() - MARGIN)
 
 
 def scene_point(view: QGraphicsView, x: float, y: float) -> QPointF:
