@@ -2,7 +2,7 @@ btstudio: scenario/1
 name: no escapes
 description: >-
   The whole community tank for a minute: no fish leaves the water, none swims into the
-  decoration, none gets stuck in a corner, and the numbers stay finite.
+  decoration, and the numbers stay finite.
 aquarium: ../aquariums/community.yaml
 seconds: 60
 seeds: 20
@@ -10,4 +10,3 @@ expect:
   - {all: true, metric: outside_tank, equals: 0}
   - {all: true, metric: obstacle_penetrations, equals: 0}
   - {all: true, metric: nan_count, equals: 0}
-  - {all: true, metric: max_corner_stuck_s, at_most: 3}

@@ -197,7 +197,12 @@ class KeepDepthBand(FishAction):
         low, high = base.traits["band.low"][f] * h, base.traits["band.high"][f] * h
         target = fish.position[f] + fish.forward[f] * 0.1
         target[:, 1] = 0.5 * (low + high)
-        base.sim.intents.seek_target[f] = base.sim.tank.clamp_inside(target, 0.03)
+        # at least a body length from the glass: a fish heading into a corner would
+        # otherwise seek the corner itself and sink down it, stuck (the corner zone is
+        # half a body length deep)
+        margin = np.full((len(f), 3), 0.03)
+        margin[:, 0] = margin[:, 2] = np.maximum(0.03, fish.body_length[f])
+        base.sim.intents.seek_target[f] = np.clip(target, margin, base.sim.tank.size - margin)
         y = fish.position[f, 1]
         return np.where((y >= low) & (y <= high), SUCCESS, RUNNING)
 
