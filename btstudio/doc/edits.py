@@ -24,7 +24,7 @@ from btstudio.doc.commands import (
     WrapNodes,
 )
 from btstudio.doc.document import EditError, TreeDocument
-from btstudio.doc.tree_data import NodeData
+from btstudio.doc.tree_data import NodeData, TreeData
 from btstudio.registry import NodeSpec, ParamType
 
 
@@ -313,3 +313,26 @@ def keep_weights(doc: TreeDocument, command: Command) -> Command:
     if isinstance(command, FollowWeights) or not _structural(command) or not _weighted(doc):
         return command
     return FollowWeights(command)
+
+
+def unique_ids(tree: TreeData) -> tuple[TreeData, list[tuple[str, str]]]:
+    """A copy of ``tree`` in which every repeated node id (a broken file opened anyway)
+    gets a fresh one (``a`` → ``a_2``), so each node has its own card; returns the copy
+    and the (old, new) renames in tree order."""
+    copy = tree.clone()
+    seen: set[str] = {n.id for n in copy.root.walk()}
+    used: set[str] = set()
+    renames: list[tuple[str, str]] = []
+    for node in copy.root.walk():
+        if node.id not in used:
+            used.add(node.id)
+            continue
+        k = 2
+        while f"{node.id}_{k}" in seen:
+            k += 1
+        new = f"{node.id}_{k}"
+        renames.append((node.id, new))
+        seen.add(new)
+        used.add(new)
+        node.id = new
+    return copy, renames

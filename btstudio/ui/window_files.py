@@ -16,6 +16,7 @@ from PySide6.QtWidgets import QFileDialog, QMainWindow, QMessageBox
 
 from btstudio.doc.commands import SetMeta
 from btstudio.doc.document import TreeDocument
+from btstudio.doc.edits import unique_ids
 from btstudio.doc.recovery import RecoveryStore
 from btstudio.doc.tree_file import read_located_tree, read_tree
 from btstudio.ui.editor_tab import EditorTab
@@ -105,7 +106,19 @@ class WindowFiles(QMainWindow):
                 return None
         self.last_load_errors = []
         self._add_recent(path)
-        return self.add_document(TreeDocument(tree, self.registry, path))
+        tree, renames = unique_ids(tree)  # one card per node, none on top of another
+        tab = self.add_document(TreeDocument(tree, self.registry, path))
+        if renames:
+            listing = ", ".join(f"'{a}' → '{b}'" for a, b in renames)
+            self.notify(
+                f"duplicates:{path}",
+                f"{path.name} repeats node ids; the repeats were renamed ({listing}) and "
+                "are not saved until you save",
+                "warning",
+            )
+            tab.stack.set_dirty()
+            self._tab_state(tab)
+        return tab
 
     def open_dialog(self) -> None:
         start = str(self._recent()[0].parent) if self._recent() else str(Path.cwd())
@@ -124,6 +137,8 @@ class WindowFiles(QMainWindow):
             self.notify(key, f"save failed — {tab.title} is not saved: {exc}")
             return False
         self.resolve(key)
+        if tab.doc.path is not None:
+            self.resolve(f"duplicates:{tab.doc.path}")  # the renamed ids are in the file now
         self.recovery.discard(self._recovery_key(tab))
         self._add_recent(saved)
         self.show_message(f"saved {saved}")
