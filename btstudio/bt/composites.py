@@ -42,6 +42,11 @@ _TRUE.flags.writeable = False
 _FALSE.flags.writeable = False
 
 
+_SUCCESS_1, _FAILED_1 = filled(1, SUCCESS), filled(1, FAILED)  # read-only one-agent answers
+_SUCCESS_1.flags.writeable = _FAILED_1.flags.writeable = False
+_MIN, _MAX = np.minimum.reduce, np.maximum.reduce  # without ndarray.min's Python wrapper
+
+
 def _all_true(n: int) -> np.ndarray:
     mask = np.empty(n, dtype=bool)
     mask.fill(True)
@@ -49,10 +54,13 @@ def _all_true(n: int) -> np.ndarray:
 
 
 def _bounds(values: np.ndarray) -> tuple[int, int]:
+    """Smallest and largest entry (the common all-zero case without a reduction)."""
     if len(values) == 1:
         v = int(values[0])
         return v, v
-    return int(values.min()), int(values.max())
+    if not count_true(values):
+        return 0, 0
+    return int(_MIN(values)), int(_MAX(values))
 
 
 def _abort_left_behind(
@@ -93,29 +101,40 @@ def _run_in_order(
                     running_at[0] = k
                 return _FALSE
         return _TRUE
-    alive = _all_true(n)
-    pos = np.arange(n)
     low, high = _bounds(start_at)
-    for k, child in enumerate(node.children):
-        if k < low:
-            continue
-        reach = pos if k >= high else pos[start_at[pos] <= k]
-        if len(reach) == 0:
-            continue
-        st = yield from child.tick(ctx, agents[reach])
+    children = node.children
+    pos = np.arange(n)  # positions (into agents) still going, in order
+    alive: np.ndarray | None = None  # made at the first stop; None: pos is all of them
+    for k in range(low, len(children)):
+        if k >= high:
+            reach = pos
+            sub = agents if alive is None else agents[pos]
+        else:
+            reach = pos[start_at[pos] <= k]
+            if not len(reach):
+                continue
+            sub = agents[reach]
+        st = yield from children[k].tick(ctx, sub)
         stop = stop_table[st]
-        if count_true(stop):
-            stopped = reach[stop]
-            out[stopped] = st[stop]
-            alive[stopped] = False
-            if running_at is not None:
-                running = IS_RUNNING[st]
-                if count_true(running):
-                    running_at[reach[running]] = k
-            pos = pos[alive[pos]]
-            if len(pos) == 0:
-                break
-    return alive
+        stops = count_true(stop)
+        if not stops:
+            continue
+        if stops == len(st):
+            stopped, stopped_st = reach, st
+        else:
+            stopped, stopped_st = reach[stop], st[stop]
+        out[stopped] = stopped_st
+        if running_at is not None:
+            running = IS_RUNNING[stopped_st]
+            if count_true(running):
+                running_at[stopped[running]] = k
+        if alive is None:
+            alive = _all_true(n)
+        alive[stopped] = False
+        if stops == len(pos):  # everybody left
+            return alive
+        pos = pos[alive[pos]]
+    return _all_true(n) if alive is None else alive
 
 
 def _every_needs_reevaluate(
@@ -180,6 +199,16 @@ class Sequence(Node):
 
     def update(self, ctx: TickContext, agents: IntArray, starting: np.ndarray | None) -> TickGen:
         current = ctx.state.fields[self.index]["current"]
+        if len(agents) == 1:  # the same rules on scalars
+            agent = agents[0]
+            for k in range(int(current[agent]), len(self.children)):
+                st = yield from self.children[k].tick(ctx, agents)
+                status = st[0]
+                if status != SUCCESS:
+                    if status == RUNNING:
+                        current[agent] = k
+                    return st
+            return _SUCCESS_1
         cur = current[agents]
         out = filled(len(agents), SUCCESS)
         running_at = cur.copy()
@@ -281,6 +310,8 @@ class PrioritySelector(Node):
 
     def update(self, ctx: TickContext, agents: IntArray, starting: np.ndarray | None) -> TickGen:
         running_child = ctx.state.fields[self.index]["running_child"]
+        if len(agents) == 1:
+            return (yield from self._update_one(ctx, agents, running_child))
         previous = running_child[agents]
         n = len(agents)
         out = filled(n, FAILED)
@@ -295,6 +326,33 @@ class PrioritySelector(Node):
         yield from _abort_left_behind(self, ctx, agents, previous, now)
         running_child[agents] = now
         return out
+
+    def _update_one(self, ctx: TickContext, agents: IntArray, running_child: np.ndarray) -> TickGen:
+        """:meth:`update` for one agent, on scalars (the property tests compare the two)."""
+        agent = agents[0]
+        previous = int(running_child[agent])
+        first = 0
+        if self.resume:
+            first = max(previous, 0)
+        elif self.every > 0:
+            planned_at = ctx.state.fields[self.index]["planned_at"]
+            if previous >= 0 and planned_at[agent] > ctx.time + TIME_EPSILON - self.every:
+                first = previous
+            else:
+                planned_at[agent] = ctx.time
+        result, now = _FAILED_1, -1
+        for k in range(first, len(self.children)):
+            st = yield from self.children[k].tick(ctx, agents)
+            status = st[0]
+            if status != FAILED:
+                result = st
+                if status == RUNNING:
+                    now = k
+                break
+        if previous >= 0 and previous != now:
+            yield from self.children[previous].abort(ctx, agents)
+        running_child[agent] = now
+        return result
 
     def _plan(self, ctx: TickContext, agents: IntArray, previous: np.ndarray) -> np.ndarray:
         """Where each agent starts under ``every``: its RUNNING child while its last full

@@ -27,12 +27,11 @@ import numpy as np
 from btstudio.bt.agent_state import IntArray, StateField
 from btstudio.bt.builtin import TESTING, builtin
 from btstudio.bt.context import LeafError, TickContext
-from btstudio.bt.events import Event, EventKind
-from btstudio.bt.node import Node, TickGen
+from btstudio.bt.node import Node
 from btstudio.bt.status import (
     ERROR,
     FAILED,
-    IS_RUNNING,
+    FINISHED,
     RUNNING,
     STATUS_DTYPE,
     Status,
@@ -121,12 +120,12 @@ class AgentLeaf(Leaf):
 
 
 class LeafNode(Node):
-    """The runtime node around a :class:`Leaf`: start/stop bookkeeping, error isolation."""
+    """The runtime node around a :class:`Leaf`: its hooks, with errors isolated per agent."""
 
     def __init__(self, node_id: str, type_name: str, leaf: Leaf, name: str | None = None):
         self.leaf = leaf
-        super().__init__(node_id, type_name, leaf.params, (), name)
         self.STATE = leaf.STATE  # type: ignore[misc]  # per-instance: the leaf's fields
+        super().__init__(node_id, type_name, leaf.params, (), name)
         leaf.node = self
         kind = type(leaf)
         # skip hooks a leaf does not override (the common case for conditions)
@@ -172,59 +171,33 @@ class LeafNode(Node):
                     out[i] = ERROR
             return out
 
-    def tick(self, ctx: TickContext, agents: IntArray) -> TickGen:
-        if ctx.listening:
-            yield Event(EventKind.ENTERED, self, agents)
-        index = self.index
-        row = ctx.state.running[index]
-        if len(agents) == 1:
-            statuses = self._tick_one(ctx, agents, row)
-            if ctx.listening:
-                yield Event(EventKind.RETURNED, self, agents, statuses)
-            return statuses
-        was_running = row[agents]
-        if count_true(was_running) == len(agents):
-            statuses = self._statuses(ctx, agents)
-        else:
-            starting = ~was_running
-            fresh = agents[starting]
-            if self.STATE:
-                ctx.state.reset_on_start(index, fresh)
-            broken = self._guarded(ctx, "on_start", fresh) if self._has_start else None
-            if broken is not None and count_true(broken):
-                ok = np.ones(len(agents), dtype=bool)
-                ok[np.nonzero(starting)[0][broken]] = False
-                statuses = filled(len(agents), ERROR)
-                statuses[ok] = self._statuses(ctx, agents[ok])
-            else:
-                statuses = self._statuses(ctx, agents)
-        running = IS_RUNNING[statuses]
-        row[agents] = running
-        if self._has_stop and count_true(running) != len(agents):
-            self._guarded(ctx, "on_stop", agents[~running])
-        ctx.node_status[index][agents] = statuses
-        if ctx.listening:
-            yield Event(EventKind.RETURNED, self, agents, statuses)
-        return statuses
+    plain = True
 
-    def _tick_one(self, ctx: TickContext, agents: IntArray, row: np.ndarray) -> StatusArray:
-        """:meth:`tick`'s bookkeeping for a single agent, on scalars."""
-        agent = agents[0]
-        if row[agent]:
-            statuses = self._statuses(ctx, agents)
-        else:
-            if self.STATE:
-                ctx.state.reset_on_start(self.index, agents)
-            if self._has_start and self._guarded(ctx, "on_start", agents)[0]:
-                statuses = filled(1, ERROR)
+    def run(self, ctx: TickContext, agents: IntArray, starting: np.ndarray | None) -> StatusArray:
+        """The leaf's hooks for ``agents`` (the bookkeeping is :meth:`Node.tick`'s):
+        ``on_start`` for the starting ones (an agent whose start raised gets ERROR),
+        ``update``, then ``on_stop`` for those that finished."""
+        if starting is not None and self._has_start:
+            fresh = agents if len(agents) == 1 else agents[starting]
+            broken = self._guarded(ctx, "on_start", fresh)
+            if count_true(broken):
+                ok = np.ones(len(agents), dtype=bool)
+                ok[np.flatnonzero(starting)[broken]] = False
+                statuses = filled(len(agents), ERROR)
+                if count_true(ok):
+                    statuses[ok] = self._statuses(ctx, agents[ok])
             else:
                 statuses = self._statuses(ctx, agents)
-        status = statuses[0]
-        running = status == RUNNING
-        row[agent] = running
-        if self._has_stop and not running:
-            self._guarded(ctx, "on_stop", agents)
-        ctx.node_status[self.index, agent] = status
+        else:
+            statuses = self._statuses(ctx, agents)
+        if self._has_stop:
+            if len(agents) == 1:
+                if statuses[0] != RUNNING:
+                    self._guarded(ctx, "on_stop", agents)
+            else:
+                finished = FINISHED[statuses]
+                if count_true(finished):
+                    self._guarded(ctx, "on_stop", agents[finished])
         return statuses
 
     def on_abort(self, ctx: TickContext, agents: IntArray) -> None:

@@ -4,8 +4,10 @@
 :class:`~btstudio.bt.events.Event` objects while someone listens) whose return value is
 the array of statuses, one per agent in ``agents``. Subclasses implement
 :meth:`Node.update`, also a generator, and declare their per-agent fields in ``STATE``.
-The base class owns the bookkeeping every node shares: the RUNNING flags, starting
-(reset of ``reset_on_start`` fields), the per-tick summary arrays and the events.
+The base class owns the bookkeeping every node shares, written once in :meth:`Node.tick`
+for composites, decorators and leaves alike: the RUNNING
+flags, starting (reset of ``reset_on_start`` fields), the per-tick summary arrays and
+the events (only materialised while someone listens).
 """
 
 from __future__ import annotations
@@ -33,6 +35,7 @@ class Node:
 
     STATE: ClassVar[tuple[StateField, ...]] = ()
     SPEC: ClassVar[NodeSpec | None] = None  # the node type's spec (set by ``@builtin``)
+    plain: ClassVar[bool] = False  # True: ticks through run() (leaves), not update()
 
     def __init__(
         self,
@@ -49,6 +52,7 @@ class Node:
         self.children = tuple(children)
         self.index = -1  # position in the tree's preorder list, set by Tree
         self.parent: Node | None = None
+        self.resets = any(f.reset_on_start for f in self.STATE)  # begin() restores fields
         self.setup()
 
     def setup(self) -> None:
@@ -57,34 +61,48 @@ class Node:
     def __repr__(self) -> str:
         return f"<{self.type_name} {self.id!r}>"
 
-    # -- the shared bookkeeping ------------------------------------------------------
+    # -- the shared bookkeeping (the one place it is written) ---------------------------
     def tick(self, ctx: TickContext, agents: IntArray) -> TickGen:
-        """Tick this node for ``agents``; yields events, returns their statuses."""
-        if ctx.listening:
+        """Tick this node for ``agents``; yields events, returns their statuses.
+
+        Before :meth:`update`: which agents start now (``starting``, a mask aligned with
+        ``agents``, ``None`` for nobody) and the reset of their ``reset_on_start``
+        fields; after it, the RUNNING flags and this tick's statuses. One agent takes
+        the same steps on scalars (cheaper); leaves (``plain``) run without a generator.
+        """
+        listening = ctx.listening
+        if listening:
             yield Event(EventKind.ENTERED, self, agents)
         index = self.index
-        row = ctx.state.running[index]
+        running = ctx.state.running
         starting: np.ndarray | None = None
-        if len(agents) == 1:  # the same bookkeeping on scalars (cheaper for one agent)
+        if len(agents) == 1:
             agent = agents[0]
-            if not row[agent]:
+            if not running[index, agent]:
                 starting = ONE_TRUE
-                if self.STATE:
+                if self.resets:
                     ctx.state.reset_on_start(index, agents)
-            statuses = yield from self.update(ctx, agents, starting)
+            if self.plain:
+                statuses = self.run(ctx, agents, starting)
+            else:
+                statuses = yield from self.update(ctx, agents, starting)
             status = statuses[0]
-            row[agent] = status == RUNNING
+            running[index, agent] = status == RUNNING
             ctx.node_status[index, agent] = status
         else:
+            row = running[index]
             was_running = row[agents]
             if count_true(was_running) != len(agents):
                 starting = ~was_running
-                if self.STATE:
+                if self.resets:
                     ctx.state.reset_on_start(index, agents[starting])
-            statuses = yield from self.update(ctx, agents, starting)
+            if self.plain:
+                statuses = self.run(ctx, agents, starting)
+            else:
+                statuses = yield from self.update(ctx, agents, starting)
             row[agents] = IS_RUNNING[statuses]
             ctx.node_status[index][agents] = statuses
-        if ctx.listening:
+        if listening:
             yield Event(EventKind.RETURNED, self, agents, statuses)
         return statuses
 
@@ -112,6 +130,11 @@ class Node:
         (``None``: nobody starts). Tick children with ``yield from child.tick(...)``."""
         raise NotImplementedError
         yield  # pragma: no cover - makes this a generator
+
+    def run(self, ctx: TickContext, agents: IntArray, starting: np.ndarray | None) -> StatusArray:
+        """:meth:`update` of a node without children (``plain``): a plain call, as it
+        has nothing to yield."""
+        raise NotImplementedError
 
     def on_abort(self, ctx: TickContext, agents: IntArray) -> None:
         """Called for agents aborted while RUNNING (after their descendants)."""

@@ -94,29 +94,48 @@ def filled(count: int, status: int | np.integer[Any]) -> StatusArray:
     return out
 
 
+_FROM_BOOL = np.array([FAILED, SUCCESS], dtype=STATUS_DTYPE)  # a condition's answer
+_VALID = np.array([False, True, True, True, True, False])  # index clipped to 0..5
+_INTP, _BOOL = np.dtype(STATUS_DTYPE), np.dtype(np.bool_)
+
+
 def as_statuses(result: Any, count: int) -> StatusArray:
     """Normalise what a leaf returned into a status array of length ``count``.
 
     Accepts a :class:`Status` (or its int) for every agent, a boolean array (a
     condition: True is SUCCESS, False is FAILED) or an array of encoded statuses.
-    Raises ``ValueError`` for anything else (wrong length, not a status).
+    Raises ``ValueError`` for anything else (wrong length, not a status). Lookup tables,
+    not ufuncs: this runs for every leaf visit.
     """
-    if isinstance(result, int | np.integer) and not isinstance(result, bool | np.bool_):
+    if type(result) is np.ndarray:
+        arr = result
+        if arr.dtype is _INTP and arr.shape == (count,):  # the common answer: check, done
+            if count_true(_VALID.take(arr, mode="clip")) != count:
+                raise ValueError("a leaf returned a value that is not a status")
+            return arr
+        if arr.dtype is _BOOL and arr.shape == (count,):  # a condition's answer
+            return _FROM_BOOL[arr.view(np.uint8)]
+    elif isinstance(result, int | np.integer) and not isinstance(result, bool | np.bool_):
         if not 1 <= int(result) <= 4:
             raise ValueError(f"a leaf returned {result!r}, which is not a status")
         return filled(count, int(result))
-    arr = np.asarray(result)
-    if arr.dtype == np.bool_:
-        out = np.where(arr, SUCCESS, FAILED)
-    elif arr.dtype.kind in "iu":
+    else:
+        arr = np.asarray(result)
+    kind = arr.dtype.kind
+    if kind == "b":
+        out = _FROM_BOOL[arr.view(np.uint8)] if arr.ndim else _FROM_BOOL[int(arr)]
+    elif kind in "iu":
         out = arr.astype(STATUS_DTYPE, copy=False)
-        if count and (out.min() < 1 or out.max() > 4):
+        if out.ndim and count_true(_VALID.take(out, mode="clip")) != out.size:
             raise ValueError("a leaf returned a value that is not a status")
     else:
         raise ValueError(f"a leaf returned {arr.dtype} values, not statuses")
     if out.shape != (count,):
         if out.ndim == 0:
-            return filled(count, int(out))
+            value = int(out)
+            if not 1 <= value <= 4:
+                raise ValueError(f"a leaf returned {value!r}, which is not a status")
+            return filled(count, value)
         raise ValueError(
             f"a leaf returned {out.shape[0] if out.ndim else 0} statuses for {count} agents"
         )

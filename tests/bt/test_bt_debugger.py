@@ -157,8 +157,7 @@ def test_no_other_tick_while_paused() -> None:
 
 
 def test_unobserved_ticks_materialise_no_events(monkeypatch) -> None:  # type: ignore[no-untyped-def]
-    import btstudio.bt.leaves as leaves_module
-    import btstudio.bt.node as node_module
+    import btstudio.bt.node as node_module  # the one place events are made (Node.tick)
 
     made: list[object] = []
 
@@ -168,7 +167,6 @@ def test_unobserved_ticks_materialise_no_events(monkeypatch) -> None:  # type: i
             super().__init__(*args, **kwargs)
 
     monkeypatch.setattr(node_module, "Event", Counting)
-    monkeypatch.setattr(leaves_module, "Event", Counting)
     runner = TreeRunner(build(TREE), 3)
     runner.tick()
     assert made == []
