@@ -31,8 +31,7 @@ from typing import Any
 
 import numpy as np
 
-from btstudio.anim.fields import FieldReader, Path
-from btstudio.yamlio import Located, Problem
+from btstudio.yamlio import KeyPath, Located, Problem, Section
 
 Pair = tuple[float, float]
 
@@ -53,9 +52,9 @@ class FinParams:
     caudal_lag: float = 90.0
 
     @classmethod
-    def from_mapping(cls, located: Located, path: Path) -> tuple[FinParams, list[Problem]]:
+    def from_mapping(cls, located: Located, path: KeyPath) -> tuple[FinParams, list[Problem]]:
         """Parse the ``fins:`` mapping at ``path``; bad values are reported and defaulted."""
-        r = FieldReader(located, path, [f.name for f in fields(cls)])
+        r = Section(located, path, [f.name for f in fields(cls)])
         d = cls()
 
         def pair(key: str, lo: float, hi: float) -> Pair:

@@ -42,8 +42,7 @@ from typing import Any
 
 import numpy as np
 
-from btstudio.anim.fields import FieldReader, Path
-from btstudio.yamlio import Located, Problem
+from btstudio.yamlio import KeyPath, Located, Problem, Section
 
 MODES = ("spring", "sine", "path")
 MIN_SEGMENTS = 5
@@ -102,10 +101,10 @@ class SpineParams:
         return np.asarray(self.bones, dtype=float)
 
     @classmethod
-    def from_mapping(cls, located: Located, path: Path) -> tuple[SpineParams, list[Problem]]:
+    def from_mapping(cls, located: Located, path: KeyPath) -> tuple[SpineParams, list[Problem]]:
         """Parse the ``spine:`` mapping at ``path``; bad values are reported and defaulted."""
         names = [f.name for f in fields(cls)]
-        r = FieldReader(located, path, names)
+        r = Section(located, path, names)
         d = cls()
         segments = r.integer("segments", d.segments, MIN_SEGMENTS, MAX_SEGMENTS)
         bones = r.numbers("bones", default_bones(segments), lo=0.0, lo_open=True)
@@ -165,5 +164,5 @@ class SpineParams:
         return out
 
 
-def _dot(path: Path) -> str:
+def _dot(path: KeyPath) -> str:
     return ".".join(str(p) for p in path)

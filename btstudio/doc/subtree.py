@@ -24,11 +24,10 @@ from btstudio.doc.tree_data import NodeData, TreeData
 from btstudio.doc.tree_load import read_located_tree
 from btstudio.doc.tree_validate import validate_tree
 from btstudio.registry import Registry
-from btstudio.yamlio import LoadError, Located, Problem, load_located
+from btstudio.yamlio import KeyPath, LoadError, Located, Problem, load_located
 
 SUBTREE = "SubTree"
 
-Path = tuple[str | int, ...]
 #: The files being resolved, outermost first: (file_key, name as shown) pairs.
 Chain = tuple[tuple[str, str], ...]
 
@@ -100,7 +99,7 @@ def _raw_positions(located: Located) -> dict[str, tuple[int, int]]:
     """Node id -> position of its ``params.file`` (else of the node) in the file."""
     out: dict[str, tuple[int, int]] = {}
 
-    def visit(value: Any, path: Path) -> None:
+    def visit(value: Any, path: KeyPath) -> None:
         if not isinstance(value, dict):
             return
         node_id = value.get("id")

@@ -17,12 +17,10 @@ from btstudio.doc.tree_data import FORMAT_TAG, NodeData, TreeData
 from btstudio.doc.tree_steering import check_steering
 from btstudio.doc.tree_validate import Field, Locator, check_nodes
 from btstudio.registry import Registry
-from btstudio.yamlio import LoadError, Located, Problem, load_located, loads_located
+from btstudio.yamlio import KeyPath, LoadError, Located, Problem, load_located, loads_located
 
 TOP_KEYS = ("btstudio", "name", "description", "root", "steering")
 NODE_KEYS = ("id", "type", "name", "params", "children", "ui")
-
-Path = tuple[str | int, ...]
 
 
 class FileLocator(Locator):
@@ -31,7 +29,7 @@ class FileLocator(Locator):
     def __init__(self, located: Located) -> None:
         super().__init__(located.file)
         self.located = located
-        self.paths: dict[int, Path] = {}
+        self.paths: dict[int, KeyPath] = {}
 
     def position(self, node: NodeData | None, field: Field, key: bool) -> tuple[int, int]:
         base = self.paths.get(id(node), ()) if node is not None else ()
@@ -65,7 +63,7 @@ class _TreeReader:
         self.loc = FileLocator(located)
         self.skip: set[tuple[int, str]] = set()
 
-    def shown(self, path: Path) -> str:
+    def shown(self, path: KeyPath) -> str:
         """A value as written, with a hint when YAML read intended text as bool/null."""
         text = self.located.as_written(path)
         if path in self.located.raw:
@@ -152,7 +150,7 @@ class _TreeReader:
             return None
         return value
 
-    def node(self, value: dict[Any, Any], path: Path) -> NodeData:
+    def node(self, value: dict[Any, Any], path: KeyPath) -> NodeData:
         """Build one node (and its subtree) from a mapping, reporting what is malformed."""
         node = NodeData(id="", type="")
         self.loc.paths[id(node)] = path
@@ -204,7 +202,7 @@ class _TreeReader:
             return {}
         return dict(found)
 
-    def children(self, node: NodeData, found: Any, path: Path) -> list[NodeData]:
+    def children(self, node: NodeData, found: Any, path: KeyPath) -> list[NodeData]:
         if found is None:
             return []
         if not isinstance(found, list):

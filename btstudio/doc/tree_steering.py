@@ -11,16 +11,14 @@ import dataclasses
 from typing import Any
 
 from btstudio.steering.profile_file import parse_profiles
-from btstudio.yamlio import Located, Problem
-
-Path = tuple[str | int, ...]
+from btstudio.yamlio import KeyPath, Located, Problem
 
 
-def _field(path: Path) -> str:
+def _field(path: KeyPath) -> str:
     return ".".join(str(part) for part in path)
 
 
-def check_steering(located: Located, path: Path) -> list[Problem]:
+def check_steering(located: Located, path: KeyPath) -> list[Problem]:
     """Problems of the steering section at ``path`` (none when it is absent)."""
     section: Any = located.data
     for step in path:

@@ -17,12 +17,12 @@ from btstudio.doc.tree_data import NodeData, TreeData
 from btstudio.doc.tree_steering import check_steering_data
 from btstudio.registry import NodeSpec, ParamType, Registry
 from btstudio.steering.defaults import default_profile_names
-from btstudio.yamlio import Problem
+from btstudio.yamlio import KeyPath, Problem
 
 ID_PATTERN = re.compile(r"[A-Za-z_][A-Za-z0-9_.-]*")
 
-#: A field of a node or of the file, as a path of keys: ``("params", "count")``.
-Field = tuple[str | int, ...]
+#: A field of a node or of the file, as a key path relative to it: ``("params", "count")``.
+Field = KeyPath
 
 
 class Locator:

@@ -22,7 +22,6 @@ safe located YAML loader and refuses anything odd with ``file!member:line:col: m
 from __future__ import annotations
 
 import io
-import math
 import os
 import re
 import zipfile
@@ -32,7 +31,7 @@ from typing import Any
 import yaml
 
 from btstudio.engine.user_events import EVENT_TYPES, UserEvent
-from btstudio.yamlio import LoadError, Located, Problem, atomic_write_bytes, loads_located
+from btstudio.yamlio import LoadError, Located, Problem, atomic_write_bytes, loads_located, within
 from btstudio.yamlio.located import MAX_BYTES
 
 FORMAT = "btstudio-recording"
@@ -231,8 +230,7 @@ class _Manifest:
         return value
 
     def number(self, value: Any, path: tuple[Any, ...], positive: bool = False) -> float | None:
-        ok = isinstance(value, int | float) and not isinstance(value, bool)
-        if not ok or not math.isfinite(float(value)) or (positive and not float(value) > 0):
+        if not within(value, 0.0 if positive else None, lo_open=positive):
             what = "a finite number > 0" if positive else "a finite number"
             self.fail(path, f"must be {what}, got {self.loc.as_written(path)}")
             return None

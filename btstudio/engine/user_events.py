@@ -17,7 +17,7 @@ import math
 import os
 from dataclasses import dataclass
 
-from btstudio.yamlio import LoadError, Located, Problem, load_located
+from btstudio.yamlio import LoadError, Located, Problem, is_number, load_located, within
 
 EVENT_TYPES = ("drop_food", "tap")
 _KEYS = ("time", "type", "point", "strength", "count")
@@ -44,14 +44,6 @@ class UserEvent:
         else:
             out["count"] = self.count
         return out
-
-
-def _number(value: object) -> bool:
-    return (
-        isinstance(value, int | float)
-        and not isinstance(value, bool)
-        and math.isfinite(float(value))
-    )
 
 
 def parse_events(located: Located, dt: float) -> tuple[list[UserEvent], list[Problem]]:
@@ -85,7 +77,7 @@ def parse_events(located: Located, dt: float) -> tuple[list[UserEvent], list[Pro
             )
             continue
         time = raw.get("time")
-        if not _number(time) or float(time) < 0:  # type: ignore[arg-type]
+        if not within(time, 0.0):
             problems.append(
                 located.problem(
                     (*here, "time") if "time" in raw else here,
@@ -94,7 +86,7 @@ def parse_events(located: Located, dt: float) -> tuple[list[UserEvent], list[Pro
             )
             continue
         point = raw.get("point")
-        if not (isinstance(point, list) and len(point) == 3 and all(_number(v) for v in point)):
+        if not (isinstance(point, list) and len(point) == 3 and all(is_number(v) for v in point)):
             problems.append(
                 located.problem(
                     (*here, "point") if "point" in raw else here,
@@ -103,7 +95,7 @@ def parse_events(located: Located, dt: float) -> tuple[list[UserEvent], list[Pro
             )
             continue
         strength = raw.get("strength", 1.0)
-        if not _number(strength) or not float(strength) > 0:
+        if not within(strength, 0.0, lo_open=True):
             problems.append(located.problem((*here, "strength"), "'strength' must be > 0"))
             continue
         count = raw.get("count", 5)

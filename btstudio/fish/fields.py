@@ -4,7 +4,9 @@ Species files (and the fish's other data) are small mappings of named numbers, f
 choices; the registry's :class:`~btstudio.registry.ParamSpec` already knows how to check
 and normalise such values, so each section is declared as a tuple of specs and read here
 with located problems: unknown keys (with the expected ones), missing required keys and
-bad values, each at the ``file:line:col`` of the offending key or value.
+bad values, each at the ``file:line:col`` of the offending key or value. The values are
+checked by the specs (whose number rule is :func:`btstudio.yamlio.is_number`), the
+structure and the locations come from :mod:`btstudio.yamlio.fields`.
 """
 
 from __future__ import annotations
@@ -13,27 +15,15 @@ from collections.abc import Sequence
 from typing import Any
 
 from btstudio.registry import ParamError, ParamSpec
-from btstudio.yamlio import Located, Problem
+from btstudio.yamlio import KeyPath, Located, Problem, is_number
+from btstudio.yamlio.fields import value_at
 
-Path = tuple[str | int, ...]
-
-
-def value_at(located: Located, path: Path) -> Any:
-    """The plain value at ``path`` (``None`` when a step is missing)."""
-    value: Any = located.data
-    for step in path:
-        in_map = isinstance(value, dict) and step in value
-        in_list = isinstance(value, list) and isinstance(step, int) and 0 <= step < len(value)
-        if in_map or in_list:
-            value = value[step]
-        else:
-            return None
-    return value
+__all__ = ["read_pair", "read_section", "value_at"]
 
 
 def read_section(
     located: Located,
-    path: Path,
+    path: KeyPath,
     specs: Sequence[ParamSpec],
     what: str,
     required: bool = False,
@@ -77,7 +67,7 @@ def read_section(
 
 def read_pair(
     located: Located,
-    path: Path,
+    path: KeyPath,
     what: str,
     low: float,
     high: float,
@@ -85,11 +75,7 @@ def read_pair(
 ) -> tuple[tuple[float, float] | None, list[Problem]]:
     """A ``[a, b]`` pair of numbers within ``low .. high`` (``a <= b`` when ``ordered``)."""
     raw = value_at(located, path)
-    ok = (
-        isinstance(raw, list)
-        and len(raw) == 2
-        and all(isinstance(v, int | float) and not isinstance(v, bool) for v in raw)
-    )
+    ok = isinstance(raw, list) and len(raw) == 2 and all(is_number(v) for v in raw)
     if not ok:
         return None, [located.problem(path, f"'{what}' must be a pair [low, high] of numbers")]
     a, b = float(raw[0]), float(raw[1])

@@ -6,10 +6,11 @@ the file validator, the inspector's editors and the runtime all call it.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from enum import Enum
 from typing import Any
+
+from btstudio.yamlio import is_number
 
 STATUS_NAMES = ("SUCCESS", "RUNNING", "FAILED", "ERROR")
 
@@ -45,7 +46,9 @@ class ParamError(ValueError):
     """A parameter value does not fit its spec; the message says what was expected."""
 
 
-def _is_number(value: Any) -> bool:
+def _is_real(value: Any) -> bool:
+    """The type of a number (int or float, not a boolean); ``_check_range`` then applies
+    the number rule of every format (:func:`btstudio.yamlio.is_number`: finite)."""
     return isinstance(value, int | float) and not isinstance(value, bool)
 
 
@@ -78,7 +81,7 @@ class ParamSpec:
 
     def _check_range(self, value: float) -> None:
         # Python ints compare exactly with floats, so huge ints never need converting.
-        if isinstance(value, float) and not math.isfinite(value):
+        if isinstance(value, float) and not is_number(value):
             raise ParamError(f"'{self.name}' must be a finite number, got {value}")
         low = self.minimum
         if self.type is ParamType.DURATION and low is None:
@@ -111,7 +114,7 @@ class ParamSpec:
             self._check_range(value)
             return value
         if t in (ParamType.FLOAT, ParamType.DURATION):
-            if not _is_number(value):
+            if not _is_real(value):
                 raise ParamError(f"'{self.name}' must be a number, got {value!r}")
             self._check_range(value)
             return float(value)
@@ -133,7 +136,7 @@ class ParamSpec:
                 raise ParamError(f"'{self.name}' must be a non-empty list of statuses")
             return [self._check_status(v) for v in value]
         if t is ParamType.FLOAT_LIST:
-            if not isinstance(value, list) or not all(_is_number(v) for v in value):
+            if not isinstance(value, list) or not all(_is_real(v) for v in value):
                 raise ParamError(f"'{self.name}' must be a list of numbers, got {value!r}")
             for v in value:
                 self._check_range(v)
@@ -142,7 +145,7 @@ class ParamSpec:
             if (
                 not isinstance(value, list)
                 or len(value) != 3
-                or not all(_is_number(v) for v in value)
+                or not all(_is_real(v) for v in value)
             ):
                 raise ParamError(f"'{self.name}' must be a point [x, y, z], got {value!r}")
             for v in value:  # like FLOAT_LIST: finite, and no int beyond float's range

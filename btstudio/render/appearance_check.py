@@ -10,9 +10,7 @@ from __future__ import annotations
 import difflib
 from typing import Any
 
-from btstudio.yamlio import Located, Problem
-
-Path = tuple[str | int, ...]
+from btstudio.yamlio import KeyPath, Located, Problem, is_number
 
 _NUMBERS = {
     "height": (0.02, 1.5),
@@ -30,38 +28,34 @@ _FINS = {
 _KEYS = ("plan", *_NUMBERS, *_COLOURS, "patches", *_FINS)
 
 
-def _is_number(value: Any) -> bool:
-    return isinstance(value, int | float) and not isinstance(value, bool)
-
-
-def _unknown(located: Located, path: Path, key: Any, known: tuple[str, ...]) -> Problem:
+def _unknown(located: Located, path: KeyPath, key: Any, known: tuple[str, ...]) -> Problem:
     close = difflib.get_close_matches(str(key), known, n=1)
     hint = f" (did you mean '{close[0]}'?)" if close else f" (expected one of: {', '.join(known)})"
     return located.problem((*path, key), f"unknown appearance key '{key}'{hint}", key=True)
 
 
-def _colour(located: Located, path: Path, value: Any) -> list[Problem]:
+def _colour(located: Located, path: KeyPath, value: Any) -> list[Problem]:
     if (
         not isinstance(value, list)
         or len(value) != 3
-        or not all(_is_number(c) and 0.0 <= c <= 1.0 for c in value)
+        or not all(is_number(c) and 0.0 <= c <= 1.0 for c in value)
     ):
         return [located.problem(path, "a colour must be [r, g, b] with each value in 0..1")]
     return []
 
 
-def _pair(located: Located, path: Path, value: Any, lo: float, hi: float) -> list[Problem]:
+def _pair(located: Located, path: KeyPath, value: Any, lo: float, hi: float) -> list[Problem]:
     if (
         not isinstance(value, list)
         or len(value) != 2
-        or not all(_is_number(c) for c in value)
+        or not all(is_number(c) for c in value)
         or not lo <= value[0] <= value[1] <= hi
     ):
         return [located.problem(path, f"expected [from, to] with {lo:g} <= from <= to <= {hi:g}")]
     return []
 
 
-def check_appearance(located: Located, path: Path = ("appearance",)) -> list[Problem]:
+def check_appearance(located: Located, path: KeyPath = ("appearance",)) -> list[Problem]:
     """Problems of the appearance mapping at ``path`` (empty when valid or absent)."""
     from btstudio.render.fish_shape import PLANS
 
@@ -91,7 +85,7 @@ def check_appearance(located: Located, path: Path = ("appearance",)) -> list[Pro
                 )
         elif key in _NUMBERS:
             lo, hi = _NUMBERS[key]
-            if not _is_number(value) or not lo <= value <= hi:
+            if not is_number(value) or not lo <= value <= hi:
                 problems.append(
                     located.problem(here, f"'{key}' must be a number in {lo:g}..{hi:g}")
                 )
@@ -104,7 +98,7 @@ def check_appearance(located: Located, path: Path = ("appearance",)) -> list[Pro
     return problems
 
 
-def _patches(located: Located, path: Path, value: Any) -> list[Problem]:
+def _patches(located: Located, path: KeyPath, value: Any) -> list[Problem]:
     if not isinstance(value, list):
         return [located.problem(path, "'patches' must be a list of {colour, t, v} mappings")]
     problems: list[Problem] = []
@@ -127,14 +121,14 @@ def _patches(located: Located, path: Path, value: Any) -> list[Problem]:
     return problems
 
 
-def _fin(located: Located, path: Path, name: str, value: Any) -> list[Problem]:
+def _fin(located: Located, path: KeyPath, name: str, value: Any) -> list[Problem]:
     if not isinstance(value, dict):
         return [located.problem(path, f"'{name}' must be a mapping")]
     problems: list[Problem] = []
     for key, number in value.items():
         if key not in _FINS[name]:
             problems.append(_unknown(located, path, key, _FINS[name]))
-        elif not _is_number(number) or not 0.0 <= number <= 1.5:
+        elif not is_number(number) or not 0.0 <= number <= 1.5:
             problems.append(
                 located.problem((*path, key), f"'{name}.{key}' must be a number in 0..1.5")
             )

@@ -30,15 +30,14 @@ from __future__ import annotations
 
 import os
 from collections.abc import Collection
-from pathlib import Path as FsPath
+from pathlib import Path
 from typing import Any
 
 from btstudio.sim.aquarium import Aquarium, ClockSettings, PopulationEntry
 from btstudio.sim.decoration import DECORATION_KINDS, REST_KINDS, Decoration, RestPlace, Sphere
-from btstudio.sim.file_checks import Checker, Path
 from btstudio.sim.species_params import BUILTIN_SPECIES
 from btstudio.sim.tank import Tank
-from btstudio.yamlio import LoadError, Located, Problem, load_located
+from btstudio.yamlio import FieldChecker, KeyPath, LoadError, Located, Problem, load_located
 
 FORMAT_TAG = "aquarium/1"
 _TOP_REQUIRED = ("btstudio", "name", "tank")
@@ -52,7 +51,7 @@ def parse_aquarium(
 
     ``known_species`` restricts population species names (``None`` accepts any name).
     """
-    ck = Checker(located)
+    ck = FieldChecker(located)
     top = ck.mapping((), "an aquarium file", _TOP_REQUIRED, _TOP_OPTIONAL)
     if top is None:
         return None, ck.problems
@@ -67,7 +66,7 @@ def parse_aquarium(
     dt = ck.number(("dt",), "'dt'", 0.0, 1.0, exclusive_min=True) if "dt" in top else 1.0 / 30
     tank = _tank(ck) if "tank" in top else None
     clock = _clock(ck) if "clock" in top else ClockSettings()
-    ids: dict[str, Path] = {}
+    ids: dict[str, KeyPath] = {}
     decorations = _decorations(ck, tank, ids) if "decoration" in top else []
     rest_places = _rest_places(ck, tank, ids) if "rest_places" in top else []
     population = _population(ck, known_species) if "population" in top else []
@@ -88,7 +87,7 @@ def parse_aquarium(
     return aquarium, []
 
 
-def _tank(ck: Checker) -> Tank | None:
+def _tank(ck: FieldChecker) -> Tank | None:
     data = ck.mapping(("tank",), "'tank'", ("width", "height", "depth"))
     if data is None:
         return None
@@ -101,7 +100,7 @@ def _tank(ck: Checker) -> Tank | None:
     return Tank(dims["width"] or 0.0, dims["height"] or 0.0, dims["depth"] or 0.0)
 
 
-def _clock(ck: Checker) -> ClockSettings | None:
+def _clock(ck: FieldChecker) -> ClockSettings | None:
     data = ck.mapping(("clock",), "'clock'", (), ("day_length", "start_hour"))
     if data is None:
         return None
@@ -120,7 +119,7 @@ def _clock(ck: Checker) -> ClockSettings | None:
     return ClockSettings(day_length=day, start_hour=hour % 24.0)
 
 
-def _unique_id(ck: Checker, path: Path, ids: dict[str, Path]) -> str | None:
+def _unique_id(ck: FieldChecker, path: KeyPath, ids: dict[str, KeyPath]) -> str | None:
     ident = ck.text(path, "'id'")
     if ident is None:
         return None
@@ -133,7 +132,7 @@ def _unique_id(ck: Checker, path: Path, ids: dict[str, Path]) -> str | None:
 
 
 def _inside(
-    ck: Checker, path: Path, at: tuple[float, float, float], tank: Tank | None, what: str
+    ck: FieldChecker, path: KeyPath, at: tuple[float, float, float], tank: Tank | None, what: str
 ) -> None:
     """Report a centre outside the tank (spheres may poke into glass or sand)."""
     if tank is None:
@@ -146,11 +145,11 @@ def _inside(
             return
 
 
-def _decorations(ck: Checker, tank: Tank | None, ids: dict[str, Path]) -> list[Decoration]:
+def _decorations(ck: FieldChecker, tank: Tank | None, ids: dict[str, KeyPath]) -> list[Decoration]:
     items = ck.sequence(("decoration",), "'decoration'")
     out: list[Decoration] = []
     for i, _ in enumerate(items or []):
-        base: Path = ("decoration", i)
+        base: KeyPath = ("decoration", i)
         data = ck.mapping(base, "a decoration", ("id", "kind", "spheres"))
         if data is None:
             continue
@@ -166,7 +165,7 @@ def _decorations(ck: Checker, tank: Tank | None, ids: dict[str, Path]) -> list[D
     return out
 
 
-def _spheres(ck: Checker, path: Path, tank: Tank | None) -> list[Sphere] | None:
+def _spheres(ck: FieldChecker, path: KeyPath, tank: Tank | None) -> list[Sphere] | None:
     items = ck.sequence(path, "'spheres'")
     if items is None:
         return None
@@ -176,7 +175,7 @@ def _spheres(ck: Checker, path: Path, tank: Tank | None) -> list[Sphere] | None:
     out: list[Sphere] = []
     ok = True
     for j, _ in enumerate(items):
-        sp: Path = (*path, j)
+        sp: KeyPath = (*path, j)
         data = ck.mapping(sp, "a sphere", ("at", "radius"))
         if data is None or "at" not in data or "radius" not in data:
             ok = False
@@ -191,11 +190,11 @@ def _spheres(ck: Checker, path: Path, tank: Tank | None) -> list[Sphere] | None:
     return out if ok else None
 
 
-def _rest_places(ck: Checker, tank: Tank | None, ids: dict[str, Path]) -> list[RestPlace]:
+def _rest_places(ck: FieldChecker, tank: Tank | None, ids: dict[str, KeyPath]) -> list[RestPlace]:
     items = ck.sequence(("rest_places",), "'rest_places'")
     out: list[RestPlace] = []
     for i, _ in enumerate(items or []):
-        base: Path = ("rest_places", i)
+        base: KeyPath = ("rest_places", i)
         data = ck.mapping(base, "a rest place", ("id", "kind", "at"), ("radius",))
         if data is None:
             continue
@@ -214,11 +213,11 @@ def _rest_places(ck: Checker, tank: Tank | None, ids: dict[str, Path]) -> list[R
     return out
 
 
-def _population(ck: Checker, known: Collection[str] | None) -> list[PopulationEntry]:
+def _population(ck: FieldChecker, known: Collection[str] | None) -> list[PopulationEntry]:
     items = ck.sequence(("population",), "'population'")
     out: list[PopulationEntry] = []
     for i, _ in enumerate(items or []):
-        base: Path = ("population", i)
+        base: KeyPath = ("population", i)
         data = ck.mapping(base, "a population entry", ("species", "count"), ("start",))
         if data is None:
             continue
@@ -239,7 +238,7 @@ def _population(ck: Checker, known: Collection[str] | None) -> list[PopulationEn
 START_NEEDS = ("hunger", "stress", "fatigue")
 
 
-def _start_levels(ck: Checker, path: Path) -> tuple[tuple[str, float], ...] | None:
+def _start_levels(ck: FieldChecker, path: KeyPath) -> tuple[tuple[str, float], ...] | None:
     """``start: {hunger: 0.8}``: need levels in 0..1 the entry's fish start with."""
     levels = ck.mapping(path, "'start'", optional=START_NEEDS)
     if levels is None:
@@ -261,7 +260,7 @@ def discover_species_names(path: str | os.PathLike[str], levels: int = 3) -> set
     (an aquarium in ``resources/aquariums/`` finds the project's ``species/``) and reads
     each file's ``name`` (files that do not load are skipped: ``validate`` reports them).
     """
-    folder = FsPath(path).resolve().parent
+    folder = Path(path).resolve().parent
     for _ in range(levels + 1):
         candidate = folder / "species"
         if candidate.is_dir():

@@ -28,14 +28,10 @@ from typing import Any
 from btstudio.registry import ParamError
 from btstudio.steering.catalogue import BEHAVIOURS, ENTRY_KEYS
 from btstudio.steering.profile import COMBINERS, BehaviourEntry, SteeringProfile
-from btstudio.yamlio import Located, Problem
+from btstudio.yamlio import KeyPath, Located, Problem, within
 
 _NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_.-]*$")
 _PROFILE_KEYS = ("combiner", "max_force", "doc", "behaviours")
-
-
-def _num(value: Any) -> bool:
-    return isinstance(value, int | float) and not isinstance(value, bool)
 
 
 def _did_you_mean(word: str, options: list[str]) -> str:
@@ -44,7 +40,7 @@ def _did_you_mean(word: str, options: list[str]) -> str:
 
 
 def parse_profiles(
-    located: Located, path: tuple[str | int, ...]
+    located: Located, path: KeyPath
 ) -> tuple[dict[str, SteeringProfile], list[Problem]]:
     """Read the ``steering:`` mapping at ``path`` of ``located``.
 
@@ -71,7 +67,7 @@ def parse_profiles(
 
 
 def _profile(
-    located: Located, path: tuple[str | int, ...], name: str, body: Any
+    located: Located, path: KeyPath, name: str, body: Any
 ) -> tuple[SteeringProfile | None, list[Problem]]:
     out: list[Problem] = []
     if not isinstance(body, dict):
@@ -95,7 +91,7 @@ def _profile(
             )
         )
     max_force = body.get("max_force", 1.0)
-    if not _num(max_force) or not 0 < max_force <= 100:
+    if not within(max_force, 0.0, 100.0, lo_open=True):
         out.append(
             located.problem(
                 (*path, "max_force"),
@@ -135,7 +131,7 @@ def _profile(
 
 
 def _entry(
-    located: Located, path: tuple[str | int, ...], row: Any
+    located: Located, path: KeyPath, row: Any
 ) -> tuple[BehaviourEntry | None, list[Problem]]:
     if not isinstance(row, dict):
         return None, [located.problem(path, "a behaviour entry must be a mapping with 'type'")]
@@ -159,7 +155,7 @@ def _entry(
             continue
         v = row[key]
         lo, hi, open_lo = limits
-        if not _num(v) or v < lo or v > hi or (open_lo and v <= lo):
+        if not within(v, lo, hi, open_lo):  # finite and in range: NaN is in no range
             rng = f"> {lo:g} and <= {hi:g}" if open_lo else f"{lo:g} .. {hi:g}"
             out.append(located.problem((*path, key), f"'{key}' must be {rng}, got {v!r}"))
         else:

@@ -32,7 +32,9 @@ MAX_BYTES = 4 * 1024 * 1024
 MAX_EVENTS = 100_000  # a 3,000-node tree has ~45,000
 _CACHE_SIZE = 20_000
 
-Path = tuple[str | int, ...]
+# A key path: the mapping keys and sequence indices from the document root to a value
+# (never a file path; that is pathlib.Path).
+KeyPath = tuple[str | int, ...]
 
 _NULL = "tag:yaml.org,2002:null"
 _STR = "tag:yaml.org,2002:str"
@@ -66,11 +68,11 @@ class Located:
 
     data: Any
     file: str
-    marks: dict[Path, tuple[int, int]] = field(default_factory=dict)
-    key_marks: dict[Path, tuple[int, int]] = field(default_factory=dict)
-    raw: dict[Path, str] = field(default_factory=dict)
+    marks: dict[KeyPath, tuple[int, int]] = field(default_factory=dict)
+    key_marks: dict[KeyPath, tuple[int, int]] = field(default_factory=dict)
+    raw: dict[KeyPath, str] = field(default_factory=dict)
 
-    def where(self, path: Path, key: bool = False) -> tuple[int, int]:
+    def where(self, path: KeyPath, key: bool = False) -> tuple[int, int]:
         """Source position of ``path`` (of its key when ``key``), else of its parent."""
         probe = tuple(path)
         if key and probe in self.key_marks:
@@ -84,7 +86,7 @@ class Located:
 
     def problem(
         self,
-        path: Path,
+        path: KeyPath,
         message: str,
         node_id: str | None = None,
         key: bool = False,
@@ -94,7 +96,7 @@ class Located:
         line, column = self.where(path, key=key)
         return Problem(self.file, line, column, message, node_id, field)
 
-    def sub(self, path: Path) -> Located:
+    def sub(self, path: KeyPath) -> Located:
         """A view of the value at ``path`` whose marks are relative to it."""
         n = len(path)
         value: Any = self.data
@@ -105,7 +107,7 @@ class Located:
         raw = {p[n:]: t for p, t in self.raw.items() if p[:n] == tuple(path)}
         return Located(value, self.file, marks, keys, raw)
 
-    def as_written(self, path: Path) -> str:
+    def as_written(self, path: KeyPath) -> str:
         """How the value at ``path`` reads to a person: its source text for YAML's
         implicit booleans and nulls (``yes``, ``~``), else its ``repr``."""
         if path in self.raw:
@@ -172,7 +174,7 @@ class _Frame:
 
     __slots__ = ("value", "path", "key", "has_key")
 
-    def __init__(self, value: dict[Any, Any] | list[Any], path: Path) -> None:
+    def __init__(self, value: dict[Any, Any] | list[Any], path: KeyPath) -> None:
         self.value = value
         self.path = path
         self.key: Any = None
@@ -224,8 +226,8 @@ class _Builder:
             frame = self.stack.pop()
             self.place(frame.value)
 
-    def child_path(self, mark: Any, is_scalar: bool) -> Path | None:
-        """Path of the value about to be placed, or None when it is a mapping key."""
+    def child_path(self, mark: Any, is_scalar: bool) -> KeyPath | None:
+        """Key path of the value about to be placed, or None when it is a mapping key."""
         if not self.stack:
             return ()
         top = self.stack[-1]
@@ -287,7 +289,7 @@ class _Builder:
         if stack:
             top = stack[-1]
             if type(top.value) is list:
-                path: Path = (*top.path, len(top.value))
+                path: KeyPath = (*top.path, len(top.value))
             elif not top.has_key:
                 self.key(top, value, mark, position)
                 return
