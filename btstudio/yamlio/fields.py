@@ -177,9 +177,7 @@ class FieldChecker:
             return None
         return int(data)
 
-    def text(
-        self, path: KeyPath, what: str, choices: Collection[str] | None = None
-    ) -> str | None:
+    def text(self, path: KeyPath, what: str, choices: Collection[str] | None = None) -> str | None:
         data = self.value(path)
         if not isinstance(data, str) or not data.strip():
             self.fail(path, f"{what} must be a non-empty text, got {data!r}")
