@@ -7,9 +7,27 @@ come from :class:`SpineParams` and :class:`FinParams` (``from_mapping`` /
 ``to_mapping`` for the ``spine:`` / ``fins:`` sections of species files).
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
 from btstudio.anim.fins import FinAngles, FinParams
-from btstudio.anim.locomotion import FishBlock, Locomotion, LocomotionDebug, Pose
 from btstudio.anim.spine_params import MODES, SpineParams, default_bones
+
+if TYPE_CHECKING:
+    from btstudio.anim.locomotion import FishBlock, Locomotion, LocomotionDebug, Pose
+
+_LOCOMOTION = ("FishBlock", "Locomotion", "LocomotionDebug", "Pose")
+
+
+def __getattr__(name: str) -> Any:
+    """The locomotion classes load on first use: they import numba (compiled kernels),
+    which reading a species file (``btstudio validate``) never needs."""
+    if name in _LOCOMOTION:
+        from btstudio.anim import locomotion
+
+        return getattr(locomotion, name)
+    raise AttributeError(f"module 'btstudio.anim' has no attribute {name!r}")
 
 __all__ = [
     "MODES",
