@@ -9,21 +9,25 @@ with a located :class:`~btstudio.yamlio.problem.Problem`.
 Why it is safe and fast: the file is read as a stream of parser *events* (libyaml's C
 parser when PyYAML has it, else PyYAML's pure-Python one) and this module builds the data
 itself in one pass, without recursion. Nothing in a file can make us construct an object
-or run code: the only constructors ever called are PyYAML's safe scalar constructors for
-null, bool, int, float and str. Limits are checked while streaming, so a hostile file is
-refused at the first offending event, before any data is built from it.
+or run code: the only values ever made are None, bool, int, float and str. Limits are
+checked while streaming, so a hostile file is refused at the first offending event,
+before any data is built from it.
+
+Plain scalars mean what the YAML 1.2 core schema says (:func:`resolve_core`), so any
+JSON file reads as JSON means it: only ``true``/``false`` are booleans (``yes``, ``on``,
+``off`` and ``no`` are text), ``1e-05`` is a float, ``010`` is ten, ``~``/``null``/empty
+are null, ``.inf``/``.nan`` are floats (refused later by every format's number rule).
 """
 
 from __future__ import annotations
 
 import os
+import re
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 from typing import Any
 
 import yaml
-from yaml.constructor import SafeConstructor
-from yaml.resolver import Resolver
 
 from btstudio.yamlio.problem import LoadError, Problem
 
@@ -48,7 +52,56 @@ _PLAIN_SCALAR_TAGS = {
     "tag:yaml.org,2002:float",
     _STR,
 }
-_RAW_TAGS = {_NULL, "tag:yaml.org,2002:bool"}
+_BOOL = "tag:yaml.org,2002:bool"
+_FLOAT = "tag:yaml.org,2002:float"
+_RAW_TAGS = {_NULL, _BOOL}
+
+# YAML 1.2 core schema (spec 1.2.2, 10.3.2): what a plain scalar means. Only true/false
+# are booleans (``yes``, ``on``, ``no`` are text), ``1e-05`` is a float (as in JSON), a
+# leading 0 is decimal, dates and ``1_000`` stay text. ``<<`` keeps its own tag only so
+# that merge keys are still refused by name.
+_CORE_NULL = re.compile(r"(?:~|null|Null|NULL|)\Z")
+_CORE_BOOL = {"true": True, "True": True, "TRUE": True, "false": False, "False": False,
+              "FALSE": False}  # fmt: skip
+_CORE_INT = re.compile(r"[-+]?[0-9]+\Z|0o[0-7]+\Z|0x[0-9a-fA-F]+\Z")
+_CORE_FLOAT = re.compile(
+    r"[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?\Z"
+    r"|[-+]?\.(?:inf|Inf|INF)\Z|\.(?:nan|NaN|NAN)\Z"
+)
+
+
+def resolve_core(text: str) -> str:
+    """The YAML 1.2 core-schema tag of the plain scalar ``text``."""
+    if text in _CORE_BOOL:
+        return _BOOL
+    if _CORE_NULL.match(text):
+        return _NULL
+    if _CORE_INT.match(text):
+        return _INT
+    if _CORE_FLOAT.match(text):
+        return _FLOAT
+    if text == "<<":
+        return _MERGE
+    return _STR
+
+
+def _core_value(tag: str, text: str) -> Any:
+    """The value of a scalar of core-schema ``tag`` (str, timestamp and merge excluded)."""
+    if tag == _NULL:
+        return None
+    if tag == _BOOL:
+        return _CORE_BOOL[text]
+    if tag == _INT:
+        if text.startswith(("0o", "0x")):
+            return int(text[2:], 8 if text[1] == "o" else 16)
+        return int(text)
+    if text.lstrip("+-").lower() == ".inf":
+        return float("-inf") if text.startswith("-") else float("inf")
+    if text.lower() == ".nan":
+        return float("nan")
+    return float(text)
+
+
 _COLLECTION_TAGS = {None, "!", "tag:yaml.org,2002:map", "tag:yaml.org,2002:seq"}
 
 #: The event source: libyaml's C parser when available (about 10x faster).
@@ -186,8 +239,6 @@ class _Builder:
 
     def __init__(self, name: str) -> None:
         self.name = name
-        self.constructor = SafeConstructor()
-        self.resolver = Resolver()
         self.result = Located(None, name)
         self.stack: list[_Frame] = []
         self.cache: dict[tuple[str, Any], tuple[str, Any]] = {}
@@ -261,10 +312,7 @@ class _Builder:
         if tag not in _PLAIN_SCALAR_TAGS:
             raise self.fail(mark, f"tag '{_tag(tag)}' is not allowed (plain YAML data only)")
         try:
-            if tag == _INT and text.isdigit() and (text[0] != "0" or text == "0"):
-                return int(text)  # plain decimal (a leading 0 would be YAML 1.1 octal)
-            node = yaml.ScalarNode(tag, text, mark, mark)
-            return SafeConstructor.yaml_constructors[tag](self.constructor, node)
+            return _core_value(tag, text)
         except ValueError:  # e.g. Python's limit on the digits of an int
             shown = text if len(text) <= 20 else f"{text[:20]}..."
             raise self.fail(mark, f"cannot read the number {shown!r}") from None
@@ -277,13 +325,20 @@ class _Builder:
             key = (text, event.implicit)
             cached = self.cache.get(key)
             if cached is None:
-                tag = self.resolver.resolve(yaml.ScalarNode, text, event.implicit)
+                tag = resolve_core(text) if event.implicit[0] else _STR
                 cached = (tag, self.construct(tag, text, mark))
                 if len(self.cache) < _CACHE_SIZE:
                     self.cache[key] = cached
             tag, value = cached
         else:
+            resolved = resolve_core(text)
+            fits = resolved == explicit or (explicit == _FLOAT and resolved == _INT)
+            if explicit in _RAW_TAGS | {_INT, _FLOAT} and not fits:
+                shown = text if len(text) <= 20 else f"{text[:20]}..."
+                raise self.fail(mark, f"{shown!r} is not a valid '{_tag(explicit)}'")
             tag, value = explicit, self.construct(explicit, text, mark)
+            if tag == _FLOAT:
+                value = float(value)
         position = (mark.line + 1, mark.column + 1)
         stack = self.stack
         if stack:

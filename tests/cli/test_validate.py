@@ -83,7 +83,7 @@ def test_unknown_missing_and_bad_format_tags(
     (work / "a.yaml").write_text("# aquarium?\nbtstudio: pond/1\n")
     (work / "b.yaml").write_text("name: t\n")
     (work / "c.yaml").write_text("- 1\n")
-    (work / "d.yaml").write_text("btstudio: on\n")
+    (work / "d.yaml").write_text("btstudio: true\n")
     code, out, _ = _run(capsys, "a.yaml", "b.yaml", "c.yaml", "d.yaml")
     known = ", ".join(sorted(cmd_validate.FORMATS))
     assert code == 1
@@ -92,7 +92,7 @@ def test_unknown_missing_and_bad_format_tags(
         f"b.yaml:1:1: file has no 'btstudio:' format tag (known formats: {known})",
         f"c.yaml:1:1: file is not a mapping; it has no 'btstudio:' format tag "
         f"(known formats: {known})",
-        f"d.yaml:1:11: unknown format tag on (known formats: {known})",
+        f"d.yaml:1:11: unknown format tag true (known formats: {known})",
     ]
 
 

@@ -55,7 +55,13 @@ def test_missing_version_tag_is_reported_with_the_rest() -> None:
 
 @pytest.mark.parametrize(
     ("tag", "shown"),
-    [("tree/2", "'tree/2'"), ("species/1", "'species/1'"), ("1", "1"), ("yes", "yes")],
+    [
+        ("tree/2", "'tree/2'"),
+        ("species/1", "'species/1'"),
+        ("1", "1"),
+        ("yes", "'yes'"),
+        ("true", "true"),
+    ],
 )
 def test_bad_version_tag_stops_loading(tag: str, shown: str) -> None:
     message = one(f"btstudio: {tag}\nroot: 5\n")
@@ -79,9 +85,9 @@ def test_bad_name_and_root_kinds() -> None:
 
 def test_yaml_boolean_hint_for_text() -> None:
     assert one(
-        "btstudio: tree/1\nname: off\nroot: {id: a, type: Mock, params: {statuses: [SUCCESS]}}\n"
+        "btstudio: tree/1\nname: false\nroot: {id: a, type: Mock, params: {statuses: [SUCCESS]}}\n"
     ) == (
-        "t.yaml:2:7: 'name' must be text, got off (YAML reads this as a boolean; "
+        "t.yaml:2:7: 'name' must be text, got false (YAML reads this as a boolean; "
         "put it in quotes if you meant text)"
     )
 

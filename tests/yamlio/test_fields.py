@@ -7,14 +7,19 @@ float's range are refused, each with one located line.
 
 from __future__ import annotations
 
+import json
+from pathlib import Path
+
 import pytest
+import yaml
 
 from btstudio.anim.spine_params import SpineParams
 from btstudio.engine.user_events import parse_events
 from btstudio.steering.profile_file import parse_profiles
-from btstudio.yamlio import FieldChecker, Section, is_number, loads_located, within
+from btstudio.yamlio import FieldChecker, LoadError, Section, is_number, loads_located, within
 from btstudio.yamlio.fields import range_text, type_name, value_at
 
+ROOT = Path(__file__).resolve().parents[2]
 HUGE = "1" + "0" * 400  # an int YAML reads exactly; no float holds it
 
 
@@ -111,3 +116,44 @@ def test_events_refuse_nan_and_overflowing_numbers_located() -> None:
         "e.yaml:3:58: 'strength' must be > 0",
         "e.yaml:4:37: event 'point' must be [x, y, z] in metres",
     ]
+
+
+def test_scalars_follow_the_yaml_1_2_core_schema() -> None:
+    text = "a: 1e-05\nb: yes\nc: on\nd: Off\ne: 010\nf: 1_000\ng: TRUE\nh: ~\ni: 0x1F\n"
+    assert loads_located(text, "c.yaml").data == {
+        "a": 1e-05,
+        "b": "yes",
+        "c": "on",
+        "d": "Off",
+        "e": 10,
+        "f": "1_000",
+        "g": True,
+        "h": None,
+        "i": 31,
+    }
+    with pytest.raises(LoadError) as caught:
+        loads_located("a: !!bool yes\n", "c.yaml")
+    assert caught.value.lines() == ["c.yaml:1:4: 'yes' is not a valid '!!bool'"]
+
+
+def test_any_json_file_reads_as_json_means_it() -> None:
+    value = {"events": [{"time": 1e-05, "point": [0.5, -0.0, 1e22], "n": 3, "ok": True}]}
+    text = json.dumps(value, indent=1)
+    assert loads_located(text, "e.json").data == json.loads(text) == value
+    schema = (ROOT / "btstudio" / "doc" / "tree_schema.json").read_text(encoding="utf-8")
+    assert loads_located(schema, "s.json").data == json.loads(schema)
+
+
+@pytest.mark.parametrize(
+    "path",
+    sorted((ROOT / "trees").glob("*.yaml"))
+    + sorted((ROOT / "species").glob("*.yaml"))
+    + sorted((ROOT / "resources").rglob("*.yaml")),
+    ids=lambda p: p.name,
+)
+def test_every_shipped_file_keeps_its_meaning(path: Path) -> None:
+    """YAML 1.1 (PyYAML's safe loader, on the same libyaml parser as ours) and the 1.2
+    core schema agree on every shipped file."""
+    text = path.read_text(encoding="utf-8")
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+    assert loads_located(text, path.name).data == yaml.load(text, Loader=loader)

@@ -18,9 +18,9 @@ def _problem(source: str | bytes) -> str:
 
 
 def test_plain_data_and_marks() -> None:
-    doc = loads_located("a: 1\nb: [x, {c: yes, d: 1.5}]\nwhen: 2001-12-14\n", "f.yaml")
+    doc = loads_located("a: 1\nb: [x, {c: true, d: 1.5}]\nwhen: 2001-12-14\n", "f.yaml")
     assert doc.data == {"a": 1, "b": ["x", {"c": True, "d": 1.5}], "when": "2001-12-14"}
-    assert doc.marks[("b", 1, "d")] == (2, 20)
+    assert doc.marks[("b", 1, "d")] == (2, 21)
     assert doc.key_marks[("b", 1, "c")] == (2, 9)
     assert doc.where(("b", 1, "missing")) == (2, 8)
     assert doc.problem(("a",), "bad", key=True) == Problem("f.yaml", 1, 1, "bad")
@@ -169,16 +169,16 @@ def test_atomic_write_replaces_content(tmp_path: Path) -> None:
 
 
 def test_raw_text_of_implicit_booleans_and_nulls() -> None:
-    doc = loads_located("a: yes\nb:\nc: [~, 1, 'on', Off]\n", "f.yaml")
-    assert doc.data == {"a": True, "b": None, "c": [None, 1, "on", False]}
-    assert doc.raw == {("a",): "yes", ("b",): "(empty)", ("c", 0): "~", ("c", 3): "Off"}
+    doc = loads_located("a: True\nb:\nc: [~, 1, 'on', FALSE, off]\n", "f.yaml")
+    assert doc.data == {"a": True, "b": None, "c": [None, 1, "on", False, "off"]}
+    assert doc.raw == {("a",): "True", ("b",): "(empty)", ("c", 0): "~", ("c", 3): "FALSE"}
     assert [doc.as_written(p) for p in [("a",), ("c", 1), ("c", 2), ("zz",)]] == [
-        "yes",
+        "True",
         "1",
         "'on'",
         "?",
     ]
-    assert doc.sub(("c",)).raw == {(0,): "~", (3,): "Off"}
+    assert doc.sub(("c",)).raw == {(0,): "~", (3,): "FALSE"}
 
 
 def test_problem_field_is_kept() -> None:
