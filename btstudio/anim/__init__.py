@@ -29,6 +29,7 @@ def __getattr__(name: str) -> Any:
         return getattr(locomotion, name)
     raise AttributeError(f"module 'btstudio.anim' has no attribute {name!r}")
 
+
 __all__ = [
     "MODES",
     "FinAngles",
