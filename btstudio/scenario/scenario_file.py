@@ -42,7 +42,7 @@ from btstudio.project_files import DEFAULT_AQUARIUM, SPECIES_DIR
 from btstudio.scenario.metrics import METRICS
 from btstudio.sim.aquarium import Aquarium, ClockSettings, PopulationEntry
 from btstudio.sim.aquarium_file import load_aquarium
-from btstudio.sim.file_checks import Checker
+from btstudio.yamlio import FieldChecker as Checker
 from btstudio.yamlio import LoadError, Located, Problem, load_located
 
 FORMAT_TAG = "scenario/1"
