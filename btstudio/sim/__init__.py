@@ -4,6 +4,8 @@ Frame and units (see :mod:`btstudio.sim.tank`): metres and seconds; x = width, y
 (0 bottom, ``height`` surface), z = depth with the front glass at z = depth.
 """
 
+from typing import TYPE_CHECKING, Any
+
 from btstudio.sim.aquarium import Aquarium, ClockSettings, PopulationEntry
 from btstudio.sim.clock import Clock
 from btstudio.sim.decoration import (
@@ -19,7 +21,20 @@ from btstudio.sim.food import FoodPellets
 from btstudio.sim.intents import Intents
 from btstudio.sim.species_params import BUILTIN_SPECIES, SpeciesPhysics
 from btstudio.sim.tank import Tank
-from btstudio.sim.world import World
+
+if TYPE_CHECKING:
+    from btstudio.sim.world import World
+
+
+def __getattr__(name: str) -> Any:
+    """``World`` loads on first use: it imports the compiled (numba) motion kernels, which
+    reading a file (``btstudio validate``) never needs."""
+    if name == "World":
+        from btstudio.sim.world import World
+
+        return World
+    raise AttributeError(f"module 'btstudio.sim' has no attribute {name!r}")
+
 
 __all__ = [
     "BUILTIN_SPECIES",

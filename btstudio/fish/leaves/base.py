@@ -8,15 +8,17 @@ targets and the speed factor; steering reads the intents after all trees ticked.
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from btstudio.bt.agent_state import IntArray
 from btstudio.bt.context import TickContext
 from btstudio.bt.leaves import Leaf
-from btstudio.fish.fish_world import FishWorld, TreeView
 from btstudio.registry import ParamSpec, ParamType
+
+if TYPE_CHECKING:  # annotations only: the world (numba kernels) loads when a run starts
+    from btstudio.fish.fish_world import FishWorld, TreeView
 
 CONDITIONS = "Fish/Conditions"
 ACTIONS = "Fish/Actions"

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -10,7 +10,6 @@ from btstudio.bt.agent_state import IntArray, StateField
 from btstudio.bt.context import TickContext
 from btstudio.bt.leaves import leaf_spec
 from btstudio.bt.status import FAILED, RUNNING, SUCCESS
-from btstudio.fish.fish_world import FishWorld
 from btstudio.fish.leaves.base import (
     ACTIONS,
     FishAction,
@@ -21,6 +20,9 @@ from btstudio.fish.leaves.base import (
     world_of,
 )
 from btstudio.registry import NodeKind, ParamSpec, ParamType
+
+if TYPE_CHECKING:  # annotations only: the world (numba kernels) loads when a run starts
+    from btstudio.fish.fish_world import FishWorld
 
 F = ParamType.FLOAT
 D = ParamType.DURATION

@@ -8,7 +8,7 @@ for schooling species — aligned with its resting school mates (the profile's a
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -16,9 +16,11 @@ from btstudio.bt.agent_state import IntArray, StateField
 from btstudio.bt.context import TickContext
 from btstudio.bt.leaves import leaf_spec
 from btstudio.bt.status import FAILED, RUNNING, SUCCESS
-from btstudio.fish.fish_world import FishWorld
 from btstudio.fish.leaves.base import ACTIONS, FishAction, profile_param, speed_param, world_of
 from btstudio.registry import NodeKind, ParamSpec, ParamType
+
+if TYPE_CHECKING:  # annotations only: the world (numba kernels) loads when a run starts
+    from btstudio.fish.fish_world import FishWorld
 
 F = ParamType.FLOAT
 
