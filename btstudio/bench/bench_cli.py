@@ -4,10 +4,11 @@ Goals (issue 11): ``btstudio validate`` on one small tree <= 0.5 s, ``btstudio -
 <= 0.2 s. Each figure is the median wall time of a fresh interpreter running the command
 (``python -c`` calling :func:`btstudio.cli.main.main`). The baseline is the same command
 with the eager imports forced first, i.e. the start-up before commands imported only what
-they use (the scipy modules that navigation, perception, the radar and the spine imported
-at the top). ``--help`` imported only the parser before too, so its baseline is the floor
-instead: a bare interpreter (``python -c pass``); its ratio (< 1) says how much of the
-start-up is Python's own. ratio = baseline time / ours.
+they use (numba, which the compiled kernels of sim, steering and anim import, and the
+scipy modules that navigation, perception, the radar and the spine imported at the top).
+``--help`` imported only the parser before too, so its baseline is the floor instead: a
+bare interpreter (``python -c pass``); its ratio (< 1) says how much of the start-up is
+Python's own. ratio = baseline time / ours.
 """
 
 from __future__ import annotations
@@ -22,7 +23,7 @@ from btstudio.bench.harness import BenchContext, Record, benchmark
 from btstudio.project_files import TREES_DIR
 
 SMALL_TREE = TREES_DIR / "example_patrol.yaml"
-EAGER_SCIPY = "import scipy.linalg, scipy.ndimage, scipy.sparse.csgraph, scipy.spatial\n"
+EAGER = "import numba, scipy.linalg, scipy.ndimage, scipy.sparse.csgraph, scipy.spatial\n"
 
 
 def _program(argv: Sequence[str], prelude: str = "") -> list[str]:
@@ -61,7 +62,7 @@ def _figure(
 @benchmark("cli.startup")
 def bench_startup(ctx: BenchContext) -> Iterator[Record]:
     validate = ["validate", str(SMALL_TREE)]
-    eager = ("eager imports", _program(validate, EAGER_SCIPY))
+    eager = ("eager imports", _program(validate, EAGER))
     yield _figure(ctx, "cli.validate_small_tree", validate, eager, "<= 500 ms")
     bare = ("bare python", [sys.executable, "-c", "pass"])
     yield _figure(ctx, "cli.help", ["--help"], bare, "<= 200 ms")

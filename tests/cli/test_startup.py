@@ -1,4 +1,5 @@
-"""Commands import only what they use: ``validate`` loads no scipy, ``--help`` no numpy.
+"""Commands import only what they use: ``validate`` loads neither numba nor scipy (nor
+Qt), ``--help`` not even numpy.
 
 What is imported is checked (not how long it takes; the times are ``cli.*`` figures of
 ``btstudio bench``).
@@ -14,7 +15,7 @@ import pytest
 
 from btstudio.bench import bench_cli
 from btstudio.bench.harness import BenchContext, discover
-from btstudio.project_files import TREES_DIR
+from btstudio.project_files import DEFAULT_AQUARIUM, SPECIES_DIR, TREES_DIR
 
 PROBE = """
 import json, sys
@@ -42,10 +43,11 @@ def _roots(modules: list[str]) -> set[str]:
     return {name.split(".")[0] for name in modules}
 
 
-def test_validate_imports_neither_scipy_nor_qt() -> None:
-    code, modules = _modules_after(["validate", str(TREES_DIR / "community_fish.yaml")])
+def test_validate_imports_neither_numba_nor_scipy_nor_qt() -> None:
+    files = [TREES_DIR / "community_fish.yaml", SPECIES_DIR, DEFAULT_AQUARIUM]
+    code, modules = _modules_after(["validate", *map(str, files)])
     assert code == 0
-    assert _roots(modules).isdisjoint({"scipy", "PySide6", "OpenGL", "pyqtgraph"})
+    assert _roots(modules).isdisjoint({"numba", "scipy", "PySide6", "OpenGL", "pyqtgraph"})
     assert "btstudio.engine.node_types" in modules  # it did check the tree
 
 
