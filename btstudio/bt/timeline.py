@@ -50,6 +50,27 @@ class Timeline:
         self._time[slot] = summary.time
         self._count += 1
 
+    def carry_over(self, old: Timeline, rows: dict[int, int]) -> bool:
+        """Take ``old``'s history (a hot reload): ``rows`` maps old node rows to this
+        tree's rows for the nodes that remain; new nodes read as not visited in the
+        past ticks. False (nothing taken) when the population or capacity differ."""
+        if old._status is None or old._aborted is None or old.capacity != self.capacity:
+            return False
+        agents = old._status.shape[2]
+        if agents != self.runner.state.count:
+            return False
+        size = len(self.runner.tree.nodes)
+        src = np.fromiter(rows.keys(), dtype=np.intp, count=len(rows))
+        dst = np.fromiter(rows.values(), dtype=np.intp, count=len(rows))
+        self._status = np.zeros((self.capacity, size, agents), dtype=np.int8)
+        self._aborted = np.zeros((self.capacity, size, agents), dtype=bool)
+        self._status[:, dst] = old._status[:, src]
+        self._aborted[:, dst] = old._aborted[:, src]
+        self._tick[:] = old._tick
+        self._time[:] = old._time
+        self._count = old._count
+        return True
+
     def __len__(self) -> int:
         return min(self._count, self.capacity)
 

@@ -283,7 +283,7 @@ class SessionDebugger:
 
     def after_reload(self, slot: TreeSlot) -> None:
         """Re-attach to the slot's new runner, keeping stop points whose nodes remain;
-        the timeline keeps its history when the nodes are the same (a parameter edit)."""
+        the timeline keeps its history (of the nodes that remain, when nodes changed)."""
         old = self.debuggers.pop(slot.name)
         timeline = self.timelines.pop(slot.name)
         timeline.detach()
@@ -294,6 +294,13 @@ class SessionDebugger:
             timeline.runner = slot.runner
             slot.runner.tick_listeners.append(timeline.record)
             self.timelines[slot.name] = timeline
+        else:  # structure changed: the nodes that remain keep their history
+            kept = {
+                n.index: slot.tree.by_id[n.id].index
+                for n in timeline.runner.tree.nodes
+                if n.id in slot.tree.by_id
+            }
+            self.timelines[slot.name].carry_over(timeline, kept)
 
 
 __all__ = ["PauseLocation", "SessionDebugger"]

@@ -214,7 +214,7 @@ def test_the_timeline_keeps_its_history_across_a_reload_with_the_same_nodes() ->
     s.step()
     timeline, _agent = dbg.timeline(0)
     assert timeline.ticks.tolist() == [1, 2, 3, 4, 5, 6]
-    s.reload_tree(_tree_with_breakpoint(enabled=False))  # other nodes: a fresh timeline
+    s.reload_tree(_tree_with_breakpoint(enabled=False))  # other nodes: the rest keep theirs
     s.step()
     timeline, _agent = dbg.timeline(0)
-    assert timeline.ticks.tolist() == [7]
+    assert timeline.ticks.tolist() == [1, 2, 3, 4, 5, 6, 7]
