@@ -7,7 +7,7 @@ import csv
 from pathlib import Path
 
 import pytest
-from helpers import ONLY_TETRAS, write_scenario
+from scenario_helpers import ONLY_TETRAS, write_scenario
 
 from btstudio.cli.main import main
 

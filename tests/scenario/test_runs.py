@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from helpers import ONLY_TETRAS, write_scenario
+from scenario_helpers import ONLY_TETRAS, write_scenario
 
 from btstudio.scenario.executors import run_jobs
 from btstudio.scenario.probe import Probe
