@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from helpers import click, drag, drop_type, node_point, scene_to_view
+from canvas_helpers import click, drag, drop_type, node_point, scene_to_view
 from PySide6.QtCore import QPointF, Qt
 from PySide6.QtTest import QTest
 

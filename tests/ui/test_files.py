@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from helpers import drop_type, node_point
+from canvas_helpers import drop_type, node_point
 from PySide6.QtWidgets import QMessageBox
 
 from btstudio.doc.commands import SetParam

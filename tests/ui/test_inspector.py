@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from helpers import click, node_point
+from canvas_helpers import click, node_point
 from PySide6.QtCore import Qt
 from PySide6.QtTest import QTest
 from PySide6.QtWidgets import QCheckBox, QComboBox, QLabel, QLineEdit
