@@ -83,13 +83,19 @@ def record_run(scenario: Scenario, seed: int, path: Path, focus_tick: int, note:
     return path
 
 
+def recording_name(scenario: Scenario, seed: int) -> str:
+    """``<scenario name>-seed<N>.btrec`` with the name made file-safe."""
+    return f"{re.sub(r'[^A-Za-z0-9_.-]+', '_', scenario.name)}-seed{seed}.btrec"
+
+
 def record_failures(
     groups: Sequence[tuple[Scenario, list[ExpectationVerdict], list[ScenarioError]]],
     folder: Path,
-) -> list[Path]:
-    """One recording per failing (scenario, seed), focused on its earliest failure."""
+) -> dict[tuple[str, int], Path]:
+    """One recording per failing (scenario, seed), focused on its earliest failure;
+    by (scenario source, seed)."""
     folder.mkdir(parents=True, exist_ok=True)
-    written: list[Path] = []
+    written: dict[tuple[str, int], Path] = {}
     for scenario, verdicts, _ in groups:
         failing: dict[int, tuple[int, str]] = {}
         for v in verdicts:
@@ -98,8 +104,7 @@ def record_failures(
                 note = f"{v.line()} (seed {seed}: {v.values.get(seed)})"
                 if seed not in failing or tick < failing[seed][0]:
                     failing[seed] = (tick, note)
-        stem = re.sub(r"[^A-Za-z0-9_.-]+", "_", scenario.name)
         for seed, (tick, note) in sorted(failing.items()):
-            path = folder / f"{stem}-seed{seed}.btrec"
-            written.append(record_run(scenario, seed, path, tick, note))
+            path = folder / recording_name(scenario, seed)
+            written[(scenario.source, seed)] = record_run(scenario, seed, path, tick, note)
     return written

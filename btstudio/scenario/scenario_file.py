@@ -384,6 +384,8 @@ def _seeds(ck: Checker, top: dict[str, Any]) -> tuple[int, ...] | None:
 def _expectations(
     ck: Checker, top: dict[str, Any], species: Mapping[str, Species], seconds: float
 ) -> list[Expectation]:
+    if "expect" not in top:
+        return []  # reported as a missing required key
     items = ck.sequence(("expect",), "'expect'")
     if items is None:
         return []

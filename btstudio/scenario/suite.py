@@ -20,7 +20,7 @@ class SuiteOutcome:
 
     groups: list[tuple[Scenario, list[ExpectationVerdict], list[ScenarioError]]]
     results: list[JobResult]
-    recordings: list[Path] = field(default_factory=list)
+    recordings: dict[tuple[str, int], Path] = field(default_factory=dict)
 
     @property
     def ok(self) -> bool:
@@ -39,7 +39,7 @@ class SuiteOutcome:
             f"{total - failed} passed, {failed} failed ({len(self.groups)} scenarios, "
             f"{runs} runs{f', {errors} run errors' if errors else ''})"
         )
-        for path in self.recordings:
+        for path in self.recordings.values():
             out.append(f"recording of a failing run: {path}")
         return out
 

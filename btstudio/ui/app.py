@@ -84,6 +84,9 @@ def build_window(paths: Sequence[str | Path] = (), with_aquarium: bool = True) -
     """The main window with ``paths`` open (default tree, or a new document)."""
     application()
     window = MainWindow()
+    from btstudio.ui.scenarios_panel import install as install_scenarios
+
+    install_scenarios(window)  # behaviour scenarios, run in the background
     if with_aquarium:
         dock_aquarium(window)
     opened = [window.open_file(p) for p in paths]
