@@ -9,7 +9,7 @@ from pathlib import Path
 from PySide6.QtCore import Qt, QTimer
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scenario"))
-from helpers import ONLY_TETRAS, write_scenario
+from scenario_helpers import ONLY_TETRAS, write_scenario
 
 from btstudio.ui.scenarios_panel import FAIL_COLOUR, PASS_COLOUR, ScenariosPanel
 
