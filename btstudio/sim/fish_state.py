@@ -97,44 +97,43 @@ class FishState:
             self.steer_acc[slot] = acc
         return acc
 
-    def accumulator_block(self, names: tuple[str, ...]) -> FloatArray:
-        """The accumulators of ``names`` as one ``(len(names), n, 3)`` array.
+    def accumulator_block(self, names: tuple[str, ...]) -> tuple[FloatArray, list[int]]:
+        """The accumulators of ``names`` as one ``(len(names), n, 3)`` array, and the
+        rows of the names ``steer_acc`` does not hold yet.
 
         The ``steer_acc`` arrays of those names are rows of the block (views), so both
         are the same data; the block is found again through them (no extra attribute,
-        so snapshots and state hashes see exactly ``steer_acc``). Rows of names not in
-        ``steer_acc`` are zero, as a new accumulator is. Arrays put into ``steer_acc``
-        from outside (a restored snapshot, a copy) are taken over by a rebuild.
-        Call :meth:`adopt_accumulators` after a pass that computed new ones.
+        so snapshots and state hashes see exactly ``steer_acc``). The rows of missing
+        names are stale or zero: a caller treats them as zero (a new accumulator) and
+        gives them out with :meth:`adopt_accumulators` once computed. Arrays put into
+        ``steer_acc`` from outside (a restored snapshot, a copy) are taken over by a
+        rebuild.
         """
         acc = self.steer_acc
         block: FloatArray | None = None
-        for name in names:
+        missing: list[int] = []
+        for s, name in enumerate(names):
             value = acc.get(name)
-            if value is not None:
+            if value is None:
+                missing.append(s)
+            elif block is None:
                 block = value.base if isinstance(value.base, np.ndarray) else None
-                break
-        shape = (len(names), self.n, 3)
-        if block is not None and block.shape == shape and block.flags.c_contiguous:
-            found: FloatArray = block
-            row = self.n * 3 * found.itemsize
-            base = found.ctypes.data
-            for s, name in enumerate(names):
-                value = acc.get(name)
-                if value is None:
-                    found[s] = 0.0
-                elif value.base is not found or value.ctypes.data != base + s * row:
+                if block is None or block.shape != (len(names), self.n, 3):
                     block = None
                     break
-        else:
-            block = None
+            elif value.base is not block:
+                block = None
+                break
         if block is None:
-            block = np.zeros(shape)
+            block = np.zeros((len(names), self.n, 3))
+            missing = []
             for s, name in enumerate(names):
                 if name in acc:
                     block[s] = acc[name]
                     acc[name] = block[s]  # same key: the dict keeps its order
-        return block
+                else:
+                    missing.append(s)
+        return block, missing
 
     def adopt_accumulators(self, block: FloatArray, names: tuple[str, ...], new: list[str]) -> None:
         """Give the names ``new`` (of the block's ``names``) their ``steer_acc`` rows, in

@@ -27,7 +27,7 @@ import numpy as np
 
 from btstudio.sim.decoration import Obstacles
 from btstudio.sim.food import FoodPellets
-from btstudio.sim.radar_kernels import compact_neighbours
+from btstudio.sim.radar_kernels import compact_neighbours, nearest_lists, nearest_spheres
 from btstudio.sim.vecmath import FloatArray, IntArray, einsum
 
 if TYPE_CHECKING:
@@ -213,6 +213,26 @@ class Radar:
             return scan
         return kdtree_neighbours(positions, radius, self.max_neighbours)
 
+    def neighbour_lists(
+        self, positions: FloatArray, radius: float | FloatArray
+    ) -> tuple[IntArray, IntArray, FloatArray]:
+        """:meth:`neighbours` as CSR lists ``(start, neighbour, distance)`` (nearest first).
+
+        With the ``kdtree`` method the compiled grid search
+        (:func:`~btstudio.sim.radar_kernels.nearest_lists`) answers, whose lists equal
+        the kd-tree query's (same neighbours, same distances; exactly equal distances may
+        come in another order) at a fraction of its cost; ``grid`` flattens its scan.
+        """
+        n = len(positions)
+        if self.method == "grid":
+            return neighbour_csr(self.neighbours(positions, radius))
+        if isinstance(radius, np.ndarray):
+            radii = np.ascontiguousarray(radius, dtype=np.float64)
+        else:
+            radii = np.full(n, float(radius))
+        pos = np.ascontiguousarray(positions, dtype=np.float64).reshape(n, 3)
+        return nearest_lists(pos, radii, self.max_neighbours)
+
     def obstacles_near(
         self, positions: FloatArray, obstacles: Obstacles, reach: float
     ) -> tuple[IntArray, FloatArray]:
@@ -236,6 +256,19 @@ class Radar:
             np.asarray(idx, dtype=np.int64).reshape(n, k),
             np.asarray(dist, dtype=float).reshape(n, k),
         )
+
+    def spheres_near(self, positions: FloatArray, obstacles: Obstacles, reach: float) -> IntArray:
+        """:meth:`obstacles_near`'s candidate indices from the compiled grid search
+        (:func:`~btstudio.sim.radar_kernels.nearest_spheres`: the same spheres in the same
+        order as the kd-tree's, at a fraction of its per-query cost)."""
+        n, m = len(positions), len(obstacles)
+        k = min(self.max_obstacles, m)
+        if m == 0 or n == 0:
+            return np.full((n, 0), m, dtype=np.int64)
+        pos = np.ascontiguousarray(positions, dtype=np.float64).reshape(n, 3)
+        centres = np.ascontiguousarray(obstacles.centres, dtype=np.float64).reshape(m, 3)
+        index, _ = nearest_spheres(pos, centres, float(reach + obstacles.max_radius), k)
+        return index
 
     @staticmethod
     def nearest_food(

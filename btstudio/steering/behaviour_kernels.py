@@ -308,21 +308,27 @@ def flocking(
     kin = prm[r, 2] > 0.5
     s0 = s1 = s2 = 0.0
     count = 0
+    p0, p1, p2 = position[i, 0], position[i, 1], position[i, 2]
+    f0, f1, f2 = forward[i, 0], forward[i, 1], forward[i, 2]
+    own = species[i]
     for e in range(nb_start[i], nb_start[i + 1]):
-        k = nb_index[e]
         d = nb_dist[e]
-        if not in_view(i, k, d, position, forward, species, radius, cos_half, kin):
+        if not d < radius:
+            continue
+        k = nb_index[e]
+        o0 = position[k, 0] - p0
+        o1 = position[k, 1] - p1
+        o2 = position[k, 2] - p2
+        if not in_view(d, o0, o1, o2, f0, f1, f2, radius, cos_half):
+            continue
+        if kin and species[k] != own:
             continue
         count += 1
         if code == 8:
             s0 += forward[k, 0]
             s1 += forward[k, 1]
             s2 += forward[k, 2]
-            continue
-        o0 = position[k, 0] - position[i, 0]
-        o1 = position[k, 1] - position[i, 1]
-        o2 = position[k, 2] - position[i, 2]
-        if code == 6:
+        elif code == 6:
             dd = max(d, 1e-6)
             w = 1.0 / (dd * dd)
             s0 += w * o0

@@ -42,6 +42,134 @@ WEIGHTED, RUNNING, DITHERING = 0, 1, 2
 
 
 @njit(cache=True, nogil=True)
+def _group_raw(
+    code: int,
+    members: IntArray,
+    rows: IntArray,
+    m: int,
+    raw: FloatArray,
+    params: FloatArray,
+    escape: bool,
+    position: FloatArray,
+    velocity: FloatArray,
+    forward: FloatArray,
+    speed: FloatArray,
+    max_speed: FloatArray,
+    max_force: FloatArray,
+    radius: FloatArray,
+    band_low: FloatArray,
+    band_high: FloatArray,
+    provenance: FloatArray,
+    wander_point: FloatArray,
+    seek_target: FloatArray,
+    flee_target: FloatArray,
+    centres: FloatArray,
+    radii: FloatArray,
+    species: IntArray,
+    corner_turn: IntArray,
+    pursue: IntArray,
+    evade: IntArray,
+    candidates: IntArray,
+    nb_start: IntArray,
+    nb_index: IntArray,
+    nb_dist: FloatArray,
+    tank: FloatArray,
+    rand: FloatArray,
+    cursor: int,
+    debug: bool,
+    tip: FloatArray,
+    pen: FloatArray,
+    length: FloatArray,
+    threat: IntArray,
+    cone_r: FloatArray,
+    cone_fov: FloatArray,
+    cone_n: IntArray,
+) -> int:
+    """Raw forces of behaviour ``code`` for the group ``members[:m]`` (rows ``rows``) into
+    ``raw[:m]``; returns the advanced random cursor.
+
+    One call per group, a plain loop per behaviour inside: arrays are handed over once per
+    group, not once per fish (their reference counting per call was most of the cost).
+    """
+    if code == CONTAINMENT:
+        for g in range(m):
+            i = members[g]
+            raw[g, 0], raw[g, 1], raw[g, 2] = containment(
+                i, params, rows[g], position, forward, speed[i], radius[i], max_force[i], tank,
+                provenance, corner_turn, escape, debug, tip, pen,
+            )  # fmt: skip
+    elif code == AVOIDANCE:
+        for g in range(m):
+            i = members[g]
+            raw[g, 0], raw[g, 1], raw[g, 2] = avoidance(
+                i, params, rows[g], position, forward, speed[i], radius[i], max_force[i],
+                centres, radii, candidates, debug, length, threat,
+            )  # fmt: skip
+    elif code == FLEE or code == SEEK:  # noqa: SIM109 - plain compares in the kernel
+        target = flee_target if code == FLEE else seek_target
+        for g in range(m):
+            i = members[g]
+            t0, t1, t2 = target[i, 0], target[i, 1], target[i, 2]
+            mf, ms, v = max_force[i], max_speed[i], params[rows[g], 0]
+            if code == FLEE:
+                raw[g, 0], raw[g, 1], raw[g, 2] = flee_point(
+                    i, t0, t1, t2, v, position, velocity, mf, ms
+                )
+            else:
+                raw[g, 0], raw[g, 1], raw[g, 2] = seek_point(
+                    i, t0, t1, t2, v, position, velocity, mf, ms
+                )
+    elif code == PURSUIT or code == EVADE:  # noqa: SIM109 - plain compares in the kernel
+        for g in range(m):
+            i = members[g]
+            mf, ms, v = max_force[i], max_speed[i], params[rows[g], 0]
+            if code == PURSUIT:
+                t0, t1, t2 = predicted(i, pursue[i], v, position, velocity, speed, ms)
+                raw[g, 0], raw[g, 1], raw[g, 2] = seek_point(
+                    i, t0, t1, t2, 0.0, position, velocity, mf, ms
+                )
+            else:
+                t0, t1, t2 = predicted(i, evade[i], np.inf, position, velocity, speed, ms)
+                raw[g, 0], raw[g, 1], raw[g, 2] = flee_point(
+                    i, t0, t1, t2, v, position, velocity, mf, ms
+                )
+    elif code >= SEPARATION and code <= SWARMING:
+        for g in range(m):
+            i = members[g]
+            r = rows[g]
+            x, y, z, count = flocking(
+                code, i, params, r, position, forward, species, nb_start, nb_index, nb_dist,
+                max_force[i],
+            )  # fmt: skip
+            raw[g, 0], raw[g, 1], raw[g, 2] = x, y, z
+            if debug:
+                cone_r[code, i] = params[r, 0]
+                cone_fov[code, i] = params[r, 1]
+                cone_n[code, i] = count
+    elif code == LEVEL:
+        for g in range(m):
+            i = members[g]
+            raw[g, 0], raw[g, 1], raw[g, 2] = level(
+                i, params, rows[g], position, band_low, band_high, tank[3], max_force[i]
+            )
+    elif code == WANDER:
+        for g in range(m):
+            i = members[g]
+            u0, u1, u2 = rand[cursor], rand[cursor + 1], rand[cursor + 2]
+            cursor += 3
+            raw[g, 0], raw[g, 1], raw[g, 2] = wander(
+                i, params, rows[g], u0, u1, u2, forward, provenance, wander_point, max_force[i]
+            )
+    else:  # BALANCE
+        for g in range(m):
+            i = members[g]
+            raw[g, 0] = 0.0
+            raw[g, 1] = -forward[i, 1] * max_force[i] * params[rows[g], 0]
+            raw[g, 2] = 0.0
+    return cursor
+
+
+@njit(cache=True, nogil=True)
 def _truncate(x: float, y: float, z: float, limit: float) -> tuple[float, float, float]:
     n = norm3(x, y, z)
     s = limit / max(n, 1e-12) if n > limit else 1.0
@@ -67,6 +195,7 @@ def steer_all(
     row_force: FloatArray,
     row_cut: BoolArray,
     first: IntArray,
+    fresh: BoolArray,
 ) -> int:
     """Every fish's combined force into ``out``; returns the random numbers consumed.
 
@@ -75,7 +204,8 @@ def steer_all(
     row's weighted magnitude to ``row_force[i, slot]`` and whether the running sum's
     budget cut the row off (shortened, or not computed because it was spent) to
     ``row_cut[i, slot]``. ``first[code]`` (-1 on entry) gets the rank at which behaviour
-    ``code`` was first computed this step (its accumulator is created in that order).
+    ``code`` was first computed this step (its accumulator is created in that order);
+    ``acc[code]`` of a ``fresh`` code (no accumulator yet) is zeroed first.
     """
     row_start, combiner, code_of, slot_types, slot_raw = tables_i
     multiplier, weight, accum, probability, params = tables_f
@@ -86,10 +216,14 @@ def steer_all(
     species, corner_turn, pursue, evade, candidates, nb_start, nb_index = world_i
     tip, pen, length, cone_r, cone_fov = dbg_f
     threat, cone_n = dbg_i
-    height = tank[3]
     n = profile_of.shape[0]
     depth = slot_types.shape[0]
     members = np.empty(n, dtype=np.int64)
+    rows = np.empty(n, dtype=np.int64)
+    raw = np.empty((n, 3))
+    for code in range(fresh.shape[0]):
+        if fresh[code]:
+            acc[code, :, :] = 0.0
     live = np.zeros(n, dtype=np.bool_)  # running sum: still in budget; dithering: undecided
     cursor = 0
     ranked = 0
@@ -126,6 +260,7 @@ def steer_all(
                         if not roll:
                             continue
                     members[m] = i
+                    rows[m] = r
                     m += 1
                     all_raw = all_raw and accum[r] >= 1.0
                     escape = escape or params[r, 4] > 0.5
@@ -135,61 +270,19 @@ def steer_all(
                     first[code] = ranked
                     ranked += 1
                 raw_only = slot_raw[j, code] == 1 or (slot_raw[j, code] == -1 and all_raw)
+                cursor = _group_raw(
+                    code, members, rows, m, raw, params, escape, position, velocity,
+                    forward, speed, max_speed, max_force, radius, band_low, band_high,
+                    provenance, wander_point, seek_target, flee_target, centres, radii,
+                    species, corner_turn, pursue, evade, candidates, nb_start, nb_index,
+                    nb_dist, tank, rand, cursor, debug, tip, pen, length, threat, cone_r,
+                    cone_fov, cone_n,
+                )  # fmt: skip
                 for g in range(m):
                     i = members[g]
                     p = profile_of[i]
-                    r = row_start[p] + j
-                    mf = max_force[i]
-                    ms = max_speed[i]
-                    if code == CONTAINMENT:
-                        x, y, z = containment(
-                            i, params, r, position, forward, speed[i], radius[i], mf, tank,
-                            provenance, corner_turn, escape, debug, tip, pen,
-                        )  # fmt: skip
-                    elif code == AVOIDANCE:
-                        x, y, z = avoidance(
-                            i, params, r, position, forward, speed[i], radius[i], mf, centres,
-                            radii, candidates, debug, length, threat,
-                        )  # fmt: skip
-                    elif code == FLEE:
-                        t0, t1, t2 = flee_target[i, 0], flee_target[i, 1], flee_target[i, 2]
-                        x, y, z = flee_point(
-                            i, t0, t1, t2, params[r, 0], position, velocity, mf, ms
-                        )
-                    elif code == SEEK:
-                        t0, t1, t2 = seek_target[i, 0], seek_target[i, 1], seek_target[i, 2]
-                        x, y, z = seek_point(
-                            i, t0, t1, t2, params[r, 0], position, velocity, mf, ms
-                        )
-                    elif code == PURSUIT:
-                        t0, t1, t2 = predicted(
-                            i, pursue[i], params[r, 0], position, velocity, speed, ms
-                        )
-                        x, y, z = seek_point(i, t0, t1, t2, 0.0, position, velocity, mf, ms)
-                    elif code == EVADE:
-                        t0, t1, t2 = predicted(i, evade[i], np.inf, position, velocity, speed, ms)
-                        x, y, z = flee_point(
-                            i, t0, t1, t2, params[r, 0], position, velocity, mf, ms
-                        )
-                    elif code >= SEPARATION and code <= SWARMING:
-                        x, y, z, count = flocking(
-                            code, i, params, r, position, forward, species, nb_start, nb_index,
-                            nb_dist, mf,
-                        )  # fmt: skip
-                        if debug:
-                            cone_r[code, i] = params[r, 0]
-                            cone_fov[code, i] = params[r, 1]
-                            cone_n[code, i] = count
-                    elif code == LEVEL:
-                        x, y, z = level(i, params, r, position, band_low, band_high, height, mf)
-                    elif code == WANDER:
-                        u0, u1, u2 = rand[cursor], rand[cursor + 1], rand[cursor + 2]
-                        cursor += 3
-                        x, y, z = wander(
-                            i, params, r, u0, u1, u2, forward, provenance, wander_point, mf
-                        )
-                    else:  # BALANCE
-                        x, y, z = 0.0, -forward[i, 1] * mf * params[r, 0], 0.0
+                    r = rows[g]
+                    x, y, z = raw[g, 0], raw[g, 1], raw[g, 2]
                     if not raw_only:
                         a = accum[r]
                         x = acc[code, i, 0] + (x - acc[code, i, 0]) * a

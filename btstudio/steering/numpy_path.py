@@ -17,7 +17,7 @@ from btstudio.sim.world import World
 from btstudio.steering.combiners import combine_profiles
 from btstudio.steering.context import SteerContext
 from btstudio.steering.debug import StepDebug
-from btstudio.steering.system import PER_FISH_RADIUS_FROM, SteeringSystem
+from btstudio.steering.system import SteeringSystem
 
 
 def numpy_forces(
@@ -31,15 +31,8 @@ def numpy_forces(
         return out, record
     profile_of = system.profile_indices(world)
     used = np.unique(profile_of).tolist()
-    facts = system.facts()
-    radii = [facts[u][0] for u in used]
-    radius = max(radii)
-    scan = None
-    if radius > 0:
-        per_fish: float | FloatArray = radius
-        if min(radii) < radius and n >= PER_FISH_RADIUS_FROM:
-            per_fish = np.array([f[0] for f in facts])[profile_of]
-        scan = system.radar.neighbours(world.fish.position, per_fish)
+    radius = system.neighbour_radius(world, profile_of, used)
+    scan = system.radar.neighbours(world.fish.position, radius) if np.max(radius) > 0 else None
     obstacle_index = system.obstacle_candidates(world, used)
     ctx = SteerContext.build(world, scan, obstacle_index, record)
     out[:] = combine_profiles(ctx, np.arange(n), profile_of, system.profiles)

@@ -13,7 +13,6 @@ from typing import Any
 
 import numpy as np
 
-from btstudio.sim.radar import NeighbourScan, neighbour_csr
 from btstudio.sim.vecmath import FloatArray, IntArray, einsum
 from btstudio.sim.world import World
 from btstudio.steering.debug import StepDebug
@@ -48,18 +47,19 @@ def run_kernels(
     world: World,
     tables: ProfileTables,
     profile_of: IntArray,
-    scan: NeighbourScan | None,
+    lists: tuple[IntArray, IntArray, FloatArray] | None,
     candidates: IntArray,
     record: StepDebug | None,
     draws: IntArray,
 ) -> FloatArray:
-    """Every fish's combined steering force (``draws[p]``: most numbers profile p uses)."""
+    """Every fish's combined steering force (``draws[p]``: most numbers profile p uses;
+    ``lists``: the radar's neighbour lists, ``None`` when nobody flocks)."""
     f = world.fish
     n = f.n
-    if scan is None:
+    if lists is None:
         nb_start, nb_index, nb_dist = np.zeros(n + 1, dtype=np.int64), _EMPTY_I, np.zeros(0)
     else:
-        nb_start, nb_index, nb_dist = neighbour_csr(scan)
+        nb_start, nb_index, nb_dist = lists
     velocity = _c(f.velocity)
     speed = np.sqrt(einsum("ij,ij->i", velocity, velocity))
     intents = world.intents
@@ -96,7 +96,9 @@ def run_kernels(
     f.wander = world_f[10]
     centre = world.tank.centre
     tank = np.array([centre[0], centre[1], centre[2], world.tank.height])
-    acc = f.accumulator_block(NAMES)
+    acc, missing = f.accumulator_block(NAMES)
+    fresh = np.zeros(len(NAMES), dtype=np.bool_)
+    fresh[missing] = True
     drawn = int(draws[profile_of].sum()) if draws.size else 0
     rand, state = _draw(world, drawn)
     out = np.empty((n, 3))
@@ -158,9 +160,12 @@ def run_kernels(
         row_force,
         row_cut,
         first,
+        fresh,
     )
-    if len(f.steer_acc) < t and first.max() >= 0:
-        f.adopt_accumulators(acc, NAMES, [NAMES[c] for c in np.argsort(first) if first[c] >= 0])
+    if missing:
+        new = sorted((int(first[c]), c) for c in missing if first[c] >= 0)
+        if new:
+            f.adopt_accumulators(acc, NAMES, [NAMES[c] for _, c in new])
     _rewind(world, state, drawn, int(used))
     if record is not None:
         _fill_record(record, dbg_f, dbg_i, dbg_acc, dbg_computed, row_force, row_cut)

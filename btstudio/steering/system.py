@@ -22,7 +22,7 @@ from collections.abc import Iterable, Mapping
 
 import numpy as np
 
-from btstudio.sim.radar import NeighbourScan, Radar
+from btstudio.sim.radar import Radar
 from btstudio.sim.vecmath import FloatArray, IntArray
 from btstudio.sim.world import World
 from btstudio.steering.debug import StepDebug
@@ -103,21 +103,20 @@ class SteeringSystem:
         profile_of = np.asarray(world.intents.profile, dtype=np.int64)
         return np.where((profile_of >= 0) & (profile_of < len(self.profiles)), profile_of, 0)
 
-    def neighbour_scan(
+    def neighbour_radius(
         self, world: World, profile_of: IntArray, used: list[int]
-    ) -> NeighbourScan | None:
-        """The radar's neighbour scan for this step (``None`` when no profile flocks)."""
+    ) -> float | FloatArray:
+        """How far each fish looks for neighbours this step (0: no profile in use flocks).
+
+        Each fish looks as far as its own profile needs (see :meth:`Radar.neighbours`);
+        the answers are the same, so small populations keep one radius for everyone.
+        """
         facts = self.facts()
         radii = [facts[u][0] for u in used]
         radius = max(radii)
-        if radius <= 0:
-            return None
-        # each fish looks as far as its own profile needs (see Radar.neighbours);
-        # the answers are the same, so small populations keep the one query
-        per_fish: float | FloatArray = radius
-        if min(radii) < radius and world.fish.n >= PER_FISH_RADIUS_FROM:
-            per_fish = self.tables().radius[profile_of]
-        return self.radar.neighbours(world.fish.position, per_fish)
+        if radius > 0 and min(radii) < radius and world.fish.n >= PER_FISH_RADIUS_FROM:
+            return self.tables().radius[profile_of]
+        return radius
 
     def obstacle_candidates(self, world: World, used: list[int]) -> IntArray:
         """Candidate obstacle spheres per fish for the longest avoidance cylinder in use."""
@@ -132,8 +131,7 @@ class SteeringSystem:
                 reach = max(reach, cylinder[0] + cylinder[1] * top_speed)
         if reach > 0 and len(world.obstacles):
             reach += float(world.fish.radius.max())
-            index, _ = self.radar.obstacles_near(world.fish.position, world.obstacles, reach)
-            return np.ascontiguousarray(index, dtype=np.int64)
+            return self.radar.spheres_near(world.fish.position, world.obstacles, reach)
         return np.zeros((world.fish.n, 0), dtype=np.int64)
 
     def forces(self, world: World, debug: bool = False) -> tuple[FloatArray, StepDebug | None]:
@@ -143,11 +141,14 @@ class SteeringSystem:
         if n == 0:
             return np.zeros((0, 3)), record
         profile_of = self.profile_indices(world)
-        used = np.unique(profile_of).tolist()
-        scan = self.neighbour_scan(world, profile_of, used)
+        used = np.flatnonzero(np.bincount(profile_of, minlength=len(self.profiles))).tolist()
+        radius = self.neighbour_radius(world, profile_of, used)
+        lists = None
+        if (radius > 0) if isinstance(radius, float) else radius.max() > 0:
+            lists = self.radar.neighbour_lists(world.fish.position, radius)
         candidates = self.obstacle_candidates(world, used)
         tables, draws = compiled(self.profiles)
-        out = run_kernels(world, tables, profile_of, scan, candidates, record, draws)
+        out = run_kernels(world, tables, profile_of, lists, candidates, record, draws)
         if record is not None:
             record.combined = out.copy()
             record.profile = profile_of.copy()

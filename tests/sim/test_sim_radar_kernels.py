@@ -29,3 +29,38 @@ def test_csr_of_one_fish_and_of_nobody() -> None:
         start, nb, dist = neighbour_csr(Radar().neighbours(pos, 0.2))
         assert_array_equal(start, np.zeros(len(pos) + 1, dtype=np.int64))
         assert len(nb) == len(dist) == 0
+
+
+def test_compiled_lists_equal_the_kdtree_query() -> None:
+    rng = np.random.default_rng(9)
+    for n, spread in ((2, 0.1), (60, 0.3), (900, 1.0), (3000, 2.5)):
+        pos = rng.random((n, 3)) * [spread, spread * 0.4, spread * 0.4]
+        radii = rng.choice([0.0, 0.05, 0.12, 0.25], size=n)
+        for radius in (0.1, 0.0, radii):
+            kd = Radar(max_neighbours=7, method="kdtree")
+            expect = neighbour_csr(kd.neighbours(pos, radius))
+            got = kd.neighbour_lists(pos, radius)
+            for e, g in zip(expect, got, strict=True):
+                assert_array_equal(g, e)
+    far = np.array([[0.0, 0.0, 0.0], [50.0, 20.0, 30.0], [0.01, 0.0, 0.0]])  # coarse grid
+    start, nb, dist = Radar().neighbour_lists(far, 0.02)
+    assert_array_equal(start, [0, 1, 1, 2])
+    assert_array_equal(nb, [2, 0])
+
+
+def test_compiled_sphere_candidates_equal_the_kdtree_query() -> None:
+    from btstudio.sim import Decoration, Sphere
+    from btstudio.sim.decoration import Obstacles
+
+    rng = np.random.default_rng(2)
+    centres = rng.random((300, 3)) * [3.0, 1.0, 1.0]
+    decos = [
+        Decoration(f"r{i}", "rock", (Sphere(tuple(c), float(r)),))
+        for i, (c, r) in enumerate(zip(centres.tolist(), rng.uniform(0.01, 0.08, 300), strict=True))
+    ]
+    obstacles = Obstacles.from_decorations(decos)
+    pos = rng.random((2000, 3)) * [3.4, 1.2, 1.2] - 0.2  # some fish outside the rocks' box
+    for reach, k in ((0.05, 8), (0.3, 8), (0.2, 3), (5.0, 8)):
+        radar = Radar(max_obstacles=k)
+        expect, _ = radar.obstacles_near(pos, obstacles, reach)
+        assert_array_equal(radar.spheres_near(pos, obstacles, reach), expect)
