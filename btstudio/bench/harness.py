@@ -20,7 +20,7 @@ from dataclasses import asdict, dataclass
 
 from btstudio.yamlio import atomic_write_text
 
-AREAS = ("cli", "bt", "sim", "anim", "fish", "doc", "engine", "ui")
+AREAS = ("cli", "bt", "sim", "anim", "fish", "doc", "engine", "scenario", "ui")
 
 
 @dataclass

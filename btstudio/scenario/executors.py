@@ -2,8 +2,8 @@
 
 Every executor calls the same :func:`safe_run_job` on the same picklable :class:`Job`s
 and the results are put back in job order, so the outcome is bit for bit the same
-whatever runs it. The local pool uses the ``spawn`` start method (safe beside Qt and
-threads); a Dask cluster is reached through ``distributed.Client(address)`` — its
+whatever runs it. The local pool forks where that is safe and cheap (no Qt loaded: the
+workers inherit the imported modules) and spawns otherwise; a Dask cluster is reached through ``distributed.Client(address)`` — its
 workers must see the same scenario, aquarium, species and tree files (a shared folder).
 Dask is optional (``pip install btstudio[distributed]``).
 """
@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import sys
 from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
 
@@ -30,6 +31,14 @@ def safe_run_job(job: Job) -> JobResult:
     except Exception as exc:  # noqa: BLE001 - one broken job must not end the others
         message = f"{type(exc).__name__}: {exc}"
     return JobResult(job.scenario, "", job.seed, [], [], [], 0, 0, 0.0, error=message)
+
+
+def start_method() -> str:
+    """``fork`` where it is safe and cheap (Linux, no Qt loaded: the workers inherit the
+    imported modules and compiled kernels), else ``spawn`` (beside Qt's threads)."""
+    if sys.platform.startswith("linux") and "PySide6" not in sys.modules:
+        return "fork"
+    return "spawn"
 
 
 def default_workers() -> int:
@@ -60,7 +69,7 @@ def run_jobs(
 
 def _run_pool(jobs: Sequence[Job], workers: int, progress: Progress | None) -> list[JobResult]:
     out: dict[int, JobResult] = {}
-    context = multiprocessing.get_context("spawn")
+    context = multiprocessing.get_context(start_method())
     with ProcessPoolExecutor(max_workers=min(workers, len(jobs)), mp_context=context) as pool:
         futures = {pool.submit(safe_run_job, job): i for i, job in enumerate(jobs)}
         for future in as_completed(futures):
