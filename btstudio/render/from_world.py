@@ -2,7 +2,7 @@
 
 The simulation (:class:`btstudio.sim.world.World`), the steering debug record
 (:class:`btstudio.steering.debug.StepDebug`), and the animation poses/debug data
-(:mod:`btstudio.anim.locomotion`, one ``Locomotion`` per species) are translated into
+(:mod:`btstudio.anim.locomotion`, per species views of one population pose) are translated into
 :class:`~btstudio.render.frame.FrameInput` / :class:`~btstudio.render.overlay_data.OverlayData`
 here, so the GL code and the tests only ever see plain arrays.
 """
