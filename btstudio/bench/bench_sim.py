@@ -1,7 +1,7 @@
 """Simulation benchmarks: one full step per fish, and the radar's two index methods.
 
 ``sim.step.N`` times one full step (radar + every behaviour of the tetra's default
-``school`` profile + running-sum combiner + integration) for N fish, in microseconds per
+``school`` profile + running-sum combiner + integration, all compiled kernels) for N fish, in microseconds per
 fish-step, against :class:`btstudio.steering.reference_oo.OOSimulation` - the same
 behaviours written per fish in plain object-oriented Python with an all-pairs radar -
 run in the same process on a copy of the same world. The tank grows with N so the
@@ -90,7 +90,7 @@ def bench_step(ctx: BenchContext) -> Iterator[Record]:
                     reference.step()
                 samples.append((time.perf_counter() - start) / reps)
             base_us = float(np.median(samples)) / n * 1e6
-        goal = {500: ">= 50x baseline", 5000: "<= 10 us/fish-step"}.get(n)
+        goal = {500: ">= 50x baseline", 5000: "<= 4 us/fish-step"}.get(n)
         yield Record(
             name=f"sim.step.{n}",
             value=ours_us,
