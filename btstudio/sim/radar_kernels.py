@@ -46,7 +46,7 @@ def compact_neighbours(
     return start, nb, dist
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True)
 def in_view(
     d: float,
     o0: float,

@@ -23,7 +23,7 @@ EPS = 1e-12
 Vec = tuple[float, float, float]
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True)
 def dot3(a0: float, a1: float, a2: float, b0: float, b1: float, b2: float) -> float:
     """A 3-vector dot product summed as numpy's ``einsum("ij,ij->i")`` sums it here.
 
@@ -33,13 +33,13 @@ def dot3(a0: float, a1: float, a2: float, b0: float, b1: float, b2: float) -> fl
     return (a0 * b0 + a2 * b2) + a1 * b1
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True)
 def norm3(x: float, y: float, z: float) -> float:
     """``|v|`` as :func:`vecmath.lengths` computes it (see :func:`dot3`)."""
     return math.sqrt(dot3(x, y, z, x, y, z))
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True)
 def normalized(x: float, y: float, z: float) -> Vec:
     """Unit vector (zero stays zero): ``v * (1 / |v|)`` as :func:`vecmath.normalized`."""
     n = norm3(x, y, z)
@@ -47,7 +47,7 @@ def normalized(x: float, y: float, z: float) -> Vec:
     return x * s, y * s, z * s
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True)
 def _sign(x: float) -> float:
     if x > 0.0:
         return 1.0
@@ -56,7 +56,7 @@ def _sign(x: float) -> float:
     return x  # 0 (or NaN) as np.sign
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True)
 def containment(
     i: int,
     prm: FloatArray,
@@ -123,7 +123,7 @@ def containment(
     return p0, p1, p2
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True)
 def avoidance(
     i: int,
     prm: FloatArray,
@@ -203,7 +203,7 @@ def avoidance(
     return o0, o1, o2
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True)
 def steer_to(
     i: int, d0: float, d1: float, d2: float, velocity: FloatArray, mf: float, ms: float
 ) -> Vec:
@@ -216,7 +216,7 @@ def steer_to(
     )
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True)
 def seek_point(
     i: int,
     t0: float,
@@ -240,7 +240,7 @@ def seek_point(
     return steer_to(i, u0 * speed, u1 * speed, u2 * speed, velocity, mf, ms)
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True)
 def flee_point(
     i: int,
     t0: float,
@@ -262,7 +262,7 @@ def flee_point(
     return steer_to(i, u0 * ms, u1 * ms, u2 * ms, velocity, mf, ms)
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True)
 def predicted(
     i: int,
     t: int,
@@ -288,7 +288,7 @@ def predicted(
     )
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True)
 def flocking(
     code: int,
     i: int,
@@ -366,7 +366,7 @@ def flocking(
     return s0 * mf, s1 * mf, s2 * mf, count
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True)
 def level(
     i: int,
     prm: FloatArray,
@@ -386,7 +386,7 @@ def level(
     return 0.0, (below - above) * (mf * prm[r, 1] / prm[r, 0]), 0.0
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True)
 def wander(
     i: int,
     prm: FloatArray,
