@@ -4,10 +4,11 @@
 ``school`` profile + running-sum combiner + integration, all compiled kernels) for N
 fish, in microseconds per fish-step, against
 :class:`btstudio.steering.reference_oo.OOSimulation` - the same behaviours written per
-fish in plain object-oriented Python with an all-pairs radar - run in the same process on a copy of the same world. The tank grows with N so the
-stocking density stays that of a well-stocked tank (100 small fish per 1.2 x 0.5 x
-0.45 m tank), with decoration spheres in proportion; the baseline is only run up to
-500 fish (it is O(N^2): at 5,000 fish one of its steps takes tens of seconds).
+fish in plain object-oriented Python with an all-pairs radar - run in the same process
+on a copy of the same world. The tank grows with N so the stocking density stays that
+of a well-stocked tank (100 small fish per 1.2 x 0.5 x 0.45 m tank), with decoration
+spheres in proportion; the baseline is only run up to 500 fish (it is O(N^2): at 5,000
+fish one of its steps takes tens of seconds).
 
 ``sim.radar.N`` times the neighbour scan alone with ``cKDTree`` (value) against the
 uniform grid (baseline), which is how the default method was chosen.
