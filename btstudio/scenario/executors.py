@@ -3,8 +3,9 @@
 Every executor calls the same :func:`safe_run_job` on the same picklable :class:`Job`s
 and the results are put back in job order, so the outcome is bit for bit the same
 whatever runs it. The local pool forks where that is safe and cheap (no Qt loaded: the
-workers inherit the imported modules) and spawns otherwise; a Dask cluster is reached through ``distributed.Client(address)`` — its
-workers must see the same scenario, aquarium, species and tree files (a shared folder).
+workers inherit the imported modules) and spawns otherwise; a Dask cluster is reached
+through ``distributed.Client(address)`` — its workers must see the same scenario,
+aquarium, species and tree files (a shared folder).
 Dask is optional (``pip install btstudio[distributed]``).
 """
 
