@@ -48,6 +48,7 @@ class Branch:
     reloads: list[tuple[int, TreeData]] = field(default_factory=list)
     history: TickHistory = field(default_factory=TickHistory)
     label: str = "main"
+    files: dict[int, bytes] = field(default_factory=dict)  # snapshots of an opened recording
 
     @property
     def first(self) -> int:
@@ -55,7 +56,7 @@ class Branch:
         return min(self.snapshots) if self.snapshots else self.head
 
     @property
-    def snapshot_bytes(self) -> int:
+    def snapshot_bytes(self) -> int:  # in memory (file snapshots are compressed bytes)
         seen: set[int] = set()
         total = 0
         for snap in self.snapshots.values():
@@ -86,6 +87,7 @@ class TimeMachine:
         self.branch.reloads = list(session.reloads)
         self.branches: list[Branch] = [self.branch]
         self.forked: list[Callable[[Branch, Branch], None]] = []  # (old, new) listeners
+        self.replayer: object = None  # the Replayer of an opened recording
         self.log = LogRing()  # the trees' Log records by tick, for the Log panel
         session_log = getattr(session, "log", None)
         if session_log is not None and hasattr(session_log, "sinks"):
@@ -197,6 +199,7 @@ class TimeMachine:
             reloads=list(s.reloads),
             history=old.history.copy_until(start),
             label=f"fork at tick {start}",
+            files={t: p for t, p in old.files.items() if t <= start},
         )
         self.branch = new
         self.branches.append(new)
@@ -214,7 +217,7 @@ class TimeMachine:
         debugger = s.debugger
         while debugger is not None and debugger.in_step:  # finish a paused step first
             debugger.resume()
-        base = max(t for t in b.snapshots if t <= tick)
+        base = max(t for t in [*b.snapshots, *b.files] if t <= tick)
         runners = {name: slot.runner for name, slot in s.trees.items()}
         if not (s.tick <= tick and s.tick >= base and self._on_branch()):
             self._restore(base)
@@ -232,10 +235,23 @@ class TimeMachine:
 
     def _restore(self, tick: int) -> None:
         s, b = self.session, self.branch
+        if tick not in b.snapshots:  # a snapshot of the opened recording's file
+            self._restore_file(tick)
+            return
         restore(b.snapshots[tick])
         s.pending = [e for e in b.events if e.tick >= tick]
         s.events = [e for e in b.events if e.tick < tick]
         self._last = b.snapshots[tick]
+
+    def _restore_file(self, tick: int) -> None:
+        from btstudio.engine.replay import Replayer
+
+        replayer = self.replayer
+        if not isinstance(replayer, Replayer):
+            raise ValueError("file snapshots need the recording's replayer")
+        replayer.restore_payload(self.branch.files[tick])
+        self.session.pending = [e for e in self.branch.events if e.tick >= tick]
+        self._last = None
 
     def _forward(self, tick: int) -> int:
         s = self.session
@@ -336,6 +352,25 @@ class TimeMachine:
             reloads=[Reload(t, d.name, dump_tree(d)) for t, d in b.reloads],
             snapshots={t: to_payload(snap) for t, snap in b.snapshots.items() if t > 0},
         )
+
+    @classmethod
+    def of_recording(
+        cls, rec: Recording, name: str = "<recording>", **kwargs: object
+    ) -> TimeMachine:
+        """A machine over a fresh session of ``rec`` (at tick 0) whose branch is the
+        recorded run: its events and reloads, head at its last tick, the file's snapshots
+        to seek from. The recording itself never changes: edits and events fork."""
+        from btstudio.engine.replay import Replayer, session_from_recording
+
+        session = session_from_recording(rec, name)
+        replayer = Replayer(session, rec, name)
+        sources = (rec.aquarium, list(rec.species), list(rec.trees), rec.tree)
+        machine = cls(session, sources=sources, **kwargs)  # type: ignore[arg-type]
+        b = machine.branch
+        b.events, b.reloads, b.head = list(rec.events), list(replayer.reloads), rec.ticks
+        b.files, b.label = dict(rec.snapshots), f"recording {name}"
+        machine.replayer = replayer
+        return machine
 
     @property
     def nbytes(self) -> int:

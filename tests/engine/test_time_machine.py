@@ -186,3 +186,30 @@ def test_log_records_are_kept_once_per_tick_and_a_fork_forgets_the_old_future(
     assert machine.branch.start == 5 and max(r.tick for r in machine.log.entries) == 5
     s.step()
     assert max(r.tick for r in machine.log.entries) == 6 and len(machine.log.entries) == 24
+
+
+def test_an_opened_recording_seeks_from_its_file_snapshots(tmp_path: object) -> None:
+    from pathlib import Path
+
+    from btstudio.engine.recording import load_recording
+    from btstudio.engine.replay import Recorder, read_sources
+
+    s = Session.from_files(seed=2, fish_count=10)
+    recorder = Recorder(s, read_sources(), every=20)
+    hashes = {}
+    for _ in range(50):
+        if s.tick == 17:
+            s.drop_food([0.5, 0.4, 0.3])
+        if s.tick == 31:
+            s.reload_tree(_edit(s))  # type: ignore[arg-type]
+        recorder.step()
+        hashes[s.tick] = state_hash(s)
+    path = Path(str(tmp_path)) / "run.btrec"
+    recorder.recording().save(path)
+    machine = TimeMachine.of_recording(load_recording(path), str(path), every=1000)
+    assert machine.branch.head == 50 and sorted(machine.branch.files) == [20, 40]
+    for tick in (45, 23, 41, 8, 50, 33):
+        steps = machine.seek(tick)
+        assert steps < 20, tick
+        assert state_hash(machine.session) == hashes[tick], tick
+    assert len(machine.branches) == 1

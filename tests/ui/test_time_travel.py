@@ -208,3 +208,31 @@ def test_the_population_view_counts_the_fish_in_every_node(studio) -> None:  # t
     assert 0 < badges[root.id].heat <= 1.0
     window.action_map["population_view"].setChecked(False)
     assert view.badges == {}
+
+
+def test_open_recording_scrubs_the_recorded_run(studio, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    from btstudio.engine.replay import Recorder, read_sources
+    from btstudio.engine.session import Session
+    from btstudio.ui.timetravel import open_recording
+
+    window, src, travel = studio
+    recorded = Session.from_files(seed=6, fish_count=7)
+    recorder = Recorder(recorded, read_sources(), every=20)
+    hashes = {}
+    for _ in range(45):
+        recorder.step()
+        hashes[recorded.tick] = state_hash(recorded)
+    path = tmp_path / "other.btrec"
+    recorder.recording().save(path)
+    assert open_recording(window, travel, str(path))
+    assert src.session is travel.machine.session and src.world.fish.n == 7
+    assert src.paused and src.session.tick == 0
+    travel.refresh()
+    panel = window.bottom.pages["timetravel"]
+    assert panel.scrubber.head == 45 and "recording" in panel.branches.itemText(0)
+    travel.seek(44)
+    assert src.session.tick == 44 and state_hash(src.session) == hashes[44]
+    bad = tmp_path / "bad.btrec"
+    bad.write_text("not a zip")
+    assert not open_recording(window, travel, str(bad))
+    assert window.statusBar().currentMessage().startswith(f"{bad}:0:0: not a recording")

@@ -59,6 +59,52 @@ def save_recording(window: Any, travel: TimeTravel, path: str | None = None) -> 
     return True
 
 
+def open_recording(window: Any, travel: TimeTravel, path: str | None = None) -> bool:
+    """File > Open Recording: the aquarium shows the recorded run from its start; the
+    scrubber covers all of it. The recording stays as it was: editing a tree or dropping
+    food while rewound forks a new timeline."""
+    from btstudio.engine.recording import load_recording
+    from btstudio.engine.snapshot_file import SnapshotError
+    from btstudio.engine.time_machine import TimeMachine
+    from btstudio.yamlio import LoadError
+
+    if path is None:
+        path, _ = QFileDialog.getOpenFileName(
+            window, "Open Recording", str(Path.cwd()), "Recordings (*.btrec)"
+        )
+        if not path:
+            return False
+    try:
+        machine = TimeMachine.of_recording(load_recording(path), path)
+    except LoadError as exc:
+        window.show_message(exc.lines()[0])
+        return False
+    except (SnapshotError, KeyError, ValueError) as exc:
+        window.show_message(f"{path}: cannot replay this recording: {exc}")
+        return False
+    done: list[bool] = []
+
+    def swap() -> None:
+        source = travel.source
+        old = travel.machine
+        if old is not None:
+            old.close()
+        source.__init__(machine.session)  # the aquarium's source now shows the recording
+        dock = getattr(window, "debugger_dock", None)
+        if dock is not None:
+            from btstudio.engine.session_debugger import SessionDebugger
+
+            dock.debugger = SessionDebugger.attach(machine.session, dock.debugger.timeline_ticks)
+            dock.debugger.pause()
+        travel.machine = machine
+        done.append(True)
+
+    travel.run_now(swap)
+    if done:
+        window.show_message(f"recording opened: {path} ({machine.branch.head} ticks)")
+    return bool(done)
+
+
 def install(window: Any, panel: Any) -> TimeTravel | None:
     """Record the aquarium panel's session; add the Time travel and Fish tabs and the
     commands. ``None`` when the aquarium runs no engine session."""
@@ -125,6 +171,10 @@ def install(window: Any, panel: Any) -> TimeTravel | None:
         else:
             menu.addAction(save)
     window.action_map["save_recording"] = save
+    opener = _action(window, "Open Re&cording…", "", lambda: open_recording(window, travel))
+    if menu is not None:
+        menu.insertAction(save, opener)
+    window.action_map["open_recording"] = opener
     return travel
 
 

@@ -201,18 +201,23 @@ class TimeTravel(QObject):
 
         self._do(run)
 
-    def recording(self, timeout: float = 30.0) -> Recording | None:
-        """The current branch as a recording, packed on the simulation thread (waits)."""
-        out: list[Recording] = []
+    def run_now(self, call: Callable[[], object], timeout: float = 30.0) -> None:
+        """Run ``call`` on the simulation thread and wait for it (saving, opening)."""
         done = threading.Event()
 
-        def pack() -> None:
+        def run() -> None:
             try:
-                if self.machine is not None:
-                    out.append(self.machine.recording())
+                call()
             finally:
                 done.set()
 
-        self._run(pack)
+        self._run(run)
         done.wait(timeout)
+        self._series_key = None
+        self._log_total = -1
+
+    def recording(self, timeout: float = 30.0) -> Recording | None:
+        """The current branch as a recording, packed on the simulation thread (waits)."""
+        out: list[Recording] = []
+        self.run_now(lambda: out.append(self.machine.recording()) if self.machine else None)
         return out[0] if out else None
