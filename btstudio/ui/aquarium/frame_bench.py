@@ -27,10 +27,9 @@ from btstudio.render.blas import blas_threads  # noqa: E402
 from btstudio.render.camera import preset  # noqa: E402
 from btstudio.render.overlay_data import OVERLAYS  # noqa: E402
 from btstudio.render.overlays import OverlaySelection  # noqa: E402
-from btstudio.ui.aquarium.clock import SimClock  # noqa: E402
 from btstudio.ui.aquarium.offscreen import OffscreenRenderer  # noqa: E402
 from btstudio.ui.aquarium.session_source import SessionSource  # noqa: E402
-from btstudio.ui.aquarium.view import STEP_BUDGET_S  # noqa: E402
+from btstudio.ui.aquarium.sim_loop import SimLoop  # noqa: E402
 
 
 def _per_fish_draw(renderer: OffscreenRenderer) -> None:
@@ -56,23 +55,20 @@ def measure(fish: int, overlays: bool, frames: int, samples: int) -> dict[str, f
     renderer.renderer.line_width = 1.0
     camera = preset("three_quarter", live.tank_size)
     selection = OverlaySelection(frozenset(OVERLAYS), "all") if overlays else None
-    clock = SimClock(live.dt)
+    loop = SimLoop(live)
+    loop.selection, loop.selected = selection, 0
+    start = time.perf_counter()
     split: dict[str, list[float]] = {
         k: [] for k in ("sim", "geometry", "gl", "frame", "baseline_gl")
     }
-    last = time.perf_counter()
     with blas_threads(1):
         for i in range(frames + 2):
             t0 = time.perf_counter()
-            steps = max(clock.steps_for(t0 - last), 1 if i == 0 else 0)
-            last = t0
-            for _ in range(steps):
-                live.step(debug=overlays)
-                if time.perf_counter() - t0 > STEP_BUDGET_S:
-                    clock.drop_backlog()
-                    break
+            loop.iterate()  # the view's mode without a worker thread: one iteration per paint
             t1 = time.perf_counter()
-            frame = live.frame(selection, 0)
+            newest = loop.latest()[1]
+            assert newest is not None
+            frame = newest.frame
             geometry = renderer.builder.build(frame, selection)
             t2 = time.perf_counter()
             renderer.renderer.render(geometry, camera, 1280, 720, renderer.context.framebuffer.fbo)
@@ -106,36 +102,30 @@ def measure(fish: int, overlays: bool, frames: int, samples: int) -> dict[str, f
         "best_gl_ms": 1000 * min(split["gl"]),
         "gl_ms": 1000 * med["gl"],
         "per_fish_gl_ms": 1000 * per_fish_gl,
-        "realtime_ratio": clock.simulated / max(clock.wall, 1e-9),
+        "realtime_ratio": loop.steps * live.dt / max(time.perf_counter() - start, 1e-9),
     }
 
 
 def measure_threaded(fish: int, overlays: bool, frames: int, samples: int) -> dict[str, float]:
     """The studio's mode: the simulation on its worker thread, frames drawn as fast as they can."""
-    from btstudio.ui.aquarium.sim_thread import SimThread
-
     live = SessionSource.from_files(seed=1, fish_count=fish)
     renderer = OffscreenRenderer(1280, 720, samples)
     renderer.renderer.gradient = False
     renderer.renderer.line_width = 1.0
     camera = preset("three_quarter", live.tank_size)
     selection = OverlaySelection(frozenset(OVERLAYS), "all") if overlays else None
-    clock = SimClock(live.dt)
-    sim = SimThread(live, clock)
+    sim = SimLoop(live)
     sim.selection, sim.selected = selection, 0
     sim.start()
-    deadline = time.perf_counter() + 600
-    while time.perf_counter() < deadline:  # wait for the first frame with every fish posed
-        frame, _ = sim.latest()
-        if frame is not None and frame.fish.count == live.world.fish.n and sim.error is None:
-            break
-        time.sleep(0.01)
+    sim.wait_for(lambda: sim.steps > 0, timeout=600)
+    start, steps0 = time.perf_counter(), sim.steps
     times, frames_seen = [], set()
     with blas_threads(1):
         for i in range(frames + 2):
             t0 = time.perf_counter()
-            frame, serial = sim.latest()
-            assert frame is not None
+            newest = sim.latest()[1]
+            assert newest is not None
+            frame, serial = newest.frame, newest.serial
             if serial not in frames_seen:  # as the view: geometry only for a new state
                 geometry = renderer.builder.build(frame, selection)
             frames_seen.add(serial)
@@ -151,8 +141,8 @@ def measure_threaded(fish: int, overlays: bool, frames: int, samples: int) -> di
         "fish": fish,
         "overlays": overlays,
         "fps": 1.0 / statistics.median(times),
-        "sim_step_ms": 1000 * sim.step_seconds,
-        "realtime_ratio": clock.simulated / max(clock.wall, 1e-9),
+        "sim_step_ms": sim.stats().step_ms,
+        "realtime_ratio": (sim.steps - steps0) * live.dt / max(time.perf_counter() - start, 1e-9),
         "fresh_frames": len(frames_seen) / (frames + 2),
         "sim_frames_per_s": len(frames_seen)
         / max(sum(times) * (frames + 2) / max(len(times), 1), 1e-9),

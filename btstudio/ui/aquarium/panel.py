@@ -1,32 +1,45 @@
-"""The aquarium panel: the 3D view plus its toolbar, ready to dock into the main window.
+"""The aquarium panel: the 3D view plus its toolbar, a self-contained widget to place.
 
-Toolbar: play/pause, single step, speed, tools (select / feed / tap), camera presets and
-follow, overlay toggles, the overlay scope (selected fish / its species / all), and the
-frame-rate readout. When the behaviour trees could not be started, the panel says so
-in a warning line above the view (the fish then swim under their default steering).
-:func:`install` docks the panel into the studio's ``MainWindow`` and forwards fish
-selection to the tree canvas.
+Toolbar: play/pause, single step, speed (×0.25 … ×16, as fast as possible), time of
+day, skip ahead N s, and the measured readout (achieved simulated seconds per wall
+second and frames per second; it says so when the simulation cannot keep up); tools
+(select / feed / tap), camera presets and follow, overlay toggles, the overlay scope
+(selected fish / its species / all). When the behaviour trees could not be started,
+the panel says so in a warning line above the view (the fish then swim under their
+default steering). :func:`install` places the panel into the studio's ``MainWindow`` and
+forwards fish selection to the tree canvas.
 """
 
 from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from PySide6.QtCore import Qt
+from PySide6.QtCore import Qt, QTimer
 from PySide6.QtGui import QAction, QActionGroup, QKeySequence
-from PySide6.QtWidgets import QComboBox, QLabel, QMenu, QToolBar, QToolButton, QVBoxLayout, QWidget
+from PySide6.QtWidgets import (
+    QComboBox,
+    QDoubleSpinBox,
+    QLabel,
+    QMenu,
+    QSpinBox,
+    QToolBar,
+    QToolButton,
+    QVBoxLayout,
+    QWidget,
+)
 
 from btstudio.engine.aquarium_source import AquariumSource
 from btstudio.render.camera import PRESETS
 from btstudio.render.overlay_data import OVERLAYS
 from btstudio.ui.aquarium.session_source import SessionSource
+from btstudio.ui.aquarium.sim_loop import SPEEDS
 from btstudio.ui.aquarium.view import TOOLS, AquariumView
 
 if TYPE_CHECKING:
     from btstudio.ui.aquarium.studio_link import StudioLink
     from btstudio.ui.main_window import MainWindow
 
-SPEEDS = (0.25, 0.5, 1.0, 2.0, 4.0, 8.0)
+READOUT_MS = 250
 OVERLAY_TITLES = {
     "radar": "Radar cones",
     "feelers": "Containment feelers",
@@ -78,6 +91,10 @@ class AquariumPanel(QWidget):
         layout.addWidget(self.view, 1)
         layout.addWidget(self.status)
         self.view.fishSelected.connect(self._on_selected)
+        self.readout_timer = QTimer(self)
+        self.readout_timer.setInterval(READOUT_MS)
+        self.readout_timer.timeout.connect(self.update_readout)
+        self.readout_timer.start()
 
     def _action(
         self,
@@ -109,13 +126,41 @@ class AquariumPanel(QWidget):
             self._action("step", "Step", view.step_once, shortcut=".", tip="One simulation step")
         )
         self.speed = QComboBox(self)
-        for s in SPEEDS:
-            self.speed.addItem(f"×{s:g}", s)
+        for speed in SPEEDS:
+            self.speed.addItem("as fast as possible" if speed is None else f"×{speed:g}", speed)
         self.speed.setCurrentIndex(SPEEDS.index(1.0))
         self.speed.currentIndexChanged.connect(lambda i: view.set_speed(SPEEDS[i]))
-        self.speed.setToolTip("Simulation speed")
+        self.speed.setToolTip("Requested simulation speed (the readout shows what is reached)")
         tb.addWidget(self.speed)
+        self.hour = QDoubleSpinBox(self)
+        self.hour.setRange(0.0, 23.75)
+        self.hour.setSingleStep(0.5)
+        self.hour.setDecimals(2)
+        self.hour.setSuffix(" h")
+        self.hour.setValue(float(view.source.hour))
+        self.hour.setToolTip("Time of day (the light and the fish's schedule follow)")
+        self.hour.setKeyboardTracking(False)
+        self.hour.valueChanged.connect(view.set_time_of_day)
+        tb.addWidget(self.hour)
+        self.skip_seconds = QSpinBox(self)
+        self.skip_seconds.setRange(1, 86400)
+        self.skip_seconds.setValue(60)
+        self.skip_seconds.setSuffix(" s")
+        self.skip_seconds.setToolTip("Simulated seconds to skip ahead")
+        tb.addAction(
+            self._action(
+                "skip",
+                "Skip ahead",
+                lambda: view.skip_ahead(float(self.skip_seconds.value())),
+                tip="Run the chosen simulated seconds headless-fast, then resume the view",
+            )
+        )
+        tb.addWidget(self.skip_seconds)
         tb.addSeparator()
+        self.readout = QLabel("", self)
+        self.readout.setToolTip("Measured: simulated seconds per wall second, frames per second")
+        self.readout.setStyleSheet("color: #9cd; padding: 0 6px;")
+        tb.addWidget(self.readout)
         row1, tb = tb, self.view_bar
         group = QActionGroup(self)
         for tool, text, tip in (
@@ -188,12 +233,20 @@ class AquariumPanel(QWidget):
         return button
 
     def _toggle_play(self) -> None:
-        if self.view.clock.playing:
+        if self.view.playing:
             self.view.pause()
             self.actions_by_name["play"].setText("Play")
         else:
             self.view.play()
             self.actions_by_name["play"].setText("Pause")
+
+    def update_readout(self) -> None:
+        """Show the measured speed and frame rate (polled by a timer)."""
+        self.readout.setText(self.view.readout())
+        error = self.view.loop.error
+        if error is not None and not self.problem.isVisible():
+            self.problem.setText(f"simulation stopped: {type(error).__name__}: {error}")
+            self.problem.setVisible(True)
 
     def _toggle_fps(self, on: bool) -> None:
         self.view.show_fps = on

@@ -1,9 +1,11 @@
-"""The live 3D aquarium view: a QOpenGLWidget running the simulation and drawing it.
+"""The live 3D aquarium view: a QOpenGLWidget drawing the running simulation.
 
 The same :class:`~btstudio.ui.gl.renderer.AquariumRenderer` as ``btstudio shot`` draws
-into the widget's framebuffer. A timer repaints at ~60 Hz; each paint runs as many fixed
-simulation steps as the elapsed wall time × speed asks for (:class:`SimClock`, with a
-per-frame budget so the editor stays responsive), builds the frame's geometry and draws.
+into the widget's framebuffer. The simulation runs in a :class:`~.sim_loop.SimLoop` — on
+its worker thread in the studio (``threaded``), else one iteration per paint. A timer
+repaints at up to ~60 Hz; each paint draws the newest completed state, interpolated from
+the one before (:mod:`.interpolate`), so ×0.25 looks smooth and a slow step never holds
+a frame back.
 
 Mouse: left-drag orbits, right- or middle-drag pans, wheel zooms; a left *click* uses the
 current tool — ``select`` (ray-picks the fish under the cursor), ``feed`` (drops food on
@@ -15,6 +17,7 @@ from __future__ import annotations
 
 import os
 import time
+from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -29,17 +32,16 @@ from btstudio.render.frame import FrameInput
 from btstudio.render.overlays import OverlaySelection
 from btstudio.render.picking import feed_point, pick_fish, ray_tank
 from btstudio.render.scene import SceneBuilder, SceneGeometry
-from btstudio.ui.aquarium.clock import SimClock
 from btstudio.ui.aquarium.follow import follow_camera
+from btstudio.ui.aquarium.interpolate import blend_alpha, interpolate
 from btstudio.ui.aquarium.labels import paint_labels
-from btstudio.ui.aquarium.sim_thread import SimThread
+from btstudio.ui.aquarium.sim_loop import SimLoop
 
 if TYPE_CHECKING:
     from btstudio.ui.gl.renderer import AquariumRenderer
 
 TOOLS = ("select", "feed", "tap")
 CLICK_PIXELS = 4
-STEP_BUDGET_S = 0.035
 
 
 def gl_format() -> QSurfaceFormat:
@@ -83,13 +85,13 @@ class AquariumView(QOpenGLWidget):
         self.setMinimumSize(320, 200)
         self.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
         self.source = source
-        self.clock = SimClock(self.source.dt)
-        self.sim: SimThread | None = SimThread(self.source, self.clock) if threaded else None
-        if self.sim is not None:  # never leave the worker running after the view or the app
-            self.destroyed.connect(self.sim.stop)
+        self.loop = SimLoop(source)
+        self.threaded = threaded
+        if threaded:  # never leave the worker running after the view or the app
+            self.destroyed.connect(self.loop.stop)
             app = QCoreApplication.instance()
             if app is not None:
-                app.aboutToQuit.connect(self.sim.stop)
+                app.aboutToQuit.connect(self.loop.stop)
         self._frame: FrameInput | None = None
         self._geo: SceneGeometry | None = None
         self._geo_serial = -1
@@ -105,8 +107,8 @@ class AquariumView(QOpenGLWidget):
         self.builder = SceneBuilder()
         self.renderer: AquariumRenderer | None = None
         self.frame_times: list[float] = []
+        self.paints = 0  # frames drawn (tests count them)
         self.last_split = (0.0, 0.0, 0.0)  # sim, geometry, GL seconds of the last frame
-        self._last_paint: float | None = None
         self._press: QPointF | None = None
         self._last_mouse: QPointF | None = None
         self._dragged = False
@@ -116,34 +118,42 @@ class AquariumView(QOpenGLWidget):
         self.timer.timeout.connect(self.update)
 
     # -- controls -------------------------------------------------------------------
+    @property
+    def playing(self) -> bool:
+        return self.loop.playing
+
     def play(self) -> None:
-        self.clock.playing = True
+        self.loop.set_playing(True)
         self.timer.start()
 
     def pause(self) -> None:
-        self.clock.playing = False
+        self.loop.set_playing(False)
 
-    def set_speed(self, speed: float) -> None:
-        self.clock.speed = float(np.clip(speed, 0.05, 16.0))
+    def set_speed(self, speed: float | None) -> None:
+        """×``speed`` real time; ``None``: as fast as possible."""
+        self.loop.set_speed(speed)
 
     def step_once(self) -> None:
         """Advance exactly one simulation step (while paused, for stepping through)."""
-        debug = bool(self.overlays)
-        self.run_on_source(lambda: self.source.step(debug=debug))
+        self.loop.step_once()
         self.update()
 
-    def run_on_source(self, call: Any) -> None:
-        """Run ``call`` on the source: now, or between steps on the simulation thread."""
-        if self.sim is not None and self.sim.running:
-            self.sim.request(call)
-        else:
-            call()
+    def skip_ahead(self, seconds: float) -> None:
+        """Run ``seconds`` of simulated time headless-fast, then resume drawing."""
+        self.loop.skip_ahead(seconds)
+
+    def set_time_of_day(self, hour: float) -> None:
+        self.loop.set_time_of_day(hour)
+        self.update()
+
+    def run_on_source(self, call: Callable[[], object]) -> None:
+        """Run ``call`` on the source between two steps (on the simulation's thread)."""
+        self.loop.request(call)
 
     def _sync_selection(self) -> None:
-        if self.sim is not None:
-            self.sim.selection = self.selection() if self.overlays else None
-            self.sim.selected = self.selected
-            self.sim.request(lambda: None)  # republish the frame with the new overlays
+        self.loop.selection = self.selection() if self.overlays else None
+        self.loop.selected = self.selected
+        self.loop.republish()  # the newest state again, with the new overlays
 
     def set_tool(self, tool: str) -> None:
         if tool not in TOOLS:
@@ -197,9 +207,9 @@ class AquariumView(QOpenGLWidget):
         # the backdrop gradient is one more full-screen pass: skip it on software GL
         software = is_software_gl()
         self.renderer = AquariumRenderer(gradient=not software, line_width=1.0 if software else 1.6)
-        if self.sim is not None and not self.sim.running:
-            self._sync_selection()
-            self.sim.start()
+        self._sync_selection()
+        if self.threaded and not self.loop.running:
+            self.loop.start()
         self.timer.start()
 
     def paintGL(self) -> None:
@@ -210,46 +220,34 @@ class AquariumView(QOpenGLWidget):
 
     def _paint(self) -> None:
         assert self.renderer is not None
-        now = time.perf_counter()
-        wall = 0.0 if self._last_paint is None else now - self._last_paint
-        self._last_paint = now
         t0 = time.perf_counter()
-        serial = -1
-        if self.sim is not None:
-            frame, serial = self.sim.latest()
-            if frame is None:
-                return
-            t1 = t0
-        else:
-            steps = self.clock.steps_for(wall)
-            if self.source.paused:  # a debugger holds the run
-                steps = 0
-                self.clock.drop_backlog()
-            debug = bool(self.overlays)
-            for _ in range(steps):
-                self.source.step(debug=debug)
-                if time.perf_counter() - t0 > STEP_BUDGET_S:  # keep the editor responsive
-                    self.clock.drop_backlog()
-                    break
-            t1 = time.perf_counter()
-            frame = self.source.frame(self.selection() if self.overlays else None, self.selected)
+        if not self.threaded:
+            self.loop.iterate()
+        t1 = time.perf_counter()
+        before, newest = self.loop.latest()
+        if newest is None:
+            return
+        alpha = blend_alpha(before, newest, self.loop.clock())
+        frame = interpolate(before.frame if before is not None else None, newest.frame, alpha)
         self._frame = frame
         if self.following and self.selected is not None:
             self.camera = follow_camera(
                 frame.fish.joints_of(self.selected), self.camera, 0.2, self.source.tank_size
             )
-        if serial >= 0 and serial == self._geo_serial and self._geo is not None:
-            geo = self._geo  # no new simulation state: redraw (the camera may have moved)
+        key = newest.serial if alpha >= 1.0 else -1
+        if key >= 0 and key == self._geo_serial and self._geo is not None:
+            geo = self._geo  # no new state to draw: redraw (the camera may have moved)
         else:
             geo = self.builder.build(frame, self.selection() if self.overlays else None)
-            self._geo, self._geo_serial = geo, serial
+            self._geo, self._geo_serial = geo, key
         t2 = time.perf_counter()
         ratio = self.devicePixelRatioF()
         w, h = int(self.width() * ratio), int(self.height() * ratio)
         self.renderer.render(geo, self.camera, w, h, int(self.defaultFramebufferObject()))
         t3 = time.perf_counter()
         self.last_split = (t1 - t0, t2 - t1, t3 - t2)
-        self.frame_times = (self.frame_times + [now])[-60:]
+        self.paints += 1
+        self.frame_times = (self.frame_times + [t0])[-60:]
         self._labels = project_labels(geo.labels, self.camera, self.width(), self.height())
         if self._labels or self.show_fps:
             painter = QPainter(self)
@@ -266,16 +264,22 @@ class AquariumView(QOpenGLWidget):
         span = self.frame_times[-1] - self.frame_times[0]
         return (len(self.frame_times) - 1) / span if span > 0 else 0.0
 
+    def readout(self) -> str:
+        """The measured speed and frame rate: ``0.98× real time · 31 fps``."""
+        return f"{self.loop.stats().text()} · {self.fps():.0f} fps"
+
     def stats_text(self) -> str:
-        sim, geo, gl_ = (1000 * v for v in self.last_split)
-        state = "playing" if self.clock.playing else "paused"
-        if self.sim is not None:  # the simulation runs beside the frames, on its own thread
-            sim = 1000 * self.sim.step_seconds
-            state += f", sim thread {self.clock.realtime_ratio:.2f}× real time"
+        stats = self.loop.stats()
+        _, geo, gl_ = (1000 * v for v in self.last_split)
         return (
-            f"{self.fps():.0f} fps  sim {sim:.1f} ms/step  geometry {geo:.1f} ms  GL {gl_:.1f} ms  "
-            f"t={self.source.time:.1f}s ×{self.clock.speed:g} {state}"
+            f"{self.fps():.0f} fps  {stats.text()}  step {stats.step_ms:.1f} ms  "
+            f"geometry {geo:.1f} ms  GL {gl_:.1f} ms  t={self.sim_time():.1f}s"
         )
+
+    def sim_time(self) -> float:
+        """Simulated time of the newest completed state."""
+        newest = self.loop.latest()[1]
+        return newest.frame.time if newest is not None else 0.0
 
     # -- mouse ---------------------------------------------------------------------------
     def mousePressEvent(self, event: QMouseEvent) -> None:
@@ -321,7 +325,10 @@ class AquariumView(QOpenGLWidget):
         """Apply the current tool at widget pixel (x, y); returns what it did (for tests)."""
         origin, direction = pixel_ray(self.camera, x, y, self.width(), self.height())
         if self.tool == "select":
-            frame = self._frame if self._frame is not None else self.source.frame(None, None)
+            newest = self.loop.latest()[1]
+            frame = self._frame if self._frame is not None else newest.frame if newest else None
+            if frame is None:
+                return None
             best: tuple[float, int] | None = None
             radii = self.source.fish_radii()
             for g in frame.fish.groups:
@@ -336,7 +343,8 @@ class AquariumView(QOpenGLWidget):
         if self.tool == "feed":
             point = feed_point(origin, direction, self.source.tank_size)
             if point is not None:
-                self.run_on_source(lambda p=point: self.source.drop_food(p))
+                pellets_at = point
+                self.run_on_source(lambda: self.source.drop_food(pellets_at))
                 self.foodDropped.emit(*map(float, point))
             return point
         box = ray_tank(origin, direction, self.source.tank_size)
@@ -347,14 +355,15 @@ class AquariumView(QOpenGLWidget):
             strength = 2.0
         elif modifiers & Qt.KeyboardModifier.ControlModifier:
             strength = 0.4
-        self.run_on_source(lambda p=box.point, s=strength: self.source.tap_glass(p, s))
+        knock, force = box.point, strength
+        self.run_on_source(lambda: self.source.tap_glass(knock, force))
         self.glassTapped.emit(*map(float, box.point), strength)
         return box.point, strength
 
     def keyPressEvent(self, event) -> None:
         key = event.key()
         if key == Qt.Key.Key_Space:
-            (self.pause if self.clock.playing else self.play)()
+            (self.pause if self.loop.playing else self.play)()
         elif key == Qt.Key.Key_F:
             self.follow(not self.following)
         elif key == Qt.Key.Key_Period:
@@ -369,5 +378,4 @@ class AquariumView(QOpenGLWidget):
 
     def stop_simulation(self) -> None:
         """Stop the simulation thread (if any); the view then shows the last frame."""
-        if self.sim is not None:
-            self.sim.stop()
+        self.loop.stop()

@@ -16,10 +16,10 @@ def test_threaded_view_advances_the_run_and_queues_tools(qtbot) -> None:  # type
     panel.show()
     qtbot.waitExposed(panel)
     view = panel.view
-    qtbot.waitUntil(lambda: view.sim is not None and view.sim.running, timeout=10000)
+    qtbot.waitUntil(lambda: view.loop.running, timeout=10000)
     qtbot.waitUntil(lambda: source.time > 0.2, timeout=20000)  # steps run on the worker
     qtbot.waitUntil(lambda: view._frame is not None, timeout=10000)
-    assert view.sim is not None and view.sim.error is None
+    assert view.loop.error is None
     view.pause()
     qtbot.wait(100)
     t = source.time
@@ -31,9 +31,9 @@ def test_threaded_view_advances_the_run_and_queues_tools(qtbot) -> None:  # type
     qtbot.waitUntil(lambda: any(e.type == "drop_food" for e in source.events), timeout=10000)
     assert source.world.food.alive_count > 0
     view.set_overlay("velocity", True)
-    serial = view.sim.latest()[1]
-    qtbot.waitUntil(lambda: view.sim.latest()[1] > serial, timeout=10000)
-    frame = view.sim.latest()[0]
+    serial = view.loop.latest()[1].serial
+    qtbot.waitUntil(lambda: view.loop.latest()[1].serial > serial, timeout=10000)
+    frame = view.loop.latest()[1].frame
     assert frame is not None and frame.overlays is not None
     view.stop_simulation()
-    assert not view.sim.running
+    assert not view.loop.running

@@ -146,10 +146,10 @@ def test_overlays_toggle_and_play_pause(panel, qtbot) -> None:  # type: ignore[n
     geo = view.builder.build(view.source.frame(view.selection(), 0), view.selection())
     assert len(geo.overlays) > 0
     panel.actions_by_name["play"].trigger()
-    assert view.clock.playing
+    assert view.playing
     t = view.source.time
     qtbot.waitUntil(lambda: view.source.time > t, timeout=10000)
     panel.actions_by_name["play"].trigger()
-    assert not view.clock.playing
+    assert not view.playing
     panel.actions_by_name["fps"].trigger()
     assert view.show_fps and "fps" in view.stats_text()

@@ -189,7 +189,7 @@ def test_the_threaded_live_run_stops_while_paused_and_goes_on_after_continue(
     assert dock is not None
     panel.view.setFixedSize(320, 200)
     panel.view.play()
-    qtbot.waitUntil(lambda: panel.view.sim is not None and panel.view.sim.running, timeout=10000)
+    qtbot.waitUntil(lambda: panel.view.loop.running, timeout=10000)
     qtbot.waitUntil(lambda: "bp (breakpoint)" in dock.location_label.text(), timeout=20000)
     tick = src.session.tick
     qtbot.wait(300)
@@ -198,5 +198,5 @@ def test_the_threaded_live_run_stops_while_paused_and_goes_on_after_continue(
     dock.resume()
     qtbot.waitUntil(lambda: src.session.tick > tick + 2, timeout=20000)
     qtbot.waitUntil(lambda: dock.location_label.text().startswith("running"), timeout=10000)
-    assert panel.view.sim is not None and panel.view.sim.error is None
+    assert panel.view.loop.error is None
     panel.view.stop_simulation()
