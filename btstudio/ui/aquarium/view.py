@@ -79,7 +79,7 @@ class AquariumView(QOpenGLWidget):
     statsChanged = Signal(str)
 
     def __init__(self, source: AquariumSource, parent: Any = None, threaded: bool = False) -> None:
-        """``threaded``: run the simulation on a worker thread (:mod:`.sim_thread`)."""
+        """``threaded``: run the simulation on a worker thread (:class:`.sim_loop.SimLoop`)."""
         super().__init__(parent)
         self.setFormat(gl_format())
         self.setMinimumSize(320, 200)
