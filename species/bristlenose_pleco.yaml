@@ -4,7 +4,7 @@ display_name: Bristlenose pleco
 description: >-
   Nocturnal armoured catfish: hides in a crevice or in the shade all day and grazes the
   bottom and decoration at night.
-tree: community_fish
+tree: peaceful_fish
 physics: {body_length: 0.11, mass: 0.012, max_speed: 0.08, max_force: 0.006, radius: 0.018}
 depth_band: [0, 30]
 schedule: {active: [19.5, 6.5]}

@@ -4,7 +4,7 @@ display_name: Dwarf gourami
 description: >-
   Calm labyrinth fish of the upper water that roams slowly, pauses often under the
   surface and rests in the plants at night.
-tree: community_fish
+tree: peaceful_fish
 physics: {body_length: 0.07, mass: 0.005, max_speed: 0.10, max_force: 0.0035, radius: 0.016}
 depth_band: [60, 100]
 schedule: {active: [8, 20]}

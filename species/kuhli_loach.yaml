@@ -4,7 +4,7 @@ display_name: Kuhli loach
 description: >-
   Eel-like bottom dweller that keeps to the lowest band of the tank, forages over the
   sand and rests in rock crevices.
-tree: community_fish
+tree: peaceful_fish
 physics: {body_length: 0.08, mass: 0.002, max_speed: 0.10, max_force: 0.0016, radius: 0.008}
 depth_band: [0, 15]
 schedule: {active: [6, 22]}

@@ -4,7 +4,7 @@ display_name: Neon tetra
 description: >-
   Small schooling characin of the upper and middle water. Swims in tight, parallel
   schools, rests among plants at night with a common heading, and is quick to panic.
-tree: community_fish
+tree: schooling_fish
 physics: {body_length: 0.035, mass: 0.0006, max_speed: 0.16, max_force: 0.00072, radius: 0.007}
 depth_band: [40, 90]
 schedule: {active: [7.5, 20.5]}

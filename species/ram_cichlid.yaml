@@ -4,7 +4,7 @@ display_name: Ram cichlid
 description: >-
   Territorial dwarf cichlid of the lower and middle water. Chases rivals of its own kind
   off with feint attacks and short pursuits, unless it is tired or the weaker one.
-tree: community_fish
+tree: territorial_fish
 physics: {body_length: 0.06, mass: 0.004, max_speed: 0.14, max_force: 0.004, radius: 0.014}
 depth_band: [10, 50]
 schedule: {active: [7, 21]}

@@ -58,10 +58,13 @@ def build_session(
         dt=dt,
     )
     kwargs.setdefault("animate", False)
+    trees = trees or {TREE.name: TREE}
+    if TREE.name in trees:  # the thesis tree in one file runs every species (own: trees/)
+        kwargs.setdefault("tree_for", {name: TREE.name for name in species or SPECIES})
     return Session(
         aquarium,
         species or SPECIES,
-        trees or {TREE.name: TREE},
+        trees,
         registry=registry or REGISTRY,
         **kwargs,
     )

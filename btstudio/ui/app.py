@@ -12,7 +12,7 @@ from btstudio.project_files import TREES_DIR
 from btstudio.ui import theme
 from btstudio.ui.main_window import APPLICATION, ORGANISATION, MainWindow
 
-DEFAULT_TREE = "community_fish.yaml"
+DEFAULT_TREE = "schooling_fish.yaml"  # the tetra school: most of the default aquarium
 
 
 def application() -> QApplication:
@@ -27,7 +27,7 @@ def application() -> QApplication:
 
 
 def default_tree(trees_dir: Path) -> Path | None:
-    """``trees/community_fish.yaml``, else the first tree in ``trees/``, else None."""
+    """``trees/schooling_fish.yaml``, else the first tree in ``trees/``, else None."""
     preferred = trees_dir / DEFAULT_TREE
     if preferred.is_file():
         return preferred

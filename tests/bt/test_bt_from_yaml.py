@@ -8,7 +8,7 @@ import numpy as np
 from bt_support import M, N, make_registry
 
 from btstudio.bt import Tree, TreeRunner
-from btstudio.doc.tree_file import load_tree, loads_tree
+from btstudio.doc.tree_file import load_expanded_tree, loads_tree
 
 YAML = """\
 btstudio: tree/1
@@ -87,7 +87,7 @@ def test_shipped_example_trees_build() -> None:
     trees = sorted(Path(__file__).resolve().parents[2].joinpath("trees").glob("*.yaml"))
     assert trees
     for path in trees:
-        data = load_tree(path, registry)
+        data = load_expanded_tree(path, registry)  # SubTree nodes resolved
         assert len(Tree.build(data.root, registry).nodes) > 1
         runner = TreeRunner(Tree.build(data.root, registry, world_free_only=True), 3)
         for _ in range(5):

@@ -97,8 +97,8 @@ def test_default_tree_choice(tmp_path: Path) -> None:
     (tmp_path / "b.yaml").write_text("x")
     (tmp_path / "a.yaml").write_text("x")
     assert studio_app.default_tree(tmp_path) == tmp_path / "a.yaml"
-    (tmp_path / "community_fish.yaml").write_text("x")
-    assert studio_app.default_tree(tmp_path) == tmp_path / "community_fish.yaml"
+    (tmp_path / "schooling_fish.yaml").write_text("x")
+    assert studio_app.default_tree(tmp_path) == tmp_path / "schooling_fish.yaml"
 
 
 def test_select_fish_shows_its_running_nodes(window) -> None:  # type: ignore[no-untyped-def]

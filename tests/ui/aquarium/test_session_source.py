@@ -60,7 +60,7 @@ def test_tap_through_the_engine_makes_near_fish_flee() -> None:
         calm.step()
         tapped.step()
         actions = tapped.session.actions()
-        fled |= {i for i in np.flatnonzero(near) if actions[int(i)] == "flee_threat"}
+        fled |= {i for i in np.flatnonzero(near) if actions[int(i)] == "flee/flee_threat"}
     assert fled, "no fish near the tap ran the flee action"
     d_calm = np.linalg.norm(calm.world.fish.position[near] - point, axis=1).mean()
     d_tap = np.linalg.norm(tapped.world.fish.position[near] - point, axis=1).mean()
@@ -100,7 +100,7 @@ def test_studio_selection_highlights_running_nodes_and_edits_hot_reload(make_win
     window = make_window()
     tab = window.open_file(ROOT / "trees" / "community_fish.yaml")
     assert tab is not None
-    src = SessionSource.from_files(seed=4)
+    src = SessionSource.from_files(tree=ROOT / "trees" / "community_fish.yaml", seed=4)
     src.run(0.3)
     panel = install(window, src, threaded=False)
     assert window.fish_source is src
