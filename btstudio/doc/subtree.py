@@ -15,6 +15,7 @@ here writes a file.
 
 from __future__ import annotations
 
+import dataclasses
 import os
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
@@ -321,6 +322,18 @@ def _invalid(file: str, problems: list[Problem]) -> str:
 def _unique(problems: list[Problem]) -> list[Problem]:
     """Problems once each (a file included twice reports its problems once)."""
     return list(dict.fromkeys(problems))
+
+
+def resolve_document(
+    tree: TreeData, registry: Registry, path: str | os.PathLike[str] | None, label: str
+) -> Resolved:
+    """An open document's problems and subtrees: ``tree`` as if saved at ``path``
+    (``label`` names it in problems when it has no SubTree node to resolve)."""
+    if not subtree_nodes(tree):
+        return Resolved(tree, None, validate_tree(tree, registry, label))
+    return resolve_tree(
+        dataclasses.replace(tree, source=os.fspath(path) if path else None), registry
+    )
 
 
 def resolve_file(

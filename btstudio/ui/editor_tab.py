@@ -17,13 +17,15 @@ from btstudio.doc.command_stack import CommandStack
 from btstudio.doc.commands import Command, Macro, ReorderNode, SetUi
 from btstudio.doc.document import EditError, TreeDocument
 from btstudio.doc.layout import Orientation
-from btstudio.doc.tree_file import dump_tree, save_tree, validate_tree
+from btstudio.doc.subtree import resolve_document
+from btstudio.doc.tree_file import dump_tree, save_tree
 from btstudio.ui.canvas.scene import TreeScene
 from btstudio.ui.canvas.view import TreeView
+from btstudio.ui.subtree_actions import SubtreeTabMixin
 from btstudio.yamlio import Problem
 
 
-class EditorTab(QWidget):
+class EditorTab(SubtreeTabMixin, QWidget):
     """The canvas page of one document inside the main window's tab bar."""
 
     selection_changed = Signal(list)
@@ -85,12 +87,14 @@ class EditorTab(QWidget):
         """Run the tree validator now (normally 150 ms after the last change)."""
         self._validate_timer.stop()
         file = str(self.doc.path) if self.doc.path else self.doc.title
-        self.problems = validate_tree(self.doc.tree, self.doc.registry, file)
+        resolved = resolve_document(self.doc.tree, self.doc.registry, self.doc.path, file)
+        self.problems = resolved.problems  # with those of the files its SubTree nodes name
         by_node: dict[str, list[str]] = {}
         for p in self.problems:
-            if p.node_id:
+            if p.node_id and p.file in (file, "<tree>"):  # this file's cards only
                 by_node.setdefault(p.node_id, []).append(p.message)
         self.scene.set_problems(by_node)
+        self.show_subtrees(resolved)
         self.problems_changed.emit(self.problems)
         return self.problems
 

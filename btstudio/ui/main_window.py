@@ -339,7 +339,8 @@ class MainWindow(WindowFiles):
         source = getattr(self, "fish_source", None)
         path = getattr(source, "running_path", None)
         if tab is not None and callable(path):
-            tab.set_statuses({node_id: "RUNNING" for node_id in path(index) if node_id in tab.doc})
+            running = path(index)
+            tab.set_statuses({node_id: "RUNNING" for node_id in running if tab.shows_node(node_id)})
 
     def current_document(self) -> TreeDocument | None:
         """The document of the tab in front (what the debugger and hot reload follow)."""

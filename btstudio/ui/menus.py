@@ -10,6 +10,7 @@ from PySide6.QtWidgets import QCompleter, QInputDialog, QLineEdit, QMenu, QToolB
 
 from btstudio.doc.layout import Orientation
 from btstudio.registry import NodeKind
+from btstudio.ui.subtree_actions import add_subtree_actions
 
 if TYPE_CHECKING:
     from btstudio.ui.main_window import MainWindow
@@ -122,6 +123,7 @@ def build_menus(w: MainWindow) -> None:
             QKeySequence("Ctrl+Shift+G"),
         )
     )
+    add_subtree_actions(w, edit, _action)
     edit.addAction(
         _action(
             w,
@@ -326,6 +328,11 @@ def build_context_menu(w: MainWindow, node_id: str | None) -> QMenu:
         tab = w.tab()
         if tab is not None and node_id in w.breakpoints.of(tab.doc):
             breakpoint_menu(w, menu, tab, node_id)
+        if w.on_tab("selected_subtree") is not None:
+            for sub_name in ("expand_subtree", "open_subtree", "inline_subtree"):
+                menu.addAction(acts[sub_name])
+        else:
+            menu.addAction(acts["extract_subtree"])
         for name in (
             "unwrap",
             "toggle_breakpoint",

@@ -5,11 +5,14 @@
 * The tree in the front tab is the one the fish run: edits to that document are
   hot-reloaded into the running session (debounced, by tree name, keeping per-agent
   state by node id — :meth:`btstudio.engine.session.Session.reload_tree`).
+* A front tab holding a file that running trees include (SubTree) reloads every tree
+  that uses it (:meth:`btstudio.engine.session.Session.reload_included`).
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 from PySide6.QtCore import QObject, QTimer, Signal
@@ -88,11 +91,27 @@ class StudioLink(QObject):
         if self.source is None or doc is None:
             return False
         session = self.source.session
-        if doc.tree.name not in session.trees:
-            return False
         tree = doc.tree.clone()
+        if doc.tree.name not in session.trees:
+            path = doc.path  # a file that running trees include (SubTree): reload those
+            if path is None or not any(s.uses(path) for s in session.trees.values()):
+                return False
+            self._run(lambda: self._reload_included(session, path, tree))
+            return True
+        if doc.path is not None:
+            tree.source = str(doc.path)
         self._run(lambda: self._reload(session, tree))
         return True
+
+    def _reload_included(self, session: Session, path: Path, tree: TreeData) -> None:
+        try:
+            vanished = session.reload_included(path, tree)
+        except Exception as exc:  # noqa: BLE001 - an invalid edit must not stop the run
+            self.message.emit(f"tree not reloaded into the aquarium: {exc}")
+            return
+        self.reloads.extend(vanished)
+        names = ", ".join(f"'{n}'" for n in vanished)
+        self.message.emit(f"aquarium now runs the edited {path.name} in {names}")
 
     def _reload(self, session: Session, tree: TreeData) -> None:
         try:

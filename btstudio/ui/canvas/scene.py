@@ -23,6 +23,7 @@ from btstudio.doc.layout import (
 from btstudio.doc.tree_data import NodeData
 from btstudio.ui import theme
 from btstudio.ui.canvas.node_item import NodeItem
+from btstudio.ui.canvas.subtree_item import SubtreeItem, make_item
 
 
 class EdgeLayer(QGraphicsItem):
@@ -117,7 +118,7 @@ class TreeScene(QGraphicsScene):
 
     def _add_subtree(self, node: NodeData) -> None:
         for n in node.walk():
-            item = NodeItem(n, self._spec(n))
+            item = make_item(n, self._spec(n))
             self.items_by_id[n.id] = item
             self.addItem(item)
 
@@ -163,7 +164,7 @@ class TreeScene(QGraphicsScene):
             gone = [i for i in self.items_by_id if i not in self.doc]
             self._remove_ids(gone)
             for node in missing:
-                item = NodeItem(node, self._spec(node))
+                item = make_item(node, self._spec(node))
                 self.items_by_id[node.id] = item
                 self.addItem(item)
         elif isinstance(event, ev.NodeRenamed):
@@ -313,6 +314,8 @@ class TreeScene(QGraphicsScene):
         self.statuses = shown
         for node_id, item in self.items_by_id.items():
             item.set_status(shown.get(node_id), dimmed=bool(shown) and node_id not in shown)
+            if isinstance(item, SubtreeItem):  # an expanded subtree: by prefixed id
+                item.set_inner_statuses(shown)
         self.edges.set_hot(self._hot_edges(shown))
 
     def _hot_edges(self, shown: dict[str, str]) -> list[tuple[str, tuple[float, ...]]]:

@@ -27,6 +27,7 @@ from btstudio.doc import edits
 from btstudio.doc.commands import Command, Macro, SetUi
 from btstudio.doc.document import EditError
 from btstudio.doc.layout import Orientation
+from btstudio.doc.subtree_edits import add_subtree_node
 from btstudio.ui import theme
 from btstudio.ui.canvas.drop import DropTarget, find_drop_target
 from btstudio.ui.canvas.minimap import Minimap, StatusLegend
@@ -36,6 +37,7 @@ from btstudio.ui.canvas.scene import TreeScene
 READABLE_ZOOM = 0.5  # Fit Tree never zooms out further: card titles stay readable
 
 NODE_TYPE_MIME = "application/x-btstudio-node-type"
+SUBTREE_FILE_MIME = "application/x-btstudio-subtree-file"  # a tree file path, with "SubTree"
 DRAG_THRESHOLD = 6
 
 
@@ -386,13 +388,17 @@ class TreeView(QGraphicsView):
             super().dropEvent(event)
             return
         type_name = bytes(event.mimeData().data(NODE_TYPE_MIME).data()).decode("utf-8")
-        if self.drop_node_type(type_name, self.mapToScene(event.position().toPoint())):
+        file = bytes(event.mimeData().data(SUBTREE_FILE_MIME).data()).decode("utf-8") or None
+        if self.drop_node_type(type_name, self.mapToScene(event.position().toPoint()), file):
             event.acceptProposedAction()
         else:
             event.ignore()
 
-    def drop_node_type(self, type_name: str, scene_pos: QPointF) -> str | None:
-        """Add a ``type_name`` node where ``scene_pos`` points; returns its id (or None)."""
+    def drop_node_type(
+        self, type_name: str, scene_pos: QPointF, file: str | None = None
+    ) -> str | None:
+        """Add a ``type_name`` node where ``scene_pos`` points; returns its id (or None).
+        With ``file`` (a tree file from the palette's Subtrees) a SubTree node naming it."""
         self._show_target(None)
         doc = self.tree_scene.doc
         if type_name not in doc.registry:
@@ -403,7 +409,10 @@ class TreeView(QGraphicsView):
             self.message.emit("drop onto a node, or between two children")
             return None
         try:
-            command, new_id = edits.add_child(doc, target.parent, type_name, target.index)
+            if file is not None:
+                command, new_id = add_subtree_node(doc, target.parent, file, target.index)
+            else:
+                command, new_id = edits.add_child(doc, target.parent, type_name, target.index)
             if self.push(command) is False:  # refused (the tab reported why)
                 return None
         except EditError as exc:

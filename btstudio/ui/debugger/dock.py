@@ -259,7 +259,7 @@ class DebuggerDock(QWidget):
             if other is not tab and other.scene.statuses:
                 other.set_statuses({})
         if tab is not None:
-            tab.set_statuses({k: v for k, v in statuses.items() if k in tab.doc})
+            tab.set_statuses({k: v for k, v in statuses.items() if tab.shows_node(k)})
 
     def _follow_leaf(self, tree: str | None, statuses: dict[str, str]) -> None:
         """View ▸ Keep Running Leaf in View: scroll the canvas to the running leaf."""
