@@ -93,9 +93,7 @@ def test_a_broken_reference_is_a_red_card_with_the_located_reason(
     looked = trees / "common" / "gone.yaml"
     reason = f"subtree file 'common/gone.yaml' not found (looked for {looked})"
     assert item.reason == reason
-    assert [str(p) for p in tab.problems] == [
-        f"{trees / 'main.yaml'}:0:0: [node 'gone'] {reason}"
-    ]
+    assert [str(p) for p in tab.problems] == [f"{trees / 'main.yaml'}:0:0: [node 'gone'] {reason}"]
     tab.view.fit()
     image = tab.view.grab().toImage()
     box = tab.view.mapFromScene(item.sceneBoundingRect()).boundingRect()

@@ -55,7 +55,8 @@ class SubtreeItem(NodeItem):
     def update_from(self, node: NodeData, spec: NodeSpec | None) -> None:
         super().update_from(node, spec)
         if self.file:  # the file it runs, in place of the plain 'file: ...' line
-            self.lines = [f"\u2192 {self.file}" if ln.startswith("file: ") else ln for ln in self.lines]
+            shown = f"\u2192 {self.file}"
+            self.lines = [shown if ln.startswith("file: ") else ln for ln in self.lines]
         self._grow()
 
     def set_problems(self, problems: list[str]) -> None:
