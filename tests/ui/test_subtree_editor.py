@@ -8,7 +8,7 @@ from __future__ import annotations
 import shutil
 from pathlib import Path
 
-from helpers import node_point
+from helpers import click, node_point
 from PySide6.QtCore import QPointF, Qt
 from PySide6.QtGui import QColor, QDropEvent
 from PySide6.QtWidgets import QMessageBox
@@ -136,6 +136,9 @@ def test_expand_in_place_shows_live_statuses_by_prefixed_id(make_window, tmp_pat
         None,
     )
     assert tab.doc.ids() == {"root", "first", "flee"}  # read-only: the document is unchanged
+    tab.select([])
+    click(tab, tab.view.mapFromScene(inner.sceneBoundingRect().center()))
+    assert tab.selected() == ["flee"]  # a click inside the subtree picks its SubTree card
     window.action_map["expand_subtree"].trigger()
     assert item.inner == {} and item.size == small
 

@@ -23,7 +23,7 @@ from btstudio.doc.layout import (
 from btstudio.doc.tree_data import NodeData
 from btstudio.ui import theme
 from btstudio.ui.canvas.node_item import NodeItem
-from btstudio.ui.canvas.subtree_item import SubtreeItem, make_item
+from btstudio.ui.canvas.subtree_item import InnerItem, SubtreeItem, make_item
 
 
 class EdgeLayer(QGraphicsItem):
@@ -294,7 +294,8 @@ class TreeScene(QGraphicsScene):
         self.selectionChanged.emit()
 
     def node_at(self, pos: QPointF, exclude: set[str] = frozenset()) -> NodeItem | None:  # type: ignore[assignment]
-        for item in self.items(pos):
+        for found in self.items(pos):
+            item = found.parentItem() if isinstance(found, InnerItem) else found  # its SubTree
             if isinstance(item, NodeItem) and item.isVisible() and item.node_id not in exclude:
                 return item
         return None
