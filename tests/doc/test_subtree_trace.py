@@ -167,3 +167,44 @@ def test_btstudio_trace_runs_a_tree_with_subtrees(
         '{"tick": 1, "time": 0.1, "status": "SUCCESS", "visited": [["inv", "SUCCESS"], '
         '["s", "FAILED"], ["s/m", "FAILED"]], "aborted": []}\n'
     )
+
+
+def test_a_log_inside_a_subtree_writes_records_with_its_prefixed_id(tmp_path: Path) -> None:
+    write(
+        tmp_path,
+        "common/logged.yaml",
+        "root:\n  id: lg\n  type: Log\n  params: {message: inner}\n  children:\n"
+        "    - {id: m, type: Mock, params: {statuses: [RUNNING, RUNNING, SUCCESS]}}\n",
+    )
+    main_file = write(
+        tmp_path,
+        "main.yaml",
+        "root:\n  id: root\n  type: Sequence\n  children:\n"
+        "    - {id: one, type: SubTree, params: {file: common/logged.yaml}}\n"
+        "    - {id: two, type: SubTree, params: {file: common/logged.yaml}}\n",
+    )
+    records = trace(main_file, 4)
+    assert [r["visited"] for r in records] == [
+        [["root", "RUNNING"], ["one", "RUNNING"], ["one/lg", "RUNNING"], ["one/m", "RUNNING"]],
+        [["root", "RUNNING"], ["one", "RUNNING"], ["one/lg", "RUNNING"], ["one/m", "RUNNING"]],
+        [
+            ["root", "RUNNING"],
+            ["one", "SUCCESS"],
+            ["one/lg", "SUCCESS"],
+            ["one/m", "SUCCESS"],
+            ["two", "RUNNING"],
+            ["two/lg", "RUNNING"],
+            ["two/m", "RUNNING"],
+        ],
+        [["root", "RUNNING"], ["two", "RUNNING"], ["two/lg", "RUNNING"], ["two/m", "RUNNING"]],
+    ]
+    record = {"level": "info", "message": "inner"}
+    assert [r.get("log") for r in records] == [
+        [{"node": "one/lg", "status": "RUNNING", **record}],
+        None,  # when: change - the same status again writes nothing
+        [
+            {"node": "one/lg", "status": "SUCCESS", **record},
+            {"node": "two/lg", "status": "RUNNING", **record},  # its own instance's first
+        ],
+        None,
+    ]
