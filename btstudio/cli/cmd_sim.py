@@ -9,7 +9,7 @@ folder), ``--radar`` (``kdtree`` or ``grid``). The report fields are documented 
 ``wall_s``, ``ticks_per_s`` and ``us_per_fish_tick``.
 
 By default the fish run their behaviour trees through the engine session (each species
-its file's ``tree:``, default ``trees/community_fish.yaml``); ``--tree FILE`` makes every
+its file's ``tree:``, else ``community_fish``); ``--tree FILE`` makes every
 species run that tree, ``--events FILE`` replays user events (a YAML/JSON list of
 ``{time, type: drop_food|tap, point, strength}``), ``--animate`` also runs the
 locomotion, ``--log FILE`` writes the trees' ``Log`` records as JSON lines

@@ -1,6 +1,6 @@
 """``btstudio`` / ``btstudio studio [TREE...]``: open the studio window.
 
-With no files it opens the default tree (``trees/community_fish.yaml``, else any tree
+With no files it opens the default tree (``trees/schooling_fish.yaml``, else any tree
 in ``trees/``, else a new document). Qt is imported only when this command runs.
 """
 

@@ -31,6 +31,8 @@ SUBTREE = "SubTree"
 
 #: The files being resolved, outermost first: (file_key, name as shown) pairs.
 Chain = tuple[tuple[str, str], ...]
+#: Parsed files by path: ((mtime_ns, size), parsed file).
+ParseCache = dict[str, tuple[tuple[int, int], Located]]
 
 
 def file_key(path: str | os.PathLike[str]) -> str:
@@ -123,12 +125,36 @@ class SubtreeResolver:
     """Resolves trees and tree files against the files on disk and open documents.
 
     ``overrides`` maps paths of included files to the in-memory trees that stand for
-    them (the studio's open, possibly unsaved, documents).
+    them (the studio's open, possibly unsaved, documents). ``cache`` (a dict the caller
+    keeps, e.g. an editor tab revalidating after every edit) holds parsed files by path,
+    reused while their size and modification time are unchanged.
     """
 
-    def __init__(self, registry: Registry, overrides: Mapping[str, TreeData] | None = None) -> None:
+    def __init__(
+        self,
+        registry: Registry,
+        overrides: Mapping[str, TreeData] | None = None,
+        cache: ParseCache | None = None,
+    ) -> None:
         self.registry = registry
         self.overrides = {file_key(p): t for p, t in (overrides or {}).items()}
+        self.cache = cache
+
+    def _parse(self, name: str) -> Located:
+        """The parsed file ``name`` (from the cache while it is unchanged on disk)."""
+        if self.cache is None:
+            return load_located(name)
+        try:
+            info = os.stat(name)
+        except OSError:
+            return load_located(name)  # reports why, located
+        stamp = (info.st_mtime_ns, info.st_size)
+        found = self.cache.get(name)
+        if found is not None and found[0] == stamp:
+            return found[1]
+        located = load_located(name)
+        self.cache[name] = (stamp, located)
+        return located
 
     # -- entry points ---------------------------------------------------------------
 
@@ -190,7 +216,7 @@ class SubtreeResolver:
                 return self._check(tree, name, profiles)
 
             return self._resolve(tree, name, {}, (*chain, (key, name)), check_memory)
-        located = load_located(name)
+        located = self._parse(name)
         first, problems = read_located_tree(located, self.registry)
         if first is None:
             return _Result(None, None, problems, {}, [])
@@ -325,15 +351,18 @@ def _unique(problems: list[Problem]) -> list[Problem]:
 
 
 def resolve_document(
-    tree: TreeData, registry: Registry, path: str | os.PathLike[str] | None, label: str
+    tree: TreeData,
+    registry: Registry,
+    path: str | os.PathLike[str] | None,
+    label: str,
+    cache: ParseCache | None = None,
 ) -> Resolved:
     """An open document's problems and subtrees: ``tree`` as if saved at ``path``
     (``label`` names it in problems when it has no SubTree node to resolve)."""
     if not subtree_nodes(tree):
         return Resolved(tree, None, validate_tree(tree, registry, label))
-    return resolve_tree(
-        dataclasses.replace(tree, source=os.fspath(path) if path else None), registry
-    )
+    source = dataclasses.replace(tree, source=os.fspath(path) if path else None)
+    return SubtreeResolver(registry, cache=cache).resolve_tree(source)
 
 
 def resolve_file(

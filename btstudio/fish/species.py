@@ -6,7 +6,7 @@ A species file describes one kind of fish as plain data::
     name: neon_tetra                 # required, [a-z_][a-z0-9_]*; aquariums name species by it
     display_name: Neon tetra         # optional
     description: free text           # optional
-    tree: community_fish             # optional: the tree (by tree name) its fish run
+    tree: schooling_fish             # optional: the tree (by tree name) its fish run
     physics:   {body_length: 0.035, mass: 0.0006, max_speed: 0.22, max_force: 0.004}
     depth_band: [45, 90]             # comfort height, percent of tank height (0 bottom)
     schedule:  {active: [8, 20]}     # active hours of the 24 h day; [20, 6] wraps midnight

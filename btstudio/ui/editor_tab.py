@@ -87,7 +87,9 @@ class EditorTab(SubtreeTabMixin, QWidget):
         """Run the tree validator now (normally 150 ms after the last change)."""
         self._validate_timer.stop()
         file = str(self.doc.path) if self.doc.path else self.doc.title
-        resolved = resolve_document(self.doc.tree, self.doc.registry, self.doc.path, file)
+        resolved = resolve_document(
+            self.doc.tree, self.doc.registry, self.doc.path, file, self.parse_cache
+        )
         self.problems = resolved.problems  # with those of the files its SubTree nodes name
         by_node: dict[str, list[str]] = {}
         for p in self.problems:

@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING, Any
 from PySide6.QtGui import QAction, QKeySequence
 from PySide6.QtWidgets import QFileDialog, QMenu
 
-from btstudio.doc.subtree import SUBTREE, Resolved, referenced_path
+from btstudio.doc.subtree import SUBTREE, ParseCache, Resolved, referenced_path
 from btstudio.doc.subtree_edits import ExtractSubtree, InlineSubtree
 from btstudio.ui.canvas.subtree_item import SubtreeItem
 
@@ -40,6 +40,15 @@ class SubtreeTabMixin:
     push: Callable[[Command], bool]  # provided by EditorTab
     selected: Callable[[], list[str]]  # provided by EditorTab
     revalidate: Callable[[], object]  # provided by EditorTab: calls show_subtrees
+
+    @property
+    def parse_cache(self) -> ParseCache:
+        """Parsed included files, kept while unchanged on disk (revalidation is per edit)."""
+        found: ParseCache | None = getattr(self, "_parse_cache", None)
+        if found is None:
+            found = {}
+            self._parse_cache = found
+        return found
 
     @property
     def expanded_subtrees(self) -> set[str]:

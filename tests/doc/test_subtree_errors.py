@@ -190,3 +190,27 @@ def test_a_subtree_node_with_children_or_without_file_is_invalid(tmp_path: Path)
         "trees/a.yaml:7:7: [node 'nofile'] missing required parameter 'file' (string)",
         "trees/a.yaml:8:57: [node 'kids'] SubTree takes no children, has 1",
     ]
+
+
+def test_a_parse_cache_is_reused_until_the_file_changes_on_disk(tmp_path: Path) -> None:
+    from btstudio.doc.subtree import ParseCache, resolve_document
+
+    sub = write(
+        tmp_path,
+        "trees/common/s.yaml",
+        "root: {id: m, type: Mock, params: {statuses: [SUCCESS]}}\n",
+    )
+    main_file = including(tmp_path, "{id: sub, type: SubTree, params: {file: common/s.yaml}}")
+    tree, _ = read_tree(main_file, REGISTRY)
+    assert tree is not None
+    cache: ParseCache = {}
+    first = resolve_document(tree, REGISTRY, "trees/a.yaml", "trees/a.yaml", cache)
+    assert first.problems == [] and list(cache) == ["trees/common/s.yaml"]
+    parsed = cache["trees/common/s.yaml"][1]
+    again = resolve_document(tree, REGISTRY, "trees/a.yaml", "trees/a.yaml", cache)
+    assert again.problems == [] and cache["trees/common/s.yaml"][1] is parsed
+    sub.write_text(sub.read_text().replace("type: Mock", "type: Mokc"))
+    changed = resolve_document(tree, REGISTRY, "trees/a.yaml", "trees/a.yaml", cache)
+    assert [p.message for p in changed.problems][
+        0
+    ] == "unknown node type 'Mokc'; did you mean 'Mock'?"
