@@ -43,7 +43,10 @@ MAX_LIST = 50_000  # events, reloads, snapshots, species files
 MAX_MEMBERS = 200_000
 MAX_SNAPSHOT_BYTES = 512 * 1024 * 1024
 RADARS = ("kdtree", "grid")
-_MEMBER = re.compile(r"^(aquarium|species|trees|reloads|snapshots)/[A-Za-z0-9_.-]{1,120}$")
+_MEMBER = re.compile(  # trees may sit in sub folders (SubTree files: trees/common/flee.yaml)
+    r"^(aquarium|species|trees|reloads|snapshots)/"
+    r"(?:[A-Za-z0-9_-][A-Za-z0-9_.-]{0,119}/){0,8}[A-Za-z0-9_.-]{1,120}$"
+)
 
 
 @dataclass(frozen=True)

@@ -21,10 +21,12 @@ import tempfile
 import weakref
 from pathlib import Path
 
+from btstudio.doc.subtree import resolve_file
 from btstudio.doc.tree_data import TreeData
 from btstudio.doc.tree_load import loads_tree
 from btstudio.doc.tree_save import dump_tree
 from btstudio.engine.loading import DEFAULT_AQUARIUM, SPECIES_DIR, TREES_DIR, load_session_inputs
+from btstudio.engine.node_types import make_registry
 from btstudio.engine.recording import Recording, Reload, SourceFile
 from btstudio.engine.session import Session
 from btstudio.engine.snapshot import Snapshot, capture
@@ -52,14 +54,18 @@ def read_sources(
     (aquarium, species files, tree files, the tree every species runs or ``None``)."""
     aquarium = Path(aquarium_path or DEFAULT_AQUARIUM)
     species = sorted(Path(species_dir or SPECIES_DIR).glob("*.yaml"))
-    if tree_path is not None:
-        trees = [Path(tree_path)]
-    else:
-        trees = sorted(Path(trees_dir or TREES_DIR).glob("*.yaml"))
+    if tree_path is not None:  # with the files it includes (SubTree) from its folder down
+        base = Path(tree_path).parent
+        included = [Path(f) for f in resolve_file(tree_path, make_registry()).files]
+        inside = [f for f in included if f.is_relative_to(base.resolve())]
+        trees = [Path(tree_path), *(base / f.relative_to(base.resolve()) for f in inside)]
+    else:  # sub folders too: the SubTree files the trees include
+        base = Path(trees_dir or TREES_DIR)
+        trees = sorted(base.rglob("*.yaml"))
     return (
         SourceFile(f"aquarium/{aquarium.name}", _read(aquarium)),
         [SourceFile(f"species/{p.name}", _read(p)) for p in species],
-        [SourceFile(f"trees/{p.name}", _read(p)) for p in trees],
+        [SourceFile(f"trees/{p.relative_to(base).as_posix()}", _read(p)) for p in trees],
         f"trees/{trees[0].name}" if tree_path is not None else None,
     )
 
@@ -146,6 +152,7 @@ def session_from_recording(rec: Recording, name: str = "<recording>") -> Session
         for sub in ("aquarium", "species", "trees"):
             (root / sub).mkdir()
         for source in (rec.aquarium, *rec.species, *rec.trees):
+            (root / source.member).parent.mkdir(parents=True, exist_ok=True)
             (root / source.member).write_text(source.text, encoding="utf-8")
         tree_path = root / rec.tree if rec.tree else None
         try:

@@ -133,3 +133,33 @@ def test_a_broken_edit_of_an_included_file_is_refused_and_the_run_goes_on(
         s.reload_included(paths["roam"], edited)
     assert s.trees["a"].tree is tree and not s.trees["a"].overrides
     s.step()
+
+
+def test_a_recording_carries_the_files_its_trees_include(tmp_path: Path) -> None:
+    from btstudio.engine.recording import load_recording
+    from btstudio.engine.replay import read_sources, session_from_recording
+
+    paths = _files(tmp_path)
+    _aquarium, _species, trees, tree = read_sources(trees_dir=tmp_path)
+    assert [t.member for t in trees] == [
+        "trees/a.yaml",
+        "trees/b.yaml",
+        "trees/common/roam.yaml",
+        "trees/other.yaml",
+    ]
+    assert tree is None
+    _a, _s, alone, only = read_sources(tree_path=paths["a"])
+    assert [t.member for t in alone] == ["trees/a.yaml", "trees/common/roam.yaml"]
+    assert only == "trees/a.yaml"
+    from btstudio.engine.replay import Recorder
+    from btstudio.engine.session import Session
+
+    s = Session.from_files(tree_path=paths["a"], fish_count=4, animate=False)
+
+    recorder = Recorder(s, read_sources(tree_path=paths["a"]))
+    for _ in range(3):
+        s.step()
+    out = tmp_path / "run.btrec"
+    recorder.recording().save(out)
+    replayed = session_from_recording(load_recording(out), str(out))
+    assert "roam/pause" in replayed.trees["a"].tree.by_id
