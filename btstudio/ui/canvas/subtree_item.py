@@ -9,6 +9,8 @@ prefixed ids (``<subtree id>/<inner id>``) like any other node.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 from PySide6.QtCore import QLineF, QRectF, Qt
 from PySide6.QtGui import QBrush, QColor, QPainter, QPen
 from PySide6.QtWidgets import QGraphicsItem, QStyleOptionGraphicsItem, QWidget
@@ -127,10 +129,12 @@ class SubtreeItem(NodeItem):
         if self._in_scene:
             self.update()
 
-    def set_inner_statuses(self, statuses: dict[str, str | None]) -> None:
+    def set_inner_statuses(self, statuses: Mapping[str, str | None]) -> None:
         """Run statuses of the expanded subtree's nodes, by prefixed id."""
         for node_id, item in self.inner.items():
-            item.set_status(statuses.get(node_id))
+            item.set_status(
+                statuses.get(node_id), dimmed=bool(statuses) and node_id not in statuses
+            )
 
     def inner_ids(self) -> set[str]:
         """Prefixed ids of the resolved subtree (shown or not)."""
