@@ -135,6 +135,8 @@ def test_expand_in_place_shows_live_statuses_by_prefixed_id(make_window, tmp_pat
         "SUCCESS",
         None,
     )
+    tab.revalidate()  # a new resolution of the same file keeps the cards and their statuses
+    assert item.inner["flee/panic_check"] is inner and inner.status == "SUCCESS"
     assert tab.doc.ids() == {"root", "first", "flee"}  # read-only: the document is unchanged
     tab.select([])
     click(tab, tab.view.mapFromScene(inner.sceneBoundingRect().center()))

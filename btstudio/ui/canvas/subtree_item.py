@@ -47,6 +47,7 @@ class SubtreeItem(NodeItem):
         self.inner: dict[str, InnerItem] = {}
         self.inner_edges: list[QLineF] = []
         self.reason = ""
+        self.inner_statuses: Mapping[str, str | None] = {}
         super().__init__(node, spec)
 
     @property
@@ -71,7 +72,7 @@ class SubtreeItem(NodeItem):
         size changed."""
         before = self.size
         self.registry = registry
-        if root is not self.resolved or expanded != self.expanded:
+        if root != self.resolved or expanded != self.expanded:  # equal data: keep the cards
             self.resolved, self.expanded = root, expanded
             self._build_inner()
         self._grow()
@@ -91,6 +92,7 @@ class SubtreeItem(NodeItem):
             item = InnerItem(node, spec)
             item.setParentItem(self)
             self.inner[node.id] = item
+        self.set_inner_statuses(self.inner_statuses)  # a rebuilt subtree keeps this tick's
 
     def _grow(self) -> None:
         """The card's own text block, plus the expanded subtree below it."""
@@ -131,6 +133,7 @@ class SubtreeItem(NodeItem):
 
     def set_inner_statuses(self, statuses: Mapping[str, str | None]) -> None:
         """Run statuses of the expanded subtree's nodes, by prefixed id."""
+        self.inner_statuses = dict(statuses)
         for node_id, item in self.inner.items():
             item.set_status(
                 statuses.get(node_id), dimmed=bool(statuses) and node_id not in statuses
