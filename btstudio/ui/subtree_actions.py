@@ -145,14 +145,14 @@ def add_subtree_actions(window: MainWindow, menu: QMenu, make: Any) -> None:
             "expand_subtree",
             "E&xpand Subtree in Place",
             lambda: window.on_tab("toggle_subtree_expanded"),
-            QKeySequence("Ctrl+E"),
+            QKeySequence("Ctrl+T"),
             "show the referenced tree inside the card",
         ),
         (
             "open_subtree",
             "&Open Subtree File",
             lambda: _open(window),
-            QKeySequence("Ctrl+Shift+E"),
+            QKeySequence("Ctrl+Shift+T"),
             "open the file a SubTree node names in its own tab",
         ),
         (

@@ -16,6 +16,7 @@ from PySide6.QtWidgets import QMessageBox
 from btstudio.doc.tree_file import dump_tree, load_tree
 from btstudio.engine.node_types import make_registry
 from btstudio.ui.canvas.subtree_item import InnerItem, SubtreeItem
+from btstudio.ui.subtree_actions import ACTIONS
 
 ROOT = Path(__file__).resolve().parents[2]
 REGISTRY = make_registry()
@@ -207,3 +208,17 @@ def test_editing_an_included_file_in_the_studio_reloads_the_trees_using_it(
         node = src.session.trees[name].tree.node("rest/rest_levelled")
         assert node.leaf.params["profile"] == "pause"
     assert rest.read_text() == dump_tree(load_tree(rest, REGISTRY))  # nothing saved
+
+
+def test_the_subtree_shortcuts_clash_with_no_other(make_window) -> None:  # type: ignore[no-untyped-def]
+    window = make_window(show=False)
+    keys = [
+        (key.toString(), name)
+        for name, action in window.action_map.items()
+        for key in action.shortcuts()
+    ]
+    for text, name in keys:
+        if name in ACTIONS:
+            assert [n for t, n in keys if t == text] == [name], text
+    assert window.action_map["expand_subtree"].shortcut().toString() == "Ctrl+T"
+    assert window.action_map["open_subtree"].shortcut().toString() == "Ctrl+Shift+T"
