@@ -20,9 +20,19 @@ import numpy as np
 
 from btstudio.engine.snapshot import WIRING, Enc, Snapshot, capture
 
-# Not state: inputs (pending events), the debugger and the optional debug record, and
-# lazily built caches (their keys are id()s, which differ between identical sessions).
-HASH_SKIP = WIRING | {"pending", "last_debug", "_facts_key", "_obstacle_key", "_obstacle_tree"}
+# Not state: inputs (pending events; the files a tree includes and their edited texts,
+# named by absolute path, which differs between a run and its replay), the debugger and
+# the optional debug record, and lazily built caches (their keys are id()s, which differ
+# between identical sessions).
+HASH_SKIP = WIRING | {
+    "pending",
+    "last_debug",
+    "_facts_key",
+    "_obstacle_key",
+    "_obstacle_tree",
+    "includes",
+    "overrides",
+}
 
 
 def _value(h: Any, value: Any) -> None:

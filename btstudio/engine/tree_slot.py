@@ -135,7 +135,11 @@ class TreeSlot:
         return self.runner.tick(dt)
 
     def reload(self, data: TreeData) -> list[str]:
-        """Swap in an edited tree (see the module docstring); returns ids of vanished nodes."""
+        """Swap in an edited tree (see the module docstring); returns ids of vanished nodes.
+        A tree without a ``source`` (e.g. parsed from a recorded text) keeps the slot's file,
+        so its SubTree paths resolve where they did."""
+        if data.source is None and self.data.source is not None:
+            data = dataclasses.replace(data, source=self.data.source)
         includes = self.includes
         try:
             expanded = self._expand(data)

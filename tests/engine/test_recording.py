@@ -83,7 +83,7 @@ def test_hot_reloads_and_live_events_in_a_recording_replay_exactly(tmp_path: Pat
     session.drop_food([0.4, 0.4, 0.3])
     for _ in range(5):
         recorder.step()
-    edited = session.trees["community_fish"].data.clone()
+    edited = session.trees["schooling_fish"].data.clone()
     wander = edited.find("wander")
     assert wander is not None
     wander.children = wander.children[:1]
@@ -97,7 +97,7 @@ def test_hot_reloads_and_live_events_in_a_recording_replay_exactly(tmp_path: Pat
     path = tmp_path / "live.btrec"
     recorder.recording().save(path)
     rec = load_recording(path)
-    assert [(r.tick, r.tree) for r in rec.reloads] == [(17, "community_fish")]
+    assert [(r.tick, r.tree) for r in rec.reloads] == [(17, "schooling_fish")]
     assert [(e.tick, e.type) for e in rec.events] == [(12, "drop_food"), (26, "tap")]
     assert rec.reloads[0].text == dump_tree(edited)
     replay = session_from_recording(rec, str(path))
@@ -110,8 +110,8 @@ def test_hot_reloads_and_live_events_in_a_recording_replay_exactly(tmp_path: Pat
     fresh_replayer = Replayer(fresh, rec)
     assert fresh_replayer.restore_payload(rec.snapshots[20]) == 20
     assert (
-        fresh.trees["community_fish"].tree.by_id.keys()
-        == replay.trees["community_fish"].tree.by_id.keys()
+        fresh.trees["schooling_fish"].tree.by_id.keys()
+        == replay.trees["schooling_fish"].tree.by_id.keys()
     )
     for _ in range(rec.ticks - 20):
         fresh_replayer.step()

@@ -17,7 +17,7 @@ def _session(animate: bool = True, fish: int = 24) -> Session:
 
 
 def _edited(session: Session) -> object:
-    data = session.trees["community_fish"].data.clone()
+    data = session.trees["schooling_fish"].data.clone()
     wander = data.find("wander")
     assert wander is not None
     wander.children = wander.children[:1]
@@ -86,14 +86,14 @@ def test_rewind_across_a_hot_reload_brings_back_the_old_tree() -> None:
     for _ in range(10):
         s.step()
     snap = capture(s)
-    old_tree = s.trees["community_fish"].tree
+    old_tree = s.trees["schooling_fish"].tree
     s.reload_tree(_edited(s))  # type: ignore[arg-type]
-    assert s.trees["community_fish"].tree is not old_tree
+    assert s.trees["schooling_fish"].tree is not old_tree
     for _ in range(10):
         s.step()
     after_edit = state_hash(s)
     restore(snap)
-    assert s.trees["community_fish"].tree is old_tree and s.reloads == []
+    assert s.trees["schooling_fish"].tree is old_tree and s.reloads == []
     # replaying the same edit at the same tick gives the same run
     s.reload_tree(_edited(s))  # type: ignore[arg-type]
     for _ in range(10):

@@ -17,7 +17,7 @@ def _session(fish: int = 16) -> Session:
 
 
 def _edit(session: Session) -> object:
-    data = session.trees["community_fish"].data.clone()
+    data = session.trees["schooling_fish"].data.clone()
     wander = data.find("wander")
     assert wander is not None
     wander.children = wander.children[:1]
@@ -114,7 +114,7 @@ def test_history_records_what_the_engine_holds() -> None:
         record.values[SERIES.index("hunger")], s.fish_world.needs.hunger.astype(np.float32)
     )
     np.testing.assert_array_equal(
-        record.statuses["community_fish"], s.trees["community_fish"].runner.last_summary.node_status
+        record.statuses["schooling_fish"], s.trees["schooling_fish"].runner.last_summary.node_status
     )
     assert record.forces and all(f.shape == (16,) for f in record.forces.values())
     ticks, speed = machine.branch.history.series("speed", 3)
