@@ -13,6 +13,7 @@ from btstudio.bt.status import Status
 from btstudio.ui.canvas.view import READABLE_ZOOM
 
 ROOT = Path(__file__).resolve().parents[2]
+THESIS = ROOT / "trees" / "community_fish.yaml"  # the default aquarium runs species trees
 
 
 @pytest.fixture
@@ -23,7 +24,7 @@ def studio(make_window):  # type: ignore[no-untyped-def]
 
     window = make_window()
     tab = window.open_file(ROOT / "trees" / "community_fish.yaml")
-    src = SessionSource.from_files(seed=4, fish_count=6)
+    src = SessionSource.from_files(tree=THESIS, seed=4, fish_count=6)  # for every species
     panel = install(window, src, threaded=False)
     panel.view.pause()
     dock = install_debugger(window, panel)

@@ -12,6 +12,7 @@ from btstudio.doc.tree_data import NodeData, TreeData
 from btstudio.doc.tree_file import save_tree
 
 ROOT = Path(__file__).resolve().parents[2]
+THESIS = ROOT / "trees" / "community_fish.yaml"  # the default aquarium runs species trees
 
 
 @pytest.fixture
@@ -22,7 +23,7 @@ def studio(make_window, tmp_path: Path):  # type: ignore[no-untyped-def]
 
     window = make_window()
     window.open_file(ROOT / "trees" / "community_fish.yaml")
-    src = SessionSource.from_files(seed=4, fish_count=10)
+    src = SessionSource.from_files(tree=THESIS, seed=4, fish_count=10)  # for every species
     panel = install(window, src, threaded=False)
     panel.view.pause()  # the test steps the run itself
     window.run_on = RunOn(window, src, panel.view.run_on_source, window.split.header)

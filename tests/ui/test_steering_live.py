@@ -15,6 +15,7 @@ from btstudio.ui.steering_live import LiveFeed, LiveRow, SteeringLive, steering_
 from btstudio.ui.steering_table import COLUMNS
 
 ROOT = Path(__file__).resolve().parents[2]
+THESIS = ROOT / "trees" / "community_fish.yaml"  # the default aquarium runs species trees
 
 
 def _fake_session() -> SimpleNamespace:
@@ -92,7 +93,7 @@ def test_the_feed_follows_the_selected_fish_of_the_live_session(make_window) -> 
 
     window = make_window()
     window.open_file(ROOT / "trees" / "community_fish.yaml")
-    src = SessionSource.from_files(seed=4, fish_count=6)
+    src = SessionSource.from_files(tree=THESIS, seed=4, fish_count=6)  # for every species
     panel = install(window, src, threaded=False)
     panel.view.pause()
     src.run(0.5)

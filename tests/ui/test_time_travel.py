@@ -16,6 +16,7 @@ from btstudio.engine.replay import Replayer, session_from_recording
 from btstudio.engine.state_hash import state_hash
 
 ROOT = Path(__file__).resolve().parents[2]
+THESIS = ROOT / "trees" / "community_fish.yaml"  # the default aquarium runs species trees
 
 
 def _press(window, key: str) -> None:  # type: ignore[no-untyped-def]
@@ -33,7 +34,7 @@ def studio(make_window):  # type: ignore[no-untyped-def]
 
     window = make_window()
     window.open_file(ROOT / "trees" / "community_fish.yaml")
-    src = SessionSource.from_files(seed=4, fish_count=8)
+    src = SessionSource.from_files(tree=THESIS, seed=4, fish_count=8)  # for every species
     panel = install(window, src, threaded=False)
     panel.view.pause()  # the test steps the run itself
     dock = install_debugger(window, panel)
