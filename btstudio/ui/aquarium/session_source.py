@@ -37,6 +37,8 @@ class SessionSource:
     def __init__(self, session: Session, problem: str | None = None) -> None:
         self._session = session
         self._problem = problem
+        # the (aquarium, tree) files it was made from: what a recording of it must hold
+        self.input_files: tuple[str | Path | None, str | Path | None] = (None, None)
         names = self.world.species_names()
         self.looks = species_looks(names, {sp.name: sp.appearance for sp in session.species})
         self._scenery = (
@@ -67,7 +69,9 @@ class SessionSource:
         if fish_count is not None:
             kwargs["fish_count"] = fish_count
         try:
-            return cls(Session.from_files(aquarium, tree_path=tree, **kwargs))  # type: ignore[arg-type]
+            source = cls(Session.from_files(aquarium, tree_path=tree, **kwargs))  # type: ignore[arg-type]
+            source.input_files = (aquarium, tree)  # what a recording of it must hold
+            return source
         except (LoadError, KeyError, ValueError) as exc:
             if not fallback or steering_only:
                 raise

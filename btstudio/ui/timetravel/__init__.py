@@ -114,7 +114,8 @@ def install(window: Any, panel: Any) -> TimeTravel | None:
     from btstudio.engine.replay import read_sources
 
     try:
-        sources = read_sources()
+        aquarium, tree = getattr(source, "input_files", (None, None))
+        sources = read_sources(aquarium, tree_path=tree)  # the files this session runs
     except Exception:  # noqa: BLE001 - unreadable project files: record without saving
         sources = None
     travel = TimeTravel(window, source, panel.view.run_on_source, panel.view.play, sources)
