@@ -3,6 +3,8 @@ replay with its events and reloads, forks that keep the old branch, bounded memo
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 
 from btstudio.engine.session import Session
@@ -162,7 +164,8 @@ def test_log_records_are_kept_once_per_tick_and_a_fork_forgets_the_old_future(
 ) -> None:
     from btstudio.doc.tree_data import NodeData
 
-    s = _session(fish=4)
+    thesis = Path(__file__).resolve().parents[2] / "trees" / "community_fish.yaml"
+    s = Session.from_files(seed=4, fish_count=4, animate=True, tree_path=thesis)  # all fish
     data = s.trees["community_fish"].data.clone()
     data.root.children[0] = NodeData(
         "flee_log",
