@@ -8,7 +8,7 @@ from __future__ import annotations
 import shutil
 from pathlib import Path
 
-from helpers import click, node_point
+from canvas_helpers import click, node_point
 from PySide6.QtCore import QPointF, Qt
 from PySide6.QtGui import QColor, QDropEvent
 from PySide6.QtWidgets import QMessageBox
