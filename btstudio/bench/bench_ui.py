@@ -9,6 +9,11 @@
   other mode): fps, the share of frame time in simulation / geometry / GL, render-only
   fps, GL ms. Baseline: the same frames with the fish drawn by one draw call per fish
   instead of one per batch.
+* ``ui.aquarium.live.<x1.all|x16.off>`` — the studio's real aquarium widget at 1280×720
+  under Xvfb (llvmpipe), 50 fish, the simulation on its worker thread: frames painted per
+  second and the achieved simulation rate (simulated seconds of completed steps per wall
+  second), at ×1 with every overlay on the selected fish and at ×16 with overlays off
+  (:mod:`btstudio.ui.aquarium.live_bench`; skipped without ``xvfb-run``).
 * ``ui.aquarium.skin_us_per_fish.<N>`` — skinning all fish in one batch vs a per-fish
   loop of the same maths (baseline).
 
@@ -19,6 +24,7 @@ PyOpenGL fixes its platform at first import.
 from __future__ import annotations
 
 import json
+import shutil
 import subprocess
 import sys
 from collections.abc import Iterator
@@ -81,6 +87,35 @@ def bench_fps(ctx: BenchContext) -> Iterator[Record]:
             yield Record(f"{single}.gl_ms", r["gl_ms"], "ms")
             for part in ("sim", "geometry", "gl"):
                 yield Record(f"{single}.share.{part}", 100.0 * r[f"{part}_share"], "% of frame")
+
+
+def _live_bench(speed: float, overlays: str, seconds: float) -> dict[str, float] | None:
+    xvfb = shutil.which("xvfb-run")
+    if xvfb is None:
+        sys.stderr.write("ui.aquarium.live: no xvfb-run, skipped\n")
+        return None
+    cmd = [xvfb, "-a", "-s", "-screen 0 1600x1000x24", sys.executable, "-m"]
+    cmd += ["btstudio.ui.aquarium.live_bench", "--speed", str(speed), "--overlays", overlays]
+    cmd += ["--seconds", str(seconds)]
+    result = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    if result.returncode != 0:
+        sys.stderr.write(f"ui.aquarium.live: failed: {result.stderr.strip()[-400:]}\n")
+        return None
+    return json.loads(result.stdout.strip().splitlines()[-1])
+
+
+@benchmark("ui.aquarium.live")
+def bench_live(ctx: BenchContext) -> Iterator[Record]:
+    seconds = 4.0 if ctx.quick else 10.0
+    for speed, overlays, fps_goal, rate_goal in ((1.0, "all", 30, 0.98), (16.0, "off", 20, 15)):
+        name = f"ui.aquarium.live.x{speed:g}.{overlays}"
+        r = _live_bench(speed, overlays, seconds)
+        if r is None:
+            continue
+        yield Record(f"{name}.fps", r["fps"], "fps", goal=f">= {fps_goal} fps")
+        yield Record(f"{name}.realtime", r["realtime"], "sim s / wall s", goal=f">= {rate_goal}")
+        yield Record(f"{name}.step_ms", r["step_ms"], "ms")
+        yield Record(f"{name}.gl_ms", r["gl_ms"], "ms")
 
 
 def _joints(n: int, joints: int = 8) -> np.ndarray:
