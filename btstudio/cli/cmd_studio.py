@@ -16,11 +16,18 @@ from btstudio.cli.errors import CliError
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("trees", nargs="*", metavar="TREE", help="tree files to open in tabs")
+    parser.add_argument(
+        "--recording",
+        metavar="REC",
+        default=None,
+        help="open a recording (.btrec) in the aquarium, at its focus tick (e.g. a failure)",
+    )
 
 
 def run(args: argparse.Namespace) -> int:
     paths = [Path(p) for p in getattr(args, "trees", []) or []]
-    missing = [p for p in paths if not p.is_file()]
+    recording = getattr(args, "recording", None)
+    missing = [p for p in [*paths, *([Path(recording)] if recording else [])] if not p.is_file()]
     if missing:
         raise CliError([f"{p}:0:0: no such file" for p in missing], 1)
     if _no_display():  # Qt would abort with a multi-line message and exit code 134
@@ -33,7 +40,7 @@ def run(args: argparse.Namespace) -> int:
         from btstudio.ui.app import run_studio
     except ImportError as exc:  # pragma: no cover - Qt missing from the installation
         raise CliError(f"btstudio: the studio needs Qt (PySide6): {exc}", 1) from None
-    return run_studio(paths)
+    return run_studio(paths, recording)
 
 
 def _no_display() -> bool:

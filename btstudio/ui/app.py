@@ -86,7 +86,7 @@ def build_window(paths: Sequence[str | Path] = (), with_aquarium: bool = True) -
     window = MainWindow()
     from btstudio.ui.scenarios_panel import install as install_scenarios
 
-    install_scenarios(window)  # behaviour scenarios, run in the background
+    install_scenarios(window, lambda path, tick: open_recording_in(window, path, tick))
     if with_aquarium:
         dock_aquarium(window)
     opened = [window.open_file(p) for p in paths]
@@ -97,10 +97,24 @@ def build_window(paths: Sequence[str | Path] = (), with_aquarium: bool = True) -
     return window
 
 
-def run_studio(paths: Sequence[str | Path] = ()) -> int:
-    """Open the studio and run the event loop; returns the exit code."""
+def open_recording_in(window: MainWindow, path: str | Path, at_tick: int | None = None) -> bool:
+    """Show a recording in the window's aquarium (at ``at_tick``, else its focus)."""
+    travel = getattr(window, "time_travel", None)
+    if travel is None:
+        window.show_message(f"cannot open {path}: the aquarium runs no engine session")
+        return False
+    from btstudio.ui.timetravel import open_recording
+
+    return open_recording(window, travel, str(path), at_tick)
+
+
+def run_studio(paths: Sequence[str | Path] = (), recording: str | Path | None = None) -> int:
+    """Open the studio (showing ``recording`` at its focus tick when given) and run the
+    event loop; returns the exit code."""
     app = application()
     window = build_window(paths)
+    if recording is not None:
+        open_recording_in(window, recording)
     window.show()
     window.offer_recovery()
     return int(app.exec())

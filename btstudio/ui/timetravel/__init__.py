@@ -59,10 +59,13 @@ def save_recording(window: Any, travel: TimeTravel, path: str | None = None) -> 
     return True
 
 
-def open_recording(window: Any, travel: TimeTravel, path: str | None = None) -> bool:
-    """File > Open Recording: the aquarium shows the recorded run from its start; the
-    scrubber covers all of it. The recording stays as it was: editing a tree or dropping
-    food while rewound forks a new timeline."""
+def open_recording(
+    window: Any, travel: TimeTravel, path: str | None = None, at_tick: int | None = None
+) -> bool:
+    """File > Open Recording: the aquarium shows the recorded run from its start — or
+    from ``at_tick``, else the recording's ``focus`` (e.g. the tick a scenario failed);
+    the scrubber covers all of it. The recording stays as it was: editing a tree or
+    dropping food while rewound forks a new timeline."""
     from btstudio.engine.recording import load_recording
     from btstudio.engine.snapshot_file import SnapshotError
     from btstudio.engine.time_machine import TimeMachine
@@ -75,7 +78,8 @@ def open_recording(window: Any, travel: TimeTravel, path: str | None = None) -> 
         if not path:
             return False
     try:
-        machine = TimeMachine.of_recording(load_recording(path), path)
+        recording = load_recording(path)
+        machine = TimeMachine.of_recording(recording, path)
     except LoadError as exc:
         window.show_message(exc.lines()[0])
         return False
@@ -100,9 +104,16 @@ def open_recording(window: Any, travel: TimeTravel, path: str | None = None) -> 
         done.append(True)
 
     travel.run_now(swap)
-    if done:
+    if not done:
+        return False
+    focus = recording.focus_tick if at_tick is None else at_tick
+    if focus is not None:
+        travel.seek(focus)
+        note = f" — {recording.focus_note}" if recording.focus_note and at_tick is None else ""
+        window.show_message(f"recording opened at tick {focus}: {path}{note}")
+    else:
         window.show_message(f"recording opened: {path} ({machine.branch.head} ticks)")
-    return bool(done)
+    return True
 
 
 def install(window: Any, panel: Any) -> TimeTravel | None:
