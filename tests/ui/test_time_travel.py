@@ -237,3 +237,28 @@ def test_open_recording_scrubs_the_recorded_run(studio, tmp_path: Path) -> None:
     bad.write_text("not a zip")
     assert not open_recording(window, travel, str(bad))
     assert window.statusBar().currentMessage().startswith(f"{bad}:0:0: not a recording")
+
+
+def test_a_recording_opens_at_its_focus_tick(studio, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    """A scenario failure's recording (``focus``) opens where it failed, saying why."""
+    from btstudio.engine.replay import Recorder, read_sources
+    from btstudio.engine.session import Session
+    from btstudio.ui.timetravel import open_recording
+
+    window, src, travel = studio
+    recorded = Session.from_files(seed=2, fish_count=5)
+    recorder = Recorder(recorded, read_sources(), every=20)
+    hashes = {}
+    for _ in range(40):
+        recorder.step()
+        hashes[recorded.tick] = state_hash(recorded)
+    rec = recorder.recording()
+    rec.focus_tick, rec.focus_note = 33, "FAIL demo: all fish count == 99"
+    path = tmp_path / "focus.btrec"
+    rec.save(path)
+    assert open_recording(window, travel, str(path))
+    assert src.session.tick == 33 and state_hash(src.session) == hashes[33]
+    message = window.statusBar().currentMessage()
+    assert message == f"recording opened at tick 33: {path} — FAIL demo: all fish count == 99"
+    assert open_recording(window, travel, str(path), at_tick=12)
+    assert src.session.tick == 12 and state_hash(src.session) == hashes[12]
