@@ -68,10 +68,10 @@ class FlowField:
         only links cells whose in-between cells are free), so a fish seeking the next
         waypoint follows the path exactly instead of ping-ponging at corners.
         """
-        ijk = self.grid.cell_of(positions)
-        for _ in range(max(1, steps)):
-            ijk = self.next_cell[ijk[:, 0], ijk[:, 1], ijk[:, 2]]
-        return self.grid.centre_of(ijk)
+        from btstudio.fish.kernels import flow_waypoints
+
+        points = np.ascontiguousarray(positions, dtype=float).reshape(-1, 3)
+        return flow_waypoints(points, self.grid.cell_size, self.next_cell, int(steps))
 
     def lookup(self, positions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(direction, remaining distance) for each position (shape (n, 3) → (n, 3), (n,))."""

@@ -127,17 +127,12 @@ class Perception:
 def _nearest_others(points: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
     """Distances and local indices of each point's ``min(k, m - 1)`` nearest other points.
 
-    All pairs at once; the distance is computed as the kd-tree computes it (the same
-    values), ties go to the lower index.
+    All pairs at once (a compiled kernel); the distance is computed as the kd-tree
+    computes it (the same values), ties go to the lower index.
     """
-    m = points.shape[0]
-    diff = points[None, :, :] - points[:, None, :]
-    d = np.sqrt(
-        diff[..., 0] * diff[..., 0] + diff[..., 1] * diff[..., 1] + diff[..., 2] * diff[..., 2]
-    )
-    d[np.arange(m), np.arange(m)] = np.inf
-    order = np.argsort(d, axis=1, kind="stable")[:, : min(k, m - 1)]
-    return np.take_along_axis(d, order, axis=1), order
+    from btstudio.fish.kernels import nearest_others
+
+    return nearest_others(np.ascontiguousarray(points, dtype=float), int(k))
 
 
 def nearest_food(

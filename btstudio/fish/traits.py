@@ -47,6 +47,8 @@ class Traits:
         self.species_index = np.asarray(species_index, dtype=np.int64)
         self._by_species = _species_columns(self.species)
         self._per_fish = {k: v[self.species_index] for k, v in self._by_species.items()}
+        self._flags: dict[str, np.ndarray] = {}
+        self._active: tuple[float, np.ndarray] | None = None
 
     def __getitem__(self, name: str) -> FloatArray:
         return self._per_fish[name]
@@ -59,13 +61,24 @@ class Traits:
         return self._by_species[name]
 
     def flag(self, name: str) -> np.ndarray:
-        """A boolean parameter per fish (``schooling.schools`` ...)."""
-        return self._per_fish[name] > 0.5
+        """A boolean parameter per fish (``schooling.schools`` ...), computed once."""
+        found = self._flags.get(name)
+        if found is None:
+            found = self._flags[name] = self._per_fish[name] > 0.5
+        return found
 
     def active_hours(self, hour: float) -> np.ndarray:
-        """True for each fish whose species is active at ``hour`` (0..24, wrapping)."""
+        """True for each fish whose species is active at ``hour`` (0..24, wrapping).
+
+        The answer for the last hour asked is kept: leaves ask it many times per step.
+        Do not write into the returned array.
+        """
+        if self._active is not None and self._active[0] == hour:
+            return self._active[1]
         start, end = self._per_fish["schedule.start"], self._per_fish["schedule.end"]
         h = hour % 24.0
         inside = (start <= h) & (h < end)
         wrapped = (h >= start) | (h < end)
-        return np.where(start <= end, inside, wrapped)
+        active = np.where(start <= end, inside, wrapped)
+        self._active = (hour, active)
+        return active
