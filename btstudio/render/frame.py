@@ -133,3 +133,4 @@ class FrameInput:
     light: float = 1.0  # 0 = night, 1 = full day
     overlays: OverlayData | None = None
     selected: int | None = None
+    taps: Array = field(default_factory=lambda: np.zeros((0, 4)))  # recent taps: x, y, z, age s

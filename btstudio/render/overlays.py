@@ -288,15 +288,6 @@ def rest_places(frame: FrameInput) -> LineSet:
     return LineSet.of(np.concatenate([circles(c, ex, ez, r, 24), post]), (0.3, 1.0, 0.85, 0.9))
 
 
-def selection_ring(o: OverlayData, selected: int | None) -> LineSet:
-    """A yellow ring around the selected fish's head, drawn whenever a fish is selected."""
-    if selected is None or not 0 <= selected < o.count:
-        return LineSet.empty()
-    fwd, side, up = frames_of(o.forward[[selected]])
-    r = np.array([0.025 if o.radius is None else max(0.02, 2.5 * float(o.radius[selected]))])
-    return LineSet.of(circles(o.position[[selected]], side, up, r, 28), (1.0, 0.95, 0.2, 1.0))
-
-
 @dataclass
 class OverlayBuild:
     lines: list[LineSet] = field(default_factory=list)
@@ -340,5 +331,4 @@ def build_overlays(
             for i in idx:
                 anchor = o.position[i] + np.array([0.0, 0.03, 0.0])
                 out.labels.append((anchor, o.labels[i], (1.0, 1.0, 1.0)))
-    out.lines.append(selection_ring(o, frame.selected))
     return concat(out.lines), out.labels

@@ -11,9 +11,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from btstudio.render.feedback import feedback_lines
 from btstudio.render.fish_mesh import build_rest_mesh
 from btstudio.render.frame import FrameInput
 from btstudio.render.lighting import Lighting, lighting
+from btstudio.render.line_geometry import concat
 from btstudio.render.mesh import Mesh
 from btstudio.render.overlays import LineSet, OverlaySelection, build_overlays
 from btstudio.render.scenery import PlantField, build_static, food_mesh, glass_edges, glass_panes
@@ -113,6 +115,7 @@ class SceneBuilder:
         labels: list[tuple[Array, str, tuple[float, float, float]]] = []
         if selection is not None and selection.enabled:
             overlays, labels = build_overlays(frame, selection)
+        overlays = concat([overlays, feedback_lines(frame)])  # outline + tap ripples, always
         plants = self._plants.at(frame.time) if self._plants is not None else Mesh.empty()
         return SceneGeometry(
             static=self._static,

@@ -238,11 +238,12 @@ class PlantField:
         )
 
 
-FOOD = np.array([0.62, 0.36, 0.16])
+FOOD = np.array([1.0, 0.68, 0.22])  # bright amber: reads against sand, plants and water
+FOOD_RADIUS = 0.0065  # drawn larger than a real pellet so it shows at the default camera
 
 
-def food_mesh(food: Array, radius: float = 0.0035) -> Mesh:
-    """Food pellets as small spheres (one batch)."""
+def food_mesh(food: Array, radius: float = FOOD_RADIUS) -> Mesh:
+    """Food pellets as small spheres (one batch), exaggerated in size to be seen."""
     food = np.asarray(food, float).reshape(-1, 3)
     return merge(sphere(p, radius, FOOD, subdivisions=1) for p in food)
 

@@ -20,6 +20,7 @@ import numpy as np
 from btstudio.anim.locomotion import LocomotionDebug, Pose
 from btstudio.engine.session import Session
 from btstudio.engine.user_events import UserEvent
+from btstudio.render.feedback import RIPPLE_SECONDS
 from btstudio.render.frame import FishGroup, FrameInput
 from btstudio.render.from_world import decorations as world_decorations
 from btstudio.render.from_world import frame_input, overlay_data, species_looks
@@ -211,7 +212,20 @@ class SessionSource:
             self.world, self.looks, self._groups(), overlays, selected, self._scenery
         )
         frame.fish.groups.extend(self._unposed())
+        frame.taps = self._recent_taps()
         return frame
+
+    def _recent_taps(self) -> np.ndarray:
+        """Taps on the glass still rippling: rows of x, y, z and age in seconds."""
+        now, dt = self.session.time, self.world.dt
+        rows = []
+        for event in reversed(self.session.events):
+            age = now - event.tick * dt
+            if age >= RIPPLE_SECONDS:
+                break
+            if event.type == "tap":
+                rows.append((*event.point, max(age, 0.0)))
+        return np.array(rows, float).reshape(-1, 4)
 
     def _unposed(self) -> list[FishGroup]:
         """Fish of species without an animation pose yet (before the first step, or with
