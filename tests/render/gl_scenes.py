@@ -44,7 +44,7 @@ def main(out: str) -> None:
     selected = int(np.argmax(live.world.fish.position[:, 2]))  # the fish nearest the glass
     selection = OverlaySelection(frozenset({"velocity", "forces"}), scope="selected")
     overlay_frame = live.frame(selection, selected)
-    plain = renderer.render(replace(overlay_frame, overlays=None), camera).image
+    plain = renderer.render(replace(overlay_frame, overlays=None, selected=None), camera).image
     with_overlay_result = renderer.render(overlay_frame, camera, selection)
     lines = with_overlay_result.geometry.overlays.segments.reshape(-1, 3)
     line_px, _ = project(lines, vp, W, H)
