@@ -28,8 +28,9 @@ def _body_width(t: Array, length: float) -> Array:
 
 
 def fish_outline(joints: Array) -> LineSet:
-    """Closed contours around a fish's spine ``joints`` (J, 3), snout first: one in its
-    vertical plane (reads from the side) and one in its horizontal plane (from above)."""
+    """Closed contours around a fish's spine ``joints`` (J, 3), snout first: in its
+    vertical plane (reads from the side) and in its horizontal plane (from above), each
+    drawn twice a few millimetres apart so the outline reads even with 1 px lines."""
     joints = np.asarray(joints, float)
     if len(joints) < 2:
         return LineSet.empty()
@@ -40,15 +41,17 @@ def fish_outline(joints: Array) -> LineSet:
     t = np.concatenate([[0.0], np.cumsum(seg)]) / length
     fwd = np.vstack([joints[0] - joints[1], joints[:-1] - joints[1:]])
     _, side, up = frames_of(fwd)
-    head = joints[0] + (OUTLINE_MARGIN + 0.03 * length) * fwd[0] / np.linalg.norm(fwd[0])
-    tail = joints[-1] - (OUTLINE_MARGIN + 0.03 * length) * fwd[-1] / np.linalg.norm(fwd[-1])
-    width = (_body_width(t, length) + OUTLINE_MARGIN)[:, None]
+    ahead, behind = fwd[0] / np.linalg.norm(fwd[0]), fwd[-1] / np.linalg.norm(fwd[-1])
     loops = []
-    for axis, scale in ((up, 1.0), (side, 0.7)):  # fish are taller than wide
-        a = joints + scale * width * axis
-        b = joints - scale * width * axis
-        ring = np.vstack([head[None], a, tail[None], b[::-1], head[None]])
-        loops.append(np.stack([ring[:-1], ring[1:]], axis=1))
+    for margin in (OUTLINE_MARGIN, 1.7 * OUTLINE_MARGIN):  # a doubled line reads as bold
+        head = joints[0] + (margin + 0.03 * length) * ahead
+        tail = joints[-1] - (margin + 0.03 * length) * behind
+        width = (_body_width(t, length) + margin)[:, None]
+        for axis, scale in ((up, 1.0), (side, 0.7)):  # fish are taller than wide
+            a = joints + scale * width * axis
+            b = joints - scale * width * axis
+            ring = np.vstack([head[None], a, tail[None], b[::-1], head[None]])
+            loops.append(np.stack([ring[:-1], ring[1:]], axis=1))
     return LineSet.of(np.concatenate(loops), OUTLINE_COLOUR)
 
 

@@ -23,8 +23,9 @@ def test_outline_is_a_closed_loop_surrounding_the_selected_fish() -> None:
     lines = fish_outline(joints)
     pts = lines.segments.reshape(-1, 3)
     # every segment ends where the next starts within each loop (closed contours)
-    half = len(lines) // 2
-    for loop in (lines.segments[:half], lines.segments[half:]):
+    quarter = len(lines) // 4  # two margins x (vertical, horizontal) contours
+    for k in range(4):
+        loop = lines.segments[k * quarter : (k + 1) * quarter]
         assert np.allclose(loop[1:, 0], loop[:-1, 1])
         assert np.allclose(loop[0, 0], loop[-1, 1])
     # it reaches past the snout and the tail, and above and below the body
