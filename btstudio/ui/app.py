@@ -23,7 +23,20 @@ def application() -> QApplication:
         app.setOrganizationName(ORGANISATION)
         app.setApplicationName(APPLICATION)
         theme.apply_dark_palette(app)
+    if app.platformName() == "offscreen":
+        _headless_gl()
     return app
+
+
+def _headless_gl() -> None:
+    """On Qt's offscreen platform the aquarium renders through EGL (``image_view``):
+    choose PyOpenGL's platform before anything imports OpenGL."""
+    from btstudio.ui.gl.platform import PlatformError, use_egl
+
+    try:
+        use_egl()
+    except PlatformError:
+        pass  # OpenGL already on another platform: the aquarium dock says it is unavailable
 
 
 def default_tree(trees_dir: Path) -> Path | None:

@@ -50,3 +50,38 @@ def test_session_fixture(session):
     result = pytester.runpytest_subprocess("-q", "-p", "no:cacheprovider", "-p", "no:xvfb")
     result.assert_outcomes(passed=3)
     assert re.search(r"3 passed", result.stdout.str())
+
+
+def test_the_studio_fixture_shows_the_aquarium_offscreen(
+    pytester: pytest.Pytester, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """On Qt's offscreen platform (no X server, no GL context for a QOpenGLWidget) the
+    studio's aquarium renders through headless EGL into an image widget."""
+    pytester.makepyfile(
+        test_team_studio="""
+import numpy as np
+from PySide6.QtGui import QGuiApplication
+
+def test_studio_offscreen(studio, qtbot):
+    assert QGuiApplication.platformName() == "offscreen"
+    view = studio.aquarium_panel.view
+    assert type(view).__name__ == "ImageAquariumView"
+    qtbot.waitUntil(lambda: view.paints >= 3, timeout=20000)
+    image = view.image.convertToFormat(view.image.Format.Format_RGB888)
+    w, h = image.width(), image.height()
+    rgb = np.frombuffer(image.constBits(), np.uint8, h * image.bytesPerLine())
+    rgb = rgb.reshape(h, image.bytesPerLine())[:, : 3 * w].reshape(h, w, 3)
+    assert w > 100 and h > 100
+    assert len(np.unique(rgb.reshape(-1, 3), axis=0)) > 50  # tank, sand, fish: not uniform
+    assert rgb.std() > 10
+    shown = view.grab().toImage()  # the widget paints the rendered image
+    assert shown.pixelColor(w // 2, h // 2) == view.image.pixelColor(w // 2, h // 2)
+    tab = studio.tab()  # the tree canvas, with the default tree's nodes
+    assert tab is not None and tab.view.isVisible() and len(tab.view.scene().items()) > 5
+    studio.grab().save("studio_offscreen.png")
+"""
+    )
+    monkeypatch.setenv("QT_QPA_PLATFORM", "offscreen")
+    result = pytester.runpytest_subprocess("-q", "-p", "no:cacheprovider", "-p", "no:xvfb")
+    result.assert_outcomes(passed=1)
+    assert (pytester.path / "studio_offscreen.png").stat().st_size > 10_000

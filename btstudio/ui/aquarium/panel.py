@@ -15,7 +15,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from PySide6.QtCore import Qt, QTimer
-from PySide6.QtGui import QAction, QActionGroup, QKeySequence
+from PySide6.QtGui import QAction, QActionGroup, QGuiApplication, QKeySequence
 from PySide6.QtWidgets import (
     QComboBox,
     QDoubleSpinBox,
@@ -65,7 +65,12 @@ class AquariumPanel(QWidget):
         threaded: bool = False,
     ) -> None:
         super().__init__(parent)
-        self.view = AquariumView(
+        view_class: type[AquariumView] = AquariumView
+        if QGuiApplication.platformName() == "offscreen":  # no GL context for a QOpenGLWidget
+            from btstudio.ui.aquarium.image_view import ImageAquariumView
+
+            view_class = ImageAquariumView  # type: ignore[assignment]  # same controls
+        self.view = view_class(
             source if source is not None else default_source(), self, threaded=threaded
         )
         self.link: StudioLink | None = None
