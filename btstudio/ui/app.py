@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -33,10 +34,9 @@ def _headless_gl() -> None:
     choose PyOpenGL's platform before anything imports OpenGL."""
     from btstudio.ui.gl.platform import PlatformError, use_egl
 
-    try:
+    # OpenGL already on another platform: the aquarium dock then says it is unavailable
+    with contextlib.suppress(PlatformError):
         use_egl()
-    except PlatformError:
-        pass  # OpenGL already on another platform: the aquarium dock says it is unavailable
 
 
 def default_tree(trees_dir: Path) -> Path | None:

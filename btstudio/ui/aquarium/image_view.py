@@ -33,6 +33,8 @@ from btstudio.ui.aquarium.sim_loop import SimLoop
 from btstudio.ui.aquarium.view import AquariumView
 
 FRAME_MS = 33  # software EGL: ~30 Hz is what a CPU renderer keeps up with
+# the GL view's methods that touch no GL, shared (typed loosely: mypy binds them to it)
+_GL_VIEW: Any = AquariumView
 
 
 class ImageAquariumView(QWidget):
@@ -82,32 +84,32 @@ class ImageAquariumView(QWidget):
         self.timer.timeout.connect(self.render_frame)
         self.timer.start()
 
-    # controls, stats, mouse and tools: exactly the GL view's (they touch no GL)
-    playing = AquariumView.playing
-    pause = AquariumView.pause
-    set_speed = AquariumView.set_speed
-    step_once = AquariumView.step_once
-    skip_ahead = AquariumView.skip_ahead
-    set_time_of_day = AquariumView.set_time_of_day
-    run_on_source = AquariumView.run_on_source
-    _sync_selection = AquariumView._sync_selection
-    set_tool = AquariumView.set_tool
-    set_overlay = AquariumView.set_overlay
-    set_scope = AquariumView.set_scope
-    set_preset = AquariumView.set_preset
-    follow = AquariumView.follow
-    select = AquariumView.select
-    selection = AquariumView.selection
-    fps = AquariumView.fps
-    readout = AquariumView.readout
-    stats_text = AquariumView.stats_text
-    sim_time = AquariumView.sim_time
-    mousePressEvent = AquariumView.mousePressEvent
-    mouseMoveEvent = AquariumView.mouseMoveEvent
-    mouseReleaseEvent = AquariumView.mouseReleaseEvent
-    wheelEvent = AquariumView.wheelEvent
-    click = AquariumView.click
-    stop_simulation = AquariumView.stop_simulation
+    # controls, stats, mouse and tools: exactly the GL view's
+    playing = _GL_VIEW.playing
+    pause = _GL_VIEW.pause
+    set_speed = _GL_VIEW.set_speed
+    step_once = _GL_VIEW.step_once
+    skip_ahead = _GL_VIEW.skip_ahead
+    set_time_of_day = _GL_VIEW.set_time_of_day
+    run_on_source = _GL_VIEW.run_on_source
+    _sync_selection = _GL_VIEW._sync_selection
+    set_tool = _GL_VIEW.set_tool
+    set_overlay = _GL_VIEW.set_overlay
+    set_scope = _GL_VIEW.set_scope
+    set_preset = _GL_VIEW.set_preset
+    follow = _GL_VIEW.follow
+    select = _GL_VIEW.select
+    selection = _GL_VIEW.selection
+    fps = _GL_VIEW.fps
+    readout = _GL_VIEW.readout
+    stats_text = _GL_VIEW.stats_text
+    sim_time = _GL_VIEW.sim_time
+    mousePressEvent = _GL_VIEW.mousePressEvent
+    mouseMoveEvent = _GL_VIEW.mouseMoveEvent
+    mouseReleaseEvent = _GL_VIEW.mouseReleaseEvent
+    wheelEvent = _GL_VIEW.wheelEvent
+    click = _GL_VIEW.click
+    stop_simulation = _GL_VIEW.stop_simulation
 
     def play(self) -> None:
         self.loop.set_playing(True)
