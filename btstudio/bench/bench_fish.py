@@ -66,8 +66,9 @@ class PerFishTrees:
 
     def __init__(self, slot: TreeSlot) -> None:
         self.runners = []
+        root = slot.runtime_data().root  # SubTrees resolved, as the shared tree runs it
         for agent, fish in enumerate(slot.fish.tolist()):
-            tree = Tree.build(slot.data.root, slot.registry)
+            tree = Tree.build(root, slot.registry)
             view = slot.world.tree_view(slot.fish[agent : agent + 1], slot.profile_ids)
             self.runners.append(TreeRunner(tree, 1, seed=slot.seed, world=view, uids=[fish]))
         self.summary = slot.runner.last_summary

@@ -91,6 +91,10 @@ class TreeSlot:
     def name(self) -> str:
         return self.data.name
 
+    def runtime_data(self) -> TreeData:
+        """The tree this slot runs, with every SubTree resolved (ids prefixed)."""
+        return resolve_tree(self.data, self.registry, self.overrides).raise_problems()
+
     def _expand(self, data: TreeData) -> TreeData:
         """The run-time tree of ``data`` (LoadError if a SubTree reference is broken)."""
         resolved = resolve_tree(data, self.registry, self.overrides)
