@@ -87,6 +87,33 @@ def first_generation(session: Session) -> Session:
     return session
 
 
+class ThesisPipeline:
+    """The thesis design's per-fish costs, run side by side as the baseline: per-fish
+    trees (first generation), per-fish object-oriented steering with an all-pairs radar
+    (:mod:`btstudio.steering.reference_oo`, under one profile for every fish) and the
+    per-fish animation loop (the anim bench's ``ScalarLocomotion``). It models the cost of
+    a step, not the same motion: the OO steering moves its own copy of the fish."""
+
+    def __init__(self, session: Session) -> None:
+        from btstudio.bench.bench_anim import ScalarLocomotion, make_pair
+        from btstudio.steering.defaults import default_profiles
+        from btstudio.steering.reference_oo import OOSimulation
+
+        self.session = first_generation(session)
+        self.steering = OOSimulation(session.world, default_profiles()["school"])
+        reference, _ = make_pair(session.world.fish.n, reference=True)
+        self.animation = ScalarLocomotion(reference)
+
+    def step(self) -> None:
+        s = self.session
+        s.fish_world.begin_step()
+        for slot in s.trees.values():
+            slot.tick(s.world.dt)
+        self.steering.step()
+        f = s.world.fish
+        self.animation.update(f.position, f.velocity, f.forward, s.world.dt)
+
+
 def _us_per_fish(ctx: BenchContext, session: Session, steps: int) -> float:
     def run() -> None:
         for _ in range(steps):
@@ -110,6 +137,17 @@ def bench_step(ctx: BenchContext) -> Iterator[Record]:
             record.ratio = base / ours
         yield record
         if n == 50:
+            thesis = ThesisPipeline(bench_session(n))
+            thesis_us = ctx.median_seconds(thesis.step) / n * 1e6
+            yield Record(
+                "fish.step.50.vs_thesis_design",
+                ours,
+                "us/fish-step",
+                "thesis-design pipeline (per-fish trees, OO steering, per-fish animation)",
+                thesis_us,
+                thesis_us / ours,
+                goal=">= 50x",
+            )
             steps_per_s = 1e6 / (ours * n)
             yield Record(
                 "fish.steps_per_s.50",
