@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from btstudio.cli.main import main
@@ -26,10 +28,20 @@ def test_no_display_is_a_one_line_error(monkeypatch: pytest.MonkeyPatch, capsys)
 def test_studio_runs_the_window_with_the_trees(tree_file, monkeypatch: pytest.MonkeyPatch) -> None:
     import btstudio.ui.app as app
 
-    seen: list[list[str]] = []
-    monkeypatch.setattr(app, "run_studio", lambda paths: seen.append([str(p) for p in paths]) or 0)
+    seen: list[tuple[list[str], str | None]] = []
+
+    def fake_run(paths: list[Path], recording: str | None = None) -> int:
+        seen.append(([str(p) for p in paths], recording))
+        return 0
+
+    monkeypatch.setattr(app, "run_studio", fake_run)
     assert main(["studio", str(tree_file)]) == 0
-    assert seen == [[str(tree_file)]]
+    assert seen == [([str(tree_file)], None)]
+    rec = tree_file.parent / "run.btrec"
+    rec.write_bytes(b"PK")
+    assert main(["studio", str(tree_file), "--recording", str(rec)]) == 0
+    assert seen[-1] == ([str(tree_file)], str(rec))
+    assert main(["studio", "--recording", str(tree_file.parent / "none.btrec")]) == 1
 
 
 def test_build_window_falls_back_to_a_new_document(make_window, monkeypatch, tmp_path) -> None:  # type: ignore[no-untyped-def]
