@@ -13,7 +13,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from btstudio.cli.cmd_test import MAX_WORKERS, _progress
+from btstudio.cli.cmd_test import add_run_options, check_run_options, progress_bar
 from btstudio.cli.errors import CliError
 from btstudio.yamlio import LoadError
 
@@ -27,26 +27,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="KEY=LO:HI:STEPS",
         help="a parameter and its range (repeat for a grid)",
     )
-    parser.add_argument(
-        "--seeds",
-        type=int,
-        default=None,
-        metavar="N",
-        help="run seeds 0..N-1 instead of the scenario's own",
-    )
-    parser.add_argument(
-        "--workers",
-        type=int,
-        default=None,
-        metavar="K",
-        help="local worker processes (default: the machine's cores)",
-    )
-    parser.add_argument(
-        "--scheduler",
-        default=None,
-        metavar="ADDRESS",
-        help="run on a Dask distributed cluster (tcp://HOST:PORT)",
-    )
+    add_run_options(parser)
     parser.add_argument(
         "--out",
         default="out/sweeps",
@@ -62,10 +43,7 @@ def run(args: argparse.Namespace) -> int:
     from btstudio.scenario.scenario_file import load_scenario
     from btstudio.scenario.sweep import run_sweep, write_outputs
 
-    if args.seeds is not None and not 1 <= args.seeds <= 10_000:
-        raise CliError("btstudio: usage error: --seeds must be 1 .. 10000", 2)
-    if args.workers is not None and not 1 <= args.workers <= MAX_WORKERS:
-        raise CliError(f"btstudio: usage error: --workers must be 1 .. {MAX_WORKERS}", 2)
+    check_run_options(args)
     try:
         varies = [parse_vary(text) for text in args.vary]
     except OverrideError as exc:
@@ -77,7 +55,7 @@ def run(args: argparse.Namespace) -> int:
     if args.seeds is not None:
         scenario = dataclasses.replace(scenario, seeds=tuple(range(args.seeds)))
     try:
-        sweep = run_sweep(scenario, varies, args.workers, args.scheduler, _progress(True))  # type: ignore[arg-type]
+        sweep = run_sweep(scenario, varies, args.workers, args.scheduler, progress_bar(True))
     except (OverrideError, ValueError) as exc:
         raise CliError(f"btstudio sweep: {exc}", 1) from None
     try:

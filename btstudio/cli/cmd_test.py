@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import sys
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 from btstudio.cli.errors import CliError
@@ -23,12 +24,24 @@ MAX_WORKERS = 256
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("paths", nargs="*", metavar="SCENARIO|FOLDER", help="scenario files")
+    add_run_options(parser)
+    parser.add_argument("--junit", default=None, metavar="OUT", help="write JUnit XML here")
+    parser.add_argument(
+        "--record-failures",
+        default=None,
+        metavar="DIR",
+        help="save a recording of every failing run in DIR",
+    )
+
+
+def add_run_options(parser: argparse.ArgumentParser) -> None:
+    """``--seeds``, ``--workers`` and ``--scheduler`` (``btstudio test`` and ``sweep``)."""
     parser.add_argument(
         "--seeds",
         type=int,
         default=None,
         metavar="N",
-        help="run seeds 0..N-1 instead of each scenario's own",
+        help="run seeds 0..N-1 instead of the scenarios' own",
     )
     parser.add_argument(
         "--workers",
@@ -43,13 +56,16 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="ADDRESS",
         help="run on a Dask distributed cluster (tcp://HOST:PORT)",
     )
-    parser.add_argument("--junit", default=None, metavar="OUT", help="write JUnit XML here")
-    parser.add_argument(
-        "--record-failures",
-        default=None,
-        metavar="DIR",
-        help="save a recording of every failing run in DIR",
-    )
+
+
+def check_run_options(args: argparse.Namespace) -> None:
+    """Usage errors (exit 2) of the options :func:`add_run_options` adds."""
+    if args.seeds is not None and not 1 <= args.seeds <= 10_000:
+        raise CliError("btstudio: usage error: --seeds must be 1 .. 10000", 2)
+    if args.workers is not None and not 1 <= args.workers <= MAX_WORKERS:
+        raise CliError(f"btstudio: usage error: --workers must be 1 .. {MAX_WORKERS}", 2)
+    if args.scheduler is not None and args.workers is not None:
+        raise CliError("btstudio: usage error: give --workers or --scheduler, not both", 2)
 
 
 def scenario_files(paths: list[str]) -> list[Path]:
@@ -71,7 +87,8 @@ def scenario_files(paths: list[str]) -> list[Path]:
     return found
 
 
-def _progress(enabled: bool) -> object:
+def progress_bar(enabled: bool) -> Callable[[int, int], None]:
+    """A progress bar on stderr, at most once a second (a line per update off a TTY)."""
     state = {"last": -1.0, "start": time.perf_counter()}
 
     def show(done: int, total: int) -> None:
@@ -94,12 +111,7 @@ def _progress(enabled: bool) -> object:
 def run(args: argparse.Namespace) -> int:
     from btstudio.scenario.suite import run_suite
 
-    if args.seeds is not None and not 1 <= args.seeds <= 10_000:
-        raise CliError("btstudio: usage error: --seeds must be 1 .. 10000", 2)
-    if args.workers is not None and not 1 <= args.workers <= MAX_WORKERS:
-        raise CliError(f"btstudio: usage error: --workers must be 1 .. {MAX_WORKERS}", 2)
-    if args.scheduler is not None and args.workers is not None:
-        raise CliError("btstudio: usage error: give --workers or --scheduler, not both", 2)
+    check_run_options(args)
     files = scenario_files(args.paths)
     try:
         outcome = run_suite(
@@ -107,7 +119,7 @@ def run(args: argparse.Namespace) -> int:
             seeds=args.seeds,
             workers=args.workers,
             scheduler=args.scheduler,
-            progress=_progress(True),  # type: ignore[arg-type]
+            progress=progress_bar(True),
             record_failures=args.record_failures,
         )
     except LoadError as exc:
