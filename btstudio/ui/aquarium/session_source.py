@@ -14,10 +14,11 @@ steering-only session when the trees cannot be loaded, and keeps the reason in
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from btstudio.anim.locomotion import LocomotionDebug, Pose
+from btstudio.anim.pose import LocomotionDebug, Pose
 from btstudio.engine.session import Session
 from btstudio.engine.user_events import UserEvent
 from btstudio.render.feedback import RIPPLE_SECONDS
@@ -27,9 +28,11 @@ from btstudio.render.from_world import frame_input, overlay_data, species_looks
 from btstudio.render.from_world import rest_places as world_rest_places
 from btstudio.render.from_world import tank_view as world_tank_view
 from btstudio.render.overlays import OverlaySelection
-from btstudio.sim.world import World
 from btstudio.steering.debug import StepDebug
 from btstudio.yamlio import LoadError
+
+if TYPE_CHECKING:  # the view reads the world; only the engine builds or steps one
+    from btstudio.sim import World
 
 
 class SessionSource:
