@@ -24,6 +24,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--docs", metavar="DIR", help="refresh DIR/node-types.md and DIR/formats.md instead"
     )
+    parser.add_argument(
+        "--scenario", action="store_true", help="the schema of scenario files instead"
+    )
 
 
 def _write_docs(folder: Path) -> None:
@@ -47,7 +50,12 @@ def run(args: argparse.Namespace) -> int:
     if args.docs:
         _write_docs(Path(args.docs))
         return 0
-    text = schema_text(tree_schema(make_registry()))
+    if getattr(args, "scenario", False):
+        from btstudio.scenario.scenario_schema import scenario_schema
+
+        text = schema_text(scenario_schema())
+    else:
+        text = schema_text(tree_schema(make_registry()))
     if args.output:
         try:
             atomic_write_text(args.output, text)

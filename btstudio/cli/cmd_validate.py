@@ -27,6 +27,7 @@ FORMATS: dict[str, str] = {
     "tree/1": "btstudio.doc.tree_file:validate_tree_file",
     "species/1": "btstudio.engine.species_check:check_species_file",
     "aquarium/1": "btstudio.sim.aquarium_file:check_aquarium_file",
+    "scenario/1": "btstudio.scenario.scenario_file:check_scenario_file",
 }
 
 Validator = Callable[[str, Registry], list[Problem]]

@@ -174,6 +174,7 @@ def load_scenario(
 
 def check_scenario_file(path: str | os.PathLike[str], registry: Any = None) -> list[Problem]:
     """Every problem of the scenario at ``path`` (empty when valid); for ``validate``."""
+    del registry  # scenario files name no node types
     try:
         load_scenario(path)
     except LoadError as exc:

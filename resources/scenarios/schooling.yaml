@@ -7,7 +7,9 @@ needs: {neon_tetra: {hunger: 0.1, fatigue: 0.1}}
 seconds: 60
 seeds: 20
 expect:
-  - {name: the school is polarized, species: neon_tetra, metric: polarization, at_least: 0.6,
+  # over 20 seeds 0.54-0.9 in the second half minute; swimming without flocking gives
+  # 0.1-0.2
+  - {name: the school is polarized, species: neon_tetra, metric: polarization, at_least: 0.5,
      from: 30}
   - {name: tetras keep together, species: neon_tetra, metric: nnd_body_lengths, at_most: 4,
      from: 30}

@@ -189,3 +189,25 @@ expect:
     value = evaluate(scenario.expectations[1], probe.series())
     worst = failed[0].split("worst ")[1].split(" (seed")[0]
     assert value is not None and f"{value:g}" == worst
+
+
+def test_validate_and_the_json_schema_know_scenario_files(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    import json
+
+    import jsonschema
+    import yaml
+
+    from btstudio.scenario.shipped import SCENARIOS_DIR
+
+    assert main(["validate", str(SCENARIOS_DIR)]) == 0
+    bad = write_scenario(tmp_path, "expect:\n  - {all: true, metric: nope, equals: 0}\n")
+    assert main(["validate", str(bad)]) == 1
+    assert capsys.readouterr().out.startswith(f"{bad}:4:25: 'metric' must be one of")
+    assert main(["schema", "--scenario"]) == 0
+    schema = json.loads(capsys.readouterr().out)
+    for path in sorted(SCENARIOS_DIR.glob("*.yaml")):
+        jsonschema.validate(yaml.safe_load(path.read_text(encoding="utf-8")), schema)
+    with pytest.raises(jsonschema.ValidationError):
+        jsonschema.validate(yaml.safe_load(bad.read_text(encoding="utf-8")), schema)
