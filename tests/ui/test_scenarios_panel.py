@@ -47,16 +47,16 @@ def test_run_results_and_the_failure_recording(qtbot, tmp_path: Path) -> None:  
         "they flee: neon_tetra flee_events >= 1 (whole run)",
         "never: neon_tetra food_eaten >= 50 (whole run)",
     ]
-    ticks = []
+    during_run: list[bool] = []  # the GUI thread's timer firing, and whether a run was on
     timer = QTimer()
-    timer.timeout.connect(lambda: ticks.append(1))
-    timer.start(10)
+    timer.timeout.connect(lambda: during_run.append(panel.running))
+    timer.start(5)
     panel.tree.setCurrentItem(flight.child(1))
     qtbot.mouseClick(panel.run_selected, Qt.MouseButton.LeftButton)
     assert panel.running and not panel.run_all.isEnabled()
     qtbot.waitUntil(lambda: not panel.running, timeout=300_000)
     timer.stop()
-    assert len(ticks) >= 5  # the GUI thread kept running its timers during the run
+    assert any(during_run)  # the GUI thread kept running its timers while the run went on
     assert flight.text(1) == "FAIL" and flight.foreground(1).color() == FAIL_COLOUR
     good, bad = flight.child(0), flight.child(1)
     assert good.text(1) == "PASS" and good.foreground(1).color() == PASS_COLOUR
