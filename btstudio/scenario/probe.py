@@ -18,7 +18,6 @@ import numpy as np
 
 from btstudio.engine.run_metrics import Metrics
 from btstudio.engine.session import Session
-from btstudio.scenario.metrics import METRICS
 
 NEEDS = ("hunger", "stress", "fatigue")
 _COUNTERS = ("food_eaten", "flee_events", "chases", "feints")
@@ -148,8 +147,3 @@ class Probe:
             branch_total=np.array(self.total_rows),
             event_ticks=event_ticks,
         )
-
-
-def known_metric(name: str) -> bool:
-    """Whether ``name`` is a metric the probe can answer."""
-    return name in METRICS

@@ -41,6 +41,7 @@ from btstudio.fish.species import Species, load_species_dir
 from btstudio.project_files import DEFAULT_AQUARIUM, SPECIES_DIR
 from btstudio.scenario.metrics import METRICS
 from btstudio.sim.aquarium import Aquarium, ClockSettings, PopulationEntry
+from btstudio.sim.aquarium_file import START_NEEDS as NEED_NAMES
 from btstudio.sim.aquarium_file import load_aquarium
 from btstudio.yamlio import FieldChecker as Checker
 from btstudio.yamlio import LoadError, Located, Problem, load_located
@@ -50,7 +51,6 @@ MAX_SEEDS = 10_000
 MAX_SECONDS = 86_400.0
 MAX_FISH_PER_SPECIES = 5_000
 COMPARATORS = ("at_least", "at_most", "equals")
-NEED_NAMES = ("hunger", "stress", "fatigue")
 _TOP_KEYS = (
     "btstudio",
     "name",
@@ -156,7 +156,6 @@ class Scenario:
     seeds: tuple[int, ...]
     events: tuple[UserEvent, ...]
     expectations: tuple[Expectation, ...]
-    start_needs: Mapping[str, Mapping[str, float]]
     description: str = ""
 
 
@@ -236,7 +235,6 @@ def parse_scenario(
             seeds=seeds,
             events=tuple(events),
             expectations=tuple(expectations),
-            start_needs=needs,
             description=description if isinstance(description, str) else "",
         ),
         [],
