@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import inspect
 import os
 import sys
 from collections.abc import Callable
@@ -19,10 +20,12 @@ from pathlib import Path
 from btstudio.cli.errors import CliError
 from btstudio.engine.node_types import make_registry
 from btstudio.registry import Registry
-from btstudio.yamlio import LoadError, Problem, load_located
+from btstudio.yamlio import LoadError, Located, Problem, load_located
 
-#: Format tag -> ``"module:function"`` with ``function(path, registry) -> list[Problem]``.
-#: Adding a format is one line here; the module is imported only when a file needs it.
+#: Format tag -> ``"module:function"`` with ``function(path, registry) -> list[Problem]``;
+#: a function that also takes ``located=`` gets the file as already read (each file is
+#: read once). Adding a format is one line here; the module is imported only when a file
+#: needs it.
 FORMATS: dict[str, str] = {
     "tree/1": "btstudio.doc.tree_file:validate_tree_file",
     "species/1": "btstudio.engine.species_check:check_species_file",
@@ -30,7 +33,7 @@ FORMATS: dict[str, str] = {
     "scenario/1": "btstudio.scenario.scenario_file:check_scenario_file",
 }
 
-Validator = Callable[[str, Registry], list[Problem]]
+Validator = Callable[..., list[Problem]]
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -45,36 +48,36 @@ def _validator(tag: str) -> Validator:
     return found
 
 
-def format_tag_problem(path: str) -> tuple[str | None, list[Problem]]:
-    """The file's format tag, or the located problem that stops us from knowing it."""
+def format_tag_problem(path: str) -> tuple[str | None, Located | None, list[Problem]]:
+    """The file's format tag and its parsed text, or the located problem that stops us
+    from knowing it (a FIFO or device is refused here, never read)."""
     try:
         located = load_located(path)
     except LoadError as exc:
-        return None, exc.problems
+        return None, None, exc.problems
     known = ", ".join(sorted(FORMATS))
     data = located.data
     if not isinstance(data, dict) or "btstudio" not in data:
         what = "file" if isinstance(data, dict) else "file is not a mapping; it"
-        return None, [
-            located.problem((), f"{what} has no 'btstudio:' format tag (known formats: {known})")
-        ]
+        message = f"{what} has no 'btstudio:' format tag (known formats: {known})"
+        return None, located, [located.problem((), message)]
     tag = data["btstudio"]
     if tag not in FORMATS:
-        return None, [
-            located.problem(
-                ("btstudio",),
-                f"unknown format tag {located.as_written(('btstudio',))} (known formats: {known})",
-            )
-        ]
-    return str(tag), []
+        written = located.as_written(("btstudio",))
+        message = f"unknown format tag {written} (known formats: {known})"
+        return None, located, [located.problem(("btstudio",), message)]
+    return str(tag), located, []
 
 
 def validate_file(path: str, registry: Registry) -> list[Problem]:
-    """Every problem of one file, whatever its format."""
-    tag, problems = format_tag_problem(path)
+    """Every problem of one file, whatever its format (the file is read once)."""
+    tag, located, problems = format_tag_problem(path)
     if tag is None:
         return problems
-    return _validator(tag)(path, registry)
+    check = _validator(tag)
+    if "located" in inspect.signature(check).parameters:
+        return check(path, registry, located=located)
+    return check(path, registry)
 
 
 def expand(paths: list[str]) -> list[str]:

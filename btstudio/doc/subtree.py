@@ -127,7 +127,8 @@ class SubtreeResolver:
     ``overrides`` maps paths of included files to the in-memory trees that stand for
     them (the studio's open, possibly unsaved, documents). ``cache`` (a dict the caller
     keeps, e.g. an editor tab revalidating after every edit) holds parsed files by path,
-    reused while their size and modification time are unchanged.
+    reused while their size and modification time are unchanged. ``preparsed`` holds
+    files the caller has already read (``validate`` reads each file once).
     """
 
     def __init__(
@@ -135,13 +136,17 @@ class SubtreeResolver:
         registry: Registry,
         overrides: Mapping[str, TreeData] | None = None,
         cache: ParseCache | None = None,
+        preparsed: Mapping[str, Located] | None = None,
     ) -> None:
         self.registry = registry
         self.overrides = {file_key(p): t for p, t in (overrides or {}).items()}
         self.cache = cache
+        self.preparsed = dict(preparsed or {})
 
     def _parse(self, name: str) -> Located:
         """The parsed file ``name`` (from the cache while it is unchanged on disk)."""
+        if name in self.preparsed:
+            return self.preparsed[name]
         if self.cache is None:
             return load_located(name)
         try:

@@ -19,14 +19,14 @@ from __future__ import annotations
 
 import os
 
-from btstudio.doc.subtree import Resolved, resolve_file, resolve_tree
+from btstudio.doc.subtree import Resolved, SubtreeResolver, resolve_file, resolve_tree
 from btstudio.doc.tree_data import TreeData
 from btstudio.doc.tree_load import loads_tree, read_located_tree
 from btstudio.doc.tree_save import dump_tree, save_tree, tree_to_data
 from btstudio.doc.tree_schema import SCHEMA_PATH, schema_text, shipped_tree_schema, tree_schema
 from btstudio.doc.tree_validate import ID_PATTERN, valid_id, validate_tree
 from btstudio.registry import Registry
-from btstudio.yamlio import Problem
+from btstudio.yamlio import Located, Problem
 
 __all__ = [
     "ID_PATTERN",
@@ -75,7 +75,14 @@ def load_expanded_tree(path: str | os.PathLike[str], registry: Registry) -> Tree
     return resolve_file(path, registry).raise_problems()
 
 
-def validate_tree_file(path: str | os.PathLike[str], registry: Registry) -> list[Problem]:
+def validate_tree_file(
+    path: str | os.PathLike[str], registry: Registry, located: Located | None = None
+) -> list[Problem]:
     """Every problem of the tree file at ``path`` and of the files it includes
-    (``btstudio validate``'s ``tree/1``)."""
-    return resolve_file(path, registry).problems
+    (``btstudio validate``'s ``tree/1``); ``located`` is the file already parsed, so
+    it is not read again."""
+    if located is None:
+        return resolve_file(path, registry).problems
+    return (
+        SubtreeResolver(registry, preparsed={os.fspath(path): located}).resolve_file(path).problems
+    )

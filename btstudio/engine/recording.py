@@ -33,6 +33,7 @@ import yaml
 from btstudio.engine.user_events import EVENT_TYPES, UserEvent
 from btstudio.yamlio import LoadError, Located, Problem, atomic_write_bytes, loads_located, within
 from btstudio.yamlio.located import MAX_BYTES
+from btstudio.yamlio.regular import open_regular
 
 FORMAT = "btstudio-recording"
 VERSION = 1
@@ -170,15 +171,14 @@ class _Archive:
 
     def __init__(self, path: str | os.PathLike[str]) -> None:
         self.name = os.fspath(path)
+        handle = open_regular(path, self.name)  # a FIFO or device: refused, never a hang
         try:
-            self.zip = zipfile.ZipFile(path)
-        except FileNotFoundError:
-            raise self.error("cannot read file: No such file or directory") from None
-        except IsADirectoryError:
-            raise self.error("cannot read file: it is a directory") from None
+            self.zip = zipfile.ZipFile(handle)
         except OSError as exc:
+            handle.close()
             raise self.error(f"cannot read file: {exc.strerror or exc}") from None
         except (zipfile.BadZipFile, ValueError, EOFError) as exc:
+            handle.close()
             raise self.error(f"not a recording (a zip archive expected; {exc})") from None
         if len(self.zip.infolist()) > MAX_MEMBERS:
             raise self.error(f"archive has more than {MAX_MEMBERS} members")

@@ -33,14 +33,17 @@ from btstudio.engine.snapshot import Snapshot, capture
 from btstudio.engine.snapshot_file import _FileRestore, read_payload, to_payload
 from btstudio.engine.state_hash import state_hash
 from btstudio.yamlio import LoadError, Problem
+from btstudio.yamlio.located import MAX_BYTES
+from btstudio.yamlio.regular import read_regular
 
 FILE_SNAPSHOT_EVERY = 60  # ticks between snapshots in a file: <= 59 steps to any tick
 
 
 def _read(path: Path) -> str:
+    raw = read_regular(path, MAX_BYTES)  # a FIFO or device: refused, never a hang
     try:
-        return path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as exc:
+        return raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
         raise LoadError([Problem(str(path), 0, 0, f"cannot read file: {exc}")]) from None
 
 

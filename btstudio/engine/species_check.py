@@ -43,12 +43,16 @@ def check_appearance(located: Located) -> list[Problem]:
     return []
 
 
-def check_species_file(path: str | os.PathLike[str], registry: Any = None) -> list[Problem]:
-    """Every problem of the species file at ``path`` (empty when valid)."""
+def check_species_file(
+    path: str | os.PathLike[str], registry: Any = None, located: Located | None = None
+) -> list[Problem]:
+    """Every problem of the species file at ``path`` (empty when valid); ``located`` is
+    the file already parsed (``validate`` reads each file once)."""
     del registry  # species files name no node types
-    try:
-        located = load_located(path)
-    except LoadError as exc:
-        return list(exc.problems)
+    if located is None:
+        try:
+            located = load_located(path)
+        except LoadError as exc:
+            return list(exc.problems)
     _, problems = parse_species(located)
     return problems + check_appearance(located)

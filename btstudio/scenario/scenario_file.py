@@ -160,10 +160,13 @@ class Scenario:
 
 
 def load_scenario(
-    path: str | os.PathLike[str], species_dir: str | os.PathLike[str] | None = None
+    path: str | os.PathLike[str],
+    species_dir: str | os.PathLike[str] | None = None,
+    located: Located | None = None,
 ) -> Scenario:
-    """Load and check a scenario file; raise :class:`LoadError` with every problem."""
-    located = load_located(path)
+    """Load and check a scenario file; raise :class:`LoadError` with every problem
+    (``located``: the file already parsed, as ``validate`` reads each file once)."""
+    located = located if located is not None else load_located(path)
     scenario, problems = parse_scenario(located, Path(path), species_dir)
     if problems or scenario is None:
         ordered = sorted(problems, key=lambda p: (p.line, p.column))
@@ -171,11 +174,13 @@ def load_scenario(
     return scenario
 
 
-def check_scenario_file(path: str | os.PathLike[str], registry: Any = None) -> list[Problem]:
+def check_scenario_file(
+    path: str | os.PathLike[str], registry: Any = None, located: Located | None = None
+) -> list[Problem]:
     """Every problem of the scenario at ``path`` (empty when valid); for ``validate``."""
     del registry  # scenario files name no node types
     try:
-        load_scenario(path)
+        load_scenario(path, located=located)
     except LoadError as exc:
         return exc.problems
     return []

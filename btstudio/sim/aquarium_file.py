@@ -278,15 +278,18 @@ def discover_species_names(path: str | os.PathLike[str], levels: int = 3) -> set
 
 
 def load_aquarium(
-    path: str | os.PathLike[str], known_species: Collection[str] | None = None
+    path: str | os.PathLike[str],
+    known_species: Collection[str] | None = None,
+    located: Located | None = None,
 ) -> Aquarium:
     """Load and check an aquarium file; raise :class:`LoadError` with every problem.
 
     ``known_species`` defaults to the built-in species table
     (:data:`btstudio.sim.species_params.BUILTIN_SPECIES`) plus the species files found by
     :func:`discover_species_names`; pass the names the fish layer knows to be exact.
+    ``located`` is the file already parsed (``validate`` reads each file once).
     """
-    located = load_located(path)
+    located = located if located is not None else load_located(path)
     known = (
         set(BUILTIN_SPECIES) | discover_species_names(path)
         if known_species is None
@@ -302,6 +305,7 @@ def check_aquarium_file(
     path: str | os.PathLike[str],
     registry: Any = None,
     known_species: Collection[str] | None = None,
+    located: Located | None = None,
 ) -> list[Problem]:
     """Every problem of the aquarium file at ``path`` (empty when it is valid).
 
@@ -310,7 +314,7 @@ def check_aquarium_file(
     """
     del registry
     try:
-        load_aquarium(path, known_species)
+        load_aquarium(path, known_species, located)
     except LoadError as exc:
         return list(exc.problems)
     return []

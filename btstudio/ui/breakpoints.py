@@ -25,7 +25,10 @@ from PySide6.QtCore import QObject, QTimer, Signal
 
 from btstudio.bt.expression import check_expression
 from btstudio.engine.stop_conditions import StudioBreakpoint, sync_stops
+from btstudio.yamlio import LoadError
 from btstudio.yamlio.atomic import atomic_write_text
+from btstudio.yamlio.located import MAX_BYTES
+from btstudio.yamlio.regular import read_regular
 
 SIDECAR_SUFFIX = ".btsession"
 FORMAT = "btstudio-session/1"
@@ -43,8 +46,8 @@ def load_sidecar(tree_path: str | Path) -> dict[str, StudioBreakpoint]:
     """The breakpoints saved beside ``tree_path`` ({} when none or unreadable)."""
     path = sidecar_path(tree_path)
     try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError, yaml.YAMLError):
+        data = yaml.safe_load(read_regular(path, MAX_BYTES).decode("utf-8"))
+    except (LoadError, UnicodeDecodeError, yaml.YAMLError):  # a FIFO is refused, not read
         return {}
     out: dict[str, StudioBreakpoint] = {}
     if not isinstance(data, dict) or data.get("format") != FORMAT:

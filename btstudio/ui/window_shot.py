@@ -5,10 +5,11 @@ from __future__ import annotations
 import tempfile
 from pathlib import Path
 
-from PySide6.QtCore import QSettings
+from PySide6.QtCore import QBuffer, QByteArray, QIODevice, QSettings
 
 from btstudio.ui.app import application, default_tree, find_trees_dir
 from btstudio.ui.main_window import MainWindow
+from btstudio.yamlio import atomic_write_bytes
 
 
 def render_window(
@@ -49,9 +50,12 @@ def render_window(
             app.processEvents()
         image = window.grab()  # GL docks are grabbed through their framebuffers
         out = Path(out_path)
-        out.parent.mkdir(parents=True, exist_ok=True)
-        if not image.save(str(out), "PNG"):
-            raise OSError(f"could not write {out}")
+        encoded = QByteArray()
+        buffer = QBuffer(encoded)
+        buffer.open(QIODevice.OpenModeFlag.WriteOnly)
+        if not image.save(buffer, "PNG"):
+            raise OSError(f"could not encode {out}")
+        atomic_write_bytes(out, bytes(encoded.data()))
         window.autosave_timer.stop()
         for t in window.all_tabs():
             t.stack.set_clean()

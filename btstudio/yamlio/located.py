@@ -30,6 +30,7 @@ from typing import Any
 import yaml
 
 from btstudio.yamlio.problem import LoadError, Problem
+from btstudio.yamlio.regular import read_regular
 
 MAX_DEPTH = 128
 MAX_BYTES = 4 * 1024 * 1024
@@ -187,19 +188,7 @@ def _mark(mark: Any) -> tuple[int, int]:
 def load_located(path: str | os.PathLike[str], display_name: str | None = None) -> Located:
     """Read and safely parse the YAML file at ``path``; raise :class:`LoadError` if bad."""
     name = display_name or os.fspath(path)
-    try:
-        size = os.path.getsize(path)
-        if size > MAX_BYTES:
-            raise LoadError(
-                [Problem(name, 0, 0, f"file is {size} bytes; at most {MAX_BYTES} are accepted")]
-            )
-        with open(path, "rb") as handle:
-            raw = handle.read(MAX_BYTES + 1)
-    except IsADirectoryError:
-        raise LoadError([Problem(name, 0, 0, "cannot read file: it is a directory")]) from None
-    except OSError as exc:
-        reason = exc.strerror or str(exc)
-        raise LoadError([Problem(name, 0, 0, f"cannot read file: {reason}")]) from None
+    raw = read_regular(path, MAX_BYTES, name)  # a FIFO, device or folder: refused, located
     return loads_located(raw, name)
 
 
