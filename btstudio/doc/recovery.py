@@ -2,7 +2,11 @@
 
 Each open document with unsaved changes is written (atomically) to
 ``<folder>/<key>.yaml`` with a ``<key>.json`` note naming the original file. A clean
-save or close removes both; whatever is left at start-up is what a crash lost.
+save or close removes both; whatever is left at start-up is what a crash lost. Files
+are keyed by their path; an untitled tree by its document (not its name), so renaming
+it, or Save As, never leaves an entry behind to be offered at the next start. The
+writes are atomic (:mod:`btstudio.yamlio.atomic`): temporary files a killed autosave
+left here are swept by the studio at start.
 """
 
 from __future__ import annotations

@@ -173,6 +173,8 @@ class MainWindow(WindowFiles):
         self.resize(1600, 1000)
         self._default_sizes()
         self._default_state = self.saveState()
+        self.autosave_ms = autosave_ms
+        self._recovery_written: dict[int, str] = {}
         self.autosave_timer = QTimer(self)
         self.autosave_timer.setInterval(autosave_ms)
         self.autosave_timer.timeout.connect(self.autosave)
@@ -474,7 +476,7 @@ class MainWindow(WindowFiles):
                 event.ignore()
                 return
         for tab in self.all_tabs():
-            self.recovery.discard(self._recovery_key(tab))
+            self._discard_recovery(tab)
         self.autosave_timer.stop()
         self.save_layout()
         for tab in self.all_tabs():

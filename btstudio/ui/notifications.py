@@ -55,7 +55,8 @@ class _Banner(QFrame):
         self.notice = notice
         self.setObjectName(f"notice.{notice.key}")
         colour = LEVEL_COLOURS.get(notice.level, LEVEL_COLOURS["info"])
-        self.setStyleSheet(f"QFrame#{self.objectName()} {{ background: {colour}; }}")
+        # an attribute selector: "#notice.save:1" would read as an id plus a class
+        self.setStyleSheet(f'QFrame[objectName="{self.objectName()}"] {{ background: {colour}; }}')
         row = QHBoxLayout(self)
         row.setContentsMargins(8, 3, 4, 3)
         self.label = QLabel(notice.text)

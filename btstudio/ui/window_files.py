@@ -7,6 +7,8 @@ tests patch so that no modal dialog ever blocks a run.
 
 from __future__ import annotations
 
+import contextlib
+import os
 import re
 import time
 from pathlib import Path
@@ -21,15 +23,18 @@ from btstudio.doc.recovery import RecoveryStore
 from btstudio.doc.tree_file import read_located_tree, read_tree
 from btstudio.ui.editor_tab import EditorTab
 from btstudio.yamlio import LoadError, loads_located
+from btstudio.yamlio.atomic import remove_orphans
 
 if TYPE_CHECKING:
-    from PySide6.QtCore import QSettings
+    from PySide6.QtCore import QSettings, QTimer
     from PySide6.QtWidgets import QMenu, QTabWidget
 
     from btstudio.registry import Registry
 
 MAX_RECENT = 10
 GENERATED_NAME = re.compile(r"untitled(_\d+)?")  # what New Tree names a tree
+AUTOSAVE_RETRY_MS = 5_000  # while autosave fails, it is retried this often
+AUTOSAVE_NOTICE = "autosave"
 
 
 class WindowFiles(QMainWindow):
@@ -41,6 +46,9 @@ class WindowFiles(QMainWindow):
     tabs: QTabWidget
     recent_menu: QMenu
     last_load_errors: list[str]
+    autosave_timer: QTimer
+    autosave_ms: int
+    _recovery_written: dict[int, str]  # id(tab) -> the recovery key last written for it
 
     # provided by MainWindow
     def tab(self, index: int | None = None) -> EditorTab | None:
@@ -139,7 +147,7 @@ class WindowFiles(QMainWindow):
         self.resolve(key)
         if tab.doc.path is not None:
             self.resolve(f"duplicates:{tab.doc.path}")  # the renamed ids are in the file now
-        self.recovery.discard(self._recovery_key(tab))
+        self._discard_recovery(tab)
         self._add_recent(saved)
         self.show_message(f"saved {saved}")
         self._tab_state(tab)
@@ -157,12 +165,8 @@ class WindowFiles(QMainWindow):
         path, _ = QFileDialog.getSaveFileName(self, "Save tree as", start, "Tree files (*.yaml)")
         if not path:
             return False
-        old_key = self._recovery_key(tab)
         self._name_from_file(tab, Path(path))
-        ok = self.save_tab(tab, path)
-        if ok:
-            self.recovery.discard(old_key)
-        return ok
+        return self.save_tab(tab, path)  # drops the recovery entry under the old name
 
     @staticmethod
     def _name_from_file(tab: EditorTab, path: Path) -> None:
@@ -196,7 +200,7 @@ class WindowFiles(QMainWindow):
         tab = self.tab(index)
         if tab is None or not self.confirm_close(tab):
             return False
-        self.recovery.discard(self._recovery_key(tab))
+        self._discard_recovery(tab)
         self.tabs.removeTab(self.tabs.indexOf(tab))
         tab.close_document()
         tab.deleteLater()
@@ -207,22 +211,79 @@ class WindowFiles(QMainWindow):
 
     # ------------------------------------------------------------------ recovery
     def _recovery_key(self, tab: EditorTab) -> str:
-        return RecoveryStore.key_for(tab.doc.path, f"{id(tab.doc)}:{tab.doc.tree.name}")
+        """The file's key, or for an untitled tree one that its name does not change
+        (renaming it must not leave the old entry behind), unique to this process."""
+        return RecoveryStore.key_for(tab.doc.path, f"{os.getpid()}:{id(tab.doc)}")
+
+    def _discard_recovery(self, tab: EditorTab) -> None:
+        """Drop the tab's recovery entry, under its current key and the last written."""
+        keys = {self._recovery_key(tab)}
+        written = self._recovery_written.pop(id(tab), None)
+        if written is not None:
+            keys.add(written)
+        for key in keys:
+            self._forget(key)
+
+    def _forget(self, key: str) -> None:
+        # a read-only recovery folder: the entry stays stale, the next start asks
+        with contextlib.suppress(OSError):
+            self.recovery.discard(key)
 
     def autosave(self) -> int:
-        """Write every unsaved tab to its recovery file; returns how many were written."""
+        """Write every unsaved tab to its recovery file; returns how many were written.
+
+        Runs from a timer, so nothing may escape: a failure (disk full, read-only or
+        missing recovery folder) raises the standing "autosave" notice (banner + Problems
+        row, non-modal), the next attempt comes after :data:`AUTOSAVE_RETRY_MS`, and the
+        first autosave that works again clears the notice and the normal pace returns.
+        A tab whose key changed (Save As, a new name) loses its old entry.
+        """
         written = 0
+        failures: list[str] = []
         for tab in self.all_tabs():
             key = self._recovery_key(tab)
-            if tab.dirty:
+            before = self._recovery_written.get(id(tab))
+            if before is not None and before != key:
+                self._forget(before)
+                del self._recovery_written[id(tab)]
+            if not tab.dirty:
+                self._forget(key)
+                self._recovery_written.pop(id(tab), None)
+                continue
+            try:
                 self.recovery.write(key, tab.doc.path, tab.title, tab.text())
-                written += 1
-            else:
-                self.recovery.discard(key)
+            except (OSError, ValueError) as exc:
+                failures.append(f"{tab.title}: {_reason(exc)}")
+                continue
+            self._recovery_written[id(tab)] = key
+            written += 1
+        self._autosave_outcome(failures)
         return written
 
+    def _autosave_outcome(self, failures: list[str]) -> None:
+        if not failures:
+            self.resolve(AUTOSAVE_NOTICE)
+            if self.autosave_timer.interval() != self.autosave_ms:
+                self.autosave_timer.setInterval(self.autosave_ms)
+            return
+        retry = min(AUTOSAVE_RETRY_MS, self.autosave_ms)
+        self.notify(
+            AUTOSAVE_NOTICE,
+            f"autosave failed — unsaved changes are not backed up in {self.recovery.folder} "
+            f"({'; '.join(failures)}); retrying every {retry / 1000:g} s",
+        )
+        self.autosave_timer.setInterval(retry)
+
+    def sweep_orphans(self) -> int:
+        """Remove temporary files that killed saves left (ours, older than this
+        process) in the recovery folder and the folders of the recent files."""
+        folders = {self.recovery.folder, *(p.parent for p in self._recent())}
+        return sum(remove_orphans(folder) for folder in sorted(folders))
+
     def offer_recovery(self) -> list[EditorTab]:
-        """Offer back what a crash left in the recovery folder; opens what is accepted."""
+        """Offer back what a crash left in the recovery folder; opens what is accepted
+        (at start: the litter of killed saves is swept first)."""
+        self.sweep_orphans()
         opened = []
         for entry in self.recovery.entries():
             when = time.strftime("%Y-%m-%d %H:%M", time.localtime(entry.saved_at))
@@ -235,22 +296,22 @@ class WindowFiles(QMainWindow):
                 QMessageBox.StandardButton.Yes,
             )
             if answer != QMessageBox.StandardButton.Yes:
-                self.recovery.discard(entry.key)
+                self._forget(entry.key)
                 continue
             try:
                 located = loads_located(entry.text(), str(entry.text_path))
             except LoadError as exc:
                 QMessageBox.critical(self, "Recovery failed", "\n".join(exc.lines()))
-                self.recovery.discard(entry.key)
+                self._forget(entry.key)
                 continue
             tree, _problems = read_located_tree(located, self.registry)  # shown live
             if tree is None:
                 QMessageBox.critical(self, "Recovery failed", f"{entry.title}: not a tree")
-                self.recovery.discard(entry.key)
+                self._forget(entry.key)
                 continue
             tab = self.add_document(TreeDocument(tree, self.registry, entry.original))
             tab.stack.set_dirty()
-            self.recovery.discard(entry.key)
+            self._forget(entry.key)
             self.autosave()
             opened.append(tab)
         return opened
@@ -286,3 +347,11 @@ class WindowFiles(QMainWindow):
             action.setToolTip(str(path))
             action.triggered.connect(lambda _c=False, p=path: self.open_file(p))
         self.recent_menu.setEnabled(bool(self._recent()))
+
+
+def _reason(exc: BaseException) -> str:
+    """Why a write failed, briefly: an OSError's reason ("Read-only file system"; the
+    notice names the folder), else the message."""
+    if isinstance(exc, OSError) and exc.strerror:
+        return exc.strerror
+    return str(exc)
