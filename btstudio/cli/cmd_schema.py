@@ -34,9 +34,7 @@ def _write_docs(folder: Path) -> None:
 
     formats = folder / "formats.md"
     try:
-        text = ref.with_generated(
-            formats.read_text(encoding="utf-8"), ref.species_sections_markdown()
-        )
+        text = ref.refresh_formats(formats.read_text(encoding="utf-8"))
         atomic_write_text(folder / "node-types.md", ref.node_types_markdown(make_registry()))
         atomic_write_text(formats, text)
     except (OSError, ValueError) as exc:

@@ -15,9 +15,12 @@ from typing import Any
 
 from btstudio.fish.species import SECTIONS
 from btstudio.registry import NodeSpec, ParamSpec, Registry
+from btstudio.yamlio.limits import LIMITS
 
 BEGIN = "<!-- generated: species sections (btstudio schema --docs docs) -->"
 END = "<!-- end of generated species sections -->"
+LIMITS_BEGIN = "<!-- generated: limits (btstudio schema --docs docs) -->"
+LIMITS_END = "<!-- end of generated limits -->"
 
 NODE_TYPES_HEAD = """# Node types
 
@@ -96,10 +99,32 @@ def species_sections_markdown() -> str:
     return "\n".join(lines)
 
 
-def with_generated(text: str, generated: str) -> str:
-    """``text`` with the part between :data:`BEGIN` and :data:`END` replaced."""
-    head, found, rest = text.partition(BEGIN)
-    _, found_end, tail = rest.partition(END)
+def limits_markdown() -> str:
+    """The table of every documented limit (:data:`btstudio.yamlio.limits.LIMITS`)."""
+    rows = ["| limit | accepted | applies to | why |", "|---|---|---|---|"]
+    for item in LIMITS.values():
+        kind = "whole number" if item.whole else "number"
+        unit = f" {item.unit}" if item.unit else ""
+        rows.append(
+            f"| `{item.key}` | {kind} in {item.interval}{unit} | {_cell(item.where)} | "
+            f"{_cell(item.why) or '—'} |"
+        )
+    return "\n".join(rows) + "\n"
+
+
+def with_generated(text: str, generated: str, begin: str = BEGIN, end: str = END) -> str:
+    """``text`` with the part between the markers ``begin`` and ``end`` replaced."""
+    head, found, rest = text.partition(begin)
+    _, found_end, tail = rest.partition(end)
     if not found or not found_end:
-        raise ValueError(f"the markers {BEGIN!r} and {END!r} are missing")
-    return f"{head}{BEGIN}\n\n{generated.rstrip()}\n\n{END}{tail}"
+        raise ValueError(f"the markers {begin!r} and {end!r} are missing")
+    return f"{head}{begin}\n\n{generated.rstrip()}\n\n{end}{tail}"
+
+
+def refresh_formats(text: str) -> str:
+    """``formats.md`` with its generated parts current (the limits table only where its
+    markers are)."""
+    text = with_generated(text, species_sections_markdown())
+    if LIMITS_BEGIN in text:
+        text = with_generated(text, limits_markdown(), LIMITS_BEGIN, LIMITS_END)
+    return text

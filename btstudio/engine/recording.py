@@ -31,15 +31,23 @@ from typing import Any
 import yaml
 
 from btstudio.engine.user_events import EVENT_TYPES, UserEvent
-from btstudio.yamlio import LoadError, Located, Problem, atomic_write_bytes, loads_located, within
+from btstudio.yamlio import (
+    LoadError,
+    Located,
+    Problem,
+    atomic_write_bytes,
+    limits,
+    loads_located,
+    within,
+)
 from btstudio.yamlio.located import MAX_BYTES
 from btstudio.yamlio.regular import open_regular
 
 FORMAT = "btstudio-recording"
 VERSION = 1
 MANIFEST = "recording.yaml"
-MAX_TICKS = 100_000_000  # about five weeks at 30 steps a second
-MAX_FISH = 100_000
+MAX_TICKS = limits.RUN_TICKS_MAX  # about five weeks at 30 steps a second
+MAX_FISH = limits.FISH_MAX
 MAX_LIST = 50_000  # events, reloads, snapshots, species files
 MAX_MEMBERS = 200_000
 MAX_SNAPSHOT_BYTES = 512 * 1024 * 1024
@@ -239,6 +247,14 @@ class _Manifest:
             return None
         return float(value)
 
+    def limited(self, value: Any, path: tuple[Any, ...], item: limits.Limit) -> Any:
+        """``value`` inside the documented limit ``item``, else a problem and ``None``."""
+        message = item.problem(value, f"'{path[-1]}'")
+        if message is not None:
+            self.fail(path, message)
+            return None
+        return int(value) if item.whole else float(value)
+
     def member(self, value: Any, path: tuple[Any, ...], folder: str) -> str | None:
         if not isinstance(value, str) or not _MEMBER.match(value) or not value.startswith(folder):
             self.fail(
@@ -270,8 +286,8 @@ class _Manifest:
             self.fail((*path, "point"), "event 'point' must be [x, y, z] in metres")
             return None
         xyz = [self.number(v, (*path, "point", i)) for i, v in enumerate(point)]
-        strength = self.number(raw.get("strength", 1.0), (*path, "strength"), positive=True)
-        count = self.integer(raw.get("count", 5), (*path, "count"), 1, 1000)
+        strength = self.limited(raw.get("strength", 1.0), (*path, "strength"), limits.TAP_STRENGTH)
+        count = self.limited(raw.get("count", 5), (*path, "count"), limits.DROP)
         if tick is None or strength is None or count is None or None in xyz:
             return None
         p = (float(xyz[0] or 0.0), float(xyz[1] or 0.0), float(xyz[2] or 0.0))
@@ -337,8 +353,10 @@ def load_recording(path: str | os.PathLike[str], with_snapshots: bool = True) ->
     tree = files.get("tree")
     if tree is not None and tree not in trees:
         m.fail(("files", "tree"), "'tree' must be one of the recorded tree files or null")
-    events = [m.event(raw, ("events", i), ticks)
-              for i, raw in enumerate(m.listing(data.get("events", []), ("events",)))]  # fmt: skip
+    event_list = m.listing(data.get("events", []), ("events",))
+    if len(event_list) > limits.EVENTS_MAX:
+        m.fail(("events",), f"has {len(event_list)} events; at most {limits.EVENTS_MAX}")
+    events = [m.event(raw, ("events", i), ticks) for i, raw in enumerate(event_list)]
     reload_items = []
     for i, raw in enumerate(m.listing(data.get("reloads", []), ("reloads",))):
         here = ("reloads", i)

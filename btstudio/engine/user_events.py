@@ -17,7 +17,7 @@ import math
 import os
 from dataclasses import dataclass
 
-from btstudio.yamlio import LoadError, Located, Problem, is_number, load_located, within
+from btstudio.yamlio import LoadError, Located, Problem, is_number, limits, load_located
 
 EVENT_TYPES = ("drop_food", "tap")
 _KEYS = ("time", "type", "point", "strength", "count")
@@ -51,6 +51,12 @@ def parse_events(located: Located, dt: float) -> tuple[list[UserEvent], list[Pro
     data = located.data
     if not isinstance(data, list):
         return [], [located.problem((), "an events file must be a list of events")]
+    if len(data) > limits.EVENTS_MAX:
+        return [], [
+            located.problem(
+                (), f"the file has {len(data)} events; at most {limits.EVENTS_MAX} per file"
+            )
+        ]
     events: list[UserEvent] = []
     problems: list[Problem] = []
     for i, raw in enumerate(data):
@@ -77,13 +83,12 @@ def parse_events(located: Located, dt: float) -> tuple[list[UserEvent], list[Pro
             )
             continue
         time = raw.get("time")
-        if not within(time, 0.0):
-            problems.append(
-                located.problem(
-                    (*here, "time") if "time" in raw else here,
-                    "event 'time' must be a number of seconds >= 0",
-                )
-            )
+        if "time" not in raw:
+            problems.append(located.problem(here, "an event needs 'time' (seconds)"))
+            continue
+        message = limits.check(time, limits.RUN_SECONDS, "event 'time'")
+        if message is not None:
+            problems.append(located.problem((*here, "time"), message))
             continue
         point = raw.get("point")
         if not (isinstance(point, list) and len(point) == 3 and all(is_number(v) for v in point)):
@@ -94,13 +99,21 @@ def parse_events(located: Located, dt: float) -> tuple[list[UserEvent], list[Pro
                 )
             )
             continue
+        far = [j for j, v in enumerate(point) if not limits.POSITION.contains(v)]
+        if far:
+            what = f"event 'point' {'xyz'[far[0]]}"
+            message = limits.check(point[far[0]], limits.POSITION, what)
+            problems.append(located.problem((*here, "point", far[0]), str(message)))
+            continue
         strength = raw.get("strength", 1.0)
-        if not within(strength, 0.0, lo_open=True):
-            problems.append(located.problem((*here, "strength"), "'strength' must be > 0"))
+        message = limits.check(strength, limits.TAP_STRENGTH, "'strength'")
+        if message is not None:
+            problems.append(located.problem((*here, "strength"), message))
             continue
         count = raw.get("count", 5)
-        if isinstance(count, bool) or not isinstance(count, int) or not 1 <= count <= 1000:
-            problems.append(located.problem((*here, "count"), "'count' must be 1 .. 1000"))
+        message = limits.check(count, limits.DROP, "'count'")
+        if message is not None:
+            problems.append(located.problem((*here, "count"), message))
             continue
         tick = int(math.ceil(float(time) / dt - 1e-9))  # type: ignore[arg-type]
         events.append(

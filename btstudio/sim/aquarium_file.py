@@ -37,7 +37,7 @@ from btstudio.sim.aquarium import Aquarium, ClockSettings, PopulationEntry
 from btstudio.sim.decoration import DECORATION_KINDS, REST_KINDS, Decoration, RestPlace, Sphere
 from btstudio.sim.species_params import BUILTIN_SPECIES
 from btstudio.sim.tank import Tank
-from btstudio.yamlio import FieldChecker, KeyPath, LoadError, Located, Problem, load_located
+from btstudio.yamlio import FieldChecker, KeyPath, LoadError, Located, Problem, limits, load_located
 
 FORMAT_TAG = "aquarium/1"
 _TOP_REQUIRED = ("btstudio", "name", "tank")
@@ -62,8 +62,8 @@ def parse_aquarium(
     if not isinstance(description, str):
         ck.fail(("description",), "'description' must be a text")
         description = ""
-    seed = ck.integer(("seed",), "'seed'", minimum=0) if "seed" in top else 0
-    dt = ck.number(("dt",), "'dt'", 0.0, 1.0, exclusive_min=True) if "dt" in top else 1.0 / 30
+    seed = ck.limited(("seed",), "'seed'", limits.SEED) if "seed" in top else 0
+    dt = ck.limited(("dt",), "'dt'", limits.DT) if "dt" in top else 1.0 / 30
     tank = _tank(ck) if "tank" in top else None
     clock = _clock(ck) if "clock" in top else ClockSettings()
     ids: dict[str, KeyPath] = {}
@@ -94,7 +94,7 @@ def _tank(ck: FieldChecker) -> Tank | None:
     dims = {}
     for key in ("width", "height", "depth"):
         if key in data:
-            dims[key] = ck.number(("tank", key), f"tank {key}", 0.0, 100.0, exclusive_min=True)
+            dims[key] = ck.limited(("tank", key), f"tank {key}", limits.TANK_SIZE)
     if len(dims) != 3 or any(v is None for v in dims.values()):
         return None
     return Tank(dims["width"] or 0.0, dims["height"] or 0.0, dims["depth"] or 0.0)
@@ -105,7 +105,7 @@ def _clock(ck: FieldChecker) -> ClockSettings | None:
     if data is None:
         return None
     day = (
-        ck.number(("clock", "day_length"), "clock day_length", 0.0, exclusive_min=True)
+        ck.limited(("clock", "day_length"), "clock day_length", limits.DAY_LENGTH)
         if "day_length" in data
         else 1440.0
     )
@@ -181,7 +181,7 @@ def _spheres(ck: FieldChecker, path: KeyPath, tank: Tank | None) -> list[Sphere]
             ok = False
             continue
         at = ck.point((*sp, "at"), "sphere 'at'")
-        radius = ck.number((*sp, "radius"), "sphere radius", 0.0, 10.0, exclusive_min=True)
+        radius = ck.limited((*sp, "radius"), "sphere radius", limits.OBSTACLE_RADIUS)
         if at is None or radius is None:
             ok = False
             continue
@@ -202,7 +202,7 @@ def _rest_places(ck: FieldChecker, tank: Tank | None, ids: dict[str, KeyPath]) -
         kind = ck.text((*base, "kind"), "rest place 'kind'", REST_KINDS) if "kind" in data else None
         at = ck.point((*base, "at"), "rest place 'at'") if "at" in data else None
         radius = (
-            ck.number((*base, "radius"), "rest place radius", 0.0, 10.0, exclusive_min=True)
+            ck.limited((*base, "radius"), "rest place radius", limits.OBSTACLE_RADIUS)
             if "radius" in data
             else 0.05
         )
@@ -228,10 +228,16 @@ def _population(ck: FieldChecker, known: Collection[str] | None) -> list[Populat
                 (*base, "species"), f"unknown species '{species}' (known: {', '.join(choices)})"
             )
             species = None
-        count = ck.integer((*base, "count"), "'count'", minimum=0) if "count" in data else None
+        count = ck.limited((*base, "count"), "'count'", limits.FISH) if "count" in data else None
         start = _start_levels(ck, (*base, "start")) if "start" in data else ()
         if species is not None and count is not None and start is not None:
-            out.append(PopulationEntry(species, count, start))
+            out.append(PopulationEntry(species, int(count), start))
+    total = sum(entry.count for entry in out)
+    if total > limits.FISH_MAX:
+        ck.fail(
+            ("population",),
+            f"the population has {total} fish; at most {limits.FISH_MAX} (fish per aquarium)",
+        )
     return out
 
 

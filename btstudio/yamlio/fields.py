@@ -20,6 +20,7 @@ import sys
 from collections.abc import Collection, Iterable
 from typing import Any
 
+from btstudio.yamlio.limits import Limit
 from btstudio.yamlio.located import KeyPath, Located
 from btstudio.yamlio.problem import Problem
 
@@ -160,6 +161,16 @@ class FieldChecker:
             self.fail(path, f"{what} must be <= {maximum:g}, got {value:g}")
             return None
         return value
+
+    def limited(self, path: KeyPath, what: str, item: Limit) -> float | None:
+        """A number inside the documented :class:`~btstudio.yamlio.limits.Limit` ``item``
+        (an ``int`` for a count), else a located problem and ``None``."""
+        data = self.value(path)
+        message = item.problem(data, what)
+        if message is not None:
+            self.fail(path, message)
+            return None
+        return int(data) if item.whole else float(data)
 
     def integer(
         self, path: KeyPath, what: str, minimum: int | None = None, maximum: int | None = None

@@ -147,7 +147,7 @@ BAD = [
     (
         "events:\n  - {time: -1, type: tap, point: [0, 0, 0]}\n"
         "expect:\n  - {all: true, metric: count, equals: 0}\n",
-        "s.yaml:4:12: event 'time' must be a number of seconds >= 0",
+        "s.yaml:4:12: event 'time' must be a number in [0, 10000000] s, got -1",
     ),
     (
         "speed: 3\nexpect:\n  - {all: true, metric: count, equals: 0}\n",

@@ -68,7 +68,7 @@ BAD = [
     ),
     (
         "btstudio: aquarium/1\nname: t\ntank: {width: -1, height: 0.5, depth: 0.4}\n",
-        "t.yaml:3:15: tank width must be > 0, got -1",
+        "t.yaml:3:15: tank width must be a number in [0.1, 100] m, got -1",
     ),
     (
         BASE + "decoration:\n  - {id: r, kind: boulder, spheres: [{at: [0.5, 0, 0.2], "
@@ -77,7 +77,7 @@ BAD = [
     ),
     (
         BASE + "decoration:\n  - {id: r, kind: rock, spheres: [{at: [0.5, 0, 0.2], radius: 0}]}\n",
-        "t.yaml:5:63: sphere radius must be > 0, got 0",
+        "t.yaml:5:63: sphere radius must be a number in (0, 10] m, got 0",
     ),
     (
         BASE
@@ -105,9 +105,12 @@ BAD = [
     ),
     (
         BASE + "population:\n  - {species: neon_tetra, count: -3}\n",
-        "t.yaml:5:34: 'count' must be >= 0, got -3",
+        "t.yaml:5:34: 'count' must be a whole number in [0, 10000] fish, got -3",
     ),
-    (BASE + "clock: {day_length: 0}\n", "t.yaml:4:21: clock day_length must be > 0, got 0"),
+    (
+        BASE + "clock: {day_length: 0}\n",
+        "t.yaml:4:21: clock day_length must be a number in [1, 10000000] s, got 0",
+    ),
 ]
 
 

@@ -111,9 +111,10 @@ def test_events_refuse_nan_and_overflowing_numbers_located() -> None:
     events, problems = parse_events(loads_located(text, "e.yaml"), 0.02)
     assert events == []
     assert [str(p) for p in problems] == [
-        "e.yaml:1:10: event 'time' must be a number of seconds >= 0",
-        "e.yaml:2:10: event 'time' must be a number of seconds >= 0",
-        "e.yaml:3:58: 'strength' must be > 0",
+        "e.yaml:1:10: event 'time' must be a number in [0, 10000000] s, got nan",
+        f"e.yaml:2:10: event 'time' must be a number in [0, 10000000] s, got a {len(HUGE)}-digit"
+        " number",
+        "e.yaml:3:58: 'strength' must be a number in (0, 10], got nan",
         "e.yaml:4:37: event 'point' must be [x, y, z] in metres",
     ]
 
