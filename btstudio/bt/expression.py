@@ -8,16 +8,20 @@ strings, ``True``/``False``, unary minus, parentheses and these names:
   ``dt`` the step;
 - ``status`` the guarded child's status at the previous tick for that agent;
 - ``SUCCESS FAILED RUNNING ERROR NONE`` status constants (a string such as
-  ``"RUNNING"`` means the same).
+  ``"RUNNING"`` means the same; any other string is an error, with the nearest status
+  name suggested: ``status == 'runing'`` would never fire).
 
 Anything else (calls, attributes, subscripts, lambdas ...) is rejected by
-:func:`check_expression`, so a tree file can never make us execute code. Compiled
+:func:`check_expression`, so a tree file can never make us execute code. A condition
+that names no variable (``5``, ``True``, ``1 < 2``) is valid but constant:
+:func:`constant_condition` says so, and the validator reports it as a warning. Compiled
 conditions evaluate vectorised: one boolean per agent.
 """
 
 from __future__ import annotations
 
 import ast
+import difflib
 import operator
 from collections.abc import Callable, Mapping
 from typing import Any
@@ -67,8 +71,26 @@ def _fail(node: ast.AST | None, message: str) -> ExpressionError:
     return ExpressionError(f"{message}{where}")
 
 
-def _status_literal(value: Any) -> Any:
-    return CONSTANTS.get(value, value) if isinstance(value, str) else value
+def _did_you_mean(word: str, choices: tuple[str, ...]) -> str:
+    close = difflib.get_close_matches(word, choices, n=1, cutoff=0.6)
+    if not close:
+        upper = {c.upper(): c for c in choices}
+        close = [upper[m] for m in difflib.get_close_matches(word.upper(), upper, n=1)]
+    return f"; did you mean '{close[0]}'?" if close else ""
+
+
+def _status_literal(node: ast.Constant) -> Any:
+    """A string literal is a status name (its number); any other text is refused."""
+    value = node.value
+    if not isinstance(value, str):
+        return value
+    if value in CONSTANTS:
+        return CONSTANTS[value]
+    names = tuple(CONSTANTS)
+    raise _fail(
+        node,
+        f"'{value}' is not a status{_did_you_mean(value, names)} (statuses: {', '.join(names)})",
+    )
 
 
 def _compile(node: ast.AST) -> Evaluator:
@@ -117,11 +139,12 @@ def _compile(node: ast.AST) -> Evaluator:
         if node.id in VARIABLES:
             name = node.id
             return lambda env: env[name]
-        raise _fail(node, f"unknown name '{node.id}' (allowed: {', '.join(ALLOWED_NAMES)})")
+        hint = _did_you_mean(node.id, ALLOWED_NAMES)
+        raise _fail(node, f"unknown name '{node.id}'{hint} (allowed: {', '.join(ALLOWED_NAMES)})")
     if isinstance(node, ast.Constant):
         value = node.value
         if isinstance(value, bool | int | float | str) and value is not None:
-            literal = _status_literal(value)
+            literal = _status_literal(node)
             return lambda env: literal
         raise _fail(node, f"constant {value!r} is not allowed")
     what = _DESCRIBE.get(type(node), f"'{type(node).__name__}' expressions are")
@@ -134,6 +157,10 @@ def compile_expression(text: str) -> Evaluator:
     ``env`` maps the variable names to scalars or per-agent arrays. Raises
     :class:`ExpressionError` for anything outside the language.
     """
+    return _compile_tree(text)[0]
+
+
+def _compile_tree(text: str) -> tuple[Evaluator, ast.Expression]:
     if not isinstance(text, str) or not text.strip():
         raise ExpressionError("a condition must be a non-empty text")
     if len(text) > MAX_LENGTH:
@@ -146,9 +173,29 @@ def compile_expression(text: str) -> Evaluator:
     except (RecursionError, MemoryError, ValueError):
         raise ExpressionError("not a valid condition: too deeply nested") from None
     try:
-        return _compile(tree.body)
+        return _compile(tree.body), tree
     except RecursionError:
         raise ExpressionError("not a valid condition: too deeply nested") from None
+
+
+def constant_condition(text: str) -> str | None:
+    """Why the valid condition ``text`` is constant (it names none of the variables, so
+    it is always or never true), else ``None`` (also for invalid text)."""
+    try:
+        evaluator, tree = _compile_tree(text)
+    except ExpressionError:
+        return None
+    if any(isinstance(n, ast.Name) and n.id in VARIABLES for n in ast.walk(tree)):
+        return None
+    try:
+        value = bool(np.all(evaluator({})))
+    except (TypeError, ValueError):
+        value = False  # a mixed comparison is False (see evaluate_for_agents)
+    shown = text.strip() if len(text.strip()) <= 40 else text.strip()[:37] + "..."
+    return (
+        f"condition {shown!r} is constant: it is {'always' if value else 'never'} true, as it "
+        f"names none of {', '.join(VARIABLES)}"
+    )
 
 
 def check_expression(text: str) -> str | None:

@@ -2,9 +2,10 @@
 
 Each file is dispatched on its ``btstudio:`` format tag through :data:`FORMATS`; every
 problem is printed to stdout as ``file:line:col: message`` (one line each) and, when
-there are any, a one-line summary goes to stderr. Exit 0 when all files are valid, 1
-otherwise, 2 on a usage error. A directory stands for the ``*.yaml``/``*.yml`` files in
-it. Files are only read, never modified.
+there are any, a one-line summary goes to stderr. Warnings (``file:line:col: warning:
+message``, e.g. a constant Breakpoint condition) are printed too but do not fail. Exit
+0 when all files are valid, 1 otherwise, 2 on a usage error. A directory stands for the
+``*.yaml``/``*.yml`` files in it. Files are only read, never modified.
 """
 
 from __future__ import annotations
@@ -96,23 +97,32 @@ def expand(paths: list[str]) -> list[str]:
     return out
 
 
+def _count(n: int, noun: str) -> str:
+    return f"{n} {noun}{'s' if n != 1 else ''}"
+
+
 def run(args: argparse.Namespace) -> int:
     registry = make_registry()
     files = expand(list(args.files))
-    total = 0
-    bad_files = 0
+    total = warned = 0
+    bad_files = warned_files = 0
     for path in files:
         problems = validate_file(path, registry)
         for problem in problems:
             sys.stdout.write(f"{problem}\n")
-        total += len(problems)
-        bad_files += bool(problems)
+        warnings = sum(p.is_warning for p in problems)
+        total += len(problems) - warnings
+        warned += warnings
+        bad_files += len(problems) > warnings
+        warned_files += warnings > 0
     sys.stdout.flush()
+    of = f"of {_count(len(files), 'file')}"
     if total:
-        noun = "problem" if total == 1 else "problems"
+        also = f" (and {_count(warned, 'warning')})" if warned else ""
         sys.stderr.write(
-            f"btstudio validate: {total} {noun} in {bad_files} of {len(files)} "
-            f"file{'s' if len(files) != 1 else ''}\n"
+            f"btstudio validate: {_count(total, 'problem')} in {bad_files} {of}{also}\n"
         )
         return 1
+    if warned:  # warnings alone do not fail: the files load and run
+        sys.stderr.write(f"btstudio validate: {_count(warned, 'warning')} in {warned_files} {of}\n")
     return 0

@@ -21,12 +21,18 @@ import os
 
 from btstudio.doc.subtree import Resolved, SubtreeResolver, resolve_file, resolve_tree
 from btstudio.doc.tree_data import TreeData
-from btstudio.doc.tree_load import loads_tree, read_located_tree
+from btstudio.doc.tree_load import FileLocator, loads_tree, read_located_tree
 from btstudio.doc.tree_save import dump_tree, save_tree, tree_to_data
 from btstudio.doc.tree_schema import SCHEMA_PATH, schema_text, shipped_tree_schema, tree_schema
-from btstudio.doc.tree_validate import ID_PATTERN, valid_id, validate_tree
+from btstudio.doc.tree_validate import (
+    ID_PATTERN,
+    condition_warnings,
+    node_paths,
+    valid_id,
+    validate_tree,
+)
 from btstudio.registry import Registry
-from btstudio.yamlio import Located, Problem
+from btstudio.yamlio import LoadError, Located, Problem, load_located
 
 __all__ = [
     "ID_PATTERN",
@@ -79,10 +85,17 @@ def validate_tree_file(
     path: str | os.PathLike[str], registry: Registry, located: Located | None = None
 ) -> list[Problem]:
     """Every problem of the tree file at ``path`` and of the files it includes
-    (``btstudio validate``'s ``tree/1``); ``located`` is the file already parsed, so
-    it is not read again."""
+    (``btstudio validate``'s ``tree/1``), then its warnings (severity ``warning``:
+    constant conditions); ``located`` is the file already parsed, so it is not read
+    again."""
     if located is None:
-        return resolve_file(path, registry).problems
-    return (
-        SubtreeResolver(registry, preparsed={os.fspath(path): located}).resolve_file(path).problems
-    )
+        try:
+            located = load_located(path)
+        except LoadError as exc:
+            return exc.problems
+    resolved = SubtreeResolver(registry, preparsed={os.fspath(path): located}).resolve_file(path)
+    if resolved.tree is None:
+        return resolved.problems
+    locator = FileLocator(located)
+    locator.paths = node_paths(resolved.tree)
+    return resolved.problems + condition_warnings(resolved.tree, registry, locator)

@@ -12,7 +12,7 @@ import re
 from collections.abc import Iterable
 from typing import Any
 
-from btstudio.bt.expression import check_expression
+from btstudio.bt.expression import check_expression, constant_condition
 from btstudio.doc.tree_data import NodeData, TreeData
 from btstudio.doc.tree_steering import check_steering_data
 from btstudio.registry import NodeSpec, ParamType, Registry
@@ -43,10 +43,21 @@ class Locator:
 
     def report(self, node: NodeData | None, field: Field, message: str, key: bool = False) -> None:
         """Record one problem of ``node`` (``None``: the tree itself) at ``field``."""
+        self.problems.append(self.problem(node, field, message, key))
+
+    def problem(
+        self,
+        node: NodeData | None,
+        field: Field,
+        message: str,
+        key: bool = False,
+        severity: str = "error",
+    ) -> Problem:
+        """The located :class:`Problem` of ``node`` at ``field`` (not recorded)."""
         line, column = self.position(node, field, key)
         node_id = node.id if node is not None and valid_id(node.id) else None
         name = ".".join(str(part) for part in field) or None
-        self.problems.append(Problem(self.file, line, column, message, node_id, name))
+        return Problem(self.file, line, column, message, node_id, name, severity)
 
 
 def valid_id(node_id: object) -> bool:
@@ -237,3 +248,36 @@ def validate_tree(
     check_nodes(tree, registry, locator, included_profiles=included_profiles)
     locator.problems.extend(check_steering_data(tree.steering, file))
     return locator.problems
+
+
+def node_paths(tree: TreeData) -> dict[int, KeyPath]:
+    """Each node's key path in the tree's file (``root``, ``children``, index ...), by
+    ``id(node)``: what a file locator needs to place a node's problem."""
+    out: dict[int, KeyPath] = {}
+    stack: list[tuple[NodeData, KeyPath]] = [(tree.root, ("root",))]
+    while stack:
+        node, path = stack.pop()
+        out[id(node)] = path
+        children = node.children if isinstance(node.children, list) else []
+        stack.extend((child, (*path, "children", i)) for i, child in enumerate(children))
+    return out
+
+
+def condition_warnings(tree: TreeData, registry: Registry, locator: Locator) -> list[Problem]:
+    """Warnings (severity ``warning``; the tree still loads): conditions that are constant,
+    so a Breakpoint with ``5`` or ``True`` would fire every time, ``1 > 2`` never."""
+    out: list[Problem] = []
+    for node in tree.nodes():
+        if not isinstance(node.type, str) or node.type not in registry:
+            continue
+        if not isinstance(node.params, dict):
+            continue
+        for pspec in registry.get(node.type).params:
+            value = node.params.get(pspec.name)
+            if pspec.type is not ParamType.EXPRESSION or not isinstance(value, str):
+                continue
+            message = constant_condition(value)
+            if message is not None:
+                field = ("params", pspec.name)
+                out.append(locator.problem(node, field, message, severity="warning"))
+    return out

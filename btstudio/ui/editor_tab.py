@@ -19,6 +19,7 @@ from btstudio.doc.document import EditError, TreeDocument
 from btstudio.doc.layout import Orientation
 from btstudio.doc.subtree import resolve_document
 from btstudio.doc.tree_file import dump_tree, save_tree
+from btstudio.doc.tree_validate import Locator, condition_warnings
 from btstudio.ui.canvas.scene import TreeScene
 from btstudio.ui.canvas.view import TreeView
 from btstudio.ui.subtree_actions import SubtreeTabMixin
@@ -91,10 +92,12 @@ class EditorTab(SubtreeTabMixin, QWidget):
             self.doc.tree, self.doc.registry, self.doc.path, file, self.parse_cache
         )
         self.problems = resolved.problems  # with those of the files its SubTree nodes name
+        self.problems += condition_warnings(self.doc.tree, self.doc.registry, Locator(file))
         by_node: dict[str, list[str]] = {}
         for p in self.problems:
             if p.node_id and p.file in (file, "<tree>"):  # this file's cards only
-                by_node.setdefault(p.node_id, []).append(p.message)
+                text = f"warning: {p.message}" if p.is_warning else p.message
+                by_node.setdefault(p.node_id, []).append(text)
         self.scene.set_problems(by_node)
         self.show_subtrees(resolved)
         self.problems_changed.emit(self.problems)

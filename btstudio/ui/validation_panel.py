@@ -60,7 +60,10 @@ class ValidationPanel(QTreeWidget):
             item = QTreeWidgetItem([p.node_id or "(tree)", p.field or "", p.message])
             item.setData(0, NODE_ROLE, p.node_id)
             item.setToolTip(2, str(p))
-            item.setForeground(0, Qt.GlobalColor.red)
+            colour = Qt.GlobalColor.yellow if p.is_warning else Qt.GlobalColor.red
+            item.setForeground(0, colour)
+            if p.is_warning:
+                item.setText(2, f"warning: {p.message}")
             self.addTopLevelItem(item)
 
     def messages(self) -> list[str]:

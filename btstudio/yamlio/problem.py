@@ -13,6 +13,8 @@ class Problem:
     in-memory tree). ``node_id`` names the tree node the problem belongs to, so the editor
     can select it; ``field`` names the part of the node or file (``"type"``, ``"children"``,
     ``"params.count"``, ``"steering.calm"``), so the inspector can highlight it.
+    ``severity`` is ``"error"`` (the file is refused) or ``"warning"`` (it loads, but
+    probably does not do what was meant, e.g. a condition that is always true).
     """
 
     file: str
@@ -21,11 +23,17 @@ class Problem:
     message: str
     node_id: str | None = None
     field: str | None = None
+    severity: str = "error"
+
+    @property
+    def is_warning(self) -> bool:
+        return self.severity == "warning"
 
     def __str__(self) -> str:
         where = f"{self.file}:{self.line}:{self.column}"
         node = f" [node '{self.node_id}']" if self.node_id else ""
-        return f"{where}:{node} {self.message}" if node else f"{where}: {self.message}"
+        message = f"warning: {self.message}" if self.is_warning else self.message
+        return f"{where}:{node} {message}" if node else f"{where}: {message}"
 
 
 class LoadError(Exception):

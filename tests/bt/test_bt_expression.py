@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from btstudio.bt import check_expression, compile_expression
-from btstudio.bt.expression import evaluate_for_agents
+from btstudio.bt.expression import constant_condition, evaluate_for_agents
 
 
 @pytest.mark.parametrize(
@@ -95,4 +95,52 @@ def test_evaluation_is_vectorised_over_agents() -> None:
     assert evaluate_for_agents(fn, env, 5).tolist() == [False, False, True, False, True]
     env["tick"] = 9
     assert evaluate_for_agents(fn, env, 5).all()
-    assert evaluate_for_agents(compile_expression("time < 'x'"), env, 5).tolist() == [False] * 5
+    env["time"] = np.array(["a"] * 5)  # a comparison of a number and text is False
+    assert evaluate_for_agents(compile_expression("time < 1"), env, 5).tolist() == [False] * 5
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        (
+            "status == 'runing'",
+            "condition \"status == 'runing'\": 'runing' is not a status; did you mean "
+            "'RUNNING'? (statuses: SUCCESS, FAILED, RUNNING, ERROR, NONE) (at column 11)",
+        ),
+        (
+            "status != 'succes'",
+            "condition \"status != 'succes'\": 'succes' is not a status; did you mean "
+            "'SUCCESS'? (statuses: SUCCESS, FAILED, RUNNING, ERROR, NONE) (at column 11)",
+        ),
+        (
+            "time < 'x'",
+            "condition \"time < 'x'\": 'x' is not a status "
+            "(statuses: SUCCESS, FAILED, RUNNING, ERROR, NONE) (at column 8)",
+        ),
+        (
+            "status == RUNING",
+            "condition 'status == RUNING': unknown name 'RUNING'; did you mean 'RUNNING'? "
+            "(allowed: agent, time, tick, dt, status, SUCCESS, FAILED, RUNNING, ERROR, NONE) "
+            "(at column 11)",
+        ),
+    ],
+)
+def test_status_literals_are_checked_against_the_status_names(text: str, message: str) -> None:
+    assert check_expression(text) == message
+
+
+@pytest.mark.parametrize(
+    ("text", "always"),
+    [("5", True), ("True", True), ("1 < 2", True), ("not 0", True), ("RUNNING == 1", False)],
+)
+def test_constant_conditions_are_named(text: str, always: bool) -> None:
+    assert check_expression(text) is None  # valid, but ...
+    assert constant_condition(text) == (
+        f"condition {text!r} is constant: it is {'always' if always else 'never'} true, as it "
+        "names none of agent, time, tick, dt, status"
+    )
+
+
+@pytest.mark.parametrize("text", ["tick > 5", "status == 'RUNNING'", "agent == 3 or tick > 1"])
+def test_conditions_on_a_variable_are_not_constant(text: str) -> None:
+    assert constant_condition(text) is None
