@@ -152,7 +152,7 @@ def test_orphans_of_other_users_are_left_alone(tmp_path: Path) -> None:
 
 def test_directory_target_is_refused_and_devices_are_written_into(tmp_path: Path) -> None:
     (tmp_path / "dir.yaml").mkdir()
-    with pytest.raises(IsADirectoryError, match="it is a directory"):
+    with pytest.raises(IsADirectoryError, match="Is a directory"):
         atomic_write_text(tmp_path / "dir.yaml", "x\n")
     atomic_write_text("/dev/null", "into the void\n")  # not replaced by a regular file
     assert stat.S_ISCHR(os.stat("/dev/null").st_mode)
