@@ -6,7 +6,9 @@ joints ``k`` and ``k + 1`` (weights ``1 - frac``, ``frac``) with an offset in th
 (forward, side, up) frame, scaled by the fish's spine length; a fin vertex adds
 ``cos(a) P1 + sin(a) P2`` for its fin angle ``a``. The kernel uses only the two joints
 a vertex depends on (the matrix form multiplies by all of them) and accumulates in
-float64, writing float32 vertex-major rows (row ``v`` holds vertex ``v`` of every fish).
+float64, writing float32 fish-major rows (all vertices of a fish together: a triangle's
+vertices then sit close in the vertex buffer, which software OpenGL's vertex cache needs —
+with vertex-major rows llvmpipe shaded each fish vertex ~5 times per draw).
 """
 
 from __future__ import annotations
@@ -116,7 +118,7 @@ def skin_group(
     out_pos: np.ndarray,
     out_norm: np.ndarray,
 ) -> None:
-    """Skin the F fish of ``joints`` (F, J, 3) into ``out_* (V, F, 3)`` float32.
+    """Skin the F fish of ``joints`` (F, J, 3) into ``out_* (F, V, 3)`` float32.
 
     ``frames`` (F, 3, J-1, 3) per-segment forward/side/up when ``has_frames`` (else
     derived from the joints), ``fin_angles`` (F, 4) radians.
@@ -172,7 +174,7 @@ def skin_group(
             for d in range(3):
                 pa = a[0, d] + ox * a[1, d] + oy * a[2, d] + oz * a[3, d]
                 pb = b[0, d] + ox * b[1, d] + oy * b[2, d] + oz * b[3, d]
-                out_pos[v, f, d] = w0 * pa + w1 * pb
+                out_pos[f, v, d] = w0 * pa + w1 * pb
                 na = nx * a[4, d] + ny * a[5, d] + nz * a[6, d]
                 nb = nx * b[4, d] + ny * b[5, d] + nz * b[6, d]
-                out_norm[v, f, d] = w0 * na + w1 * nb
+                out_norm[f, v, d] = w0 * na + w1 * nb

@@ -187,10 +187,10 @@ def skin(
     joints = np.asarray(joints, float)
     fish, joint_count, _ = joints.shape
     v = mesh.vertex_count
-    pos = np.empty((v, fish, 3), np.float32)
-    nrm = np.empty((v, fish, 3), np.float32)
+    pos = np.empty((fish, v, 3), np.float32)
+    nrm = np.empty((fish, v, 3), np.float32)
     skin_table_into(SkinTable.build(mesh, joint_count), joints, frames, fin_angles, pos, nrm)
-    return pos.transpose(1, 0, 2), nrm.transpose(1, 0, 2)
+    return pos, nrm
 
 
 def skin_table_into(
@@ -201,7 +201,7 @@ def skin_table_into(
     out_pos: Array,
     out_norm: Array,
 ) -> None:
-    """Skin with the compiled kernel into ``out_* (V, F, 3)`` float32 (vertex-major)."""
+    """Skin with the compiled kernel into ``out_* (F, V, 3)`` float32 (fish-major)."""
     joints = np.ascontiguousarray(joints, dtype=np.float64)
     fish, jc, _ = joints.shape
     if frames is None:
@@ -221,10 +221,11 @@ def skin_table_into(
 class FishBatch:
     """All fish of a scene as one vertex/index buffer, skinned in one pass per group.
 
-    Vertices are grouped (one group per species/spine layout) and stored vertex-major
-    inside each group (row v holds vertex v of every fish of the group), so skinning
-    writes straight into the batch with one matrix product per group and the GL side
-    draws all fish with a single indexed draw call. Rebuild when the fish set changes.
+    Vertices are grouped (one group per species/spine layout) and stored fish-major
+    inside each group (the V vertices of a fish together, so the indices of a triangle
+    are close, as a vertex cache wants), so skinning writes straight into the batch with
+    one kernel call per group and the GL side draws all fish with a single indexed draw
+    call. Rebuild when the fish set changes.
     """
 
     def __init__(self, meshes: list[RestMesh], groups: list[tuple[int, Array, int]]) -> None:
@@ -239,9 +240,9 @@ class FishBatch:
             if n == 0:
                 continue
             self.groups.append((s, np.asarray(fish), SkinTable.build(mesh, joint_count), base))
-            colours.append(np.repeat(mesh.colour.astype(np.float32), n, axis=0))
+            colours.append(np.tile(mesh.colour.astype(np.float32), (n, 1)))
             tri = mesh.triangles.astype(np.int64)
-            local = tri[None, :, :] * n + np.arange(n)[:, None, None]
+            local = tri[None, :, :] + mesh.vertex_count * np.arange(n)[:, None, None]
             indices.append((local + base).reshape(-1))
             base += mesh.vertex_count * n
         self.vertex_count = base
@@ -261,8 +262,8 @@ class FishBatch:
             self.groups, joints, frames, fin_angles, strict=True
         ):
             n = self.meshes[s].vertex_count * len(fish)
-            pos = self.positions[base : base + n].reshape(-1, len(fish), 3)
-            nrm = self.normals[base : base + n].reshape(-1, len(fish), 3)
+            pos = self.positions[base : base + n].reshape(len(fish), -1, 3)
+            nrm = self.normals[base : base + n].reshape(len(fish), -1, 3)
             skin_table_into(table, j, fr, fa, pos, nrm)
         return self.positions, self.normals
 
@@ -272,5 +273,5 @@ class FishBatch:
             hit = np.nonzero(fish == index)[0]
             if len(hit):
                 v = self.meshes[s].vertex_count
-                return base + np.arange(v) * len(fish) + int(hit[0])
+                return base + int(hit[0]) * v + np.arange(v)
         raise IndexError(index)

@@ -46,6 +46,8 @@ def main(argv: list[str] | None = None) -> int:
         loop.exec()
 
     run_for(3.0)  # warm-up: compile caches, first frames
+    sys.stderr.write("measuring\n")  # profilers attach from here (py-spy --pid)
+    sys.stderr.flush()
     paints, ticks, t0 = view.paints, source.tick, time.perf_counter()
     run_for(args.seconds)
     wall = time.perf_counter() - t0

@@ -1,8 +1,10 @@
-"""The live 3D aquarium view: a QOpenGLWidget drawing the running simulation.
+"""The live 3D aquarium view: a widget drawing the running simulation in a native GL window.
 
 The same :class:`~btstudio.ui.gl.renderer.AquariumRenderer` as ``btstudio shot`` draws
-into the widget's framebuffer. The simulation runs in a :class:`~.sim_loop.SimLoop` — on
-its worker thread in the studio (``threaded``), else one iteration per paint. A timer
+into the back buffer of a :class:`~.gl_window.GLWindow` embedded in the widget (a native
+window, not a ``QOpenGLWidget``: no composition pass per frame, see :mod:`.gl_window`).
+The simulation runs in a :class:`~.sim_loop.SimLoop` — on its worker thread in the
+studio (``threaded``), else one iteration per paint. A timer
 repaints at up to ~60 Hz; each paint draws the newest completed state, interpolated from
 the one before (:mod:`.interpolate`), so ×0.25 looks smooth and a slow step never holds
 a frame back.
@@ -22,8 +24,16 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from PySide6.QtCore import QCoreApplication, QPointF, Qt, QTimer, Signal
-from PySide6.QtGui import QColor, QMouseEvent, QPainter, QSurfaceFormat, QWheelEvent
-from PySide6.QtOpenGLWidgets import QOpenGLWidget
+from PySide6.QtGui import (
+    QColor,
+    QImage,
+    QMouseEvent,
+    QPainter,
+    QPaintEvent,
+    QSurfaceFormat,
+    QWheelEvent,
+)
+from PySide6.QtWidgets import QVBoxLayout, QWidget
 
 from btstudio.engine.aquarium_source import AquariumSource
 from btstudio.render.blas import blas_threads
@@ -33,6 +43,7 @@ from btstudio.render.overlays import OverlaySelection
 from btstudio.render.picking import feed_point, pick_fish, ray_tank
 from btstudio.render.scene import SceneBuilder, SceneGeometry
 from btstudio.ui.aquarium.follow import follow_camera
+from btstudio.ui.aquarium.gl_window import GLWindow
 from btstudio.ui.aquarium.interpolate import blend_alpha, interpolate
 from btstudio.ui.aquarium.labels import paint_labels
 from btstudio.ui.aquarium.sim_loop import SimLoop
@@ -45,15 +56,18 @@ CLICK_PIXELS = 4
 
 
 def gl_format() -> QSurfaceFormat:
-    """OpenGL 3.3 core with a depth buffer; multisampling from ``BTSTUDIO_MSAA`` (default 0).
+    """OpenGL 3.3 core with a depth buffer, no vsync; multisampling from ``BTSTUDIO_MSAA``
+    (default 0).
 
     Multisampling doubles the fill cost on software OpenGL (llvmpipe), which is what this
-    view must run on; set ``BTSTUDIO_MSAA=4`` on a GPU for smoother edges.
+    view must run on; set ``BTSTUDIO_MSAA=4`` on a GPU for smoother edges. The swap does
+    not wait for a vertical blank: the repaint timer paces the frames.
     """
     fmt = QSurfaceFormat()
     fmt.setVersion(3, 3)
     fmt.setProfile(QSurfaceFormat.OpenGLContextProfile.CoreProfile)
     fmt.setDepthBufferSize(24)
+    fmt.setSwapInterval(0)
     try:
         samples = int(os.environ.get("BTSTUDIO_MSAA", "0"))
     except ValueError:
@@ -70,7 +84,7 @@ def is_software_gl() -> bool:
     return any(k in name for k in ("llvmpipe", "softpipe", "swrast", "software"))
 
 
-class AquariumView(QOpenGLWidget):
+class AquariumView(QWidget):
     """The aquarium widget (see the module docstring)."""
 
     fishSelected = Signal(int)  # -1 = selection cleared
@@ -81,9 +95,15 @@ class AquariumView(QOpenGLWidget):
     def __init__(self, source: AquariumSource, parent: Any = None, threaded: bool = False) -> None:
         """``threaded``: run the simulation on a worker thread (:class:`.sim_loop.SimLoop`)."""
         super().__init__(parent)
-        self.setFormat(gl_format())
         self.setMinimumSize(320, 200)
         self.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
+        self.gl_window = GLWindow(self)
+        self.gl_window.setFormat(gl_format())
+        self.container = QWidget.createWindowContainer(self.gl_window, self)
+        self.container.setFocusPolicy(Qt.FocusPolicy.NoFocus)
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(0, 0, 0, 0)
+        layout.addWidget(self.container)
         self.source = source
         self.loop = SimLoop(source)
         self.threaded = threaded
@@ -115,7 +135,11 @@ class AquariumView(QOpenGLWidget):
         self._labels: list[tuple[float, float, str]] = []
         self.timer = QTimer(self)
         self.timer.setInterval(16)
-        self.timer.timeout.connect(self.update)
+        self.timer.timeout.connect(self.gl_window.update)
+
+    def update(self, *args: Any) -> None:
+        """Schedule a repaint of the GL window (the widget itself shows only grabs)."""
+        self.gl_window.update()
 
     # -- controls -------------------------------------------------------------------
     @property
@@ -213,12 +237,53 @@ class AquariumView(QOpenGLWidget):
         self.timer.start()
 
     def paintGL(self) -> None:
+        """Draw a frame into the GL window's back buffer (the window swaps it)."""
         if self.renderer is None:
             return
         with blas_threads(1):  # many small products: one BLAS thread is faster (render.blas)
-            self._paint()
+            drawn = self._paint(int(self.gl_window.defaultFramebufferObject()))
+        if drawn and (self._labels or self.show_fps):
+            painter = QPainter(self.gl_window)
+            self._paint_text(painter)
+            painter.end()
 
-    def _paint(self) -> None:
+    def grabFramebuffer(self) -> QImage:
+        """Render the current state now and return the frame, labels included (tests, grabs)."""
+        window = self.gl_window
+        if self.renderer is None or not window.isValid():
+            return QImage()
+        window.makeCurrent()
+        try:
+            with blas_threads(1):
+                self._paint(int(window.defaultFramebufferObject()))
+            image = window.grabFramebuffer().convertToFormat(QImage.Format.Format_RGB32)
+        finally:
+            window.doneCurrent()
+        if self._labels or self.show_fps:
+            painter = QPainter(image)
+            self._paint_text(painter)
+            painter.end()
+        return image
+
+    def paintEvent(self, event: QPaintEvent) -> None:
+        """On screen the GL window covers the widget; a grab of the widget (or of the
+        studio window) paints the rendered frame here."""
+        painter = QPainter(self)
+        image = self.grabFramebuffer()
+        if image.isNull():
+            painter.fillRect(self.rect(), QColor(10, 22, 34))
+        else:
+            painter.drawImage(self.rect(), image)
+        painter.end()
+
+    def _paint_text(self, painter: QPainter) -> None:
+        if self._labels:
+            paint_labels(painter, self._labels)
+        if self.show_fps:
+            painter.setPen(QColor(230, 240, 245))
+            painter.drawText(10, 18, self.stats_text())
+
+    def _paint(self, framebuffer: int) -> bool:
         assert self.renderer is not None
         t0 = time.perf_counter()
         if not self.threaded:
@@ -226,7 +291,7 @@ class AquariumView(QOpenGLWidget):
         t1 = time.perf_counter()
         before, newest = self.loop.latest()
         if newest is None:
-            return
+            return False
         alpha = blend_alpha(before, newest, self.loop.clock())
         frame = interpolate(before.frame if before is not None else None, newest.frame, alpha)
         self._frame = frame
@@ -243,20 +308,13 @@ class AquariumView(QOpenGLWidget):
         t2 = time.perf_counter()
         ratio = self.devicePixelRatioF()
         w, h = int(self.width() * ratio), int(self.height() * ratio)
-        self.renderer.render(geo, self.camera, w, h, int(self.defaultFramebufferObject()))
+        self.renderer.render(geo, self.camera, w, h, framebuffer)
         t3 = time.perf_counter()
         self.last_split = (t1 - t0, t2 - t1, t3 - t2)
         self.paints += 1
         self.frame_times = (self.frame_times + [t0])[-60:]
         self._labels = project_labels(geo.labels, self.camera, self.width(), self.height())
-        if self._labels or self.show_fps:
-            painter = QPainter(self)
-            if self._labels:
-                paint_labels(painter, self._labels)
-            if self.show_fps:
-                painter.setPen(QColor(230, 240, 245))
-                painter.drawText(10, 18, self.stats_text())
-            painter.end()
+        return True
 
     def fps(self) -> float:
         if len(self.frame_times) < 2:
