@@ -2,7 +2,10 @@
 
 :class:`SceneBuilder` keeps what does not change (the static scenery, the fish batch's
 colours and indices) and rebuilds it only when the aquarium or the fish set changes;
-``version`` numbers tell the GL layer when to re-upload those parts.
+``version`` numbers tell the GL layer when to re-upload those parts. The overlay lines
+are kept for the simulation state they were built from: the live view draws several
+frames interpolated between two states, and they all carry the newest state's overlay
+data (the same object), so the overlays are built once per state, not per frame.
 """
 
 from __future__ import annotations
@@ -62,6 +65,10 @@ class SceneBuilder:
         self._fish_key: object = None
         self._batch: FishBatch | None = None
         self.fish_version = 0
+        self._overlay_key: tuple[object, ...] = ()
+        self._overlay_lines = LineSet.empty()
+        self._overlay_labels: list[tuple[Array, str, tuple[float, float, float]]] = []
+        self.overlay_builds = 0  # how often the overlay lines were built (tests count them)
 
     def _refresh_static(self, frame: FrameInput) -> None:
         key = (
@@ -100,6 +107,24 @@ class SceneBuilder:
         """The current fish batch (for tests and picking)."""
         return self._batch
 
+    def _overlays(
+        self, frame: FrameInput, selection: OverlaySelection | None
+    ) -> tuple[LineSet, list[tuple[Array, str, tuple[float, float, float]]]]:
+        """The overlay lines and labels, rebuilt only when their inputs changed (the same
+        overlay data object, selection, selected fish and rest places as last time)."""
+        if selection is None or not selection.enabled:
+            return LineSet.empty(), []
+        key = (frame.overlays, frame.rest_places, selection, frame.selected)
+        same = len(key) == len(self._overlay_key) and all(
+            a is b or (a == b if isinstance(a, OverlaySelection | int) else False)
+            for a, b in zip(key, self._overlay_key, strict=True)
+        )
+        if not same:
+            self._overlay_lines, self._overlay_labels = build_overlays(frame, selection)
+            self._overlay_key = key
+            self.overlay_builds += 1
+        return self._overlay_lines, list(self._overlay_labels)
+
     def build(self, frame: FrameInput, selection: OverlaySelection | None = None) -> SceneGeometry:
         """Geometry of one frame; overlays as chosen by ``selection`` (None = none)."""
         self._refresh_static(frame)
@@ -111,10 +136,7 @@ class SceneBuilder:
             )
         else:
             positions = normals = np.zeros((0, 3), np.float32)
-        overlays = LineSet.empty()
-        labels: list[tuple[Array, str, tuple[float, float, float]]] = []
-        if selection is not None and selection.enabled:
-            overlays, labels = build_overlays(frame, selection)
+        overlays, labels = self._overlays(frame, selection)
         overlays = concat([overlays, feedback_lines(frame)])  # outline + tap ripples, always
         plants = self._plants.at(frame.time) if self._plants is not None else Mesh.empty()
         return SceneGeometry(

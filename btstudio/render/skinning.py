@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from btstudio.render.fish_mesh import _FIN_ANGLE, _ROTATE_ABOUT_UP, RestMesh
+from btstudio.render.fish_mesh import _FIN_ANGLE, _ROTATE_ABOUT_UP, BODY, RestMesh
 from btstudio.render.skin_kernels import SkinTable, skin_group
 
 Array = np.ndarray
@@ -218,9 +218,27 @@ def skin_table_into(
     )  # fmt: skip
 
 
+def one_sided_triangles(mesh: RestMesh) -> Array:
+    """The mesh's triangles for drawing with back faces culled: the body as it is (wound
+    outward), the flat fins once per side, and the open tail ring closed by a two-sided
+    cap, so culling hides nothing that is visible without it and halves the triangles
+    software OpenGL rasterises."""
+    tri = mesh.triangles.astype(np.int64)
+    fin = ~np.all(mesh.group[tri] == BODY, axis=1)
+    parts = [tri, tri[fin][:, ::-1]]
+    body = np.nonzero(mesh.group == BODY)[0]
+    if len(body) >= 3:
+        ring = body[mesh.t[body] >= mesh.t[body].max() - 1e-12]  # the last ring, in order
+        if len(ring) >= 3:
+            fan = np.stack([np.full(len(ring) - 2, ring[0]), ring[1:-1], ring[2:]], axis=1)
+            parts += [fan, fan[:, ::-1]]
+    return np.concatenate(parts)
+
+
 class FishBatch:
     """All fish of a scene as one vertex/index buffer, skinned in one pass per group.
 
+    Triangles are :func:`one_sided_triangles` (the GL side culls back faces).
     Vertices are grouped (one group per species/spine layout) and stored fish-major
     inside each group (the V vertices of a fish together, so the indices of a triangle
     are close, as a vertex cache wants), so skinning writes straight into the batch with
@@ -233,6 +251,7 @@ class FishBatch:
         self.meshes = meshes
         self.groups: list[tuple[int, Array, SkinTable, int]] = []  # species, fish, table, base
         colours, indices = [], []
+        self.indices_per_fish: list[int] = []  # per group: index count of one fish
         base = 0
         for s, fish, joint_count in groups:
             mesh = meshes[s]
@@ -241,7 +260,8 @@ class FishBatch:
                 continue
             self.groups.append((s, np.asarray(fish), SkinTable.build(mesh, joint_count), base))
             colours.append(np.tile(mesh.colour.astype(np.float32), (n, 1)))
-            tri = mesh.triangles.astype(np.int64)
+            tri = one_sided_triangles(mesh)
+            self.indices_per_fish.append(3 * len(tri))
             local = tri[None, :, :] + mesh.vertex_count * np.arange(n)[:, None, None]
             indices.append((local + base).reshape(-1))
             base += mesh.vertex_count * n

@@ -19,6 +19,7 @@ import numpy as np  # noqa: E402
 from btstudio.render.camera import preset, project  # noqa: E402
 from btstudio.render.frame import FishFrame, SpeciesLook  # noqa: E402
 from btstudio.render.overlays import OverlaySelection  # noqa: E402
+from btstudio.ui.aquarium.follow import follow_camera  # noqa: E402
 from btstudio.ui.aquarium.offscreen import OffscreenRenderer  # noqa: E402
 from btstudio.ui.aquarium.session_source import SessionSource  # noqa: E402
 
@@ -41,6 +42,11 @@ def main(out: str) -> None:
     ]
     pure = renderer.render(replace(frame, species=pure_looks), camera).image
     night = renderer.render(replace(frame, light=0.05), camera).image
+    close = follow_camera(frame.fish.joints_of(0), None, tank_size=live.tank_size)
+    close_culled = renderer.render(frame, close).image
+    renderer.renderer.cull_fish = False
+    close_unculled = renderer.render(frame, close).image
+    renderer.renderer.cull_fish = True
     selected = int(np.argmax(live.world.fish.position[:, 2]))  # the fish nearest the glass
     selection = OverlaySelection(frozenset({"velocity", "forces"}), scope="selected")
     overlay_frame = live.frame(selection, selected)
@@ -61,6 +67,8 @@ def main(out: str) -> None:
         no_fish=no_fish,
         pure=pure,
         night=night,
+        close_culled=close_culled,
+        close_unculled=close_unculled,
         plain=plain,
         with_overlay=with_overlay_result.image,
         overlay_px=line_px,

@@ -146,3 +146,13 @@ def test_overlay_changes_pixels_only_where_its_geometry_projects(
 def test_night_is_visibly_darker(scenes: dict[str, np.ndarray]) -> None:
     assert scenes["night"].mean() < 0.6 * scenes["base"].mean()
     assert scenes["night"].std() > 3  # still readable
+
+
+def test_culling_the_fish_inner_faces_changes_no_pixel(scenes: dict[str, np.ndarray]) -> None:
+    """The fish batch is drawn with back faces culled (half the triangles): a close-up of
+    a fish looks the same as with every face drawn (a wrong winding would show the fish
+    inside out: thousands of pixels off)."""
+    culled, unculled = scenes["close_culled"].astype(int), scenes["close_unculled"].astype(int)
+    assert np.abs(culled - scenes["base"].astype(int)).sum(axis=2).mean() > 5  # a close-up
+    diff = np.abs(culled - unculled).sum(axis=2)
+    assert (diff > 30).sum() == 0

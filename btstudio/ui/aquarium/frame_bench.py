@@ -40,8 +40,7 @@ def _per_fish_draw(renderer: OffscreenRenderer) -> None:
     buf = renderer.renderer.fish
     gl.glBindVertexArray(buf.vao)
     offset = 0
-    for s, fish, _, _ in batch.groups:
-        per = len(batch.meshes[s].triangles) * 3
+    for (_, fish, _, _), per in zip(batch.groups, batch.indices_per_fish, strict=True):
         for _ in range(len(fish)):
             gl.glDrawElements(gl.GL_TRIANGLES, per, gl.GL_UNSIGNED_INT, ctypes.c_void_p(4 * offset))
             offset += per

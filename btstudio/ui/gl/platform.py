@@ -12,7 +12,7 @@ class PlatformError(RuntimeError):
 
 def use_egl() -> None:
     """Make PyOpenGL use EGL (headless, no display); call before any ``import OpenGL``."""
-    if "OpenGL" in sys.modules:
+    if "OpenGL.platform" in sys.modules:  # ``import OpenGL`` alone does not fix it
         current = os.environ.get("PYOPENGL_PLATFORM", "")
         if current != "egl":
             raise PlatformError(

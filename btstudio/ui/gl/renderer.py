@@ -41,13 +41,15 @@ class AquariumRenderer:
         self.gradient = gradient
         self._fish_version = -1
         self._last_geo: SceneGeometry | None = None
+        self.cull_fish = True  # False draws the fish's inner faces too (tests compare)
         self.line_width = 1.0
         if line_width != 1.0:
-            try:
-                gl.glLineWidth(line_width)
+            clear_errors()
+            gl.glLineWidth(line_width)
+            if clear_errors():  # core profiles may refuse wide lines
+                gl.glLineWidth(1.0)
+            else:
                 self.line_width = line_width
-            except gl.GLError:  # core profiles may refuse wide lines
-                self.line_width = 1.0
 
     def upload(self, geo: SceneGeometry) -> None:
         """Send this frame's changed data to the GPU (nothing when ``geo`` was drawn last)."""
@@ -115,7 +117,15 @@ class AquariumRenderer:
         # fish first: they are in front of most scenery, so early depth tests skip work
         self.lit.set_float("u_caustics", light.caustics * 0.5)
         self.lit.set_float("u_specular", 0.45)
+        # the fish batch is closed, its outside clockwise on screen (the body frame forward,
+        # side, up is left-handed in the world): cull the inside, half the triangles
+        if self.cull_fish:
+            gl.glEnable(gl.GL_CULL_FACE)
+        gl.glCullFace(gl.GL_BACK)
+        gl.glFrontFace(gl.GL_CW)
         self.fish.draw()
+        gl.glFrontFace(gl.GL_CCW)
+        gl.glDisable(gl.GL_CULL_FACE)
         self.food.draw()
         self.lit.set_float("u_caustics", light.caustics)
         self.lit.set_float("u_specular", 0.05)
