@@ -191,7 +191,7 @@ def nearest_lists(
     (see :func:`_knn`; only exactly equal distances may come in another order)."""
     n = position.shape[0]
     # np.bool_: a bare True / False is a literal type, one _knn compile per value
-    best_d, best_j, found = _knn(position, position, radius, k, np.bool_(True))
+    best_d, best_j, found = _knn(position, position, radius, k, bool(np.bool_(True)))
     start = np.zeros(n + 1, dtype=np.int64)
     for i in range(n):
         start[i + 1] = start[i] + found[i]
@@ -215,7 +215,7 @@ def nearest_spheres(
     :func:`_knn`)."""
     n, m = position.shape[0], centres.shape[0]
     radius = np.full(n, bound)
-    best_d, best_j, found = _knn(position, centres, radius, k, np.bool_(False))
+    best_d, best_j, found = _knn(position, centres, radius, k, bool(np.bool_(False)))
     index = np.full((n, k), m, dtype=np.int64)
     dist = np.full((n, k), np.inf)
     for i in range(n):

@@ -225,10 +225,10 @@ def steer_all(
         if fresh[code]:
             acc[code, :, :] = 0.0
     live = np.zeros(n, dtype=np.bool_)  # running sum: still in budget; dithering: undecided
-    # np.int64(0) / np.bool_(False), not 0 / False: a literal first value is typed
-    # Literal[int](0) while inference runs and int64 after, and numba compiled
+    # int(np.int64(0)) / bool(np.bool_(False)), not 0 / False: a literal first value is
+    # typed Literal[int](0) while inference runs and int64 after, and numba compiled
     # _group_raw (and containment) once for each (measured: ~5 s of a cold start)
-    cursor = np.int64(0)
+    cursor = int(np.int64(0))
     ranked = 0
     for i in range(n):
         out[i, 0] = 0.0
@@ -247,9 +247,9 @@ def steer_all(
                 if code < 0:
                     break
                 # the group: fish of this combiner, in play, with `code` at slot j
-                m = np.int64(0)
+                m = int(np.int64(0))
                 all_raw = True
-                escape = np.bool_(False)
+                escape = bool(np.bool_(False))
                 for i in range(n):
                     if not live[i]:
                         continue
