@@ -31,8 +31,10 @@ from btstudio.bt.status import (
     NOT_SUCCESS,
     RUNNING,
     SUCCESS,
+    all_true,
     count_true,
     filled,
+    positions,
 )
 from btstudio.registry import NodeKind, NodeSpec, ParamSpec, ParamType
 
@@ -45,12 +47,6 @@ _FALSE.flags.writeable = False
 _SUCCESS_1, _FAILED_1 = filled(1, SUCCESS), filled(1, FAILED)  # read-only one-agent answers
 _SUCCESS_1.flags.writeable = _FAILED_1.flags.writeable = False
 _MIN, _MAX = np.minimum.reduce, np.maximum.reduce  # without ndarray.min's Python wrapper
-
-
-def _all_true(n: int) -> np.ndarray:
-    mask = np.empty(n, dtype=bool)
-    mask.fill(True)
-    return mask
 
 
 def _bounds(values: np.ndarray) -> tuple[int, int]:
@@ -103,7 +99,7 @@ def _run_in_order(
         return _TRUE
     low, high = _bounds(start_at)
     children = node.children
-    pos = np.arange(n)  # positions (into agents) still going, in order
+    pos = positions(n)  # positions (into agents) still going, in order (read-only)
     alive: np.ndarray | None = None  # made at the first stop; None: pos is all of them
     for k in range(low, len(children)):
         if k >= high:
@@ -129,12 +125,12 @@ def _run_in_order(
             if count_true(running):
                 running_at[stopped[running]] = k
         if alive is None:
-            alive = _all_true(n)
+            alive = all_true(n)
         alive[stopped] = False
         if stops == len(pos):  # everybody left
             return alive
         pos = pos[alive[pos]]
-    return _all_true(n) if alive is None else alive
+    return all_true(n) if alive is None else alive
 
 
 def _every_needs_reevaluate(
@@ -195,6 +191,8 @@ def _threshold_fits_children(
 class Sequence(Node):
     """Children in order; RUNNING returns at once and resumes there; FAILED at once."""
 
+    uses_starting = False
+
     STATE = (StateField("current", np.intp, 0),)
 
     def update(self, ctx: TickContext, agents: IntArray, starting: np.ndarray | None) -> TickGen:
@@ -232,6 +230,8 @@ class Sequence(Node):
 )
 class Loop(Node):
     """A Sequence that starts over after its last child; SUCCESS after ``count`` rounds."""
+
+    uses_starting = False
 
     STATE = (StateField("current", np.intp, 0), StateField("rounds", np.int64, 0))
 
@@ -298,6 +298,8 @@ class PrioritySelector(Node):
     first tick at or after it, and any tick when the node starts or has no RUNNING
     child, is a full evaluation again.
     """
+
+    uses_starting = False
 
     STATE = (
         StateField("running_child", np.intp, -1),
@@ -443,6 +445,8 @@ class RandomSelector(Node):
 class Concurrent(Node):
     """Every child every tick; FAILED once ``failure_threshold`` children failed."""
 
+    uses_starting = False
+
     def setup(self) -> None:
         self.threshold = int(self.params.get("failure_threshold", 1))
 
@@ -451,8 +455,8 @@ class Concurrent(Node):
         failures = np.zeros(n, dtype=np.intp) if self.threshold > 1 else None
         any_running = np.zeros(n, dtype=bool)
         out = filled(n, SUCCESS)
-        alive = _all_true(n)
-        pos = np.arange(n)
+        alive = all_true(n)
+        pos = positions(n)
         closed = False
         for child in self.children:
             st = yield from child.tick(ctx, agents[pos])

@@ -36,6 +36,8 @@ from btstudio.registry import REQUIRED, NodeKind, NodeSpec, ParamSpec, ParamType
 class Decorator(Node):
     """A node with exactly one child, ``self.child``."""
 
+    uses_starting = False  # subclasses reading ``starting`` set it back to True
+
     def setup(self) -> None:
         self.child = self.children[0]
 

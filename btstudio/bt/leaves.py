@@ -131,6 +131,7 @@ class LeafNode(Node):
         # skip hooks a leaf does not override (the common case for conditions)
         self._has_start = kind.on_start is not Leaf.on_start
         self._has_stop = kind.on_stop is not Leaf.on_stop
+        self.uses_starting = self._has_start  # run() reads ``starting`` for on_start only
 
     def record_error(self, ctx: TickContext, agent: int, hook: str, exc: BaseException) -> None:
         """Keep an isolated exception for the UI / log (message and innermost frame)."""

@@ -36,6 +36,8 @@ class Node:
     STATE: ClassVar[tuple[StateField, ...]] = ()
     SPEC: ClassVar[NodeSpec | None] = None  # the node type's spec (set by ``@builtin``)
     plain: ClassVar[bool] = False  # True: ticks through run() (leaves), not update()
+    # False: update() ignores ``starting`` (always None then, unless fields reset on start)
+    uses_starting: bool = True
 
     def __init__(
         self,
@@ -91,11 +93,12 @@ class Node:
             ctx.node_status[index, agent] = status
         else:
             row = running[index]
-            was_running = row[agents]
-            if count_true(was_running) != len(agents):
-                starting = ~was_running
-                if self.resets:
-                    ctx.state.reset_on_start(index, agents[starting])
+            if self.resets or self.uses_starting:
+                was_running = row[agents]
+                if count_true(was_running) != len(agents):
+                    starting = ~was_running
+                    if self.resets:
+                        ctx.state.reset_on_start(index, agents[starting])
             if self.plain:
                 statuses = self.run(ctx, agents, starting)
             else:

@@ -85,13 +85,55 @@ def status_name(value: int) -> str:
     return _NAMES[int(value)]
 
 
+TEMPLATE_MAX = 256  # up to this many agents, fresh arrays are copies of a kept template
+_TEMPLATES: dict[tuple[int, int], StatusArray] = {}
+
+
 def filled(count: int, status: int | np.integer[Any]) -> StatusArray:
     """A fresh array of ``count`` copies of ``status``."""
     if count == 1:
         return _SINGLE[int(status) + 1].copy()
+    if count <= TEMPLATE_MAX:  # copying a template beats empty + fill on small arrays
+        key = (count, int(status))
+        template = _TEMPLATES.get(key)
+        if template is None:
+            template = _TEMPLATES[key] = np.full(count, status, dtype=STATUS_DTYPE)
+            template.flags.writeable = False
+        return template.copy()
     out = np.empty(count, dtype=STATUS_DTYPE)
     out.fill(status)
     return out
+
+
+_RANGES: list[np.ndarray] = []
+
+
+def positions(count: int) -> np.ndarray:
+    """``np.arange(count)``, read-only (kept for small counts): index positions that a
+    caller only reads."""
+    if count > TEMPLATE_MAX:
+        return np.arange(count)
+    while len(_RANGES) <= count:
+        r = np.arange(len(_RANGES))
+        r.flags.writeable = False
+        _RANGES.append(r)
+    return _RANGES[count]
+
+
+_TRUES: list[np.ndarray] = []
+
+
+def all_true(count: int) -> np.ndarray:
+    """A fresh boolean array of ``count`` True values."""
+    if count > TEMPLATE_MAX:
+        mask = np.empty(count, dtype=bool)
+        mask.fill(True)
+        return mask
+    while len(_TRUES) <= count:
+        t = np.ones(len(_TRUES), dtype=bool)
+        t.flags.writeable = False
+        _TRUES.append(t)
+    return _TRUES[count].copy()
 
 
 _FROM_BOOL = np.array([FAILED, SUCCESS], dtype=STATUS_DTYPE)  # a condition's answer

@@ -18,6 +18,9 @@ from btstudio.engine.tree_slot import TreeSlot
 from btstudio.fish.fish_world import FishWorld
 from btstudio.sim.world import World
 
+_ACTIVE = np.zeros(5, dtype=bool)  # status -> "this branch holds the fish" (SUCCESS, RUNNING)
+_ACTIVE[[int(SUCCESS), int(RUNNING)]] = True
+
 
 class SessionStats:
     """Accumulates branch shares per species over the steps of a session's world."""
@@ -40,20 +43,22 @@ class SessionStats:
         )
 
     def record(self, slot: TreeSlot, summary: TickSummary) -> None:
-        """Count which branch each of the slot's fish was in this tick."""
+        """Count which branch each of the slot's fish was in this tick (one bincount)."""
         names, rows = self._rows[slot.name]
-        status = summary.node_status[rows][:, summary.agents]
-        active = (status == SUCCESS) | (status == RUNNING)
+        agents = summary.agents
+        status = summary.node_status[rows]
+        if len(agents) != status.shape[1]:
+            status = status[:, agents]
+        active = _ACTIVE[status]
+        labels = len(names) + 1
         which = np.where(active.any(axis=0), np.argmax(active, axis=0), len(names))
-        species = self.world.fish.species[slot.fish[summary.agents]]
-        labels = [*names, "none"]
-        counts = np.zeros((self.n_species, len(labels)), dtype=np.int64)
-        np.add.at(counts, (species, which), 1)
-        for s, row in enumerate(counts):
+        species = self.world.fish.species[slot.fish[agents]]
+        counts = np.bincount(species * labels + which, minlength=self.n_species * labels)
+        for flat in np.flatnonzero(counts).tolist():  # row-major: species, then label
+            s, b = divmod(flat, labels)
+            label = names[b] if b < len(names) else "none"
             target = self.branch_ticks[s]
-            for label, c in zip(labels, row.tolist(), strict=True):
-                if c:
-                    target[label] = target.get(label, 0) + c
+            target[label] = target.get(label, 0) + int(counts[flat])
 
     def branches(self, species: int) -> dict[str, float]:
         """Share of fish-ticks per top-level branch for ``species`` (sums to 1)."""

@@ -30,6 +30,7 @@ HASH_SKIP = WIRING | {
     "_facts_key",
     "_obstacle_key",
     "_obstacle_tree",
+    "_mate_groups",
     "includes",
     "overrides",
 }

@@ -5,9 +5,12 @@ order, no fast-math), so swapping one in never changes a seeded run:
 
 * :func:`nearest_others` — the all-pairs k nearest school mates of one species
   (``perception``), distances as the kd-tree computes them, ties to the lower index
-  (a stable sort's order, NaN last);
+  (a stable sort's order, NaN last); :func:`nearest_mates_grouped` runs it for every
+  small species of a step in one call;
 * :func:`flow_waypoints` — the flow-field cell lookup of every fish plus ``steps``
-  moves along ``next_cell`` (``navigation.FlowField.waypoint``).
+  moves along ``next_cell`` (``navigation.FlowField.waypoint``);
+* :func:`rest_distances` and :func:`rest_approach` — GoToRestPlace's arithmetic
+  around its flow-field waypoints (distance left, clamp, speed, statuses).
 
 Import this module lazily (inside functions): ``btstudio validate`` never loads numba.
 """
@@ -16,6 +19,10 @@ from __future__ import annotations
 
 import numpy as np
 from numba import njit
+
+from btstudio.bt.status import FAILED, RUNNING, SUCCESS
+
+_SUCCESS, _FAILED, _RUNNING = int(SUCCESS), int(FAILED), int(RUNNING)  # compile-time constants
 
 
 @njit(cache=True, nogil=True)
@@ -89,3 +96,96 @@ def flow_waypoints(
         for a in range(3):
             out[r, a] = (ijk[a] + 0.5) * cell_size[a]
     return out
+
+
+@njit(cache=True, nogil=True)
+def nearest_mates_grouped(
+    positions: np.ndarray,
+    order: np.ndarray,
+    starts: np.ndarray,
+    k: int,
+    dist: np.ndarray,
+    index: np.ndarray,
+) -> None:
+    """:func:`nearest_others` for several groups of fish in one call, written in place.
+
+    Group ``g`` is the fish ``order[starts[g]:starts[g + 1]]`` (world indices); row
+    ``f`` of ``dist`` / ``index`` receives fish ``f``'s ``min(k, m - 1)`` nearest other
+    group members (world indices), the rest of the row is left as it was. The same
+    operations in the same order as :func:`nearest_others` on the gathered points.
+    """
+    for g in range(starts.shape[0] - 1):
+        members = order[starts[g] : starts[g + 1]]
+        m = members.shape[0]
+        if m < 2:
+            continue
+        points = np.empty((m, 3))
+        for i in range(m):
+            for a in range(3):
+                points[i, a] = positions[members[i], a]
+        d, j = nearest_others(points, k)
+        for i in range(m):
+            row = members[i]
+            for q in range(d.shape[1]):
+                dist[row, q] = d[i, q]
+                index[row, q] = members[j[i, q]]
+
+
+@njit(cache=True, nogil=True)
+def rest_distances(
+    positions: np.ndarray, spots: np.ndarray, place: np.ndarray, far_distance: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """GoToRestPlace's distance left to the spot per fish (0 without a place) and
+    whether the fish is still far (beyond ``far_distance``, flow field needed).
+
+    ``norm(pos - where(has, spot, pos), axis=1)`` summed in numpy's order."""
+    n = positions.shape[0]
+    left = np.empty(n)
+    far = np.empty(n, dtype=np.bool_)
+    for r in range(n):
+        has = place[r] >= 0
+        s = 0.0
+        for a in range(3):
+            d = positions[r, a] - (spots[r, a] if has else positions[r, a])
+            s = d * d if a == 0 else s + d * d
+        left[r] = np.sqrt(s)
+        far[r] = has and left[r] > far_distance
+    return left, far
+
+
+@njit(cache=True, nogil=True)
+def _clip(x: float, low: float, high: float) -> float:
+    """``np.clip`` of one float (NaN stays NaN; ties keep the bound, as numpy does)."""
+    if np.isnan(x):
+        return x
+    v = x if x > low else low
+    return v if v < high else high
+
+
+@njit(cache=True, nogil=True)
+def rest_approach(
+    target: np.ndarray,
+    left: np.ndarray,
+    place: np.ndarray,
+    margin: np.ndarray,
+    size: np.ndarray,
+    speed: float,
+    arrive: float,
+) -> tuple[np.ndarray, np.ndarray]:
+    """GoToRestPlace's last part: ``target`` clamped inside the tank by ``margin`` (in
+    place), the speed factor (slower near the spot) and the statuses (FAILED without a
+    place, SUCCESS within ``arrive``, else RUNNING)."""
+    n = target.shape[0]
+    status = np.empty(n, dtype=np.intp)
+    factor = np.empty(n)
+    for r in range(n):
+        for a in range(3):
+            target[r, a] = _clip(target[r, a], margin[r], size[a] - margin[r])
+        factor[r] = speed * _clip(left[r] / 0.15, 0.35, 1.0)
+        if place[r] < 0:
+            status[r] = _FAILED
+        elif left[r] <= arrive:
+            status[r] = _SUCCESS
+        else:
+            status[r] = _RUNNING
+    return status, factor

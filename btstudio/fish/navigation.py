@@ -93,6 +93,7 @@ class NavGrid:
     free: np.ndarray  # (nx, ny, nz) bool
     _graph: sparse.csr_matrix | None = field(default=None, repr=False)
     _escape: np.ndarray | None = field(default=None, repr=False)
+    _cell_size: np.ndarray | None = field(default=None, repr=False)
 
     @classmethod
     def build(
@@ -124,7 +125,10 @@ class NavGrid:
 
     @property
     def cell_size(self) -> np.ndarray:
-        return self.size / np.asarray(self.shape)
+        """Cell edge lengths (3,), computed once (fish look up waypoints every step)."""
+        if self._cell_size is None:
+            self._cell_size = self.size / np.asarray(self.shape)
+        return self._cell_size
 
     def cell_of(self, positions: np.ndarray) -> np.ndarray:
         """Grid index (n, 3) of each position, clamped into the grid."""
@@ -262,6 +266,7 @@ class Navigator:
         self.grid: NavGrid | None = None
         self._key = ""
         self._fields: dict[tuple[float, float, float], FlowField] = {}
+        self._exact: dict[bytes, FlowField] = {}  # by the goal's exact bytes (fast path)
         self.rebuilds = 0
 
     def update_layout(self, size: np.ndarray, centres: np.ndarray, radii: np.ndarray) -> bool:
@@ -272,6 +277,7 @@ class Navigator:
         self.grid = NavGrid.build(size, centres, radii, self.clearance, self.cell)
         self._key = key
         self._fields.clear()
+        self._exact.clear()
         self.rebuilds += 1
         return True
 
@@ -279,9 +285,14 @@ class Navigator:
         """The (cached) flow field toward ``goal``."""
         if self.grid is None:
             raise RuntimeError("Navigator.update_layout must be called first")
+        exact = np.asarray(goal, dtype=float).tobytes()
+        found = self._exact.get(exact)
+        if found is not None:
+            return found
         key = tuple(round(float(c), 6) for c in np.asarray(goal).reshape(3))
         found = self._fields.get(key)  # type: ignore[arg-type]
         if found is None:
             found = self.grid.flow_field(np.asarray(goal, dtype=float))
             self._fields[key] = found  # type: ignore[index]
+        self._exact[exact] = found
         return found

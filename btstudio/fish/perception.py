@@ -38,6 +38,8 @@ class Perception:
         self._trees: dict[int, cKDTree | None] = {}
         self._positions: np.ndarray = np.zeros((0, 3))
         self._all: tuple[int, np.ndarray, np.ndarray] | None = None
+        # (BRUTE_FORCE_MAX, small species' members, their starts, large species' members)
+        self._mate_groups: tuple[int, np.ndarray, np.ndarray, list[np.ndarray]] | None = None
 
     def invalidate(self, positions: np.ndarray) -> None:
         """A new step: forget the indices, remember the positions they will be built from."""
@@ -46,18 +48,45 @@ class Perception:
         self._positions = positions
 
     def nearest_mates_all(self, k: int) -> tuple[np.ndarray, np.ndarray]:
-        """:meth:`nearest_mates` for every fish, computed once per step (for >= ``k``)."""
+        """:meth:`nearest_mates` for every fish, computed once per step (for >= ``k``).
+
+        Species of at most :data:`BRUTE_FORCE_MAX` fish are answered all pairs in one
+        compiled call for all of them; larger ones through their kd-tree."""
         if self._all is None or self._all[0] < k:
             kk = max(k, 2)
-            fish = np.arange(self.species_index.size)
-            if self.social is not None:
-                fish = fish[self.social[self.species_index]]
-            d = np.full((self.species_index.size, kk), np.inf)
-            j = np.full((self.species_index.size, kk), -1, dtype=np.int64)
-            d[fish], j[fish] = self._query(fish, kk)
+            n = self.species_index.size
+            d = np.full((n, kk), np.inf)
+            j = np.full((n, kk), -1, dtype=np.int64)
+            order, starts, large = self._groups()
+            if starts.size > 1:
+                from btstudio.fish.kernels import nearest_mates_grouped
+
+                points = np.ascontiguousarray(self._positions, dtype=float)
+                nearest_mates_grouped(points, order, starts, kk, d, j)
+            for members in large:
+                d[members], j[members] = self._query(members, kk)
             self._all = (kk, d, j)
         _, d, j = self._all
         return d[:, :k], j[:, :k]
+
+    def _groups(self) -> tuple[np.ndarray, np.ndarray, list[np.ndarray]]:
+        """The social species' members: the small ones (all pairs) as one concatenated
+        index array with group starts, the large ones (kd-tree) as a list."""
+        key = BRUTE_FORCE_MAX
+        if self._mate_groups is None or self._mate_groups[0] != key:
+            small: list[np.ndarray] = []
+            large: list[np.ndarray] = []
+            for s, members in enumerate(self._members):
+                if self.social is not None and not (s < self.social.size and self.social[s]):
+                    continue
+                if members.size <= 1:
+                    continue
+                (small if members.size <= key else large).append(members)
+            order = np.concatenate([np.zeros(0, dtype=np.int64), *small])
+            starts = np.cumsum([0, *(m.size for m in small)]).astype(np.int64)
+            self._mate_groups = (key, order, starts, large)
+        _, order, starts, large = self._mate_groups
+        return order, starts, large
 
     def _tree(self, species: int) -> cKDTree | None:
         if species not in self._trees:

@@ -62,7 +62,9 @@ def is_food_interesting(ctx: TickContext, agents: IntArray, params: dict[str, An
     (``feeding.school_leave_hunger``). Re-checked each tick, it also picks up nearer food."""
     base, f = world_of(ctx, agents)
     dist, pellet = base.food_nearest(f)
-    ok = (pellet >= 0) & (dist <= base.interest_radius(f) * params["radius_scale"])
+    ok = pellet >= 0
+    if ok.any():  # no pellet in the tank (most ticks): nobody is interested
+        ok &= dist <= base.interest_radius(f) * params["radius_scale"]
     base.food_target[f] = np.where(ok, pellet, -1)
     return ok
 

@@ -15,7 +15,7 @@ import numpy as np
 from btstudio.bt.agent_state import IntArray, StateField
 from btstudio.bt.context import TickContext
 from btstudio.bt.leaves import leaf_spec
-from btstudio.bt.status import FAILED, RUNNING, SUCCESS
+from btstudio.bt.status import RUNNING, SUCCESS
 from btstudio.fish.leaves.base import ACTIONS, FishAction, profile_param, speed_param, world_of
 from btstudio.registry import NodeKind, ParamSpec, ParamType
 
@@ -108,25 +108,32 @@ class GoToRestPlace(FishAction):
         choose_rest_places(ctx, self, agents, base, fish)
 
     def update(self, ctx: TickContext, agents: IntArray) -> Any:
+        from btstudio.fish.kernels import rest_approach, rest_distances
+
         base, f = world_of(ctx, agents)
         place = base.rest_place[f]
-        has = place >= 0
         pos = base.sim.fish.position[f]
-        spot = base.rest_point[f]
-        target = spot.copy()
-        left = np.linalg.norm(pos - np.where(has[:, None], spot, pos), axis=1)
-        far = has & (left > 2.5 * base.navigator.cell)
-        steps = max(1, int(round(self.params["lookahead"] / base.navigator.cell)))
-        for p in np.unique(place[far]):
-            rows = np.flatnonzero(far & (place == p))
-            target[rows] = base.flow_field(int(p)).waypoint(pos[rows], steps)
-        intents = base.sim.intents
-        target = base.sim.tank.clamp_inside(target, base.sim.fish.radius[f] + 0.002)
-        intents.seek_target[f[has]] = target[has]
-        slow = np.clip(left / 0.15, 0.35, 1.0)
-        intents.speed_factor[f] = self.params["speed"] * slow
-        arrived = has & (left <= self.params["arrive"])
-        return np.where(~has, FAILED, np.where(arrived, SUCCESS, RUNNING))
+        target = base.rest_point[f]  # a copy (fancy index): the waypoints go into it
+        left, far = rest_distances(pos, target, place, 2.5 * base.navigator.cell)
+        if far.any():
+            steps = max(1, int(round(self.params["lookahead"] / base.navigator.cell)))
+            for p in np.unique(place[far]).tolist():
+                rows = np.flatnonzero(far & (place == p))
+                target[rows] = base.flow_field(p).waypoint(pos[rows], steps)
+        margin = base.sim.fish.radius[f] + 0.002
+        status, factor = rest_approach(
+            target,
+            left,
+            place,
+            margin,
+            base.sim.tank.size,
+            self.params["speed"],
+            self.params["arrive"],
+        )
+        has = place >= 0
+        base.sim.intents.seek_target[f[has]] = target[has]
+        base.sim.intents.speed_factor[f] = factor
+        return status
 
 
 def rest_headings(base: FishWorld, fish: np.ndarray) -> np.ndarray:
