@@ -14,15 +14,26 @@ last second. When the simulation cannot keep up, the backlog beyond a quarter of
 second is dropped and counted, and ``behind`` says so — never a silent slowdown.
 :meth:`skip_ahead` runs N simulated seconds as fast as possible without publishing, then
 the view resumes at exactly that time.
+
+Sharing the GIL with the view: the trees run in Python, so while a step runs the GUI
+thread gets the GIL back after each of its OpenGL calls only when the step lets go of it
+(a nogil kernel, or the interpreter's switch interval, 5 ms by default). A frame of ~50
+GL calls could wait that long for each. So the view marks its frames
+(:meth:`SimLoop.gui_frame`): the worker starts no new step while a frame is being drawn
+(at most ``GUI_WAIT_S``, so a stuck GUI never stalls the run), and runs with a 1 ms
+switch interval. The drawing itself (llvmpipe's threads, the swap) needs no GIL and
+overlaps the next steps.
 """
 
 from __future__ import annotations
 
 import copy
+import sys
 import threading
 import time
 from collections import deque
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -37,6 +48,8 @@ MAX_LAG_S = 0.25  # wall seconds of backlog kept before it is dropped (and repor
 WINDOW_S = 1.0  # the readout's measuring window
 IDLE_S = 0.004  # longest wait between two looks at the controls
 SPEEDS: tuple[float | None, ...] = (0.25, 1.0, 4.0, 16.0, None)  # None: as fast as possible
+GUI_WAIT_S = 0.05  # longest a step waits for the view to finish drawing a frame
+SWITCH_S = 0.001  # the interpreter's switch interval while the worker runs
 
 
 @dataclass(frozen=True)
@@ -118,6 +131,10 @@ class SimLoop:
         self._wake = threading.Event()
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
+        self._gui_idle = threading.Event()  # cleared while the view draws a frame
+        self._gui_idle.set()
+        self._switch: float | None = None  # the switch interval before start()
+        self.gui_waits = 0  # steps that waited for a frame (tests count them)
         self._debt = 0.0  # simulated seconds owed to the requested speed
         self._last: float | None = None
         self._samples: deque[tuple[float, int, float]] = deque()  # (wall, steps, step wall)
@@ -133,14 +150,29 @@ class SimLoop:
     def start(self) -> None:
         """Run the loop on its own thread from now on."""
         if self._thread is None:
+            self._switch = sys.getswitchinterval()
+            sys.setswitchinterval(min(self._switch, SWITCH_S))
             self._thread = threading.Thread(target=self._run, name="aquarium-sim", daemon=True)
             self._thread.start()
 
     def stop(self) -> None:
         self._stop.set()
         self._wake.set()
+        self._gui_idle.set()
         if self._thread is not None and self._thread.is_alive():
             self._thread.join(timeout=10.0)
+        if self._switch is not None:
+            sys.setswitchinterval(self._switch)
+            self._switch = None
+
+    @contextmanager
+    def gui_frame(self) -> Iterator[None]:
+        """Mark the view drawing a frame: the worker starts no step until it is done."""
+        self._gui_idle.clear()
+        try:
+            yield
+        finally:
+            self._gui_idle.set()
 
     @property
     def threaded(self) -> bool:
@@ -287,7 +319,11 @@ class SimLoop:
     def _steps_until(self, deadline: float, due: int | None) -> int:
         debug = self.selection is not None and bool(self.selection.enabled)
         ran = 0
+        worker = self._thread is not None and threading.current_thread() is self._thread
         while due is None or ran < due:
+            if worker and not self._gui_idle.is_set():  # the view is drawing: let it
+                self.gui_waits += 1
+                self._gui_idle.wait(GUI_WAIT_S)
             t0 = self.clock()
             self.source.step(debug=debug)
             t1 = self.clock()

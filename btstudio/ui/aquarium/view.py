@@ -240,12 +240,14 @@ class AquariumView(QWidget):
         """Draw a frame into the GL window's back buffer (the window swaps it)."""
         if self.renderer is None:
             return
-        with blas_threads(1):  # many small products: one BLAS thread is faster (render.blas)
+        # many small products: one BLAS thread is faster (render.blas); no step starts
+        # while this frame is drawn (sim_loop: sharing the GIL)
+        with blas_threads(1), self.loop.gui_frame():
             drawn = self._paint(int(self.gl_window.defaultFramebufferObject()))
-        if drawn and (self._labels or self.show_fps):
-            painter = QPainter(self.gl_window)
-            self._paint_text(painter)
-            painter.end()
+            if drawn and (self._labels or self.show_fps):
+                painter = QPainter(self.gl_window)
+                self._paint_text(painter)
+                painter.end()
 
     def grabFramebuffer(self) -> QImage:
         """Render the current state now and return the frame, labels included (tests, grabs)."""

@@ -3,7 +3,9 @@ readout is measured from completed steps, skip ahead and time of day (pytest-qt,
 
 from __future__ import annotations
 
+import sys
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -166,3 +168,29 @@ def test_set_time_of_day_changes_the_light_and_the_fish_schedule(qtbot) -> None:
     source.run(2.0)
     assert rest_ticks() - rest_by_day > 0.5 * 60 * 12  # most fish-ticks now in "rest"
     assert np.isfinite(source.world.fish.position).all()
+
+
+def test_no_step_starts_while_the_view_draws_a_frame(monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    """The worker waits between steps while the GUI thread is inside ``gui_frame`` (so the
+    frame's GL calls do not each wait for the GIL), then runs on."""
+    from btstudio.ui.aquarium import sim_loop
+
+    monkeypatch.setattr(sim_loop, "GUI_WAIT_S", 60.0)  # no timeout: the gate alone decides
+    source = CostlySource(FakeClock(), dt=0.01, cost=0.0)
+    loop = SimLoop(source)  # type: ignore[arg-type]
+    loop.set_speed(None)
+    switch = sys.getswitchinterval()
+    loop.start()
+    assert sys.getswitchinterval() == min(switch, sim_loop.SWITCH_S)
+    assert loop.wait_for(lambda: source.tick > 10, timeout=30.0)
+    with loop.gui_frame():
+        deadline = time.monotonic() + 30.0
+        while loop.gui_waits == 0 and time.monotonic() < deadline:  # the worker is at the gate
+            time.sleep(0.001)
+        assert loop.gui_waits > 0
+        held = source.tick
+        time.sleep(0.3)
+        assert source.tick == held
+    assert loop.wait_for(lambda: source.tick > held + 10, timeout=30.0)
+    loop.stop()
+    assert sys.getswitchinterval() == switch and loop.error is None
