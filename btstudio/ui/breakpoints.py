@@ -23,7 +23,7 @@ from typing import Any
 import yaml
 from PySide6.QtCore import QObject, QTimer, Signal
 
-from btstudio.bt.expression import check_expression
+from btstudio.bt.expression import check_expression, constant_condition
 from btstudio.engine.stop_conditions import StudioBreakpoint, sync_stops
 from btstudio.yamlio import LoadError
 from btstudio.yamlio.atomic import atomic_write_text
@@ -153,6 +153,9 @@ class Breakpoints(QObject):
                 return f"condition not set: {problem}"
         points[node_id] = dataclasses.replace(current, **changes)
         self._store(tab, points)
+        constant = constant_condition(condition) if condition else None
+        if constant:  # set as asked, but said: it would pause always (or never)
+            self.window.show_message(f"breakpoint condition set — warning: {constant}")
         return None
 
     def remove(self, tab: Any, node_id: str) -> None:

@@ -25,3 +25,21 @@ def test_constant_condition_is_listed_as_a_warning(make_window, tree_file) -> No
     tab.push(SetParam(stop, "condition", "tick > 3"))
     tab.revalidate()
     assert window.problems.count() == 0
+
+
+def test_constant_debugger_breakpoint_condition_is_set_with_a_warning(
+    make_window, tree_file
+) -> None:  # type: ignore[no-untyped-def]
+    window = make_window()
+    tab = window.open_file(tree_file)
+    window.breakpoints.toggle(tab, "idle")
+    assert window.breakpoints.update(tab, "idle", condition="5") is None
+    assert window.breakpoints.of(tab.doc)["idle"].condition == "5"
+    assert window.statusBar().currentMessage() == (
+        "breakpoint condition set — warning: condition '5' is constant: it is always true, "
+        "as it names none of agent, time, tick, dt, status"
+    )
+    assert window.breakpoints.update(tab, "idle", condition="status == 'runing'") == (
+        "condition not set: condition \"status == 'runing'\": 'runing' is not a status; "
+        "did you mean 'RUNNING'? (statuses: SUCCESS, FAILED, RUNNING, ERROR, NONE) (at column 11)"
+    )
