@@ -45,7 +45,10 @@ _cleaned: set[str] = set()  # folders already swept by this process
 
 
 def _process_start() -> float:
-    """When this process started (Unix time); the module's import time if unknown."""
+    """When this process started (Unix time); the module's import time if unknown.
+
+    On Linux from ``/proc`` (boot time in whole seconds, rounded down, plus the start
+    tick): up to a second early, which only ever spares a file, never removes one."""
     try:
         with open("/proc/self/stat", encoding="ascii") as handle:
             fields = handle.read().rsplit(")", 1)[1].split()
