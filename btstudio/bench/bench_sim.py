@@ -12,12 +12,17 @@ fish one of its steps takes tens of seconds).
 
 ``sim.radar.N`` times the neighbour scan alone with ``cKDTree`` (value) against the
 uniform grid (baseline), which is how the default method was chosen.
+
+``sim.neighbours.N.K`` times the same full step with every flocking behaviour's
+``max_neighbours`` set to K, against K = 12 in the same run (ratio > 1: cheaper than
+12): the measured cost behind the catalogue's default (``steering.catalogue``).
 """
 
 from __future__ import annotations
 
 import time
 from collections.abc import Iterator
+from dataclasses import replace
 from functools import partial
 
 import numpy as np
@@ -26,6 +31,8 @@ from btstudio.bench.harness import BenchContext, Record, benchmark
 from btstudio.sim import BUILTIN_SPECIES, Decoration, Sphere, Tank, World
 from btstudio.sim.radar import grid_neighbours, kdtree_neighbours
 from btstudio.steering import SteeringSystem, default_profiles
+from btstudio.steering.catalogue import BEHAVIOURS
+from btstudio.steering.profile import SteeringProfile
 from btstudio.steering.reference_oo import OOSimulation
 
 DENSITY = 100 / (1.2 * 0.5 * 0.45)  # fish per cubic metre
@@ -57,9 +64,23 @@ def bench_world(n: int, seed: int = 0) -> World:
     return world
 
 
-def _ours(n: int, steps: int) -> tuple[World, SteeringSystem]:
+def _capped(k: int) -> dict[str, SteeringProfile]:
+    """The built-in profiles with every flocking row's ``max_neighbours`` set to ``k``."""
+    out = {}
+    for name, p in default_profiles().items():
+        rows = tuple(
+            replace(e, params={**e.params, "max_neighbours": k})
+            if BEHAVIOURS[e.type].uses_neighbours
+            else e
+            for e in p.behaviours
+        )
+        out[name] = replace(p, behaviours=rows)
+    return out
+
+
+def _ours(n: int, steps: int, cap: int | None = None) -> tuple[World, SteeringSystem]:
     world = bench_world(n)
-    system = SteeringSystem(default_profiles())
+    system = SteeringSystem(default_profiles() if cap is None else _capped(cap))
     world.intents.profile[:] = system.index_of("school")
     for _ in range(steps):  # settle: accumulators and schools form
         system.step(world)
@@ -117,3 +138,26 @@ def bench_radar(ctx: BenchContext) -> Iterator[Record]:
             baseline_value=grid / n * 1e6,
             ratio=grid / kd,
         )
+
+
+@benchmark("sim.neighbours")
+def bench_neighbour_cap(ctx: BenchContext) -> Iterator[Record]:
+    caps = (4, 8, 16, 24) if ctx.quick else (4, 6, 8, 16, 24, 32)
+    for n in (500, 5000):
+        steps = max(1, min(20, 20000 // n))
+        times = {}
+        for k in (12, *caps):
+            world, system = _ours(n, 3, k)
+            times[k] = ctx.median_seconds(partial(_run_steps, system, world, steps))
+        base = times[12] / (steps * n) * 1e6
+        yield Record(f"sim.neighbours.{n}.12", base, "us/fish-step")
+        for k in caps:
+            us = times[k] / (steps * n) * 1e6
+            yield Record(
+                f"sim.neighbours.{n}.{k}",
+                us,
+                "us/fish-step",
+                baseline="max_neighbours 12",
+                baseline_value=base,
+                ratio=base / us,
+            )

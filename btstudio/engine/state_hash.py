@@ -23,8 +23,10 @@ from btstudio.engine.snapshot import WIRING, Enc, Snapshot, capture
 # Not state: inputs (pending events; the files a tree includes and their edited texts,
 # named by absolute path, which differs between a run and its replay), the debugger and
 # the optional debug record, and lazily built caches (their keys are id()s, which differ
-# between identical sessions).
+# between identical sessions); the radar's index ``method`` (both give the same lists, so
+# the same run: tests/engine/test_radar_methods.py).
 HASH_SKIP = WIRING | {
+    "method",
     "pending",
     "last_debug",
     "_facts_key",

@@ -1,20 +1,27 @@
 """The radar: one spatial-index pass per step for neighbours, obstacles and food.
 
-Each step :meth:`Radar.scan` finds, for every fish, its ``max_neighbours`` nearest other
-fish within ``radius`` (the largest radius any flocking behaviour in use needs). Steering
-behaviours then filter these per behaviour by their own radius and field of view, so one
-index pass serves separation, cohesion, alignment and swarming alike. Capping the
-neighbour count keeps the cost per fish bounded in dense schools (real schooling fish
-attend to a handful of nearest neighbours too).
+Each step :meth:`Radar.flock_lists` answers, for every fish and every flocking behaviour
+of its profile (a :class:`NeighbourFilters` row: radius, field of view, same species,
+``max_neighbours``), the ``max_neighbours`` nearest other fish that pass the behaviour's
+radius, field-of-view and species tests - the filters first, then the cap, so twelve
+fish of another species close by do not hide the school mates cohesion looks for. One
+grid pass per step serves separation, cohesion, alignment and swarming alike. The cap
+keeps the cost per fish bounded in dense schools (real schooling fish attend to a
+handful of nearest neighbours too).
 
-Two interchangeable index methods give the same neighbour sets: ``"kdtree"`` (scipy's
-``cKDTree``) and ``"grid"`` (a uniform grid with cells of the radius, all numpy). The
-benchmark ``sim.radar`` measures both; ``kdtree`` is the default because it was faster
-at every size measured. The radar runs every step - there is no refresh interval - so
-panic-relevant perception is never delayed.
+Two index methods answer with the same lists, bit for bit (so the same run and the same
+report): ``"kdtree"``, the default, a compiled uniform-grid search
+(:func:`~btstudio.sim.radar_kernels.filtered_lists`), and ``"grid"``, the same search
+written with numpy arrays (:func:`grid_filtered_lists`). Both sum squared distances as
+``(dx^2 + dy^2) + dz^2``, bound them on squares, test the radius and field of view on
+the square root and rank by distance, exactly equal distances by index. The dense
+``(n, k)`` scans of :meth:`Radar.neighbours` (scipy's ``cKDTree``, or the numpy grid
+with the same distances) feed the numpy steering path, the compiled kernels' oracle. The
+radar runs every step - there is no refresh interval - so panic-relevant perception is
+never delayed.
 
-Results use a sentinel for "no neighbour": index ``n`` (the fish count) and distance
-``inf``; arrays indexed with it should have one padding row appended
+Dense scans use a sentinel for "no neighbour": index ``n`` (the fish count) and
+distance ``inf``; arrays indexed with it should have one padding row appended
 (:func:`padded`).
 """
 
@@ -27,8 +34,8 @@ import numpy as np
 
 from btstudio.sim.decoration import Obstacles
 from btstudio.sim.food import FoodPellets
-from btstudio.sim.radar_kernels import compact_neighbours, nearest_lists, nearest_spheres
-from btstudio.sim.vecmath import FloatArray, IntArray, einsum
+from btstudio.sim.radar_kernels import compact_neighbours, filtered_lists, nearest_spheres
+from btstudio.sim.vecmath import FloatArray, IntArray
 
 if TYPE_CHECKING:
     from scipy.spatial import cKDTree
@@ -47,6 +54,23 @@ class NeighbourScan:
     @property
     def valid(self) -> np.ndarray:
         return np.isfinite(self.distance)
+
+
+@dataclass
+class NeighbourFilters:
+    """Per fish ``i`` and flocking behaviour ``b`` of its profile, shapes ``(n, B)``:
+    ``radius`` (m), ``cos_half`` (cosine of half the field of view, below -1.5 for all
+    around), ``kin`` (1: only the own species counts) and ``cap`` (``max_neighbours``;
+    0: the slot is unused). :meth:`Radar.flock_lists` answers list ``i * B + b``."""
+
+    radius: FloatArray
+    cos_half: FloatArray
+    kin: IntArray
+    cap: IntArray
+
+    @property
+    def width(self) -> int:
+        return int(self.radius.shape[1])
 
 
 def neighbour_csr(scan: NeighbourScan) -> tuple[IntArray, IntArray, FloatArray]:
@@ -140,13 +164,16 @@ def kdtree_neighbours(positions: FloatArray, radius: float | FloatArray, k: int)
     return NeighbourScan(idx, dist, r_max)
 
 
-def grid_neighbours(positions: FloatArray, radius: float, k: int) -> NeighbourScan:
-    """The ``k`` nearest other fish within ``radius`` using a uniform grid (numpy only)."""
+def _grid_pairs(
+    positions: FloatArray, reach: FloatArray
+) -> tuple[IntArray, IntArray, FloatArray, FloatArray]:
+    """Every ordered pair ``(who, cand)`` of distinct fish with ``|p_cand - p_who|^2 <
+    reach[who]^2`` from a uniform grid of cells of the largest reach: ``who, cand``, the
+    offsets ``p_cand - p_who`` and the squared distances ``(dx^2 + dy^2) + dz^2``."""
     n = len(positions)
-    if n < 2 or radius <= 0 or k <= 0:
-        return _empty_scan(n, max(k, 0), radius)
+    r_max = float(reach.max(initial=0.0))
     lo = positions.min(axis=0)
-    cell = np.floor((positions - lo) / radius).astype(np.int64)
+    cell = np.floor((positions - lo) / r_max).astype(np.int64)
     dims = cell.max(axis=0) + 3
     cell += 1  # one empty layer around, so neighbour cells never wrap
     key = (cell[:, 0] * dims[1] + cell[:, 1]) * dims[2] + cell[:, 2]
@@ -164,10 +191,21 @@ def grid_neighbours(positions: FloatArray, radius: float, k: int) -> NeighbourSc
     run_start = np.repeat(start.ravel(), counts)
     first = np.repeat(np.cumsum(counts) - counts, counts)
     cand = order[run_start + (np.arange(total) - first)]
-    diff = positions[cand] - positions[who]
-    d = np.sqrt(einsum("ij,ij->i", diff, diff))
-    keep = (d < radius) & (cand != who)
-    who, cand, d = who[keep], cand[keep], d[keep]
+    off = positions[cand] - positions[who]
+    dd = (off[:, 0] * off[:, 0] + off[:, 1] * off[:, 1]) + off[:, 2] * off[:, 2]
+    r = reach[who]
+    keep = (dd < r * r) & (cand != who)
+    return who[keep], cand[keep], off[keep], dd[keep]
+
+
+def grid_neighbours(positions: FloatArray, radius: float, k: int) -> NeighbourScan:
+    """The ``k`` nearest other fish within ``radius`` using a uniform grid (numpy only);
+    the distances are the kd-tree query's (see the module docstring)."""
+    n = len(positions)
+    if n < 2 or radius <= 0 or k <= 0:
+        return _empty_scan(n, max(k, 0), radius)
+    who, cand, _, dd = _grid_pairs(positions, np.full(n, float(radius)))
+    d = np.sqrt(dd)
     srt = np.lexsort((cand, d, who))
     who, cand, d = who[srt], cand[srt], d[srt]
     begin = np.searchsorted(who, np.arange(n), side="left")
@@ -177,6 +215,43 @@ def grid_neighbours(positions: FloatArray, radius: float, k: int) -> NeighbourSc
     scan.index[who[sel], rank[sel]] = cand[sel]
     scan.distance[who[sel], rank[sel]] = d[sel]
     return scan
+
+
+def grid_filtered_lists(
+    positions: FloatArray, forward: FloatArray, species: IntArray, filters: NeighbourFilters
+) -> tuple[IntArray, IntArray, FloatArray]:
+    """:func:`~btstudio.sim.radar_kernels.filtered_lists` with numpy arrays: the same
+    lists, bit for bit (same distance sums, the same tests in the same order)."""
+    n, width = len(positions), filters.width
+    empty = (np.zeros(n * width + 1, dtype=np.int64), np.zeros(0, dtype=np.int64), np.zeros(0))
+    used = filters.cap > 0
+    reach = np.where(used, filters.radius, 0.0).max(axis=1, initial=0.0)
+    if n < 2 or not reach.max(initial=0.0) > 0.0:
+        return empty
+    who, cand, off, dd = _grid_pairs(positions, reach)
+    d = np.sqrt(dd)
+    f = forward[who]
+    ahead = (off[:, 0] * f[:, 0] + off[:, 1] * f[:, 1]) + off[:, 2] * f[:, 2]
+    cos_view = ahead / np.maximum(d, 1e-12)
+    same = species[cand] == species[who]
+    keys, picked, dist = [], [], []
+    for b in range(width):
+        ch = filters.cos_half[who, b]
+        ok = used[who, b] & (d < filters.radius[who, b]) & (same | (filters.kin[who, b] == 0))
+        ok &= (ch < -1.5) | (d <= 1e-12) | (cos_view >= ch)
+        keys.append(who[ok] * width + b)
+        picked.append(cand[ok])
+        dist.append(d[ok])
+    key, cand, d = np.concatenate(keys), np.concatenate(picked), np.concatenate(dist)
+    srt = np.lexsort((cand, d, key))
+    key, cand, d = key[srt], cand[srt], d[srt]
+    begin = np.searchsorted(key, np.arange(n * width), side="left")
+    rank = np.arange(len(key)) - begin[key]
+    keep = rank < filters.cap.reshape(-1)[key]
+    key, cand, d = key[keep], cand[keep], d[keep]
+    start = np.zeros(n * width + 1, dtype=np.int64)
+    start[1:] = np.cumsum(np.bincount(key, minlength=n * width))
+    return start, cand.astype(np.int64), d
 
 
 class Radar:
@@ -193,8 +268,11 @@ class Radar:
         self._obstacle_tree: cKDTree | None = None
         self._obstacle_key: int | None = None
 
-    def neighbours(self, positions: FloatArray, radius: float | FloatArray) -> NeighbourScan:
-        """Nearest neighbours of every fish within ``radius`` (one index pass).
+    def neighbours(
+        self, positions: FloatArray, radius: float | FloatArray, k: int | None = None
+    ) -> NeighbourScan:
+        """The ``k`` (default ``max_neighbours``) nearest neighbours of every fish within
+        ``radius``, unfiltered (one index pass).
 
         ``radius`` may be one value per fish - the largest radius its steering profile
         needs; each fish then gets the ``k`` nearest within its own radius (0: none).
@@ -202,36 +280,40 @@ class Radar:
         that look no further than their profile's radius see the same neighbours, but
         fish that need few or no neighbours cost little.
         """
+        k = self.max_neighbours if k is None else k
         if self.method == "grid":
             radii = np.asarray(radius, dtype=float)
             if radii.ndim == 0:
-                return grid_neighbours(positions, float(radii), self.max_neighbours)
-            scan = grid_neighbours(positions, float(radii.max(initial=0.0)), self.max_neighbours)
+                return grid_neighbours(positions, float(radii), k)
+            scan = grid_neighbours(positions, float(radii.max(initial=0.0)), k)
             beyond = ~(scan.distance < radii[:, None])
             scan.distance[beyond] = np.inf
             scan.index[beyond] = len(positions)
             return scan
-        return kdtree_neighbours(positions, radius, self.max_neighbours)
+        return kdtree_neighbours(positions, radius, k)
 
-    def neighbour_lists(
-        self, positions: FloatArray, radius: float | FloatArray
+    def flock_lists(
+        self,
+        positions: FloatArray,
+        forward: FloatArray,
+        species: IntArray,
+        filters: NeighbourFilters,
     ) -> tuple[IntArray, IntArray, FloatArray]:
-        """:meth:`neighbours` as CSR lists ``(start, neighbour, distance)`` (nearest first).
-
-        With the ``kdtree`` method the compiled grid search
-        (:func:`~btstudio.sim.radar_kernels.nearest_lists`) answers, whose lists equal
-        the kd-tree query's (same neighbours, same distances; exactly equal distances may
-        come in another order) at a fraction of its cost; ``grid`` flattens its scan.
-        """
+        """Each fish's neighbours per flocking behaviour, filtered then capped: CSR lists
+        ``(start, neighbour, distance)`` over ``i * filters.width + b``, nearest first
+        (see the module docstring; both methods give the same lists)."""
         n = len(positions)
         if self.method == "grid":
-            return neighbour_csr(self.neighbours(positions, radius))
-        if isinstance(radius, np.ndarray):
-            radii = np.ascontiguousarray(radius, dtype=np.float64)
-        else:
-            radii = np.full(n, float(radius))
-        pos = np.ascontiguousarray(positions, dtype=np.float64).reshape(n, 3)
-        return nearest_lists(pos, radii, self.max_neighbours)
+            return grid_filtered_lists(positions, forward, species, filters)
+        return filtered_lists(
+            np.ascontiguousarray(positions, dtype=np.float64).reshape(n, 3),
+            np.ascontiguousarray(forward, dtype=np.float64).reshape(n, 3),
+            np.ascontiguousarray(species, dtype=np.int64),
+            np.ascontiguousarray(filters.radius, dtype=np.float64),
+            np.ascontiguousarray(filters.cos_half, dtype=np.float64),
+            np.ascontiguousarray(filters.kin, dtype=np.int64),
+            np.ascontiguousarray(filters.cap, dtype=np.int64),
+        )
 
     def obstacles_near(
         self, positions: FloatArray, obstacles: Obstacles, reach: float

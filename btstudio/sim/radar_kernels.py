@@ -1,12 +1,14 @@
-"""Compiled radar filters: the spatial query's answer as CSR arrays, per-behaviour views.
+"""Compiled radar filters: each flocking behaviour's own neighbour list, filtered, then capped.
 
-The kd-tree query (:mod:`btstudio.sim.radar`) answers ``(n, k)`` arrays with a sentinel
-for "no neighbour"; :func:`compact_neighbours` flattens them into CSR form
-(``start[i] .. start[i + 1]`` are fish i's neighbours, nearest first) so the steering
-kernels walk only real neighbours. :func:`in_view` is the filter every flocking
-behaviour applies to those candidates: within its radius and inside its field of view
-(``cos_half`` = cosine of half the angle, below -1.5 for all around; coincident fish
-always count); the flocking kernel adds the same-species test.
+A flocking behaviour counts a neighbour when it is within the behaviour's radius, inside
+its field of view (``cos_half`` = cosine of half the angle, below -1.5 for all around;
+coincident fish always count; :func:`in_view`) and, with ``same_species``, of the fish's
+own species; of those it keeps the ``max_neighbours`` nearest. :func:`filtered_lists`
+answers that for every fish and every flocking behaviour of its profile in one grid pass
+(the filters come before the cap, so a crowd of other fish close by never hides the
+school mates a behaviour looks for), as CSR lists nearest first.
+:func:`compact_neighbours` flattens a padded ``(n, k)`` scan into the same CSR form, and
+:func:`nearest_spheres` answers the obstacle candidates of the kd-tree query.
 """
 
 from __future__ import annotations
@@ -79,11 +81,64 @@ def _cell(x: float, lo: float, cell: float, dims: int) -> int:
 
 
 @njit(cache=True, nogil=True)
+def _grid(
+    data: FloatArray, cell: float
+) -> tuple[FloatArray, IntArray, float, IntArray, IntArray, FloatArray, FloatArray, FloatArray]:
+    """A uniform grid over ``data``: ``(lo, dims, cell, count, order, sx, sy, sz)``.
+
+    Cells of at least ``cell`` (coarser when the grid would be much larger than the data);
+    ``order`` lists the points cell by cell (z fastest), ``count[c] .. count[c + 1]`` are
+    cell c's positions in it and ``sx, sy, sz`` the coordinates in that order, so the
+    cells along z of one column are one contiguous run.
+    """
+    n = data.shape[0]
+    lo = np.empty(3)
+    hi = np.empty(3)
+    for a in range(3):
+        lo[a] = data[0, a]
+        hi[a] = data[0, a]
+    for i in range(n):
+        for a in range(3):
+            lo[a] = min(lo[a], data[i, a])
+            hi[a] = max(hi[a], data[i, a])
+    dims = np.empty(3, dtype=np.int64)
+    while True:
+        for a in range(3):
+            dims[a] = int((hi[a] - lo[a]) / cell) + 1
+        if dims[0] * dims[1] * dims[2] <= 8 * SUB**3 * n + 64:
+            break
+        cell *= 2.0
+    d0, d1, d2 = dims[0], dims[1], dims[2]
+    cells = d0 * d1 * d2
+    key = np.empty(n, dtype=np.int64)
+    count = np.zeros(cells + 1, dtype=np.int64)
+    for i in range(n):
+        c0 = min(_cell(data[i, 0], lo[0], cell, d0), d0 - 1)
+        c1 = min(_cell(data[i, 1], lo[1], cell, d1), d1 - 1)
+        c2 = min(_cell(data[i, 2], lo[2], cell, d2), d2 - 1)
+        key[i] = (c0 * d1 + c1) * d2 + c2
+        count[key[i] + 1] += 1
+    for c in range(cells):
+        count[c + 1] += count[c]
+    order = np.empty(n, dtype=np.int64)
+    fill = count[:cells].copy()
+    for i in range(n):
+        order[fill[key[i]]] = i
+        fill[key[i]] += 1
+    sx = np.empty(n)
+    sy = np.empty(n)
+    sz = np.empty(n)
+    for e in range(n):
+        j = order[e]
+        sx[e], sy[e], sz[e] = data[j, 0], data[j, 1], data[j, 2]
+    return lo, dims, cell, count, order, sx, sy, sz
+
+
+@njit(cache=True, nogil=True)
 def _knn(
-    query: FloatArray, data: FloatArray, radius: FloatArray, k: int, own: bool
+    query: FloatArray, data: FloatArray, radius: FloatArray, k: int
 ) -> tuple[FloatArray, IntArray, IntArray]:
-    """Per query point the ``k`` nearest data points within its radius (``own``: the
-    query points are the data points and a point is not its own neighbour).
+    """Per query point the ``k`` nearest data points within its radius.
 
     Returns squared distances and indices ``(nq, k)``, nearest first, and the counts.
     A uniform grid over the data (cells of at least ``1 / SUB`` of the largest radius, so
@@ -102,44 +157,10 @@ def _knn(
         r_max = max(r_max, radius[q])
     if n == 0 or k <= 0 or not r_max > 0.0:
         return best_d, best_j, found
-    lo0, lo1, lo2 = data[0, 0], data[0, 1], data[0, 2]
-    hi0, hi1, hi2 = lo0, lo1, lo2
-    for i in range(n):
-        lo0, hi0 = min(lo0, data[i, 0]), max(hi0, data[i, 0])
-        lo1, hi1 = min(lo1, data[i, 1]), max(hi1, data[i, 1])
-        lo2, hi2 = min(lo2, data[i, 2]), max(hi2, data[i, 2])
-    cell = r_max / SUB
-    while True:  # coarser cells when the grid would be much larger than the data
-        d0 = int((hi0 - lo0) / cell) + 1
-        d1 = int((hi1 - lo1) / cell) + 1
-        d2 = int((hi2 - lo2) / cell) + 1
-        if d0 * d1 * d2 <= 8 * SUB**3 * n + 64:
-            break
-        cell *= 2.0
-    cells = d0 * d1 * d2
-    key = np.empty(n, dtype=np.int64)
-    count = np.zeros(cells + 1, dtype=np.int64)
-    for i in range(n):
-        c0 = min(_cell(data[i, 0], lo0, cell, d0), d0 - 1)
-        c1 = min(_cell(data[i, 1], lo1, cell, d1), d1 - 1)
-        c2 = min(_cell(data[i, 2], lo2, cell, d2), d2 - 1)
-        key[i] = (c0 * d1 + c1) * d2 + c2
-        count[key[i] + 1] += 1
-    for c in range(cells):
-        count[c + 1] += count[c]
-    order = np.empty(n, dtype=np.int64)
-    fill = count[:cells].copy()
-    for i in range(n):
-        order[fill[key[i]]] = i
-        fill[key[i]] += 1
-    sx = np.empty(n)
-    sy = np.empty(n)
-    sz = np.empty(n)
-    for e in range(n):
-        j = order[e]
-        sx[e], sy[e], sz[e] = data[j, 0], data[j, 1], data[j, 2]
-    for t in range(nq):  # own: points in cell order, neighbouring points scan the same memory
-        i = order[t] if own else t
+    lo, dims, cell, count, order, sx, sy, sz = _grid(data, r_max / SUB)
+    lo0, lo1, lo2 = lo[0], lo[1], lo[2]
+    d0, d1, d2 = dims[0], dims[1], dims[2]
+    for i in range(nq):
         ri = radius[i]
         if not ri > 0.0:
             continue
@@ -165,8 +186,6 @@ def _knn(
                     if not dd < bound:
                         continue
                     j = order[e]
-                    if own and j == i:
-                        continue
                     if m == k and (dd > bd[k - 1] or (dd == bd[k - 1] and j > bj[k - 1])):
                         continue
                     at = m if m < k else k - 1  # insert (dd, j) into the sorted list
@@ -183,27 +202,110 @@ def _knn(
 
 
 @njit(cache=True, nogil=True)
-def nearest_lists(
-    position: FloatArray, radius: FloatArray, k: int
+def filtered_lists(
+    position: FloatArray,
+    forward: FloatArray,
+    species: IntArray,
+    radius: FloatArray,
+    cos_half: FloatArray,
+    kin: IntArray,
+    cap: IntArray,
 ) -> tuple[IntArray, IntArray, FloatArray]:
-    """Each fish's ``k`` nearest other fish within its own ``radius``: CSR lists
-    ``(start, neighbour, distance)``, nearest first - the kd-tree query's answer
-    (see :func:`_knn`; only exactly equal distances may come in another order)."""
+    """Per fish ``i`` and filter ``b`` (``radius[i, b]``, ``cos_half[i, b]``, ``kin[i, b]``,
+    ``cap[i, b]``; see the module docstring) the ``cap`` nearest other fish that pass the
+    filter: CSR lists ``(start, neighbour, distance)`` over ``i * B + b``, nearest first
+    (exactly equal distances by index).
+
+    One grid scan per fish (cells as in :func:`_knn`, bounded by the fish's largest filter
+    radius) feeds every filter's own sorted buffer, so the radius, field-of-view and
+    species tests come before the cap: fish of another species or behind the fish never
+    take the place of those the behaviour counts.
+    """
     n = position.shape[0]
-    # np.bool_: a bare True / False is a literal type, one _knn compile per value
-    best_d, best_j, found = _knn(position, position, radius, k, bool(np.bool_(True)))
-    start = np.zeros(n + 1, dtype=np.int64)
+    nf = radius.shape[1]
+    k_max = 1
     for i in range(n):
-        start[i + 1] = start[i] + found[i]
-    total = start[n]
-    out_j = np.empty(total, dtype=np.int64)
-    out_d = np.empty(total, dtype=np.float64)
+        for b in range(nf):
+            k_max = max(k_max, cap[i, b])
+    best_d = np.empty((n, nf, k_max), dtype=np.float64)
+    best_j = np.empty((n, nf, k_max), dtype=np.int64)
+    found = np.zeros((n, nf), dtype=np.int64)
+    reach = np.zeros(n)
+    r_max = 0.0
     for i in range(n):
-        at = start[i]
-        for s in range(found[i]):
-            out_j[at + s] = best_j[i, s]
-            out_d[at + s] = np.sqrt(best_d[i, s])
+        for b in range(nf):
+            if cap[i, b] > 0:
+                reach[i] = max(reach[i], radius[i, b])
+        r_max = max(r_max, reach[i])
+    if n > 1 and r_max > 0.0:
+        lo, dims, cell, count, order, sx, sy, sz = _grid(position, r_max / SUB)
+        for t in range(n):  # points in cell order: neighbouring points scan the same memory
+            i = order[t]
+            ri = reach[i]
+            if not ri > 0.0:
+                continue
+            bound = ri * ri
+            x, y, z = position[i, 0], position[i, 1], position[i, 2]
+            f0, f1, f2 = forward[i, 0], forward[i, 1], forward[i, 2]
+            own = species[i]
+            c0 = _cell(x, lo[0], cell, dims[0])
+            c1 = _cell(y, lo[1], cell, dims[1])
+            c2 = _cell(z, lo[2], cell, dims[2])
+            z_lo, z_hi = max(c2 - SUB, 0), min(c2 + SUB, dims[2] - 1)
+            for a in range(max(c0 - SUB, 0), min(c0 + SUB + 1, dims[0])):
+                for c in range(max(c1 - SUB, 0), min(c1 + SUB + 1, dims[1])):
+                    row = (a * dims[1] + c) * dims[2]
+                    for e in range(count[row + z_lo], count[row + z_hi + 1]):
+                        o0 = sx[e] - x
+                        o1 = sy[e] - y
+                        o2 = sz[e] - z
+                        dd = (o0 * o0 + o1 * o1) + o2 * o2
+                        if not dd < bound:
+                            continue
+                        j = order[e]
+                        if j == i:
+                            continue
+                        d = math.sqrt(dd)
+                        for b in range(nf):
+                            k = cap[i, b]
+                            if k <= 0 or (kin[i, b] != 0 and species[j] != own):
+                                continue
+                            if not in_view(d, o0, o1, o2, f0, f1, f2, radius[i, b], cos_half[i, b]):
+                                continue
+                            _insert(best_d[i, b], best_j[i, b], found, i, b, k, d, j)
+    start = np.zeros(n * nf + 1, dtype=np.int64)
+    for i in range(n):
+        for b in range(nf):
+            s = i * nf + b
+            start[s + 1] = start[s] + found[i, b]
+    out_j = np.empty(start[n * nf], dtype=np.int64)
+    out_d = np.empty(start[n * nf], dtype=np.float64)
+    for i in range(n):
+        for b in range(nf):
+            at = start[i * nf + b]
+            for s in range(found[i, b]):
+                out_j[at + s] = best_j[i, b, s]
+                out_d[at + s] = best_d[i, b, s]
     return start, out_j, out_d
+
+
+@njit(cache=True, nogil=True)
+def _insert(
+    bd: FloatArray, bj: IntArray, found: IntArray, i: int, b: int, k: int, d: float, j: int
+) -> None:
+    """Put ``(d, j)`` into the sorted buffer ``bd, bj`` of at most ``k`` entries."""
+    m = found[i, b]
+    if m == k and (d > bd[k - 1] or (d == bd[k - 1] and j > bj[k - 1])):
+        return
+    at = m if m < k else k - 1
+    while at > 0 and (bd[at - 1] > d or (bd[at - 1] == d and bj[at - 1] > j)):
+        bd[at] = bd[at - 1]
+        bj[at] = bj[at - 1]
+        at -= 1
+    bd[at] = d
+    bj[at] = j
+    if m < k:
+        found[i, b] = m + 1
 
 
 @njit(cache=True, nogil=True)
@@ -215,7 +317,7 @@ def nearest_spheres(
     :func:`_knn`)."""
     n, m = position.shape[0], centres.shape[0]
     radius = np.full(n, bound)
-    best_d, best_j, found = _knn(position, centres, radius, k, bool(np.bool_(False)))
+    best_d, best_j, found = _knn(position, centres, radius, k)
     index = np.full((n, k), m, dtype=np.int64)
     dist = np.full((n, k), np.inf)
     for i in range(n):

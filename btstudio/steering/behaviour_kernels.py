@@ -16,7 +16,6 @@ import math
 import numpy as np
 from numba import njit
 
-from btstudio.sim.radar_kernels import in_view
 from btstudio.sim.vecmath import FloatArray, IntArray
 
 EPS = 1e-12
@@ -296,33 +295,29 @@ def flocking(
     r: int,
     position: FloatArray,
     forward: FloatArray,
-    species: IntArray,
     nb_start: IntArray,
     nb_index: IntArray,
     nb_dist: FloatArray,
     mf: float,
 ) -> tuple[float, float, float, int]:
-    """Separation (6), cohesion (7), alignment (8) or swarming (9); also the count seen."""
+    """Separation (6), cohesion (7), alignment (8) or swarming (9); also the count seen.
+
+    The neighbours are the radar's list for fish ``i`` and this row's flocking slot
+    (``prm[r, 9]``, :data:`steering.tables.FLOCK_SLOT`): already filtered by radius, field
+    of view and species and capped at ``max_neighbours``, nearest first.
+    """
     radius = prm[r, 0]
-    cos_half = prm[r, 8]
-    kin = prm[r, 2] > 0.5
     s0 = s1 = s2 = 0.0
     count = 0
     p0, p1, p2 = position[i, 0], position[i, 1], position[i, 2]
-    f0, f1, f2 = forward[i, 0], forward[i, 1], forward[i, 2]
-    own = species[i]
-    for e in range(nb_start[i], nb_start[i + 1]):
+    width = (nb_start.shape[0] - 1) // position.shape[0]
+    at = i * width + int(prm[r, 9])
+    for e in range(nb_start[at], nb_start[at + 1]):
         d = nb_dist[e]
-        if not d < radius:
-            continue
         k = nb_index[e]
         o0 = position[k, 0] - p0
         o1 = position[k, 1] - p1
         o2 = position[k, 2] - p2
-        if not in_view(d, o0, o1, o2, f0, f1, f2, radius, cos_half):
-            continue
-        if kin and species[k] != own:
-            continue
         count += 1
         if code == 8:
             s0 += forward[k, 0]

@@ -74,6 +74,24 @@ def _kin(default: bool) -> ParamSpec:
     )
 
 
+MAX_NEIGHBOURS = 12
+"""Default ``max_neighbours`` of every flocking behaviour, chosen from the measured cost
+(``btstudio bench --only sim.neighbours``): see docs/formats.md, steering profiles."""
+MAX_NEIGHBOURS_LIMIT = 64
+
+
+def _cap() -> ParamSpec:
+    return ParamSpec(
+        "max_neighbours",
+        ParamType.INT,
+        "counts at most this many nearest neighbours, of those passing the radius, "
+        "field-of-view and species tests",
+        default=MAX_NEIGHBOURS,
+        minimum=1,
+        maximum=MAX_NEIGHBOURS_LIMIT,
+    )
+
+
 _SPECS = (
     BehaviourSpec(
         "containment",
@@ -170,7 +188,7 @@ _SPECS = (
         "separation",
         "Keeps distance from neighbours in radius and field of view: "
         "sum of (p - p_k) / |p - p_k|^2.",
-        (_radius(0.05), _fov(300.0), _kin(False)),
+        (_radius(0.05), _fov(300.0), _kin(False), _cap()),
         weight=1.0,
         accumulator=0.3,
         rank=4,
@@ -180,7 +198,7 @@ _SPECS = (
     BehaviourSpec(
         "cohesion",
         "Steers toward the mean position of neighbours in radius and field of view.",
-        (_radius(0.2), _fov(270.0), _kin(True)),
+        (_radius(0.2), _fov(270.0), _kin(True), _cap()),
         weight=0.5,
         accumulator=0.2,
         rank=5,
@@ -190,7 +208,7 @@ _SPECS = (
     BehaviourSpec(
         "alignment",
         "Steers the heading toward the mean heading of neighbours in radius and field of view.",
-        (_radius(0.12), _fov(240.0), _kin(True)),
+        (_radius(0.12), _fov(240.0), _kin(True), _cap()),
         weight=0.6,
         accumulator=0.2,
         rank=6,
@@ -216,6 +234,7 @@ _SPECS = (
             _p("b", "repulsion strength B", 0.5, 0.0, 1e3),
             _p("n", "attraction exponent n", 1.0, 0.0, 12.0),
             _p("m", "repulsion exponent m (> n)", 2.0, 0.0, 12.0),
+            _cap(),
         ),
         weight=0.5,
         accumulator=0.3,

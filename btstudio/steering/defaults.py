@@ -45,7 +45,9 @@ def default_profiles() -> dict[str, SteeringProfile]:
             (
                 *_safety(),
                 E("separation", weight=1.2, radius=0.04, fov_deg=300.0),
-                E("cohesion", weight=0.6, radius=0.25, fov_deg=300.0),
+                # 0.4: each flocking row counts its own max_neighbours nearest in view
+                # (filters before the cap); 0.6 then gave 0.77 polarization, 0.4 gives 0.85
+                E("cohesion", weight=0.4, radius=0.25, fov_deg=300.0),
                 E("alignment", weight=0.9, radius=0.15, fov_deg=300.0),
                 E("level", weight=0.6),
                 E("wander", weight=0.2, rate=0.1),

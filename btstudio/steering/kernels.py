@@ -138,8 +138,7 @@ def _group_raw(
             i = members[g]
             r = rows[g]
             x, y, z, count = flocking(
-                code, i, params, r, position, forward, species, nb_start, nb_index, nb_dist,
-                max_force[i],
+                code, i, params, r, position, forward, nb_start, nb_index, nb_dist, max_force[i],
             )  # fmt: skip
             raw[g, 0], raw[g, 1], raw[g, 2] = x, y, z
             if debug:

@@ -31,8 +31,9 @@ def numpy_forces(
         return out, record
     profile_of = system.profile_indices(world)
     used = np.unique(profile_of).tolist()
-    radius = system.neighbour_radius(world, profile_of, used)
-    scan = system.radar.neighbours(world.fish.position, radius) if np.max(radius) > 0 else None
+    radius = system.neighbour_radius(used)
+    # every fish within the radius, nearest first: the behaviours filter, then cap
+    scan = system.radar.neighbours(world.fish.position, radius, n - 1) if radius > 0 else None
     obstacle_index = system.obstacle_candidates(world, used)
     ctx = SteerContext.build(world, scan, obstacle_index, record)
     out[:] = combine_profiles(ctx, np.arange(n), profile_of, system.profiles)

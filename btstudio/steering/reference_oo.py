@@ -4,8 +4,9 @@ This is the thesis's design written straightforwardly in Python (one object per 
 a small vector class, an all-pairs radar that scans every other fish, one method per
 behaviour, the running-sum combiner with per-steering accumulators, drag integration).
 It is the baseline of the ``sim.step`` benchmark and a cross-check for the vectorised
-system: with the same inputs and no wander jitter it computes the same forces (up to
-the radar's neighbour cap, which it does not have).
+system: with the same inputs and no wander jitter it computes the same forces (each
+behaviour counts the ``max_neighbours`` nearest fish passing its tests, as the radar's
+filtered lists do).
 """
 
 from __future__ import annotations
@@ -168,7 +169,8 @@ class OOSimulation:
         for other, d in me.neighbours:
             if d < r and (d <= 1e-12 or (other.pos - me.pos).dot(me.fwd) >= cos_half * d):
                 seen.append((other, d))
-        return seen
+        seen.sort(key=lambda pair: pair[1])  # stable: equal distances keep index order
+        return seen[: e.param("max_neighbours")]
 
     def separation(self, me: OOFish, e: BehaviourEntry) -> V3:
         total = V3()

@@ -47,19 +47,16 @@ def run_kernels(
     world: World,
     tables: ProfileTables,
     profile_of: IntArray,
-    lists: tuple[IntArray, IntArray, FloatArray] | None,
+    lists: tuple[IntArray, IntArray, FloatArray],
     candidates: IntArray,
     record: StepDebug | None,
     draws: IntArray,
 ) -> FloatArray:
     """Every fish's combined steering force (``draws[p]``: most numbers profile p uses;
-    ``lists``: the radar's neighbour lists, ``None`` when nobody flocks)."""
+    ``lists``: the radar's filtered neighbour lists, one per fish and flocking slot)."""
     f = world.fish
     n = f.n
-    if lists is None:
-        nb_start, nb_index, nb_dist = np.zeros(n + 1, dtype=np.int64), _EMPTY_I, np.zeros(0)
-    else:
-        nb_start, nb_index, nb_dist = lists
+    nb_start, nb_index, nb_dist = lists
     velocity = _c(f.velocity)
     speed = np.sqrt(einsum("ij,ij->i", velocity, velocity))
     intents = world.intents

@@ -11,9 +11,10 @@ handful of kernel calls whatever the mix of profiles::
     system.step(world)              # radar -> behaviours -> combiner -> integrate -> food/clock
     dbg = system.step(world, debug=True)   # the same, plus a StepDebug for overlays
 
-The radar runs once per step, each fish looking as far as its own profile's flocking
-behaviours need (fish without flocking get no neighbours), and candidate obstacles are
-looked up once for the longest avoidance cylinder.
+The radar runs once per step: each fish gets one neighbour list per flocking behaviour
+of its profile, filtered by that behaviour's radius, field of view and species and
+capped at its ``max_neighbours`` (fish without flocking get none), and candidate
+obstacles are looked up once for the longest avoidance cylinder.
 """
 
 from __future__ import annotations
@@ -22,7 +23,7 @@ from collections.abc import Iterable, Mapping
 
 import numpy as np
 
-from btstudio.sim.radar import Radar
+from btstudio.sim.radar import NeighbourFilters, Radar
 from btstudio.sim.vecmath import FloatArray, IntArray
 from btstudio.sim.world import World
 from btstudio.steering.debug import StepDebug
@@ -30,7 +31,15 @@ from btstudio.steering.profile import SteeringProfile
 from btstudio.steering.run import run_kernels
 from btstudio.steering.tables import ProfileTables, compiled
 
-PER_FISH_RADIUS_FROM = 300  # fish; below, one radar query per radius costs more than it saves
+
+def neighbour_filters(tables: ProfileTables, profile_of: IntArray) -> NeighbourFilters:
+    """Each fish's flocking filters (its profile's rows of the tables)."""
+    return NeighbourFilters(
+        tables.filter_radius[profile_of],
+        tables.filter_cos_half[profile_of],
+        tables.filter_kin[profile_of],
+        tables.filter_cap[profile_of],
+    )
 
 
 class SteeringSystem:
@@ -103,20 +112,11 @@ class SteeringSystem:
         profile_of = np.asarray(world.intents.profile, dtype=np.int64)
         return np.where((profile_of >= 0) & (profile_of < len(self.profiles)), profile_of, 0)
 
-    def neighbour_radius(
-        self, world: World, profile_of: IntArray, used: list[int]
-    ) -> float | FloatArray:
-        """How far each fish looks for neighbours this step (0: no profile in use flocks).
-
-        Each fish looks as far as its own profile needs (see :meth:`Radar.neighbours`);
-        the answers are the same, so small populations keep one radius for everyone.
-        """
+    def neighbour_radius(self, used: list[int]) -> float:
+        """The largest flocking radius of the profiles ``used`` (0: none flocks): how far
+        the numpy path's dense scan looks (:mod:`btstudio.steering.numpy_path`)."""
         facts = self.facts()
-        radii = [facts[u][0] for u in used]
-        radius = max(radii)
-        if radius > 0 and min(radii) < radius and world.fish.n >= PER_FISH_RADIUS_FROM:
-            return self.tables().radius[profile_of]
-        return radius
+        return max(facts[u][0] for u in used)
 
     def obstacle_candidates(self, world: World, used: list[int]) -> IntArray:
         """Candidate obstacle spheres per fish for the longest avoidance cylinder in use."""
@@ -142,12 +142,12 @@ class SteeringSystem:
             return np.zeros((0, 3)), record
         profile_of = self.profile_indices(world)
         used = np.flatnonzero(np.bincount(profile_of, minlength=len(self.profiles))).tolist()
-        radius = self.neighbour_radius(world, profile_of, used)
-        lists = None
-        if (radius > 0) if isinstance(radius, float) else radius.max() > 0:
-            lists = self.radar.neighbour_lists(world.fish.position, radius)
-        candidates = self.obstacle_candidates(world, used)
         tables, draws = compiled(self.profiles)
+        f = world.fish
+        lists = self.radar.flock_lists(
+            f.position, f.forward, f.species, neighbour_filters(tables, profile_of)
+        )
+        candidates = self.obstacle_candidates(world, used)
         out = run_kernels(world, tables, profile_of, lists, candidates, record, draws)
         if record is not None:
             record.combined = out.copy()

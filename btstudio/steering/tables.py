@@ -5,8 +5,11 @@ pass; they see the profiles only as these tables. Profile ``p`` owns the rows
 ``row_start[p] .. row_start[p + 1] - 1`` (its priority table, highest first); each row has
 a behaviour code (:data:`CODES`, the catalogue's order), weight, accumulator, dithering
 probability and the behaviour's parameters in catalogue order (``params[row, :]``, NaN for
-``None``, booleans 0/1). Flocking rows also carry the cosine of half their field of view
-in column :data:`COS_HALF` (``-2`` for all around), computed here with numpy once.
+``None``, booleans 0/1). Flocking rows also carry in column :data:`FLOCK_SLOT` their
+place ``b`` among the profile's flocking rows: the radar answers one filtered, capped
+neighbour list per fish and slot (:class:`~btstudio.sim.radar.NeighbourFilters`, whose
+per-profile rows ``filter_*`` are built here; the cosine of half the field of view is
+computed with numpy once, ``-2`` for all around).
 
 ``slot_types[j]`` lists the behaviour codes present at priority slot ``j`` in any
 profile, sorted by behaviour *name*: the order the vectorised combiners evaluated the
@@ -32,10 +35,10 @@ NAMES: tuple[str, ...] = tuple(BEHAVIOURS)
 CODES: dict[str, int] = {name: i for i, name in enumerate(NAMES)}
 COMBINER_CODES: dict[str, int] = {"weighted_sum": 0, "running_sum": 1, "dithering": 2}
 """Combiner codes, in the order fish of different combiners are evaluated."""
-PARAM_COLUMNS = 9
-COS_HALF = 8
+PARAM_COLUMNS = 10
+FLOCK_SLOT = 9
 _WIDTH = max(len(spec.params) for spec in BEHAVIOURS.values())
-assert _WIDTH <= COS_HALF, "a behaviour has more parameters than the kernel table holds"
+assert _WIDTH <= FLOCK_SLOT, "a behaviour has more parameters than the kernel table holds"
 
 
 def _number(value: object) -> float:
@@ -56,9 +59,12 @@ class ProfileTables:
     params: FloatArray  # (R, PARAM_COLUMNS)
     slot_types: IntArray  # (depth, len(NAMES)), -1 padded
     slot_raw: IntArray  # (depth, len(NAMES))
-    radius: FloatArray  # (P,) neighbour radius each profile needs (0: none)
     uses_wander: np.ndarray  # (P,) bool
     depth: IntArray  # (P,) rows per profile
+    filter_radius: FloatArray  # (P, B) per flocking slot: radius (m)
+    filter_cos_half: FloatArray  # (P, B) cosine of half the field of view (-2: all around)
+    filter_kin: IntArray  # (P, B) 1: same species only
+    filter_cap: IntArray  # (P, B) max_neighbours (0: no such slot)
 
     @property
     def max_depth(self) -> int:
@@ -90,15 +96,29 @@ def compile_profiles(profiles: Sequence[SteeringProfile]) -> ProfileTables:
     depth = np.array([len(p.behaviours) for p in profiles], dtype=np.int64)
     row_start = np.concatenate([[0], np.cumsum(depth)]).astype(np.int64)
     params = np.full((len(rows), PARAM_COLUMNS), np.nan)
-    fovs = np.full(len(rows), 360.0)
+    flocking = [[e for e in p.behaviours if BEHAVIOURS[e.type].uses_neighbours] for p in profiles]
+    width = max(1, max((len(f) for f in flocking), default=0))
+    f_radius = np.zeros((len(profiles), width))
+    f_fov = np.full((len(profiles), width), 360.0)
+    f_kin = np.zeros((len(profiles), width), dtype=np.int64)
+    f_cap = np.zeros((len(profiles), width), dtype=np.int64)
+    for pi, flock in enumerate(flocking):
+        for b, e in enumerate(flock):
+            f_radius[pi, b] = float(e.param("radius"))
+            f_fov[pi, b] = float(e.param("fov_deg"))
+            f_kin[pi, b] = 1 if e.param("same_species") else 0
+            f_cap[pi, b] = int(e.param("max_neighbours"))
+    slots = [b for flock in flocking for b in range(len(flock))]
+    at = 0
     for r, e in enumerate(rows):
         spec = BEHAVIOURS[e.type]
         for c, p in enumerate(spec.params):
             params[r, c] = _number(e.param(p.name))
         if spec.uses_neighbours:
-            fovs[r] = float(e.param("fov_deg"))
-    # the same numpy expression the vectorised flocking used (cos of an array)
-    params[:, COS_HALF] = np.where(fovs < 360.0, np.cos(np.radians(fovs) / 2.0), -2.0)
+            params[r, FLOCK_SLOT] = slots[at]
+            at += 1
+    # the same numpy expression the vectorised flocking uses (cos of an array)
+    f_cos = np.where(f_fov < 360.0, np.cos(np.radians(f_fov) / 2.0), -2.0)
     max_depth = int(depth.max(initial=0))
     slot_types = np.full((max_depth, len(NAMES)), -1, dtype=np.int64)
     slot_raw = np.ones((max_depth, len(NAMES)), dtype=np.int64)
@@ -120,7 +140,10 @@ def compile_profiles(profiles: Sequence[SteeringProfile]) -> ProfileTables:
         params=params,
         slot_types=slot_types,
         slot_raw=slot_raw,
-        radius=np.array([p.neighbour_radius() for p in profiles], dtype=float),
         uses_wander=np.array([p.entry("wander") is not None for p in profiles], dtype=bool),
         depth=depth,
+        filter_radius=f_radius,
+        filter_cos_half=f_cos,
+        filter_kin=f_kin,
+        filter_cap=f_cap,
     )

@@ -31,23 +31,6 @@ def test_csr_of_one_fish_and_of_nobody() -> None:
         assert len(nb) == len(dist) == 0
 
 
-def test_compiled_lists_equal_the_kdtree_query() -> None:
-    rng = np.random.default_rng(9)
-    for n, spread in ((2, 0.1), (60, 0.3), (900, 1.0), (3000, 2.5)):
-        pos = rng.random((n, 3)) * [spread, spread * 0.4, spread * 0.4]
-        radii = rng.choice([0.0, 0.05, 0.12, 0.25], size=n)
-        for radius in (0.1, 0.0, radii):
-            kd = Radar(max_neighbours=7, method="kdtree")
-            expect = neighbour_csr(kd.neighbours(pos, radius))
-            got = kd.neighbour_lists(pos, radius)
-            for e, g in zip(expect, got, strict=True):
-                assert_array_equal(g, e)
-    far = np.array([[0.0, 0.0, 0.0], [50.0, 20.0, 30.0], [0.01, 0.0, 0.0]])  # coarse grid
-    start, nb, dist = Radar().neighbour_lists(far, 0.02)
-    assert_array_equal(start, [0, 1, 1, 2])
-    assert_array_equal(nb, [2, 0])
-
-
 def test_compiled_sphere_candidates_equal_the_kdtree_query() -> None:
     from btstudio.sim import Decoration, Sphere
     from btstudio.sim.decoration import Obstacles

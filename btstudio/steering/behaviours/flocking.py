@@ -3,10 +3,12 @@
 Each behaviour has its own ``radius`` and full field-of-view angle ``fov_deg``: a
 neighbour k of fish i counts when ``|p_k - p_i| < radius`` and
 ``forward_i . (p_k - p_i) / |p_k - p_i| >= cos(fov_deg / 2)`` (coincident fish count).
-Candidates are the radar's nearest neighbours (one index pass for all behaviours).
 With ``same_species`` (default for cohesion, alignment and swarming, not separation)
 only fish of the own species count: fish school with their kind but keep their distance
-from everyone.
+from everyone. Of the neighbours that pass these tests the ``max_neighbours`` nearest
+count (the filters come first, then the cap). Candidates are the radar's dense scan of
+every fish within the largest radius, nearest first; this vectorised form is the
+compiled kernels' oracle (the kernels get the same lists filtered by the radar).
 
 * cohesion: ``max_force * (mean(p_k) - p) / radius``
 * alignment: ``max_force * (mean(forward_k) - forward)``
@@ -31,12 +33,14 @@ def neighbours_in_view(
     radius: float | FloatArray,
     fov_deg: float | FloatArray,
     same_species: bool | np.ndarray = False,
+    max_neighbours: float | FloatArray = np.inf,
 ) -> tuple[IntArray, FloatArray, FloatArray, BoolArray]:
     """``(neighbour_index, offset, distance, mask)`` for the fish ``idx``.
 
     ``offset[i, j] = p_k - p_i`` for the j-th radar neighbour k of fish ``idx[i]``; ``mask``
     marks the ones inside this behaviour's radius and field of view (and of the fish's
-    own species when ``same_species``). Parameters may be scalars or one value per fish.
+    own species when ``same_species``), at most the ``max_neighbours`` nearest of them.
+    Parameters may be scalars or one value per fish.
     """
     m = len(idx)
     nb, offset, dist, cos_view = ctx.neighbour_geometry(idx)
@@ -50,13 +54,17 @@ def neighbours_in_view(
     if kin.any() and nb.shape[1]:
         same = ctx.neighbour_same_species(idx)
         mask &= same | ~kin[:, None]
+    cap = per_row(max_neighbours, m)
+    mask &= np.cumsum(mask, axis=1) <= cap[:, None]  # the scan is nearest first
     return nb, offset, dist, mask
 
 
 def _view(
     ctx: SteerContext, idx: IntArray, p: RowParams
 ) -> tuple[IntArray, FloatArray, FloatArray, BoolArray]:
-    return neighbours_in_view(ctx, idx, p["radius"], p["fov_deg"], p.flag("same_species"))
+    return neighbours_in_view(
+        ctx, idx, p["radius"], p["fov_deg"], p.flag("same_species"), p["max_neighbours"]
+    )
 
 
 def _record(ctx: SteerContext, p: RowParams, idx: IntArray, mask: BoolArray) -> None:
