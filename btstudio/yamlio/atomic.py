@@ -139,16 +139,16 @@ def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> None:
     Readers see either the old or the new content, never a mix; symlinks are written
     through, mode / owner / group kept (see the module docstring, also for hard links).
     """
-    target = Path(os.path.realpath(path))
     try:
-        old: os.stat_result | None = os.stat(target)
+        old: os.stat_result | None = os.stat(path)  # through the links, as open() would
     except FileNotFoundError:
         old = None
     if old is not None and stat.S_ISDIR(old.st_mode):
         raise IsADirectoryError(errno.EISDIR, os.strerror(errno.EISDIR), os.fspath(path))
     if old is not None and not stat.S_ISREG(old.st_mode):
-        _write_stream(target, data)
+        _write_stream(Path(path), data)  # /dev/stdout may resolve to no path at all
         return
+    target = Path(os.path.realpath(path))
     folder = target.parent
     folder.mkdir(parents=True, exist_ok=True)
     if str(folder) not in _cleaned:

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import os
 import stat
+import subprocess
+import sys
 import time
 from pathlib import Path
 
@@ -156,6 +158,16 @@ def test_directory_target_is_refused_and_devices_are_written_into(tmp_path: Path
         atomic_write_text(tmp_path / "dir.yaml", "x\n")
     atomic_write_text("/dev/null", "into the void\n")  # not replaced by a regular file
     assert stat.S_ISCHR(os.stat("/dev/null").st_mode)
+
+
+def test_dev_stdout_as_a_pipe_is_written_into() -> None:
+    script = (
+        "from btstudio.yamlio import atomic_write_text; atomic_write_text('/dev/stdout', 'hi\\n')"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", script], capture_output=True, text=True, timeout=60, check=False
+    )
+    assert (done.returncode, done.stdout, done.stderr) == (0, "hi\n", "")
 
 
 def test_disk_full_keeps_the_old_file_and_leaves_no_litter(tmp_path: Path) -> None:
