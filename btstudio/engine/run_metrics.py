@@ -28,6 +28,7 @@ from typing import Any
 import numpy as np
 from scipy.spatial import cKDTree
 
+from btstudio.sim.decoration import Obstacles
 from btstudio.sim.radar import Radar, padded
 from btstudio.sim.world import World
 
@@ -52,8 +53,13 @@ class Metrics:
         self.band_n = np.zeros(n_species)
         self.ticks = 0
         self.radar = Radar()
+        self._padded: tuple[Obstacles, np.ndarray, np.ndarray] | None = None
 
     def sample(self) -> None:
+        """Count this tick (one compiled pass, :mod:`btstudio.engine.metrics_kernels`;
+        the nearest-neighbour distances every ``nnd_every`` ticks through a kd-tree)."""
+        from btstudio.engine.metrics_kernels import sample_counts
+
         w = self.world
         f = w.fish
         n = f.n
@@ -63,41 +69,59 @@ class Metrics:
         finite = np.asarray(
             np.isfinite(f.position).all(axis=1) & np.isfinite(f.velocity).all(axis=1), dtype=bool
         )
-        self.nan += int(n - finite.sum())
+        self.nan += int(n - np.count_nonzero(finite))
         pos = np.where(finite[:, None], f.position, w.tank.centre)
-        size = w.tank.size
-        r = f.radius[:, None]
-        self.outside += int(np.any((pos - r < 0.0) | (pos + r > size), axis=1).sum())
-        obstacles = w.obstacles
-        if len(obstacles):
-            cand, _ = self.radar.obstacles_near(pos, obstacles, float(f.radius.max()))
-            centres = padded(obstacles.centres, 1e9)[cand]
-            radii = padded(obstacles.radii, 0.0)[cand]
-            d = np.linalg.norm(centres - pos[:, None, :], axis=2)
-            self.penetrations += int(np.any(d < radii + f.radius[:, None], axis=1).sum())
-        half = w.tank.centre[None, :] - f.radius[:, None]
-        depth = np.abs(pos - w.tank.centre) - (half - 0.5 * f.body_length[:, None])
-        corner = (depth[:, 0] > 0.0) & (depth[:, 2] > 0.0)
-        self.streak = np.where(corner, self.streak + 1, 0)
-        self.longest = max(self.longest, int(self.streak.max()))
-        y = pos[:, 1] / w.tank.height
-        inside = (y >= f.band_low) & (y <= f.band_high)
-        speed = np.linalg.norm(f.velocity, axis=1)
-        unit = f.velocity / np.maximum(speed, 1e-12)[:, None]
+        cand, centres, radii = self._candidates(pos, float(f.radius.max()))
+        outside, penetrations, longest = sample_counts(
+            pos,
+            finite,
+            np.ascontiguousarray(f.velocity, dtype=float),
+            f.radius,
+            f.body_length,
+            f.band_low,
+            f.band_high,
+            f.species,
+            w.tank.size,
+            w.tank.centre,
+            float(w.tank.height),
+            cand,
+            centres,
+            radii,
+            self.streak,
+            self.band_in,
+            self.band_n,
+            self.pol_sum,
+            self.pol_n,
+        )
+        self.outside += outside
+        self.penetrations += penetrations
+        self.longest = max(self.longest, longest)
+        if (self.ticks - 1) % self.nnd_every:
+            return
         for k in range(len(w.species)):
             mask = (f.species == k) & finite
-            count = int(mask.sum())
-            if count == 0:
-                continue
-            self.band_in[k] += float(inside[mask].sum())
-            self.band_n[k] += count
-            self.pol_sum[k] += float(np.linalg.norm(unit[mask].sum(axis=0))) / count
-            self.pol_n[k] += 1
-            if count > 1 and (self.ticks - 1) % self.nnd_every == 0:
+            if np.count_nonzero(mask) > 1:
                 sub = pos[mask]
                 dist, _ = cKDTree(sub).query(sub, k=2)
                 self.nnd_sum[k] += float(dist[:, 1].mean()) / w.species[k].body_length
                 self.nnd_n[k] += 1
+
+    def _candidates(
+        self, pos: np.ndarray, reach: float
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Each fish's candidate obstacle spheres (the radar's, sentinel-padded) and the
+        padded centre / radius tables they index."""
+        obstacles = self.world.obstacles
+        if not len(obstacles):
+            return np.zeros((len(pos), 0), dtype=np.int64), np.zeros((1, 3)), np.zeros(1)
+        if self._padded is None or self._padded[0] is not obstacles:
+            self._padded = (
+                obstacles,
+                np.ascontiguousarray(padded(obstacles.centres, 1e9), dtype=float),
+                np.ascontiguousarray(padded(obstacles.radii, 0.0), dtype=float),
+            )
+        cand = self.radar.spheres_near(pos, obstacles, reach)
+        return np.ascontiguousarray(cand, dtype=np.int64), self._padded[1], self._padded[2]
 
     def species_report(self) -> dict[str, Any]:
         w = self.world

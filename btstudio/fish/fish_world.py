@@ -148,6 +148,11 @@ class FishWorld:
     def rest_place_radius(self, index: IntArray) -> np.ndarray:
         return self._rest_radius[index]
 
+    @property
+    def rest_place_radii(self) -> np.ndarray:
+        """The radius of every rest place (do not write into it)."""
+        return self._rest_radius
+
     def flow_field(self, place: int) -> FlowField:
         """The navigation field toward rest place ``place``.
 

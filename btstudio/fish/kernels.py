@@ -10,7 +10,8 @@ order, no fast-math), so swapping one in never changes a seeded run:
 * :func:`flow_waypoints` — the flow-field cell lookup of every fish plus ``steps``
   moves along ``next_cell`` (``navigation.FlowField.waypoint``);
 * :func:`rest_distances` and :func:`rest_approach` — GoToRestPlace's arithmetic
-  around its flow-field waypoints (distance left, clamp, speed, statuses).
+  around its flow-field waypoints (distance left, clamp, speed, statuses);
+* :func:`rest_hold` — Rest's shared level headings, seek targets and statuses.
 
 Import this module lazily (inside functions): ``btstudio validate`` never loads numba.
 """
@@ -189,3 +190,66 @@ def rest_approach(
         else:
             status[r] = _RUNNING
     return status, factor
+
+
+@njit(cache=True, nogil=True)
+def rest_hold(
+    fish: np.ndarray,
+    aligned: np.ndarray,
+    position: np.ndarray,
+    forward: np.ndarray,
+    species: np.ndarray,
+    rest_place: np.ndarray,
+    resting: np.ndarray,
+    spot: np.ndarray,
+    place_radius: np.ndarray,
+    body_length: np.ndarray,
+    done: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Rest's seek targets and statuses for the world fish ``fish`` (``aligned``: its
+    school rests aligned; ``done``: rested and in its active hours).
+
+    The heading is the fish's own level forward, or for an aligned fish at a place the
+    sum of the level forwards of its species' mates resting there (when not ~zero),
+    normalised; inside the spot the fish creeps 5 cm ahead along it, outside it seeks
+    the spot; its height moves at most 3 mm toward the spot's. Numpy's summation orders:
+    the same bits as the numpy formulation (the oracle in tests/fish/test_rest_kernel.py)."""
+    n = fish.shape[0]
+    target = np.empty((n, 3))
+    status = np.empty(n, dtype=np.intp)
+    for i in range(n):
+        f = fish[i]
+        hx, hz = forward[f, 0], forward[f, 2]
+        place = rest_place[f]
+        if aligned[i] and place >= 0:
+            mx, mz = 0.0, 0.0
+            first = True
+            for j in range(position.shape[0]):
+                if resting[j] and rest_place[j] == place and species[j] == species[f]:
+                    if first:
+                        mx, mz = forward[j, 0], forward[j, 2]
+                        first = False
+                    else:
+                        mx += forward[j, 0]
+                        mz += forward[j, 2]
+            if np.sqrt((mx * mx + 0.0) + mz * mz) > 1e-9:
+                hx, hz = mx, mz
+        norm = np.sqrt((hx * hx + 0.0) + hz * hz)
+        if norm > 1e-9:
+            scale = max(norm, 1e-12)
+            hx, hz = hx / scale, hz / scale
+        else:
+            hx, hz = 1.0, 0.0
+        dx = position[f, 0] - spot[i, 0]
+        dz = position[f, 2] - spot[i, 2]
+        away = np.sqrt(dx * dx + dz * dz)
+        radius = max(place_radius[place] * 0.6, body_length[f]) if place >= 0 else body_length[f]
+        if away < radius:
+            target[i, 0] = position[f, 0] + hx * 0.05
+            target[i, 2] = position[f, 2] + hz * 0.05
+        else:
+            target[i, 0] = spot[i, 0]
+            target[i, 2] = spot[i, 2]
+        target[i, 1] = position[f, 1] + _clip(spot[i, 1] - position[f, 1], -0.003, 0.003)
+        status[i] = _SUCCESS if done[i] else _RUNNING
+    return target, status

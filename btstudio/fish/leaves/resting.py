@@ -15,7 +15,6 @@ import numpy as np
 from btstudio.bt.agent_state import IntArray, StateField
 from btstudio.bt.context import TickContext
 from btstudio.bt.leaves import leaf_spec
-from btstudio.bt.status import RUNNING, SUCCESS
 from btstudio.fish.leaves.base import ACTIONS, FishAction, profile_param, speed_param, world_of
 from btstudio.registry import NodeKind, ParamSpec, ParamType
 
@@ -136,35 +135,6 @@ class GoToRestPlace(FishAction):
         return status
 
 
-def rest_headings(base: FishWorld, fish: np.ndarray) -> np.ndarray:
-    """The level heading each resting fish holds: for schooling species the mean heading
-    of the mates resting at the same place (so the school rests aligned), else its own."""
-    fwd = base.sim.fish.forward[fish].copy()
-    fwd[:, 1] = 0.0
-    schools = (
-        base.traits.flag("schooling.schools")[fish]
-        & base.traits.flag("schooling.rest_aligned")[fish]
-    )
-    if schools.any():
-        all_fwd = base.sim.fish.forward.copy()
-        all_fwd[:, 1] = 0.0
-        resting = base.needs.resting
-        species = base.sim.fish.species
-        for place in np.unique(base.rest_place[fish[schools]]):
-            if place < 0:
-                continue
-            rows = np.flatnonzero(schools & (base.rest_place[fish] == place))
-            for s in np.unique(species[fish[rows]]):
-                mates = resting & (base.rest_place == place) & (species == s)
-                mean = all_fwd[mates].sum(axis=0)
-                if np.linalg.norm(mean) > 1e-9:
-                    sel = rows[species[fish[rows]] == s]
-                    fwd[sel] = mean
-    norm = np.linalg.norm(fwd, axis=1, keepdims=True)
-    fallback = np.array([1.0, 0.0, 0.0])
-    return np.where(norm > 1e-9, fwd / np.maximum(norm, 1e-12), fallback)
-
-
 @leaf_spec(
     "Rest",
     NodeKind.ACTION,
@@ -183,23 +153,27 @@ class Rest(FishAction):
         base.rest_point[fish[missing]] = base.sim.fish.position[fish[missing]]
 
     def update(self, ctx: TickContext, agents: IntArray) -> Any:
+        from btstudio.fish.kernels import rest_hold
+
         base, f = world_of(ctx, agents)
-        fish = base.sim.fish
-        pos = fish.position[f]
-        spot = base.rest_point[f].copy()
-        heading = rest_headings(base, f)
-        away = np.linalg.norm((pos - spot)[:, [0, 2]], axis=1)
-        radius = np.maximum(
-            base.rest_place_radius(np.maximum(base.rest_place[f], 0)) * 0.6, fish.body_length[f]
+        fish, traits = base.sim.fish, base.traits
+        aligned = traits.flag("schooling.schools")[f] & traits.flag("schooling.rest_aligned")[f]
+        rested = base.needs.fatigue[f] <= traits["needs.rested_threshold"][f]
+        target, status = rest_hold(
+            f,
+            aligned,
+            fish.position,
+            fish.forward,
+            fish.species,
+            base.rest_place,
+            base.needs.resting,
+            base.rest_point[f],
+            base.rest_place_radii,
+            fish.body_length,
+            rested & base.active(f),
         )
-        radius = np.where(base.rest_place[f] >= 0, radius, fish.body_length[f])
-        # inside the spot: creep along the (shared) level heading; outside: back to the spot
-        target = np.where((away < radius)[:, None], pos + heading * 0.05, spot)
-        # height: only a gentle correction, so the body stays level (|tilt| < ~4 degrees)
-        target[:, 1] = pos[:, 1] + np.clip(spot[:, 1] - pos[:, 1], -0.003, 0.003)
         base.sim.intents.seek_target[f] = target
-        rested = base.needs.fatigue[f] <= base.traits["needs.rested_threshold"][f]
-        return np.where(rested & base.active(f), SUCCESS, RUNNING)
+        return status
 
     def on_stop(self, ctx: TickContext, agents: IntArray) -> None:
         base, f = world_of(ctx, agents)
