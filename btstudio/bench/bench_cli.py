@@ -9,13 +9,22 @@ scipy modules that navigation, perception, the radar and the spine imported at t
 ``--help`` imported only the parser before too, so its baseline is the floor instead: a
 bare interpreter (``python -c pass``); its ratio (< 1) says how much of the start-up is
 Python's own. ratio = baseline time / ours.
+
+``cli.sim_cold`` (issue 10: <= 20 s) is the first ``btstudio sim --seconds 1`` after
+install: a fresh, empty ``NUMBA_CACHE_DIR``, so every kernel the run touches is compiled;
+its baseline is the warm run (the same cache, kernels loaded from disk; <= 3 s), and the
+ratio (< 1) is the share of the cold start that is not compilation. ``.cpu`` figures are
+the process's user + system CPU time, the figure a loaded machine distorts least.
 """
 
 from __future__ import annotations
 
+import os
+import resource
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 from collections.abc import Iterator, Sequence
 
@@ -35,12 +44,22 @@ def _program(argv: Sequence[str], prelude: str = "") -> list[str]:
 
 
 def _wall_seconds(command: list[str]) -> float:
+    return _timed(command)[0]
+
+
+def _timed(
+    command: list[str], env: dict[str, str] | None = None, timeout: float = 120
+) -> tuple[float, float]:
+    """Wall seconds and user + system CPU seconds of one run of ``command``."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.perf_counter()
-    result = subprocess.run(command, capture_output=True, text=True, timeout=120)
+    result = subprocess.run(command, capture_output=True, text=True, timeout=timeout, env=env)
     elapsed = time.perf_counter() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
     if result.returncode != 0:
         raise RuntimeError(f"{command[-1].splitlines()[-1]}: exit {result.returncode}")
-    return elapsed
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return elapsed, cpu
 
 
 def _figure(
@@ -66,3 +85,25 @@ def bench_startup(ctx: BenchContext) -> Iterator[Record]:
     yield _figure(ctx, "cli.validate_small_tree", validate, eager, "<= 500 ms")
     bare = ("bare python", [sys.executable, "-c", "pass"])
     yield _figure(ctx, "cli.help", ["--help"], bare, "<= 200 ms")
+
+
+@benchmark("cli.sim_cold")
+def bench_sim_cold(ctx: BenchContext) -> Iterator[Record]:
+    """``btstudio sim --seconds 1`` on an empty kernel cache (each repeat a new one) and,
+    as the baseline, warm on the cache the cold run filled (medians)."""
+    command = _program(["sim", "--seconds", "1"])
+    cold_wall, cold_cpu, warm_wall, warm_cpu = [], [], [], []
+    for _ in range(1 if ctx.quick else 3):
+        with tempfile.TemporaryDirectory(prefix="btstudio-numba-") as cache:
+            env = {**os.environ, "NUMBA_CACHE_DIR": cache}
+            wall, cpu = _timed(command, env, timeout=900)
+            cold_wall.append(wall)
+            cold_cpu.append(cpu)
+            for _ in range(2):
+                wall, cpu = _timed(command, env)
+                warm_wall.append(wall)
+                warm_cpu.append(cpu)
+    cw, ww = statistics.median(cold_wall), statistics.median(warm_wall)
+    cc, wc = statistics.median(cold_cpu), statistics.median(warm_cpu)
+    yield Record("cli.sim_cold", cw, "s", "warm", ww, ww / cw, "<= 20 s (warm <= 3 s)")
+    yield Record("cli.sim_cold.cpu", cc, "s", "warm", wc, wc / cc)

@@ -66,3 +66,10 @@ def test_startup_figures_are_whole_process_medians_with_a_baseline() -> None:
     assert record.name == "cli.help" and record.unit == "ms" and record.baseline == "bare python"
     assert record.value > 0 and record.baseline_value is not None and record.baseline_value > 0
     assert record.ratio == pytest.approx(record.baseline_value / record.value)
+
+
+def test_cold_start_figure_times_the_child_process_cpu() -> None:
+    assert "cli.sim_cold" in discover()
+    wall, cpu = bench_cli._timed([sys.executable, "-c", "sum(range(10_000_000))"])
+    assert cpu > 0.05  # the child's own CPU time (RUSAGE_CHILDREN), not this process's
+    assert wall > 0
