@@ -100,7 +100,7 @@ def bench_sim_cold(ctx: BenchContext) -> Iterator[Record]:
             cold_wall.append(wall)
             cold_cpu.append(cpu)
             for _ in range(2):
-                wall, cpu = _timed(command, env)
+                wall, cpu = _timed(command, env, timeout=900)
                 warm_wall.append(wall)
                 warm_cpu.append(cpu)
     cw, ww = statistics.median(cold_wall), statistics.median(warm_wall)
