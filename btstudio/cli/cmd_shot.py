@@ -17,6 +17,7 @@ import sys
 from pathlib import Path
 
 from btstudio.cli.errors import CliError
+from btstudio.yamlio.limits import SEED
 
 VIEWS = ("front", "top", "side", "three_quarter")
 
@@ -67,16 +68,26 @@ def _check_file(option: str, value: str | None) -> None:
         raise CliError(f"{value}: no such file (given as {option})", 1)
 
 
+def _check_output(out: str) -> None:
+    """File problems of the output (exit 1, one line): a folder, or no folder to write in."""
+    path = Path(out)
+    if path.is_dir():
+        raise CliError(f"btstudio shot: {out}: is a directory (give a .png file name)", 1)
+    if not path.parent.is_dir():
+        raise CliError(f"btstudio shot: {out}: the folder '{path.parent}' does not exist", 1)
+
+
 def run(args: argparse.Namespace) -> int:
     size = _size(args.size)
     _check_file("--aquarium", args.aquarium)
     _check_file("--tree", args.tree)
+    _check_output(args.out)
     if not args.out.lower().endswith(".png"):
         raise CliError(f"btstudio shot: {args.out}: the output must be a .png file", 2)
     if not 0 <= args.seconds <= 24 * 3600:  # also refuses nan
         raise CliError("btstudio shot: --seconds must be between 0 and 86400", 2)
-    if args.seed is not None and args.seed < 0:
-        raise CliError("btstudio shot: --seed must be >= 0", 2)
+    if args.seed is not None and not SEED.contains(args.seed):
+        raise CliError(f"btstudio shot: --seed must be a whole number in {SEED.interval}", 2)
     if args.tree is not None:
         _check_tree(args.tree)
     if args.window:
@@ -121,6 +132,10 @@ def run(args: argparse.Namespace) -> int:
         raise CliError(f"btstudio shot: no headless OpenGL: {exc}", 1) from exc
     except ValueError as exc:
         raise CliError(f"btstudio shot: {exc}", 2) from exc
+    except OSError as exc:
+        raise CliError(
+            f"btstudio shot: cannot write '{args.out}': {exc.strerror or exc}", 1
+        ) from None
     return 0
 
 

@@ -25,14 +25,13 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from btstudio.cli.errors import CliError
 from btstudio.project_files import DEFAULT_AQUARIUM
 from btstudio.sim.radar import METHODS
-from btstudio.yamlio import LoadError, atomic_write_text
+from btstudio.yamlio import LoadError, atomic_write_text, limits
 
 if TYPE_CHECKING:
     from btstudio.engine.session import Session
@@ -96,13 +95,30 @@ def _emit(report: dict[str, object], json_path: str | None) -> int:
     return 0
 
 
+def usage_check(value: object, item: limits.Limit, option: str) -> None:
+    """Refuse an option value outside its documented limit: a usage error (exit 2)."""
+    message = limits.check(value, item, option)
+    if message is not None:
+        raise CliError(f"btstudio: usage error: {message}", 2)
+
+
+def check_run_length(seconds: float, dt: float) -> None:
+    """A run is at most :data:`~btstudio.yamlio.limits.RUN_TICKS_MAX` steps of ``dt``."""
+    steps = round(seconds / dt)  # as the run counts them (run_metrics.timed_run)
+    if steps > limits.RUN_TICKS_MAX:
+        raise CliError(
+            f"btstudio: usage error: --seconds {seconds:g} is {steps} steps of {dt:g} s;"
+            f" a run is at most {limits.RUN_TICKS_MAX} steps",
+            2,
+        )
+
+
 def run(args: argparse.Namespace) -> int:
-    if not 0 <= args.seconds < math.inf:  # also refuses nan
-        raise CliError("btstudio: usage error: --seconds must be a finite number >= 0", 2)
-    if args.fish is not None and args.fish < 0:
-        raise CliError("btstudio: usage error: --fish must be >= 0", 2)
-    if args.seed is not None and args.seed < 0:
-        raise CliError("btstudio: usage error: --seed must be >= 0", 2)
+    usage_check(args.seconds, limits.RUN_SECONDS, "--seconds")
+    if args.fish is not None:
+        usage_check(args.fish, limits.FISH, "--fish")
+    if args.seed is not None:
+        usage_check(args.seed, limits.SEED, "--seed")
     if args.steering_only and args.record:
         raise CliError("btstudio: usage error: --record needs the trees (not --steering-only)", 2)
     return _run_session(args)
@@ -126,6 +142,7 @@ def _run_session(args: argparse.Namespace) -> int:
             aquarium, species, trees, tree_for = load_session_inputs(
                 args.aquarium, args.species or None, None, args.tree
             )
+        check_run_length(args.seconds, aquarium.dt)
         events = load_events(args.events, aquarium.dt) if args.events else []
         session = Session(
             aquarium,

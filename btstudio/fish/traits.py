@@ -18,6 +18,11 @@ FloatArray = np.ndarray
 
 def _species_columns(species: Sequence[Species]) -> dict[str, np.ndarray]:
     columns: dict[str, list[float]] = {}
+    if not species:  # an empty population: every name still answers (an empty array)
+        for section, specs in SECTIONS.items():
+            columns.update({f"{section}.{p.name}": [] for p in specs})
+        for key in ("physics.radius", "band.low", "band.high", "schedule.start", "schedule.end"):
+            columns[key] = []
     for sp in species:
         row: dict[str, float] = {}
         for section in SECTIONS:

@@ -79,7 +79,11 @@ def test_tree_option_is_the_tree_the_fish_run(tmp_path: Path) -> None:
         (["--overlays", "radar,fog"], 2, "btstudio shot: --overlays: unknown overlay 'fog'"),
         (["--aquarium", "missing.yaml"], 1, "missing.yaml: no such file (given as --aquarium)"),
         (["--seconds", "nan"], 2, "btstudio shot: --seconds must be between 0 and 86400"),
-        (["--seed", "-1"], 2, "btstudio shot: --seed must be >= 0"),
+        (
+            ["--seed", "-1"],
+            2,
+            "btstudio shot: --seed must be a whole number in [0, 9223372036854775807]",
+        ),
     ],
 )
 def test_bad_arguments_fail_in_one_line(

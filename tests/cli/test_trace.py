@@ -126,12 +126,30 @@ def test_invalid_file_prints_located_lines_and_exits_1(tmp_path: Path, capsys) -
 @pytest.mark.parametrize(
     ("argv", "message"),
     [
-        (["--ticks", "-1"], "argument --ticks: must be 0 or more, got -1"),
+        (
+            ["--ticks", "-1"],
+            "argument --ticks: must be a whole number in [0, 10000000] ticks, got -1",
+        ),
         (["--ticks", "x"], "argument --ticks: expected a whole number, got 'x'"),
-        (["--dt", "0"], "argument --dt: must be a positive number, got 0"),
-        (["--dt", "nan"], "argument --dt: must be a positive number, got nan"),
+        (["--dt", "0"], "argument --dt: must be a number in [1e-06, 3600] s, got 0"),
+        (["--dt", "nan"], "argument --dt: must be a number in [1e-06, 3600] s, got nan"),
         (["--seed", "1.5"], "argument --seed: expected a whole number, got '1.5'"),
-        (["--seed", "-3"], "argument --seed: must be 0 or more, got -3"),
+        (
+            ["--seed", "-3"],
+            "argument --seed: must be a whole number in [0, 9223372036854775807], got -3",
+        ),
+        (["--dt", "1e308"], "argument --dt: must be a number in [1e-06, 3600] s, got 1e+308"),
+        (["--dt", "inf"], "argument --dt: must be a number in [1e-06, 3600] s, got inf"),
+        (["--dt", "-0.1"], "argument --dt: must be a number in [1e-06, 3600] s, got -0.1"),
+        (
+            ["--ticks", "10000001"],
+            "argument --ticks: must be a whole number in [0, 10000000] ticks, got 10000001",
+        ),
+        (
+            ["--ticks", "9" * 400],
+            "argument --ticks: must be a whole number in [0, 10000000] ticks, got a 400-digit"
+            " number",
+        ),
     ],
 )
 def test_usage_errors_exit_2(tree_file: Path, capsys, argv, message) -> None:  # type: ignore[no-untyped-def]
@@ -171,3 +189,31 @@ def test_help_imports_only_the_chosen_command() -> None:
         [sys.executable, "-c", code], capture_output=True, text=True, check=True
     ).stdout.strip()
     assert out == "['btstudio.cli.cmd_trace']"
+
+
+def test_a_long_trace_streams_its_lines_while_it_runs(tree_file: Path) -> None:
+    """10 million ticks take minutes: the first lines must arrive long before the end."""
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "btstudio", "trace", str(tree_file), "--ticks", "10000000"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+    )
+    try:
+        assert proc.stdout is not None
+        first = [json.loads(proc.stdout.readline()) for _ in range(200)]
+        assert [r["tick"] for r in first] == list(range(1, 201))
+        assert proc.poll() is None  # still running: the lines were not held until the end
+    finally:
+        proc.kill()
+        proc.wait(timeout=30)
+
+
+def test_a_reader_that_leaves_early_is_no_error(tree_file: Path) -> None:
+    """``btstudio trace T --ticks 100000 | head -n 3``: exit 0, nothing on stderr."""
+    done = subprocess.run(
+        f"{sys.executable} -m btstudio trace {tree_file} --ticks 100000 | head -n 3",
+        shell=True,
+        capture_output=True,
+        check=False,
+    )
+    assert done.stdout.count(b"\n") == 3 and done.stderr == b""
