@@ -104,8 +104,13 @@ class NavGrid:
         clearance: float = 0.015,
         cell: float = 0.025,
     ) -> NavGrid:
-        """Voxelise a tank of ``size`` around obstacle spheres (``centres``, ``radii``)."""
+        """Voxelise a tank of ``size`` around obstacle spheres (``centres``, ``radii``).
+
+        On a big tank the cells grow so the grid stays within
+        :data:`~btstudio.yamlio.limits.NAV_CELLS_MAX` cells (memory and Dijkstra time are
+        bounded whatever the tank)."""
         size = np.asarray(size, dtype=float)
+        cell = bounded_cell(size, cell)
         shape = np.maximum(1, np.round(size / cell).astype(int))
         axes = [(np.arange(n) + 0.5) * (s / n) for n, s in zip(shape, size, strict=True)]
         gx, gy, gz = np.meshgrid(*axes, indexing="ij")
@@ -257,6 +262,22 @@ def layout_key(size: np.ndarray, centres: np.ndarray, radii: np.ndarray) -> str:
     return h.hexdigest()
 
 
+def bounded_cell(size: np.ndarray, cell: float) -> float:
+    """``cell``, grown just enough that a grid over ``size`` has at most ``NAV_CELLS_MAX``
+    cells."""
+    from btstudio.yamlio.limits import NAV_CELLS_MAX
+
+    def cells(edge: float) -> int:
+        return int(np.prod(np.maximum(1, np.round(size / edge))))
+
+    if cells(cell) <= NAV_CELLS_MAX:
+        return float(cell)
+    edge = max(float(cell), float(np.prod(size) / NAV_CELLS_MAX) ** (1.0 / 3.0))
+    while cells(edge) > NAV_CELLS_MAX:
+        edge *= 1.01
+    return edge
+
+
 class Navigator:
     """Flow fields toward goals (rest places), rebuilt when the layout changes."""
 
@@ -275,6 +296,7 @@ class Navigator:
         if key == self._key and self.grid is not None:
             return False
         self.grid = NavGrid.build(size, centres, radii, self.clearance, self.cell)
+        self.cell = self.grid.cell  # grown on a big tank (bounded_cell)
         self._key = key
         self._fields.clear()
         self._exact.clear()

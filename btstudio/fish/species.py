@@ -54,7 +54,7 @@ PHYSICS: tuple[ParamSpec, ...] = (
     ParamSpec("mass", F, "mass in kilograms", REQUIRED, 1e-6, 5.0),
     ParamSpec("max_speed", F, "terminal cruising speed in m/s (drag sets it)", REQUIRED, 0.01, 3.0),
     ParamSpec("max_force", F, "largest steering force in newtons", REQUIRED, 1e-7, 100.0),
-    ParamSpec("radius", F, "collision radius in metres (default: 0.3 x body length)", None, 0.001),
+    ParamSpec("radius", F, "collision radius in m (default: 0.3 x body length)", None, 0.001, 0.25),
 )
 NEEDS: tuple[ParamSpec, ...] = (
     ParamSpec("hunger_rate", F, "hunger gained per second (0..1 scale)", 0.004, 0.0, 1.0),

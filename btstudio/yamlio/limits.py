@@ -204,10 +204,10 @@ TANK_SIZE = limit(
 )
 NAV_CELLS = count(
     "nav_cells",
-    2_000_000,
+    100_000,
     "cells",
-    "cells of a tank's navigation grid (the cell grows on big tanks to stay below)",
-    "about 100 MB of grid and flow-field arrays",
+    "cells of a tank's navigation grid (2.5 cm cells, larger on big tanks to stay below)",
+    "about 200 MB and 1 s of CPU per flow field; the community tank has 17,280 cells",
 )
 NAV_CELLS_MAX = int(NAV_CELLS.high)
 DAY_LENGTH = limit(

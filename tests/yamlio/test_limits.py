@@ -127,3 +127,21 @@ def test_formats_md_lists_every_limit() -> None:
     text = (Path(__file__).resolve().parents[2] / "docs" / "formats.md").read_text("utf-8")
     for item in limits.LIMITS.values():
         assert f"| `{item.key}` | " in text
+
+
+@pytest.mark.parametrize(
+    ("value", "message"),
+    [
+        ("1e300", "'radius' must be 0.001 .. 0.25, got 1e+300"),
+        ("0.3", "'radius' must be 0.001 .. 0.25, got 0.3"),
+        ("0", "'radius' must be 0.001 .. 0.25, got 0"),
+    ],
+)
+def test_species_radius_is_in_a_physical_range(value: str, message: str) -> None:
+    from btstudio.fish.species import parse_species
+
+    root = Path(__file__).resolve().parents[2]
+    text = (root / "species" / "neon_tetra.yaml").read_text(encoding="utf-8")
+    text = text.replace("radius: 0.007}", f"radius: {value}}}")
+    species, problems = parse_species(loads_located(text, "s.yaml"))
+    assert species is None and [str(p) for p in problems] == [f"s.yaml:8:90: physics: {message}"]
