@@ -11,6 +11,7 @@ from enum import Enum
 from typing import Any
 
 from btstudio.yamlio import is_number
+from btstudio.yamlio.limits import PARAM_MAGNITUDE
 
 STATUS_NAMES = ("SUCCESS", "RUNNING", "FAILED", "ERROR")
 
@@ -90,8 +91,13 @@ class ParamSpec:
             rng = self.describe_range() or f">= {low:g}"
             shown = f"{value:g}" if isinstance(value, float) or abs(value) < 10**15 else "a number"
             raise ParamError(f"'{self.name}' must be {rng}, got {shown}")
-        if isinstance(value, int) and self.type is not ParamType.INT and abs(value) > 10**300:
-            raise ParamError(f"'{self.name}' is too large a number")
+        bound = PARAM_MAGNITUDE.high  # the documented ceiling of a parameter with no maximum
+        if (self.maximum is None and value > bound) or (self.minimum is None and value < -bound):
+            shown = f"{value:g}" if isinstance(value, float) or abs(value) < 10**15 else "a number"
+            raise ParamError(
+                f"'{self.name}' must be within ±{bound:g} (the limit of every parameter), "
+                f"got {shown}"
+            )
 
     def _check_status(self, value: Any) -> str:
         allowed = self.choices or STATUS_NAMES

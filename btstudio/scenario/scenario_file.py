@@ -44,7 +44,7 @@ from btstudio.sim.aquarium import Aquarium, ClockSettings, PopulationEntry
 from btstudio.sim.aquarium_file import START_NEEDS as NEED_NAMES
 from btstudio.sim.aquarium_file import load_aquarium
 from btstudio.yamlio import FieldChecker as Checker
-from btstudio.yamlio import LoadError, Located, Problem, load_located
+from btstudio.yamlio import LoadError, Located, Problem, limits, load_located
 
 FORMAT_TAG = "scenario/1"
 MAX_SEEDS = 10_000
@@ -421,7 +421,7 @@ def _expectation(
         )
         return None
     op = comparators[0]
-    threshold = ck.number((*here, op), f"'{op}'")
+    threshold = ck.limited((*here, op), f"'{op}'", limits.THRESHOLD)
     branch = None
     spec = METRICS.get(metric_name or "")
     if spec is not None:

@@ -242,3 +242,19 @@ POSITION = limit(
     "m",
     "each coordinate of an event's `point:` (points outside the tank are clamped)",
 )
+PARAM_MAGNITUDE = limit(
+    "param_magnitude",
+    -1e9,
+    1e9,
+    "",
+    "any node, steering or species parameter without a maximum (or minimum) of its own",
+    "31 years in seconds, a billion repetitions: beyond it a value is a typo or an attack",
+)
+THRESHOLD = limit(
+    "threshold",
+    -1e9,
+    1e9,
+    "",
+    "a scenario expectation's `at_least`, `at_most` or `equals` (a metric's value)",
+    "every metric (counts, seconds, fractions, distances) is far inside it",
+)
