@@ -127,6 +127,9 @@ def test_formats_md_lists_every_limit() -> None:
     text = (Path(__file__).resolve().parents[2] / "docs" / "formats.md").read_text("utf-8")
     for item in limits.LIMITS.values():
         assert f"| `{item.key}` | " in text
+    from btstudio.doc.format_reference import refresh_formats
+
+    assert refresh_formats(text) == text, "refresh it with: btstudio schema --docs docs"
 
 
 @pytest.mark.parametrize(
