@@ -142,3 +142,19 @@ def test_shot_output_problems_exit_1_in_one_line(
     out = tmp_path / name
     assert main(["shot", str(out), "--seconds", "0"]) == 1
     assert _err(capsys) == [message.format(out=out, parent=out.parent)]
+
+
+def test_one_fish_of_each_species_runs(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    text = COMMUNITY.read_text(encoding="utf-8").split("population:")[0]
+    names = sorted(p.stem for p in (ROOT / "species").glob("*.yaml"))
+    rows = "".join(f"  - {{species: {name}, count: 1}}\n" for name in names)
+    aquarium = tmp_path / "one_each.yaml"
+    aquarium.write_text(text + "population:\n" + rows, encoding="utf-8")
+    argv = ["sim", "--aquarium", str(aquarium), "--species", str(ROOT / "species")]
+    assert main([*argv, "--seconds", "2", "--animate"]) == 0, capsys.readouterr().err
+    report = json.loads(capsys.readouterr().out)
+    assert report["fish"] == len(names) == 5 and report["nan_count"] == 0
+    assert {name: entry["count"] for name, entry in report["species"].items()} == dict.fromkeys(
+        names, 1
+    )
+    assert report["outside_tank"] == 0 and report["leaf_errors"] == 0
