@@ -119,7 +119,11 @@ def test_cross_checks_run_with_child_count(registry: Registry) -> None:
             "'p' must be one of SUCCESS, RUNNING, FAILED, ERROR, got 'OK'",
         ),
         (ParamType.POINT, [1, 2], "'p' must be a point [x, y, z], got [1, 2]"),
-        (ParamType.POINT, [10**400, 0, 0], "'p' is too large a number"),
+        (
+            ParamType.POINT,
+            [10**400, 0, 0],
+            "'p' must be within ±1e+09 (the limit of every parameter), got a number",
+        ),
         (ParamType.POINT, [0.0, float("nan"), 0], "'p' must be a finite number, got nan"),
     ],
 )
@@ -154,6 +158,6 @@ def test_huge_integers_are_refused_not_crashed() -> None:
     spec = ParamSpec("n", ParamType.INT, "doc", 1, 1, 100)
     with pytest.raises(ParamError, match="'n' must be 1 .. 100, got a number"):
         spec.check(10**400)
-    with pytest.raises(ParamError, match="too large"):
+    with pytest.raises(ParamError, match="must be within ±1e[+]09 .the limit of every parameter"):
         ParamSpec("f", ParamType.FLOAT, "doc", 1.0).check(10**400)
     assert ParamSpec("d", ParamType.DURATION, "doc").check(5) == 5.0

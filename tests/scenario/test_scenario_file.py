@@ -122,7 +122,7 @@ BAD = [
     ),
     (
         "expect:\n  - {all: true, metric: nan_count, equals: .nan}\n",
-        "s.yaml:4:44: 'equals' must be a number, got nan",
+        "s.yaml:4:44: 'equals' must be a number in [-1000000000, 1000000000], got nan",
     ),
     (
         "seeds: 0\nexpect:\n  - {all: true, metric: nan_count, equals: 0}\n",
