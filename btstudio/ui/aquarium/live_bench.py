@@ -1,7 +1,8 @@
 """The studio aquarium's live figure: the real widget at 1280×720 (run under Xvfb).
 
 ``python -m btstudio.ui.aquarium.live_bench --speed 1 --overlays all --seconds 10``
-prints one JSON line: frames per second painted and the achieved simulation rate
+prints one JSON line: frames per second presented (swapped onto the screen, as the
+readout counts them) and the achieved simulation rate
 (simulated seconds of the steps completed per wall second), 50 fish, the simulation on
 its worker thread, overlays on the selected fish.
 """
@@ -48,16 +49,16 @@ def main(argv: list[str] | None = None) -> int:
     run_for(3.0)  # warm-up: compile caches, first frames
     sys.stderr.write("measuring\n")  # profilers attach from here (py-spy --pid)
     sys.stderr.flush()
-    paints, ticks, t0 = view.paints, source.tick, time.perf_counter()
+    shown, ticks, t0 = view.presented, source.tick, time.perf_counter()
     run_for(args.seconds)
     wall = time.perf_counter() - t0
-    paints, ticks = view.paints - paints, source.tick - ticks
+    shown, ticks = view.presented - shown, source.tick - ticks
     view.stop_simulation()
     result = {
         "fish": args.fish,
         "speed": args.speed,
         "overlays": args.overlays,
-        "fps": paints / wall,
+        "fps": shown / wall,
         "realtime": ticks * source.dt / wall,
         "readout": view.readout(),
         "error": repr(view.loop.error),

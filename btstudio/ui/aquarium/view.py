@@ -126,8 +126,10 @@ class AquariumView(QWidget):
         self.show_fps = False
         self.builder = SceneBuilder()
         self.renderer: AquariumRenderer | None = None
-        self.frame_times: list[float] = []
+        self.frame_times: list[float] = []  # when the last frames were presented (swapped)
         self.paints = 0  # frames drawn (tests count them)
+        self.presented = 0  # frames swapped onto the screen (the fps readout counts these)
+        self.gl_window.frameSwapped.connect(self._on_swapped)
         self.last_split = (0.0, 0.0, 0.0)  # sim, geometry, GL seconds of the last frame
         self._press: QPointF | None = None
         self._last_mouse: QPointF | None = None
@@ -314,11 +316,15 @@ class AquariumView(QWidget):
         t3 = time.perf_counter()
         self.last_split = (t1 - t0, t2 - t1, t3 - t2)
         self.paints += 1
-        self.frame_times = (self.frame_times + [t0])[-60:]
         self._labels = project_labels(geo.labels, self.camera, self.width(), self.height())
         return True
 
+    def _on_swapped(self) -> None:
+        self.presented += 1
+        self.frame_times = (self.frame_times + [time.perf_counter()])[-60:]
+
     def fps(self) -> float:
+        """Frames presented per second over the last (up to) 60 swaps."""
         if len(self.frame_times) < 2:
             return 0.0
         span = self.frame_times[-1] - self.frame_times[0]

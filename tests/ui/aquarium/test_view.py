@@ -153,3 +153,19 @@ def test_overlays_toggle_and_play_pause(panel, qtbot) -> None:  # type: ignore[n
     assert not view.playing
     panel.actions_by_name["fps"].trigger()
     assert view.show_fps and "fps" in view.stats_text()
+
+
+def test_the_fps_readout_counts_frames_presented_not_frames_rendered(panel, qtbot) -> None:  # type: ignore[no-untyped-def]
+    view = panel.view
+    view.play()
+    qtbot.waitUntil(lambda: view.presented >= 3, timeout=20000)
+    view.pause()
+    view.timer.stop()
+    qtbot.wait(100)  # let an already scheduled swap land
+    presented, paints = view.presented, view.paints
+    for _ in range(3):
+        view.grabFramebuffer()  # renders, but swaps nothing onto the screen
+    assert view.paints == paints + 3 and view.presented == presented
+    view.update()
+    qtbot.waitUntil(lambda: view.presented > presented, timeout=20000)
+    assert view.fps() > 0 and len(view.frame_times) == min(view.presented, 60)
