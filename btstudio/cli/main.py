@@ -26,6 +26,7 @@ COMMANDS: dict[str, str] = {
     "shot": "render the aquarium (or with --window the studio) offscreen to a PNG",
     "test": "run behaviour scenarios over many seeds and check their expectations",
     "sweep": "vary species or steering parameters over a scenario; CSV and plots",
+    "demo": "a guided tour of every behaviour (the studio, or headless: report + renders)",
     "bench": "run the benchmark suite",
     "studio": "open the studio (the default when no command is given)",
 }

@@ -66,6 +66,16 @@ class SessionStats:
         total = sum(counts.values())
         return {k: round(v / total, 6) for k, v in sorted(counts.items())} if total else {}
 
+    def branch_seconds(self, species: int) -> dict[str, float]:
+        """Seconds per fish (mean over the species' fish) in each top-level branch; they
+        sum to the simulated seconds the trees ran."""
+        counts = self.branch_ticks[species]
+        fish = int(np.count_nonzero(self.world.fish.species == species))
+        if not fish:
+            return {}
+        per_fish = self.world.dt / fish
+        return {k: round(v * per_fish, 3) for k, v in sorted(counts.items())}
+
     def counts(self, species: int) -> dict[str, int]:
         """food_eaten, flee_events, chases, feints summed over the species' fish."""
         fw = self.fish_world

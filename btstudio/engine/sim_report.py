@@ -8,6 +8,8 @@ polarization, nnd_body_lengths, depth_band_share``); a session with trees (not
 
 * ``branches`` - share of the species' fish-ticks in each top-level branch of its tree's
   root (``flee``, ``feed``, ``rest``, ``fight``, ``wander`` for the default tree);
+* ``branch_seconds`` - the same as simulated seconds per fish (the mean over the
+  species' fish; they sum to the run's seconds);
 * ``food_eaten``, ``flee_events``, ``chases`` (and ``feints``) - counts over its fish;
 
 plus ``trees`` (species -> tree name), ``events`` (user events applied),
@@ -44,6 +46,7 @@ def run_session_report(
     for k, sp in enumerate(world.species):
         entry = species[sp.name]
         entry["branches"] = session.stats.branches(k)
+        entry["branch_seconds"] = session.stats.branch_seconds(k)
         entry.update(session.stats.counts(k))
     report["trees"] = {
         sp.name: t for sp, t in zip(session.species, session.tree_of_species, strict=True)

@@ -121,13 +121,22 @@ def open_recording_in(window: MainWindow, path: str | Path, at_tick: int | None 
     return open_recording(window, travel, str(path), at_tick)
 
 
-def run_studio(paths: Sequence[str | Path] = (), recording: str | Path | None = None) -> int:
-    """Open the studio (showing ``recording`` at its focus tick when given) and run the
-    event loop; returns the exit code."""
+def run_studio(
+    paths: Sequence[str | Path] = (),
+    recording: str | Path | None = None,
+    demo: str | Path | None = None,
+) -> int:
+    """Open the studio (showing ``recording`` at its focus tick when given, or playing the
+    ``demo`` script) and run the event loop; returns the exit code."""
     app = application()
     window = build_window(paths)
     if recording is not None:
         open_recording_in(window, recording)
     window.show()
-    window.offer_recovery()
+    if demo is not None:
+        from btstudio.ui.demo_player import start_demo
+
+        start_demo(window, str(demo))
+    else:
+        window.offer_recovery()
     return int(app.exec())

@@ -271,6 +271,7 @@ def build_menus(w: MainWindow) -> None:
     help_menu.addAction(
         _action(w, "shortcuts", "&Keyboard Shortcuts", w.show_shortcuts, QKeySequence("F1"))
     )
+    help_menu.addAction(_action(w, "demo", "&Demo: a Tour of the Behaviours", lambda: _demo(w)))
     help_menu.addAction(_action(w, "about", "&About btstudio", w.about))
 
     w.action_map["undo"].setIconText("Undo")
@@ -429,3 +430,10 @@ def shortcut_table(w: MainWindow) -> list[tuple[str, str]]:
         if keys:
             rows.append((keys, action.text().replace("&", "")))
     return rows + list(CANVAS_KEYS)
+
+
+def _demo(w: MainWindow) -> None:
+    """Help ▸ Demo: play the shipped tour in the aquarium (again: restart it)."""
+    from btstudio.ui.demo_player import start_demo
+
+    start_demo(w)

@@ -87,11 +87,19 @@ class AquariumPanel(QWidget):
         self.problem.setWordWrap(True)
         self.problem.setStyleSheet("background: #5a3a10; color: #ffd9a0; padding: 3px 6px;")
         self.problem.setVisible(self.view.source.problem is not None)
+        self.announcement = QLabel("", self)  # what a playing demo announces
+        self.announcement.setObjectName("aquarium.announcement")
+        self.announcement.setWordWrap(True)
+        self.announcement.setStyleSheet(
+            "background: #12344d; color: #e6f4ff; font-weight: bold; padding: 4px 8px;"
+        )
+        self.announcement.setVisible(False)
         layout = QVBoxLayout(self)
         layout.setContentsMargins(0, 0, 0, 0)
         layout.setSpacing(0)
         layout.addWidget(self.toolbar)
         layout.addWidget(self.view_bar)
+        layout.addWidget(self.announcement)
         layout.addWidget(self.problem)
         layout.addWidget(self.view, 1)
         layout.addWidget(self.status)
@@ -252,6 +260,11 @@ class AquariumPanel(QWidget):
         if error is not None and not self.problem.isVisible():
             self.problem.setText(f"simulation stopped: {type(error).__name__}: {error}")
             self.problem.setVisible(True)
+
+    def announce(self, text: str | None) -> None:
+        """Show ``text`` in the banner above the aquarium (``None`` hides it)."""
+        self.announcement.setText(text or "")
+        self.announcement.setVisible(bool(text))
 
     def _toggle_fps(self, on: bool) -> None:
         self.view.show_fps = on

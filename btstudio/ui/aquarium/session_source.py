@@ -13,6 +13,7 @@ steering-only session when the trees cannot be loaded, and keeps the reason in
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -43,6 +44,8 @@ class SessionSource:
         self._problem = problem
         # the (aquarium, tree) files it was made from: what a recording of it must hold
         self.input_files: tuple[str | Path | None, str | Path | None] = (None, None)
+        # called with the session before each step the view's loop runs (a playing demo)
+        self.before_step: Callable[[Session], object] | None = None
         names = self.world.species_names()
         self.looks = species_looks(names, {sp.name: sp.appearance for sp in session.species})
         self._scenery = (
@@ -149,10 +152,16 @@ class SessionSource:
 
     def step(self, debug: bool = False) -> None:
         if not self.paused:  # while paused only the debugger advances the run
+            if self.before_step is not None:
+                self.before_step(self.session)
             self.session.step(debug=debug)
 
     def run(self, seconds: float) -> None:
-        self.session.run(seconds)
+        if self.before_step is None:
+            self.session.run(seconds)
+            return
+        for _ in range(int(round(seconds / self.world.dt))):
+            self.step()
 
     def running_path(self, fish: int) -> list[str]:
         """Ids of the nodes the fish is running (root first), for the tree canvas."""
