@@ -115,7 +115,9 @@ def parse_events(located: Located, dt: float) -> tuple[list[UserEvent], list[Pro
         if message is not None:
             problems.append(located.problem((*here, "count"), message))
             continue
-        tick = int(math.ceil(float(time) / dt - 1e-9))  # type: ignore[arg-type]
+        # the first step at or after ``time``; the tolerance absorbs a ``dt`` written with
+        # ten digits (0.0333333333 * 90 is 2.99999999...: 3 s is tick 90, not 91)
+        tick = int(math.ceil(float(time) / dt - 1e-6))  # type: ignore[arg-type]
         events.append(
             UserEvent(
                 tick,

@@ -23,7 +23,6 @@ from btstudio.bt.status import RUNNING, SUCCESS
 from btstudio.engine.session import Session
 from btstudio.scenario.demo_script import DemoChapter, DemoScript
 
-
 FOLLOW_CHECK_TICKS = 30  # how often the director checks that the followed fish still shows
 
 

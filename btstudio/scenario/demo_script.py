@@ -39,7 +39,7 @@ from btstudio.project_files import DEFAULT_AQUARIUM, RESOURCES_DIR
 from btstudio.render.overlays import OVERLAYS
 from btstudio.sim.aquarium import Aquarium
 from btstudio.sim.aquarium_file import load_aquarium
-from btstudio.yamlio import FieldChecker, LoadError, Located, Problem, load_located
+from btstudio.yamlio import FieldChecker, LoadError, Located, Problem, is_number, load_located
 
 FORMAT_TAG = "demo/1"
 DEFAULT_DEMO = RESOURCES_DIR / "demo" / "tour.yaml"
@@ -205,10 +205,12 @@ def _chapter(
     if "events" in raw:
         events, more = parse_events(located.sub((*here, "events")), dt)
         ck.problems.extend(more)
-        late = [e for e in events if seconds is not None and e.tick * dt > seconds + 1e-9]
-        if late:
-            ck.fail((*here, "events"), f"an event at {late[0].tick * dt:g} s is after the "
-                    f"chapter's end ({seconds:g} s)")
+        listed = raw["events"] if isinstance(raw["events"], list) else []
+        for j, ev in enumerate(listed):
+            time: Any = ev.get("time") if isinstance(ev, dict) else None
+            if seconds is not None and is_number(time) and float(time) > seconds:
+                where = (*here, "events", j, "time")
+                ck.fail(where, f"event at {time:g} s is after the chapter's end ({seconds:g} s)")
     if len(ck.problems) > before or title is None or hour is None or seconds is None:
         return None
     return DemoChapter(

@@ -55,7 +55,7 @@ class DemoPlayer(QObject):
             return
 
         def attach() -> None:
-            session: Session = source.session  # type: ignore[attr-defined]
+            session: Session = source.session
             self.director = DemoDirector(self.script, session)
             source.before_step = self.director.before_step  # type: ignore[attr-defined]
 
@@ -73,7 +73,7 @@ class DemoPlayer(QObject):
 
         def detach() -> None:
             if hasattr(source, "before_step"):
-                source.before_step = None  # type: ignore[attr-defined]
+                source.before_step = None
 
         self.panel.view.run_on_source(detach)
         view = self.panel.view

@@ -72,12 +72,14 @@ def test_headless_demo_writes_its_report_and_a_render_per_chapter(tmp_path: Path
 def test_demo_errors_are_one_line(tmp_path: Path) -> None:
     missing = _demo("--script", str(tmp_path / "nope.yaml"), "--out", str(tmp_path))
     assert missing.returncode == 1
-    assert missing.stderr.strip() == f"{tmp_path / 'nope.yaml'}:0:0: no such file (given as --script)"
+    assert (
+        missing.stderr.strip() == f"{tmp_path / 'nope.yaml'}:0:0: no such file (given as --script)"
+    )
     bad = tmp_path / "bad.yaml"
     bad.write_text(SCRIPT.replace("hour: 10\n    seconds: 1", "hour: 30\n    seconds: 1"))
     refused = _demo("--script", str(bad), "--out", str(tmp_path / "o"), "--no-renders")
     assert refused.returncode == 1
-    assert refused.stderr.strip() == f"{bad}:14:11: 'hour' must be <= 24, got 30"
+    assert refused.stderr.strip() == f"{bad}:13:11: 'hour' must be <= 24, got 30"
     file = tmp_path / "file"
     file.write_text("x")
     good = tmp_path / "two.yaml"
