@@ -5,6 +5,13 @@ description: >-
   Nocturnal armoured catfish: hides in a crevice or in the shade all day and grazes the
   bottom and decoration at night.
 tree: peaceful_fish
+# Literature (Ancistrus sp., the aquarium bristlenose): adults 10-15 cm total length
+# (Baensch Aquarium Atlas; FishBase for the genus' common species); crepuscular and
+# nocturnal, hides in caves and under roots by day and grazes algae and biofilm on the
+# bottom, wood and glass at night. Here: 11 cm, band 0-30 %, active 19:30-6:30,
+# cruise 0.08 m/s = 0.7 BL/s (an armoured, slow bottom fish).
+# Speed: small fishes sustain a few body lengths per second (about 2-5 BL/s) and
+# burst to about 10 BL/s (Bainbridge 1958; Videler, Fish Swimming, 1993).
 physics: {body_length: 0.11, mass: 0.012, max_speed: 0.08, max_force: 0.006, radius: 0.018}
 depth_band: [0, 30]
 schedule: {active: [19.5, 6.5]}

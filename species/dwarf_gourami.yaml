@@ -5,6 +5,14 @@ description: >-
   Calm labyrinth fish of the upper water that roams slowly, pauses often under the
   surface and rests in the plants at night.
 tree: peaceful_fish
+# Literature (Trichogaster lalius, formerly Colisa lalia): FishBase gives a maximum of
+# 8.8 cm standard length; in the aquarium males reach 5-6 cm, females stay smaller
+# (Baensch Aquarium Atlas vol. 1); a day-active labyrinth fish of the upper water that
+# breathes air at the surface and shelters in plants. Here: 7 cm (a large male, inside
+# FishBase's range), band 60-100 %, active 8-20 h, cruise 0.10 m/s = 1.4 BL/s (slow,
+# deliberate swimmer).
+# Speed: small fishes sustain a few body lengths per second (about 2-5 BL/s) and
+# burst to about 10 BL/s (Bainbridge 1958; Videler, Fish Swimming, 1993).
 physics: {body_length: 0.07, mass: 0.005, max_speed: 0.10, max_force: 0.0035, radius: 0.016}
 depth_band: [60, 100]
 schedule: {active: [8, 20]}

@@ -3,11 +3,19 @@ name: kuhli_loach
 display_name: Kuhli loach
 description: >-
   Eel-like bottom dweller that keeps to the lowest band of the tank, forages over the
-  sand and rests in rock crevices.
+  sand at night and hides in rock crevices by day.
 tree: peaceful_fish
+# Literature (Pangio kuhlii and its look-alikes): up to about 10-12 cm total length
+# (FishBase; Baensch Aquarium Atlas vol. 1), usually 8-10 cm in the aquarium; a strictly
+# nocturnal bottom dweller that hides in the substrate, under roots and in crevices by
+# day - the thesis' own example of a fish that is active only at night (2.2.1,
+# 'Dornaugen'). Here: 8 cm, band 0-15 %, active 19-7 h (dusk to dawn of the clock's
+# day), cruise 0.10 m/s = 1.25 BL/s (an eel-like crawler, slow).
+# Speed: small fishes sustain a few body lengths per second (about 2-5 BL/s) and
+# burst to about 10 BL/s (Bainbridge 1958; Videler, Fish Swimming, 1993).
 physics: {body_length: 0.08, mass: 0.002, max_speed: 0.10, max_force: 0.0016, radius: 0.008}
 depth_band: [0, 15]
-schedule: {active: [6, 22]}
+schedule: {active: [19, 7]}
 rest: {kind: crevice}
 needs:
   hunger_rate: 0.005

@@ -5,6 +5,13 @@ description: >-
   Small schooling characin of the upper and middle water. Swims in tight, parallel
   schools, rests among plants at night with a common heading, and is quick to panic.
 tree: schooling_fish
+# Literature (Paracheirodon innesi): FishBase gives a maximum of 2.2 cm standard length
+# (about 3-4 cm total length in the aquarium, Baensch Aquarium Atlas vol. 1: up to 4 cm);
+# a day-active schooling fish of the middle and upper water, resting among plants at night.
+# Here: 3.5 cm total length, band 40-90 %, active 7:30-20:30 (the clock's day is 7-19 h),
+# cruise 0.16 m/s = 4.6 BL/s (a quick darter).
+# Speed: small fishes sustain a few body lengths per second (about 2-5 BL/s) and
+# burst to about 10 BL/s (Bainbridge 1958; Videler, Fish Swimming, 1993).
 physics: {body_length: 0.035, mass: 0.0006, max_speed: 0.16, max_force: 0.00072, radius: 0.007}
 depth_band: [40, 90]
 schedule: {active: [7.5, 20.5]}

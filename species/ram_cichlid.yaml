@@ -5,8 +5,16 @@ description: >-
   Territorial dwarf cichlid of the lower and middle water. Chases rivals of its own kind
   off with feint attacks and short pursuits, unless it is tired or the weaker one.
 tree: territorial_fish
+# Literature (Mikrogeophagus ramirezi): 5-7 cm total length (FishBase; Baensch Aquarium
+# Atlas vol. 1); a day-active dwarf cichlid of the lower water that lives in pairs,
+# defends a small territory near the bottom against its own kind and spawns on a flat
+# stone which the pair cleans first (courtship: lateral display with spread fins,
+# tail-beating side by side). Here: 6 cm, band 5-40 %, active 7-21 h, cruise
+# 0.14 m/s = 2.3 BL/s.
+# Speed: small fishes sustain a few body lengths per second (about 2-5 BL/s) and
+# burst to about 10 BL/s (Bainbridge 1958; Videler, Fish Swimming, 1993).
 physics: {body_length: 0.06, mass: 0.004, max_speed: 0.14, max_force: 0.004, radius: 0.014}
-depth_band: [10, 50]
+depth_band: [5, 40]
 schedule: {active: [7, 21]}
 rest: {kind: shade}
 needs:
@@ -23,7 +31,7 @@ feeding: {interest_radius: 0.8, min_hunger: 0.2, radius_exponent: 1.5, bite_dist
 panic: {threshold: 0.3, stress_sensitivity: 0.8, reach: 0.4}
 schooling: {schools: false}
 rivalry: {territorial: true, rival_radius: 0.18, strength: 1.0, strength_spread: 0.35,
-          aggression: 0.4, max_fatigue: 0.6}
+          aggression: 0.4, max_fatigue: 0.6, territory_radius: 0.28, pairs: true}
 spine: {segments: 7, strouhal: 0.3, tail_amplitude: 0.2, stiffness: 0.25}
 fins: {}
 appearance: {plan: cichlid}

@@ -4,9 +4,11 @@ description: >-
   The thesis's fish tree (fig. 6.11-6.12): a re-evaluating priority selector over the needs,
   highest first - Flee (panic interrupts everything), Feed (food worth the distance, guarded
   every tick), Rest (rest time or tired: find the way to a rest place, rest levelled), Fight
-  (stronger rivals chase or feint, weaker or tired ones keep away), Wander (wait for a lost
-  school, keep the depth band, school or roam, pause). Below the panic guard, Wander, Roam
-  and Fight-or-avoid re-plan at intervals (`every`), resuming the running action in between.
+  (an intruder in the territory: display broadside, then, if it stays, feint or chase it out;
+  weaker or tired fish keep away), Courtship (beyond the thesis: a pair at dawn displays,
+  tail-beats side by side and cleans its stone), Wander (wait for a lost school, keep the
+  depth band, back to the territory, school or roam, pause). Below the panic guard, Wander,
+  Roam and Fight-or-avoid re-plan at intervals (`every`), resuming the running action in between.
 root:
   id: root
   type: PrioritySelector
@@ -80,11 +82,11 @@ root:
             profile: rest
     - id: fight
       type: Sequence
-      name: Fight rivals
+      name: Defend the territory
       children:
         - id: rival_close
           type: IsRivalTooClose
-          name: Rival too close?
+          name: Intruder in the territory?
         - id: fight_cooldown
           type: Cooldown
           params:
@@ -106,6 +108,14 @@ root:
                     - id: stronger
                       type: IsStrongerThanRival
                       name: Stronger?
+                    - id: display
+                      type: Display
+                      name: Display broadside
+                      params:
+                        profile: display
+                    - id: still_there
+                      type: IsRivalTooClose
+                      name: Intruder still there?
                     - id: attack_kind
                       type: RandomSelector
                       name: Feint or chase
@@ -127,6 +137,37 @@ root:
                   name: Avoid the fight
                   params:
                     profile: evade
+    - id: courtship
+      type: Sequence
+      name: Court at dawn
+      children:
+        - id: dawn
+          type: IsCourtshipTime
+          name: Dawn, partner near?
+        - id: court_cooldown
+          type: Cooldown
+          params:
+            period: 8.0
+          children:
+            - id: court
+              type: Sequence
+              name: Court the partner
+              children:
+                - id: court_display
+                  type: CourtPartner
+                  name: Display to the partner
+                  params:
+                    profile: court
+                - id: tail_beat
+                  type: TailBeat
+                  name: Tail-beat side by side
+                  params:
+                    profile: court
+                - id: clean_stone
+                  type: CleanStone
+                  name: Clean the stone
+                  params:
+                    profile: clean
     - id: wander
       type: PrioritySelector
       name: Wander
@@ -163,6 +204,20 @@ root:
               name: Back to band
               params:
                 profile: depth
+        - id: go_home
+          type: Sequence
+          name: Back to the territory
+          children:
+            - id: away_from_home
+              type: IsAwayFromHome
+              name: Away from home?
+              params:
+                radius_scale: 1.5
+            - id: back_home
+              type: GoHome
+              name: Go home
+              params:
+                profile: home
         - id: roam
           type: PrioritySelector
           name: Roam
@@ -334,6 +389,9 @@ steering:
       - type: obstacle_avoidance
         weight: 1.0
         accumulator: 0.9
+      - type: evade
+        weight: 3.0
+        accumulator: 1.0
       - type: pursuit
         weight: 3.0
         accumulator: 1.0
@@ -450,3 +508,71 @@ steering:
         accumulator: 0.5
         vertical: 0.15
         provenance_bias: 0.3
+  display:
+    doc: >-
+      circle the intruder broadside (Display sets the point), backing off when too close
+    behaviours:
+      - type: containment
+        weight: 1.0
+        accumulator: 0.6
+      - type: obstacle_avoidance
+        weight: 1.0
+        accumulator: 0.9
+      - type: evade
+        weight: 2.0
+        accumulator: 1.0
+      - type: seek
+        weight: 1.5
+        accumulator: 0.6
+      - type: level
+        weight: 0.4
+        accumulator: 0.3
+  court:
+    doc: circle the partner or swim flank to flank with it
+    behaviours:
+      - type: containment
+        weight: 1.0
+        accumulator: 0.6
+      - type: obstacle_avoidance
+        weight: 1.0
+        accumulator: 0.9
+      - type: seek
+        weight: 1.5
+        accumulator: 0.7
+      - type: level
+        weight: 0.3
+        accumulator: 0.3
+  clean:
+    doc: 'hover over the stone, picking at it (no depth band: it is low)'
+    behaviours:
+      - type: containment
+        weight: 1.0
+        accumulator: 0.6
+      - type: obstacle_avoidance
+        weight: 0.5
+        accumulator: 0.9
+      - type: seek
+        weight: 2.0
+        accumulator: 0.7
+        slowing_radius: 0.03
+  home:
+    doc: swim back to the territory
+    behaviours:
+      - type: containment
+        weight: 1.0
+        accumulator: 0.6
+      - type: obstacle_avoidance
+        weight: 1.0
+        accumulator: 0.9
+      - type: seek
+        weight: 1.2
+        accumulator: 0.6
+      - type: separation
+        weight: 0.5
+        accumulator: 0.3
+        radius: 0.03
+        fov_deg: 300
+      - type: level
+        weight: 0.8
+        accumulator: 0.4
+        falloff: 0.03

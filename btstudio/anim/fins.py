@@ -140,3 +140,27 @@ class FinOscillators:
             dorsal=dorsal,
             caudal=caudal,
         )
+
+
+DISPLAY_PECTORAL = math.radians(75.0)  # pectorals held wide open in a display
+DISPLAY_DORSAL = math.radians(85.0)  # dorsal fin fully erected
+DISPLAY_DAMPING = 0.7  # share of the fins' beat stilled at full display
+
+
+def spread_fins(angles: FinAngles, display: np.ndarray) -> FinAngles:
+    """The display posture blended in by ``display`` per fish (0 = as swum, 1 = full):
+    pectorals held wide open with their beat stilled, dorsal fin erected, the dorsal
+    flutter stilled - the "spread fins" of a cichlid's lateral display."""
+    d = np.clip(np.asarray(display, dtype=float), 0.0, 1.0)
+    keep = 1.0 - DISPLAY_DAMPING * d
+
+    def toward(value: np.ndarray, target: float) -> np.ndarray:
+        return target + (value - target) * (1.0 - d)
+
+    return FinAngles(
+        pectoral_left=toward(angles.pectoral_left * keep, DISPLAY_PECTORAL),
+        pectoral_right=toward(angles.pectoral_right * keep, DISPLAY_PECTORAL),
+        dorsal_raise=toward(angles.dorsal_raise, DISPLAY_DORSAL),
+        dorsal=angles.dorsal * keep,
+        caudal=angles.caudal,
+    )

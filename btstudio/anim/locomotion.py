@@ -33,7 +33,7 @@ import numpy as np
 
 from btstudio.anim import kernels as k
 from btstudio.anim import path_kernels as pk
-from btstudio.anim.fins import FinAngles, FinParams
+from btstudio.anim.fins import FinAngles, FinParams, spread_fins
 from btstudio.anim.gait import SpringTuning
 from btstudio.anim.layout import SpineLayout, parameter_row
 from btstudio.anim.path_smoothing import subdivide
@@ -283,8 +283,10 @@ class Locomotion:
         forwards: np.ndarray,
         dt: float,
         up: np.ndarray | None = None,
+        display: np.ndarray | None = None,
     ) -> Pose:
-        """Advance every fish by ``dt`` seconds and return its pose."""
+        """Advance every fish by ``dt`` seconds and return its pose; ``display`` (0..1 per
+        fish) spreads the fins of displaying fish (:func:`~btstudio.anim.fins.spread_fins`)."""
         n = self.n_fish
         if n == 0:
             return self._empty_pose()
@@ -327,6 +329,8 @@ class Locomotion:
             "freq": freq,
         }
         fin_angles = FinAngles(fins[:, 0], fins[:, 1], fins[:, 2], fins[:, 3], fins[:, 4])
+        if display is not None and np.any(display > 0.0):
+            fin_angles = spread_fins(fin_angles, display)
         beat = st["beat"]
         return Pose(
             joints,

@@ -296,7 +296,11 @@ class Session:
             return
         f, rows = self.world.fish, self._anim_rows  # a fish's species never changes
         pose = self.animation.update(
-            self.snouts(rows), f.velocity[rows], f.forward[rows], self.world.dt
+            self.snouts(rows),
+            f.velocity[rows],
+            f.forward[rows],
+            self.world.dt,
+            display=self.fish_world.display[rows],  # fins spread in displays and courtship
         )
         self.poses = [block.pose(pose) for block in self.locomotion]
 

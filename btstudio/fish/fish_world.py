@@ -4,7 +4,8 @@
 food, rest places, clock, steering intents) and adds what the fish layer owns: needs,
 perceived threats, per-fish traits from the species files, the navigator, per-step
 perception caches, and the fish's "brain" arrays — current food target, rival, rest
-place — plus event counters (food eaten, flee events, chases, feints).
+place, partner and home (:mod:`btstudio.fish.territory`), display intensity — plus
+event counters (food eaten, flee events, chases, feints, displays, courtships).
 
 A tree is shared by the fish of one or more species; its agents are numbered 0..k-1.
 :class:`TreeView` is what the engine passes as ``ctx.world`` when ticking one tree: it
@@ -22,12 +23,14 @@ from btstudio.fish.navigation import FlowField, Navigator
 from btstudio.fish.needs import Needs
 from btstudio.fish.perception import Perception, nearest_food
 from btstudio.fish.species import Species
+from btstudio.fish.territory import assign_homes, assign_partners
 from btstudio.fish.threat import Threats
 from btstudio.fish.traits import Traits
 from btstudio.sim.world import World
 
 IntArray = np.ndarray
 CHASER_THREAT = 0.15  # threat a chased fish feels from its chaser (raises stress, no panic)
+DISPLAY_EASE = 0.3  # seconds: fins spread and fold over about this time
 
 
 class FishWorld:
@@ -56,9 +59,23 @@ class FishWorld:
         self.rest_place = np.full(n, -1, dtype=np.int64)
         self.rest_point = np.full((n, 3), np.nan)
         self.chasing = np.zeros(n, dtype=bool)
+        self.partner = assign_partners(
+            sim.fish.species, self.traits.of_species("rivalry.pairs") > 0.5
+        )
+        territorial = self.traits.of_species("rivalry.territorial") > 0.5
+        self.home = assign_homes(
+            sim.fish.position,
+            sim.fish.species,
+            territorial,
+            self.partner,
+            sim.rest_places,
+            sim.tank.height,
+        )
+        self.display = np.zeros(n)  # fins spread, broadside: 0..1, eased toward the target
+        self.display_target = np.zeros(n)  # set by the display and courtship actions
         self.counters = {
             name: np.zeros(n, dtype=np.int64)
-            for name in ("food_eaten", "flee_events", "chases", "feints")
+            for name in ("food_eaten", "flee_events", "chases", "feints", "displays", "courtships")
         }
         self._rest_kind = np.array([p.kind for p in sim.rest_places], dtype=object)
         self._rest_pos = np.array([p.position for p in sim.rest_places], dtype=float).reshape(-1, 3)
@@ -103,6 +120,8 @@ class FishWorld:
         active = self.traits.active_hours(self.hour)
         speed_fraction = f.speed / np.maximum(f.max_speed, 1e-9)
         self.needs.step(self.sim.dt, self.traits, active, self.threats.level, speed_fraction)
+        ease = min(1.0, self.sim.dt / DISPLAY_EASE)
+        self.display += (self.display_target - self.display) * ease
 
     # -- questions leaves ask --------------------------------------------------------
 

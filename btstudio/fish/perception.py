@@ -147,6 +147,30 @@ class Perception:
             idx[rows, : other.shape[1]] = other
         return dist, idx
 
+    def nearest_to(self, species: int, points: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
+        """Distances and fish indices of the ``k`` fish of ``species`` nearest to each of
+        ``points`` (shape (len(points), k); inf / -1 where fewer fish exist)."""
+        points = np.asarray(points, dtype=float).reshape(-1, 3)
+        members = self._members[species] if species < len(self._members) else np.zeros(0, int)
+        dist = np.full((points.shape[0], k), np.inf)
+        idx = np.full((points.shape[0], k), -1, dtype=np.int64)
+        kk = min(k, members.size)
+        if not kk or not points.shape[0]:
+            return dist, idx
+        if members.size <= BRUTE_FORCE_MAX:
+            diff = points[:, None, :] - self._positions[members][None, :, :]
+            d = np.sqrt(einsum("ijk,ijk->ij", diff, diff))
+            j = np.argsort(d, axis=1, kind="stable")[:, :kk]
+            d = np.take_along_axis(d, j, axis=1)
+        else:
+            tree = self._tree(species)
+            assert tree is not None
+            d, j = tree.query(points, k=kk)
+            d, j = d.reshape(-1, kk), j.reshape(-1, kk)
+        dist[:, :kk] = d
+        idx[:, :kk] = members[j]
+        return dist, idx
+
     def mates_within(self, fish: IntArray, radius: np.ndarray, k: int) -> np.ndarray:
         """How many (up to ``k``) same-species fish lie within ``radius`` of each fish."""
         dist, _ = self.nearest_mates(fish, k)

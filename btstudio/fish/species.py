@@ -92,6 +92,10 @@ RIVALRY: tuple[ParamSpec, ...] = (
     ParamSpec("strength_spread", F, "per-fish random spread of strength (fraction)", 0.3, 0.0, 1.0),
     ParamSpec("aggression", F, "chance that a fight is a chase rather than a feint", 0.4, 0.0, 1.0),
     ParamSpec("max_fatigue", F, "fatigue above which the fish avoids fights", 0.6, 0.0, 1.0),
+    ParamSpec(
+        "territory_radius", F, "radius (m) of the territory defended around its home", 0.15, 0.0
+    ),
+    ParamSpec("pairs", ParamType.BOOL, "lives in pairs sharing one territory (courts)", False),
 )
 REST: tuple[ParamSpec, ...] = (
     ParamSpec(

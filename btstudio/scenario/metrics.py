@@ -5,8 +5,9 @@ window of one run (see :mod:`btstudio.scenario.probe` for how they are sampled):
 
 ========================  ===========================================================
 ``food_eaten``            pellets eaten in the window (also ``flee_events``,
-                          ``chases``, ``feints``: counts of started flights, chases,
-                          feint attacks)
+                          ``chases``, ``feints``, ``displays``, ``courtships``: counts
+                          of started flights, chases, feint attacks, threat displays,
+                          courtship displays)
 ``share_in_branch``       share of the fish-ticks spent in top-level branch ``branch``
 ``seconds_in_branch``     fish-seconds spent in ``branch`` (summed over the fish)
 ``polarization``          mean school polarization ``|sum v_hat| / N``
@@ -54,6 +55,8 @@ METRICS: dict[str, MetricSpec] = {
         MetricSpec("flee_events", "delta", "flights started in the window"),
         MetricSpec("chases", "delta", "chases started in the window"),
         MetricSpec("feints", "delta", "feint attacks started in the window"),
+        MetricSpec("displays", "delta", "threat displays started in the window"),
+        MetricSpec("courtships", "delta", "courtship displays started in the window"),
         MetricSpec(
             "share_in_branch", "ratio", "share of fish-ticks in the branch", needs_branch=True
         ),

@@ -20,7 +20,7 @@ from btstudio.engine.run_metrics import Metrics
 from btstudio.engine.session import Session
 
 NEEDS = ("hunger", "stress", "fatigue")
-_COUNTERS = ("food_eaten", "flee_events", "chases", "feints")
+_COUNTERS = ("food_eaten", "flee_events", "chases", "feints", "displays", "courtships")
 
 
 @dataclass

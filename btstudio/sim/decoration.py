@@ -20,7 +20,7 @@ import numpy as np
 from btstudio.sim.vecmath import FloatArray, IntArray, einsum
 
 DECORATION_KINDS = ("rock", "root", "plant", "ornament")
-REST_KINDS = ("bottom", "plants", "crevice", "shade", "surface")
+REST_KINDS = ("bottom", "plants", "crevice", "shade", "surface", "stone")
 
 
 @dataclass(frozen=True)

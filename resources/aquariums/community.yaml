@@ -2,9 +2,10 @@ btstudio: aquarium/1
 name: community
 description: >-
   A planted 1.2 m community tank: a tetra school in the upper and middle water, kuhli
-  loaches on the bottom, nocturnal bristlenose plecos, a pair of territorial rams and
+  loaches on the bottom, nocturnal bristlenose plecos, two pairs of territorial rams and
   dwarf gouramis near the surface. Rocks with a crevice on the left, a root across the
-  middle, plant thickets along the back wall. Front glass at z = depth (0.45 m).
+  middle, plant thickets along the back wall, a flat stone on the sand in front of the
+  root (the first ram pair's territory and spawning stone). Front glass at z = depth (0.45 m).
 seed: 7
 dt: 0.0333333333
 tank: {width: 1.2, height: 0.5, depth: 0.45}
@@ -49,6 +50,13 @@ decoration:
       - {at: [0.82, 0.04, 0.06], radius: 0.035}
       - {at: [0.82, 0.11, 0.06], radius: 0.03}
       - {at: [0.83, 0.17, 0.06], radius: 0.025}
+  - id: flat_stone
+    kind: rock
+    spheres:  # a low slab on the sand: four spheres sunk to their centres
+      - {at: [0.395, 0.004, 0.33], radius: 0.024}
+      - {at: [0.425, 0.004, 0.342], radius: 0.026}
+      - {at: [0.455, 0.004, 0.325], radius: 0.024}
+      - {at: [0.428, 0.004, 0.312], radius: 0.022}
 rest_places:
   - {id: crevice_rock, kind: crevice, at: [0.27, 0.02, 0.045], radius: 0.03}  # behind the rock
   - {id: crevice_root, kind: crevice, at: [0.52, 0.012, 0.20], radius: 0.03}
@@ -58,6 +66,7 @@ rest_places:
   - {id: sand_right, kind: bottom, at: [1.00, 0.01, 0.22], radius: 0.06}
   - {id: shade_root, kind: shade, at: [0.62, 0.05, 0.26], radius: 0.05}
   - {id: surface_right, kind: surface, at: [0.95, 0.47, 0.20], radius: 0.08}
+  - {id: stone_top, kind: stone, at: [0.425, 0.03, 0.33], radius: 0.03}  # the rams' spawning stone
 population:
   - {species: neon_tetra, count: 20}
   - {species: kuhli_loach, count: 6}

@@ -1,12 +1,19 @@
 btstudio: scenario/1
 name: ram rivalry
-description: Territorial ram cichlids meet, and the rivalry shows as chases and feints.
+description: >-
+  Two ram pairs hold territories (the flat stone, a spot on the sand); rams that stray onto
+  the other pair's spot are met with a broadside display, and chased or feinted at if they
+  stay.
 aquarium: ../aquariums/community.yaml
 fish: {neon_tetra: 0, kuhli_loach: 0, bristlenose_pleco: 0, ram_cichlid: 4, dwarf_gourami: 0}
 needs: {ram_cichlid: {hunger: 0.1, fatigue: 0.1}}
 seconds: 60
 seeds: 20
 expect:
-  - {name: rams fight, species: ram_cichlid, metric: share_in_branch, branch: fight,
-     at_least: 0.05}
-  - {name: chases or feints happen, species: ram_cichlid, metric: chases, at_least: 1}
+  # measured over seeds 0-19: the fight share is 0.029 at worst (most intruders leave
+  # during the display); a chase happens in 14 of the 20 minutes, so chases are no
+  # expectation here - tests/fish/test_territory.py checks the escalation itself
+  - {name: rams defend their territories, species: ram_cichlid, metric: share_in_branch,
+     branch: fight, at_least: 0.02}
+  - {name: intruders are met with a display, species: ram_cichlid, metric: displays,
+     at_least: 1}

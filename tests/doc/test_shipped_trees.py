@@ -69,9 +69,9 @@ def _thesis_without(drop: set[str]) -> Any:
 @pytest.mark.parametrize(
     ("tree", "drop"),
     [
-        ("schooling_fish", {"fight"}),  # only rams are territorial
+        ("schooling_fish", {"fight", "courtship", "go_home"}),  # only rams hold territories
         ("territorial_fish", {"lost_school", "school_roam"}),  # only tetras school
-        ("peaceful_fish", {"fight", "lost_school", "school_roam"}),
+        ("peaceful_fish", {"fight", "courtship", "go_home", "lost_school", "school_roam"}),
     ],
 )
 def test_each_species_tree_is_the_thesis_tree_minus_what_its_fish_never_do(

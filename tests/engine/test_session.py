@@ -27,8 +27,9 @@ def _error_tree() -> TreeData:
     wander = tree.find("wander")
     assert wander is not None
     guard = NodeData("explode", "ExplodeForFishTwo")
-    seq = NodeData("guarded_wander", "Sequence", children=[guard, *wander.children[2:]])
-    wander.children[2] = seq
+    at = [c.id for c in wander.children].index("roam")
+    seq = NodeData("guarded_wander", "Sequence", children=[guard, *wander.children[at:]])
+    wander.children[at] = seq
     return tree
 
 

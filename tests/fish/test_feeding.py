@@ -66,6 +66,8 @@ def test_a_very_hungry_schooling_fish_leaves_its_school_for_food() -> None:
 def test_a_hungry_fish_chasing_a_rival_drops_the_chase_when_food_appears() -> None:
     s = build_session([("ram_cichlid", 2)], seed=6)
     rams = of_species(s, "ram_cichlid")
+    s.fish_world.partner[rams] = -1  # rivals, not a pair, on one spot
+    s.fish_world.home[rams] = [0.54, 0.02, 0.2]
     s.fish_world.strength[rams] = [2.0, 0.5]
     s.fish_world.needs.hunger[rams] = 0.9
     s.fish_world.needs.fatigue[rams] = 0.1
@@ -73,7 +75,7 @@ def test_a_hungry_fish_chasing_a_rival_drops_the_chase_when_food_appears() -> No
     attacking = False
     for _ in range(400):
         s.step()
-        if s.actions()[rams[0]] in ("chase", "feint"):
+        if s.actions()[rams[0]] in ("display", "chase", "feint"):  # the fight's steps
             attacking = True
             break
     assert attacking

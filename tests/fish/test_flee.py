@@ -62,7 +62,7 @@ def test_stress_rises_with_the_tap_and_decays_later() -> None:
     s = build_session(POPULATION, seed=2)
     for _ in range(20):
         s.step()
-    near = _in_reach(s, 1.0)
+    near = _in_reach(s, 0.8)  # well inside the reach (at its edge the threat is faint)
     calm = s.fish_world.needs.stress[near].copy()
     s.tap_glass(TAP, strength=1.0)
     for _ in range(30):  # 1.5 s

@@ -1,4 +1,5 @@
-"""Rivals: the stronger chases the weaker off; tired or weak fish avoid the fight."""
+"""Rivals: the stronger chases the weaker off; tired or weak fish avoid the fight
+(two unpaired rams claiming one spot; territories: test_territory.py)."""
 
 from __future__ import annotations
 
@@ -9,6 +10,8 @@ from scenarios import build_session, of_species, place
 def _duel(strong_fatigue: float, seed: int = 3) -> tuple[dict, dict, set, set]:
     s = build_session([("ram_cichlid", 2)], seed=seed)
     rams = of_species(s, "ram_cichlid")
+    s.fish_world.partner[rams] = -1  # not a pair: both claim the spot where they meet
+    s.fish_world.home[rams] = [0.55, 0.02, 0.21]
     s.fish_world.strength[rams] = [2.0, 0.6]
     s.fish_world.needs.hunger[rams] = 0.1
     s.fish_world.needs.fatigue[rams] = [strong_fatigue, 0.1]

@@ -47,7 +47,8 @@ def test_btstudio_validate_accepts_the_species_folder(capsys: pytest.CaptureFixt
         (
             "rest: {kind: plants}",
             "rest: {kind: sofa}",
-            "rest: 'kind' must be one of bottom, plants, crevice, shade, surface, got 'sofa'",
+            "rest: 'kind' must be one of bottom, plants, crevice, shade, surface, stone, "
+            "got 'sofa'",
         ),
         (
             "schedule: {active: [7.5, 20.5]}",

@@ -91,7 +91,7 @@ BAD = [
     (
         BASE + "rest_places:\n  - {id: a, kind: bed, at: [0.5, 0, 0.2]}\n",
         "t.yaml:5:19: rest place 'kind' must be one of bottom, plants, crevice, shade, surface, "
-        "got 'bed'",
+        "stone, got 'bed'",
     ),
     (
         BASE + "rest_places:\n  - {id: a, kind: bottom, at: [0.5, 0, 0.2]}\n"

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from btstudio.bt.leaves import Leaf, register_leaf
 from btstudio.fish.leaves.conditions import CONDITION_LEAVES
+from btstudio.fish.leaves.courtship import COURTSHIP_LEAVES
 from btstudio.fish.leaves.feeding import FEEDING_LEAVES
 from btstudio.fish.leaves.fighting import FIGHTING_LEAVES
 from btstudio.fish.leaves.moving import MOVING_LEAVES
@@ -21,6 +22,7 @@ FISH_LEAVES: tuple[type[Leaf], ...] = (
     *FEEDING_LEAVES,
     *RESTING_LEAVES,
     *FIGHTING_LEAVES,
+    *COURTSHIP_LEAVES,
 )
 
 

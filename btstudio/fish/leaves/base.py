@@ -60,6 +60,7 @@ class FishAction(Leaf):
         intents.pursue_index[fish] = -1
         intents.evade_index[fish] = -1
         intents.speed_factor[fish] = float(self.params.get("speed", 1.0))
+        base.display_target[fish] = 0.0  # fins fold unless the new action displays
         self.begin(ctx, agents, base, fish)
 
     def begin(self, ctx: TickContext, agents: IntArray, base: FishWorld, fish: np.ndarray) -> None:

@@ -16,6 +16,7 @@ from btstudio.bt.agent_state import IntArray
 from btstudio.bt.context import TickContext
 from btstudio.bt.leaves import condition
 from btstudio.fish.leaves.base import CONDITIONS, world_of
+from btstudio.fish.territory import intruders
 from btstudio.registry import ParamSpec, ParamType
 
 F = ParamType.FLOAT
@@ -113,20 +114,19 @@ def is_rest_time(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> 
 @condition(
     "IsRivalTooClose",
     CONDITIONS,
-    "Succeeds when the fish is territorial and a fish of its species is within its rival "
-    "radius; remembers that rival.",
-    (ParamSpec("radius_scale", F, "multiplier on the species' rival radius", 1.0, 0.0, 10.0),),
+    "Succeeds when a rival is inside the fish's territory: a fish of its species, not its "
+    "partner, within the territory radius of its home; remembers the one nearest the home.",
+    (ParamSpec("radius_scale", F, "multiplier on the species' territory radius", 1.0, 0.0, 10.0),),
     key_params=("radius_scale",),
 )
 def is_rival_too_close(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any:
+    """Only territorial species have homes (:mod:`btstudio.fish.territory`); a fish of
+    another species is never a rival, nor is one that merely swims by outside."""
     base, f = world_of(ctx, agents)
-    t = base.traits
-    dist, other = base.perception.nearest_mates(f, 1)
-    close = t.flag("rivalry.territorial")[f] & (
-        dist[:, 0] < t["rivalry.rival_radius"][f] * params["radius_scale"]
-    )
-    base.rival[f] = np.where(close, other[:, 0], -1)
-    return close
+    radius = base.traits["rivalry.territory_radius"][f] * params["radius_scale"]
+    _, who = intruders(base.perception, f, base.sim.fish.species, base.home, base.partner, radius)
+    base.rival[f] = who
+    return who >= 0
 
 
 @condition(

@@ -1,17 +1,24 @@
-"""Fish actions between rivals: chase, feint attack, and evading the stronger one."""
+"""Fish actions between rivals: display, feint attack, chase, evading the stronger one,
+and going back to the home the fish defends (:mod:`btstudio.fish.territory`).
+
+A fight escalates: a display first (broadside, fins spread: the pose shows it), then,
+if the intruder is still inside the territory, a feint or a chase; every step of it
+de-escalates as soon as the intruder has left the territory.
+"""
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
 from btstudio.bt.agent_state import IntArray, StateField
 from btstudio.bt.context import TickContext
-from btstudio.bt.leaves import leaf_spec
+from btstudio.bt.leaves import condition, leaf_spec
 from btstudio.bt.status import FAILED, RUNNING, SUCCESS
 from btstudio.fish.leaves.base import (
     ACTIONS,
+    CONDITIONS,
     FishAction,
     profile_param,
     speed_param,
@@ -26,6 +33,8 @@ if TYPE_CHECKING:  # annotations only: the world (numba kernels) loads when a ru
 D = ParamType.DURATION
 F = ParamType.FLOAT
 _STARTED = (StateField("started", np.float64, 0.0),)
+BACK_OFF = 0.75  # a displaying fish backs off inside this share of its display distance
+BRAKE_MARGIN = 2.0  # the feint turns away at twice the braking distance (and a latency)
 
 
 def _rival_distance(base: FishWorld, fish: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -36,8 +45,93 @@ def _rival_distance(base: FishWorld, fish: np.ndarray) -> tuple[np.ndarray, np.n
     return np.where(has, d, np.inf), has
 
 
-class _Attack(FishAction):
+def rival_left(base: FishWorld, fish: np.ndarray, radii: float) -> np.ndarray:
+    """True where the fish's rival is ``radii`` territory radii or more from its home."""
+    rival = base.rival[fish]
+    pos = base.sim.fish.position[np.where(rival >= 0, rival, fish)]
+    d = np.linalg.norm(pos - base.home[fish], axis=1)
+    far = d >= radii * base.traits["rivalry.territory_radius"][fish]
+    return (rival >= 0) & far  # a fish without a home (NaN) never sees its rival leave
+
+
+def circle_target(
+    base: FishWorld, fish: np.ndarray, other: np.ndarray, radius: float
+) -> np.ndarray:
+    """A point to seek so the fish circles ``other`` at ``radius``, flank turned to it.
+
+    An orbit field: heading along the horizontal tangent (in the sense the fish already
+    swims), turned inward (outward) by up to 45 degrees while it is outside (inside)
+    the circle, so on the circle it swims broadside to ``other``.
+    """
+    pos = base.sim.fish.position
+    r = pos[fish] - pos[other]
+    r[:, 1] = 0.0
+    dist = np.linalg.norm(r, axis=1)
+    r = np.where(dist[:, None] > 1e-9, r / np.maximum(dist, 1e-9)[:, None], [1.0, 0.0, 0.0])
+    tangent = np.stack([r[:, 2], np.zeros(len(fish)), -r[:, 0]], axis=1)
+    sense = np.where(np.einsum("ij,ij->i", tangent, base.sim.fish.forward[fish]) < 0, -1.0, 1.0)
+    inward = np.clip(2.0 * (dist - radius) / max(radius, 1e-9), -1.0, 1.0)
+    heading = sense[:, None] * tangent - inward[:, None] * r
+    heading /= np.linalg.norm(heading, axis=1)[:, None]
+    target = pos[fish] + 0.1 * heading
+    target[:, 1] = pos[other, 1]
+    margin = np.maximum(0.03, base.sim.fish.body_length[fish])[:, None]
+    return np.clip(target, margin, base.sim.tank.size - margin)
+
+
+@leaf_spec(
+    "Display",
+    NodeKind.ACTION,
+    ACTIONS,
+    "Threat display at the rival: broadside, fins spread, before any attack.",
+    "Switches to `profile` and circles the rival found by IsRivalTooClose at `distance` "
+    "(centre to centre), its flank turned to the rival and its fins spread (the pose's "
+    "display, eased in and out); it backs off (evades, quicker) while the rival is within "
+    "0.75 `distance`. Succeeds after `duration`, or as soon as the rival is "
+    "`leave` territory radii from the home (put IsRivalTooClose after it to escalate only "
+    "against an intruder that stayed); fails without a rival. Counted in displays.",
+    (
+        profile_param("display"),
+        speed_param(0.5),
+        ParamSpec("duration", D, "how long it displays (s)", 2.5),
+        ParamSpec("distance", F, "display distance, centre to centre (m)", 0.1, 0.0),
+        ParamSpec("leave", F, "rival this many territory radii from the home = gone", 1.0, 0.0),
+    ),
+    key_params=("profile", "duration"),
+)
+class Display(FishAction):
     STATE = _STARTED
+
+    def begin(self, ctx: TickContext, agents: IntArray, base: FishWorld, fish: np.ndarray) -> None:
+        self.memory(ctx)["started"][agents] = ctx.time
+        has = base.rival[fish] >= 0
+        base.counters["displays"][fish[has]] += 1
+
+    def update(self, ctx: TickContext, agents: IntArray) -> Any:
+        base, f = world_of(ctx, agents)
+        has = base.rival[f] >= 0
+        base.display_target[f] = np.where(has, 1.0, 0.0)
+        dist, _ = _rival_distance(base, f)
+        near = has & (dist < BACK_OFF * self.params["distance"])
+        intents = base.sim.intents
+        intents.evade_index[f] = np.where(near, base.rival[f], -1)  # too close: back off
+        intents.speed_factor[f] = np.where(near, 1.3, self.params["speed"])
+        if has.any():
+            h = f[has]
+            intents.seek_target[h] = circle_target(base, h, base.rival[h], self.params["distance"])
+        gone = rival_left(base, f, self.params["leave"])
+        late = timed_out(
+            ctx, self.memory(ctx)["started"][agents], np.full(len(f), self.params["duration"])
+        )
+        return np.where(~has, FAILED, np.where(gone | late, SUCCESS, RUNNING))
+
+    def on_stop(self, ctx: TickContext, agents: IntArray) -> None:
+        base, f = world_of(ctx, agents)
+        base.display_target[f] = 0.0
+
+
+class _Attack(FishAction):
+    STATE: ClassVar[tuple[StateField, ...]] = _STARTED
     COUNTER = "chases"
 
     def begin(self, ctx: TickContext, agents: IntArray, base: FishWorld, fish: np.ndarray) -> None:
@@ -49,9 +143,9 @@ class _Attack(FishAction):
 
     def update(self, ctx: TickContext, agents: IntArray) -> Any:
         base, f = world_of(ctx, agents)
-        dist, has = _rival_distance(base, f)
+        has = base.rival[f] >= 0
         base.sim.intents.pursue_index[f] = np.where(has, base.rival[f], -1)
-        off = dist > self.params["chase_off"] * base.traits["rivalry.rival_radius"][f]
+        off = rival_left(base, f, self.params["chase_off"])
         late = timed_out(ctx, self.memory(ctx)["started"][agents], self.duration(base, f))
         return np.where(~has, FAILED, np.where(off | late, SUCCESS, RUNNING))
 
@@ -68,16 +162,16 @@ class _Attack(FishAction):
     "Chase",
     NodeKind.ACTION,
     ACTIONS,
-    "Chases the rival off for several seconds.",
+    "Chases the intruder out of the territory.",
     "Switches to `profile` and pursues the rival found by IsRivalTooClose (the chased fish "
     "feels threatened). Succeeds after `duration` x (0.5 + the species' aggression) or "
-    "once the rival is `chase_off` rival radii away; fails without a rival. Counted in "
-    "chases.",
+    "once the rival is `chase_off` territory radii from the home (driven out: the fight "
+    "de-escalates); fails without a rival. Counted in chases.",
     (
         profile_param("chase"),
         speed_param(1.3),
         ParamSpec("duration", D, "longest chase (s)", 4.0),
-        ParamSpec("chase_off", F, "rival driven this many rival radii away = done", 3.0, 0.0),
+        ParamSpec("chase_off", F, "rival this many territory radii from the home = done", 1.3, 0.0),
     ),
     key_params=("profile", "duration"),
 )
@@ -93,18 +187,54 @@ class Chase(_Attack):
     "FeintAttack",
     NodeKind.ACTION,
     ACTIONS,
-    "A short dash at the rival that stops short of contact.",
-    "Like Chase but brief (`duration` ~ 1 s) and faster. Counted in feints.",
+    "A dash at the rival that turns away at a minimum distance: it never touches.",
+    "Switches to `profile` and dashes at the rival (pursuit). Before the gap (centre to "
+    "centre) could close below `min_distance` - judged from the closing speed, the "
+    "braking the fish's force allows (with a margin) and one step of latency - it turns "
+    "away and evades the rival for `retreat` seconds, then succeeds. Succeeds too after "
+    "`duration` without turning or once the rival is `chase_off` territory radii from "
+    "the home; fails without a rival, or at once when the rival is already inside "
+    "`min_distance` (no room for a feint). Counted in feints.",
     (
         profile_param("feint"),
         speed_param(1.6),
-        ParamSpec("duration", D, "length of the dash (s)", 0.8),
-        ParamSpec("chase_off", F, "rival driven this many rival radii away = done", 2.0, 0.0),
+        ParamSpec("duration", D, "longest dash (s)", 1.0),
+        ParamSpec("min_distance", F, "closest approach, centre to centre (m)", 0.06, 0.0),
+        ParamSpec("retreat", D, "how long it turns away (s)", 0.6),
+        ParamSpec("chase_off", F, "rival this many territory radii from the home = done", 1.3, 0.0),
     ),
-    key_params=("profile", "duration"),
+    key_params=("profile", "min_distance"),
 )
 class FeintAttack(_Attack):
     COUNTER = "feints"
+    STATE = (*_STARTED, StateField("turned", np.float64, -1.0))
+
+    def update(self, ctx: TickContext, agents: IntArray) -> Any:
+        base, f = world_of(ctx, agents)
+        mem = self.memory(ctx)
+        dist, has = _rival_distance(base, f)
+        fish = base.sim.fish
+        rival = np.where(has, base.rival[f], f)
+        u = (fish.position[rival] - fish.position[f]) / np.maximum(dist, 1e-9)[:, None]
+        closing = np.maximum(np.einsum("ij,ij->i", fish.velocity[f] - fish.velocity[rival], u), 0.0)
+        brake = fish.max_force[f] / fish.mass[f]
+        reach = BRAKE_MARGIN * closing**2 / (2.0 * brake) + 2.0 * closing * base.sim.dt
+        turned = mem["turned"][agents]
+        turn = has & (turned < 0) & (dist - self.params["min_distance"] <= reach + 0.005)
+        turned = np.where(turn, ctx.time, turned)
+        mem["turned"][agents] = turned
+        away = turned >= 0
+        intents = base.sim.intents
+        intents.pursue_index[f] = np.where(has & ~away, base.rival[f], -1)
+        intents.evade_index[f] = np.where(has & away, base.rival[f], -1)
+        base.chasing[f] = has & ~away
+        off = rival_left(base, f, self.params["chase_off"])
+        started = mem["started"][agents]
+        dash_over = ~away & timed_out(ctx, started, np.full(len(f), self.params["duration"]))
+        retreated = away & timed_out(ctx, turned, np.full(len(f), self.params["retreat"]))
+        no_room = (started == ctx.time) & (dist < self.params["min_distance"])
+        done = off | dash_over | retreated
+        return np.where(~has | no_room, FAILED, np.where(done, SUCCESS, RUNNING))
 
 
 @leaf_spec(
@@ -140,4 +270,54 @@ class AvoidRival(FishAction):
         return np.where(~has, FAILED, np.where(safe | late, SUCCESS, RUNNING))
 
 
-FIGHTING_LEAVES = (Chase, FeintAttack, AvoidRival)
+def _from_home(base: FishWorld, fish: np.ndarray) -> np.ndarray:
+    """Horizontal distance of each fish from its home (inf without one)."""
+    d = base.sim.fish.position[fish] - base.home[fish]
+    d = np.hypot(d[:, 0], d[:, 2])
+    return np.where(np.isnan(d), np.inf, d)
+
+
+@condition(
+    "IsAwayFromHome",
+    CONDITIONS,
+    "Succeeds when the fish has a home (territorial species) and is farther from it than "
+    "`radius_scale` territory radii (measured across the ground).",
+    (ParamSpec("radius_scale", F, "multiplier on the species' territory radius", 1.0, 0.0, 10.0),),
+    key_params=("radius_scale",),
+)
+def is_away_from_home(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any:
+    base, f = world_of(ctx, agents)
+    d = _from_home(base, f)
+    return np.isfinite(d) & (
+        d > params["radius_scale"] * base.traits["rivalry.territory_radius"][f]
+    )
+
+
+@leaf_spec(
+    "GoHome",
+    NodeKind.ACTION,
+    ACTIONS,
+    "Swims back to the spot it defends.",
+    "Switches to `profile` and seeks its home at its own height (the depth band keeps it "
+    "level); succeeds within `arrive` territory radii of the home (across the ground); "
+    "fails for a fish without a home.",
+    (
+        profile_param("home"),
+        speed_param(0.7),
+        ParamSpec("arrive", F, "done within this many territory radii", 0.5, 0.0, 10.0),
+    ),
+    key_params=("profile",),
+)
+class GoHome(FishAction):
+    def update(self, ctx: TickContext, agents: IntArray) -> Any:
+        base, f = world_of(ctx, agents)
+        d = _from_home(base, f)
+        homed = np.isfinite(d)
+        target = base.home[f].copy()
+        target[:, 1] = base.sim.fish.position[f, 1]
+        base.sim.intents.seek_target[f[homed]] = target[homed]
+        near = d <= self.params["arrive"] * base.traits["rivalry.territory_radius"][f]
+        return np.where(~homed, FAILED, np.where(near, SUCCESS, RUNNING))
+
+
+FIGHTING_LEAVES = (Display, FeintAttack, Chase, AvoidRival, is_away_from_home, GoHome)
