@@ -10,9 +10,10 @@ needs: {ram_cichlid: {hunger: 0.1, fatigue: 0.1}}
 seconds: 60
 seeds: 20
 expect:
-  # measured over seeds 0-19: the fight share is 0.029 at worst (most intruders leave
-  # during the display); a chase happens in 14 of the 20 minutes, so chases are no
-  # expectation here - tests/fish/test_territory.py checks the escalation itself
+  # measured over seeds 0-19: the fight share is 0.027 at worst and every minute has a
+  # display (most intruders leave during it); chases did not happen in every minute (14
+  # of 20), so they are no expectation here - tests/fish/test_territory.py checks the
+  # escalation itself
   - {name: rams defend their territories, species: ram_cichlid, metric: share_in_branch,
      branch: fight, at_least: 0.02}
   - {name: intruders are met with a display, species: ram_cichlid, metric: displays,
