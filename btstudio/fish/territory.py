@@ -21,11 +21,13 @@ about who happens to swim by elsewhere.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from btstudio.fish.perception import Perception
-from btstudio.sim.decoration import RestPlace
+if TYPE_CHECKING:  # annotations only: perception loads scipy, `validate` must not
+    from btstudio.fish.perception import Perception
+    from btstudio.sim.decoration import RestPlace
 
 HOME_KINDS_EXCLUDED = ("crevice", "surface")
 HOME_LEVEL = 0.25  # homes are rest places below this fraction of the tank height

@@ -89,8 +89,8 @@ BAD = [
     ),
     (
         "expect:\n  - {all: true, metric: eaten, at_least: 1}\n",
-        "s.yaml:4:25: 'metric' must be one of food_eaten, flee_events, chases, feints, "
-        "share_in_branch, seconds_in_branch, polarization, nnd_body_lengths, "
+        "s.yaml:4:25: 'metric' must be one of food_eaten, flee_events, chases, feints, displays, "
+        "courtships, share_in_branch, seconds_in_branch, polarization, nnd_body_lengths, "
         "depth_band_share, hunger, stress, fatigue, outside_tank, obstacle_penetrations, "
         "nan_count, max_corner_stuck_s, count, got 'eaten'",
     ),
