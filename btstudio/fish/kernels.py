@@ -217,21 +217,27 @@ def rest_hold(
     n = fish.shape[0]
     target = np.empty((n, 3))
     status = np.empty(n, dtype=np.intp)
+    # level forward sums of the resting fish per (place, species), in fish order: O(N)
+    n_places = place_radius.shape[0]
+    n_species = species.max() + 1 if species.shape[0] else 0
+    sums = np.zeros((n_places, n_species, 2))
+    held = np.zeros((n_places, n_species), dtype=np.bool_)
+    for j in range(position.shape[0]):
+        p = rest_place[j]
+        if resting[j] and p >= 0:
+            s = species[j]
+            if held[p, s]:
+                sums[p, s, 0] += forward[j, 0]
+                sums[p, s, 1] += forward[j, 2]
+            else:
+                sums[p, s, 0], sums[p, s, 1] = forward[j, 0], forward[j, 2]
+                held[p, s] = True
     for i in range(n):
         f = fish[i]
         hx, hz = forward[f, 0], forward[f, 2]
         place = rest_place[f]
         if aligned[i] and place >= 0:
-            mx, mz = 0.0, 0.0
-            first = True
-            for j in range(position.shape[0]):
-                if resting[j] and rest_place[j] == place and species[j] == species[f]:
-                    if first:
-                        mx, mz = forward[j, 0], forward[j, 2]
-                        first = False
-                    else:
-                        mx += forward[j, 0]
-                        mz += forward[j, 2]
+            mx, mz = sums[place, species[f], 0], sums[place, species[f], 1]
             if np.sqrt((mx * mx + 0.0) + mz * mz) > 1e-9:
                 hx, hz = mx, mz
         norm = np.sqrt((hx * hx + 0.0) + hz * hz)
