@@ -59,8 +59,8 @@ chapters:
     shows: [night_out]
     overlays: [target, feelers]
   - title: Dawn - the ram pair courts and cleans its stone
-    hour: 5.5
-    to_hour: 7.5
+    hour: 6.8
+    to_hour: 8.5
     seconds: 20
     follow: ram_cichlid
     shows: [courtship]

@@ -154,7 +154,7 @@ def test_the_shipped_tour_shows_every_behaviour_it_promises() -> None:
     present = {
         b for b, ids in script.behaviours.items() if any(i.split(":")[-1] in in_trees for i in ids)
     }
-    assert {"school", "feed", "flee", "fight", "rest", "night_out"} <= present
+    assert {"school", "feed", "flee", "fight", "rest", "night_out", "courtship"} <= present
     assert set(report["not_seen"]).isdisjoint(present), report["behaviours"]
     for chapter in report["chapters"]:
         missing = set(chapter["missing"]) & present
