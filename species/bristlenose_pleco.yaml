@@ -26,7 +26,8 @@ needs:
   recovery_rate: 0.01
   tired_threshold: 0.6
   rested_threshold: 0.2
-feeding: {interest_radius: 0.5, min_hunger: 0.3, radius_exponent: 1.0, bite_distance: 0.4}
+feeding: {interest_radius: 0.6, min_hunger: 0.25, radius_exponent: 0.7, bite_distance: 0.4,
+          flakes: 0.3, pellets: 1.0, food_low: 0, food_high: 8, boldness: 0.7}  # ground only
 panic: {threshold: 0.35, stress_sensitivity: 0.8, reach: 0.35}
 schooling: {schools: false}
 rivalry: {territorial: false, strength: 2.0}

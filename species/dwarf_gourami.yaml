@@ -27,7 +27,8 @@ needs:
   recovery_rate: 0.015
   tired_threshold: 0.7
   rested_threshold: 0.2
-feeding: {interest_radius: 0.7, min_hunger: 0.2, radius_exponent: 1.5, bite_distance: 0.5}
+feeding: {interest_radius: 0.8, min_hunger: 0.2, radius_exponent: 0.6, bite_distance: 0.5,
+          flakes: 1.0, pellets: 0.5, food_low: 35, food_high: 100, boldness: 0.6}  # surface feeder
 panic: {threshold: 0.3, stress_sensitivity: 1.0, reach: 0.4}
 schooling: {schools: false}
 rivalry: {territorial: false, strength: 1.2}

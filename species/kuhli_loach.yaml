@@ -27,7 +27,8 @@ needs:
   recovery_rate: 0.015
   tired_threshold: 0.75
   rested_threshold: 0.2
-feeding: {interest_radius: 0.6, min_hunger: 0.2, radius_exponent: 1.2, bite_distance: 0.4}
+feeding: {interest_radius: 0.7, min_hunger: 0.15, radius_exponent: 0.6, bite_distance: 0.4,
+          flakes: 0.4, pellets: 1.0, food_low: 0, food_high: 8, boldness: 0.2}  # ground only, shy
 panic: {threshold: 0.3, stress_sensitivity: 1.0, reach: 0.4}
 schooling: {schools: false}
 rivalry: {territorial: false, strength: 0.6}

@@ -26,8 +26,9 @@ needs:
   recovery_rate: 0.02
   tired_threshold: 0.75
   rested_threshold: 0.2
-feeding: {interest_radius: 0.7, min_hunger: 0.25, radius_exponent: 1.5, bite_distance: 0.6,
-          school_leave_hunger: 0.6}
+feeding: {interest_radius: 0.8, min_hunger: 0.2, radius_exponent: 0.6, bite_distance: 0.6,
+          school_leave_hunger: 0.45, flakes: 1.0, pellets: 0.8, food_low: 30, food_high: 100,
+          boldness: 0.3}  # surface / mid-water feeder: flakes, pellets caught as they sink
 panic: {threshold: 0.25, stress_sensitivity: 1.2, reach: 0.45}
 schooling: {schools: true, lost_radius: 0.22, min_neighbours: 1, rest_aligned: true}
 rivalry: {territorial: false, rival_radius: 0.05, strength: 0.3, aggression: 0.1}

@@ -27,7 +27,8 @@ needs:
   recovery_rate: 0.015
   tired_threshold: 0.7
   rested_threshold: 0.2
-feeding: {interest_radius: 0.8, min_hunger: 0.2, radius_exponent: 1.5, bite_distance: 0.5}
+feeding: {interest_radius: 0.9, min_hunger: 0.2, radius_exponent: 0.6, bite_distance: 0.5,
+          flakes: 0.7, pellets: 1.0, food_low: 0, food_high: 80, boldness: 0.8}  # ground picker
 panic: {threshold: 0.3, stress_sensitivity: 0.8, reach: 0.4}
 schooling: {schools: false}
 rivalry: {territorial: true, rival_radius: 0.18, strength: 1.0, strength_spread: 0.35,

@@ -65,8 +65,9 @@ def fish_facts(session: Session, i: int) -> FishFacts:
     names = session.steering.names()
     profile_index = int(intents.profile[i])
     tree = next((name for name, slot in session.trees.items() if i in slot.fish), "")
-    food = int(fw.food_target[i])
-    food_pos = _vec(world.food.position[food]) if 0 <= food < len(world.food.position) else None
+    food = int(fw.food_target[i])  # the item's ident
+    row = int(world.food.index_of(np.array([food]))[0])
+    food_pos = _vec(world.food.position[row]) if row >= 0 else None
     rival = int(fw.rival[i])
     rival_distance = (
         float(np.linalg.norm(f.position[rival] - f.position[i])) if 0 <= rival < f.n else None

@@ -115,6 +115,7 @@ class Session:
             )
         self.pending: list[UserEvent] = sorted(events, key=lambda e: e.tick)
         self.events: list[UserEvent] = []  # everything that happened, for replay
+        self.food_refused: list[str] = []  # pending drops refused at the live-food limit
         self.reloads: list[tuple[int, TreeData]] = []  # (tick, tree) hot reloads, for replay
         self.step_listeners: list[Callable[[], None]] = []  # after each step (recorders)
         self.errors: list[tuple[str, LeafError]] = []
@@ -190,10 +191,18 @@ class Session:
     def time(self) -> float:
         return self.world.clock.time
 
-    def drop_food(self, point: Iterable[float], count: int = 5) -> None:
-        """Drop ``count`` pellets at ``point`` now (they sink from there)."""
+    def drop_food(
+        self, point: Iterable[float], count: int = 5, kind: str = "pellets"
+    ) -> str | None:
+        """Drop ``count`` items of food ``kind`` at ``point`` now (flakes float on the
+        surface above it, pellets sink from it). Returns why the drop was refused (the
+        live-food limit), or None when it happened."""
         p = tuple(float(c) for c in point)
-        self._apply(UserEvent(self.tick, "drop_food", (p[0], p[1], p[2]), count=int(count)))
+        event = UserEvent(self.tick, "drop_food", (p[0], p[1], p[2]), count=int(count), kind=kind)
+        why = self.world.food.refusal(event.count)
+        if why is None:
+            self._apply(event)
+        return why
 
     def tap_glass(self, point: Iterable[float], strength: float = 1.0) -> None:
         """Knock on the glass at ``point``: fish within reach flee from the next tick on."""
@@ -202,7 +211,11 @@ class Session:
 
     def _apply(self, event: UserEvent) -> None:
         if event.type == "drop_food":
-            self.world.drop_food(list(event.point), event.count)
+            why = self.world.food.refusal(event.count)
+            if why is not None:  # only when user drops add to an events file's food
+                self.food_refused.append(f"t={self.time:.2f} s: {why}")
+                return
+            self.world.drop_food(list(event.point), event.count, event.kind)
         elif event.type == "tap":
             self.fish_world.threats.tap(self.time, event.point, event.strength)
         else:  # pragma: no cover - UserEvent types are checked when parsed

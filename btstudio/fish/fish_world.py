@@ -21,7 +21,7 @@ import numpy as np
 
 from btstudio.fish.navigation import FlowField, Navigator
 from btstudio.fish.needs import Needs
-from btstudio.fish.perception import Perception, nearest_food
+from btstudio.fish.perception import Perception
 from btstudio.fish.species import Species
 from btstudio.fish.territory import assign_homes, assign_partners
 from btstudio.fish.threat import Threats
@@ -54,7 +54,7 @@ class FishWorld:
         self.perception = Perception(sim.fish.species, np.asarray(social, dtype=bool))
         spread = self.traits["rivalry.strength_spread"]
         self.strength = self.traits["rivalry.strength"] * (1.0 + spread * rng.uniform(-1, 1, n))
-        self.food_target = np.full(n, -1, dtype=np.int64)
+        self.food_target = np.full(n, -1, dtype=np.int64)  # a food item's ident
         self.rival = np.full(n, -1, dtype=np.int64)
         self.rest_place = np.full(n, -1, dtype=np.int64)
         self.rest_point = np.full((n, 3), np.nan)
@@ -111,7 +111,6 @@ class FishWorld:
             self.threats.add(
                 victims[near], np.full(int(near.sum()), CHASER_THREAT), f.position[chasers][near]
             )
-        self._food_cache: tuple[np.ndarray, np.ndarray] | None = None
         self._layout_ready = False  # re-check the layout digest at the first field use
 
     def end_step(self) -> None:
@@ -128,18 +127,6 @@ class FishWorld:
     def active(self, fish: IntArray) -> np.ndarray:
         """True where the fish's species is inside its active hours now."""
         return self.traits.active_hours(self.hour)[fish]
-
-    def food_nearest(self, fish: IntArray) -> tuple[np.ndarray, np.ndarray]:
-        """(distance, pellet index) of the nearest living pellet per fish (inf/-1: none)."""
-        if self._food_cache is None:
-            food = self.sim.food
-            self._food_cache = nearest_food(self.sim.fish.position, food.position, food.alive)
-        d, j = self._food_cache
-        return d[fish], j[fish]
-
-    def invalidate_food(self) -> None:
-        """Call after pellets were eaten so later leaves this step see it."""
-        self._food_cache = None
 
     def interest_radius(self, fish: IntArray) -> np.ndarray:
         """How far each fish will go for food now: shrinks as the fish is sated."""

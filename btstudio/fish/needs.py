@@ -22,13 +22,17 @@ import numpy as np
 
 from btstudio.fish.traits import Traits
 
+# Fish start ready for food (an aquarium is watched to see them fed): hungry enough that
+# food dropped in the first minute is noticed across a good part of the tank.
+START_HUNGER = (0.35, 0.75)
+
 
 class Needs:
     """The three need levels of every fish, plus whether each fish is resting now."""
 
     def __init__(self, count: int, rng: np.random.Generator | None = None) -> None:
         rng = rng or np.random.default_rng(0)
-        self.hunger = rng.uniform(0.1, 0.4, count)
+        self.hunger = rng.uniform(START_HUNGER[0], START_HUNGER[1], count)
         self.stress = np.zeros(count)
         self.fatigue = rng.uniform(0.0, 0.2, count)
         self.resting = np.zeros(count, dtype=bool)
@@ -37,9 +41,10 @@ class Needs:
         return int(self.hunger.shape[0])
 
     def resize(self, count: int) -> None:
-        """Grow (new fish start moderately hungry, calm and rested) or shrink the arrays."""
+        """Grow (new fish start hungry, calm and rested) or shrink the arrays."""
         old = len(self)
-        for name, fill in (("hunger", 0.3), ("stress", 0.0), ("fatigue", 0.1)):
+        hungry = sum(START_HUNGER) / 2.0
+        for name, fill in (("hunger", hungry), ("stress", 0.0), ("fatigue", 0.1)):
             arr = getattr(self, name)
             setattr(self, name, np.concatenate([arr[:count], np.full(max(0, count - old), fill)]))
         self.resting = np.concatenate(
@@ -72,10 +77,12 @@ class Needs:
         np.clip(self.stress, 0.0, 1.0, out=self.stress)
         np.clip(self.fatigue, 0.0, 1.0, out=self.fatigue)
 
-    def eat(self, fish: np.ndarray, traits: Traits) -> None:
-        """Each fish in ``fish`` ate one pellet: its hunger drops by its satiation."""
+    def eat(self, fish: np.ndarray, traits: Traits, nutrition: np.ndarray | float = 1.0) -> None:
+        """Each fish in ``fish`` ate ``nutrition`` pellets' worth (a flake is half a
+        pellet): its hunger drops by its satiation times that."""
         fish = np.asarray(fish, dtype=np.int64)
-        np.subtract.at(self.hunger, fish, traits["needs.pellet_satiation"][fish])
+        amount = traits["needs.pellet_satiation"][fish] * nutrition
+        np.subtract.at(self.hunger, fish, amount)
         np.clip(self.hunger, 0.0, 1.0, out=self.hunger)
 
     def add_stress(self, fish: np.ndarray, amount: np.ndarray | float) -> None:

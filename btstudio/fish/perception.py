@@ -1,10 +1,10 @@
-"""What fish perceive of each other and of the food, computed once per step on demand.
+"""What fish perceive of each other, computed once per step on demand.
 
-Leaves ask for the nearest school mates / rivals (fish of the same species) and the
-nearest food pellet of the fish they tick. The answers come from one spatial index per
-species (scipy's cKDTree), built lazily the first time a step asks and reused by every
-leaf of that step — O(n log n) per step instead of O(n²), and nothing is computed for
-questions nobody asks. :meth:`Perception.invalidate` starts a new step.
+Leaves ask for the nearest school mates / rivals (fish of the same species) of the fish
+they tick (food is chosen by :mod:`btstudio.fish.food_choice`). The answers come from one
+spatial index per species (scipy's cKDTree), built lazily the first time a step asks and
+reused by every leaf of that step — O(n log n) per step instead of O(n²), and nothing is
+computed for questions nobody asks. :meth:`Perception.invalidate` starts a new step.
 """
 
 from __future__ import annotations
@@ -14,7 +14,6 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from btstudio.sim.radar import kd_tree, query_own_points
-from btstudio.sim.vecmath import einsum
 
 if TYPE_CHECKING:
     from scipy.spatial import cKDTree
@@ -186,21 +185,3 @@ def _nearest_others(points: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]
     from btstudio.fish.kernels import nearest_others
 
     return nearest_others(np.ascontiguousarray(points, dtype=float), int(k))
-
-
-def nearest_food(
-    positions: np.ndarray, food_positions: np.ndarray, alive: np.ndarray
-) -> tuple[np.ndarray, np.ndarray]:
-    """Distance and index of the nearest living pellet for each position (inf / -1 if none)."""
-    n = positions.shape[0]
-    live = np.flatnonzero(alive)
-    if not live.size or not n:
-        return np.full(n, np.inf), np.full(n, -1, dtype=np.int64)
-    pellets = food_positions[live]
-    if live.size > 64:
-        d, j = kd_tree(pellets).query(positions, k=1)
-        return np.asarray(d, dtype=float), live[np.asarray(j, dtype=np.int64)]
-    diff = positions[:, None, :] - pellets[None, :, :]
-    d2 = einsum("ijk,ijk->ij", diff, diff)
-    j = np.argmin(d2, axis=1)
-    return np.sqrt(d2[np.arange(n), j]), live[j]

@@ -73,6 +73,11 @@ FEEDING: tuple[ParamSpec, ...] = (
     ParamSpec("radius_exponent", F, "interest radius = radius x hunger^exponent", 1.5, 0.0, 10.0),
     ParamSpec("bite_distance", F, "reach of the mouth in body lengths", 0.6, 0.0, 10.0),
     ParamSpec("school_leave_hunger", F, "hunger to leave the school for food", 0.6, 0.0, 1.0),
+    ParamSpec("flakes", F, "appeal of floating flakes (0 never .. 1 most)", 1.0, 0.0, 1.0),
+    ParamSpec("pellets", F, "appeal of sinking pellets (0 never .. 1 most)", 1.0, 0.0, 1.0),
+    ParamSpec("food_low", F, "lowest food it takes, % of tank height (0 ground)", 0.0, 0.0, 100.0),
+    ParamSpec("food_high", F, "highest food it takes, % of tank height", 100.0, 0.0, 100.0),
+    ParamSpec("boldness", F, "at food: a bolder species pushes in (0..1)", 0.5, 0.0, 1.0),
 )
 PANIC: tuple[ParamSpec, ...] = (
     ParamSpec("threshold", F, "perceived threat above which the fish panics", 0.25, 0.0, 1.0),

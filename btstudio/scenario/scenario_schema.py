@@ -16,9 +16,27 @@ from btstudio.scenario.scenario_file import (
     MAX_SEEDS,
     NEED_NAMES,
 )
+from btstudio.sim.food import FOOD_KINDS
 
 _NUMBER = {"type": "number"}
 _SECONDS = {"type": "number", "minimum": 0, "maximum": MAX_SECONDS}
+
+
+def _event() -> dict[str, Any]:
+    """One user event (the events-file format, :mod:`btstudio.engine.user_events`)."""
+    return {
+        "type": "object",
+        "required": ["time", "type", "point"],
+        "properties": {
+            "time": _SECONDS,
+            "type": {"enum": list(EVENT_TYPES)},
+            "point": {"type": "array", "items": _NUMBER, "minItems": 3, "maxItems": 3},
+            "strength": {"type": "number", "exclusiveMinimum": 0},
+            "count": {"type": "integer", "minimum": 1, "maximum": 1000},
+            "kind": {"enum": list(FOOD_KINDS)},
+        },
+        "additionalProperties": False,
+    }
 
 
 def scenario_schema() -> dict[str, Any]:
@@ -80,7 +98,7 @@ def scenario_schema() -> dict[str, Any]:
                     },
                 ]
             },
-            "events": {"type": "array", "items": {"type": "object"}},
+            "events": {"type": "array", "items": _event()},
             "expect": {"type": "array", "minItems": 1, "items": expectation},
         },
         "patternProperties": {"^x-": {}},

@@ -224,9 +224,13 @@ class World:
             self.food.step(self.dt, self.tank, self.obstacles, self.rng)
         self.clock.advance(self.dt)
 
-    def drop_food(self, point: FloatArray | list[float], count: int = 5) -> IntArray:
-        """Drop ``count`` pellets at ``point`` (the user's feed tool); their indices."""
-        return self.food.drop(point, count, self.rng, self.tank)
+    def drop_food(
+        self, point: FloatArray | list[float], count: int = 5, kind: str = "pellets"
+    ) -> IntArray:
+        """Drop ``count`` items of food ``kind`` at ``point`` (the feed tool); their idents.
+
+        Raises :class:`~btstudio.sim.food.FoodLimitError` past the live-food limit."""
+        return self.food.drop(point, count, self.rng, self.tank, kind)
 
     def species_names(self) -> list[str]:
         return [s.name for s in self.species]

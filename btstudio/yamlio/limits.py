@@ -138,10 +138,21 @@ DROP = count(
     1_000,
     "pellets",
     "`count:` of one `drop_food` event",
-    "a generous handful; the live pellets are capped separately",
+    "a generous handful; the live food is capped separately (`food_alive`)",
     low=1,
 )
 DROP_MAX = int(DROP.high)
+FOOD_ALIVE = count(
+    "food_alive",
+    1_000,
+    "items",
+    "flakes and pellets alive in the water at once: a studio drop past it is refused with a "
+    "message, an events file whose drops within the food's 600 s lifetime pass it gets a "
+    "located error",
+    "drops are amortised O(1) and dead food is compacted, but every living item is "
+    "moved and looked at each step; uneaten food rots 600 s after its drop",
+)
+FOOD_ALIVE_MAX = int(FOOD_ALIVE.high)
 RUN_TICKS = count(
     "run_ticks",
     100_000_000,

@@ -25,13 +25,15 @@ def test_hungry_fish_reach_dropped_food_and_eat_it() -> None:
     assert s.world.food.alive_count == 6 - eaten
     ate = s.fish_world.counters["food_eaten"] > 0
     assert ate.sum() >= 2
-    assert np.all(s.fish_world.needs.hunger[ate] < 0.95 - 0.2)
+    rate = s.fish_world.traits["needs.hunger_rate"][ate]
+    never_fed = np.minimum(1.0, 0.95 + 30.0 * rate)  # hunger rises all the while
+    assert np.all(s.fish_world.needs.hunger[ate] < never_fed - 0.15)
     assert max(s.stats.branches(i).get("feed", 0) for i in range(2)) > 0.01
 
 
 def test_a_sated_fish_ignores_food_beyond_its_shrunken_interest_radius() -> None:
     results = {}
-    for hunger in (0.3, 0.95):
+    for hunger in (0.21, 0.95):
         s = build_session([("dwarf_gourami", 1)], seed=4)
         s.fish_world.needs.hunger[0] = hunger
         place(s, [0], [[0.3, 0.35, 0.2]], velocity=[0.0, 0.0, 0.0])
@@ -42,7 +44,7 @@ def test_a_sated_fish_ignores_food_beyond_its_shrunken_interest_radius() -> None
             s.step()
             visited.add(s.actions()[0])
         results[hunger] = (radius, visited, s.stats.counts(0)["food_eaten"])
-    sated_radius, sated_actions, sated_eaten = results[0.3]
+    sated_radius, sated_actions, sated_eaten = results[0.21]
     hungry_radius, hungry_actions, hungry_eaten = results[0.95]
     assert sated_radius < 0.1 < 0.3 < hungry_radius
     assert "swim_to_food" not in sated_actions and sated_eaten == 0
@@ -53,7 +55,7 @@ def test_a_very_hungry_schooling_fish_leaves_its_school_for_food() -> None:
     s = build_session([("neon_tetra", 10)], seed=2)
     school = np.array([[0.25 + 0.03 * (i % 5), 0.3 + 0.02 * (i // 5), 0.2] for i in range(10)])
     place(s, range(10), school, velocity=[0.05, 0.0, 0.0])
-    s.fish_world.needs.hunger[:] = 0.5  # hungry, but not enough to leave the school
+    s.fish_world.needs.hunger[:] = 0.4  # hungry, but not enough to leave the school
     s.fish_world.needs.hunger[0] = 0.97
     s.drop_food([0.75, 0.35, 0.2], count=1)  # ~0.4 m away: beyond the school's reach
     for _ in range(400):

@@ -96,13 +96,14 @@ def test_food_sinks_settles_on_the_bottom_and_is_eaten() -> None:
 def test_food_slides_off_obstacles_and_decays() -> None:
     rock = Decoration("rock", "rock", (Sphere((0.6, 0.1, 0.2), 0.08),))
     w = World.from_arrays(np.zeros((0, 3)), None, TETRA, decorations=[rock], seed=2)
-    w.food.decay_s = 5.0
+    w.food.lifetime_s = 45.0
     w.drop_food([0.6, 0.45, 0.2], count=4)
     for _ in range(1500):
         w.advance()
         d = np.linalg.norm(w.food.position - [0.6, 0.1, 0.2], axis=1)
-        assert (d[w.food.alive] >= 0.08 + w.food.radius - 1e-9).all()
-    assert not w.food.alive.any()  # settled, then decayed after 5 s
+        alive = w.food.alive
+        assert (d[alive] >= 0.08 + w.food.radius[alive] - 1e-9).all()
+    assert not w.food.alive.any()  # settled, then rotted 45 s after the drop
 
 
 def test_same_seed_same_spawn_different_seed_different() -> None:

@@ -15,6 +15,7 @@ import numpy as np
 from btstudio.bt.agent_state import IntArray
 from btstudio.bt.context import TickContext
 from btstudio.bt.leaves import condition
+from btstudio.fish.food_choice import choose_food
 from btstudio.fish.leaves.base import CONDITIONS, world_of
 from btstudio.fish.territory import intruders
 from btstudio.registry import ParamSpec, ParamType
@@ -50,8 +51,8 @@ def is_panicking(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> 
 @condition(
     "IsFoodInterestingEnough",
     CONDITIONS,
-    "Succeeds when a pellet lies within the fish's food-interest radius (hunger vs distance); "
-    "remembers the nearest such pellet as the food target.",
+    "Succeeds when food the species likes lies within the fish's food-interest radius "
+    "(hunger vs distance); remembers the best such item as the food target.",
     (ParamSpec("radius_scale", F, "multiplier on the species' interest radius", 1.0, 0.0, 10.0),),
     key_params=("radius_scale",),
 )
@@ -60,14 +61,16 @@ def is_food_interesting(ctx: TickContext, agents: IntArray, params: dict[str, An
     is how far hunger is above ``feeding.min_hunger`` (0 = sated, 1 = starving): a sated
     fish ignores food that a hungry one would cross the tank for. A schooling fish stays
     with its school (radius capped at ``schooling.lost_radius``) unless it is very hungry
-    (``feeding.school_leave_hunger``). Re-checked each tick, it also picks up nearer food."""
+    (``feeding.school_leave_hunger``). Which item: the species' taste for the food kind,
+    the heights it feeds at and who already eats there (``btstudio.fish.food_choice``).
+    Re-checked each tick, it also picks up better food."""
     base, f = world_of(ctx, agents)
-    dist, pellet = base.food_nearest(f)
-    ok = pellet >= 0
-    if ok.any():  # no pellet in the tank (most ticks): nobody is interested
-        ok &= dist <= base.interest_radius(f) * params["radius_scale"]
-    base.food_target[f] = np.where(ok, pellet, -1)
-    return ok
+    if not base.sim.food.alive_count:  # no food in the tank (most ticks): nobody is interested
+        base.food_target[f] = -1
+        return np.zeros(len(f), dtype=bool)
+    ident, _ = choose_food(base, f, base.interest_radius(f) * params["radius_scale"])
+    base.food_target[f] = ident
+    return ident >= 0
 
 
 @condition(
