@@ -76,8 +76,13 @@ class AquariumSource(Protocol):
         """The current state to draw; overlay data when ``selection`` enables some."""
         ...
 
-    def drop_food(self, point: np.ndarray, count: int = 5) -> None:
-        """Drop ``count`` pellets at ``point`` (a recorded user event)."""
+    def drop_food(self, point: np.ndarray, count: int = 5, kind: str = "pellets") -> None:
+        """Drop ``count`` items of food ``kind`` (flakes, pellets) at ``point`` (a recorded
+        user event; refused silently past the live-food limit — ask :meth:`food_refusal`)."""
+        ...
+
+    def food_refusal(self, count: int) -> str | None:
+        """Why a drop of ``count`` items would be refused now (None: it fits)."""
         ...
 
     def tap_glass(self, point: np.ndarray, strength: float = 1.0) -> None:

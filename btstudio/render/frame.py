@@ -130,6 +130,7 @@ class FrameInput:
     species: list[SpeciesLook] = field(default_factory=list)
     fish: FishFrame = field(default_factory=FishFrame)
     food: Array = field(default_factory=lambda: np.zeros((0, 3)))
+    food_kind: Array = field(default_factory=lambda: np.zeros(0, dtype=np.int64))  # 0 flake
     light: float = 1.0  # 0 = night, 1 = full day
     overlays: OverlayData | None = None
     selected: int | None = None

@@ -175,6 +175,7 @@ def frame_input(
     tank, decos, rests = scenery or (tank_view(world), decorations(world), rest_places(world))
     food = world.food
     alive = food.position[food.alive] if len(food) else np.zeros((0, 3))
+    kinds = food.kind[food.alive] if len(food) else np.zeros(0, dtype=np.int64)
     return FrameInput(
         time=world.time,
         tank=tank,
@@ -183,6 +184,7 @@ def frame_input(
         species=looks,
         fish=fish_frame(groups),
         food=alive,
+        food_kind=kinds,
         light=float(world.clock.light),
         overlays=overlays,
         selected=selected,

@@ -150,7 +150,7 @@ class SceneBuilder:
             fish_colours=batch.colours,
             fish_indices=batch.indices,
             fish_version=self.fish_version,
-            food=food_mesh(frame.food),
+            food=food_mesh(frame.food, frame.food_kind),
             overlays=overlays,
             labels=labels,
             lighting=lighting(frame.light),

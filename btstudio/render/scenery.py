@@ -242,10 +242,21 @@ FOOD = np.array([1.0, 0.68, 0.22])  # bright amber: reads against sand, plants a
 FOOD_RADIUS = 0.0065  # drawn larger than a real pellet so it shows at the default camera
 
 
-def food_mesh(food: Array, radius: float = FOOD_RADIUS) -> Mesh:
-    """Food pellets as small spheres (one batch), exaggerated in size to be seen."""
+FLAKE = np.array([0.93, 0.3, 0.18])  # red-orange flakes: told apart from the pellets
+
+
+def food_mesh(food: Array, kinds: Array | None = None, radius: float = FOOD_RADIUS) -> Mesh:
+    """Food as one batch, exaggerated in size to be seen: pellets as amber spheres,
+    flakes (kind 0, :data:`btstudio.sim.food.FOOD_KINDS`) as flat red-orange discs; without
+    a kind per item (frames built by hand) everything is drawn as pellets."""
     food = np.asarray(food, float).reshape(-1, 3)
-    return merge(sphere(p, radius, FOOD, subdivisions=1) for p in food)
+    if kinds is None or len(kinds) != len(food):
+        kinds = np.ones(len(food), np.int64)
+    flake = np.array([1.3 * radius, 0.3 * radius, 1.3 * radius])
+    return merge(
+        sphere(p, flake, FLAKE, subdivisions=1) if k == 0 else sphere(p, radius, FOOD, 1)
+        for p, k in zip(food, kinds, strict=True)
+    )
 
 
 def glass_edges(tank: TankView) -> Array:

@@ -178,8 +178,8 @@ class FoodPellets:
         if alive + count <= self.limit:
             return None
         return (
-            f"food refused: {count} more would make {alive + count} items in the water, "
-            f"at most {self.limit} may be alive at once ({alive} now)"
+            f"food refused: at most {self.limit} items may be in the water at once "
+            f"({alive} now, {count} more asked)"
         )
 
     def drop(

@@ -70,8 +70,8 @@ def test_a_studio_drop_past_the_limit_is_refused_with_a_message() -> None:
     assert s.drop_food([0.5, 0.45, 0.2], FOOD_ALIVE_MAX - 2, "flakes") is None
     why = s.drop_food([0.5, 0.45, 0.2], 5)
     assert why == (
-        f"food refused: 5 more would make {FOOD_ALIVE_MAX + 3} items in the water, "
-        f"at most {FOOD_ALIVE_MAX} may be alive at once ({FOOD_ALIVE_MAX - 2} now)"
+        f"food refused: at most {FOOD_ALIVE_MAX} items may be in the water at once "
+        f"({FOOD_ALIVE_MAX - 2} now, 5 more asked)"
     )
     assert s.world.food.alive_count == FOOD_ALIVE_MAX - 2 and len(s.events) == 1
     s.step()

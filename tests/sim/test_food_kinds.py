@@ -86,8 +86,8 @@ def test_a_drop_past_the_live_limit_is_refused_with_the_reason() -> None:
     w.drop_food([0.6, 0.45, 0.2], count=FOOD_ALIVE_MAX - 3)
     assert w.food.refusal(3) is None
     expected = (
-        f"food refused: 4 more would make {FOOD_ALIVE_MAX + 1} items in the water, "
-        f"at most {FOOD_ALIVE_MAX} may be alive at once ({FOOD_ALIVE_MAX - 3} now)"
+        f"food refused: at most {FOOD_ALIVE_MAX} items may be in the water at once "
+        f"({FOOD_ALIVE_MAX - 3} now, 4 more asked)"
     )
     assert w.food.refusal(4) == expected
     with pytest.raises(FoodLimitError) as err:

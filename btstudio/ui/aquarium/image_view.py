@@ -42,6 +42,7 @@ class ImageAquariumView(QWidget):
 
     fishSelected = Signal(int)  # -1 = selection cleared
     foodDropped = Signal(float, float, float)
+    feedRefused = Signal(str)
     glassTapped = Signal(float, float, float, float)
     statsChanged = Signal(str)
 
@@ -63,6 +64,7 @@ class ImageAquariumView(QWidget):
         self.camera: Camera = preset("front", self.source.tank_size)
         self.preset_name: str | None = "front"
         self.tool = "select"
+        self.feed_kind = "flakes"
         self.selected: int | None = None
         self.following = False
         self.overlays: set[str] = set()

@@ -3,11 +3,12 @@
 Toolbar: play/pause, single step, speed (×0.25 … ×16, as fast as possible), time of
 day, skip ahead N s, and the measured readout (achieved simulated seconds per wall
 second and frames per second; it says so when the simulation cannot keep up); tools
-(select / feed / tap), camera presets and follow, overlay toggles, the overlay scope
-(selected fish / its species / all). When the behaviour trees could not be started,
-the panel says so in a warning line above the view (the fish then swim under their
-default steering). :func:`install` places the panel into the studio's ``MainWindow`` and
-forwards fish selection to the tree canvas.
+(select / feed / tap) and what Feed drops (flakes / pellets; a click past the live-food
+limit is refused and the line under the view says why), camera presets and follow,
+overlay toggles, the overlay scope (selected fish / its species / all). When the
+behaviour trees could not be started, the panel says so in a warning line above the view
+(the fish then swim under their default steering). :func:`install` places the panel into
+the studio's ``MainWindow`` and forwards fish selection to the tree canvas.
 """
 
 from __future__ import annotations
@@ -31,6 +32,7 @@ from PySide6.QtWidgets import (
 from btstudio.engine.aquarium_source import AquariumSource
 from btstudio.render.camera import PRESETS
 from btstudio.render.overlay_data import OVERLAYS
+from btstudio.sim.food import FOOD_KINDS
 from btstudio.ui.aquarium.session_source import SessionSource
 from btstudio.ui.aquarium.sim_loop import SPEEDS
 from btstudio.ui.aquarium.view import TOOLS, AquariumView
@@ -40,6 +42,7 @@ if TYPE_CHECKING:
     from btstudio.ui.main_window import MainWindow
 
 READOUT_MS = 250
+STATUS_STYLE = "color: #9ab; padding: 1px 6px;"
 OVERLAY_TITLES = {
     "radar": "Radar cones",
     "feelers": "Containment feelers",
@@ -82,7 +85,8 @@ class AquariumPanel(QWidget):
         self.actions_by_name: dict[str, QAction] = {}
         self._build_toolbar()
         self.status = QLabel("", self)
-        self.status.setStyleSheet("color: #9ab; padding: 1px 6px;")
+        self.status.setStyleSheet(STATUS_STYLE)
+        self.status.setWordWrap(True)  # a refusal's reason is a sentence
         self.problem = QLabel(self.view.source.problem or "", self)
         self.problem.setWordWrap(True)
         self.problem.setStyleSheet("background: #5a3a10; color: #ffd9a0; padding: 3px 6px;")
@@ -104,6 +108,11 @@ class AquariumPanel(QWidget):
         layout.addWidget(self.view, 1)
         layout.addWidget(self.status)
         self.view.fishSelected.connect(self._on_selected)
+        self.view.feedRefused.connect(self._on_feed_refused)
+        self._status_calm = QTimer(self)
+        self._status_calm.setSingleShot(True)
+        self._status_calm.setInterval(6000)
+        self._status_calm.timeout.connect(lambda: self.status.setStyleSheet(STATUS_STYLE))
         self.readout_timer = QTimer(self)
         self.readout_timer.setInterval(READOUT_MS)
         self.readout_timer.timeout.connect(self.update_readout)
@@ -190,6 +199,8 @@ class AquariumPanel(QWidget):
             )
             group.addAction(action)
             tb.addAction(action)
+            if tool == "feed":
+                tb.addWidget(self._feed_kind_box())
         self.actions_by_name["tool.select"].setChecked(True)
         tb.addSeparator()
         camera = QMenu("Camera", self)
@@ -237,6 +248,32 @@ class AquariumPanel(QWidget):
             )
         )
         assert set(TOOLS) == {"select", "feed", "tap"}
+
+    def _feed_kind_box(self) -> QComboBox:
+        """What the Feed tool drops; choosing a kind also picks the Feed tool."""
+        box = QComboBox(self)
+        box.setObjectName("aquarium.feed_kind")
+        for kind in FOOD_KINDS:
+            box.addItem(kind.title(), kind)
+        box.setToolTip(
+            "What Feed drops: flakes float on the surface for surface feeders, then sink "
+            "slowly; pellets sink to the ground for bottom feeders"
+        )
+        box.setCurrentIndex(FOOD_KINDS.index(self.view.feed_kind))
+
+        def chosen(index: int) -> None:
+            self.view.feed_kind = FOOD_KINDS[index]
+            self.view.set_tool("feed")
+            self.actions_by_name["tool.feed"].setChecked(True)
+
+        box.activated.connect(chosen)
+        self.feed_kind = box
+        return box
+
+    def _on_feed_refused(self, why: str) -> None:
+        self.status.setText(why)
+        self.status.setStyleSheet("color: #ffc070; padding: 1px 6px;")
+        self._status_calm.start()  # back to the normal colour in a few seconds
 
     def _menu_button(self, text: str, menu: QMenu) -> QToolButton:
         button = QToolButton(self)

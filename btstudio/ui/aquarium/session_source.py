@@ -131,8 +131,11 @@ class SessionSource:
     def fish_radii(self) -> np.ndarray:
         return self.world.fish.radius
 
-    def drop_food(self, point: np.ndarray, count: int = 5) -> None:
-        self.session.drop_food(np.asarray(point, float), count)
+    def drop_food(self, point: np.ndarray, count: int = 5, kind: str = "pellets") -> None:
+        self.session.drop_food(np.asarray(point, float), count, kind)
+
+    def food_refusal(self, count: int) -> str | None:
+        return self.session.world.food.refusal(count)
 
     def tap_glass(self, point: np.ndarray, strength: float = 1.0) -> None:
         self.session.tap_glass(np.asarray(point, float), strength)

@@ -52,6 +52,7 @@ if TYPE_CHECKING:
     from btstudio.ui.gl.renderer import AquariumRenderer
 
 TOOLS = ("select", "feed", "tap")
+FEED_COUNT = 5  # items one Feed click drops
 CLICK_PIXELS = 4
 
 
@@ -89,6 +90,7 @@ class AquariumView(QWidget):
 
     fishSelected = Signal(int)  # -1 = selection cleared
     foodDropped = Signal(float, float, float)
+    feedRefused = Signal(str)  # a Feed click past the live-food limit: why
     glassTapped = Signal(float, float, float, float)
     statsChanged = Signal(str)
 
@@ -118,6 +120,7 @@ class AquariumView(QWidget):
         self.camera: Camera = preset("front", self.source.tank_size)
         self.preset_name: str | None = "front"
         self.tool = "select"
+        self.feed_kind = "flakes"  # what the Feed tool drops: flakes | pellets
         self.selected: int | None = None
         self.following = False
         self.overlays: set[str] = set()
@@ -409,8 +412,12 @@ class AquariumView(QWidget):
         if self.tool == "feed":
             point = feed_point(origin, direction, self.source.tank_size)
             if point is not None:
-                pellets_at = point
-                self.run_on_source(lambda: self.source.drop_food(pellets_at))
+                why = self.source.food_refusal(FEED_COUNT)
+                if why is not None:  # the live-food limit: say so, drop nothing
+                    self.feedRefused.emit(why)
+                    return None
+                food_at, kind = point, self.feed_kind
+                self.run_on_source(lambda: self.source.drop_food(food_at, FEED_COUNT, kind))
                 self.foodDropped.emit(*map(float, point))
             return point
         box = ray_tank(origin, direction, self.source.tank_size)
