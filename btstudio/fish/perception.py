@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from btstudio.sim.radar import kd_tree, query_own_points
+from btstudio.sim.vecmath import einsum
 
 if TYPE_CHECKING:
     from scipy.spatial import cKDTree
