@@ -86,7 +86,7 @@ class DemoDirector:
                 if event.type == "tap":
                     session.tap_glass(np.asarray(event.point), event.strength)
                 else:
-                    session.drop_food(np.asarray(event.point), event.count)
+                    session.drop_food(np.asarray(event.point), event.count, event.kind)
         if began or into % FOLLOW_CHECK_TICKS == 0:
             self._refresh_followed(session, began)
         return began

@@ -28,8 +28,8 @@ chapters:
     shows: [feed]
     overlays: [target, velocity]
     events:
-      - {time: 1, type: drop_food, point: [0.45, 0.48, 0.22], count: 12}
-      - {time: 3, type: drop_food, point: [0.80, 0.48, 0.30], count: 8}
+      - {time: 1, type: drop_food, kind: flakes, point: [0.45, 0.48, 0.22], count: 12}
+      - {time: 3, type: drop_food, kind: pellets, point: [0.80, 0.48, 0.30], count: 8}
   - title: A tap on the glass - every fish flees from it
     hour: 11
     seconds: 12

@@ -150,6 +150,8 @@ def test_the_shipped_tour_shows_every_behaviour_it_promises() -> None:
     assert 90 <= script.seconds <= 150  # "the first two minutes"
     session = Session.from_files(script.aquarium_path, seed=0)
     report = run_demo(script, session, 0)
+    kinds = [e.kind for e in session.events if e.type == "drop_food"]
+    assert kinds == ["flakes", "pellets"]  # the feeding chapter drops both food kinds
     in_trees = {n.id for slot in session.trees.values() for n in slot.tree.nodes}
     present = {
         b for b, ids in script.behaviours.items() if any(i.split(":")[-1] in in_trees for i in ids)
