@@ -41,6 +41,10 @@ class DemoPlayer(QObject):
         self.timer = QTimer(self)
         self.timer.setInterval(POLL_MS)
         self.timer.timeout.connect(self.poll)
+        self.clear_timer = QTimer(self)  # a child: it dies with the panel, never fires late
+        self.clear_timer.setSingleShot(True)
+        self.clear_timer.setInterval(FINISHED_MS)
+        self.clear_timer.timeout.connect(lambda: self.panel.announce(None))
 
     @property
     def playing(self) -> bool:
@@ -48,6 +52,7 @@ class DemoPlayer(QObject):
 
     def start(self) -> None:
         """Attach the director before the next step and start announcing."""
+        self.clear_timer.stop()
         view = self.panel.view
         source = view.source
         if getattr(source, "before_step", "absent") == "absent":
@@ -82,7 +87,7 @@ class DemoPlayer(QObject):
             view.set_overlay(name, name in self._saved_overlays)
         text = f"Demo '{self.script.name}' finished" if finished else "Demo stopped"
         self.panel.announce(text)
-        QTimer.singleShot(FINISHED_MS, lambda: self.panel.announce(None))
+        self.clear_timer.start()
 
     def poll(self) -> None:
         """Show the chapter playing now and follow its fish."""

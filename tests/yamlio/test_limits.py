@@ -145,6 +145,9 @@ def test_species_radius_is_in_a_physical_range(value: str, message: str) -> None
 
     root = Path(__file__).resolve().parents[2]
     text = (root / "species" / "neon_tetra.yaml").read_text(encoding="utf-8")
+    line = next(i for i, ln in enumerate(text.splitlines(), 1) if "radius: 0.007}" in ln)
+    column = text.splitlines()[line - 1].index("radius: 0.007}") + len("radius: ") + 1
     text = text.replace("radius: 0.007}", f"radius: {value}}}")
     species, problems = parse_species(loads_located(text, "s.yaml"))
-    assert species is None and [str(p) for p in problems] == [f"s.yaml:8:90: physics: {message}"]
+    expected = f"s.yaml:{line}:{column}: physics: {message}"
+    assert species is None and [str(p) for p in problems] == [expected]
