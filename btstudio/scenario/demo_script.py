@@ -139,7 +139,9 @@ def parse_demo(located: Located, path: Path) -> tuple[DemoScript | None, list[Pr
 def _behaviours(ck: FieldChecker, top: dict[str, Any]) -> dict[str, tuple[str, ...]]:
     if "behaviours" not in top:
         return {}
-    data = ck.mapping(("behaviours",), "'behaviours'", optional=list(top["behaviours"] or {}))
+    given = top["behaviours"]
+    names = list(given) if isinstance(given, dict) else []  # a non-mapping is reported
+    data = ck.mapping(("behaviours",), "'behaviours'", optional=names)
     out: dict[str, tuple[str, ...]] = {}
     for key, ids in (data or {}).items():
         where = ("behaviours", key)
