@@ -7,6 +7,10 @@ report is the one ``btstudio sim`` printed when it recorded - identical except t
 timing fields (``wall_s``, ``ticks_per_s``, ``us_per_fish_tick``). ``--until T`` stops
 after ``T`` simulated seconds: its ``state_hash`` equals that of a fresh ``btstudio sim``
 with the same inputs and ``--seconds T``. ``--json OUT`` also writes the report.
+
+A whole replay (no ``--until``) that ends in another state than the recorded
+``state_hash`` prints its report and then one line saying so, and exits 1: the file was
+changed by hand, or this btstudio simulates differently from the one that recorded it.
 """
 
 from __future__ import annotations
@@ -62,4 +66,11 @@ def run(args: argparse.Namespace) -> int:
         raise CliError(exc.lines()[:1], 1) from None
     seconds = rec.duration if args.until is None else args.until
     report = run_session_report(session, seconds, step=replayer.step)
-    return _emit(report, args.json)
+    code = _emit(report, args.json)
+    if args.until is None and rec.state_hash is not None and report["state_hash"] != rec.state_hash:
+        raise CliError(
+            f"{args.recording}: the replay diverged from the recording: tick {session.tick}"
+            f" ends in state {str(report['state_hash'])[:12]}, recorded {rec.state_hash[:12]}",
+            1,
+        )
+    return code

@@ -6,7 +6,8 @@ A recording is a zip archive (see the README, "Recordings") holding
   ``seed``, ``dt``, ``fish`` (population override or ``null``), ``radar``,
   ``animate``, ``ticks`` (steps recorded), ``state_hash`` (SHA-256 at the end),
   ``files`` (the members holding the aquarium, species and tree texts, and ``tree``
-  when every species ran one tree), ``events`` (``{tick, type, point, strength|count}``),
+  when every species ran one tree), ``events`` (``{tick, type, point, strength}`` for
+  a tap, ``{tick, type, point, count, kind}`` for a food drop),
   ``reloads`` (``{tick, tree, file}``: a hot reload before step ``tick``) and
   ``snapshots`` (``{tick, file}``);
 * the text of every input file as it was run (``aquarium/``, ``species/``, ``trees/``,
@@ -31,6 +32,7 @@ from typing import Any
 import yaml
 
 from btstudio.engine.user_events import EVENT_TYPES, UserEvent
+from btstudio.sim.food import FOOD_KINDS
 from btstudio.yamlio import (
     LoadError,
     Located,
@@ -38,7 +40,6 @@ from btstudio.yamlio import (
     atomic_write_bytes,
     limits,
     loads_located,
-    within,
 )
 from btstudio.yamlio.located import MAX_BYTES
 from btstudio.yamlio.regular import open_regular
@@ -46,8 +47,6 @@ from btstudio.yamlio.regular import open_regular
 FORMAT = "btstudio-recording"
 VERSION = 1
 MANIFEST = "recording.yaml"
-MAX_TICKS = limits.RUN_TICKS_MAX  # about five weeks at 30 steps a second
-MAX_FISH = limits.FISH_MAX
 MAX_LIST = 50_000  # events, reloads, snapshots, species files
 MAX_MEMBERS = 200_000
 MAX_SNAPSHOT_BYTES = 512 * 1024 * 1024
@@ -117,6 +116,7 @@ class Recording:
                 item["strength"] = e.strength
             else:
                 item["count"] = e.count
+                item["kind"] = e.kind
             events.append(item)
         return {
             "format": FORMAT,
@@ -234,18 +234,16 @@ class _Manifest:
             self.fail(path, f"missing required key '{key}'")
         return data.get(key)
 
-    def integer(self, value: Any, path: tuple[Any, ...], low: int, high: int) -> int | None:
-        if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= high:
-            self.fail(path, f"must be an integer {low} .. {high}, got {self.loc.as_written(path)}")
+    def tick(self, value: Any, path: tuple[Any, ...], ticks: int) -> int | None:
+        """A step of the recorded run: a whole number in ``0 .. ticks``."""
+        if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value <= ticks:
+            self.fail(
+                path,
+                f"'tick' must be a step of the recording, a whole number in [0, {ticks}]"
+                f" ('ticks'), got {limits.shown(value)}",
+            )
             return None
         return value
-
-    def number(self, value: Any, path: tuple[Any, ...], positive: bool = False) -> float | None:
-        if not within(value, 0.0 if positive else None, lo_open=positive):
-            what = "a finite number > 0" if positive else "a finite number"
-            self.fail(path, f"must be {what}, got {self.loc.as_written(path)}")
-            return None
-        return float(value)
 
     def limited(self, value: Any, path: tuple[Any, ...], item: limits.Limit) -> Any:
         """``value`` inside the documented limit ``item``, else a problem and ``None``."""
@@ -280,18 +278,22 @@ class _Manifest:
         if kind not in EVENT_TYPES:
             self.fail((*path, "type"), f"event type must be one of {', '.join(EVENT_TYPES)}")
             return None
-        tick = self.integer(self.get(raw, path, "tick"), (*path, "tick"), 0, ticks)
+        tick = self.tick(self.get(raw, path, "tick"), (*path, "tick"), ticks)
         point = raw.get("point")
         if not (isinstance(point, list) and len(point) == 3):
             self.fail((*path, "point"), "event 'point' must be [x, y, z] in metres")
             return None
-        xyz = [self.number(v, (*path, "point", i)) for i, v in enumerate(point)]
+        xyz = [self.limited(v, (*path, "point", i), limits.POSITION) for i, v in enumerate(point)]
         strength = self.limited(raw.get("strength", 1.0), (*path, "strength"), limits.TAP_STRENGTH)
         count = self.limited(raw.get("count", 5), (*path, "count"), limits.DROP)
+        food = raw.get("kind", "pellets")  # recordings before food kinds dropped pellets
+        if food not in FOOD_KINDS:
+            self.fail((*path, "kind"), f"food 'kind' must be one of {', '.join(FOOD_KINDS)}")
+            return None
         if tick is None or strength is None or count is None or None in xyz:
             return None
         p = (float(xyz[0] or 0.0), float(xyz[1] or 0.0), float(xyz[2] or 0.0))
-        return UserEvent(tick, str(kind), p, strength, count)
+        return UserEvent(tick, str(kind), p, strength, count, str(food))
 
 
 def load_recording(path: str | os.PathLike[str], with_snapshots: bool = True) -> Recording:
@@ -319,17 +321,15 @@ def load_recording(path: str | os.PathLike[str], with_snapshots: bool = True) ->
     for key in data:
         if key not in known:
             m.fail((key,), f"unknown key '{key}' in a recording manifest", key=True)
-    seed = m.integer(m.get(data, (), "seed"), ("seed",), 0, 2**63 - 1)
-    dt = m.number(m.get(data, (), "dt"), ("dt",), positive=True)
-    ticks = m.integer(m.get(data, (), "ticks"), ("ticks",), 0, MAX_TICKS) or 0
+    seed = m.limited(m.get(data, (), "seed"), ("seed",), limits.SEED)
+    dt = m.limited(m.get(data, (), "dt"), ("dt",), limits.DT)
+    ticks = m.limited(m.get(data, (), "ticks"), ("ticks",), limits.RUN_TICKS) or 0
     seconds = data.get("seconds")
     if seconds is not None:
-        seconds = m.number(seconds, ("seconds",))
-        if seconds is not None and not 0 <= seconds <= MAX_TICKS:
-            m.fail(("seconds",), f"'seconds' must be 0 .. {MAX_TICKS}")
+        seconds = m.limited(seconds, ("seconds",), limits.RUN_SECONDS)
     fish = data.get("fish")
     if fish is not None:
-        fish = m.integer(fish, ("fish",), 0, MAX_FISH)
+        fish = m.limited(fish, ("fish",), limits.FISH)
     radar = data.get("radar", "kdtree")
     if radar not in RADARS:
         m.fail(("radar",), f"'radar' must be one of {', '.join(RADARS)}")
@@ -363,7 +363,7 @@ def load_recording(path: str | os.PathLike[str], with_snapshots: bool = True) ->
         if not isinstance(raw, dict):
             m.fail(here, "a reload must be a mapping {tick, tree, file}")
             continue
-        tick = m.integer(m.get(raw, here, "tick"), (*here, "tick"), 0, ticks)
+        tick = m.tick(m.get(raw, here, "tick"), (*here, "tick"), ticks)
         tree_name = m.get(raw, here, "tree")
         if not isinstance(tree_name, str):
             m.fail((*here, "tree"), "'tree' must be a tree name")
@@ -375,7 +375,7 @@ def load_recording(path: str | os.PathLike[str], with_snapshots: bool = True) ->
         if not isinstance(raw, dict):
             m.fail(here, "a snapshot must be a mapping {tick, file}")
             continue
-        tick = m.integer(m.get(raw, here, "tick"), (*here, "tick"), 0, ticks)
+        tick = m.tick(m.get(raw, here, "tick"), (*here, "tick"), ticks)
         member = m.member(m.get(raw, here, "file"), (*here, "file"), "snapshots")
         snapshot_items.append((tick, member))
     focus_tick, focus_note = _focus(m, data.get("focus"), ticks)
@@ -415,7 +415,7 @@ def _focus(m: _Manifest, raw: Any, ticks: int) -> tuple[int | None, str]:
     if not isinstance(raw, dict) or set(raw) - {"tick", "note"}:
         m.fail(("focus",), "'focus' must be a mapping {tick, note}")
         return None, ""
-    tick = m.integer(m.get(raw, ("focus",), "tick"), ("focus", "tick"), 0, ticks)
+    tick = m.tick(m.get(raw, ("focus",), "tick"), ("focus", "tick"), ticks)
     note = raw.get("note", "")
     if not isinstance(note, str) or len(note) > 1000:
         m.fail(("focus", "note"), "'note' must be a text of at most 1000 characters")

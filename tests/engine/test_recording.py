@@ -147,12 +147,13 @@ def _manifest(src: Path) -> str:
         (("version: 1", "version: 7"), r"!recording.yaml:2:10: unsupported recording version 7"),
         (
             ("ticks: 6", "ticks: 99999999999"),
-            r"!recording.yaml:\d+:8: must be an integer 0 .. 100000000",
+            r"!recording.yaml:\d+:8: 'ticks' must be a whole number in \[0, 100000000\] steps,"
+            " got 99999999999$",
         ),
         (("seed: 7", "seed: !!python/object:os.system x"), r"!recording.yaml:\d+:\d+: .*tag"),
         (
             ("dt: 0.0333333333", "dt: .nan"),
-            r"!recording.yaml:4:5: must be a finite number > 0, got nan",
+            r"!recording.yaml:4:5: 'dt' must be a number in \[0.0001, 1\] s, got nan$",
         ),
         (
             ("tree: null", "tree: trees/../../etc/passwd"),
@@ -228,3 +229,38 @@ def test_not_a_zip_and_nan_in_a_snapshot_index(tmp_path: Path) -> None:
     np.savez(out, index=np.frombuffer(b'{"entries": [], "tick": NaN}', dtype=np.uint8))
     with pytest.raises(SnapshotError, match="NaN, which JSON does not allow"):
         read_payload(out.getvalue())
+
+
+def test_a_flakes_drop_replays_as_flakes(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    events = tmp_path / "events.yaml"
+    events.write_text(
+        "- {time: 0.3, type: drop_food, point: [0.6, 0.45, 0.2], count: 4, kind: flakes}\n"
+    )
+    rec = tmp_path / "flakes.btrec"
+    recorded = _run(capsys, "sim", "--seconds", "1", "--events", str(events), "--record", str(rec))
+    assert "kind: flakes" in _manifest(rec)
+    (event,) = load_recording(rec).events
+    assert (event.kind, event.count) == ("flakes", 4)
+    assert _run(capsys, "replay", str(rec)) == recorded
+
+
+def test_a_replay_that_diverges_says_so_and_exits_1(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    events = tmp_path / "events.yaml"
+    events.write_text("- {time: 0.3, type: drop_food, point: [0.6, 0.45, 0.2], count: 4}\n")
+    rec = tmp_path / "run.btrec"
+    recorded = _run(capsys, "sim", "--seconds", "1", "--events", str(events), "--record", str(rec))
+    text = _manifest(rec)
+    assert "count: 4" in text
+    bad = _rewrite(rec, tmp_path / "edited.btrec", text.replace("count: 4", "count: 9", 1))
+    assert main(["replay", str(bad)]) == 1
+    out, err = capsys.readouterr()
+    replayed = json.loads(out)
+    assert replayed["state_hash"] != recorded["state_hash"]
+    assert err == (
+        f"{bad}: the replay diverged from the recording: tick 30 ends in state"
+        f" {replayed['state_hash'][:12]}, recorded {recorded['state_hash'][:12]}\n"
+    )
