@@ -33,6 +33,9 @@ HASH_SKIP = WIRING | {
     "_obstacle_key",
     "_obstacle_tree",
     "_mate_groups",
+    "_intruders",
+    "_species_order",
+    "_layout_seen",
     "includes",
     "overrides",
 }

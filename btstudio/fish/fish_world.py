@@ -81,6 +81,7 @@ class FishWorld:
         self._rest_pos = np.array([p.position for p in sim.rest_places], dtype=float).reshape(-1, 3)
         self._rest_radius = np.array([p.radius for p in sim.rest_places], dtype=float)
         self._layout_ready = False
+        self._layout_seen: tuple[bytes, ...] = ()  # the layout's bytes at the last check
         self.begin_step()
 
     # -- per step ------------------------------------------------------------------
@@ -167,10 +168,13 @@ class FishWorld:
         """
         if not self._layout_ready:
             obs = self.sim.obstacles
-            # cells of 2.5 cm, coarser in huge tanks so the grid stays under ~60k cells
             size = self.sim.tank.size
-            self.navigator.cell = max(0.025, float(np.prod(size) / 60000.0) ** (1.0 / 3.0))
-            self.navigator.update_layout(size, obs.centres, obs.radii)
+            seen = (size.tobytes(), obs.centres.tobytes(), obs.radii.tobytes())
+            if seen != self._layout_seen:  # the digest only when the raw bytes changed
+                # cells of 2.5 cm, coarser in huge tanks so the grid stays under ~60k cells
+                self.navigator.cell = max(0.025, float(np.prod(size) / 60000.0) ** (1.0 / 3.0))
+                self.navigator.update_layout(size, obs.centres, obs.radii)
+                self._layout_seen = seen
             self._layout_ready = True
         return self.navigator.field_to(self._rest_pos[place])
 
@@ -182,6 +186,7 @@ class FishWorld:
     def layout_changed(self) -> None:
         """Decoration moved: the navigator re-checks the layout at next use."""
         self._layout_ready = False
+        self._layout_seen = ()
 
     def tree_view(self, fish: IntArray, profiles: Mapping[str, int]) -> TreeView:
         return TreeView(self, np.asarray(fish, dtype=np.int64), dict(profiles))

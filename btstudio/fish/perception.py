@@ -40,11 +40,16 @@ class Perception:
         self._all: tuple[int, np.ndarray, np.ndarray] | None = None
         # (BRUTE_FORCE_MAX, small species' members, their starts, large species' members)
         self._mate_groups: tuple[int, np.ndarray, np.ndarray, list[np.ndarray]] | None = None
+        self._intruders: tuple[np.ndarray, np.ndarray] | None = None  # this step's answer
+        order = np.argsort(self.species_index, kind="stable")  # fish by species, then index
+        starts = np.searchsorted(self.species_index[order], np.arange(len(self._members) + 1))
+        self._species_order = (order.astype(np.int64), starts.astype(np.int64))
 
     def invalidate(self, positions: np.ndarray) -> None:
         """A new step: forget the indices, remember the positions they will be built from."""
         self._trees.clear()
         self._all = None
+        self._intruders = None
         self._positions = positions
 
     def nearest_mates_all(self, k: int) -> tuple[np.ndarray, np.ndarray]:
@@ -170,6 +175,33 @@ class Perception:
         dist[:, :kk] = d
         idx[:, :kk] = members[j]
         return dist, idx
+
+    def home_intruders(
+        self, home: np.ndarray, partner: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """For every fish with a home (``home`` rows not NaN): the distance from its home
+        of the nearest other fish of its species that is not its ``partner``, and that
+        fish (ties: the lower index); inf / -1 for the others. Once per step, in one
+        compiled call for all fish (read-only arrays: do not write into them)."""
+        if self._intruders is None:
+            from btstudio.fish.rivalry_kernels import home_intruders
+
+            n = self.species_index.size
+            dist = np.full(n, np.inf)
+            who = np.full(n, -1, dtype=np.int64)
+            order, starts = self._species_order
+            home_intruders(
+                np.ascontiguousarray(self._positions, dtype=float),
+                np.ascontiguousarray(home, dtype=float),
+                np.asarray(partner, dtype=np.int64),
+                order,
+                starts,
+                dist,
+                who,
+            )
+            dist.flags.writeable = who.flags.writeable = False
+            self._intruders = (dist, who)
+        return self._intruders
 
     def mates_within(self, fish: IntArray, radius: np.ndarray, k: int) -> np.ndarray:
         """How many (up to ``k``) same-species fish lie within ``radius`` of each fish."""

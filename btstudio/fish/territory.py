@@ -94,7 +94,6 @@ def _choose(free: list[np.ndarray], taken: list[np.ndarray], centre: np.ndarray)
 def intruders(
     perception: Perception,
     fish: np.ndarray,
-    species: np.ndarray,
     home: np.ndarray,
     partner: np.ndarray,
     radius: np.ndarray,
@@ -103,19 +102,10 @@ def intruders(
     is neither itself nor its partner, if inside ``radius`` of the home.
 
     Returns (that fish's distance from the home, its index); inf / -1 where the
-    territory is free or the fish has no home.
+    territory is free or the fish has no home. The nearest fish to every home comes
+    from the step's perception (one compiled pass for all homes, cached).
     """
-    dist = np.full(fish.size, np.inf)
-    who = np.full(fish.size, -1, dtype=np.int64)
-    homed = ~np.isnan(home[fish, 0])
-    for s in np.unique(species[fish[homed]]):
-        rows = np.flatnonzero(homed & (species[fish] == s))
-        d, j = perception.nearest_to(int(s), home[fish[rows]], 3)
-        mine = (j == fish[rows, None]) | (j == partner[fish[rows], None]) | (j < 0)
-        d = np.where(mine, np.inf, d)
-        first = np.argmin(d, axis=1)
-        best = d[np.arange(rows.size), first]
-        inside = best < radius[rows]
-        dist[rows] = np.where(inside, best, np.inf)
-        who[rows] = np.where(inside, j[np.arange(rows.size), first], -1)
-    return dist, who
+    best, nearest = perception.home_intruders(home, partner)
+    d = best[fish]
+    inside = d < radius
+    return np.where(inside, d, np.inf), np.where(inside, nearest[fish], -1)

@@ -127,7 +127,7 @@ def is_rival_too_close(ctx: TickContext, agents: IntArray, params: dict[str, Any
     another species is never a rival, nor is one that merely swims by outside."""
     base, f = world_of(ctx, agents)
     radius = base.traits["rivalry.territory_radius"][f] * params["radius_scale"]
-    _, who = intruders(base.perception, f, base.sim.fish.species, base.home, base.partner, radius)
+    _, who = intruders(base.perception, f, base.home, base.partner, radius)
     base.rival[f] = who
     return who >= 0
 

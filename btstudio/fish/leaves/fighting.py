@@ -33,8 +33,6 @@ if TYPE_CHECKING:  # annotations only: the world (numba kernels) loads when a ru
 D = ParamType.DURATION
 F = ParamType.FLOAT
 _STARTED = (StateField("started", np.float64, 0.0),)
-BACK_OFF = 0.75  # a displaying fish backs off inside this share of its display distance
-BRAKE_MARGIN = 2.0  # the feint turns away at twice the braking distance (and a latency)
 
 
 def _rival_distance(base: FishWorld, fish: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -61,22 +59,21 @@ def circle_target(
 
     An orbit field: heading along the horizontal tangent (in the sense the fish already
     swims), turned inward (outward) by up to 45 degrees while it is outside (inside)
-    the circle, so on the circle it swims broadside to ``other``.
+    the circle, so on the circle it swims broadside to ``other``
+    (:func:`btstudio.fish.rivalry_kernels.circle_point`).
     """
-    pos = base.sim.fish.position
-    r = pos[fish] - pos[other]
-    r[:, 1] = 0.0
-    dist = np.linalg.norm(r, axis=1)
-    r = np.where(dist[:, None] > 1e-9, r / np.maximum(dist, 1e-9)[:, None], [1.0, 0.0, 0.0])
-    tangent = np.stack([r[:, 2], np.zeros(len(fish)), -r[:, 0]], axis=1)
-    sense = np.where(np.einsum("ij,ij->i", tangent, base.sim.fish.forward[fish]) < 0, -1.0, 1.0)
-    inward = np.clip(2.0 * (dist - radius) / max(radius, 1e-9), -1.0, 1.0)
-    heading = sense[:, None] * tangent - inward[:, None] * r
-    heading /= np.linalg.norm(heading, axis=1)[:, None]
-    target = pos[fish] + 0.1 * heading
-    target[:, 1] = pos[other, 1]
-    margin = np.maximum(0.03, base.sim.fish.body_length[fish])[:, None]
-    return np.clip(target, margin, base.sim.tank.size - margin)
+    from btstudio.fish.rivalry_kernels import circle_targets
+
+    f = base.sim.fish
+    return circle_targets(
+        np.asarray(fish, dtype=np.int64),
+        np.asarray(other, dtype=np.int64),
+        float(radius),
+        f.position,
+        f.forward,
+        f.body_length,
+        base.sim.tank.size,
+    )
 
 
 @leaf_spec(
@@ -108,22 +105,30 @@ class Display(FishAction):
         base.counters["displays"][fish[has]] += 1
 
     def update(self, ctx: TickContext, agents: IntArray) -> Any:
+        from btstudio.fish.rivalry_kernels import display_update
+
         base, f = world_of(ctx, agents)
-        has = base.rival[f] >= 0
-        base.display_target[f] = np.where(has, 1.0, 0.0)
-        dist, _ = _rival_distance(base, f)
-        near = has & (dist < BACK_OFF * self.params["distance"])
-        intents = base.sim.intents
-        intents.evade_index[f] = np.where(near, base.rival[f], -1)  # too close: back off
-        intents.speed_factor[f] = np.where(near, 1.3, self.params["speed"])
-        if has.any():
-            h = f[has]
-            intents.seek_target[h] = circle_target(base, h, base.rival[h], self.params["distance"])
-        gone = rival_left(base, f, self.params["leave"])
-        late = timed_out(
-            ctx, self.memory(ctx)["started"][agents], np.full(len(f), self.params["duration"])
+        fish, intents, p = base.sim.fish, base.sim.intents, self.params
+        return display_update(
+            f,
+            self.memory(ctx)["started"][agents],
+            ctx.time,
+            base.rival,
+            fish.position,
+            fish.forward,
+            fish.body_length,
+            base.home,
+            base.traits["rivalry.territory_radius"],
+            base.sim.tank.size,
+            float(p["distance"]),
+            float(p["speed"]),
+            float(p["leave"]),
+            float(p["duration"]),
+            base.display_target,
+            intents.evade_index,
+            intents.speed_factor,
+            intents.seek_target,
         )
-        return np.where(~has, FAILED, np.where(gone | late, SUCCESS, RUNNING))
 
     def on_stop(self, ctx: TickContext, agents: IntArray) -> None:
         base, f = world_of(ctx, agents)
@@ -142,12 +147,21 @@ class _Attack(FishAction):
         base.sim.intents.pursue_index[fish] = base.rival[fish]
 
     def update(self, ctx: TickContext, agents: IntArray) -> Any:
+        from btstudio.fish.rivalry_kernels import attack_update
+
         base, f = world_of(ctx, agents)
-        has = base.rival[f] >= 0
-        base.sim.intents.pursue_index[f] = np.where(has, base.rival[f], -1)
-        off = rival_left(base, f, self.params["chase_off"])
-        late = timed_out(ctx, self.memory(ctx)["started"][agents], self.duration(base, f))
-        return np.where(~has, FAILED, np.where(off | late, SUCCESS, RUNNING))
+        return attack_update(
+            f,
+            self.memory(ctx)["started"][agents],
+            np.asarray(self.duration(base, f), dtype=float),
+            ctx.time,
+            base.rival,
+            base.sim.fish.position,
+            base.home,
+            base.traits["rivalry.territory_radius"],
+            float(self.params["chase_off"]),
+            base.sim.intents.pursue_index,
+        )
 
     def duration(self, base: FishWorld, fish: np.ndarray) -> np.ndarray:
         """How long the attack may last for each fish."""
@@ -210,31 +224,31 @@ class FeintAttack(_Attack):
     STATE = (*_STARTED, StateField("turned", np.float64, -1.0))
 
     def update(self, ctx: TickContext, agents: IntArray) -> Any:
+        from btstudio.fish.rivalry_kernels import feint_update
+
         base, f = world_of(ctx, agents)
-        mem = self.memory(ctx)
-        dist, has = _rival_distance(base, f)
-        fish = base.sim.fish
-        rival = np.where(has, base.rival[f], f)
-        u = (fish.position[rival] - fish.position[f]) / np.maximum(dist, 1e-9)[:, None]
-        closing = np.maximum(np.einsum("ij,ij->i", fish.velocity[f] - fish.velocity[rival], u), 0.0)
-        brake = fish.max_force[f] / fish.mass[f]
-        reach = BRAKE_MARGIN * closing**2 / (2.0 * brake) + 2.0 * closing * base.sim.dt
+        mem, fish, intents, p = self.memory(ctx), base.sim.fish, base.sim.intents, self.params
         turned = mem["turned"][agents]
-        turn = has & (turned < 0) & (dist - self.params["min_distance"] <= reach + 0.005)
-        turned = np.where(turn, ctx.time, turned)
+        status = feint_update(
+            f,
+            mem["started"][agents],
+            turned,
+            ctx.time,
+            base.sim.dt,
+            base.rival,
+            fish.position,
+            fish.velocity,
+            fish.max_force,
+            fish.mass,
+            base.home,
+            base.traits["rivalry.territory_radius"],
+            np.array([p["min_distance"], p["duration"], p["retreat"], p["chase_off"]], float),
+            intents.pursue_index,
+            intents.evade_index,
+            base.chasing,
+        )
         mem["turned"][agents] = turned
-        away = turned >= 0
-        intents = base.sim.intents
-        intents.pursue_index[f] = np.where(has & ~away, base.rival[f], -1)
-        intents.evade_index[f] = np.where(has & away, base.rival[f], -1)
-        base.chasing[f] = has & ~away
-        off = rival_left(base, f, self.params["chase_off"])
-        started = mem["started"][agents]
-        dash_over = ~away & timed_out(ctx, started, np.full(len(f), self.params["duration"]))
-        retreated = away & timed_out(ctx, turned, np.full(len(f), self.params["retreat"]))
-        no_room = (started == ctx.time) & (dist < self.params["min_distance"])
-        done = off | dash_over | retreated
-        return np.where(~has | no_room, FAILED, np.where(done, SUCCESS, RUNNING))
+        return status
 
 
 @leaf_spec(
