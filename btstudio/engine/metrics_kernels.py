@@ -13,6 +13,10 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from btstudio.bt.status import RUNNING, SUCCESS
+
+_SUCCESS, _RUNNING = int(SUCCESS), int(RUNNING)  # compile-time constants
+
 
 @njit(cache=True, nogil=True)
 def _norm3(x: float, y: float, z: float) -> float:
@@ -104,3 +108,27 @@ def sample_counts(
         pol_sum[k] += _norm3(unit_sum[k, 0], unit_sum[k, 1], unit_sum[k, 2]) / count[k]
         pol_n[k] += 1
     return outside, penetrations, longest
+
+
+@njit(cache=True, nogil=True)
+def branch_counts(
+    node_status: np.ndarray,
+    rows: np.ndarray,
+    agents: np.ndarray,
+    species: np.ndarray,
+    labels: int,
+    counts: np.ndarray,
+) -> None:
+    """The statistics' branch count of one tick (``SessionStats.record``), added into
+    ``counts[species * labels + branch]``: an agent's branch is the first of ``rows``
+    whose status is SUCCESS or RUNNING, else ``len(rows)`` (none);
+    ``species[i]`` is the species of ``agents[i]``."""
+    for i in range(agents.shape[0]):
+        a = agents[i]
+        branch = rows.shape[0]
+        for r in range(rows.shape[0]):
+            status = node_status[rows[r], a]
+            if status in (_SUCCESS, _RUNNING):
+                branch = r
+                break
+        counts[species[i] * labels + branch] += 1

@@ -57,7 +57,8 @@ class Metrics:
 
     def sample(self) -> None:
         """Count this tick (one compiled pass, :mod:`btstudio.engine.metrics_kernels`;
-        the nearest-neighbour distances every ``nnd_every`` ticks through a kd-tree)."""
+        the nearest-neighbour distances every ``nnd_every`` ticks, all pairs in a kernel
+        for small species, through a kd-tree for large ones)."""
         from btstudio.engine.metrics_kernels import sample_counts
 
         w = self.world
@@ -101,9 +102,8 @@ class Metrics:
         for k in range(len(w.species)):
             mask = (f.species == k) & finite
             if np.count_nonzero(mask) > 1:
-                sub = pos[mask]
-                dist, _ = cKDTree(sub).query(sub, k=2)
-                self.nnd_sum[k] += float(dist[:, 1].mean()) / w.species[k].body_length
+                nearest = _nearest_distances(pos[mask])
+                self.nnd_sum[k] += float(nearest.mean()) / w.species[k].body_length
                 self.nnd_n[k] += 1
 
     def _candidates(
@@ -135,6 +135,19 @@ class Metrics:
                 "depth_band_share": _mean(self.band_in[k], self.band_n[k]),
             }
         return out
+
+
+def _nearest_distances(points: np.ndarray) -> np.ndarray:
+    """Each point's distance to its nearest other point: all pairs in one compiled call
+    for a small group, a kd-tree for a large one (the same values either way)."""
+    from btstudio.fish.kernels import nearest_others
+    from btstudio.fish.perception import BRUTE_FORCE_MAX
+
+    if len(points) <= BRUTE_FORCE_MAX:
+        dist, _ = nearest_others(np.ascontiguousarray(points, dtype=float), 1)
+        return dist[:, 0]
+    dist, _ = cKDTree(points).query(points, k=2)
+    return dist[:, 1]
 
 
 def _mean(total: float, count: float) -> float | None:

@@ -13,13 +13,9 @@ from collections.abc import Iterable
 import numpy as np
 
 from btstudio.bt.runner import TickSummary
-from btstudio.bt.status import RUNNING, SUCCESS
 from btstudio.engine.tree_slot import TreeSlot
 from btstudio.fish.fish_world import FishWorld
 from btstudio.sim.world import World
-
-_ACTIVE = np.zeros(5, dtype=bool)  # status -> "this branch holds the fish" (SUCCESS, RUNNING)
-_ACTIVE[[int(SUCCESS), int(RUNNING)]] = True
 
 
 class SessionStats:
@@ -43,17 +39,16 @@ class SessionStats:
         )
 
     def record(self, slot: TreeSlot, summary: TickSummary) -> None:
-        """Count which branch each of the slot's fish was in this tick (one bincount)."""
+        """Count which branch each of the slot's fish was in this tick (one compiled
+        pass, :func:`~btstudio.engine.metrics_kernels.branch_counts`)."""
+        from btstudio.engine.metrics_kernels import branch_counts
+
         names, rows = self._rows[slot.name]
         agents = summary.agents
-        status = summary.node_status[rows]
-        if len(agents) != status.shape[1]:
-            status = status[:, agents]
-        active = _ACTIVE[status]
         labels = len(names) + 1
-        which = np.where(active.any(axis=0), np.argmax(active, axis=0), len(names))
+        counts = np.zeros(self.n_species * labels, dtype=np.int64)
         species = self.world.fish.species[slot.fish[agents]]
-        counts = np.bincount(species * labels + which, minlength=self.n_species * labels)
+        branch_counts(summary.node_status, rows, agents, species, labels, counts)
         for flat in np.flatnonzero(counts).tolist():  # row-major: species, then label
             s, b = divmod(flat, labels)
             label = names[b] if b < len(names) else "none"

@@ -259,3 +259,35 @@ def rest_hold(
         target[i, 1] = position[f, 1] + _clip(spot[i, 1] - position[f, 1], -0.003, 0.003)
         status[i] = _SUCCESS if done[i] else _RUNNING
     return target, status
+
+
+@njit(cache=True, nogil=True)
+def needs_step(
+    hunger: np.ndarray,
+    stress: np.ndarray,
+    fatigue: np.ndarray,
+    resting: np.ndarray,
+    active: np.ndarray,
+    threat: np.ndarray,
+    speed_fraction: np.ndarray,
+    hunger_rate: np.ndarray,
+    stress_gain: np.ndarray,
+    stress_keep: np.ndarray,
+    fatigue_rate: np.ndarray,
+    sleepiness_rate: np.ndarray,
+    recovery_rate: np.ndarray,
+    dt: float,
+) -> None:
+    """``Needs.step`` in one pass, in place: the same operations per fish in numpy's
+    order (``stress_keep`` is ``exp(-stress_decay * dt)``, computed by numpy)."""
+    for i in range(hunger.shape[0]):
+        h = hunger[i] + hunger_rate[i] * dt
+        s = (stress[i] + stress_gain[i] * threat[i] * dt) * stress_keep[i]
+        if active[i]:
+            awake = fatigue_rate[i] * (0.5 + _clip(speed_fraction[i], 0.0, 2.0))
+        else:
+            awake = sleepiness_rate[i]
+        f = fatigue[i] + (-recovery_rate[i] if resting[i] else awake) * dt
+        hunger[i] = _clip(h, 0.0, 1.0)
+        stress[i] = _clip(s, 0.0, 1.0)
+        fatigue[i] = _clip(f, 0.0, 1.0)

@@ -63,19 +63,26 @@ class Needs:
 
         ``active``: fish inside their species' active hours; ``threat``: perceived threat
         in [0, 1] per fish this step; ``speed_fraction``: speed / max speed per fish.
+        One compiled pass (:func:`btstudio.fish.kernels.needs_step`).
         """
-        self.hunger += traits["needs.hunger_rate"] * dt
-        self.stress += traits["needs.stress_gain"] * threat * dt
-        self.stress *= np.exp(-traits["needs.stress_decay"] * dt)
-        awake_rate = np.where(
-            active,
-            traits["needs.fatigue_rate"] * (0.5 + np.clip(speed_fraction, 0.0, 2.0)),
+        from btstudio.fish.kernels import needs_step
+
+        needs_step(
+            self.hunger,
+            self.stress,
+            self.fatigue,
+            self.resting,
+            np.asarray(active, dtype=bool),
+            np.asarray(threat, dtype=float),
+            np.asarray(speed_fraction, dtype=float),
+            traits["needs.hunger_rate"],
+            traits["needs.stress_gain"],
+            np.exp(-traits["needs.stress_decay"] * dt),
+            traits["needs.fatigue_rate"],
             traits["needs.sleepiness_rate"],
+            traits["needs.recovery_rate"],
+            float(dt),
         )
-        self.fatigue += np.where(self.resting, -traits["needs.recovery_rate"], awake_rate) * dt
-        np.clip(self.hunger, 0.0, 1.0, out=self.hunger)
-        np.clip(self.stress, 0.0, 1.0, out=self.stress)
-        np.clip(self.fatigue, 0.0, 1.0, out=self.fatigue)
 
     def eat(self, fish: np.ndarray, traits: Traits, nutrition: np.ndarray | float = 1.0) -> None:
         """Each fish in ``fish`` ate ``nutrition`` pellets' worth (a flake is half a
