@@ -36,6 +36,7 @@ HASH_SKIP = WIRING | {
     "_intruders",
     "_species_order",
     "_layout_seen",
+    "_flow_stack",
     "includes",
     "overrides",
 }

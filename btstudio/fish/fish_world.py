@@ -82,6 +82,7 @@ class FishWorld:
         self._rest_radius = np.array([p.radius for p in sim.rest_places], dtype=float)
         self._layout_ready = False
         self._layout_seen: tuple[bytes, ...] = ()  # the layout's bytes at the last check
+        self._flow_stack: tuple[object, np.ndarray, np.ndarray] | None = None  # flow_tables
         self.begin_step()
 
     # -- per step ------------------------------------------------------------------
@@ -177,6 +178,20 @@ class FishWorld:
                 self._layout_seen = seen
             self._layout_ready = True
         return self.navigator.field_to(self._rest_pos[place])
+
+    def flow_tables(self) -> tuple[np.ndarray, np.ndarray]:
+        """The ``next_cell`` grids of every rest place's flow field stacked (shape
+        (places, nx, ny, nz, 3)) and the grid's cell size, for the compiled
+        GoToRestPlace; built at first use and again after the layout changed."""
+        if not len(self._rest_radius):
+            return np.zeros((1, 1, 1, 1, 3), dtype=np.int64), np.ones(3)
+        first = self.flow_field(0)  # the step's layout check
+        grid = first.grid
+        if self._flow_stack is None or self._flow_stack[0] is not grid:
+            fields = [first] + [self.flow_field(p) for p in range(1, len(self._rest_radius))]
+            stack = np.ascontiguousarray(np.stack([f.next_cell for f in fields]), dtype=np.int64)
+            self._flow_stack = (grid, stack, np.ascontiguousarray(grid.cell_size, dtype=float))
+        return self._flow_stack[1], self._flow_stack[2]
 
     def prepare_navigation(self) -> None:
         """Build the flow fields of every rest place now (instead of at first use)."""

@@ -291,3 +291,54 @@ def needs_step(
         hunger[i] = _clip(h, 0.0, 1.0)
         stress[i] = _clip(s, 0.0, 1.0)
         fatigue[i] = _clip(f, 0.0, 1.0)
+
+
+@njit(cache=True, nogil=True)
+def go_rest_update(
+    fish: np.ndarray,
+    position: np.ndarray,
+    rest_point: np.ndarray,
+    rest_place: np.ndarray,
+    radius: np.ndarray,
+    next_cells: np.ndarray,
+    cell_size: np.ndarray,
+    steps: int,
+    far_distance: float,
+    size: np.ndarray,
+    speed: float,
+    arrive: float,
+    seek_target: np.ndarray,
+    speed_factor: np.ndarray,
+) -> np.ndarray:
+    """GoToRestPlace's update for the world fish ``fish`` in one pass: the distance left
+    (:func:`rest_distances`), the flow-field waypoint of a far fish (:func:`flow_waypoints`
+    on ``next_cells[place]``), the clamp, speed and statuses (:func:`rest_approach`); the
+    seek target (fish with a place) and speed factor written in place, statuses returned."""
+    n = fish.shape[0]
+    one = np.empty((1, 3))
+    target = np.empty((1, 3))
+    left = np.empty(1)
+    place = np.empty(1, dtype=np.int64)
+    margin = np.empty(1)
+    status = np.empty(n, dtype=np.intp)
+    for r in range(n):
+        f = fish[r]
+        p = rest_place[f]
+        for a in range(3):
+            one[0, a] = position[f, a]
+            target[0, a] = rest_point[f, a]
+        place[0] = p
+        d, far = rest_distances(one, target, place, far_distance)
+        if far[0]:
+            way = flow_waypoints(one, cell_size, next_cells[p], steps)
+            for a in range(3):
+                target[0, a] = way[0, a]
+        left[0] = d[0]
+        margin[0] = radius[f] + 0.002
+        st, factor = rest_approach(target, left, place, margin, size, speed, arrive)
+        if p >= 0:
+            for a in range(3):
+                seek_target[f, a] = target[0, a]
+        speed_factor[f] = factor[0]
+        status[r] = st[0]
+    return status

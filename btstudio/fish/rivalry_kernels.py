@@ -295,3 +295,30 @@ def feint_update(
         else:
             status[i] = _RUNNING
     return status
+
+
+@njit(cache=True, nogil=True)
+def go_home_update(
+    fish: np.ndarray,
+    position: np.ndarray,
+    home: np.ndarray,
+    territory_radius: np.ndarray,
+    arrive: float,
+    seek_target: np.ndarray,
+) -> np.ndarray:
+    """GoHome's update for the world fish ``fish``: the home at the fish's own height as
+    the seek target of a fish with a home (in place), statuses returned (FAILED without
+    a home, SUCCESS within ``arrive`` territory radii across the ground)."""
+    n = fish.shape[0]
+    status = np.empty(n, dtype=np.intp)
+    for i in range(n):
+        f = fish[i]
+        d = np.hypot(position[f, 0] - home[f, 0], position[f, 2] - home[f, 2])
+        if np.isnan(d):
+            status[i] = _FAILED
+            continue
+        seek_target[f, 0] = home[f, 0]
+        seek_target[f, 1] = position[f, 1]
+        seek_target[f, 2] = home[f, 2]
+        status[i] = _SUCCESS if d <= arrive * territory_radius[f] else _RUNNING
+    return status

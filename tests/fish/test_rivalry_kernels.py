@@ -1,4 +1,4 @@
-"""The rivalry leaves and the territory question run in kernels (fish/rivalry_kernels.py):
+"""The rivalry leaves (and GoHome) and the territory question run in kernels (fish/rivalry_kernels.py):
 over fights in the community aquarium they write the same bits as their numpy
 formulation (the oracles below), every tick, for every fish that runs them."""
 
@@ -15,7 +15,7 @@ from btstudio.engine.session import Session
 from btstudio.fish.fish_world import FishWorld
 from btstudio.fish.leaves import conditions
 from btstudio.fish.leaves.base import timed_out
-from btstudio.fish.leaves.fighting import Chase, Display, FeintAttack
+from btstudio.fish.leaves.fighting import Chase, Display, FeintAttack, GoHome
 from btstudio.fish.perception import Perception
 from btstudio.fish.rivalry_kernels import circle_targets
 
@@ -135,6 +135,19 @@ def feint_oracle(leaf: FeintAttack, ctx: Any, agents: np.ndarray) -> Any:
     return np.where(~has | no_room, FAILED, np.where(done, SUCCESS, RUNNING))
 
 
+def go_home_oracle(leaf: GoHome, ctx: Any, agents: np.ndarray) -> Any:
+    base, f = ctx.world.base, ctx.world.fish[agents]
+    d = base.sim.fish.position[f] - base.home[f]
+    d = np.hypot(d[:, 0], d[:, 2])
+    d = np.where(np.isnan(d), np.inf, d)
+    homed = np.isfinite(d)
+    target = base.home[f].copy()
+    target[:, 1] = base.sim.fish.position[f, 1]
+    base.sim.intents.seek_target[f[homed]] = target[homed]
+    near = d <= leaf.params["arrive"] * base.traits["rivalry.territory_radius"][f]
+    return np.where(~homed, FAILED, np.where(near, SUCCESS, RUNNING))
+
+
 def _written(leaf: Any, ctx: Any) -> list[np.ndarray]:
     """Every array the rivalry leaves write (copies)."""
     base, intents = ctx.world.base, ctx.world.base.sim.intents
@@ -166,7 +179,7 @@ def _restore(leaf: Any, ctx: Any, saved: list[np.ndarray]) -> None:
 
 
 def test_rivalry_kernels_equal_numpy(monkeypatch: pytest.MonkeyPatch) -> None:
-    checked = {"Display": 0, "Chase": 0, "FeintAttack": 0, "intruders": 0}
+    checked = {"Display": 0, "Chase": 0, "FeintAttack": 0, "GoHome": 0, "intruders": 0}
 
     def checking(cls: type, oracle: Callable[..., Any]) -> None:
         real = cls.update
@@ -188,6 +201,7 @@ def test_rivalry_kernels_equal_numpy(monkeypatch: pytest.MonkeyPatch) -> None:
     checking(Display, display_oracle)
     checking(Chase, chase_oracle)
     checking(FeintAttack, feint_oracle)
+    checking(GoHome, go_home_oracle)
     real_intruders = conditions.intruders
 
     def intruders(perception: Perception, fish: Any, home: Any, partner: Any, radius: Any) -> Any:

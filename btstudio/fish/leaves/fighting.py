@@ -324,14 +324,17 @@ def is_away_from_home(ctx: TickContext, agents: IntArray, params: dict[str, Any]
 )
 class GoHome(FishAction):
     def update(self, ctx: TickContext, agents: IntArray) -> Any:
+        from btstudio.fish.rivalry_kernels import go_home_update
+
         base, f = world_of(ctx, agents)
-        d = _from_home(base, f)
-        homed = np.isfinite(d)
-        target = base.home[f].copy()
-        target[:, 1] = base.sim.fish.position[f, 1]
-        base.sim.intents.seek_target[f[homed]] = target[homed]
-        near = d <= self.params["arrive"] * base.traits["rivalry.territory_radius"][f]
-        return np.where(~homed, FAILED, np.where(near, SUCCESS, RUNNING))
+        return go_home_update(
+            f,
+            base.sim.fish.position,
+            base.home,
+            base.traits["rivalry.territory_radius"],
+            float(self.params["arrive"]),
+            base.sim.intents.seek_target,
+        )
 
 
 FIGHTING_LEAVES = (Display, FeintAttack, Chase, AvoidRival, is_away_from_home, GoHome)

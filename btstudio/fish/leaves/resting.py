@@ -107,32 +107,28 @@ class GoToRestPlace(FishAction):
         choose_rest_places(ctx, self, agents, base, fish)
 
     def update(self, ctx: TickContext, agents: IntArray) -> Any:
-        from btstudio.fish.kernels import rest_approach, rest_distances
+        from btstudio.fish.kernels import go_rest_update
 
         base, f = world_of(ctx, agents)
-        place = base.rest_place[f]
-        pos = base.sim.fish.position[f]
-        target = base.rest_point[f]  # a copy (fancy index): the waypoints go into it
-        left, far = rest_distances(pos, target, place, 2.5 * base.navigator.cell)
-        if far.any():
-            steps = max(1, int(round(self.params["lookahead"] / base.navigator.cell)))
-            for p in np.unique(place[far]).tolist():
-                rows = np.flatnonzero(far & (place == p))
-                target[rows] = base.flow_field(p).waypoint(pos[rows], steps)
-        margin = base.sim.fish.radius[f] + 0.002
-        status, factor = rest_approach(
-            target,
-            left,
-            place,
-            margin,
+        next_cells, cell_size = base.flow_tables()
+        cell = base.navigator.cell
+        fish, intents = base.sim.fish, base.sim.intents
+        return go_rest_update(
+            f,
+            fish.position,
+            base.rest_point,
+            base.rest_place,
+            fish.radius,
+            next_cells,
+            cell_size,
+            max(1, int(round(self.params["lookahead"] / cell))),
+            2.5 * cell,
             base.sim.tank.size,
-            self.params["speed"],
-            self.params["arrive"],
+            float(self.params["speed"]),
+            float(self.params["arrive"]),
+            intents.seek_target,
+            intents.speed_factor,
         )
-        has = place >= 0
-        base.sim.intents.seek_target[f[has]] = target[has]
-        base.sim.intents.speed_factor[f] = factor
-        return status
 
 
 @leaf_spec(
