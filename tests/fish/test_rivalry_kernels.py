@@ -1,6 +1,7 @@
-"""The rivalry leaves (and GoHome) and the territory question run in kernels (fish/rivalry_kernels.py):
-over fights in the community aquarium they write the same bits as their numpy
-formulation (the oracles below), every tick, for every fish that runs them."""
+"""The rivalry leaves, GoHome and the territory question run in kernels
+(fish/rivalry_kernels.py): over fights in the community aquarium they write the same
+bits as their numpy formulation (the oracles below), every tick, for every fish that
+runs them."""
 
 from __future__ import annotations
 
