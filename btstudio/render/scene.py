@@ -38,7 +38,8 @@ class SceneGeometry:
     static_version: int
     glass: Mesh
     edges: LineSet
-    plants: Mesh
+    plants: Mesh  # the blades' rest pose (static: they sway in the vertex shader)
+    plant_sway: Array  # (bend, lift, phase) per plant vertex, see scenery.PlantField
     fish_positions: Array
     fish_normals: Array
     fish_colours: Array
@@ -138,13 +139,14 @@ class SceneBuilder:
             positions = normals = np.zeros((0, 3), np.float32)
         overlays, labels = self._overlays(frame, selection)
         overlays = concat([overlays, feedback_lines(frame)])  # outline + tap ripples, always
-        plants = self._plants.at(frame.time) if self._plants is not None else Mesh.empty()
+        plants = self._plants
         return SceneGeometry(
             static=self._static,
             static_version=self.static_version,
             glass=self._glass,
             edges=self._edges,
-            plants=plants,
+            plants=plants.rest if plants is not None else Mesh.empty(),
+            plant_sway=plants.sway if plants is not None else np.zeros((0, 3), np.float32),
             fish_positions=positions,
             fish_normals=normals,
             fish_colours=batch.colours,

@@ -1,8 +1,11 @@
 """Static and slowly moving scenery: sand, back wall, decorations, plants, food, glass.
 
-Everything is built once per aquarium (``build_static``) except the plants, whose blades
-sway with time (``PlantField.at``), and the food pellets (``food_mesh``). The glass is
-drawn as edge lines plus faint translucent panes (``glass_panes``).
+Everything is built once per aquarium (``build_static``) except the food pellets
+(``food_mesh``). The plants' blades sway with time: the GL layer moves them in its vertex
+shader from a static rest pose (``PlantField.rest`` and ``PlantField.sway``, uploaded once),
+so a frame sends only the time; ``PlantField.at`` is the same motion on the CPU (the
+reference the shader is tested against). The glass is drawn as edge lines plus faint
+translucent panes (``glass_panes``).
 """
 
 from __future__ import annotations
@@ -18,6 +21,15 @@ SAND = np.array([0.78, 0.68, 0.50])
 STONE = np.array([0.46, 0.45, 0.43])
 WOOD = np.array([0.36, 0.24, 0.15])
 PLANT = np.array([0.18, 0.55, 0.20])
+# Every time-dependent term of the scenery (the blades' sway: 0.9 and 2.3 rad/s; the
+# caustics in the lit shader: 1.3, 0.6 and 1.1 rad/s) repeats after 20π s, so the GL layer
+# passes the time modulo this period: float32 keeps full precision on long runs.
+SCENERY_PERIOD = 20.0 * np.pi
+
+
+def shader_time(time: float) -> float:
+    """``time`` (seconds) folded into [0, SCENERY_PERIOD): the same sway and caustics."""
+    return float(np.mod(float(time), SCENERY_PERIOD))
 
 
 def sand_height(x: Array, z: Array, tank: TankView) -> Array:
@@ -154,10 +166,13 @@ def build_static(tank: TankView, decorations: list[Decoration]) -> Mesh:
 
 
 class PlantField:
-    """Plant clumps as blades that sway: positions are recomputed each frame, cheaply.
+    """Plant clumps as blades that sway.
 
     Each plant decoration's spheres give its clump: blades grow from the sand under each
-    sphere up to the sphere's top, a little spread out.
+    sphere up to the sphere's top, a little spread out. With ``s`` the sway of a blade at
+    time ``t`` (``0.09 sin(0.9 t + phase) + 0.03 sin(2.3 t + 2 phase)``) a vertex is
+    ``rest + (bend·s, -lift·|s|, 0.5·bend·s)``: :attr:`rest` is the mesh at ``s = 0`` and
+    :attr:`sway` holds (bend, lift, phase) per vertex, what the vertex shader needs.
     """
 
     SEGMENTS = 6
@@ -184,7 +199,8 @@ class PlantField:
                 colours.append(tint)
         self.count = sum(len(b) for b in bases)
         if not self.count:
-            self.mesh = Mesh.empty()
+            self.mesh = self.rest = Mesh.empty()
+            self.sway = np.zeros((0, 3), np.float32)
             return
         self.bases = np.concatenate(bases)
         self.heights = np.concatenate(heights)
@@ -204,16 +220,32 @@ class PlantField:
         per = 2 * (k + 1)
         self._indices = (np.array(quad)[None] + per * np.arange(self.count)[:, None]).reshape(-1)
         self.mesh = self.at(0.0)
+        self.rest, self.sway = self._rest_and_sway()
+
+    def _rest_and_sway(self) -> tuple[Mesh, Array]:
+        """The blades at zero sway and the per-vertex (bend, lift, phase) of the motion."""
+        h = self._h[None, :]
+        bend = h**2 * self.heights[:, None]  # (blades, k + 1)
+        lift = 0.15 * h * h * self.heights[:, None]
+        rest = self._positions(np.zeros(self.count))
+        per_vertex = np.stack([bend, lift, np.broadcast_to(self.phases[:, None], bend.shape)], -1)
+        sway = np.repeat(per_vertex[:, :, None, :], 2, axis=2).reshape(-1, 3)  # both edges
+        return rest, sway.astype(np.float32)
+
+    @staticmethod
+    def sway_at(time: float, phases: Array) -> Array:
+        """Each blade's sway at ``time``: its tip's sideways lean, in blade heights."""
+        return 0.09 * np.sin(0.9 * time + phases) + 0.03 * np.sin(2.3 * time + 2 * phases)
 
     def at(self, time: float) -> Mesh:
-        """The blades at simulation time ``time`` (seconds)."""
+        """The blades at simulation time ``time`` (seconds), on the CPU."""
         if not self.count:
             return Mesh.empty()
+        return self._positions(self.sway_at(time, self.phases))
+
+    def _positions(self, blade_sway: Array) -> Mesh:
         h = self._h[None, :]
-        sway = (
-            0.09 * np.sin(0.9 * time + self.phases)[:, None]
-            + 0.03 * np.sin(2.3 * time + 2 * self.phases)[:, None]
-        )
+        sway = blade_sway[:, None]
         bend = h**2 * self.heights[:, None]
         dx = bend * (self.leans[:, :1] + sway)
         dz = bend * (self.leans[:, 1:] + 0.5 * sway)

@@ -59,6 +59,19 @@ def main(out: str) -> None:
     centre_px, centre_depth = project(centres, vp, W, H)
     edges_px, _ = project(with_overlay_result.geometry.edges.segments.reshape(-1, 3), vp, W, H)
     size = np.asarray(live.tank_size)
+    # the plants sway in their vertex shader: at a late time (time folded by 20 pi) and
+    # against the same blades moved on the CPU (PlantField.at) and at rest (no sway)
+    late = replace(frame, fish=FishFrame([]), time=86_437.3)
+    plants_gpu = renderer.render(late, camera)
+    field, geo = renderer.builder._plants, plants_gpu.geometry
+    assert field is not None
+    fbo = renderer.context.framebuffer.fbo
+    still = np.zeros_like(field.sway)
+    images = {}
+    for name, mesh in (("plants_cpu", field.at(late.time)), ("plants_rest", field.rest)):
+        moved = replace(geo, plants=mesh, plant_sway=still, static_version=-len(images) - 2)
+        renderer.renderer.render(moved, camera, W, H, fbo)
+        images[name] = renderer.context.read_rgb()
     floor = np.array([[x, 0.03, z] for x in np.linspace(0.2, 1.0, 5) for z in (0.35, 0.42)])
     floor_px, _ = project(floor, vp, W, H)
     np.savez_compressed(
@@ -82,6 +95,8 @@ def main(out: str) -> None:
         tank=size,
         selected=selected,
         fish_radius=live.fish_radii(),
+        plants_gpu=plants_gpu.image,
+        **images,
     )
     renderer.close()
 

@@ -156,3 +156,12 @@ def test_culling_the_fish_inner_faces_changes_no_pixel(scenes: dict[str, np.ndar
     assert np.abs(culled - scenes["base"].astype(int)).sum(axis=2).mean() > 5  # a close-up
     diff = np.abs(culled - unculled).sum(axis=2)
     assert (diff > 30).sum() == 0
+
+
+def test_plants_sway_in_the_vertex_shader_as_on_the_cpu(scenes: dict[str, np.ndarray]) -> None:
+    """The blades moved by the plant shader (after a simulated day: the time is folded)
+    land on the same pixels as the CPU reference (PlantField.at), and not where they rest."""
+    gpu, cpu = scenes["plants_gpu"].astype(int), scenes["plants_cpu"].astype(int)
+    rest = scenes["plants_rest"].astype(int)
+    assert np.abs(gpu - cpu).max() <= 2
+    assert (np.abs(gpu - rest).sum(axis=2) > 30).sum() > 200  # the sway is visible

@@ -1,8 +1,11 @@
 """Draws a :class:`SceneGeometry` with plain OpenGL 3.3 into the current framebuffer.
 
 One draw call per batch: background, static scenery, plants, all fish, food, glass edges,
-glass panes (translucent), overlays (always on top). Static batches are uploaded only when
-their version changes; fish vertices and overlays every frame.
+glass panes (translucent), overlays (always on top). Static batches (the plants' rest pose
+included: they sway in their vertex shader) are uploaded only when their version changes;
+fish vertices, food and overlays when the frame is a new one. Uniforms are set only when
+their value changes (:class:`~btstudio.ui.gl.shaders.Program`), so a frame makes few GL
+calls: each one hands the GIL to the simulation thread and waits to get it back.
 """
 
 from __future__ import annotations
@@ -12,6 +15,7 @@ from OpenGL import GL as gl
 
 from btstudio.render.camera import Camera
 from btstudio.render.scene import SceneGeometry
+from btstudio.render.scenery import shader_time
 from btstudio.ui.gl.buffers import LineBuffer, MeshBuffer
 from btstudio.ui.gl.shaders import (
     BACKGROUND_FRAGMENT,
@@ -20,6 +24,7 @@ from btstudio.ui.gl.shaders import (
     LINE_VERTEX,
     LIT_FRAGMENT,
     LIT_VERTEX,
+    PLANT_VERTEX,
     Program,
 )
 
@@ -31,10 +36,11 @@ class AquariumRenderer:
         """``gradient``: draw the backdrop gradient (one extra full-screen pass);
         ``line_width``: > 1 looks nicer but is ~3× slower to draw on software OpenGL."""
         self.lit = Program(LIT_VERTEX, LIT_FRAGMENT)
+        self.plant = Program(PLANT_VERTEX, LIT_FRAGMENT)
         self.lines = Program(LINE_VERTEX, LINE_FRAGMENT)
         self.background = Program(BACKGROUND_VERTEX, BACKGROUND_FRAGMENT)
         self.empty_vao = int(gl.glGenVertexArrays(1))
-        self.static, self.plants, self.fish = MeshBuffer(), MeshBuffer(), MeshBuffer()
+        self.static, self.plants, self.fish = MeshBuffer(), MeshBuffer(extra=1), MeshBuffer()
         self.food, self.glass = MeshBuffer(), MeshBuffer()
         self.edges, self.overlays = LineBuffer(), LineBuffer()
         self._static_version = -1
@@ -62,13 +68,13 @@ class AquariumRenderer:
             g = geo.glass
             self.glass.upload(g.positions, g.normals, g.colours, g.indices)
             self.edges.upload(geo.edges.segments, geo.edges.colours)
+            p = geo.plants
+            self.plants.upload(p.positions, p.normals, p.colours, p.indices, (geo.plant_sway,))
             self._static_version = geo.static_version
         if geo.fish_version != self._fish_version:
             self.fish.upload(colours=geo.fish_colours, indices=geo.fish_indices)
             self._fish_version = geo.fish_version
         self.fish.upload(positions=geo.fish_positions, normals=geo.fish_normals)
-        p = geo.plants
-        self.plants.upload(p.positions, p.normals, p.colours, p.indices)
         f = geo.food
         self.food.upload(f.positions, f.normals, f.colours, f.indices)
         self.overlays.upload(geo.overlays.segments, geo.overlays.colours)
@@ -101,22 +107,13 @@ class AquariumRenderer:
         gl.glDepthMask(gl.GL_TRUE)
         gl.glDisable(gl.GL_BLEND)
         view_projection = camera.view_projection(width, height)
-        eye = camera.eye()
+        for program in (self.lit, self.plant):
+            self._frame_uniforms(program, geo, camera, view_projection)
         self.lit.use()
-        self.lit.set_matrix("u_view_projection", view_projection)
-        self.lit.set_vec3("u_eye", eye)
-        self.lit.set_vec3("u_light_dir", light.direction)
-        self.lit.set_vec3("u_key", light.key)
-        self.lit.set_vec3("u_ambient", light.ambient)
-        self.lit.set_vec3("u_fog", light.fog)
-        self.lit.set_float("u_fog_density", light.fog_density)
-        self.lit.set_float("u_fog_start", max(camera.distance * 0.55, 0.0))
-        self.lit.set_float("u_water_y", geo.water_y)
-        self.lit.set_float("u_time", geo.time)
-        self.lit.set_float("u_alpha", 1.0)
         # fish first: they are in front of most scenery, so early depth tests skip work
         self.lit.set_float("u_caustics", light.caustics * 0.5)
         self.lit.set_float("u_specular", 0.45)
+        self.lit.set_float("u_alpha", 1.0)
         # the fish batch is closed, its outside clockwise on screen (the body frame forward,
         # side, up is left-handed in the world): cull the inside, half the triangles
         if self.cull_fish:
@@ -127,9 +124,15 @@ class AquariumRenderer:
         gl.glFrontFace(gl.GL_CCW)
         gl.glDisable(gl.GL_CULL_FACE)
         self.food.draw()
+        if self.plants.count:  # plants before the scenery behind them (early depth test)
+            self.plant.use()
+            self.plant.set_float("u_caustics", light.caustics)
+            self.plant.set_float("u_specular", 0.05)
+            self.plant.set_float("u_alpha", 1.0)
+            self.plants.draw()
+            self.lit.use()
         self.lit.set_float("u_caustics", light.caustics)
         self.lit.set_float("u_specular", 0.05)
-        self.plants.draw()
         self.static.draw()
 
         gl.glEnable(gl.GL_BLEND)
@@ -147,10 +150,29 @@ class AquariumRenderer:
         self.edges.draw()
         gl.glDisable(gl.GL_DEPTH_TEST)
         self.overlays.draw()
+        gl.glBindVertexArray(0)
         gl.glDepthMask(gl.GL_TRUE)
         gl.glEnable(gl.GL_DEPTH_TEST)
         gl.glDisable(gl.GL_BLEND)
         gl.glUseProgram(0)
+
+    @staticmethod
+    def _frame_uniforms(
+        program: Program, geo: SceneGeometry, camera: Camera, view_projection: np.ndarray
+    ) -> None:
+        """The camera, light and time of this frame (calls GL only for what changed)."""
+        light = geo.lighting
+        program.use()
+        program.set_matrix("u_view_projection", view_projection)
+        program.set_vec3("u_eye", camera.eye())
+        program.set_vec3("u_light_dir", light.direction)
+        program.set_vec3("u_key", light.key)
+        program.set_vec3("u_ambient", light.ambient)
+        program.set_vec3("u_fog", light.fog)
+        program.set_float("u_fog_density", light.fog_density)
+        program.set_float("u_fog_start", max(camera.distance * 0.55, 0.0))
+        program.set_float("u_water_y", geo.water_y)
+        program.set_float("u_time", shader_time(geo.time))
 
     def delete(self) -> None:
         for item in (
@@ -163,7 +185,7 @@ class AquariumRenderer:
             self.overlays,
         ):
             item.delete()
-        for program in (self.lit, self.lines, self.background):
+        for program in (self.lit, self.plant, self.lines, self.background):
             program.delete()
         gl.glDeleteVertexArrays(1, [self.empty_vao])
 

@@ -2,15 +2,14 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterable
+
 from OpenGL import GL as gl
 
-LIT_VERTEX = """
+_LIGHTING = """
 #version 330 core
 // Lighting, caustics and fog are evaluated per vertex (Gouraud): on software OpenGL the
 // fragment stage dominates, and the meshes are dense enough for smooth results.
-layout(location = 0) in vec3 a_pos;
-layout(location = 1) in vec3 a_normal;
-layout(location = 2) in vec3 a_colour;
 uniform mat4 u_view_projection;
 uniform vec3 u_eye;
 uniform vec3 u_light_dir;
@@ -20,32 +19,58 @@ uniform vec3 u_fog;
 uniform float u_fog_density;
 uniform float u_fog_start;
 uniform float u_water_y;
-uniform float u_time;
+uniform float u_time;  // seconds modulo render.scenery.SCENERY_PERIOD (20 pi)
 uniform float u_caustics;
 uniform float u_specular;
 out vec3 v_colour;
-void main() {
-    vec3 n = normalize(a_normal);
-    vec3 to_eye = normalize(u_eye - a_pos);
+void shade(vec3 pos, vec3 normal, vec3 albedo) {
+    vec3 n = normalize(normal);
+    vec3 to_eye = normalize(u_eye - pos);
     if (dot(n, to_eye) < 0.0) n = -n;              // two-sided: fins, plant blades
-    float depth = clamp((u_water_y - a_pos.y) / max(u_water_y, 1e-3), 0.0, 1.0);
+    float depth = clamp((u_water_y - pos.y) / max(u_water_y, 1e-3), 0.0, 1.0);
     vec3 key = u_key * mix(1.0, 0.55, depth);       // light fades with water depth
     float diffuse = max(dot(n, u_light_dir), 0.0) * 0.85 + 0.15;
     vec3 h = normalize(u_light_dir + to_eye);
     float spec = pow(max(dot(n, h), 0.0), 32.0) * u_specular;
     float caustic = 0.0;
     if (u_caustics > 0.0) {
-        float c = sin(a_pos.x * 47.0 + u_time * 1.3 + sin(a_pos.z * 31.0 + u_time * 0.6))
-                * sin(a_pos.z * 43.0 - u_time * 1.1 + sin(a_pos.x * 29.0));
+        float c = sin(pos.x * 47.0 + u_time * 1.3 + sin(pos.z * 31.0 + u_time * 0.6))
+                * sin(pos.z * 43.0 - u_time * 1.1 + sin(pos.x * 29.0));
         caustic = pow(max(c, 0.0), 4.0) * u_caustics * max(n.y, 0.0);
     }
-    vec3 colour = a_colour * (u_ambient + key * diffuse) + key * (spec + caustic);
-    float dist = max(length(u_eye - a_pos) - u_fog_start, 0.0);
+    vec3 colour = albedo * (u_ambient + key * diffuse) + key * (spec + caustic);
+    float dist = max(length(u_eye - pos) - u_fog_start, 0.0);
     float fog = 1.0 - exp(-u_fog_density * dist);
     v_colour = mix(colour, u_fog, clamp(fog, 0.0, 0.85));
-    gl_Position = u_view_projection * vec4(a_pos, 1.0);
+    gl_Position = u_view_projection * vec4(pos, 1.0);
 }
 """
+
+LIT_VERTEX = (
+    _LIGHTING
+    + """
+layout(location = 0) in vec3 a_pos;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec3 a_colour;
+void main() { shade(a_pos, a_normal, a_colour); }
+"""
+)
+
+# The plant blades sway here, from their rest pose (render.scenery.PlantField): the same
+# motion as PlantField.at, so a frame uploads no plant geometry, only the time.
+PLANT_VERTEX = (
+    _LIGHTING
+    + """
+layout(location = 0) in vec3 a_pos;     // the blade at zero sway
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec3 a_colour;
+layout(location = 3) in vec3 a_sway;    // bend, lift, phase
+void main() {
+    float s = 0.09 * sin(0.9 * u_time + a_sway.z) + 0.03 * sin(2.3 * u_time + 2.0 * a_sway.z);
+    shade(a_pos + vec3(a_sway.x * s, -a_sway.y * abs(s), 0.5 * a_sway.x * s), a_normal, a_colour);
+}
+"""
+)
 
 LIT_FRAGMENT = """
 #version 330 core
@@ -109,7 +134,13 @@ def _compile(source: str, kind: int) -> int:
 
 
 class Program:
-    """A linked program with cached uniform locations."""
+    """A linked program with cached uniform locations and values.
+
+    A uniform keeps its value in the program object, so a ``set_*`` with the value it
+    already holds makes no GL call: a frame whose camera and light did not change sets
+    only the time. (Each GL call hands the GIL to the simulation thread and waits to get
+    it back, see ``btstudio.ui.aquarium.sim_loop``.)
+    """
 
     def __init__(self, vertex: str, fragment: str) -> None:
         vs, fs = _compile(vertex, gl.GL_VERTEX_SHADER), _compile(fragment, gl.GL_FRAGMENT_SHADER)
@@ -122,6 +153,13 @@ class Program:
         gl.glDeleteShader(vs)
         gl.glDeleteShader(fs)
         self._locations: dict[str, int] = {}
+        self._values: dict[str, object] = {}
+
+    def _changed(self, name: str, value: object) -> bool:
+        if self._values.get(name) == value:
+            return False
+        self._values[name] = value
+        return True
 
     def use(self) -> None:
         gl.glUseProgram(self.id)
@@ -131,17 +169,21 @@ class Program:
             self._locations[name] = int(gl.glGetUniformLocation(self.id, name))
         return self._locations[name]
 
-    def set_matrix(self, name: str, matrix) -> None:
+    def set_matrix(self, name: str, matrix: object) -> None:
         import numpy as np
 
         values = np.asarray(matrix, np.float32).tolist()  # a sequence: typed in every PyOpenGL
-        gl.glUniformMatrix4fv(self.location(name), 1, gl.GL_TRUE, values)
+        if self._changed(name, values):
+            gl.glUniformMatrix4fv(self.location(name), 1, gl.GL_TRUE, values)
 
-    def set_vec3(self, name: str, value) -> None:
-        gl.glUniform3f(self.location(name), *(float(v) for v in value))
+    def set_vec3(self, name: str, value: Iterable[float]) -> None:
+        x, y, z = (float(v) for v in value)
+        if self._changed(name, (x, y, z)):
+            gl.glUniform3f(self.location(name), x, y, z)
 
     def set_float(self, name: str, value: float) -> None:
-        gl.glUniform1f(self.location(name), float(value))
+        if self._changed(name, float(value)):
+            gl.glUniform1f(self.location(name), float(value))
 
     def delete(self) -> None:
         gl.glDeleteProgram(self.id)
