@@ -126,8 +126,14 @@ class SceneBuilder:
             self.overlay_builds += 1
         return self._overlay_lines, list(self._overlay_labels)
 
-    def build(self, frame: FrameInput, selection: OverlaySelection | None = None) -> SceneGeometry:
-        """Geometry of one frame; overlays as chosen by ``selection`` (None = none)."""
+    def build(
+        self,
+        frame: FrameInput,
+        selection: OverlaySelection | None = None,
+        overlays: tuple[LineSet, list[tuple[Array, str, tuple[float, float, float]]]] | None = None,
+    ) -> SceneGeometry:
+        """Geometry of one frame; overlays as chosen by ``selection`` (None = none), or
+        ``overlays``: the lines and labels already built for it (``build_overlays``)."""
         self._refresh_static(frame)
         batch = self._refresh_fish(frame)
         if frame.fish.count:
@@ -137,8 +143,11 @@ class SceneBuilder:
             )
         else:
             positions = normals = np.zeros((0, 3), np.float32)
-        overlays, labels = self._overlays(frame, selection)
-        overlays = concat([overlays, feedback_lines(frame)])  # outline + tap ripples, always
+        if overlays is not None and selection is not None and selection.enabled:
+            lines, labels = overlays[0], list(overlays[1])
+        else:
+            lines, labels = self._overlays(frame, selection)
+        lines = concat([lines, feedback_lines(frame)])  # outline + tap ripples, always
         plants = self._plants
         return SceneGeometry(
             static=self._static,
@@ -153,7 +162,7 @@ class SceneBuilder:
             fish_indices=batch.indices,
             fish_version=self.fish_version,
             food=food_mesh(frame.food, frame.food_kind),
-            overlays=overlays,
+            overlays=lines,
             labels=labels,
             lighting=lighting(frame.light),
             time=frame.time,

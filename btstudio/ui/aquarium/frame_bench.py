@@ -126,7 +126,7 @@ def measure_threaded(fish: int, overlays: bool, frames: int, samples: int) -> di
             assert newest is not None
             frame, serial = newest.frame, newest.serial
             if serial not in frames_seen:  # as the view: geometry only for a new state
-                geometry = renderer.builder.build(frame, selection)
+                geometry = renderer.builder.build(frame, selection, newest.overlays)
             frames_seen.add(serial)
             renderer.renderer.render(geometry, camera, 1280, 720, renderer.context.framebuffer.fbo)
             gl.glFinish()

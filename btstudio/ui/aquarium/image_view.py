@@ -160,7 +160,9 @@ class ImageAquariumView(QWidget):
         if key >= 0 and key == self._geo_serial and self._geo is not None:
             geo = self._geo  # no new state: render again (the camera may have moved)
         else:
-            geo = self.builder.build(frame, self.selection() if self.overlays else None)
+            selection = self.selection() if self.overlays else None
+            built = newest.overlays if newest.selection == selection else None
+            geo = self.builder.build(frame, selection, built)
             self._geo, self._geo_serial = geo, key
         t2 = time.perf_counter()
         w, h = max(self.width(), 1), max(self.height(), 1)

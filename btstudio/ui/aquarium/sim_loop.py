@@ -8,6 +8,13 @@ draws the newest published state at its own rate, interpolating from the one bef
 (:mod:`.interpolate`), so neither waits for the other. With ``start()`` the loop runs on a
 worker thread (the studio); without, the view calls :meth:`iterate` from its paint.
 
+A state is published when the view has taken the one before (:meth:`latest`), or when
+that one is older than ``STALE_S``: a view drawing 20 frames per second costs 20 copies
+per second, not one per batch of steps. The overlay lines of a state are built here, with
+the state, for the selection it was published with (:attr:`Published.overlays`): the
+view draws them and builds nothing (at ×1 the simulation thread has the time to spare;
+the view's frame is what must be short).
+
 Speeds: ×0.25 … ×16, or ``None`` = as fast as possible. The readout (:meth:`stats`) is
 *measured*: simulated seconds of the steps actually completed per wall second over the
 last second. When the simulation cannot keep up, the backlog beyond a quarter of a
@@ -41,7 +48,8 @@ import numpy as np
 from btstudio.engine.aquarium_source import AquariumSource
 from btstudio.render.blas import blas_threads
 from btstudio.render.frame import FishFrame, FishGroup, FrameInput
-from btstudio.render.overlays import OverlaySelection
+from btstudio.render.line_geometry import LineSet
+from btstudio.render.overlays import OverlaySelection, build_overlays
 
 PUBLISH_S = 1.0 / 60.0  # longest run of steps before a fresh state is published
 MAX_LAG_S = 0.25  # wall seconds of backlog kept before it is dropped (and reported)
@@ -50,6 +58,9 @@ IDLE_S = 0.004  # longest wait between two looks at the controls
 SPEEDS: tuple[float | None, ...] = (0.25, 1.0, 4.0, 16.0, None)  # None: as fast as possible
 GUI_WAIT_S = 0.05  # longest a step waits for the view to finish drawing a frame
 SWITCH_S = 0.001  # the interpreter's switch interval while the worker runs
+STALE_S = 0.1  # a state not taken by the view is replaced after this long anyway
+
+OverlayLines = tuple[LineSet, list[tuple[np.ndarray, str, tuple[float, float, float]]]]
 
 
 @dataclass(frozen=True)
@@ -61,6 +72,8 @@ class Published:
     wall: float  # when it was published (the loop's clock)
     interval: float  # wall seconds to interpolate into it from the previous state (0: snap)
     serial: int
+    selection: OverlaySelection | None = None  # the overlays it was published with
+    overlays: OverlayLines | None = None  # their lines and labels (built with the state)
 
 
 @dataclass(frozen=True)
@@ -143,7 +156,9 @@ class SimLoop:
         self._skip: tuple[int, int] | None = None  # (first tick, target tick)
         self._prev: Published | None = None
         self._latest: Published | None = None
+        self._taken = True  # the view has read the latest state (so publish the next)
         self._serial = 0
+        self.publishes = 0  # states published (tests count them)
         self._publish(0.0)
 
     # -- thread -------------------------------------------------------------------------
@@ -225,8 +240,9 @@ class SimLoop:
 
     # -- what the view reads (any thread) ------------------------------------------------
     def latest(self) -> tuple[Published | None, Published | None]:
-        """(the state before, the newest state)."""
+        """(the state before, the newest state); marks the newest one taken."""
         with self._lock:
+            self._taken = True
             return self._prev, self._latest
 
     def wait_for(self, predicate: Callable[[], bool], timeout: float = 10.0) -> bool:
@@ -309,7 +325,7 @@ class SimLoop:
                 self._debt -= ran * dt
         else:
             self._debt = 0.0
-        if ran or snap:
+        if snap or (ran and self._wanted()):
             self._publish(0.0 if snap and not ran else self.clock() - self._published_at())
         self._sample()
         if self.playing and self.speed is not None and not ran:
@@ -347,14 +363,33 @@ class SimLoop:
     def _published_at(self) -> float:
         return self._latest.wall if self._latest is not None else self.clock()
 
+    def _wanted(self) -> bool:
+        """Whether a new state is worth publishing: the view took the last one, or it is stale."""
+        with self._lock:
+            return self._taken or self.clock() - self._published_at() >= STALE_S
+
     def _publish(self, interval: float) -> None:
-        frame = own_frame(self.source.frame(self.selection, self.selected))
+        selection = self.selection
+        frame = own_frame(self.source.frame(selection, self.selected))
+        overlays = None
+        if selection is not None and selection.enabled:
+            if self._thread is not None and threading.current_thread() is self._thread:
+                self._gui_idle.wait(GUI_WAIT_S)  # as a step: not while the view draws
+            overlays = build_overlays(frame, selection)
         published = Published(
-            frame, self.source.tick, self.clock(), min(interval, MAX_LAG_S), self._serial + 1
+            frame,
+            self.source.tick,
+            self.clock(),
+            min(interval, MAX_LAG_S),
+            self._serial + 1,
+            selection,
+            overlays,
         )
         with self._changed:
             self._serial += 1
+            self.publishes += 1
             self._prev, self._latest = self._latest, published
+            self._taken = False
             self._changed.notify_all()
 
     # -- controls, applied between steps -----------------------------------------------------
@@ -399,4 +434,4 @@ class SimLoop:
         self._publish(0.0)
 
 
-__all__ = ["SPEEDS", "LoopStats", "Published", "SimLoop", "own_frame"]
+__all__ = ["SPEEDS", "LoopStats", "OverlayLines", "Published", "SimLoop", "own_frame"]

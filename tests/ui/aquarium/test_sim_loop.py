@@ -194,3 +194,58 @@ def test_no_step_starts_while_the_view_draws_a_frame(monkeypatch) -> None:  # ty
     assert loop.wait_for(lambda: source.tick > held + 10, timeout=30.0)
     loop.stop()
     assert sys.getswitchinterval() == switch and loop.error is None
+
+
+def test_a_state_is_published_when_the_view_took_the_last_one_or_it_is_stale() -> None:
+    """A view drawing fewer frames than there are batches of steps gets a copy per frame,
+    not per batch; an untaken state is still replaced once it is STALE_S old."""
+    clock = FakeClock()
+    source = CostlySource(clock, dt=0.02, cost=0.001)
+    loop = SimLoop(source, clock=clock)  # type: ignore[arg-type]
+    loop.set_speed(1.0)
+    loop.iterate()  # starts the loop's clock
+    first = loop.publishes
+    for _ in range(3):  # nobody reads: the steps run, no copies are made
+        clock.now += 0.02
+        loop.iterate()
+    assert source.tick == 3 and loop.publishes == first
+    newest = loop.latest()[1]  # the view takes the (old) state ...
+    assert newest is not None and newest.tick == 0
+    clock.now += 0.02
+    loop.iterate()  # ... so the next batch is published
+    assert loop.publishes == first + 1
+    assert loop._latest is not None and loop._latest.tick == source.tick == 4  # not taken
+    ticks = []
+    for _ in range(8):  # untaken again: one more copy once the last is STALE_S old
+        clock.now += 0.02
+        loop.iterate()
+        ticks.append(loop._latest.tick)  # type: ignore[union-attr]  # without taking it
+    assert loop.publishes == first + 2
+    assert ticks[0] == 4 and ticks[-1] > 4
+
+
+def test_a_state_carries_the_overlay_lines_of_its_selection() -> None:
+    """The overlays are built with the state (on the simulation's thread in the studio),
+    for the selection it was published with; drawing it builds none."""
+    from btstudio.render.overlays import OverlaySelection, build_overlays
+    from btstudio.render.scene import SceneBuilder
+
+    source = SessionSource.from_files(seed=2, fish_count=6)
+    loop = SimLoop(source)
+    source.step(debug=True)
+    selection = OverlaySelection(frozenset({"velocity", "forces", "radar"}), "selected")
+    loop.selection, loop.selected = selection, 0
+    loop.republish()
+    newest = loop.latest()[1]
+    assert newest is not None and newest.selection == selection and newest.overlays is not None
+    lines, labels = build_overlays(newest.frame, selection)
+    assert len(lines) > 20
+    assert np.array_equal(newest.overlays[0].segments, lines.segments)
+    builder = SceneBuilder()
+    geo = builder.build(newest.frame, selection, newest.overlays)
+    assert builder.overlay_builds == 0
+    assert np.array_equal(geo.overlays.segments[: len(lines)], lines.segments)
+    loop.selection = None
+    loop.republish()
+    plain = loop.latest()[1]
+    assert plain is not None and plain.overlays is None and plain.selection is None

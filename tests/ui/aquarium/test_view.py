@@ -155,6 +155,20 @@ def test_overlays_toggle_and_play_pause(panel, qtbot) -> None:  # type: ignore[n
     assert view.show_fps and "fps" in view.stats_text()
 
 
+def test_the_view_draws_the_overlay_lines_published_with_the_state(panel) -> None:  # type: ignore[no-untyped-def]
+    view = panel.view
+    view.select(0)
+    view.set_overlay("velocity", True)
+    view.set_overlay("forces", True)
+    assert not view.grabFramebuffer().isNull()
+    newest = view.loop.latest()[1]
+    assert newest is not None and newest.overlays is not None
+    lines = newest.overlays[0].segments
+    assert len(lines) > 3 and view._geo is not None
+    assert np.array_equal(view._geo.overlays.segments[: len(lines)], lines)
+    assert view.builder.overlay_builds == 0  # drawn as published, not built again
+
+
 def test_the_fps_readout_counts_frames_presented_not_frames_rendered(panel, qtbot) -> None:  # type: ignore[no-untyped-def]
     view = panel.view
     view.play()
