@@ -190,6 +190,12 @@ class SimLoop:
             self._gui_idle.set()
 
     @property
+    def saturated(self) -> bool:
+        """Whether the simulation runs flat out: as fast as possible, or behind the speed
+        asked for (the view then draws fewer frames, to leave it the processor)."""
+        return self.playing and (self.speed is None or self.clock() < self._behind_until)
+
+    @property
     def threaded(self) -> bool:
         return self._thread is not None
 

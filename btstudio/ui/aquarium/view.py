@@ -7,7 +7,10 @@ The simulation runs in a :class:`~.sim_loop.SimLoop` — on its worker thread in
 studio (``threaded``), else one iteration per paint. A timer
 repaints at up to ~60 Hz; each paint draws the newest completed state, interpolated from
 the one before (:mod:`.interpolate`), so ×0.25 looks smooth and a slow step never holds
-a frame back.
+a frame back. While the simulation runs flat out (as fast as possible, or behind the
+speed asked for) the view draws at most ~28 frames per second: each frame costs the
+machine ~20 ms of CPU (a third in this thread, the rest in the software rasteriser's
+threads), time the simulation then needs more than the view needs more frames.
 
 Mouse: left-drag orbits, right- or middle-drag pans, wheel zooms; a left *click* uses the
 current tool — ``select`` (ray-picks the fish under the cursor), ``feed`` (drops food on
@@ -54,6 +57,8 @@ if TYPE_CHECKING:
 TOOLS = ("select", "feed", "tap")
 FEED_COUNT = 5  # items one Feed click drops
 CLICK_PIXELS = 4
+FRAME_MS = 16  # the repaint timer: up to ~60 frames per second
+SATURATED_FRAME_MS = 36  # while the simulation runs flat out (sim_loop.SimLoop.saturated)
 
 
 def gl_format() -> QSurfaceFormat:
@@ -139,7 +144,7 @@ class AquariumView(QWidget):
         self._dragged = False
         self._labels: list[tuple[float, float, str]] = []
         self.timer = QTimer(self)
-        self.timer.setInterval(16)
+        self.timer.setInterval(FRAME_MS)
         self.timer.timeout.connect(self.gl_window.update)
 
     def update(self, *args: Any) -> None:
@@ -253,6 +258,9 @@ class AquariumView(QWidget):
                 painter = QPainter(self.gl_window)
                 self._paint_text(painter)
                 painter.end()
+        interval = SATURATED_FRAME_MS if self.loop.saturated else FRAME_MS
+        if self.timer.interval() != interval:
+            self.timer.setInterval(interval)
 
     def grabFramebuffer(self) -> QImage:
         """Render the current state now and return the frame, labels included (tests, grabs)."""

@@ -183,3 +183,16 @@ def test_the_fps_readout_counts_frames_presented_not_frames_rendered(panel, qtbo
     view.update()
     qtbot.waitUntil(lambda: view.presented > presented, timeout=20000)
     assert view.fps() > 0 and len(view.frame_times) == min(view.presented, 60)
+
+
+def test_the_view_draws_fewer_frames_while_the_simulation_runs_flat_out(panel, qtbot) -> None:  # type: ignore[no-untyped-def]
+    from btstudio.ui.aquarium.view import FRAME_MS, SATURATED_FRAME_MS
+
+    view = panel.view
+    view.set_speed(None)  # as fast as possible: the simulation gets the processor
+    view.play()
+    qtbot.waitUntil(lambda: view.timer.interval() == SATURATED_FRAME_MS, timeout=10000)
+    assert view.loop.saturated
+    view.pause()
+    qtbot.waitUntil(lambda: view.timer.interval() == FRAME_MS, timeout=10000)
+    assert not view.loop.saturated
