@@ -13,7 +13,9 @@
   under Xvfb (llvmpipe), 50 fish, the simulation on its worker thread: frames painted per
   second and the achieved simulation rate (simulated seconds of completed steps per wall
   second), at ×1 with every overlay on the selected fish and at ×16 with overlays off
-  (:mod:`btstudio.ui.aquarium.live_bench`; skipped without ``xvfb-run``).
+  (:mod:`btstudio.ui.aquarium.live_bench`; skipped without ``xvfb-run``); ``.cpu.*``
+  = where the processor went, by CPU time: the GUI thread per frame, the rasteriser's
+  threads (and Qt's) per frame, the simulation thread per step.
 * ``ui.aquarium.skin_us_per_fish.<N>`` — skinning all fish in one batch vs a per-fish
   loop of the same maths (baseline).
 
@@ -116,6 +118,9 @@ def bench_live(ctx: BenchContext) -> Iterator[Record]:
         yield Record(f"{name}.realtime", r["realtime"], "sim s / wall s", goal=f">= {rate_goal}")
         yield Record(f"{name}.step_ms", r["step_ms"], "ms")
         yield Record(f"{name}.gl_ms", r["gl_ms"], "ms")
+        yield Record(f"{name}.cpu.gui_per_frame", r["gui_cpu_ms_per_frame"], "ms")
+        yield Record(f"{name}.cpu.raster_per_frame", r["raster_cpu_ms_per_frame"], "ms")
+        yield Record(f"{name}.cpu.sim_per_step", r["sim_cpu_ms_per_step"], "ms")
 
 
 def _joints(n: int, joints: int = 8) -> np.ndarray:

@@ -4,7 +4,10 @@
 prints one JSON line: frames per second presented (swapped onto the screen, as the
 readout counts them) and the achieved simulation rate
 (simulated seconds of the steps completed per wall second), 50 fish, the simulation on
-its worker thread, overlays on the selected fish.
+its worker thread, overlays on the selected fish. And where the processor went, by CPU
+time (wall times on a shared machine say more about the other processes): the GUI
+thread's per frame presented, the simulation thread's per step, and the rest of the
+process (the software rasteriser's threads, Qt's) per frame.
 """
 
 from __future__ import annotations
@@ -49,9 +52,17 @@ def main(argv: list[str] | None = None) -> int:
     run_for(3.0)  # warm-up: compile caches, first frames
     sys.stderr.write("measuring\n")  # profilers attach from here (py-spy --pid)
     sys.stderr.flush()
+    worker = view.loop._thread
+    sim_clock = time.pthread_getcpuclockid(worker.ident) if worker and worker.ident else None
+
+    def sim_cpu() -> float:
+        return time.clock_gettime(sim_clock) if sim_clock is not None else 0.0
+
     shown, ticks, t0 = view.presented, source.tick, time.perf_counter()
+    cpu0, gui0, sim0 = time.process_time(), time.thread_time(), sim_cpu()
     run_for(args.seconds)
     wall = time.perf_counter() - t0
+    cpu, gui, sim = time.process_time() - cpu0, time.thread_time() - gui0, sim_cpu() - sim0
     shown, ticks = view.presented - shown, source.tick - ticks
     view.stop_simulation()
     result = {
@@ -65,6 +76,10 @@ def main(argv: list[str] | None = None) -> int:
         "step_ms": view.loop.stats().step_ms,
         "geometry_ms": 1000 * view.last_split[1],
         "gl_ms": 1000 * view.last_split[2],
+        "gui_cpu_ms_per_frame": 1000 * gui / max(shown, 1),
+        "sim_cpu_ms_per_step": 1000 * sim / max(ticks, 1),
+        "raster_cpu_ms_per_frame": 1000 * (cpu - gui - sim) / max(shown, 1),
+        "cpu_per_wall_s": cpu / wall,
     }
     panel.close()
     del app
