@@ -42,17 +42,21 @@ def fish_outline(joints: Array) -> LineSet:
     fwd = np.vstack([joints[0] - joints[1], joints[:-1] - joints[1:]])
     _, side, up = frames_of(fwd)
     ahead, behind = fwd[0] / np.linalg.norm(fwd[0]), fwd[-1] / np.linalg.norm(fwd[-1])
-    loops = []
-    for margin in (OUTLINE_MARGIN, 1.7 * OUTLINE_MARGIN):  # a doubled line reads as bold
-        head = joints[0] + (margin + 0.03 * length) * ahead
-        tail = joints[-1] - (margin + 0.03 * length) * behind
-        width = (_body_width(t, length) + margin)[:, None]
-        for axis, scale in ((up, 1.0), (side, 0.7)):  # fish are taller than wide
-            a = joints + scale * width * axis
-            b = joints - scale * width * axis
-            ring = np.vstack([head[None], a, tail[None], b[::-1], head[None]])
-            loops.append(np.stack([ring[:-1], ring[1:]], axis=1))
-    return LineSet.of(np.concatenate(loops), OUTLINE_COLOUR)
+    # four loops at once (drawn every frame): each margin (a doubled line reads as bold)
+    # in the vertical plane, then in the horizontal one (fish are taller than wide)
+    margin = np.repeat([OUTLINE_MARGIN, 1.7 * OUTLINE_MARGIN], 2)[:, None, None]
+    offset = np.stack([up, 0.7 * side, up, 0.7 * side])  # (4, J, 3)
+    reach = margin + 0.03 * length
+    head = joints[0] + reach * ahead  # (4, 1, 3)
+    tail = joints[-1] - reach * behind
+    spread = (_body_width(t, length)[None, :, None] + margin) * offset
+    ring = np.concatenate([head, joints + spread, tail, (joints - spread)[:, ::-1], head], 1)
+    segments = np.stack([ring[:, :-1], ring[:, 1:]], axis=2).reshape(-1, 2, 3)
+    return LineSet(segments.astype(np.float32), _outline_colours(len(segments)))
+
+
+def _outline_colours(count: int) -> Array:
+    return np.broadcast_to(np.asarray(OUTLINE_COLOUR, np.float32), (count, 4)).copy()
 
 
 def selection_outline(frame: FrameInput) -> LineSet:

@@ -60,12 +60,22 @@ def cross(a: Array, b: Array) -> Array:
 
 
 def frames_of(forward: Array) -> tuple[Array, Array, Array]:
-    """Unit forward, side and up per row (side horizontal unless heading is vertical)."""
-    fwd = forward / np.maximum(np.linalg.norm(forward, axis=1, keepdims=True), 1e-12)
-    side = cross(fwd, _UP)
-    bad = np.linalg.norm(side, axis=1) < 1e-6
-    side[bad] = (1.0, 0.0, 0.0)
-    side /= np.linalg.norm(side, axis=1, keepdims=True)
+    """Unit forward, side and up per row (side horizontal unless heading is vertical).
+
+    Written out for few rows (the live view calls it every frame): side = forward × y is
+    (-f_z, 0, f_x), without the general cross product and norms.
+    """
+    f = np.asarray(forward, float)
+    fwd = f / np.maximum(np.sqrt((f * f).sum(axis=1)), 1e-12)[:, None]
+    side = np.zeros_like(fwd)
+    side[:, 0] = -fwd[:, 2]
+    side[:, 2] = fwd[:, 0]
+    norm = np.sqrt(side[:, 0] * side[:, 0] + side[:, 2] * side[:, 2])
+    bad = norm < 1e-6
+    if bad.any():
+        side[bad] = (1.0, 0.0, 0.0)
+        norm[bad] = 1.0
+    side /= norm[:, None]
     return fwd, side, cross(side, fwd)
 
 
