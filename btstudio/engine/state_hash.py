@@ -37,6 +37,7 @@ HASH_SKIP = WIRING | {
     "_species_order",
     "_layout_seen",
     "_flow_stack",
+    "_small",
     "includes",
     "overrides",
 }

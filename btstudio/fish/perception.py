@@ -21,6 +21,7 @@ if TYPE_CHECKING:
 
 IntArray = np.ndarray
 BRUTE_FORCE_MAX = 48  # up to this many fish of a species, all pairs beat building a tree
+FEW_ASKED = 8  # nearest mates asked for at most 1 fish in 8: query only those (large species)
 
 
 class Perception:
@@ -38,6 +39,7 @@ class Perception:
         self._trees: dict[int, cKDTree | None] = {}
         self._positions: np.ndarray = np.zeros((0, 3))
         self._all: tuple[int, np.ndarray, np.ndarray] | None = None
+        self._small: tuple[int, np.ndarray, np.ndarray] | None = None  # small species only
         # (BRUTE_FORCE_MAX, small species' members, their starts, large species' members)
         self._mate_groups: tuple[int, np.ndarray, np.ndarray, list[np.ndarray]] | None = None
         self._intruders: tuple[np.ndarray, np.ndarray] | None = None  # this step's answer
@@ -49,6 +51,7 @@ class Perception:
         """A new step: forget the indices, remember the positions they will be built from."""
         self._trees.clear()
         self._all = None
+        self._small = None
         self._intruders = None
         self._positions = positions
 
@@ -58,21 +61,30 @@ class Perception:
         Species of at most :data:`BRUTE_FORCE_MAX` fish are answered all pairs in one
         compiled call for all of them; larger ones through their kd-tree."""
         if self._all is None or self._all[0] < k:
+            kk, d, j = self._small_species(k)
+            d, j = d.copy(), j.copy()
+            for members in self._groups()[2]:
+                d[members], j[members] = self._query(members, kk)
+            self._all = (kk, d, j)
+        _, d, j = self._all
+        return d[:, :k], j[:, :k]
+
+    def _small_species(self, k: int) -> tuple[int, np.ndarray, np.ndarray]:
+        """The nearest mates (>= ``k``) of the fish of small social species, all pairs in
+        one compiled call, once per step; rows of other fish are inf / -1."""
+        if self._small is None or self._small[0] < k:
             kk = max(k, 2)
             n = self.species_index.size
             d = np.full((n, kk), np.inf)
             j = np.full((n, kk), -1, dtype=np.int64)
-            order, starts, large = self._groups()
+            order, starts, _ = self._groups()
             if starts.size > 1:
                 from btstudio.fish.kernels import nearest_mates_grouped
 
                 points = np.ascontiguousarray(self._positions, dtype=float)
                 nearest_mates_grouped(points, order, starts, kk, d, j)
-            for members in large:
-                d[members], j[members] = self._query(members, kk)
-            self._all = (kk, d, j)
-        _, d, j = self._all
-        return d[:, :k], j[:, :k]
+            self._small = (kk, d, j)
+        return self._small
 
     def _groups(self) -> tuple[np.ndarray, np.ndarray, list[np.ndarray]]:
         """The social species' members: the small ones (all pairs) as one concatenated
@@ -103,11 +115,29 @@ class Perception:
         """Distances and fish indices of the ``k`` nearest other fish of the same species.
 
         Shapes (len(fish), k); missing neighbours have distance ``inf`` and index -1.
-        All fish are answered in one query per species per step (cached).
+        All fish are answered in one query per species per step (cached), except when a
+        few fish ask before that (at most 1 in :data:`FEW_ASKED`) and there are species
+        too large for all pairs: their kd-trees then answer only the fish asking (the
+        same answers, per point; the step's full cache stays unbuilt).
         """
-        d, j = self.nearest_mates_all(k)
         fish = np.asarray(fish, dtype=np.int64)
+        large = self._groups()[2]
+        if large and (self._all is None or self._all[0] < k) and fish.size * FEW_ASKED <= self.n:
+            kk, small_d, small_j = self._small_species(k)
+            d, j = small_d[fish, :k], small_j[fish, :k]
+            for members in large:
+                rows = np.flatnonzero(np.isin(fish, members))
+                if rows.size:
+                    ld, lj = self._query(fish[rows], kk)
+                    d[rows], j[rows] = ld[:, :k], lj[:, :k]
+            return d, j
+        d, j = self.nearest_mates_all(k)
         return d[fish], j[fish]
+
+    @property
+    def n(self) -> int:
+        """How many fish there are."""
+        return int(self.species_index.size)
 
     def _query(self, fish: IntArray, k: int) -> tuple[np.ndarray, np.ndarray]:
         fish = np.asarray(fish, dtype=np.int64)

@@ -47,3 +47,26 @@ def test_own_points_in_leaf_order_match_a_plain_query() -> None:
     assert np.array_equal(d, d0) and np.array_equal(i, i0)
     scan = kdtree_neighbours(pos, 0.1, 4)
     assert np.array_equal(scan.index, np.where(np.isfinite(d0[:, 1:]), i0[:, 1:], 300))
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_a_few_fish_asking_get_the_answers_of_the_whole_step(seed: int) -> None:
+    """With a species too large for all pairs, a few fish asking are answered through its
+    kd-tree alone (the step's full table unbuilt): the same bits as the full table."""
+    rng = np.random.default_rng(seed)
+    species = np.concatenate([np.zeros(120, dtype=np.int64), rng.integers(1, 3, 30)])
+    pos = rng.random((species.size, 3)) * 0.5
+    pos[5] = pos[6]  # two coincident fish of the large species
+    social = np.array([True, True, False])
+    asked = np.sort(rng.choice(species.size, 12, replace=False))
+    asked[0] = 5
+    k = int(rng.integers(1, 5))
+    few = Perception(species, social)
+    few.invalidate(pos)
+    got = few.nearest_mates(asked, k)
+    assert few._all is None  # answered without the full table
+    whole = Perception(species, social)
+    whole.invalidate(pos)
+    d, j = whole.nearest_mates_all(k)
+    assert got[0].tobytes() == d[asked].tobytes()
+    assert np.array_equal(got[1], j[asked])
