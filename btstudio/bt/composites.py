@@ -35,6 +35,7 @@ from btstudio.bt.status import (
     count_true,
     filled,
     positions,
+    zeros,
 )
 from btstudio.registry import NodeKind, NodeSpec, ParamSpec, ParamType
 
@@ -323,7 +324,7 @@ class PrioritySelector(Node):
         elif self.every > 0:
             start_at = self._plan(ctx, agents, previous)
         else:
-            start_at = np.zeros(n, dtype=np.intp)
+            start_at = zeros(n)
         yield from _run_in_order(self, ctx, agents, start_at, NOT_FAILED, out, now)
         yield from _abort_left_behind(self, ctx, agents, previous, now)
         running_child[agents] = now

@@ -109,6 +109,18 @@ class Node:
             yield Event(EventKind.RETURNED, self, agents, statuses)
         return statuses
 
+    def book(self, ctx: TickContext, agents: IntArray, statuses: StatusArray) -> None:
+        """The bookkeeping after :meth:`update` alone (RUNNING flags, this tick's
+        statuses): for a transparent node that starts nothing and keeps no state."""
+        index = self.index
+        if len(agents) == 1:
+            agent, status = agents[0], statuses[0]
+            ctx.state.running[index, agent] = status == RUNNING
+            ctx.node_status[index, agent] = status
+        else:
+            ctx.state.running[index][agents] = IS_RUNNING[statuses]
+            ctx.node_status[index][agents] = statuses
+
     def abort(self, ctx: TickContext, agents: IntArray) -> AbortGen:
         """Abort the agents of ``agents`` for which this node is RUNNING (others: no-op).
 

@@ -89,6 +89,7 @@ class TreeRunner:
         self.last_summary: TickSummary | None = None
         self.debugging = False  # set by an attached Debugger
         self._in_tick = False
+        self._everyone = np.zeros(0, dtype=np.intp)  # _select's range of all agents
 
     # -- population ----------------------------------------------------------------
     @property
@@ -174,8 +175,13 @@ class TreeRunner:
             raise RuntimeError(f"cannot {what} while a tick is in progress")
 
     def _select(self, agents: Sequence[int] | IntArray | None) -> IntArray:
-        if agents is None:
-            return np.arange(self.state.count, dtype=np.intp)
+        if agents is None:  # everyone: a kept read-only range (nodes only read ``agents``)
+            everyone = self._everyone
+            if everyone.shape[0] != self.state.count:
+                everyone = np.arange(self.state.count, dtype=np.intp)
+                everyone.flags.writeable = False
+                self._everyone = everyone
+            return everyone
         idx = np.unique(np.asarray(agents, dtype=np.intp))
         if len(idx) and (idx[0] < 0 or idx[-1] >= self.state.count):
             raise IndexError(f"agent index out of range 0..{self.state.count - 1}")

@@ -120,6 +120,21 @@ def positions(count: int) -> np.ndarray:
     return _RANGES[count]
 
 
+_ZEROS: list[np.ndarray] = []
+
+
+def zeros(count: int) -> np.ndarray:
+    """``np.zeros(count, dtype=intp)``, read-only (kept for small counts): child
+    indices that a caller only reads."""
+    if count > TEMPLATE_MAX:
+        return np.zeros(count, dtype=STATUS_DTYPE)
+    while len(_ZEROS) <= count:
+        z = np.zeros(len(_ZEROS), dtype=STATUS_DTYPE)
+        z.flags.writeable = False
+        _ZEROS.append(z)
+    return _ZEROS[count]
+
+
 _TRUES: list[np.ndarray] = []
 
 

@@ -51,6 +51,16 @@ class SubTree(Decorator):
     def update(self, ctx: TickContext, agents: IntArray, starting: np.ndarray | None) -> TickGen:
         return (yield from self.child.tick(ctx, agents))
 
+    def tick(self, ctx: TickContext, agents: IntArray) -> TickGen:
+        """:meth:`Node.tick` without its starting logic (the node keeps no state and
+        ignores ``starting``): the child's tick, then :meth:`Node.book`. While someone
+        listens, the full :meth:`Node.tick` (its events)."""
+        if ctx.listening:
+            return (yield from Node.tick(self, ctx, agents))
+        statuses = yield from self.child.tick(ctx, agents)
+        self.book(ctx, agents, statuses)
+        return statuses
+
 
 def is_subtree(node: Node) -> bool:
     """Whether ``node`` is a resolved SubTree node."""

@@ -38,6 +38,7 @@ HASH_SKIP = WIRING | {
     "_layout_seen",
     "_flow_stack",
     "_small",
+    "_everyone",
     "includes",
     "overrides",
 }
