@@ -35,8 +35,6 @@ HASH_SKIP = WIRING | {
     "_mate_groups",
     "_intruders",
     "_species_order",
-    "_layout_seen",
-    "_flow_stack",
     "_small",
     "_everyone",
     "includes",

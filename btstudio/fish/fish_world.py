@@ -81,8 +81,6 @@ class FishWorld:
         self._rest_pos = np.array([p.position for p in sim.rest_places], dtype=float).reshape(-1, 3)
         self._rest_radius = np.array([p.radius for p in sim.rest_places], dtype=float)
         self._layout_ready = False
-        self._layout_seen: tuple[bytes, ...] = ()  # the layout's bytes at the last check
-        self._flow_stack: tuple[object, np.ndarray, np.ndarray] | None = None  # flow_tables
         self.begin_step()
 
     # -- per step ------------------------------------------------------------------
@@ -170,28 +168,21 @@ class FishWorld:
         if not self._layout_ready:
             obs = self.sim.obstacles
             size = self.sim.tank.size
-            seen = (size.tobytes(), obs.centres.tobytes(), obs.radii.tobytes())
-            if seen != self._layout_seen:  # the digest only when the raw bytes changed
+            if not self.navigator.same_layout(size, obs.centres, obs.radii):  # else no digest
                 # cells of 2.5 cm, coarser in huge tanks so the grid stays under ~60k cells
                 self.navigator.cell = max(0.025, float(np.prod(size) / 60000.0) ** (1.0 / 3.0))
                 self.navigator.update_layout(size, obs.centres, obs.radii)
-                self._layout_seen = seen
             self._layout_ready = True
         return self.navigator.field_to(self._rest_pos[place])
 
     def flow_tables(self) -> tuple[np.ndarray, np.ndarray]:
         """The ``next_cell`` grids of every rest place's flow field stacked (shape
         (places, nx, ny, nz, 3)) and the grid's cell size, for the compiled
-        GoToRestPlace; built at first use and again after the layout changed."""
+        GoToRestPlace (the navigator keeps them until the layout changes)."""
         if not len(self._rest_radius):
             return np.zeros((1, 1, 1, 1, 3), dtype=np.int64), np.ones(3)
-        first = self.flow_field(0)  # the step's layout check
-        grid = first.grid
-        if self._flow_stack is None or self._flow_stack[0] is not grid:
-            fields = [first] + [self.flow_field(p) for p in range(1, len(self._rest_radius))]
-            stack = np.ascontiguousarray(np.stack([f.next_cell for f in fields]), dtype=np.int64)
-            self._flow_stack = (grid, stack, np.ascontiguousarray(grid.cell_size, dtype=float))
-        return self._flow_stack[1], self._flow_stack[2]
+        grid = self.flow_field(0).grid  # the step's layout check
+        return self.navigator.stacked_next_cells(self._rest_pos), grid.cell_size
 
     def prepare_navigation(self) -> None:
         """Build the flow fields of every rest place now (instead of at first use)."""
@@ -201,7 +192,6 @@ class FishWorld:
     def layout_changed(self) -> None:
         """Decoration moved: the navigator re-checks the layout at next use."""
         self._layout_ready = False
-        self._layout_seen = ()
 
     def tree_view(self, fish: IntArray, profiles: Mapping[str, int]) -> TreeView:
         return TreeView(self, np.asarray(fish, dtype=np.int64), dict(profiles))

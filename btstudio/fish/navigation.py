@@ -262,6 +262,10 @@ def layout_key(size: np.ndarray, centres: np.ndarray, radii: np.ndarray) -> str:
     return h.hexdigest()
 
 
+def _raw_layout(size: np.ndarray, centres: np.ndarray, radii: np.ndarray) -> tuple[bytes, ...]:
+    return tuple(np.asarray(a, dtype=float).tobytes() for a in (size, centres, radii))
+
+
 def bounded_cell(size: np.ndarray, cell: float) -> float:
     """``cell``, grown just enough that a grid over ``size`` has at most ``NAV_CELLS_MAX``
     cells."""
@@ -288,7 +292,24 @@ class Navigator:
         self._key = ""
         self._fields: dict[tuple[float, float, float], FlowField] = {}
         self._exact: dict[bytes, FlowField] = {}  # by the goal's exact bytes (fast path)
+        self._raw: tuple[bytes, ...] = ()  # the last layout's raw bytes (cheap re-check)
+        self._stack: tuple[bytes, np.ndarray] | None = None  # stacked_next_cells' answer
         self.rebuilds = 0
+
+    def same_layout(self, size: np.ndarray, centres: np.ndarray, radii: np.ndarray) -> bool:
+        """Whether the layout is byte for byte the last one :meth:`update_layout` saw (a
+        cheap check before its digest)."""
+        return self.grid is not None and self._raw == _raw_layout(size, centres, radii)
+
+    def stacked_next_cells(self, goals: np.ndarray) -> np.ndarray:
+        """The ``next_cell`` grids of the flow fields toward each of ``goals`` stacked,
+        shape (goals, nx, ny, nz, 3) (kept until the layout or the goals change)."""
+        goals = np.ascontiguousarray(goals, dtype=float)
+        key = goals.tobytes()
+        if self._stack is None or self._stack[0] != key:
+            cells = [self.field_to(goal).next_cell for goal in goals]
+            self._stack = (key, np.ascontiguousarray(np.stack(cells), dtype=np.int64))
+        return self._stack[1]
 
     def update_layout(self, size: np.ndarray, centres: np.ndarray, radii: np.ndarray) -> bool:
         """Rebuild the grid if the layout differs from the last one; True if rebuilt."""
@@ -298,8 +319,10 @@ class Navigator:
         self.grid = NavGrid.build(size, centres, radii, self.clearance, self.cell)
         self.cell = self.grid.cell  # grown on a big tank (bounded_cell)
         self._key = key
+        self._raw = _raw_layout(size, centres, radii)
         self._fields.clear()
         self._exact.clear()
+        self._stack = None
         self.rebuilds += 1
         return True
 
