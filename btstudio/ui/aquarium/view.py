@@ -48,7 +48,7 @@ from btstudio.render.scene import SceneBuilder, SceneGeometry
 from btstudio.ui.aquarium.follow import follow_camera
 from btstudio.ui.aquarium.gl_window import GLWindow
 from btstudio.ui.aquarium.interpolate import blend_alpha, interpolate
-from btstudio.ui.aquarium.labels import paint_labels
+from btstudio.ui.aquarium.labels import LabelSprites
 from btstudio.ui.aquarium.sim_loop import SimLoop
 
 if TYPE_CHECKING:
@@ -143,6 +143,7 @@ class AquariumView(QWidget):
         self._last_mouse: QPointF | None = None
         self._dragged = False
         self._labels: list[tuple[float, float, str]] = []
+        self.label_sprites = LabelSprites()
         self.timer = QTimer(self)
         self.timer.setInterval(FRAME_MS)
         self.timer.timeout.connect(self.gl_window.update)
@@ -293,7 +294,7 @@ class AquariumView(QWidget):
 
     def _paint_text(self, painter: QPainter) -> None:
         if self._labels:
-            paint_labels(painter, self._labels)
+            self.label_sprites.paint(painter, self._labels, painter.device().devicePixelRatioF())
         if self.show_fps:
             painter.setPen(QColor(230, 240, 245))
             painter.drawText(10, 18, self.stats_text())

@@ -196,3 +196,20 @@ def test_the_view_draws_fewer_frames_while_the_simulation_runs_flat_out(panel, q
     view.pause()
     qtbot.waitUntil(lambda: view.timer.interval() == FRAME_MS, timeout=10000)
     assert not view.loop.saturated
+
+
+def test_a_label_is_laid_out_once_and_drawn_above_its_fish(panel) -> None:  # type: ignore[no-untyped-def]
+    view = panel.view
+    view.select(0)
+    plain = view.grabFramebuffer()
+    view.set_overlay("labels", True)
+    first, again = view.grabFramebuffer(), view.grabFramebuffer()
+    assert len(view._labels) == 1 and view.label_sprites.painted == 1  # the same text: cached
+    x, y, text = view._labels[0]
+    assert text.startswith(view.source.describe_fish(0).split(" ")[1])  # species name
+    for image in (first, again):  # the dark box just above the anchor, not below it
+        above = [plain.pixelColor(int(x), int(y) - 12 + dy) for dy in range(3)]
+        labelled = [image.pixelColor(int(x), int(y) - 12 + dy) for dy in range(3)]
+        assert any(a != b for a, b in zip(above, labelled, strict=True))
+        below = (int(x) - 60, int(y) + 30)
+        assert image.pixelColor(*below) == plain.pixelColor(*below)
