@@ -30,7 +30,26 @@ def _body_width(t: Array, length: float) -> Array:
 def fish_outline(joints: Array) -> LineSet:
     """Closed contours around a fish's spine ``joints`` (J, 3), snout first: in its
     vertical plane (reads from the side) and in its horizontal plane (from above), each
-    drawn twice a few millimetres apart so the outline reads even with 1 px lines."""
+    drawn twice a few millimetres apart so the outline reads even with 1 px lines.
+
+    One compiled call (:mod:`.outline_kernels`, imported here: only drawing needs it);
+    :func:`fish_outline_reference` is the same in numpy.
+    """
+    joints = np.ascontiguousarray(joints, dtype=np.float64)
+    if len(joints) < 2 or float(np.sqrt((np.diff(joints, axis=0) ** 2).sum(axis=1)).sum()) <= 1e-9:
+        return LineSet.empty()
+    from btstudio.render.outline_kernels import outline_segments
+
+    segments = outline_segments(joints, _MARGINS, _WIDTHS)
+    return LineSet(segments.astype(np.float32), _outline_colours(len(segments)))
+
+
+_MARGINS = np.array([OUTLINE_MARGIN, 1.7 * OUTLINE_MARGIN])  # a doubled line reads as bold
+_WIDTHS = np.array([1.0, 0.7])  # the vertical, the horizontal half-width: fish are tall
+
+
+def fish_outline_reference(joints: Array) -> LineSet:
+    """:func:`fish_outline` in numpy (the tests' oracle for the kernel)."""
     joints = np.asarray(joints, float)
     if len(joints) < 2:
         return LineSet.empty()

@@ -73,3 +73,23 @@ def test_pellets_are_at_least_8_pixels_across_at_the_default_camera() -> None:
     px, _ = project(verts, camera.view_projection(1280, 720), 1280, 720)
     extent = px.max(axis=0) - px.min(axis=0)
     assert extent.min() >= 8.0
+
+
+def test_the_compiled_outline_equals_its_numpy_reference() -> None:
+    """Random spines (2 to 12 joints, mm to dm long), straight, vertical, curled."""
+    from btstudio.render.feedback import fish_outline_reference
+
+    rng = np.random.default_rng(11)
+    cases = [_fish(0.4), np.array([[0.5, 0.2, 0.2], [0.5, 0.15, 0.2]])]  # a vertical fish
+    for i in range(300):
+        joints = np.cumsum(rng.normal(size=(int(rng.integers(2, 13)), 3)), axis=0)
+        joints *= 10.0 ** rng.uniform(-3, -1)
+        if i % 5 == 0:
+            joints[:, 1] = 0.3  # flat
+        cases.append(joints)
+    for joints in cases:
+        ours, reference = fish_outline(joints), fish_outline_reference(joints)
+        assert ours.segments.shape == reference.segments.shape
+        assert np.allclose(ours.segments, reference.segments, rtol=0, atol=1e-7)
+        assert np.array_equal(ours.colours, reference.colours)
+    assert len(fish_outline(np.zeros((5, 3)))) == len(fish_outline_reference(np.zeros((5, 3))))
