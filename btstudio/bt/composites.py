@@ -34,6 +34,7 @@ from btstudio.bt.status import (
     all_true,
     count_true,
     filled,
+    nobody,
     positions,
     zeros,
 )
@@ -116,6 +117,13 @@ def _run_in_order(
         stops = count_true(stop)
         if not stops:
             continue
+        if stops == n and alive is None:  # everybody stops at once, here (reach: all)
+            out[:] = st
+            if running_at is not None:
+                running = IS_RUNNING[st]
+                if count_true(running):
+                    running_at[running] = k
+            return nobody(n)
         if stops == len(st):
             stopped, stopped_st = reach, st
         else:

@@ -135,6 +135,20 @@ def zeros(count: int) -> np.ndarray:
     return _ZEROS[count]
 
 
+_NOBODY: list[np.ndarray] = []
+
+
+def nobody(count: int) -> np.ndarray:
+    """A read-only boolean array of ``count`` False values (kept for small counts)."""
+    if count > TEMPLATE_MAX:
+        return np.zeros(count, dtype=bool)
+    while len(_NOBODY) <= count:
+        f = np.zeros(len(_NOBODY), dtype=bool)
+        f.flags.writeable = False
+        _NOBODY.append(f)
+    return _NOBODY[count]
+
+
 _TRUES: list[np.ndarray] = []
 
 
