@@ -15,6 +15,7 @@ import numpy as np
 from btstudio.bt.agent_state import IntArray
 from btstudio.bt.context import TickContext
 from btstudio.bt.leaves import condition
+from btstudio.bt.status import count_true
 from btstudio.fish.food_choice import choose_food
 from btstudio.fish.leaves.base import CONDITIONS, world_of
 from btstudio.fish.territory import intruders
@@ -41,8 +42,11 @@ F = ParamType.FLOAT
 )
 def is_panicking(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any:
     """threat x (1 + stress_sensitivity x stress) x sensitivity > panic.threshold:
-    stressed fish are jumpier and panic at weaker threats."""
+    stressed fish are jumpier and panic at weaker threats. No threat anywhere (most
+    ticks): nobody panics (the threshold is never negative)."""
     base, f = world_of(ctx, agents)
+    if not count_true(base.threats.level):
+        return np.zeros(len(f), dtype=bool)
     t = base.traits
     felt = base.threats.level[f] * (1.0 + t["panic.stress_sensitivity"][f] * base.needs.stress[f])
     return felt * params["sensitivity"] > t["panic.threshold"][f]
