@@ -59,14 +59,48 @@ _STEP_PHASE = 2.0 * math.pi / LATTICE
 
 
 @njit(cache=True, nogil=True, inline="always")
-def _lerp(params: np.ndarray, col: int, s: float) -> float:
-    a = params[col]
-    return a + (params[col + 1] - a) * s
+def _lerp(params: np.ndarray, i: int, col: int, s: float) -> float:
+    a = params[i, col]
+    return a + (params[i, col + 1] - a) * s
+
+
+@njit(cache=True, nogil=True)
+def _matvec(
+    powers: np.ndarray,
+    lay: int,
+    k: int,
+    x: np.ndarray,
+    i: int,
+    rows: int,
+    size: int,
+    out: np.ndarray,
+) -> None:
+    """``out[:rows] = powers[lay, k, :rows, :size] @ x[i, :size]``, four rows at a time:
+    each row's sum keeps its order (same bits), the four chains overlap in the CPU."""
+    m = powers[lay, k]
+    r = 0
+    while r + 4 <= rows:
+        a0 = a1 = a2 = a3 = 0.0
+        for c in range(size):
+            xc = x[i, c]
+            a0 += m[r, c] * xc
+            a1 += m[r + 1, c] * xc
+            a2 += m[r + 2, c] * xc
+            a3 += m[r + 3, c] * xc
+        out[r], out[r + 1], out[r + 2], out[r + 3] = a0, a1, a2, a3
+        r += 4
+    while r < rows:
+        acc = 0.0
+        for c in range(size):
+            acc += m[r, c] * x[i, c]
+        out[r] = acc
+        r += 1
 
 
 @njit(cache=True, nogil=True)
 def _advance_spring(
     x: np.ndarray,
+    i: int,
     tmp: np.ndarray,
     lat: int,
     steps: int,
@@ -74,27 +108,26 @@ def _advance_spring(
     size: int,
     powers: np.ndarray,
     inputs: np.ndarray,
+    lay: int,
 ) -> int:
-    """``steps`` lattice steps of one chain (``Phi^k`` at once, k <= LATTICE); new lattice."""
+    """``steps`` lattice steps of fish ``i``'s chain (``Phi^k`` at once, k <= LATTICE,
+    layout ``lay``'s tables); the new lattice point."""
     while steps > 0:
         k = min(steps, LATTICE)
-        pk = powers[k]
-        gk = inputs[lat, k]
+        _matvec(powers, lay, k, x, i, size, size, tmp)
         for r in range(size):
-            acc = 0.0
-            for c in range(size):
-                acc += pk[r, c] * x[c]
-            tmp[r] = acc + drive * gk[r]
-        for r in range(size):
-            x[r] = tmp[r]
+            x[i, r] = tmp[r] + drive * inputs[lay, lat, k, r]
         lat = (lat + k) % LATTICE
         steps -= k
     return lat
 
 
 @njit(cache=True, nogil=True)
-def measure_beat(beat: np.ndarray, lateral: float, dt: float, past: float, dtheta: float) -> None:
-    """Track the drawn tail beat: its lateral excursion over each drive cycle.
+def measure_beat(
+    beat: np.ndarray, i: int, lateral: float, dt: float, past: float, dtheta: float
+) -> None:
+    """Track fish ``i``'s drawn tail beat (row ``i`` of ``beat``): its lateral excursion
+    over each drive cycle.
 
     ``lateral`` is the tail joint's offset from the snout along the path's side vector
     at the head; ``past`` the drive phase beyond the cycle's end if the cycle ended in
@@ -102,19 +135,19 @@ def measure_beat(beat: np.ndarray, lateral: float, dt: float, past: float, dthet
     cycle's peak-to-peak excursion and its duration (the end time interpolated inside
     the frame) become the achieved amplitude and frequency.
     """
-    beat[0] = min(beat[0], lateral)
-    beat[1] = max(beat[1], lateral)
+    beat[i, 0] = min(beat[i, 0], lateral)
+    beat[i, 1] = max(beat[i, 1], lateral)
     if past < 0.0 or dtheta <= 0.0:
-        beat[2] += dt
+        beat[i, 2] += dt
         return
     after = dt * min(past / dtheta, 1.0)  # time from the cycle's end to now
-    period = beat[2] + dt - after
-    if beat[1] >= beat[0] and period > 0.0 and not math.isnan(beat[2]):
-        beat[3] = beat[1] - beat[0]
-        beat[4] = 1.0 / period
-    beat[0] = lateral
-    beat[1] = lateral
-    beat[2] = after
+    period = beat[i, 2] + dt - after
+    if beat[i, 1] >= beat[i, 0] and period > 0.0 and not math.isnan(beat[i, 2]):
+        beat[i, 3] = beat[i, 1] - beat[i, 0]
+        beat[i, 4] = 1.0 / period
+    beat[i, 0] = lateral
+    beat[i, 1] = lateral
+    beat[i, 2] = after
 
 
 @njit(cache=True, nogil=True)
@@ -182,58 +215,56 @@ def update_frame(
     cs = np.empty((s_max, 2))
     beta = 1.0 - math.exp(-dt / BLEND_TIME)
     rad = math.pi / 180.0
+    last_sm, alpha = math.nan, 1.0
     for i in range(n):
-        p = params[i]
         s = segs[i]
         lay = layout[i]
         body = length[i]
         # gait: smoothed speed -> tail-beat frequency and amplitude
-        sm = p[P_SPEED_SMOOTHING]
-        alpha = 1.0 if sm <= 0 else 1.0 - math.exp(-dt / sm)
-        v = vel[i]
-        speed_now = math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
+        sm = params[i, P_SPEED_SMOOTHING]
+        if sm != last_sm:  # one exp per run of fish with the same setting
+            last_sm = sm
+            alpha = 1.0 if sm <= 0 else 1.0 - math.exp(-dt / sm)
+        v0, v1, v2 = vel[i, 0], vel[i, 1], vel[i, 2]
+        speed_now = math.sqrt(v0 * v0 + v1 * v1 + v2 * v2)
         speed[i] += alpha * (speed_now - speed[i])
         u = speed[i] / body
         uc = max(u, 0.0)
-        amax, uh = p[P_TAIL_AMPLITUDE], p[P_HALF_SPEED]
-        f = min(p[P_STROUHAL] * (uc + uh) / amax, p[P_MAX_FREQUENCY])
+        amax, uh = params[i, P_TAIL_AMPLITUDE], params[i, P_HALF_SPEED]
+        f = min(params[i, P_STROUHAL] * (uc + uh) / amax, params[i, P_MAX_FREQUENCY])
         half_tail = 0.5 * (amax * uc / (uc + uh)) * body
         freq[i] = f
         amplitude[i] = 2.0 * half_tail
         # spring spine on the phase lattice
         dtheta = 2.0 * math.pi * f * dt
-        drive = half_tail * p[P_DRIVE_SCALE]
+        drive = half_tail * params[i, P_DRIVE_SCALE]
         total = frac[i] + dtheta / _STEP_PHASE
         steps = int(math.floor(total))
         frac[i] = total - steps
         size = 2 * s
-        xi = x[i]
         lat_before = lattice[i]
-        lat = _advance_spring(xi, tmp, lat_before, steps, drive, size, powers[lay], inputs[lay])
+        lat = _advance_spring(x, i, tmp, lat_before, steps, drive, size, powers, inputs, lay)
         lattice[i] = lat
-        phi = powers[lay, 1]
-        gam = inputs[lay, lat, 1]  # one step's input from this lattice point = level * gamma
         fr = frac[i]
+        _matvec(powers, lay, 1, x, i, s, size, tmp)
         for r in range(s):
-            acc = 0.0
-            for c in range(size):
-                acc += phi[r, c] * xi[c]
-            ahead = acc + drive * gam[r]
-            z[i, r] = xi[r] + fr * (ahead - xi[r])
+            # one step's input from this lattice point = level * gamma
+            ahead = tmp[r] + drive * inputs[lay, lat, 1, r]
+            z[i, r] = x[i, r] + fr * (ahead - x[i, r])
         theta = (lat + fr) * _STEP_PHASE
         # blend, dropping in tight turns (last frame's turn)
-        span = p[P_TURN_END] - p[P_TURN_START]
-        drop = min(max((turn[i] * (180.0 / math.pi) - p[P_TURN_START]) / span, 0.0), 1.0)
-        factor = 1.0 - drop * (1.0 - p[P_TURN_MIN] / 100.0)
-        blend[i] += beta * (p[P_BLEND] / 100.0 * factor - blend[i])
-        b = blend[i] * p[P_WAVE_GAIN]
+        span = params[i, P_TURN_END] - params[i, P_TURN_START]
+        drop = min(max((turn[i] * (180.0 / math.pi) - params[i, P_TURN_START]) / span, 0.0), 1.0)
+        factor = 1.0 - drop * (1.0 - params[i, P_TURN_MIN] / 100.0)
+        blend[i] += beta * (params[i, P_BLEND] / 100.0 * factor - blend[i])
+        b = blend[i] * params[i, P_WAVE_GAIN]
         m = mode[i]
-        lag = p[P_STAGE_LAG]
+        lag = params[i, P_STAGE_LAG]
         if m == 0:
             for j in range(s):
                 offsets[i, j] = z[i, j] * b
         elif m == 1:
-            gain = (p[P_TAIL_GAIN] - 1.0) / max(s - 1, 1)
+            gain = (params[i, P_TAIL_GAIN] - 1.0) / max(s - 1, 1)
             top = 1.0 + gain * (s - 1)
             for j in range(s):
                 prof = (1.0 + gain * j) / top
@@ -243,53 +274,52 @@ def update_frame(
                 offsets[i, j] = 0.0
         # the path: new support points, head first, optionally smoothed
         cap = capacity[i]
-        ri = ring[i]
-        nw, cnt = pk.push(ri, newest[i], count[i], cap, spacing[i], pos[i])
+        nw, cnt = pk.push(ring, i, newest[i], count[i], cap, spacing[i], pos)
         newest[i] = nw
-        nraw = pk.logical_path(ri, nw, cnt, cap, pos[i], raw)
+        nraw = pk.logical_path(ring, i, nw, cnt, cap, pos, raw)
         raw_count[i] = nraw
-        smoothing = p[P_SMOOTHING] > 0.5
+        smoothing = params[i, P_SMOOTHING] > 0.5
         if smoothing:
             npath = pk.subdivide_path(raw, nraw, smooth)
             path = smooth
         else:
             npath = nraw
             path = raw
-        fi = fwd[i]
-        pk.frames(path, npath, fi, ups[i], world_up, tangent, side, small)
-        ci = centre[i]
-        tail = pk.bend(path, side, npath, s, offsets[i], bones[i], fi, windows[lay], ci, rel)
+        pk.frames(path, npath, fwd, ups, i, world_up, tangent, side, small)
+        tail = pk.bend(path, side, npath, s, i, offsets, bones, fwd, windows, lay, centre, rel)
         for j in range(s + 1, s_max + 1):
             for c in range(3):
-                ci[j, c] = ci[s, c]
+                centre[i, j, c] = centre[i, s, c]
         # turn over the body: head tangent against the tail section's tangent
+        fx, fy, fz = fwd[i, 0], fwd[i, 1], fwd[i, 2]
         hx, hy, hz = tangent[0, 0], tangent[0, 1], tangent[0, 2]
         hn = math.sqrt(hx * hx + hy * hy + hz * hz)
         if hn <= _EPS:
-            hx, hy, hz = fi[0], fi[1], fi[2]
+            hx, hy, hz = fx, fy, fz
         else:
-            hx, hy, hz = hx / max(hn, _EPS), hy / max(hn, _EPS), hz / max(hn, _EPS)
+            hn = 1.0 / hn
+            hx, hy, hz = hx * hn, hy * hn, hz * hn
         qx, qy, qz = tangent[tail, 0], tangent[tail, 1], tangent[tail, 2]
         qn = math.sqrt(qx * qx + qy * qy + qz * qz)
         if qn <= _EPS:
-            qx, qy, qz = fi[0], fi[1], fi[2]
+            qx, qy, qz = fx, fy, fz
         else:
-            qx, qy, qz = qx / max(qn, _EPS), qy / max(qn, _EPS), qz / max(qn, _EPS)
+            qn = 1.0 / qn
+            qx, qy, qz = qx * qn, qy * qn, qz * qn
         turn[i] = math.acos(min(max(hx * qx + hy * qy + hz * qz, -1.0), 1.0))
         tail_raw = tail // 2 if smoothing else tail
         count[i] = min(max(tail_raw + 2 + TRIM_MARGIN - 1, 1), cnt)
         # stiffness, frames
-        ji = joints[i]
-        pk.stiffen(ci, bones[i], s, p[P_STIFFNESS], ji, d, perp, cs)
+        pk.stiffen(centre, i, bones, s, params[i, P_STIFFNESS], joints, d, perp, cs)
         for j in range(s + 1, s_max + 1):
             for c in range(3):
-                ji[j, c] = ji[s, c]
-        pk.segment_frames(ji, s, ups[i], seg_fwd[i], seg_side[i], seg_up[i], small)
+                joints[i, j, c] = joints[i, s, c]
+        pk.segment_frames(joints, i, s, ups, seg_fwd, seg_side, seg_up, small)
         lateral = 0.0
         for c in range(3):
-            lateral += (ji[s, c] - ji[0, c]) * side[0, c]
+            lateral += (joints[i, s, c] - joints[i, 0, c]) * side[0, c]
         past = (lat + frac[i]) if lat_before + steps >= LATTICE else -1.0
-        measure_beat(beat[i], lateral, dt, past * _STEP_PHASE, dtheta)
+        measure_beat(beat, i, lateral, dt, past * _STEP_PHASE, dtheta)
         for j in range(s, s_max):
             for c in range(3):
                 seg_fwd[i, j, c] = seg_fwd[i, s - 1, c]
@@ -297,15 +327,14 @@ def update_frame(
                 seg_up[i, j, c] = seg_up[i, s - 1, c]
         # fins
         tail_phase = theta - (s if m == 0 else s - 1) * lag
-        sf = min(max(u / p[P_CRUISE], 0.0), 1.0)
-        pect[i] = (pect[i] + _TWO_PI * _lerp(p, P_PECT_RATE, sf) * dt) % _TWO_PI
-        dors[i] = (dors[i] + _TWO_PI * _lerp(p, P_DORSAL_RATE, sf) * dt) % _TWO_PI
-        mean = _lerp(p, P_PECT_ANGLE, sf) * rad
-        amp = _lerp(p, P_PECT_AMPLITUDE, sf) * rad
+        sf = min(max(u / params[i, P_CRUISE], 0.0), 1.0)
+        pect[i] = (pect[i] + _TWO_PI * _lerp(params, i, P_PECT_RATE, sf) * dt) % _TWO_PI
+        dors[i] = (dors[i] + _TWO_PI * _lerp(params, i, P_DORSAL_RATE, sf) * dt) % _TWO_PI
+        mean = _lerp(params, i, P_PECT_ANGLE, sf) * rad
+        amp = _lerp(params, i, P_PECT_AMPLITUDE, sf) * rad
         fins[i, 0] = max(mean + amp * math.sin(pect[i]), 0.0)
-        fins[i, 1] = max(mean + amp * math.sin(pect[i] + p[P_PECT_PHASE] * rad), 0.0)
-        fins[i, 2] = _lerp(p, P_DORSAL_ANGLE, sf) * rad
-        fins[i, 3] = _lerp(p, P_DORSAL_AMPLITUDE, sf) * rad * math.sin(dors[i])
-        fins[i, 4] = (
-            _lerp(p, P_CAUDAL_AMPLITUDE, sf) * rad * math.sin(tail_phase - p[P_CAUDAL_LAG] * rad)
-        )
+        fins[i, 1] = max(mean + amp * math.sin(pect[i] + params[i, P_PECT_PHASE] * rad), 0.0)
+        fins[i, 2] = _lerp(params, i, P_DORSAL_ANGLE, sf) * rad
+        fins[i, 3] = _lerp(params, i, P_DORSAL_AMPLITUDE, sf) * rad * math.sin(dors[i])
+        caudal = _lerp(params, i, P_CAUDAL_AMPLITUDE, sf) * rad
+        fins[i, 4] = caudal * math.sin(tail_phase - params[i, P_CAUDAL_LAG] * rad)

@@ -374,11 +374,12 @@ class Locomotion:
         rc = int(last["raw_count"][fish])
         raw = np.empty((self.cap_max + 1, 3))
         pk.logical_path(
-            st["ring"][fish],
+            st["ring"],
+            fish,
             int(st["newest"][fish]),
             rc - 1,
             int(st["capacity"][fish]),
-            last["head"][fish],
+            last["head"],
             raw,
         )
         support = raw[:rc].copy()
