@@ -21,6 +21,7 @@ import numpy as np
 from numba import njit
 
 from btstudio.anim import path_kernels as pk
+from btstudio.anim.fins import DISPLAY_DAMPING, DISPLAY_DORSAL, DISPLAY_PECTORAL
 
 # columns of the per-fish parameter matrix
 P_STROUHAL = 0
@@ -192,13 +193,15 @@ def update_frame(
     offsets: np.ndarray,
     raw_count: np.ndarray,
     beat: np.ndarray,
+    display: np.ndarray,
 ) -> None:
     """Advance every fish by ``dt``; state arrays in place, pose into the output arrays.
 
     ``fins`` columns: pectoral left, pectoral right, dorsal raise, dorsal, caudal.
     ``beat`` columns (the tail beat as drawn, see :func:`measure_beat`): lowest and
     highest lateral tail excursion of the running beat, its time so far, then the last
-    complete beat's peak-to-peak excursion (m) and frequency (Hz).
+    complete beat's peak-to-peak excursion (m) and frequency (Hz). ``display`` (0..1 per
+    fish) blends in the display posture of :func:`~btstudio.anim.fins.spread_fins`.
     """
     n = pos.shape[0]
     s_max = bones.shape[1]
@@ -338,3 +341,12 @@ def update_frame(
         fins[i, 3] = _lerp(params, i, P_DORSAL_AMPLITUDE, sf) * rad * math.sin(dors[i])
         caudal = _lerp(params, i, P_CAUDAL_AMPLITUDE, sf) * rad
         fins[i, 4] = caudal * math.sin(tail_phase - params[i, P_CAUDAL_LAG] * rad)
+        shown = display[i]
+        if shown > 0.0:  # spread_fins: pectorals wide and stilled, dorsal erected
+            shown = min(shown, 1.0)
+            keep = 1.0 - DISPLAY_DAMPING * shown
+            rest = 1.0 - shown
+            fins[i, 0] = DISPLAY_PECTORAL + (fins[i, 0] * keep - DISPLAY_PECTORAL) * rest
+            fins[i, 1] = DISPLAY_PECTORAL + (fins[i, 1] * keep - DISPLAY_PECTORAL) * rest
+            fins[i, 2] = DISPLAY_DORSAL + (fins[i, 2] - DISPLAY_DORSAL) * rest
+            fins[i, 3] = fins[i, 3] * keep

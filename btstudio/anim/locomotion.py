@@ -33,7 +33,7 @@ import numpy as np
 
 from btstudio.anim import kernels as k
 from btstudio.anim import path_kernels as pk
-from btstudio.anim.fins import FinAngles, FinParams, spread_fins
+from btstudio.anim.fins import FinAngles, FinParams
 from btstudio.anim.gait import SpringTuning
 from btstudio.anim.layout import SpineLayout, parameter_row
 from btstudio.anim.path_smoothing import subdivide
@@ -286,7 +286,8 @@ class Locomotion:
         display: np.ndarray | None = None,
     ) -> Pose:
         """Advance every fish by ``dt`` seconds and return its pose; ``display`` (0..1 per
-        fish) spreads the fins of displaying fish (:func:`~btstudio.anim.fins.spread_fins`)."""
+        fish) spreads the fins of displaying fish (:func:`~btstudio.anim.fins.spread_fins`,
+        applied in the kernel to the fish whose ``display`` is above 0)."""
         n = self.n_fish
         if n == 0:
             return self._empty_pose()
@@ -302,6 +303,10 @@ class Locomotion:
             ups = self._world_up
         else:
             ups = np.ascontiguousarray(np.broadcast_to(np.asarray(up, dtype=np.float64), (n, 3)))
+        if display is None:
+            shown = np.zeros(n)
+        else:
+            shown = np.ascontiguousarray(display, dtype=np.float64).reshape(n)
         s, st = self.s_max, self._state
         joints = np.empty((n, s + 1, 3))
         seg_fwd, seg_side, seg_up = (np.empty((n, s, 3)) for _ in range(3))
@@ -318,7 +323,7 @@ class Locomotion:
             st["ring"], st["newest"], st["count"], st["capacity"], st["spacing"],
             st["pect"], st["dors"],
             joints, seg_fwd, seg_side, seg_up, fins, freq, amplitude,
-            centre, offsets, raw_count, st["beat"],
+            centre, offsets, raw_count, st["beat"], shown,
         )  # fmt: skip
         self._last = {
             "head": pos.copy(),
@@ -329,8 +334,6 @@ class Locomotion:
             "freq": freq,
         }
         fin_angles = FinAngles(fins[:, 0], fins[:, 1], fins[:, 2], fins[:, 3], fins[:, 4])
-        if display is not None and np.any(display > 0.0):
-            fin_angles = spread_fins(fin_angles, display)
         beat = st["beat"]
         return Pose(
             joints,

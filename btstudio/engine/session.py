@@ -126,7 +126,7 @@ class Session:
         self.animate = animate
         self.animation: Locomotion | None = None  # every fish, one pass per step
         self.locomotion: list[FishBlock] = []  # its rows per species
-        self.poses: list[Pose | None] = []
+        self.pose: Pose | None = None  # the population's pose of the last step
         self._species_rows: list[np.ndarray] = []
         self._anim_rows = np.zeros(0, dtype=np.int64)
         if animate:
@@ -177,7 +177,6 @@ class Session:
             self.locomotion.append(
                 FishBlock(self.animation, start, start + idx.size, sp.spine.segments)
             )
-            self.poses.append(None)
         self._anim_rows = np.concatenate([np.zeros(0, np.int64), *self._species_rows])
 
     # -- user events ------------------------------------------------------------------
@@ -308,20 +307,21 @@ class Session:
         if self.animation is None or not self._anim_rows.size:
             return
         f, rows = self.world.fish, self._anim_rows  # a fish's species never changes
-        pose = self.animation.update(
+        self.pose = self.animation.update(
             self.snouts(rows),
             f.velocity[rows],
             f.forward[rows],
             self.world.dt,
             display=self.fish_world.display[rows],  # fins spread in displays and courtship
         )
-        self.poses = [block.pose(pose) for block in self.locomotion]
 
     # -- what the view reads ----------------------------------------------------------
 
     def pose_of_species(self, species: int) -> Pose | None:
         """The latest animation pose of the fish of species ``species`` (world order)."""
-        return self.poses[species] if self.poses else None
+        if self.pose is None:
+            return None
+        return self.locomotion[species].pose(self.pose)  # views, cut when asked for
 
     def slot_of_fish(self, fish: int) -> tuple[TreeSlot, int]:
         """The tree slot a fish runs and its agent index there."""
