@@ -219,6 +219,9 @@ def update_frame(
     beta = 1.0 - math.exp(-dt / BLEND_TIME)
     rad = math.pi / 180.0
     last_sm, alpha = math.nan, 1.0
+    # int(np.int64(1)), not 1: a literal argument makes numba compile _matvec twice
+    # (once for Literal[int](1), once for int64)
+    one = int(np.int64(1))
     for i in range(n):
         s = segs[i]
         lay = layout[i]
@@ -249,7 +252,7 @@ def update_frame(
         lat = _advance_spring(x, i, tmp, lat_before, steps, drive, size, powers, inputs, lay)
         lattice[i] = lat
         fr = frac[i]
-        _matvec(powers, lay, 1, x, i, s, size, tmp)
+        _matvec(powers, lay, one, x, i, s, size, tmp)
         for r in range(s):
             # one step's input from this lattice point = level * gamma
             ahead = tmp[r] + drive * inputs[lay, lat, 1, r]

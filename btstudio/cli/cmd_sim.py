@@ -127,6 +127,7 @@ def run(args: argparse.Namespace) -> int:
 def _run_session(args: argparse.Namespace) -> int:
     """Run the engine session (behaviour trees drive the fish unless ``--steering-only``)."""
     from btstudio.doc.tree_data import TreeData
+    from btstudio.engine.kernel_warmup import warm_kernels
     from btstudio.engine.loading import load_session_inputs, load_world_inputs
     from btstudio.engine.session import Session
     from btstudio.engine.user_events import load_events
@@ -144,6 +145,7 @@ def _run_session(args: argparse.Namespace) -> int:
             )
         check_run_length(args.seconds, aquarium.dt)
         events = load_events(args.events, aquarium.dt) if args.events else []
+        warm_kernels(["sim", "anim"] if args.animate else ["sim"])  # cold cache: 2 processes
         session = Session(
             aquarium,
             species,

@@ -1,0 +1,110 @@
+"""Record the kernel manifest of the cold-start warm-up (:mod:`btstudio.engine.kernel_warmup`).
+
+``python -m btstudio.cli.kernel_manifest_writer`` runs :data:`RECORDED_RUNS` in a fresh
+interpreter on an empty ``NUMBA_CACHE_DIR`` (the warm-up switched off) and rewrites
+``btstudio/engine/kernel_manifest.py`` with every kernel signature each run compiled
+first, callees included. Run it after changing a kernel's arguments; the test
+``tests/engine/test_kernel_manifest.py`` says when it is due.
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from btstudio.engine.kernel_warmup import SWITCH, Entry, describe
+
+RECORDED_RUNS = {
+    "sim": ["sim", "--seconds", "1"],
+    "anim": ["sim", "--seconds", "1", "--animate"],
+}
+"""Group -> ``btstudio`` command; a group holds what its run compiled beyond the earlier."""
+
+MANIFEST_PATH = Path(__file__).resolve().parents[1] / "engine" / "kernel_manifest.py"
+
+
+def record(groups: dict[str, Sequence[str]]) -> dict[str, list[Entry]]:
+    """Run ``btstudio`` commands (group -> argv) in this process, one after the other,
+    and return the kernel signatures each compiled first (callees included)."""
+    import contextlib
+    import gc
+    import io
+
+    from numba.core.dispatcher import Dispatcher
+
+    from btstudio.cli.main import main
+
+    known: set[Entry] = set()
+    out: dict[str, list[Entry]] = {}
+    for group, argv in groups.items():
+        with contextlib.redirect_stdout(io.StringIO()):
+            main(list(argv))
+        found = []
+        for obj in gc.get_objects():
+            if isinstance(obj, Dispatcher) and obj.py_func.__module__.startswith("btstudio."):
+                for sig in obj.signatures:
+                    entry = (obj.py_func.__module__, obj.py_func.__name__, describe(sig))
+                    if entry not in known:
+                        known.add(entry)
+                        found.append(entry)
+        out[group] = sorted(found)
+    return out
+
+
+def _write_manifest(path: Path) -> None:
+    """Record :data:`RECORDED_RUNS` on an empty cache in a child and write the module."""
+    import tempfile
+
+    from btstudio.yamlio import atomic_write_text
+
+    with tempfile.TemporaryDirectory(prefix="btstudio-kernels-") as cache:
+        code = (
+            "from btstudio.cli.kernel_manifest_writer import record, RECORDED_RUNS\n"
+            "print(repr(record(RECORDED_RUNS)))\n"
+        )
+        env = {**os.environ, "NUMBA_CACHE_DIR": cache, SWITCH: "0"}
+        result = subprocess.run(
+            [sys.executable, "-c", code], capture_output=True, text=True, env=env, check=True
+        )
+    recorded: dict[str, list[Entry]] = eval(result.stdout.strip().splitlines()[-1])
+    lines = [
+        '"""Every kernel signature a run compiles (written by ``python -m',
+        "btstudio.cli.kernel_manifest_writer``; read by :mod:`.kernel_warmup`).",
+        "",
+        "``sim``: ``btstudio sim``; ``anim``: what ``--animate`` adds. Entries are (module,",
+        'kernel, repr of the numba argument types)."""',
+        "",
+        "# fmt: off",
+        "MANIFEST: dict[str, list[tuple[str, str, str]]] = {",
+    ]
+    for group, found in recorded.items():
+        lines.append(f'    "{group}": [')
+        for module, name, text in found:
+            lines += ["        (", f'            "{module}",', f'            "{name}",']
+            lines += [f'            "{chunk}"' for chunk in _chunks(text)]
+            lines[-1] += ","
+            lines.append("        ),")
+        lines.append("    ],")
+    lines += ["}", "# fmt: on", ""]
+    atomic_write_text(path, "\n".join(lines))
+
+
+def _chunks(text: str, width: int = 80) -> list[str]:
+    """``text`` cut after ", " into pieces of at most about ``width`` characters."""
+    pieces, line = [], ""
+    for part in text.split(", "):
+        piece = part if not line else ", " + part
+        if line and len(line) + len(piece) > width:
+            pieces.append(line + ", ")
+            line = part
+        else:
+            line += piece
+    return [*pieces, line]
+
+
+if __name__ == "__main__":
+    _write_manifest(MANIFEST_PATH)
+    sys.exit(0)

@@ -1,0 +1,289 @@
+"""Every kernel signature a run compiles (written by ``python -m
+btstudio.cli.kernel_manifest_writer``; read by :mod:`.kernel_warmup`).
+
+``sim``: ``btstudio sim``; ``anim``: what ``--animate`` adds. Entries are (module,
+kernel, repr of the numba argument types)."""
+
+# fmt: off
+MANIFEST: dict[str, list[tuple[str, str, str]]] = {
+    "sim": [
+        (
+            "btstudio.engine.metrics_kernels",
+            "_norm3",
+            "(float64, float64, float64)",
+        ),
+        (
+            "btstudio.engine.metrics_kernels",
+            "sample_counts",
+            "(float64[:, ::1], bool[::1], float64[:, ::1], float64[::1], float64[::1], "
+            "float64[::1], float64[::1], int64[::1], float64[::1], float64[::1], float64, "
+            "int64[:, ::1], float64[:, ::1], float64[::1], int64[::1], float64[::1], "
+            "float64[::1], float64[::1], float64[::1])",
+        ),
+        (
+            "btstudio.fish.kernels",
+            "_before",
+            "(float64, float64)",
+        ),
+        (
+            "btstudio.fish.kernels",
+            "_clip",
+            "(float64, float64, float64)",
+        ),
+        (
+            "btstudio.fish.kernels",
+            "flow_waypoints",
+            "(float64[:, ::1], float64[::1], int64[:, :, :, ::1], int64)",
+        ),
+        (
+            "btstudio.fish.kernels",
+            "nearest_mates_grouped",
+            "(float64[:, ::1], int64[::1], int64[::1], int64, float64[:, ::1], int64[:, ::1])",
+        ),
+        (
+            "btstudio.fish.kernels",
+            "nearest_others",
+            "(float64[:, ::1], int64)",
+        ),
+        (
+            "btstudio.fish.kernels",
+            "rest_approach",
+            "(float64[:, ::1], float64[::1], int64[::1], float64[::1], float64[::1], float64, "
+            "float64)",
+        ),
+        (
+            "btstudio.fish.kernels",
+            "rest_distances",
+            "(float64[:, ::1], float64[:, ::1], int64[::1], float64)",
+        ),
+        (
+            "btstudio.sim.motion_kernels",
+            "integrate_fish",
+            "(float64[:, ::1], float64[:, ::1], float64[:, ::1], float64[:, ::1], float64[:, "
+            "::1], float64[::1], float64[::1], float64[::1], float64[::1], float64, float64, "
+            "float64[:, ::1], float64[:, ::1], float64[:, ::1], float64[:, ::1])",
+        ),
+        (
+            "btstudio.sim.radar_kernels",
+            "_cell",
+            "(float64, float64, float64, int64)",
+        ),
+        (
+            "btstudio.sim.radar_kernels",
+            "_grid",
+            "(float64[:, ::1], float64)",
+        ),
+        (
+            "btstudio.sim.radar_kernels",
+            "_insert",
+            "(float64[::1], int64[::1], int64[:, ::1], int64, int64, int64, float64, int64)",
+        ),
+        (
+            "btstudio.sim.radar_kernels",
+            "_knn",
+            "(float64[:, ::1], float64[:, ::1], float64[::1], int64)",
+        ),
+        (
+            "btstudio.sim.radar_kernels",
+            "filtered_lists",
+            "(float64[:, ::1], float64[:, ::1], int64[::1], float64[:, ::1], float64[:, ::1], "
+            "int64[:, ::1], int64[:, ::1])",
+        ),
+        (
+            "btstudio.sim.radar_kernels",
+            "in_view",
+            "(float64, float64, float64, float64, float64, float64, float64, float64, "
+            "float64)",
+        ),
+        (
+            "btstudio.sim.radar_kernels",
+            "nearest_spheres",
+            "(float64[:, ::1], float64[:, ::1], float64, int64)",
+        ),
+        (
+            "btstudio.steering.behaviour_kernels",
+            "_sign",
+            "(float64,)",
+        ),
+        (
+            "btstudio.steering.behaviour_kernels",
+            "avoidance",
+            "(int64, float64[:, ::1], int64, float64[:, ::1], float64[:, ::1], float64, "
+            "float64, float64, float64[:, ::1], float64[::1], int64[:, ::1], bool, "
+            "float64[::1], int64[::1])",
+        ),
+        (
+            "btstudio.steering.behaviour_kernels",
+            "containment",
+            "(int64, float64[:, ::1], int64, float64[:, ::1], float64[:, ::1], float64, "
+            "float64, float64, float64[::1], float64[:, ::1], int64[::1], bool, bool, "
+            "float64[:, ::1], float64[::1])",
+        ),
+        (
+            "btstudio.steering.behaviour_kernels",
+            "dot3",
+            "(float64, float64, float64, float64, float64, float64)",
+        ),
+        (
+            "btstudio.steering.behaviour_kernels",
+            "flee_point",
+            "(int64, float64, float64, float64, float64, float64[:, ::1], float64[:, ::1], "
+            "float64, float64)",
+        ),
+        (
+            "btstudio.steering.behaviour_kernels",
+            "flocking",
+            "(int64, int64, float64[:, ::1], int64, float64[:, ::1], float64[:, ::1], "
+            "int64[::1], int64[::1], float64[::1], float64)",
+        ),
+        (
+            "btstudio.steering.behaviour_kernels",
+            "level",
+            "(int64, float64[:, ::1], int64, float64[:, ::1], float64[::1], float64[::1], "
+            "float64, float64)",
+        ),
+        (
+            "btstudio.steering.behaviour_kernels",
+            "norm3",
+            "(float64, float64, float64)",
+        ),
+        (
+            "btstudio.steering.behaviour_kernels",
+            "normalized",
+            "(float64, float64, float64)",
+        ),
+        (
+            "btstudio.steering.behaviour_kernels",
+            "predicted",
+            "(int64, int64, float64, float64[:, ::1], float64[:, ::1], float64[::1], float64)",
+        ),
+        (
+            "btstudio.steering.behaviour_kernels",
+            "seek_point",
+            "(int64, float64, float64, float64, float64, float64[:, ::1], float64[:, ::1], "
+            "float64, float64)",
+        ),
+        (
+            "btstudio.steering.behaviour_kernels",
+            "steer_to",
+            "(int64, float64, float64, float64, float64[:, ::1], float64, float64)",
+        ),
+        (
+            "btstudio.steering.behaviour_kernels",
+            "wander",
+            "(int64, float64[:, ::1], int64, float64, float64, float64, float64[:, ::1], "
+            "float64[:, ::1], float64[:, ::1], float64)",
+        ),
+        (
+            "btstudio.steering.kernels",
+            "_group_raw",
+            "(int64, int64[::1], int64[::1], int64, float64[:, ::1], float64[:, ::1], bool, "
+            "float64[:, ::1], float64[:, ::1], float64[:, ::1], float64[::1], float64[::1], "
+            "float64[::1], float64[::1], float64[::1], float64[::1], float64[:, ::1], "
+            "float64[:, ::1], float64[:, ::1], float64[:, ::1], float64[:, ::1], float64[::1], "
+            "int64[::1], int64[::1], int64[::1], int64[::1], int64[:, ::1], int64[::1], "
+            "int64[::1], float64[::1], float64[::1], float64[::1], int64, bool, float64[:, "
+            "::1], float64[::1], float64[::1], int64[::1], float64[:, ::1], float64[:, ::1], "
+            "int64[:, ::1])",
+        ),
+        (
+            "btstudio.steering.kernels",
+            "_truncate",
+            "(float64, float64, float64, float64)",
+        ),
+        (
+            "btstudio.steering.kernels",
+            "steer_all",
+            "(int64[::1], Tuple((int64[::1], int64[::1], int64[::1], int64[:, ::1], int64[:, "
+            "::1])), Tuple((float64[::1], float64[::1], float64[::1], float64[::1], float64[:, "
+            "::1])), Tuple((float64[:, ::1], float64[:, ::1], float64[:, ::1], float64[::1], "
+            "float64[::1], float64[::1], float64[::1], float64[::1], float64[::1], float64[:, "
+            "::1], float64[:, ::1], float64[:, ::1], float64[:, ::1], float64[:, ::1], "
+            "float64[::1], float64[::1])), Tuple((int64[::1], int64[::1], int64[::1], "
+            "int64[::1], int64[:, ::1], int64[::1], int64[::1])), float64[::1], float64[:, :, "
+            "::1], float64[::1], float64[:, ::1], bool, Tuple((float64[:, ::1], float64[::1], "
+            "float64[::1], float64[:, ::1], float64[:, ::1])), Tuple((int64[::1], int64[:, "
+            "::1])), float64[:, :, ::1], bool[:, ::1], float64[:, ::1], bool[:, ::1], "
+            "int64[::1], bool[::1])",
+        ),
+    ],
+    "anim": [
+        (
+            "btstudio.anim.kernels",
+            "_advance_spring",
+            "(float64[:, ::1], int64, float64[::1], int64, int64, float64, int64, float64[:, "
+            ":, :, ::1], float64[:, :, :, ::1], int64)",
+        ),
+        (
+            "btstudio.anim.kernels",
+            "_matvec",
+            "(float64[:, :, :, ::1], int64, int64, float64[:, ::1], int64, int64, int64, "
+            "float64[::1])",
+        ),
+        (
+            "btstudio.anim.kernels",
+            "measure_beat",
+            "(float64[:, ::1], int64, float64, float64, float64, float64)",
+        ),
+        (
+            "btstudio.anim.kernels",
+            "update_frame",
+            "(float64[:, ::1], float64[:, ::1], float64[:, ::1], float64[:, ::1], bool, "
+            "float64, int64[::1], int64[::1], float64[::1], float64[:, ::1], float64[:, ::1], "
+            "int64[::1], int64[:, :, ::1], float64[:, :, :, ::1], float64[:, :, :, ::1], "
+            "float64[::1], float64[::1], float64[::1], float64[:, ::1], int64[::1], "
+            "float64[::1], float64[:, ::1], float64[:, :, ::1], int64[::1], int64[::1], "
+            "int64[::1], float64[::1], float64[::1], float64[::1], float64[:, :, ::1], "
+            "float64[:, :, ::1], float64[:, :, ::1], float64[:, :, ::1], float64[:, ::1], "
+            "float64[::1], float64[::1], float64[:, :, ::1], float64[:, ::1], int64[::1], "
+            "float64[:, ::1], float64[::1])",
+        ),
+        (
+            "btstudio.anim.path_kernels",
+            "_cross_into",
+            "(float64, float64, float64, float64, float64, float64, float64[::1])",
+        ),
+        (
+            "btstudio.anim.path_kernels",
+            "bend",
+            "(float64[:, ::1], float64[:, ::1], int64, int64, int64, float64[:, ::1], "
+            "float64[:, ::1], float64[:, ::1], int64[:, :, ::1], int64, float64[:, :, ::1], "
+            "float64[:, ::1])",
+        ),
+        (
+            "btstudio.anim.path_kernels",
+            "frames",
+            "(float64[:, ::1], int64, float64[:, ::1], float64[:, ::1], int64, bool, "
+            "float64[:, ::1], float64[:, ::1], float64[::1])",
+        ),
+        (
+            "btstudio.anim.path_kernels",
+            "logical_path",
+            "(float64[:, :, ::1], int64, int64, int64, int64, float64[:, ::1], float64[:, "
+            "::1])",
+        ),
+        (
+            "btstudio.anim.path_kernels",
+            "push",
+            "(float64[:, :, ::1], int64, int64, int64, int64, float64, float64[:, ::1])",
+        ),
+        (
+            "btstudio.anim.path_kernels",
+            "segment_frames",
+            "(float64[:, :, ::1], int64, int64, float64[:, ::1], float64[:, :, ::1], "
+            "float64[:, :, ::1], float64[:, :, ::1], float64[::1])",
+        ),
+        (
+            "btstudio.anim.path_kernels",
+            "stiffen",
+            "(float64[:, :, ::1], int64, float64[:, ::1], int64, float64, float64[:, :, ::1], "
+            "float64[:, ::1], float64[:, ::1], float64[:, ::1])",
+        ),
+        (
+            "btstudio.anim.path_kernels",
+            "subdivide_path",
+            "(float64[:, ::1], int64, float64[:, ::1])",
+        ),
+    ],
+}
+# fmt: on

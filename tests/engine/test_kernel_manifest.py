@@ -1,0 +1,88 @@
+"""The kernel manifest behind the cold-start warm-up stays complete and compilable."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import pytest
+
+from btstudio.engine import kernel_warmup as kw
+from btstudio.engine.kernel_manifest import MANIFEST
+
+RUN_AND_LIST = textwrap.dedent(
+    """
+    import contextlib, gc, io
+    from numba.core.dispatcher import Dispatcher
+    from btstudio.cli.main import main
+    from btstudio.engine.kernel_warmup import describe
+    with contextlib.redirect_stdout(io.StringIO()):
+        main(["sim", "--seconds", "0.2", "--animate"])
+    for obj in gc.get_objects():
+        if isinstance(obj, Dispatcher) and obj.py_func.__module__.startswith("btstudio."):
+            for sig in obj.signatures:
+                print(repr((obj.py_func.__module__, obj.py_func.__name__, describe(sig))))
+    """
+)
+
+
+def _run(code: str, **env: str) -> str:
+    result = subprocess.run(
+        [sys.executable, "-c", code],
+        capture_output=True,
+        text=True,
+        env={**os.environ, **env},
+        timeout=900,
+        check=False,
+    )
+    assert result.returncode == 0, result.stderr[-2000:]
+    return result.stdout
+
+
+def test_every_kernel_a_run_compiles_or_loads_is_in_the_manifest() -> None:
+    out = _run(RUN_AND_LIST, **{kw.SWITCH: "0"})
+    listed = set(kw.entries(MANIFEST))
+    used = {eval(line) for line in out.splitlines() if line.startswith("(")}
+    assert used, "the run used no kernel"
+    missing = sorted(used - listed)
+    assert not missing, f"not in kernel_manifest.py (run --write): {missing}"
+
+
+def test_every_entry_names_a_kernel_and_parses() -> None:
+    for module, name, text in kw.entries(MANIFEST):
+        dispatcher = kw._dispatcher(module, name)
+        assert hasattr(dispatcher, "compile"), (module, name)
+        sig = kw._signature(text)
+        assert sig is not None and len(sig) == dispatcher.py_func.__code__.co_argcount, text
+
+
+def test_the_child_takes_steering_and_animation_the_parent_the_rest() -> None:
+    mine, child = kw._split(kw.entries(["sim", "anim"]))
+    assert mine and child
+    assert all(m.startswith(("btstudio.steering.", "btstudio.anim.")) for m, _, _ in child)
+    assert not any(m.startswith(("btstudio.steering.", "btstudio.anim.")) for m, _, _ in mine)
+    assert {n for _, n, _ in child} >= {"steer_all", "update_frame"}
+
+
+def test_compiling_an_entry_fills_an_empty_cache(tmp_path: Path) -> None:
+    entry = ("btstudio.steering.behaviour_kernels", "norm3", "(float64, float64, float64)")
+    code = textwrap.dedent(
+        f"""
+        from btstudio.engine import kernel_warmup as kw
+        entry = {entry!r}
+        print(kw.is_cold([entry]), kw.compile_entries([entry]), kw.is_cold([entry]))
+        """
+    )
+    first = _run(code, NUMBA_CACHE_DIR=str(tmp_path)).split()
+    assert first == ["True", "1", "False"]
+    assert list(tmp_path.rglob("*norm3*.nbi")), "no cache index written"
+    again = _run(code, NUMBA_CACHE_DIR=str(tmp_path)).split()
+    assert again == ["False", "1", "False"]  # a warm cache: loaded, not cold
+
+
+def test_switched_off_it_does_nothing(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv(kw.SWITCH, "0")
+    assert kw.warm_kernels(["sim"]) is False
