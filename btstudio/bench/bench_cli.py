@@ -13,7 +13,8 @@ Python's own. ratio = baseline time / ours.
 ``cli.sim_cold`` (issue 10: <= 20 s) is the first ``btstudio sim --seconds 1`` after
 install: a fresh, empty ``NUMBA_CACHE_DIR``, so every kernel the run touches is compiled;
 its baseline is the warm run (the same cache, kernels loaded from disk; <= 3 s), and the
-ratio (< 1) is the share of the cold start that is not compilation. ``.cpu`` figures are
+ratio (< 1) is the share of the cold start that is not compilation; ``.one_process`` is
+the cold run compiling in one process (the warm-up's child switched off). ``.cpu`` figures are
 the process's user + system CPU time, the figure a loaded machine distorts least.
 """
 
@@ -90,9 +91,15 @@ def bench_startup(ctx: BenchContext) -> Iterator[Record]:
 @benchmark("cli.sim_cold")
 def bench_sim_cold(ctx: BenchContext) -> Iterator[Record]:
     """``btstudio sim --seconds 1`` on an empty kernel cache (each repeat a new one) and,
-    as the baseline, warm on the cache the cold run filled (medians)."""
+    as the baseline, warm on the cache the cold run filled (medians).
+
+    ``cli.sim_cold.one_process`` is the same cold run with the two-process compile
+    switched off (``BTSTUDIO_KERNEL_WARMUP=0``), run in turn with it; its ratio is the
+    wall-time gain of :mod:`btstudio.engine.kernel_warmup` (the CPU stays the same)."""
+    from btstudio.engine.kernel_warmup import SWITCH
+
     command = _program(["sim", "--seconds", "1"])
-    cold_wall, cold_cpu, warm_wall, warm_cpu = [], [], [], []
+    cold_wall, cold_cpu, warm_wall, warm_cpu, one_wall, one_cpu = [], [], [], [], [], []
     for _ in range(1 if ctx.quick else 3):
         with tempfile.TemporaryDirectory(prefix="btstudio-numba-") as cache:
             env = {**os.environ, "NUMBA_CACHE_DIR": cache}
@@ -103,7 +110,15 @@ def bench_sim_cold(ctx: BenchContext) -> Iterator[Record]:
                 wall, cpu = _timed(command, env, timeout=900)
                 warm_wall.append(wall)
                 warm_cpu.append(cpu)
+        with tempfile.TemporaryDirectory(prefix="btstudio-numba-") as cache:
+            env = {**os.environ, "NUMBA_CACHE_DIR": cache, SWITCH: "0"}
+            wall, cpu = _timed(command, env, timeout=900)
+            one_wall.append(wall)
+            one_cpu.append(cpu)
     cw, ww = statistics.median(cold_wall), statistics.median(warm_wall)
     cc, wc = statistics.median(cold_cpu), statistics.median(warm_cpu)
+    ow, oc = statistics.median(one_wall), statistics.median(one_cpu)
     yield Record("cli.sim_cold", cw, "s", "warm", ww, ww / cw, "<= 20 s (warm <= 3 s)")
     yield Record("cli.sim_cold.cpu", cc, "s", "warm", wc, wc / cc)
+    yield Record("cli.sim_cold.one_process", ow, "s", "two processes", cw, ow / cw)
+    yield Record("cli.sim_cold.one_process.cpu", oc, "s", "two processes", cc, oc / cc)

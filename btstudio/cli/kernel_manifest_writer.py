@@ -3,8 +3,8 @@
 ``python -m btstudio.cli.kernel_manifest_writer`` runs :data:`RECORDED_RUNS` in a fresh
 interpreter on an empty ``NUMBA_CACHE_DIR`` (the warm-up switched off) and rewrites
 ``btstudio/engine/kernel_manifest.py`` with every kernel signature each run compiled
-first, callees included. Run it after changing a kernel's arguments; the test
-``tests/engine/test_kernel_manifest.py`` says when it is due.
+first, callees included. Run it after adding a kernel or changing a kernel's arguments;
+``--check`` only lists the signatures the manifest lacks (exit status 1 if any).
 """
 
 from __future__ import annotations
@@ -54,11 +54,9 @@ def record(groups: dict[str, Sequence[str]]) -> dict[str, list[Entry]]:
     return out
 
 
-def _write_manifest(path: Path) -> None:
-    """Record :data:`RECORDED_RUNS` on an empty cache in a child and write the module."""
+def _record_cold() -> dict[str, list[Entry]]:
+    """:func:`record` of :data:`RECORDED_RUNS` in a child on an empty cache."""
     import tempfile
-
-    from btstudio.yamlio import atomic_write_text
 
     with tempfile.TemporaryDirectory(prefix="btstudio-kernels-") as cache:
         code = (
@@ -70,6 +68,13 @@ def _write_manifest(path: Path) -> None:
             [sys.executable, "-c", code], capture_output=True, text=True, env=env, check=True
         )
     recorded: dict[str, list[Entry]] = eval(result.stdout.strip().splitlines()[-1])
+    return recorded
+
+
+def _write_manifest(path: Path, recorded: dict[str, list[Entry]]) -> None:
+    """Write the manifest module of ``recorded`` to ``path``."""
+    from btstudio.yamlio import atomic_write_text
+
     lines = [
         '"""Every kernel signature a run compiles (written by ``python -m',
         "btstudio.cli.kernel_manifest_writer``; read by :mod:`.kernel_warmup`).",
@@ -105,6 +110,21 @@ def _chunks(text: str, width: int = 80) -> list[str]:
     return [*pieces, line]
 
 
+def main(argv: Sequence[str]) -> int:
+    """Rewrite the manifest; with ``--check`` list what it lacks instead (exit 1 if any)."""
+    recorded = _record_cold()
+    if "--check" not in argv:
+        _write_manifest(MANIFEST_PATH, recorded)
+        return 0
+    from btstudio.engine.kernel_manifest import MANIFEST
+    from btstudio.engine.kernel_warmup import entries
+
+    listed = set(entries(MANIFEST))
+    missing = [e for group in recorded.values() for e in group if e not in listed]
+    for module, name, text in missing:
+        sys.stdout.write(f"missing: {module}.{name}{text}\n")
+    return 1 if missing else 0
+
+
 if __name__ == "__main__":
-    _write_manifest(MANIFEST_PATH)
-    sys.exit(0)
+    sys.exit(main(sys.argv[1:]))

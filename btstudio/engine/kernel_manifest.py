@@ -14,6 +14,12 @@ MANIFEST: dict[str, list[tuple[str, str, str]]] = {
         ),
         (
             "btstudio.engine.metrics_kernels",
+            "branch_counts",
+            "(int8[:, ::1], int64[::1], Array(int64, 1, 'C', True, aligned=True), int64[::1], "
+            "int64, int64[::1])",
+        ),
+        (
+            "btstudio.engine.metrics_kernels",
             "sample_counts",
             "(float64[:, ::1], bool[::1], float64[:, ::1], float64[::1], float64[::1], "
             "float64[::1], float64[::1], int64[::1], float64[::1], float64[::1], float64, "
@@ -37,6 +43,13 @@ MANIFEST: dict[str, list[tuple[str, str, str]]] = {
         ),
         (
             "btstudio.fish.kernels",
+            "go_rest_update",
+            "(int64[::1], float64[:, ::1], float64[:, ::1], int64[::1], float64[::1], int64[:, "
+            ":, :, :, ::1], float64[::1], int64, float64, float64[::1], float64, float64, "
+            "float64[:, ::1], float64[::1])",
+        ),
+        (
+            "btstudio.fish.kernels",
             "nearest_mates_grouped",
             "(float64[:, ::1], int64[::1], int64[::1], int64, float64[:, ::1], int64[:, ::1])",
         ),
@@ -44,6 +57,13 @@ MANIFEST: dict[str, list[tuple[str, str, str]]] = {
             "btstudio.fish.kernels",
             "nearest_others",
             "(float64[:, ::1], int64)",
+        ),
+        (
+            "btstudio.fish.kernels",
+            "needs_step",
+            "(float64[::1], float64[::1], float64[::1], bool[::1], bool[::1], float64[::1], "
+            "float64[::1], float64[::1], float64[::1], float64[::1], float64[::1], "
+            "float64[::1], float64[::1], float64)",
         ),
         (
             "btstudio.fish.kernels",
@@ -55,6 +75,51 @@ MANIFEST: dict[str, list[tuple[str, str, str]]] = {
             "btstudio.fish.kernels",
             "rest_distances",
             "(float64[:, ::1], float64[:, ::1], int64[::1], float64)",
+        ),
+        (
+            "btstudio.fish.rivalry_kernels",
+            "_clip",
+            "(float64, float64, float64)",
+        ),
+        (
+            "btstudio.fish.rivalry_kernels",
+            "_norm3",
+            "(float64, float64, float64)",
+        ),
+        (
+            "btstudio.fish.rivalry_kernels",
+            "_rival_distance",
+            "(int64, int64, float64[:, ::1])",
+        ),
+        (
+            "btstudio.fish.rivalry_kernels",
+            "_rival_left",
+            "(int64, int64, float64, float64[:, ::1], float64[:, ::1], float64[::1])",
+        ),
+        (
+            "btstudio.fish.rivalry_kernels",
+            "circle_point",
+            "(int64, int64, float64, float64[:, ::1], float64[:, ::1], float64[::1], "
+            "float64[::1], float64[::1])",
+        ),
+        (
+            "btstudio.fish.rivalry_kernels",
+            "display_update",
+            "(int64[::1], float64[::1], float64, int64[::1], float64[:, ::1], float64[:, ::1], "
+            "float64[::1], float64[:, ::1], float64[::1], float64[::1], float64, float64, "
+            "float64, float64, float64[::1], int64[::1], float64[::1], float64[:, ::1])",
+        ),
+        (
+            "btstudio.fish.rivalry_kernels",
+            "go_home_update",
+            "(int64[::1], float64[:, ::1], float64[:, ::1], float64[::1], float64, float64[:, "
+            "::1])",
+        ),
+        (
+            "btstudio.fish.rivalry_kernels",
+            "home_intruders",
+            "(float64[:, ::1], float64[:, ::1], int64[::1], int64[::1], int64[::1], "
+            "float64[::1], int64[::1])",
         ),
         (
             "btstudio.sim.motion_kernels",

@@ -13,10 +13,10 @@ it only looks for one cache index file per kernel and returns.
 
 What is compiled is the manifest (:mod:`.kernel_manifest`): every signature a run
 compiles, recorded from runs on an empty cache by ``python -m
-btstudio.cli.kernel_manifest_writer``; ``tests/engine/test_kernel_manifest.py`` keeps it
-current. A kernel that is missing from it, or a child that fails, costs only time:
-the run compiles what it calls, as without the warm-up. Compiling from the manifest is
-compiling on first call, ahead of time - the same code, the same cache entries.
+btstudio.cli.kernel_manifest_writer`` (``--check`` lists what it lacks). A kernel
+missing from it, or a child that fails, costs only time: the run compiles what it
+calls, as without the warm-up. Compiling from the manifest is compiling on first call,
+ahead of time - the same code, the same cache entries.
 """
 
 from __future__ import annotations
