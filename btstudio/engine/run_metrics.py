@@ -70,8 +70,9 @@ class Metrics:
         finite = np.asarray(
             np.isfinite(f.position).all(axis=1) & np.isfinite(f.velocity).all(axis=1), dtype=bool
         )
-        self.nan += int(n - np.count_nonzero(finite))
-        pos = np.where(finite[:, None], f.position, w.tank.centre)
+        bad = int(n - np.count_nonzero(finite))
+        self.nan += bad
+        pos = np.where(finite[:, None], f.position, w.tank.centre) if bad else f.position
         cand, centres, radii = self._candidates(pos, float(f.radius.max()))
         outside, penetrations, longest = sample_counts(
             pos,

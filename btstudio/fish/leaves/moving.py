@@ -33,6 +33,9 @@ _CLOCK = (
 )
 
 
+_DONE_STATUS = np.array([RUNNING, SUCCESS], dtype=np.intp)  # a timer's statuses by "done"
+
+
 def _durations() -> tuple[ParamSpec, ParamSpec]:
     return (
         ParamSpec("min_duration", D, "shortest run (s)", 4.0),
@@ -57,7 +60,7 @@ class _Timed(FishAction):
         return timed_out(ctx, mem["started"][agents], mem["duration"][agents])
 
     def update(self, ctx: TickContext, agents: IntArray) -> Any:
-        return np.where(self.done(ctx, agents), SUCCESS, RUNNING)
+        return _DONE_STATUS[self.done(ctx, agents).view(np.uint8)]  # where(done, S, R)
 
 
 @leaf_spec(
