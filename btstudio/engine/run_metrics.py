@@ -7,7 +7,11 @@ engine that runs it. Per tick :class:`Metrics` counts, over all fish:
 * ``outside_tank`` - fish-ticks with the body sphere poking through glass, bottom or surface;
 * ``obstacle_penetrations`` - fish-ticks with the body sphere inside an obstacle sphere;
 * ``max_corner_stuck_s`` - the longest time any fish stayed continuously in a corner
-  zone (body within half a body length of an x wall and a z wall at once);
+  zone (body within half a body length of an x wall and a z wall at once,
+  :meth:`~btstudio.sim.tank.Tank.in_corner`);
+* ``last_line_projections`` - fish-ticks in which the integrator's last line had to stop
+  a fish at decoration or glass (:func:`~btstudio.sim.motion_kernels.project_out`; it
+  keeps the three counts above at 0, so this says how often steering let a fish touch);
 
 and per species: ``count``; ``polarization`` - the mean over ticks of ``|sum v_hat| / N``
 over the species' fish; ``nnd_body_lengths`` - the mean nearest-neighbour distance
@@ -167,6 +171,7 @@ def timed_run(
     every headless run has (``btstudio sim`` with and without trees adds to them)."""
     ticks = int(round(seconds / world.dt))
     metrics = Metrics(world, max(1, nnd_every))
+    projected = world.projections
     step_time = 0.0
     start = time.perf_counter()
     for _ in range(ticks):
@@ -190,5 +195,6 @@ def timed_run(
         "outside_tank": metrics.outside,
         "obstacle_penetrations": metrics.penetrations,
         "max_corner_stuck_s": round(metrics.longest * world.dt, 4),
+        "last_line_projections": world.projections - projected,
         "species": metrics.species_report(),
     }

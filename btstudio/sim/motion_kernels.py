@@ -13,7 +13,9 @@ import math
 
 from numba import njit
 
-from btstudio.sim.vecmath import FloatArray
+from btstudio.sim.vecmath import FloatArray, IntArray
+
+CLEARANCE = 1e-6  # m: how far outside a surface the last line puts a fish
 
 
 @njit(cache=True, nogil=True)
@@ -69,3 +71,110 @@ def integrate_fish(
         out_provenance[i, 0] = d0 * a + provenance[i, 0] * keep
         out_provenance[i, 1] = d1 * a + provenance[i, 1] * keep
         out_provenance[i, 2] = d2 * a + provenance[i, 2] * keep
+
+
+@njit(cache=True, nogil=True)
+def _first_contact(
+    a0: float, a1: float, a2: float, b0: float, b1: float, b2: float,
+    c0: float, c1: float, c2: float, need: float,
+) -> float:  # fmt: skip
+    """The fraction ``t`` in [0, 1] of the step from ``a`` to ``b`` at which a body comes
+    within ``need`` of ``c`` (2.0: it never does; 0.0: it started within)."""
+    s0, s1, s2 = b0 - a0, b1 - a1, b2 - a2
+    o0, o1, o2 = a0 - c0, a1 - c1, a2 - c2
+    cc = (o0 * o0 + o1 * o1) + o2 * o2 - need * need
+    if cc < 0.0:
+        return 0.0
+    aa = (s0 * s0 + s1 * s1) + s2 * s2
+    bb = (o0 * s0 + o1 * s1) + o2 * s2
+    if aa <= 0.0 or bb >= 0.0:
+        return 2.0
+    disc = bb * bb - aa * cc
+    if disc < 0.0:
+        return 2.0
+    t = (-bb - math.sqrt(disc)) / aa
+    return t if t <= 1.0 else 2.0
+
+
+@njit(cache=True, nogil=True)
+def project_out(
+    before: FloatArray,
+    position: FloatArray,
+    velocity: FloatArray,
+    radius: FloatArray,
+    candidates: IntArray,
+    centres: FloatArray,
+    radii: FloatArray,
+    size: FloatArray,
+) -> int:
+    """The last line, in place: a fish whose step from ``before`` to ``position`` runs its
+    body into an obstacle sphere (``candidates[i]``: the spheres near its path, sentinel
+    ``len(radii)``) stops at the first contact, :data:`CLEARANCE` outside the surface, and
+    loses the velocity component into it (it slides on, it does not bounce); then a body
+    poking through the glass, bottom or surface is put back inside the same way. The
+    swept test means no step is long enough to jump through a sphere. Steering should
+    never let this act; even a fish fleeing a tap of the largest strength at many times
+    its cruising speed cannot pass through anything. Returns how many fish it moved."""
+    moved = 0
+    m = radii.shape[0]
+    for i in range(position.shape[0]):
+        r = radius[i]
+        a0, a1, a2 = before[i, 0], before[i, 1], before[i, 2]
+        p0, p1, p2 = position[i, 0], position[i, 1], position[i, 2]
+        hit = False
+        best, best_c = 2.0, -1
+        for j in range(candidates.shape[1]):
+            c = candidates[i, j]
+            if c < m:
+                t = _first_contact(
+                    a0, a1, a2, p0, p1, p2, centres[c, 0], centres[c, 1], centres[c, 2],
+                    radii[c] + r,
+                )  # fmt: skip
+                if t < best:
+                    best, best_c = t, c
+        for _ in range(2):  # the contact point may touch a neighbouring sphere: again
+            if best_c < 0:
+                break
+            hit = True
+            e0 = a0 + (p0 - a0) * best
+            e1 = a1 + (p1 - a1) * best
+            e2 = a2 + (p2 - a2) * best
+            n0, n1, n2 = e0 - centres[best_c, 0], e1 - centres[best_c, 1], e2 - centres[best_c, 2]
+            d = math.sqrt((n0 * n0 + n1 * n1) + n2 * n2)
+            if d > 1e-12:
+                n0, n1, n2 = n0 / d, n1 / d, n2 / d
+            else:  # at the very centre: out upward
+                n0, n1, n2 = 0.0, 1.0, 0.0
+            out = radii[best_c] + r + CLEARANCE
+            p0 = centres[best_c, 0] + n0 * out
+            p1 = centres[best_c, 1] + n1 * out
+            p2 = centres[best_c, 2] + n2 * out
+            into = (velocity[i, 0] * n0 + velocity[i, 1] * n1) + velocity[i, 2] * n2
+            if into < 0.0:
+                velocity[i, 0] -= into * n0
+                velocity[i, 1] -= into * n1
+                velocity[i, 2] -= into * n2
+            a0, a1, a2 = p0, p1, p2
+            best, best_c = 2.0, -1
+            for j in range(candidates.shape[1]):  # still inside another one?
+                c = candidates[i, j]
+                if c < m:
+                    t = _first_contact(
+                        p0, p1, p2, p0, p1, p2, centres[c, 0], centres[c, 1], centres[c, 2],
+                        radii[c] + r,
+                    )  # fmt: skip
+                    if t < best:
+                        best, best_c = t, c
+        position[i, 0], position[i, 1], position[i, 2] = p0, p1, p2
+        for k in range(3):
+            lo = r + CLEARANCE
+            hi = max(size[k] - r - CLEARANCE, lo)
+            x = position[i, k]
+            if x < lo or x > hi:
+                hit = True
+                if (x < lo and velocity[i, k] < 0.0) or (x > hi and velocity[i, k] > 0.0):
+                    velocity[i, k] = 0.0
+                position[i, k] = min(max(x, lo), hi)
+        if hit:
+            moved += 1
+    return moved

@@ -13,8 +13,9 @@ Two index methods answer with the same lists, bit for bit (so the same run and t
 report): ``"kdtree"``, the default, a compiled uniform-grid search
 (:func:`~btstudio.sim.radar_kernels.filtered_lists`), and ``"grid"``, the same search
 written with numpy arrays (:func:`grid_filtered_lists`). Both sum squared distances as
-``(dx^2 + dy^2) + dz^2``, bound them on squares, test the radius and field of view on
-the square root and rank by distance, exactly equal distances by index. The dense
+``(dx^2 + dy^2) + dz^2``, test the radius on squares and the field of view as
+``offset . forward >= cos_half * distance`` and rank by squared distance, exactly equal
+ones by index. The dense
 ``(n, k)`` scans of :meth:`Radar.neighbours` (scipy's ``cKDTree``, or the numpy grid
 with the same distances) feed the numpy steering path, the compiled kernels' oracle. The
 radar runs every step - there is no refresh interval - so panic-relevant perception is
@@ -232,26 +233,26 @@ def grid_filtered_lists(
     d = np.sqrt(dd)
     f = forward[who]
     ahead = (off[:, 0] * f[:, 0] + off[:, 1] * f[:, 1]) + off[:, 2] * f[:, 2]
-    cos_view = ahead / np.maximum(d, 1e-12)
     same = species[cand] == species[who]
-    keys, picked, dist = [], [], []
+    keys, picked, squares = [], [], []
     for b in range(width):
         ch = filters.cos_half[who, b]
-        ok = used[who, b] & (d < filters.radius[who, b]) & (same | (filters.kin[who, b] == 0))
-        ok &= (ch < -1.5) | (d <= 1e-12) | (cos_view >= ch)
+        r = filters.radius[who, b]
+        ok = used[who, b] & (dd < r * r) & (same | (filters.kin[who, b] == 0))
+        ok &= (ch < -1.5) | (d <= 1e-12) | (ahead >= ch * d)
         keys.append(who[ok] * width + b)
         picked.append(cand[ok])
-        dist.append(d[ok])
-    key, cand, d = np.concatenate(keys), np.concatenate(picked), np.concatenate(dist)
-    srt = np.lexsort((cand, d, key))
-    key, cand, d = key[srt], cand[srt], d[srt]
+        squares.append(dd[ok])
+    key, cand, dd = np.concatenate(keys), np.concatenate(picked), np.concatenate(squares)
+    srt = np.lexsort((cand, dd, key))
+    key, cand, dd = key[srt], cand[srt], dd[srt]
     begin = np.searchsorted(key, np.arange(n * width), side="left")
     rank = np.arange(len(key)) - begin[key]
     keep = rank < filters.cap.reshape(-1)[key]
-    key, cand, d = key[keep], cand[keep], d[keep]
+    key, cand, dd = key[keep], cand[keep], dd[keep]
     start = np.zeros(n * width + 1, dtype=np.int64)
     start[1:] = np.cumsum(np.bincount(key, minlength=n * width))
-    return start, cand.astype(np.int64), d
+    return start, cand.astype(np.int64), np.sqrt(dd)
 
 
 class Radar:

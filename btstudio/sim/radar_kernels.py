@@ -2,11 +2,11 @@
 
 A flocking behaviour counts a neighbour when it is within the behaviour's radius, inside
 its field of view (``cos_half`` = cosine of half the angle, below -1.5 for all around;
-coincident fish always count; :func:`in_view`) and, with ``same_species``, of the fish's
-own species; of those it keeps the ``max_neighbours`` nearest. :func:`filtered_lists`
-answers that for every fish and every flocking behaviour of its profile in one grid pass
-(the filters come before the cap, so a crowd of other fish close by never hides the
-school mates a behaviour looks for), as CSR lists nearest first.
+coincident fish always count) and, with ``same_species``, of the fish's own species; of
+those it keeps the ``max_neighbours`` nearest. :func:`filtered_lists` answers that for
+every fish and every flocking behaviour of its profile in one grid pass (the filters come
+before the cap, so a crowd of other fish close by never hides the school mates a
+behaviour looks for), as CSR lists nearest first.
 :func:`compact_neighbours` flattens a padded ``(n, k)`` scan into the same CSR form, and
 :func:`nearest_spheres` answers the obstacle candidates of the kd-tree query.
 """
@@ -46,28 +46,6 @@ def compact_neighbours(
                 dist[at] = d
                 at += 1
     return start, nb, dist
-
-
-@njit(cache=True, nogil=True)
-def in_view(
-    d: float,
-    o0: float,
-    o1: float,
-    o2: float,
-    f0: float,
-    f1: float,
-    f2: float,
-    radius: float,
-    cos_half: float,
-) -> bool:
-    """Whether a neighbour at offset ``o`` (distance ``d``) is inside the radius and the
-    field of view around heading ``f`` (see the module docstring). Scalars only: array
-    arguments cost reference counting on every call in this innermost loop."""
-    if not d < radius:
-        return False
-    if cos_half >= -1.5 and not d <= 1e-12:
-        return ((o0 * f0 + o1 * f1) + o2 * f2) / max(d, 1e-12) >= cos_half
-    return True
 
 
 SUB = 2  # cells per largest radius: a point scans (2 SUB + 1)^2 runs of 2 SUB + 1 cells
@@ -219,7 +197,10 @@ def filtered_lists(
     One grid scan per fish (cells as in :func:`_knn`, bounded by the fish's largest filter
     radius) feeds every filter's own sorted buffer, so the radius, field-of-view and
     species tests come before the cap: fish of another species or behind the fish never
-    take the place of those the behaviour counts.
+    take the place of those the behaviour counts. With ``o = p_j - p_i``, ``dd =
+    (o_x^2 + o_y^2) + o_z^2`` and ``d = sqrt(dd)``: in the radius when ``dd < r * r``; in
+    view when ``cos_half < -1.5`` (all around), ``d <= 1e-12`` (coincident) or
+    ``(o_x f_x + o_y f_y) + o_z f_z >= cos_half * d``; ranked by ``dd``, then index.
     """
     n = position.shape[0]
     nf = radius.shape[1]
@@ -227,9 +208,9 @@ def filtered_lists(
     for i in range(n):
         for b in range(nf):
             k_max = max(k_max, cap[i, b])
-    best_d = np.empty((n, nf, k_max), dtype=np.float64)
-    best_j = np.empty((n, nf, k_max), dtype=np.int64)
-    found = np.zeros((n, nf), dtype=np.int64)
+    best_d = np.empty(n * nf * k_max, dtype=np.float64)
+    best_j = np.empty(n * nf * k_max, dtype=np.int64)
+    found = np.zeros(n * nf, dtype=np.int64)
     reach = np.zeros(n)
     r_max = 0.0
     for i in range(n):
@@ -237,6 +218,10 @@ def filtered_lists(
             if cap[i, b] > 0:
                 reach[i] = max(reach[i], radius[i, b])
         r_max = max(r_max, reach[i])
+    rr = np.empty(nf)  # fish i's filters, copied out of the 2-d tables once per fish
+    ch = np.empty(nf)
+    kin_i = np.empty(nf, dtype=np.bool_)
+    cap_i = np.empty(nf, dtype=np.int64)
     if n > 1 and r_max > 0.0:
         lo, dims, cell, count, order, sx, sy, sz = _grid(position, r_max / SUB)
         for t in range(n):  # points in cell order: neighbouring points scan the same memory
@@ -245,6 +230,12 @@ def filtered_lists(
             if not ri > 0.0:
                 continue
             bound = ri * ri
+            for b in range(nf):
+                rb = radius[i, b]
+                rr[b] = rb * rb if cap[i, b] > 0 else -1.0
+                ch[b] = cos_half[i, b]
+                kin_i[b] = kin[i, b] != 0
+                cap_i[b] = cap[i, b]
             x, y, z = position[i, 0], position[i, 1], position[i, 2]
             f0, f1, f2 = forward[i, 0], forward[i, 1], forward[i, 2]
             own = species[i]
@@ -265,47 +256,52 @@ def filtered_lists(
                         j = order[e]
                         if j == i:
                             continue
-                        d = math.sqrt(dd)
+                        same = species[j] == own
+                        d = -1.0
+                        ahead = 0.0
                         for b in range(nf):
-                            k = cap[i, b]
-                            if k <= 0 or (kin[i, b] != 0 and species[j] != own):
+                            if not dd < rr[b] or (kin_i[b] and not same):
                                 continue
-                            if not in_view(d, o0, o1, o2, f0, f1, f2, radius[i, b], cos_half[i, b]):
+                            if ch[b] >= -1.5:
+                                if d < 0.0:
+                                    d = math.sqrt(dd)
+                                    ahead = (o0 * f0 + o1 * f1) + o2 * f2
+                                if d > 1e-12 and not ahead >= ch[b] * d:
+                                    continue
+                            # insert (dd, j) into the list's sorted buffer, inline:
+                            # a call with array arguments costs reference counting
+                            s = i * nf + b
+                            m = found[s]
+                            k = cap_i[b]
+                            base = s * k_max
+                            last = base + k - 1
+                            if m == k and (
+                                dd > best_d[last] or (dd == best_d[last] and j > best_j[last])
+                            ):
                                 continue
-                            _insert(best_d[i, b], best_j[i, b], found, i, b, k, d, j)
+                            at = base + (m if m < k else k - 1)
+                            while at > base and (
+                                best_d[at - 1] > dd or (best_d[at - 1] == dd and best_j[at - 1] > j)
+                            ):
+                                best_d[at] = best_d[at - 1]
+                                best_j[at] = best_j[at - 1]
+                                at -= 1
+                            best_d[at] = dd
+                            best_j[at] = j
+                            if m < k:
+                                found[s] = m + 1
     start = np.zeros(n * nf + 1, dtype=np.int64)
-    for i in range(n):
-        for b in range(nf):
-            s = i * nf + b
-            start[s + 1] = start[s] + found[i, b]
+    for s in range(n * nf):
+        start[s + 1] = start[s] + found[s]
     out_j = np.empty(start[n * nf], dtype=np.int64)
     out_d = np.empty(start[n * nf], dtype=np.float64)
-    for i in range(n):
-        for b in range(nf):
-            at = start[i * nf + b]
-            for s in range(found[i, b]):
-                out_j[at + s] = best_j[i, b, s]
-                out_d[at + s] = best_d[i, b, s]
+    for s in range(n * nf):
+        at = start[s]
+        base = s * k_max
+        for q in range(found[s]):
+            out_j[at + q] = best_j[base + q]
+            out_d[at + q] = math.sqrt(best_d[base + q])
     return start, out_j, out_d
-
-
-@njit(cache=True, nogil=True)
-def _insert(
-    bd: FloatArray, bj: IntArray, found: IntArray, i: int, b: int, k: int, d: float, j: int
-) -> None:
-    """Put ``(d, j)`` into the sorted buffer ``bd, bj`` of at most ``k`` entries."""
-    m = found[i, b]
-    if m == k and (d > bd[k - 1] or (d == bd[k - 1] and j > bj[k - 1])):
-        return
-    at = m if m < k else k - 1
-    while at > 0 and (bd[at - 1] > d or (bd[at - 1] == d and bj[at - 1] > j)):
-        bd[at] = bd[at - 1]
-        bj[at] = bj[at - 1]
-        at -= 1
-    bd[at] = d
-    bj[at] = j
-    if m < k:
-        found[i, b] = m + 1
 
 
 @njit(cache=True, nogil=True)

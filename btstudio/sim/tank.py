@@ -58,3 +58,12 @@ class Tank:
         if m.ndim == 1:
             m = m[:, None]
         return np.clip(positions, m, self.size - m)
+
+    def in_corner(self, positions: FloatArray, radii: FloatArray, margin: FloatArray) -> BoolArray:
+        """True for each fish whose body is within ``margin`` (per fish) of an x wall and a
+        z wall at once: the run report's corner zone with half a body length (its metrics
+        kernel computes the same), the slow actions' with one (they never hold a fish
+        there)."""
+        half = self.centre[None, :] - radii[:, None]
+        depth = np.abs(positions - self.centre) - (half - margin[:, None])
+        return np.asarray((depth[:, 0] > 0.0) & (depth[:, 2] > 0.0), dtype=bool)

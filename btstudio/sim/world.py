@@ -26,7 +26,8 @@ from btstudio.sim.decoration import Decoration, Obstacles, RestPlace
 from btstudio.sim.fish_state import FishState
 from btstudio.sim.food import FoodPellets
 from btstudio.sim.intents import Intents
-from btstudio.sim.motion_kernels import integrate_fish
+from btstudio.sim.motion_kernels import integrate_fish, project_out
+from btstudio.sim.radar_kernels import nearest_spheres
 from btstudio.sim.species_params import BUILTIN_SPECIES, SpeciesPhysics
 from btstudio.sim.tank import Tank
 from btstudio.sim.vecmath import FloatArray, IntArray, einsum
@@ -64,6 +65,7 @@ class World:
         self.food = food or FoodPellets()
         self.intents = intents or Intents.empty(fish.n)
         self.provenance_a = min(1.0, self.dt / max(provenance_window, self.dt))
+        self.projections = 0  # fish-steps the last line moved (see :meth:`integrate`)
 
     # --- construction -------------------------------------------------------------
 
@@ -200,7 +202,30 @@ class World:
             forward,
             provenance,
         )
+        self.projections += self._project(f.position, position, velocity)
         f.velocity, f.position, f.forward, f.provenance = velocity, position, forward, provenance
+
+    def _project(self, before: FloatArray, position: FloatArray, velocity: FloatArray) -> int:
+        """The last line (:func:`~btstudio.sim.motion_kernels.project_out`): a step that
+        runs a fish into decoration or through the tank's walls stops at the surface,
+        in place; returns how many fish it moved."""
+        f, ob = self.fish, self.obstacles
+        n, m = f.n, len(ob)
+        if n == 0:
+            return 0
+        if m:  # the spheres near each step's path: around its middle
+            centres = np.ascontiguousarray(ob.centres, dtype=np.float64).reshape(m, 3)
+            middle = (before + position) * 0.5
+            step = float(np.sqrt(einsum("ij,ij->i", position - before, position - before).max()))
+            bound = float(f.radius.max()) + ob.max_radius + 0.5 * step
+            near, _ = nearest_spheres(middle, centres, bound, min(8, m))
+            radii = np.ascontiguousarray(ob.radii, dtype=np.float64)
+        else:
+            near = np.zeros((n, 0), dtype=np.int64)
+            centres, radii = np.zeros((0, 3)), np.zeros(0)
+        before = np.ascontiguousarray(before, dtype=np.float64)
+        size = self.tank.size
+        return int(project_out(before, position, velocity, f.radius, near, centres, radii, size))
 
     def integrate_numpy(self, force: FloatArray) -> None:
         """:meth:`integrate` as array expressions (the kernel's test oracle)."""
@@ -210,8 +235,10 @@ class World:
         inv_m = 1.0 / f.mass
         v = (f.velocity + force * (dt * inv_m)[:, None]) / (1.0 + k * dt * inv_m)[:, None]
         displacement = v * dt
+        before = f.position
         f.velocity = v
         f.position = f.position + displacement
+        self.projections += self._project(before, f.position, f.velocity)
         speed = np.sqrt(einsum("ij,ij->i", v, v))
         moving = speed > 1e-4 * f.max_speed
         f.forward = np.where(moving[:, None], v / np.maximum(speed, 1e-12)[:, None], f.forward)

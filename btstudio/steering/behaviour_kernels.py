@@ -98,10 +98,9 @@ def containment(
         turn = corner_turn[i]
         if in_corner or turn != 0:
             side_tip = max(abs(tip0), abs(tip2))
-            active = in_corner and side_tip > 0.0
-            if not active:
+            if not in_corner:
                 turn = 0
-            elif turn == 0:
+            elif turn == 0 and side_tip > 0.0:
                 v0, v2 = provenance[i, 0], provenance[i, 2]
                 if abs(v0) + abs(v2) < 1e-15:
                     v0, v2 = f0, f2
@@ -114,6 +113,11 @@ def containment(
                 along = min(dot3(p0, 0.0, p2, f0, f1, f2), 0.0)
                 p0 = l0 * s + f0 * along
                 p2 = l2 * s + f2 * along
+            if in_corner:  # out of the corner along its bisector, deeper = stronger
+                deep = min(abs(q0) - (h0 - zone), abs(q2) - (h2 - zone)) / max(zone, 1e-9)
+                out = gain * deep * 0.7071067811865476
+                p0 -= _sign(q0) * out
+                p2 -= _sign(q2) * out
     if debug:
         dbg_tip[i, 0] = t0 + centre[0]
         dbg_tip[i, 1] = t1 + centre[1]

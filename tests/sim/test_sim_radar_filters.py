@@ -36,17 +36,18 @@ def _brute(
             for j in range(n):
                 o = pos[j] - pos[i]
                 dd = (o[0] * o[0] + o[1] * o[1]) + o[2] * o[2]
-                if j == i or not dd < reach * reach:
+                rb = f.radius[i, b]
+                if j == i or not dd < reach * reach or not dd < rb * rb:
+                    continue
+                if f.kin[i, b] and species[j] != species[i]:
                     continue
                 d = float(np.sqrt(dd))
-                if not d < f.radius[i, b] or (f.kin[i, b] and species[j] != species[i]):
-                    continue
                 ahead = (o[0] * fwd[i, 0] + o[1] * fwd[i, 1]) + o[2] * fwd[i, 2]
                 ch = f.cos_half[i, b]
-                if ch >= -1.5 and d > 1e-12 and ahead / max(d, 1e-12) < ch:
+                if ch >= -1.5 and d > 1e-12 and not ahead >= ch * d:
                     continue
-                seen.append((d, j))
-            out.append(sorted(seen)[: f.cap[i, b]])
+                seen.append((dd, j))
+            out.append([(float(np.sqrt(dd)), j) for dd, j in sorted(seen)[: f.cap[i, b]]])
     return out
 
 

@@ -70,6 +70,19 @@ class FishAction(Leaf):
         raise NotImplementedError
 
 
+CORNER_SPEED = 0.5  # the least speed factor of a slow action's fish in a corner zone
+
+
+def out_of_corners(base: FishWorld, fish: np.ndarray, speed: float) -> np.ndarray:
+    """``speed`` for each of ``fish``, raised to :data:`CORNER_SPEED` for those within a
+    body length of two side walls: a fish that pauses, waits or rests there would hover
+    in the corner (containment's corner push cannot move it at a crawl), so it swims out
+    first and slows down once clear."""
+    f = base.sim.fish
+    cornered = base.sim.tank.in_corner(f.position[fish], f.radius[fish], f.body_length[fish])
+    return np.where(cornered, max(speed, CORNER_SPEED), speed)
+
+
 def timed_out(ctx: TickContext, started: np.ndarray, duration: np.ndarray) -> np.ndarray:
     """True where ``duration`` seconds have passed since ``started``."""
     return ctx.time - started >= duration - 1e-9

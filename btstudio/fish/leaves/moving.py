@@ -14,6 +14,7 @@ from btstudio.fish.leaves.base import (
     ACTIONS,
     FishAction,
     draw_duration,
+    out_of_corners,
     profile_param,
     speed_param,
     timed_out,
@@ -122,7 +123,10 @@ class Flee(FishAction):
     key_params=("profile", "min_duration", "max_duration"),
 )
 class Pause(_Timed):
-    pass
+    def update(self, ctx: TickContext, agents: IntArray) -> Any:
+        base, f = world_of(ctx, agents)
+        base.sim.intents.speed_factor[f] = out_of_corners(base, f, self.params["speed"])
+        return super().update(ctx, agents)
 
 
 @leaf_spec(
@@ -175,6 +179,7 @@ class WaitForSchool(FishAction):
 
     def update(self, ctx: TickContext, agents: IntArray) -> Any:
         base, f = world_of(ctx, agents)
+        base.sim.intents.speed_factor[f] = out_of_corners(base, f, self.params["speed"])
         t = base.traits
         need = t["schooling.min_neighbours"][f]
         near = base.perception.mates_within(f, t["schooling.lost_radius"][f], int(need.max()))

@@ -15,7 +15,14 @@ import numpy as np
 from btstudio.bt.agent_state import IntArray, StateField
 from btstudio.bt.context import TickContext
 from btstudio.bt.leaves import leaf_spec
-from btstudio.fish.leaves.base import ACTIONS, FishAction, profile_param, speed_param, world_of
+from btstudio.fish.leaves.base import (
+    ACTIONS,
+    FishAction,
+    out_of_corners,
+    profile_param,
+    speed_param,
+    world_of,
+)
 from btstudio.registry import NodeKind, ParamSpec, ParamType
 
 if TYPE_CHECKING:  # annotations only: the world (numba kernels) loads when a run starts
@@ -169,6 +176,7 @@ class Rest(FishAction):
             rested & base.active(f),
         )
         base.sim.intents.seek_target[f] = target
+        base.sim.intents.speed_factor[f] = out_of_corners(base, f, self.params["speed"])
         return status
 
     def on_stop(self, ctx: TickContext, agents: IntArray) -> None:
