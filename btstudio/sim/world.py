@@ -238,12 +238,13 @@ class World:
         before = f.position
         f.velocity = v
         f.position = f.position + displacement
-        self.projections += self._project(before, f.position, f.velocity)
         speed = np.sqrt(einsum("ij,ij->i", v, v))
         moving = speed > 1e-4 * f.max_speed
         f.forward = np.where(moving[:, None], v / np.maximum(speed, 1e-12)[:, None], f.forward)
         a = self.provenance_a
         f.provenance = displacement * a + f.provenance * (1.0 - a)
+        # last, as in integrate: heading and provenance are the step's own
+        self.projections += self._project(before, f.position, f.velocity)
 
     def advance(self) -> None:
         """Move the food and the clock on by one step (after :meth:`integrate`)."""

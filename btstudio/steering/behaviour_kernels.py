@@ -113,11 +113,6 @@ def containment(
                 along = min(dot3(p0, 0.0, p2, f0, f1, f2), 0.0)
                 p0 = l0 * s + f0 * along
                 p2 = l2 * s + f2 * along
-            if in_corner:  # out of the corner along its bisector, deeper = stronger
-                deep = min(abs(q0) - (h0 - zone), abs(q2) - (h2 - zone)) / max(zone, 1e-9)
-                out = gain * deep * 0.7071067811865476
-                p0 -= _sign(q0) * out
-                p2 -= _sign(q2) * out
     if debug:
         dbg_tip[i, 0] = t0 + centre[0]
         dbg_tip[i, 1] = t1 + centre[1]

@@ -15,6 +15,10 @@ they are drawn by numpy *before* the call (``rand``, standard uniforms from the 
 generator) and consumed here in that order, so the stream is the one the vectorised code
 drew (wander: three per computed fish; dithering: one roll per undecided fish and row).
 The call returns how many it consumed; the caller rewinds the generator to exactly that.
+
+numba's on-disk cache of :func:`steer_all` holds the behaviour kernels compiled into it
+but is keyed on this file alone: after editing :mod:`steering.behaviour_kernels`, delete
+the ``*.nbi`` / ``*.nbc`` files under ``__pycache__`` (else the old behaviours run).
 """
 
 from __future__ import annotations

@@ -16,8 +16,8 @@ def test_five_minutes_of_the_default_aquarium_stay_physical() -> None:
     report = soak_report(SoakRun("5 min", 300.0, 35))
     assert report["nan_count"] == report["outside_tank"] == 0
     assert report["obstacle_penetrations"] == 0
-    # not yet asserted: max_corner_stuck_s <= MAX_CORNER_S (soak_problems) - seed 7 still
-    # keeps one fish 12 s in a corner zone at 300 s (make soak prints it)
+    # not yet asserted: max_corner_stuck_s <= MAX_CORNER_S (soak_problems) - on seed 7 a
+    # dwarf gourami pauses 6.2 s in a corner zone (make soak prints the figure)
     problems = soak_problems(report)
     assert all(p.startswith("max_corner_stuck_s") for p in problems), problems
 

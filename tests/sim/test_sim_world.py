@@ -15,8 +15,14 @@ def _one(velocity=(0.0, 0.0, 0.0)) -> World:
     return World.from_arrays([[0.6, 0.25, 0.2]], [velocity], TETRA)
 
 
+def _long_run() -> World:
+    """A fish 10 s from the far glass at top speed: the integrator's last line (no body
+    through the glass) never acts, so the figures are the drag law's alone."""
+    return World.from_arrays([[0.1, 0.25, 0.2]], None, TETRA, tank=Tank(width=2.0))
+
+
 def test_drag_gives_terminal_speed_max_speed_without_a_clamp() -> None:
-    w = _one()
+    w = _long_run()
     push = np.array([[TETRA.max_force, 0.0, 0.0]])
     speeds = []
     for _ in range(300):  # 10 s
@@ -34,7 +40,7 @@ def test_drag_gives_terminal_speed_max_speed_without_a_clamp() -> None:
 
 
 def test_speed_factor_scales_terminal_speed() -> None:
-    w = _one()
+    w = _long_run()
     w.intents.speed_factor[0] = 0.5
     for _ in range(300):
         w.integrate(np.array([[TETRA.max_force, 0.0, 0.0]]))

@@ -71,13 +71,6 @@ def test_corner_decision_turning_and_braking_force(name, pos, heading, prov, tur
     w.fish.provenance[0] = np.array(prov, dtype=float) * 1e-3
     force = containment(context(w), np.arange(1), ENTRY)[0]
     assert w.fish.corner_turn[0] == turn
-    # the push out of the corner along its bisector, deeper = stronger (whatever the heading)
-    q = np.array(pos) - np.array([0.6, 0.25, 0.225])
-    depth = np.abs(q) - (np.array([0.6, 0.25, 0.225]) - R - 0.08)
-    out = MF * 2.0 * min(depth[0], depth[2]) / 0.08 * np.sqrt(0.5)
-    push_out = -np.sign(q) * np.array([out, 0.0, out])
-    assert out > 0.0
-    force = force - push_out
     left = np.array([h[2], 0.0, -h[0]]) / np.linalg.norm([h[2], h[0]])
     length = 0.04 + 0.05
     tip = np.array(pos) + h * length

@@ -25,12 +25,8 @@ to the heading, with ``ratio`` the larger of the side walls' tip ratio and body 
 plus the braking part of the wall force (its component against the heading), so a fast
 fish slows while it turns instead of hitting the glass. The turn is kept while the fish
 is in the corner zone (a free feeler only pauses it: re-deciding each time the feeler
-touched again let a fish dither in the corner); leaving the zone ends it. Inside the
-zone a push along the corner's bisector, out of the corner, is added whatever the
-heading and speed: ``max_force * gain * depth / corner_zone`` with ``depth`` the
-smaller of the two walls' depths into the zone, so a slow or hemmed-in fish (a crowd,
-decoration next to the corner) drifts out instead of hovering there. Bottom and surface
-always act along their normals.
+touched again let a fish dither in the corner); leaving the zone ends it. Bottom and
+surface always act along their normals.
 """
 
 from __future__ import annotations
@@ -116,11 +112,4 @@ def _corner_escape(
         brake = heading * along[:, None]
         push[rows, 0] = steer[:, 0] + brake[:, 0]
         push[rows, 2] = steer[:, 2] + brake[:, 2]
-    rows = in_corner.nonzero()[0]
-    if rows.size:  # out of the corner along its bisector, deeper = stronger
-        zone = np.maximum(prm["corner_zone"][rows], 1e-9)
-        deep = np.minimum(depth[rows, 0], depth[rows, 2]) / zone
-        out = gain[rows] * deep * 0.7071067811865476
-        push[rows, 0] -= np.sign(q[rows, 0]) * out
-        push[rows, 2] -= np.sign(q[rows, 2]) * out
     return push
