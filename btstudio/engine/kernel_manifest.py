@@ -123,10 +123,22 @@ MANIFEST: dict[str, list[tuple[str, str, str]]] = {
         ),
         (
             "btstudio.sim.motion_kernels",
+            "_first_contact",
+            "(float64, float64, float64, float64, float64, float64, float64, float64, float64, "
+            "float64)",
+        ),
+        (
+            "btstudio.sim.motion_kernels",
             "integrate_fish",
             "(float64[:, ::1], float64[:, ::1], float64[:, ::1], float64[:, ::1], float64[:, "
             "::1], float64[::1], float64[::1], float64[::1], float64[::1], float64, float64, "
             "float64[:, ::1], float64[:, ::1], float64[:, ::1], float64[:, ::1])",
+        ),
+        (
+            "btstudio.sim.motion_kernels",
+            "project_out",
+            "(float64[:, ::1], float64[:, ::1], float64[:, ::1], float64[::1], int64[:, ::1], "
+            "float64[:, ::1], float64[::1], float64[::1])",
         ),
         (
             "btstudio.sim.radar_kernels",
@@ -140,11 +152,6 @@ MANIFEST: dict[str, list[tuple[str, str, str]]] = {
         ),
         (
             "btstudio.sim.radar_kernels",
-            "_insert",
-            "(float64[::1], int64[::1], int64[:, ::1], int64, int64, int64, float64, int64)",
-        ),
-        (
-            "btstudio.sim.radar_kernels",
             "_knn",
             "(float64[:, ::1], float64[:, ::1], float64[::1], int64)",
         ),
@@ -153,12 +160,6 @@ MANIFEST: dict[str, list[tuple[str, str, str]]] = {
             "filtered_lists",
             "(float64[:, ::1], float64[:, ::1], int64[::1], float64[:, ::1], float64[:, ::1], "
             "int64[:, ::1], int64[:, ::1])",
-        ),
-        (
-            "btstudio.sim.radar_kernels",
-            "in_view",
-            "(float64, float64, float64, float64, float64, float64, float64, float64, "
-            "float64)",
         ),
         (
             "btstudio.sim.radar_kernels",
