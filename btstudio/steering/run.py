@@ -20,6 +20,11 @@ from btstudio.steering.kernels import steer_all
 from btstudio.steering.tables import NAMES, ProfileTables
 
 _EMPTY_I = np.zeros(0, dtype=np.int64)
+# the debug arguments of a step without a debug record (the kernel writes none of them)
+_NO_DEBUG_F = (np.zeros((0, 3)), np.zeros(0), np.zeros(0), np.zeros((0, 0)), np.zeros((0, 0)))
+_NO_DEBUG_I = (_EMPTY_I, np.zeros((0, 0), dtype=np.int64))
+_NO_DEBUG_ACC = np.zeros((0, 0, 3))
+_NO_DEBUG_B = np.zeros((0, 0), dtype=np.bool_)
 
 
 def _draw(world: World, count: int) -> tuple[FloatArray, dict[str, Any] | None]:
@@ -51,14 +56,19 @@ def run_kernels(
     candidates: IntArray,
     record: StepDebug | None,
     draws: IntArray,
+    motion: tuple[FloatArray, FloatArray] | None = None,
 ) -> FloatArray:
     """Every fish's combined steering force (``draws[p]``: most numbers profile p uses;
-    ``lists``: the radar's filtered neighbour lists, one per fish and flocking slot)."""
+    ``lists``: the radar's filtered neighbour lists, one per fish and flocking slot;
+    ``motion``: the fish's contiguous velocities and their speeds, if already made)."""
     f = world.fish
     n = f.n
     nb_start, nb_index, nb_dist = lists
-    velocity = _c(f.velocity)
-    speed = np.sqrt(einsum("ij,ij->i", velocity, velocity))
+    if motion is None:
+        velocity = _c(f.velocity)
+        speed = np.sqrt(einsum("ij,ij->i", velocity, velocity))
+    else:
+        velocity, speed = motion
     intents = world.intents
     obstacles = world.obstacles
     world_f = (
@@ -91,8 +101,8 @@ def run_kernels(
         nb_index,
     )
     f.wander = world_f[10]
-    centre = world.tank.centre
-    tank = np.array([centre[0], centre[1], centre[2], world.tank.height])
+    box = world.tank  # its centre (size * 0.5) and height
+    tank = np.array([box.width * 0.5, box.height * 0.5, box.depth * 0.5, box.height], float)
     acc, missing = f.accumulator_block(NAMES)
     fresh = np.zeros(len(NAMES), dtype=np.bool_)
     fresh[missing] = True
@@ -116,14 +126,8 @@ def run_kernels(
         row_force = np.full((n, depth), np.nan)
         row_cut = np.zeros((n, depth), dtype=np.bool_)
     else:
-        z1 = np.zeros(0)
-        z2 = np.zeros((0, 0))
-        dbg_f = (np.zeros((0, 3)), z1, z1, z2, z2)
-        dbg_i = (_EMPTY_I, np.zeros((0, 0), dtype=np.int64))
-        dbg_acc = np.zeros((0, 0, 3))
-        dbg_computed = np.zeros((0, 0), dtype=np.bool_)
-        row_force = z2
-        row_cut = np.zeros((0, 0), dtype=np.bool_)
+        dbg_f, dbg_i, dbg_acc = _NO_DEBUG_F, _NO_DEBUG_I, _NO_DEBUG_ACC
+        dbg_computed, row_force, row_cut = _NO_DEBUG_B, _NO_DEBUG_F[3], _NO_DEBUG_B
     first = np.full(t, -1, dtype=np.int64)
     tables_i = (
         tables.row_start,

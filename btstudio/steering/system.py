@@ -24,7 +24,7 @@ from collections.abc import Iterable, Mapping
 import numpy as np
 
 from btstudio.sim.radar import NeighbourFilters, Radar
-from btstudio.sim.vecmath import FloatArray, IntArray
+from btstudio.sim.vecmath import FloatArray, IntArray, einsum
 from btstudio.sim.world import World
 from btstudio.steering.debug import StepDebug
 from btstudio.steering.profile import SteeringProfile
@@ -83,8 +83,8 @@ class SteeringSystem:
         """The compiled tables of the current profile list (see :mod:`steering.tables`)."""
         return compiled(self.profiles)[0]
 
-    def _refresh(self) -> None:
-        key = tuple(id(p) for p in self.profiles)
+    def _refresh(self, key: tuple[int, ...] | None = None) -> None:
+        key = tuple(map(id, self.profiles)) if key is None else key
         if self._facts_key != key:
             facts: list[tuple[float, tuple[float, float] | None]] = []
             for p in self.profiles:
@@ -118,8 +118,11 @@ class SteeringSystem:
         facts = self.facts()
         return max(facts[u][0] for u in used)
 
-    def obstacle_candidates(self, world: World, used: list[int]) -> IntArray:
-        """Candidate obstacle spheres per fish for the longest avoidance cylinder in use."""
+    def obstacle_candidates(
+        self, world: World, used: list[int], speed: FloatArray | None = None
+    ) -> IntArray:
+        """Candidate obstacle spheres per fish for the longest avoidance cylinder in use
+        (``speed``: the fish's speeds, when the caller has them)."""
         facts = self.facts()
         reach = 0.0
         top_speed: float | None = None
@@ -127,7 +130,7 @@ class SteeringSystem:
             cylinder = facts[u][1]
             if cylinder is not None:
                 if top_speed is None:
-                    top_speed = float(world.fish.speed.max())
+                    top_speed = float((world.fish.speed if speed is None else speed).max())
                 reach = max(reach, cylinder[0] + cylinder[1] * top_speed)
         if reach > 0 and len(world.obstacles):
             reach += float(world.fish.radius.max())
@@ -142,13 +145,19 @@ class SteeringSystem:
             return np.zeros((0, 3)), record
         profile_of = self.profile_indices(world)
         used = np.flatnonzero(np.bincount(profile_of, minlength=len(self.profiles))).tolist()
-        tables, draws = compiled(self.profiles)
+        key = tuple(map(id, self.profiles))  # the profile objects in use, for both caches
+        tables, draws = compiled(self.profiles, key)
+        self._refresh(key)
         f = world.fish
         lists = self.radar.flock_lists(
             f.position, f.forward, f.species, neighbour_filters(tables, profile_of)
         )
-        candidates = self.obstacle_candidates(world, used)
-        out = run_kernels(world, tables, profile_of, lists, candidates, record, draws)
+        velocity = np.ascontiguousarray(f.velocity, dtype=np.float64)
+        speed = np.sqrt(einsum("ij,ij->i", velocity, velocity))
+        candidates = self.obstacle_candidates(world, used, speed)
+        out = run_kernels(
+            world, tables, profile_of, lists, candidates, record, draws, (velocity, speed)
+        )
         if record is not None:
             record.combined = out.copy()
             record.profile = profile_of.copy()

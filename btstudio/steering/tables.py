@@ -74,11 +74,14 @@ class ProfileTables:
 _CACHE: dict[tuple[int, ...], tuple[Sequence[SteeringProfile], ProfileTables, IntArray]] = {}
 
 
-def compiled(profiles: Sequence[SteeringProfile]) -> tuple[ProfileTables, IntArray]:
+def compiled(
+    profiles: Sequence[SteeringProfile], key: tuple[int, ...] | None = None
+) -> tuple[ProfileTables, IntArray]:
     """The tables of ``profiles`` and, per profile, the most random numbers one of its fish
     uses per step (3 for wander, one roll per row under dithering); cached while the same
-    profile objects are in use (kept out of the objects a snapshot walks)."""
-    key = tuple(id(p) for p in profiles)
+    profile objects are in use (kept out of the objects a snapshot walks). ``key``: the
+    ids of ``profiles``, when the caller has them."""
+    key = tuple(map(id, profiles)) if key is None else key
     hit = _CACHE.get(key)
     if hit is None:
         if len(_CACHE) > 32:
