@@ -50,7 +50,11 @@ def entries(groups: Iterable[str]) -> list[Entry]:
 
 
 def _dispatcher(module: str, name: str) -> Any:
-    return getattr(importlib.import_module(module), name, None)
+    """The kernel ``module.name``, None if a stale entry names nothing (any more)."""
+    try:
+        return getattr(importlib.import_module(module), name, None)
+    except ImportError:
+        return None
 
 
 def _signature(text: str) -> tuple[Any, ...] | None:

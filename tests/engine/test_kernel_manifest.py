@@ -68,3 +68,13 @@ def test_compiling_an_entry_fills_an_empty_cache(tmp_path: Path) -> None:
 def test_switched_off_it_does_nothing(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setenv(kw.SWITCH, "0")
     assert kw.warm_kernels(["sim"]) is False
+
+
+def test_stale_entries_are_skipped() -> None:
+    stale = [
+        ("btstudio.no_such_module", "kernel", "(float64,)"),
+        ("btstudio.steering.behaviour_kernels", "no_such_kernel", "(float64,)"),
+        ("btstudio.steering.behaviour_kernels", "norm3", "(NoSuchType,)"),
+    ]
+    assert kw.is_cold(stale) is False
+    assert kw.compile_entries(stale) == 0
