@@ -50,13 +50,18 @@ def _libraries() -> tuple[tuple[object, object], ...]:
 
 
 def set_blas_threads(count: int) -> list[int]:
-    """Set the thread count of every loaded OpenBLAS; returns the previous counts."""
+    """Set the thread count of every loaded OpenBLAS; returns the previous counts.
+
+    A library already at ``count`` is left alone: OpenBLAS's setter takes its thread
+    pool's lock and reconfigures it, and the view asks for 1 thread every frame while the
+    simulation thread already holds the count at 1."""
     import numpy  # noqa: F401 - make sure numpy's BLAS is loaded before looking
 
     previous = []
     for setter, getter in _libraries():
         previous.append(int(getter()))  # type: ignore[operator]
-        setter(ctypes.c_int(count))  # type: ignore[operator]
+        if previous[-1] != count:
+            setter(ctypes.c_int(count))  # type: ignore[operator]
     return previous
 
 
@@ -68,4 +73,5 @@ def blas_threads(count: int = 1) -> Iterator[None]:
         yield
     finally:
         for (setter, _), n in zip(_libraries(), previous, strict=False):
-            setter(ctypes.c_int(n))  # type: ignore[operator]
+            if n != count:
+                setter(ctypes.c_int(n))  # type: ignore[operator]

@@ -63,6 +63,10 @@ class Camera:
     fov_y: float = 45.0
     near: float = 0.02
     far: float = 20.0
+    # the last view-projection and what it was made from (the view asks every frame)
+    _made: tuple[tuple[float, ...], Array] | None = field(
+        default=None, init=False, repr=False, compare=False
+    )
 
     # -- matrices -----------------------------------------------------------------
     def eye(self) -> Array:
@@ -88,7 +92,12 @@ class Camera:
         return perspective(self.fov_y, aspect, self.near, self.far)
 
     def view_projection(self, width: int, height: int) -> Array:
-        return self.projection(width / max(height, 1)) @ self.view()
+        """``P @ V`` for a ``width`` × ``height`` image (remade only when the camera moved)."""
+        key = (self.yaw, self.pitch, self.distance, self.fov_y, self.near, self.far)
+        key += (float(width), float(height), *np.asarray(self.target, float).tolist())
+        if self._made is None or self._made[0] != key:
+            self._made = (key, self.projection(width / max(height, 1)) @ self.view())
+        return self._made[1].copy()
 
     # -- interaction --------------------------------------------------------------
     def orbit(self, d_yaw: float, d_pitch: float) -> None:

@@ -124,3 +124,25 @@ def test_feed_point_is_on_the_surface_above_the_click() -> None:
     assert through_glass is not None
     assert through_glass[1] == 0.5 and through_glass[0] == pytest.approx(0.6, abs=0.02)
     assert surface_point(origin, direction, SIZE) is None
+
+
+def test_the_view_projection_follows_every_move_of_the_camera() -> None:
+    """It is kept between frames: orbiting, zooming, panning (the target moved in place)
+    and another image size each give the matrix a fresh camera in that state gives."""
+    camera = Camera()
+    first = camera.view_projection(800, 450)
+    first[0, 0] = 99.0  # a caller's copy: the camera's own stays
+    moves = [
+        lambda: camera.orbit(12.0, -4.0),
+        lambda: camera.zoom(0.8),
+        lambda: camera.target.__iadd__(np.array([0.01, 0.0, -0.02])),
+    ]
+    for move in moves:
+        before = camera.view_projection(800, 450)
+        move()
+        after = camera.view_projection(800, 450)
+        fresh = Camera(camera.target.copy(), camera.yaw, camera.pitch, camera.distance)
+        assert not np.allclose(before, after)
+        assert np.array_equal(after, fresh.view_projection(800, 450))
+    assert not np.allclose(camera.view_projection(640, 480), camera.view_projection(800, 450))
+    assert camera.view_projection(800, 450)[0, 0] != 99.0
