@@ -33,6 +33,7 @@ HASH_SKIP = WIRING | {
     "_obstacle_key",
     "_obstacle_tree",
     "_mate_groups",
+    "_all",
     "_intruders",
     "_species_order",
     "_small",

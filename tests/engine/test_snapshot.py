@@ -39,6 +39,20 @@ def test_same_inputs_hash_the_same_and_one_bit_changes_it() -> None:
     assert state_hash(a) != state_hash(b)
 
 
+def test_a_per_step_cache_built_or_not_hashes_the_same() -> None:
+    """Perception's nearest-mates table is built only when a leaf asks for many fish at
+    once: whether it was built this step is not state (issue 10's few-fish path)."""
+    session = _session(animate=False, fish=120)
+    for _ in range(3):
+        session.step()
+    perception = session.fish_world.perception
+    perception._all = None
+    before = state_hash(session)
+    perception.nearest_mates_all(4)
+    assert perception._all is not None
+    assert state_hash(session) == before
+
+
 def test_rewind_then_step_forward_again_is_bit_identical() -> None:
     s = _session()
     for _ in range(15):
