@@ -57,6 +57,7 @@ from btstudio.sim.world import World
 from btstudio.steering.debug import StepDebug
 from btstudio.steering.defaults import assign_default_profiles, default_profiles
 from btstudio.steering.system import SteeringSystem
+from btstudio.yamlio import limits
 
 DEFAULT_TREE = "community_fish"
 
@@ -203,10 +204,19 @@ class Session:
             self._apply(event)
         return why
 
-    def tap_glass(self, point: Iterable[float], strength: float = 1.0) -> None:
-        """Knock on the glass at ``point``: fish within reach flee from the next tick on."""
+    def tap_glass(self, point: Iterable[float], strength: float = 1.0) -> str | None:
+        """Knock on the glass at ``point``: fish within reach flee from the next tick on.
+
+        A strength outside :data:`~btstudio.yamlio.limits.TAP_STRENGTH` (NaN included) is
+        refused as an events file refuses it: returns that one-line reason, else ``None``.
+        """
+        value = float(strength)
+        why = limits.check(value, limits.TAP_STRENGTH, "tap strength")
+        if why is not None:
+            return why
         p = tuple(float(c) for c in point)
-        self._apply(UserEvent(self.tick, "tap", (p[0], p[1], p[2]), strength=float(strength)))
+        self._apply(UserEvent(self.tick, "tap", (p[0], p[1], p[2]), strength=value))
+        return None
 
     def _apply(self, event: UserEvent) -> None:
         if event.type == "drop_food":

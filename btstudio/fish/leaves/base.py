@@ -75,12 +75,17 @@ CORNER_SPEED = 0.5  # the least speed factor of a slow action's fish in a corner
 
 def out_of_corners(base: FishWorld, fish: np.ndarray, speed: float) -> np.ndarray:
     """``speed`` for each of ``fish``, raised to :data:`CORNER_SPEED` for those within a
-    body length of two side walls: a fish that pauses, waits or rests there would hover
-    in the corner (containment's corner push cannot move it at a crawl), so it swims out
-    first and slows down once clear."""
+    body length of two side walls: a fish that waits or rests there would hover in the
+    corner (drag stops it wherever it is), so it swims out first and slows down once
+    clear."""
+    return np.where(cornered(base, fish), max(speed, CORNER_SPEED), speed)
+
+
+def cornered(base: FishWorld, fish: np.ndarray) -> np.ndarray:
+    """True for each of ``fish`` within a body length of two side walls (a corner zone
+    twice the run report's, :meth:`~btstudio.sim.tank.Tank.in_corner`)."""
     f = base.sim.fish
-    cornered = base.sim.tank.in_corner(f.position[fish], f.radius[fish], f.body_length[fish])
-    return np.where(cornered, max(speed, CORNER_SPEED), speed)
+    return base.sim.tank.in_corner(f.position[fish], f.radius[fish], f.body_length[fish])
 
 
 def timed_out(ctx: TickContext, started: np.ndarray, duration: np.ndarray) -> np.ndarray:

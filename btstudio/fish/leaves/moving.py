@@ -13,6 +13,7 @@ from btstudio.bt.status import FAILED, RUNNING, SUCCESS
 from btstudio.fish.leaves.base import (
     ACTIONS,
     FishAction,
+    cornered,
     draw_duration,
     out_of_corners,
     profile_param,
@@ -118,15 +119,17 @@ class Flee(FishAction):
     ACTIONS,
     "Stops and hangs still in the water for a while.",
     "Switches to `profile` with a very low speed factor, so drag brings the fish to a "
-    "standstill; succeeds after a random time in [min_duration, max_duration].",
+    "standstill; succeeds after a random time in [min_duration, max_duration], or at once "
+    "within a body length of two side walls (a fish does not hang in a corner).",
     (profile_param("pause"), speed_param(0.04), *_durations()),
     key_params=("profile", "min_duration", "max_duration"),
 )
 class Pause(_Timed):
     def update(self, ctx: TickContext, agents: IntArray) -> Any:
+        """The timer's status; a fish in a corner zone is done at once (the pause
+        profile has nothing that steers it out: it would hang there the whole pause)."""
         base, f = world_of(ctx, agents)
-        base.sim.intents.speed_factor[f] = out_of_corners(base, f, self.params["speed"])
-        return super().update(ctx, agents)
+        return np.where(cornered(base, f), SUCCESS, super().update(ctx, agents))
 
 
 @leaf_spec(
