@@ -13,6 +13,8 @@ timed on at most ``BASELINE_FISH`` fish (its cost per fish does not depend on th
 from __future__ import annotations
 
 import math
+import statistics
+import time
 from collections.abc import Callable, Iterator
 from typing import Any
 
@@ -301,13 +303,27 @@ def _settled(n: int, smoothing: bool, reference: bool = False) -> tuple[Any, Swi
     return loco, swim
 
 
+def _median_cpu_seconds(fn: Callable[[], object], repeats: int, number: int) -> float:
+    """Median CPU time (this process) of one call of ``fn``: what a loaded machine
+    distorts least, as the whole frame is single-threaded."""
+    fn()
+    samples = []
+    for _ in range(repeats):
+        start = time.process_time()
+        for _ in range(number):
+            fn()
+        samples.append((time.process_time() - start) / number)
+    return statistics.median(samples)
+
+
 @benchmark("anim.update")
 def bench_update(ctx: BenchContext) -> Iterator[Record]:
     """µs per fish of one animation frame, compiled vs the per-fish Python loop.
 
     Default species settings (spline smoothing on); ``anim.update.unsmoothed`` repeats
     500 fish with smoothing off (half the path vertices); ``anim.update.numpy`` is the
-    previous vectorised numpy version on the same swim, with the compiled one as ratio.
+    previous vectorised numpy version on the same swim, with the compiled one as ratio;
+    the ``.cpu`` figures at 500 fish are the same frame in CPU time.
     """
     cases = [(50, True), (500, True), (5000, True), (500, False)]
     for n, smoothing in cases:
@@ -330,6 +346,9 @@ def bench_update(ctx: BenchContext) -> Iterator[Record]:
             ratio=base_us / us,
             goal="<= 3 us/fish" if n == 500 else None,
         )
+        if n == 500:
+            cpu = _median_cpu_seconds(_frame(loco, swim), 5 if ctx.quick else 9, 10)
+            yield Record(f"{name}.cpu", cpu / n * 1e6, "us/fish")
         if smoothing and n in (50, 500):
             ref_loco, ref_swim = _settled(n, smoothing, reference=True)
             ref = ctx.median_seconds(_frame(ref_loco, ref_swim), number=3 if ctx.quick else 10)
