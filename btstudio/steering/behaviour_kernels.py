@@ -113,6 +113,18 @@ def containment(
                 along = min(dot3(p0, 0.0, p2, f0, f1, f2), 0.0)
                 p0 = l0 * s + f0 * along
                 p2 = l2 * s + f2 * along
+            if in_corner:  # out of the corner where deep in it (``_corner_escape``)
+                deep = min(abs(q0) - (h0 - zone), abs(q2) - (h2 - zone)) / max(zone, 1e-9)
+                if deep > 0.5:
+                    s0, s2 = _sign(q0), _sign(q2)
+                    out = gain * (deep - 0.5) * 2.0
+                    if turn == 0:  # along the bisector
+                        p0 -= s0 * (out * 0.7071067811865476)
+                        p2 -= s2 * (out * 0.7071067811865476)
+                    elif float(turn) == s0 * s2:  # along the exit: off the z wall
+                        p2 -= s2 * out
+                    else:  # off the x wall
+                        p0 -= s0 * out
     if debug:
         dbg_tip[i, 0] = t0 + centre[0]
         dbg_tip[i, 1] = t1 + centre[1]

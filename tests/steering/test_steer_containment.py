@@ -71,6 +71,16 @@ def test_corner_decision_turning_and_braking_force(name, pos, heading, prov, tur
     w.fish.provenance[0] = np.array(prov, dtype=float) * 1e-3
     force = containment(context(w), np.arange(1), ENTRY)[0]
     assert w.fish.corner_turn[0] == turn
+    # deep in the zone: the push out of the corner along the turn's exit (off the wall
+    # the fish came along, its provenance), whatever the heading
+    q = np.array(pos) - np.array([0.6, 0.25, 0.225])
+    depth = np.abs(q) - (np.array([0.6, 0.25, 0.225]) - R - 0.08)
+    deep = min(depth[0], depth[2]) / 0.08
+    assert deep > 0.5
+    out = MF * 2.0 * (deep - 0.5) * 2.0
+    came_along_x = prov[0] != 0
+    push_out = -np.sign(q) * (np.array([0.0, 0.0, out]) if came_along_x else [out, 0.0, 0.0])
+    force = force - push_out
     left = np.array([h[2], 0.0, -h[0]]) / np.linalg.norm([h[2], h[0]])
     length = 0.04 + 0.05
     tip = np.array(pos) + h * length
@@ -183,3 +193,18 @@ def test_two_thousand_fish_ten_thousand_steps_never_leave_the_tank() -> None:
         )
     assert outside == 0
     assert np.isfinite(w.fish.position).all()
+
+
+def test_deep_in_a_corner_with_a_free_feeler_the_push_runs_along_the_bisector() -> None:
+    # slow, heading out of the left-back corner: the feeler touches nothing, no turn is
+    # decided; the push out of the corner's inner half points along its bisector
+    pos = [R + 0.01, 0.25, R + 0.015]
+    w = world([pos], [[0.007, 0.0, 0.007]])
+    force = containment(context(w), np.arange(1), ENTRY)[0]
+    assert w.fish.corner_turn[0] == 0
+    plain = world([pos], [[0.007, 0.0, 0.007]])
+    no_escape = E("containment", **{**ENTRY.params, "corner_escape": False})
+    walls = containment(context(plain), np.arange(1), no_escape)
+    deep = (0.08 - 0.015) / 0.08  # the smaller depth into the zone, of 0.08
+    out = MF * 2.0 * (deep - 0.5) * 2.0 * np.sqrt(0.5)
+    assert_allclose(force - walls[0], [out, 0.0, out])

@@ -25,8 +25,14 @@ to the heading, with ``ratio`` the larger of the side walls' tip ratio and body 
 plus the braking part of the wall force (its component against the heading), so a fast
 fish slows while it turns instead of hitting the glass. The turn is kept while the fish
 is in the corner zone (a free feeler only pauses it: re-deciding each time the feeler
-touched again let a fish dither in the corner); leaving the zone ends it. Bottom and
-surface always act along their normals.
+touched again let a fish dither in the corner); leaving the zone ends it. In the inner
+half of the zone (``depth``, the smaller of the two walls' depths into it, above half of
+``corner_zone``) a push out of the corner is added whatever the heading and speed,
+``max_force * gain * (2 depth / corner_zone - 1)``, so a slow or hemmed-in fish (a
+crowd at 500 fish, decoration next to the corner) does not stay there: along the
+corner's bisector while no turn is decided, else along the turn's exit (off the wall the
+fish came along, so it keeps circling the tank the way it was going). Bottom and surface
+always act along their normals.
 """
 
 from __future__ import annotations
@@ -112,4 +118,19 @@ def _corner_escape(
         brake = heading * along[:, None]
         push[rows, 0] = steer[:, 0] + brake[:, 0]
         push[rows, 2] = steer[:, 2] + brake[:, 2]
+    rows = in_corner.nonzero()[0]
+    if rows.size:  # out of the corner where deep in it
+        zone = np.maximum(prm["corner_zone"][rows], 1e-9)
+        deep = np.minimum(depth[rows, 0], depth[rows, 2]) / zone
+        act = deep > 0.5
+        out = gain[rows] * (deep - 0.5) * 2.0
+        s0, s2 = np.sign(q[rows, 0]), np.sign(q[rows, 2])
+        t = turn[rows]
+        free = act & (t == 0)  # along the bisector
+        half = out * 0.7071067811865476
+        push[rows, 0] -= np.where(free, s0 * half, 0.0)
+        push[rows, 2] -= np.where(free, s2 * half, 0.0)
+        exit_z = t == s0 * s2  # the turn's exit runs along the x wall: off the z wall
+        push[rows, 2] -= np.where(act & (t != 0) & exit_z, s2 * out, 0.0)
+        push[rows, 0] -= np.where(act & (t != 0) & ~exit_z, s0 * out, 0.0)
     return push
