@@ -40,7 +40,7 @@ chapters:
       - {time: 1, type: tap, point: [0.6, 0.25, 0.45], strength: 3}
   - title: The rams defend their territory - display, feint and chase
     hour: 12
-    seconds: 20
+    seconds: 30
     follow: ram_cichlid
     shows: [fight]
     overlays: [target, radar]
