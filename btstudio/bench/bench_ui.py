@@ -26,6 +26,7 @@ PyOpenGL fixes its platform at first import.
 from __future__ import annotations
 
 import json
+import os
 import shutil
 import subprocess
 import sys
@@ -99,7 +100,9 @@ def _live_bench(speed: float, overlays: str, seconds: float) -> dict[str, float]
     cmd = [xvfb, "-a", "-s", "-screen 0 1600x1000x24", sys.executable, "-m"]
     cmd += ["btstudio.ui.aquarium.live_bench", "--speed", str(speed), "--overlays", overlays]
     cmd += ["--seconds", str(seconds)]
-    result = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    # the real window on Xvfb: not the offscreen platform the in-process UI benches set
+    env = {**os.environ, "QT_QPA_PLATFORM": "xcb"}
+    result = subprocess.run(cmd, capture_output=True, text=True, timeout=600, env=env)
     if result.returncode != 0:
         sys.stderr.write(f"ui.aquarium.live: failed: {result.stderr.strip()[-400:]}\n")
         return None

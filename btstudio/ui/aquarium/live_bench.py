@@ -26,6 +26,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seconds", type=float, default=10.0)
     args = parser.parse_args(argv)
     from PySide6.QtCore import QEventLoop, QTimer
+    from PySide6.QtGui import QGuiApplication
     from PySide6.QtWidgets import QApplication
 
     from btstudio.render.overlay_data import OVERLAYS
@@ -36,6 +37,12 @@ def main(argv: list[str] | None = None) -> int:
     source = SessionSource.from_files(seed=1, fish_count=args.fish)
     panel = AquariumPanel(source, threaded=True)
     view = panel.view
+    if not hasattr(view, "presented"):  # the offscreen image view: no frames to count
+        sys.stderr.write(
+            f"live_bench: needs the OpenGL window (a display, e.g. xvfb-run), got the"
+            f" {type(view).__name__} of platform '{QGuiApplication.platformName()}'\n"
+        )
+        return 1
     view.setFixedSize(1280, 720)
     view.select(0)
     if args.overlays == "all":
