@@ -9,6 +9,8 @@ first, callees included. Run it after adding a kernel or changing a kernel's arg
 
 from __future__ import annotations
 
+import argparse
+import ast
 import os
 import subprocess
 import sys
@@ -67,7 +69,8 @@ def _record_cold() -> dict[str, list[Entry]]:
         result = subprocess.run(
             [sys.executable, "-c", code], capture_output=True, text=True, env=env, check=True
         )
-    recorded: dict[str, list[Entry]] = eval(result.stdout.strip().splitlines()[-1])
+    # the child prints a literal (dict of lists of string tuples): read it, never run it
+    recorded: dict[str, list[Entry]] = ast.literal_eval(result.stdout.strip().splitlines()[-1])
     return recorded
 
 
@@ -112,8 +115,17 @@ def _chunks(text: str, width: int = 80) -> list[str]:
 
 def main(argv: Sequence[str]) -> int:
     """Rewrite the manifest; with ``--check`` list what it lacks instead (exit 1 if any)."""
+    parser = argparse.ArgumentParser(
+        prog="python -m btstudio.cli.kernel_manifest_writer",
+        description="record the kernels a cold 'btstudio sim' compiles into"
+        " btstudio/engine/kernel_manifest.py",
+    )
+    parser.add_argument(
+        "--check", action="store_true", help="only list what the manifest lacks (exit 1 if any)"
+    )
+    args = parser.parse_args(list(argv))
     recorded = _record_cold()
-    if "--check" not in argv:
+    if not args.check:
         _write_manifest(MANIFEST_PATH, recorded)
         return 0
     from btstudio.engine.kernel_manifest import MANIFEST

@@ -78,3 +78,19 @@ def test_stale_entries_are_skipped() -> None:
     ]
     assert kw.is_cold(stale) is False
     assert kw.compile_entries(stale) == 0
+
+
+def test_the_writer_answers_help_without_rewriting_the_manifest(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    from btstudio.cli import kernel_manifest_writer as writer
+
+    before = writer.MANIFEST_PATH.read_bytes(), writer.MANIFEST_PATH.stat().st_mtime_ns
+    with pytest.raises(SystemExit) as done:
+        writer.main(["--help"])
+    assert done.value.code == 0
+    assert "--check" in capsys.readouterr().out
+    with pytest.raises(SystemExit) as done:
+        writer.main(["--chek"])
+    assert done.value.code == 2
+    assert (writer.MANIFEST_PATH.read_bytes(), writer.MANIFEST_PATH.stat().st_mtime_ns) == before
