@@ -12,6 +12,7 @@ arrays of small populations.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from enum import IntEnum
 from typing import Any
 
@@ -105,64 +106,56 @@ def filled(count: int, status: int | np.integer[Any]) -> StatusArray:
     return out
 
 
+def _kept(cache: list[np.ndarray], count: int, make: Callable[[int], np.ndarray]) -> np.ndarray:
+    """``make(count)``; for small counts built once, read-only, and kept in ``cache``."""
+    if count > TEMPLATE_MAX:
+        return make(count)
+    while len(cache) <= count:
+        made = make(len(cache))
+        made.flags.writeable = False
+        cache.append(made)
+    return cache[count]
+
+
+def _zeros_intp(count: int) -> np.ndarray:
+    return np.zeros(count, dtype=STATUS_DTYPE)
+
+
+def _falses(count: int) -> np.ndarray:
+    return np.zeros(count, dtype=bool)
+
+
+def _trues(count: int) -> np.ndarray:
+    return np.ones(count, dtype=bool)
+
+
 _RANGES: list[np.ndarray] = []
+_ZEROS: list[np.ndarray] = []
+_NOBODY: list[np.ndarray] = []
+_TRUES: list[np.ndarray] = []
 
 
 def positions(count: int) -> np.ndarray:
     """``np.arange(count)``, read-only (kept for small counts): index positions that a
     caller only reads."""
-    if count > TEMPLATE_MAX:
-        return np.arange(count)
-    while len(_RANGES) <= count:
-        r = np.arange(len(_RANGES))
-        r.flags.writeable = False
-        _RANGES.append(r)
-    return _RANGES[count]
-
-
-_ZEROS: list[np.ndarray] = []
+    return _kept(_RANGES, count, np.arange)
 
 
 def zeros(count: int) -> np.ndarray:
     """``np.zeros(count, dtype=intp)``, read-only (kept for small counts): child
     indices that a caller only reads."""
-    if count > TEMPLATE_MAX:
-        return np.zeros(count, dtype=STATUS_DTYPE)
-    while len(_ZEROS) <= count:
-        z = np.zeros(len(_ZEROS), dtype=STATUS_DTYPE)
-        z.flags.writeable = False
-        _ZEROS.append(z)
-    return _ZEROS[count]
-
-
-_NOBODY: list[np.ndarray] = []
+    return _kept(_ZEROS, count, _zeros_intp)
 
 
 def nobody(count: int) -> np.ndarray:
     """A read-only boolean array of ``count`` False values (kept for small counts)."""
-    if count > TEMPLATE_MAX:
-        return np.zeros(count, dtype=bool)
-    while len(_NOBODY) <= count:
-        f = np.zeros(len(_NOBODY), dtype=bool)
-        f.flags.writeable = False
-        _NOBODY.append(f)
-    return _NOBODY[count]
-
-
-_TRUES: list[np.ndarray] = []
+    return _kept(_NOBODY, count, _falses)
 
 
 def all_true(count: int) -> np.ndarray:
     """A fresh boolean array of ``count`` True values."""
-    if count > TEMPLATE_MAX:
-        mask = np.empty(count, dtype=bool)
-        mask.fill(True)
-        return mask
-    while len(_TRUES) <= count:
-        t = np.ones(len(_TRUES), dtype=bool)
-        t.flags.writeable = False
-        _TRUES.append(t)
-    return _TRUES[count].copy()
+    mask = _kept(_TRUES, count, _trues)
+    return mask.copy() if count <= TEMPLATE_MAX else mask
 
 
 _FROM_BOOL = np.array([FAILED, SUCCESS], dtype=STATUS_DTYPE)  # a condition's answer
