@@ -242,6 +242,10 @@ class AquariumView(QWidget):
         # the backdrop gradient is one more full-screen pass: skip it on software GL
         software = is_software_gl()
         self.renderer = AquariumRenderer(gradient=not software, line_width=1.0 if software else 1.6)
+        # the static scenery from an offscreen copy (ui.gl.static_cache); it is blitted,
+        # so not into a multisampled window; BTSTUDIO_STATIC_CACHE=0 draws it every frame
+        cache = os.environ.get("BTSTUDIO_STATIC_CACHE", "1") != "0"
+        self.renderer.cache_static = cache and self.gl_window.format().samples() <= 0
         self._sync_selection()
         if self.threaded and not self.loop.running:
             self.loop.start()

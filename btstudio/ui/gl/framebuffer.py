@@ -9,8 +9,12 @@ from OpenGL import GL as gl
 class Framebuffer:
     """Colour + depth renderbuffers; with ``samples`` > 1 a resolve target for read-back."""
 
-    def __init__(self, width: int, height: int, samples: int = 4) -> None:
+    def __init__(
+        self, width: int, height: int, samples: int = 4, colour_format: int | None = None
+    ) -> None:
+        """``colour_format``: the colour renderbuffer's internal format (RGBA8 by default)."""
         self.width, self.height, self.samples = width, height, samples
+        self.colour_format = gl.GL_RGBA8 if colour_format is None else colour_format
         self.fbo, self._rbos = self._make(samples)
         self.resolve_fbo = None
         if samples > 1:
@@ -22,7 +26,7 @@ class Framebuffer:
         gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
         rbos = [int(r) for r in gl.glGenRenderbuffers(2)]
         for rbo, fmt, attach in (
-            (rbos[0], gl.GL_RGBA8, gl.GL_COLOR_ATTACHMENT0),
+            (rbos[0], self.colour_format, gl.GL_COLOR_ATTACHMENT0),
             (rbos[1], gl.GL_DEPTH_COMPONENT24, gl.GL_DEPTH_ATTACHMENT),
         ):
             gl.glBindRenderbuffer(gl.GL_RENDERBUFFER, rbo)

@@ -14,6 +14,7 @@ import numpy as np
 from OpenGL import GL as gl
 
 from btstudio.render.camera import Camera
+from btstudio.render.lighting import Lighting
 from btstudio.render.scene import SceneGeometry
 from btstudio.render.scenery import shader_time
 from btstudio.ui.gl.buffers import LineBuffer, MeshBuffer
@@ -27,6 +28,7 @@ from btstudio.ui.gl.shaders import (
     PLANT_VERTEX,
     Program,
 )
+from btstudio.ui.gl.static_cache import StaticCache
 
 
 class AquariumRenderer:
@@ -46,6 +48,8 @@ class AquariumRenderer:
         self._static_version = -1
         self.gradient = gradient
         self._fish_version = -1
+        self.cache_static = False  # True: the static scenery from a StaticCache (live view)
+        self.static_cache = StaticCache()
         self._last_geo: SceneGeometry | None = None
         self.cull_fish = True  # False draws the fish's inner faces too (tests compare)
         self.line_width = 1.0
@@ -82,16 +86,89 @@ class AquariumRenderer:
     def render(
         self, geo: SceneGeometry, camera: Camera, width: int, height: int, framebuffer: int = 0
     ) -> None:
-        """Upload and draw one frame into ``framebuffer`` (0 = default, or the widget's FBO)."""
+        """Upload and draw one frame into ``framebuffer`` (0 = default, or the widget's FBO).
+
+        With :attr:`cache_static` the static scenery comes from a :class:`StaticCache` and
+        the frame is drawn offscreen and copied into ``framebuffer`` (colour only); a
+        multisampled target, or one the copy fails on, turns the cache off.
+        """
         self.upload(geo)
+        light = geo.lighting
+        view_projection = camera.view_projection(width, height)
+        if self.cache_static and self._draw_cached(
+            geo, camera, view_projection, width, height, framebuffer
+        ):
+            self._frame_uniforms(self.lit, geo, camera, view_projection)
+            self._frame_uniforms(self.plant, geo, camera, view_projection)
+            self._draw_moving(light)
+            self._draw_translucent(light, view_projection)
+            self._present(framebuffer)
+            return
         gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, framebuffer)
         gl.glViewport(0, 0, width, height)
+        self._clear(geo)
+        self._frame_uniforms(self.lit, geo, camera, view_projection)
+        self._frame_uniforms(self.plant, geo, camera, view_projection)
+        self._draw_moving(light)  # first: in front of most scenery (early depth test)
+        self._draw_static(light)
+        self._draw_translucent(light, view_projection)
+
+    def _draw_cached(
+        self,
+        geo: SceneGeometry,
+        camera: Camera,
+        view_projection: np.ndarray,
+        width: int,
+        height: int,
+        framebuffer: int,
+    ) -> bool:
+        """Start the frame in the cache's frame framebuffer as a copy of the scenery (drawn
+        again if stale); False if ``framebuffer`` cannot take it (the cache is then off)."""
+        cache = self.static_cache
+        if not cache.checked and not cache.match(framebuffer):
+            self.cache_static = False
+            cache.delete()
+            return False
+        key = (
+            view_projection.tobytes(),
+            camera.eye().tobytes(),
+            float(camera.distance),
+            geo.static_version,
+            float(geo.water_y),
+            self.gradient,
+        )
+        t = shader_time(geo.time)
+        if cache.stale(key, geo.lighting, t, width, height):
+            cache.begin(key, geo.lighting, t, width, height)
+            self._clear(geo)
+            self._frame_uniforms(self.lit, geo, camera, view_projection)
+            self._draw_static(geo.lighting)
+        cache.start_frame()
+        gl.glViewport(0, 0, width, height)
+        return True
+
+    def _present(self, framebuffer: int) -> None:
+        """Copy the cached path's frame into ``framebuffer``; the first time, check that
+        the copy raised no GL error (else the cache is off from the next frame)."""
+        cache = self.static_cache
+        if cache.checked:
+            cache.present(framebuffer)
+            return
+        clear_errors()
+        cache.present(framebuffer)
+        if clear_errors():
+            self.cache_static = False
+            cache.delete()
+        else:
+            cache.checked = True
+
+    def _clear(self, geo: SceneGeometry) -> None:
+        """Clear to the backdrop (its gradient too) and set the opaque-pass state."""
         light = geo.lighting
         gl.glDisable(gl.GL_CULL_FACE)
         red, green, blue = (float(c) for c in light.background)
         gl.glClearColor(red, green, blue, 1.0)
         gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
-
         if self.gradient:  # a full-screen pass: ~15 ms at 1280×720 on llvmpipe, so optional
             gl.glDisable(gl.GL_DEPTH_TEST)
             gl.glDepthMask(gl.GL_FALSE)
@@ -101,16 +178,19 @@ class AquariumRenderer:
             gl.glBindVertexArray(self.empty_vao)
             gl.glDrawArrays(gl.GL_TRIANGLES, 0, 3)
             gl.glBindVertexArray(0)
-
         gl.glEnable(gl.GL_DEPTH_TEST)
         gl.glDepthFunc(gl.GL_LESS)
         gl.glDepthMask(gl.GL_TRUE)
         gl.glDisable(gl.GL_BLEND)
-        view_projection = camera.view_projection(width, height)
-        for program in (self.lit, self.plant):
-            self._frame_uniforms(program, geo, camera, view_projection)
+
+    def _draw_moving(self, light: Lighting) -> None:
+        """The fish, the food and the swaying plants (opaque)."""
+        gl.glDisable(gl.GL_CULL_FACE)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glDepthFunc(gl.GL_LESS)
+        gl.glDepthMask(gl.GL_TRUE)
+        gl.glDisable(gl.GL_BLEND)
         self.lit.use()
-        # fish first: they are in front of most scenery, so early depth tests skip work
         self.lit.set_float("u_caustics", light.caustics * 0.5)
         self.lit.set_float("u_specular", 0.45)
         self.lit.set_float("u_alpha", 1.0)
@@ -130,11 +210,18 @@ class AquariumRenderer:
             self.plant.set_float("u_specular", 0.05)
             self.plant.set_float("u_alpha", 1.0)
             self.plants.draw()
-            self.lit.use()
+
+    def _draw_static(self, light: Lighting) -> None:
+        """Tank, sand, rocks and roots (opaque; what :class:`StaticCache` keeps)."""
+        self.lit.use()
         self.lit.set_float("u_caustics", light.caustics)
         self.lit.set_float("u_specular", 0.05)
+        self.lit.set_float("u_alpha", 1.0)
         self.static.draw()
 
+    def _draw_translucent(self, light: Lighting, view_projection: np.ndarray) -> None:
+        """Glass panes, glass edges and the overlays, over everything opaque."""
+        self.lit.use()
         gl.glEnable(gl.GL_BLEND)
         # keep destination alpha at 1: the widget composites its framebuffer with alpha
         gl.glBlendFuncSeparate(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA, gl.GL_ZERO, gl.GL_ONE)
@@ -185,6 +272,7 @@ class AquariumRenderer:
             self.overlays,
         ):
             item.delete()
+        self.static_cache.delete()
         for program in (self.lit, self.plant, self.lines, self.background):
             program.delete()
         gl.glDeleteVertexArrays(1, [self.empty_vao])
