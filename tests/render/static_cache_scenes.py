@@ -48,6 +48,18 @@ def main(out: str) -> None:
     both("later", replace(frame, time=frame.time + 0.5), front)  # drawn again: caustics
     both("moved", replace(frame, time=frame.time + 0.5), side)  # drawn again: the camera
     both("night", replace(frame, time=frame.time + 0.5, light=0.05), side)  # the light
+    # fast-forward: +0.5 s a frame makes every frame stale, then frames 0.01 s apart
+    run_redraws: list[int] = []
+    t = frame.time + 0.5
+    for dt in [0.5] * 6 + [0.01] * 6:
+        t += dt
+        images["run_cached"] = offscreen.render(replace(frame, time=t), front, selection).image  # type: ignore[arg-type]
+        run_redraws.append(gl.static_cache.redraws)
+        if dt == 0.5:
+            images["fast_cached"] = images["run_cached"]
+            gl.cache_static = False
+            images["fast_direct"] = offscreen.render(replace(frame, time=t), front, selection).image  # type: ignore[arg-type]
+            gl.cache_static = True
     offscreen.close()
 
     multi = OffscreenRenderer(W, H, samples=4)  # a blit cannot fill a multisampled target
@@ -60,6 +72,7 @@ def main(out: str) -> None:
     np.savez_compressed(
         out,
         redraws=np.array(redraws),
+        run_redraws=np.array(run_redraws),
         ms_direct=ms_direct,
         ms_cached=ms_cached,
         ms_cache_on=np.array(ms_cache_on),

@@ -56,6 +56,15 @@ def test_the_cache_is_drawn_again_only_when_camera_light_or_caustics_moved(
     assert scenes["redraws"].tolist() == [1, 1, 2, 3, 4]
 
 
+def test_frames_that_would_redraw_the_cache_anyway_are_drawn_directly_until_it_pays(
+    scenes: dict[str, np.ndarray],
+) -> None:
+    # after the five frames above (four redraws): six frames 0.5 s apart, all stale, are
+    # drawn directly (no redraw); then frames 0.01 s apart bring the cache back, once
+    assert scenes["run_redraws"].tolist() == [4] * 9 + [5] * 3
+    assert _diff(scenes["fast_direct"], scenes["fast_cached"]).max() == 0
+
+
 def test_a_kept_cache_differs_only_by_the_caustics_of_a_tenth_of_a_second(
     scenes: dict[str, np.ndarray],
 ) -> None:

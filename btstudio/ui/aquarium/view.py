@@ -257,8 +257,11 @@ class AquariumView(QWidget):
             return
         # many small products: one BLAS thread is faster (render.blas); no step starts
         # while this frame is drawn (sim_loop: sharing the GIL)
-        with blas_threads(1), self.loop.gui_frame():
-            drawn = self._paint(int(self.gl_window.defaultFramebufferObject()))
+        with blas_threads(1):
+            with self.loop.gui_frame():
+                drawn = self._paint(int(self.gl_window.defaultFramebufferObject()), False)
+            # the copy into the window waits for the rasteriser (no GIL): let steps run
+            self.renderer.finish()
             if drawn and (self._labels or self.show_fps):
                 painter = QPainter(self.gl_window)
                 self._paint_text(painter)
@@ -303,7 +306,9 @@ class AquariumView(QWidget):
             painter.setPen(QColor(230, 240, 245))
             painter.drawText(10, 18, self.stats_text())
 
-    def _paint(self, framebuffer: int) -> bool:
+    def _paint(self, framebuffer: int, present: bool = True) -> bool:
+        """Draw the newest state into ``framebuffer``; ``present=False``: the renderer's
+        last copy is left to its ``finish`` (see :meth:`paintGL`)."""
         assert self.renderer is not None
         t0 = time.perf_counter()
         if not self.threaded:
@@ -330,7 +335,7 @@ class AquariumView(QWidget):
         t2 = time.perf_counter()
         ratio = self.devicePixelRatioF()
         w, h = int(self.width() * ratio), int(self.height() * ratio)
-        self.renderer.render(geo, self.camera, w, h, framebuffer)
+        self.renderer.render(geo, self.camera, w, h, framebuffer, present)
         t3 = time.perf_counter()
         self.last_split = (t1 - t0, t2 - t1, t3 - t2)
         self.paints += 1

@@ -50,6 +50,7 @@ class AquariumRenderer:
         self._fish_version = -1
         self.cache_static = False  # True: the static scenery from a StaticCache (live view)
         self.static_cache = StaticCache()
+        self._pending: int | None = None  # the framebuffer a cached frame waits for (finish)
         self._last_geo: SceneGeometry | None = None
         self.cull_fish = True  # False draws the fish's inner faces too (tests compare)
         self.line_width = 1.0
@@ -84,13 +85,21 @@ class AquariumRenderer:
         self.overlays.upload(geo.overlays.segments, geo.overlays.colours)
 
     def render(
-        self, geo: SceneGeometry, camera: Camera, width: int, height: int, framebuffer: int = 0
+        self,
+        geo: SceneGeometry,
+        camera: Camera,
+        width: int,
+        height: int,
+        framebuffer: int = 0,
+        present: bool = True,
     ) -> None:
         """Upload and draw one frame into ``framebuffer`` (0 = default, or the widget's FBO).
 
         With :attr:`cache_static` the static scenery comes from a :class:`StaticCache` and
         the frame is drawn offscreen and copied into ``framebuffer`` (colour only); a
-        multisampled target, or one the copy fails on, turns the cache off.
+        multisampled target, or one the copy fails on, turns the cache off. That copy
+        waits for the software rasteriser to finish the frame: ``present=False`` leaves it
+        to :meth:`finish`, so the live view can let the simulation step meanwhile.
         """
         self.upload(geo)
         light = geo.lighting
@@ -102,7 +111,9 @@ class AquariumRenderer:
             self._frame_uniforms(self.plant, geo, camera, view_projection)
             self._draw_moving(light)
             self._draw_translucent(light, view_projection)
-            self._present(framebuffer)
+            self._pending = framebuffer
+            if present:
+                self.finish()
             return
         gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, framebuffer)
         gl.glViewport(0, 0, width, height)
@@ -123,22 +134,19 @@ class AquariumRenderer:
         framebuffer: int,
     ) -> bool:
         """Start the frame in the cache's frame framebuffer as a copy of the scenery (drawn
-        again if stale); False if ``framebuffer`` cannot take it (the cache is then off)."""
+        again if stale); False to draw this frame directly: ``framebuffer`` cannot take the
+        copy (the cache is then off), or the cache does not pay now (``StaticCache.plan``)."""
         cache = self.static_cache
         if not cache.checked and not cache.match(framebuffer):
             self.cache_static = False
             cache.delete()
             return False
-        key = (
-            view_projection.tobytes(),
-            camera.eye().tobytes(),
-            float(camera.distance),
-            geo.static_version,
-            float(geo.water_y),
-            self.gradient,
-        )
+        key = self._view_key(geo, camera, view_projection)
         t = shader_time(geo.time)
-        if cache.stale(key, geo.lighting, t, width, height):
+        plan = cache.plan(key, geo.lighting, t, width, height)
+        if plan == "direct":
+            return False
+        if plan == "redraw":
             cache.begin(key, geo.lighting, t, width, height)
             self._clear(geo)
             self._frame_uniforms(self.lit, geo, camera, view_projection)
@@ -147,9 +155,26 @@ class AquariumRenderer:
         gl.glViewport(0, 0, width, height)
         return True
 
-    def _present(self, framebuffer: int) -> None:
-        """Copy the cached path's frame into ``framebuffer``; the first time, check that
-        the copy raised no GL error (else the cache is off from the next frame)."""
+    def _view_key(
+        self, geo: SceneGeometry, camera: Camera, view_projection: np.ndarray
+    ) -> tuple[object, ...]:
+        """What the cached scenery's pixels depend on besides the light and the time."""
+        return (
+            view_projection.tobytes(),
+            camera.eye().tobytes(),
+            float(camera.distance),
+            geo.static_version,
+            float(geo.water_y),
+            self.gradient,
+        )
+
+    def finish(self) -> None:
+        """Copy the cached path's frame (if one waits) into its framebuffer; the first
+        time, check that the copy raised no GL error (else the cache is off from the next
+        frame). Nothing to do after a direct frame."""
+        framebuffer, self._pending = self._pending, None
+        if framebuffer is None:
+            return
         cache = self.static_cache
         if cache.checked:
             cache.present(framebuffer)

@@ -17,6 +17,12 @@ visibly. Their phase turns at most ~1.9 rad per simulated second (``shaders.LIT_
 ~0.4 rad (typically ~0.26 rad, a small part of a caustic blob, on per-vertex caustics that
 are coarse anyway) while a 30 fps view at speed 1 draws the scenery one frame in six; a
 paused view (step debugging) never draws it again unless the camera moves.
+
+When the cache does not pay: fast-forwarding (×16 moves the caustics 0.2 simulated
+seconds in 12 ms) or an orbiting camera make most frames stale, and a redrawn cache costs
+the scenery *and* two copies, each a wait for the rasteriser. :meth:`StaticCache.plan`
+keeps a running share of the frames that found it stale (whether or not it was drawn);
+above :data:`DIRECT_SHARE` the frames are drawn directly until the share falls again.
 """
 
 from __future__ import annotations
@@ -29,6 +35,8 @@ from btstudio.ui.gl.framebuffer import Framebuffer
 
 CAUSTIC_REFRESH_S = 0.2  # simulated seconds between redraws for the moving caustics
 LIGHT_TOLERANCE = 1.0 / 1024  # light colour change below a quarter of an 8-bit step
+DIRECT_SHARE = 0.5  # share of stale frames above which frames are drawn directly
+SHARE_WEIGHT = 0.2  # weight of the newest frame in that running share
 
 
 def _light_vector(light: Lighting) -> np.ndarray:
@@ -63,6 +71,23 @@ class StaticCache:
         self._time = 0.0
         self.redraws = 0  # how often the scenery was drawn (tests, benchmarks)
         self.checked = False  # whether the target was looked at and a first copy worked
+        self.stale_share = 0.0  # running share of the frames that found the cache stale
+        self.valid = False  # whether the scenery framebuffer shows the remembered view
+
+    def plan(
+        self, key: tuple[object, ...], light: Lighting, time: float, width: int, height: int
+    ) -> str:
+        """How to draw this frame: ``"keep"`` the cached scenery, ``"redraw"`` it first
+        (then :meth:`begin`), or ``"direct"``, without the cache (module docstring)."""
+        moved = self.stale(key, light, time, width, height)  # since the remembered view
+        direct = self.stale_share > DIRECT_SHARE
+        self.stale_share += SHARE_WEIGHT * (float(moved) - self.stale_share)
+        if direct:
+            if moved:  # remember the view as if drawn: the share goes on measuring
+                self._key, self._light, self._time = key, _light_vector(light), time
+                self.valid = False
+            return "direct"
+        return "redraw" if moved or not self.valid else "keep"
 
     def match(self, framebuffer: int) -> bool:
         """Take the colour format of ``framebuffer``; False when the frame cannot be
@@ -112,6 +137,7 @@ class StaticCache:
         fb.bind()
         self._key, self._light, self._time = key, _light_vector(light), time
         self.redraws += 1
+        self.valid = True
 
     def start_frame(self) -> None:
         """Copy the scenery (colour and depth) into the frame framebuffer and bind it."""
@@ -136,4 +162,5 @@ class StaticCache:
                 fb.delete()
         self.scenery = self.frame = None
         self._key = None
+        self.valid = False
         self.checked = False

@@ -213,3 +213,24 @@ def test_a_label_is_laid_out_once_and_drawn_above_its_fish(panel) -> None:  # ty
         assert any(a != b for a, b in zip(above, labelled, strict=True))
         below = (int(x) - 60, int(y) + 30)
         assert image.pixelColor(*below) == plain.pixelColor(*below)
+
+
+def test_the_copy_into_the_window_runs_while_steps_may_start(panel, qtbot) -> None:  # type: ignore[no-untyped-def]
+    """The cached frame's copy into the window waits for the rasteriser: it is done after
+    the frame's marker (``SimLoop.gui_frame``), so the simulation thread may step."""
+    view = panel.view
+    renderer = view.renderer
+    assert renderer.cache_static  # Xvfb's window takes the copy
+    seen: list[tuple[bool, bool]] = []
+    finish = renderer.finish
+
+    def spy() -> None:
+        seen.append((renderer._pending is not None, view.loop._gui_idle.is_set()))
+        finish()
+
+    renderer.finish = spy
+    paints = view.paints
+    view.update()
+    qtbot.waitUntil(lambda: view.paints > paints and bool(seen), timeout=5000)
+    assert seen[-1] == (True, True)
+    assert renderer._pending is None
