@@ -251,6 +251,11 @@ class SimLoop:
             self._taken = True
             return self._prev, self._latest
 
+    @property
+    def serial(self) -> int:
+        """The newest published state's serial (a peek: it does not mark it taken)."""
+        return self._serial
+
     def wait_for(self, predicate: Callable[[], bool], timeout: float = 10.0) -> bool:
         """Block the caller until ``predicate()`` holds after a publish (tests, tools)."""
         deadline = time.monotonic() + timeout

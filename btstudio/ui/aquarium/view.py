@@ -7,9 +7,11 @@ The simulation runs in a :class:`~.sim_loop.SimLoop` — on its worker thread in
 studio (``threaded``), else one iteration per paint. A timer
 repaints at up to ~60 Hz; each paint draws the newest completed state, interpolated from
 the one before (:mod:`.interpolate`), so ×0.25 looks smooth and a slow step never holds
-a frame back. While the simulation runs flat out (as fast as possible, or behind the
-speed asked for) the view draws at most ~28 frames per second: each frame costs the
-machine ~20 ms of CPU (a third in this thread, the rest in the software rasteriser's
+a frame back. With nothing new to show (paused, or stepping through a tree: no new
+state, the interpolation done, the camera still) the timer draws nothing; input and
+controls repaint on their own. While the simulation runs flat out (as fast as possible,
+or behind the speed asked for) the view draws at most ~28 frames per second: each frame
+costs the machine ~20 ms of CPU (a third in this thread, the rest in the software rasteriser's
 threads), time the simulation then needs more than the view needs more frames.
 
 Mouse: left-drag orbits, right- or middle-drag pans, wheel zooms; a left *click* uses the
@@ -146,10 +148,26 @@ class AquariumView(QWidget):
         self.label_sprites = LabelSprites()
         self.timer = QTimer(self)
         self.timer.setInterval(FRAME_MS)
-        self.timer.timeout.connect(self.gl_window.update)
+        self.timer.timeout.connect(self._on_timer)
+        self._shown: tuple[int, float] | None = None  # serial and alpha on the screen
+        self._drawn: tuple[int, float] | None = None  # ... of the last frame drawn (or grabbed)
 
     def update(self, *args: Any) -> None:
         """Schedule a repaint of the GL window (the widget itself shows only grabs)."""
+        self.gl_window.update()
+
+    def _on_timer(self) -> None:
+        """Repaint unless the last frame already shows the newest state, fully blended
+        (the simulation thread published nothing since) and the camera follows no fish."""
+        shown = self._shown
+        if (
+            (self.threaded or not self.loop.playing)
+            and shown is not None
+            and shown[1] >= 1.0
+            and shown[0] == self.loop.serial
+            and not self.following
+        ):
+            return
         self.gl_window.update()
 
     # -- controls -------------------------------------------------------------------
@@ -260,6 +278,7 @@ class AquariumView(QWidget):
         with blas_threads(1):
             with self.loop.gui_frame():
                 drawn = self._paint(int(self.gl_window.defaultFramebufferObject()), False)
+            self._shown = self._drawn if drawn else None
             # the copy into the window waits for the rasteriser (no GIL): let steps run
             self.renderer.finish()
             if drawn and (self._labels or self.show_fps):
@@ -324,6 +343,7 @@ class AquariumView(QWidget):
             self.camera = follow_camera(
                 frame.fish.joints_of(self.selected), self.camera, 0.2, self.source.tank_size
             )
+        self._drawn = (newest.serial, alpha)
         key = newest.serial if alpha >= 1.0 else -1
         if key >= 0 and key == self._geo_serial and self._geo is not None:
             geo = self._geo  # no new state to draw: redraw (the camera may have moved)
@@ -347,9 +367,10 @@ class AquariumView(QWidget):
         self.frame_times = (self.frame_times + [time.perf_counter()])[-60:]
 
     def fps(self) -> float:
-        """Frames presented per second over the last (up to) 60 swaps."""
-        if len(self.frame_times) < 2:
-            return 0.0
+        """Frames presented per second over the last (up to) 60 swaps; 0 after a second
+        without one."""
+        if len(self.frame_times) < 2 or time.perf_counter() - self.frame_times[-1] > 1.0:
+            return 0.0  # none, or none for a second (nothing new to draw)
         span = self.frame_times[-1] - self.frame_times[0]
         return (len(self.frame_times) - 1) / span if span > 0 else 0.0
 

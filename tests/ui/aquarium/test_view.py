@@ -234,3 +234,28 @@ def test_the_copy_into_the_window_runs_while_steps_may_start(panel, qtbot) -> No
     qtbot.waitUntil(lambda: view.paints > paints and bool(seen), timeout=5000)
     assert seen[-1] == (True, True)
     assert renderer._pending is None
+
+
+def test_a_paused_view_draws_nothing_new_until_something_changes(qtbot) -> None:  # type: ignore[no-untyped-def]
+    source = SessionSource.from_files(seed=7, fish_count=12)
+    panel = AquariumPanel(source, threaded=True)
+    qtbot.addWidget(panel)
+    panel.view.setFixedSize(480, 270)
+    panel.show()
+    qtbot.waitExposed(panel)
+    view = panel.view
+    qtbot.waitUntil(lambda: view.loop.running and view.paints > 2, timeout=20000)
+    view.pause()
+    qtbot.waitUntil(lambda: not view.loop.playing, timeout=5000)
+    qtbot.wait(300)  # the last state published and blended in
+    paints = view.paints
+    qtbot.wait(400)  # ~25 timer ticks
+    assert view.paints == paints
+    serial = view.loop.serial
+    view.step_once()  # a new state: drawn
+    qtbot.waitUntil(lambda: view.loop.serial > serial and view.paints > paints, timeout=10000)
+    paints = view.paints
+    view.camera.orbit(10.0, 0.0)
+    view.update()  # input repaints on its own
+    qtbot.waitUntil(lambda: view.paints > paints, timeout=5000)
+    view.stop_simulation()
