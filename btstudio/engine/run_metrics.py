@@ -34,6 +34,7 @@ from scipy.spatial import cKDTree
 
 from btstudio.sim.decoration import Obstacles
 from btstudio.sim.radar import Radar, padded
+from btstudio.sim.tank import Tank
 from btstudio.sim.world import World
 
 
@@ -57,7 +58,9 @@ class Metrics:
         self.band_n = np.zeros(n_species)
         self.ticks = 0
         self.radar = Radar()
-        self._padded: tuple[Obstacles, np.ndarray, np.ndarray] | None = None
+        self._padded: tuple[Obstacles, np.ndarray, np.ndarray, np.ndarray] | None = None
+        self._tank: tuple[Tank, np.ndarray, np.ndarray, float] | None = None
+        self._all_finite = np.ones(0, dtype=bool)
 
     def sample(self) -> None:
         """Count this tick (one compiled pass, :mod:`btstudio.engine.metrics_kernels`;
@@ -71,25 +74,33 @@ class Metrics:
         self.ticks += 1
         if n == 0:
             return
-        finite = np.asarray(
-            np.isfinite(f.position).all(axis=1) & np.isfinite(f.velocity).all(axis=1), dtype=bool
-        )
-        bad = int(n - np.count_nonzero(finite))
+        size, centre, height = self._tank_arrays(w.tank)
+        position, velocity = f.position, f.velocity
+        if np.isfinite(position.sum() + velocity.sum()):  # a finite sum: every value is
+            if self._all_finite.shape[0] != n:
+                self._all_finite = np.ones(n, dtype=bool)
+            finite, bad, pos = self._all_finite, 0, position
+        else:
+            finite = np.asarray(
+                np.isfinite(position).all(axis=1) & np.isfinite(velocity).all(axis=1), dtype=bool
+            )
+            bad = int(n - np.count_nonzero(finite))
+            pos = np.where(finite[:, None], position, centre) if bad else position
         self.nan += bad
-        pos = np.where(finite[:, None], f.position, w.tank.centre) if bad else f.position
+        pos = np.ascontiguousarray(pos, dtype=np.float64)
         cand, centres, radii = self._candidates(pos, float(f.radius.max()))
         outside, penetrations, longest = sample_counts(
             pos,
             finite,
-            np.ascontiguousarray(f.velocity, dtype=float),
+            np.ascontiguousarray(velocity, dtype=float),
             f.radius,
             f.body_length,
             f.band_low,
             f.band_high,
             f.species,
-            w.tank.size,
-            w.tank.centre,
-            float(w.tank.height),
+            size,
+            centre,
+            height,
             cand,
             centres,
             radii,
@@ -116,17 +127,29 @@ class Metrics:
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Each fish's candidate obstacle spheres (the radar's, sentinel-padded) and the
         padded centre / radius tables they index."""
+        from btstudio.sim.radar_kernels import nearest_spheres
+
         obstacles = self.world.obstacles
-        if not len(obstacles):
+        m = len(obstacles)
+        if not m:
             return np.zeros((len(pos), 0), dtype=np.int64), np.zeros((1, 3)), np.zeros(1)
         if self._padded is None or self._padded[0] is not obstacles:
             self._padded = (
                 obstacles,
                 np.ascontiguousarray(padded(obstacles.centres, 1e9), dtype=float),
                 np.ascontiguousarray(padded(obstacles.radii, 0.0), dtype=float),
+                np.ascontiguousarray(obstacles.centres, dtype=np.float64).reshape(m, 3),
             )
-        cand = self.radar.spheres_near(pos, obstacles, reach)
+        # Radar.spheres_near's search, without its per-call array checks
+        k = min(self.radar.max_obstacles, m)
+        cand, _ = nearest_spheres(pos, self._padded[3], float(reach + obstacles.max_radius), k)
         return np.ascontiguousarray(cand, dtype=np.int64), self._padded[1], self._padded[2]
+
+    def _tank_arrays(self, tank: Tank) -> tuple[np.ndarray, np.ndarray, float]:
+        """The tank's size, centre and height (a frozen tank: made once per tank)."""
+        if self._tank is None or self._tank[0] is not tank:
+            self._tank = (tank, tank.size, tank.centre, float(tank.height))
+        return self._tank[1], self._tank[2], self._tank[3]
 
     def species_report(self) -> dict[str, Any]:
         w = self.world

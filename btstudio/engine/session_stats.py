@@ -27,6 +27,8 @@ class SessionStats:
         self.n_species = len(world.species)
         self.branch_ticks: dict[int, dict[str, int]] = {s: {} for s in range(self.n_species)}
         self._rows: dict[str, tuple[list[str], np.ndarray]] = {}
+        # per slot: its fish array, their species, and a count buffer (caches, not hashed)
+        self._slot_species: dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
         for slot in slots:
             self.tree_changed(slot)
 
@@ -46,9 +48,15 @@ class SessionStats:
         names, rows = self._rows[slot.name]
         agents = summary.agents
         labels = len(names) + 1
-        counts = np.zeros(self.n_species * labels, dtype=np.int64)
-        species = self.world.fish.species[slot.fish[agents]]
-        branch_counts(summary.node_status, rows, agents, species, labels, counts)
+        cached = self._slot_species.get(slot.name)
+        if cached is None or cached[0] is not slot.fish or cached[2].shape[0] != labels:
+            species_of = self.world.fish.species[slot.fish]  # a fish's species never changes
+            size = self.n_species * labels
+            cached = (slot.fish, species_of, np.zeros(size, dtype=np.int64))
+            self._slot_species[slot.name] = cached
+        counts = cached[2]
+        counts.fill(0)
+        branch_counts(summary.node_status, rows, agents, cached[1][agents], labels, counts)
         for flat in np.flatnonzero(counts).tolist():  # row-major: species, then label
             s, b = divmod(flat, labels)
             label = names[b] if b < len(names) else "none"

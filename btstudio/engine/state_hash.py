@@ -38,6 +38,8 @@ HASH_SKIP = WIRING | {
     "_species_order",
     "_small",
     "_everyone",
+    "_slot_species",
+    "_last_line",
     "includes",
     "overrides",
 }

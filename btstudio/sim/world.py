@@ -66,6 +66,7 @@ class World:
         self.intents = intents or Intents.empty(fish.n)
         self.provenance_a = min(1.0, self.dt / max(provenance_window, self.dt))
         self.projections = 0  # fish-steps the last line moved (see :meth:`integrate`)
+        self._last_line: tuple[object, ...] | None = None  # _project's static arrays (a cache)
 
     # --- construction -------------------------------------------------------------
 
@@ -213,19 +214,34 @@ class World:
         n, m = f.n, len(ob)
         if n == 0:
             return 0
+        centres, radii, size, reach = self._last_line_arrays()
         if m:  # the spheres near each step's path: around its middle
-            centres = np.ascontiguousarray(ob.centres, dtype=np.float64).reshape(m, 3)
             middle = (before + position) * 0.5
-            step = float(np.sqrt(einsum("ij,ij->i", position - before, position - before).max()))
-            bound = float(f.radius.max()) + ob.max_radius + 0.5 * step
+            moved = position - before
+            step = float(np.sqrt(einsum("ij,ij->i", moved, moved).max()))
+            bound = float(f.radius.max()) + reach + 0.5 * step
             near, _ = nearest_spheres(middle, centres, bound, min(8, m))
-            radii = np.ascontiguousarray(ob.radii, dtype=np.float64)
         else:
             near = np.zeros((n, 0), dtype=np.int64)
-            centres, radii = np.zeros((0, 3)), np.zeros(0)
         before = np.ascontiguousarray(before, dtype=np.float64)
-        size = self.tank.size
         return int(project_out(before, position, velocity, f.radius, near, centres, radii, size))
+
+    def _last_line_arrays(self) -> tuple[FloatArray, FloatArray, FloatArray, float]:
+        """The obstacles' centres and radii, the tank's size and the largest radius as
+        :func:`project_out` takes them: static configuration, made again only when the
+        obstacles or the tank are other objects."""
+        ob, tank = self.obstacles, self.tank
+        cached = self._last_line
+        if cached is None or cached[0] is not ob or cached[1] is not tank:
+            m = len(ob)
+            if m:
+                centres = np.ascontiguousarray(ob.centres, dtype=np.float64).reshape(m, 3)
+                radii = np.ascontiguousarray(ob.radii, dtype=np.float64)
+            else:
+                centres, radii = np.zeros((0, 3)), np.zeros(0)
+            cached = (ob, tank, centres, radii, tank.size, ob.max_radius)
+            self._last_line = cached
+        return cached[2], cached[3], cached[4], cached[5]  # type: ignore[return-value]
 
     def integrate_numpy(self, force: FloatArray) -> None:
         """:meth:`integrate` as array expressions (the kernel's test oracle)."""
