@@ -174,16 +174,14 @@ MANIFEST: dict[str, list[tuple[str, str, str]]] = {
         (
             "btstudio.steering.behaviour_kernels",
             "avoidance",
-            "(int64, float64[:, ::1], int64, float64[:, ::1], float64[:, ::1], float64, "
-            "float64, float64, float64[:, ::1], float64[::1], int64[:, ::1], bool, "
-            "float64[::1], int64[::1])",
+            "(int64, UniTuple(float64, 3), UniTuple(float64, 3), float64, float64, float64, "
+            "UniTuple(float64, 5), float64[:, ::1], float64[::1], int64[:, ::1])",
         ),
         (
             "btstudio.steering.behaviour_kernels",
             "containment",
-            "(int64, float64[:, ::1], int64, float64[:, ::1], float64[:, ::1], float64, "
-            "float64, float64, float64[::1], float64[:, ::1], int64[::1], bool, bool, "
-            "float64[:, ::1], float64[::1])",
+            "(UniTuple(float64, 3), UniTuple(float64, 3), float64, float64, float64, "
+            "UniTuple(float64, 5), UniTuple(float64, 3), float64, float64, int64, bool)",
         ),
         (
             "btstudio.steering.behaviour_kernels",
@@ -193,20 +191,19 @@ MANIFEST: dict[str, list[tuple[str, str, str]]] = {
         (
             "btstudio.steering.behaviour_kernels",
             "flee_point",
-            "(int64, float64, float64, float64, float64, float64[:, ::1], float64[:, ::1], "
+            "(UniTuple(float64, 3), float64, UniTuple(float64, 3), UniTuple(float64, 3), "
             "float64, float64)",
         ),
         (
             "btstudio.steering.behaviour_kernels",
             "flocking",
-            "(int64, int64, float64[:, ::1], int64, float64[:, ::1], float64[:, ::1], "
-            "int64[::1], int64[::1], float64[::1], float64)",
+            "(int64, UniTuple(float64, 3), UniTuple(float64, 3), UniTuple(float64, 6), int64, "
+            "int64, float64[:, ::1], float64[:, ::1], int64[::1], float64[::1], float64)",
         ),
         (
             "btstudio.steering.behaviour_kernels",
             "level",
-            "(int64, float64[:, ::1], int64, float64[:, ::1], float64[::1], float64[::1], "
-            "float64, float64)",
+            "(float64, float64, float64, UniTuple(float64, 4), float64, float64)",
         ),
         (
             "btstudio.steering.behaviour_kernels",
@@ -221,24 +218,25 @@ MANIFEST: dict[str, list[tuple[str, str, str]]] = {
         (
             "btstudio.steering.behaviour_kernels",
             "predicted",
-            "(int64, int64, float64, float64[:, ::1], float64[:, ::1], float64[::1], float64)",
+            "(UniTuple(float64, 3), UniTuple(float64, 3), UniTuple(float64, 3), float64, "
+            "float64, float64)",
         ),
         (
             "btstudio.steering.behaviour_kernels",
             "seek_point",
-            "(int64, float64, float64, float64, float64, float64[:, ::1], float64[:, ::1], "
+            "(UniTuple(float64, 3), float64, UniTuple(float64, 3), UniTuple(float64, 3), "
             "float64, float64)",
         ),
         (
             "btstudio.steering.behaviour_kernels",
             "steer_to",
-            "(int64, float64, float64, float64, float64[:, ::1], float64, float64)",
+            "(float64, float64, float64, UniTuple(float64, 3), float64, float64)",
         ),
         (
             "btstudio.steering.behaviour_kernels",
             "wander",
-            "(int64, float64[:, ::1], int64, float64, float64, float64, float64[:, ::1], "
-            "float64[:, ::1], float64[:, ::1], float64)",
+            "(UniTuple(float64, 3), UniTuple(float64, 5), UniTuple(float64, 3), "
+            "UniTuple(float64, 3), UniTuple(float64, 3), float64)",
         ),
         (
             "btstudio.steering.kernels",

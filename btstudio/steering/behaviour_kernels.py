@@ -1,17 +1,25 @@
 """The steering behaviours for one fish, compiled (called by :mod:`steering.kernels`).
 
-Each function computes one behaviour's raw force for fish ``i`` from the world arrays
-and its row's parameters ``prm[r]`` (catalogue order, see :mod:`steering.tables`) and
-returns it as three floats. The formulas are those documented in
-:mod:`btstudio.steering.behaviours` and are written in the same operation order as the
-vectorised numpy versions there (which the tests keep as the oracle), so the results
-are bit-identical to them, not merely close. Debug geometry is written only when
-``debug`` is set.
+Each function computes one behaviour's raw force for one fish and returns it as three
+floats. The caller (:func:`steering.kernels._group_raw`) reads the fish's state and its
+row's parameters (catalogue order, see :mod:`steering.tables`) and hands them over as
+plain numbers: a compiled call reference-counts every array argument on entry and exit,
+which was most of the pass's run time when each behaviour took eight arrays; now only
+the behaviours that walk other fish or spheres (avoidance, flocking) take arrays. What
+a behaviour changes (corner turn, wander point) or shows (debug geometry) is returned.
+
+The formulas are those documented in :mod:`btstudio.steering.behaviours` and are written
+in the same operation order as the vectorised numpy versions there (which the tests keep
+as the oracle), so the results are bit-identical to them, not merely close.
+
+These kernels are called only from compiled code: :data:`inner` compiles them without the
+Python-callable wrappers (less to compile on a cold cache).
 """
 
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 from numba import njit
@@ -21,8 +29,12 @@ from btstudio.sim.vecmath import FloatArray, IntArray
 EPS = 1e-12
 Vec = tuple[float, float, float]
 
+_NO_ENTRY_POINTS: dict[str, Any] = {"no_cpython_wrapper": True, "no_cfunc_wrapper": True}
+inner = njit(cache=True, nogil=True, **_NO_ENTRY_POINTS)
+"""``@njit`` for kernels only compiled code calls (no Python or C entry points)."""
 
-@njit(cache=True, nogil=True)
+
+@inner
 def dot3(a0: float, a1: float, a2: float, b0: float, b1: float, b2: float) -> float:
     """A 3-vector dot product summed as numpy's ``einsum("ij,ij->i")`` sums it here.
 
@@ -32,13 +44,13 @@ def dot3(a0: float, a1: float, a2: float, b0: float, b1: float, b2: float) -> fl
     return (a0 * b0 + a2 * b2) + a1 * b1
 
 
-@njit(cache=True, nogil=True)
+@inner
 def norm3(x: float, y: float, z: float) -> float:
     """``|v|`` as :func:`vecmath.lengths` computes it (see :func:`dot3`)."""
     return math.sqrt(dot3(x, y, z, x, y, z))
 
 
-@njit(cache=True, nogil=True)
+@inner
 def normalized(x: float, y: float, z: float) -> Vec:
     """Unit vector (zero stays zero): ``v * (1 / |v|)`` as :func:`vecmath.normalized`."""
     n = norm3(x, y, z)
@@ -46,7 +58,7 @@ def normalized(x: float, y: float, z: float) -> Vec:
     return x * s, y * s, z * s
 
 
-@njit(cache=True, nogil=True)
+@inner
 def _sign(x: float) -> float:
     if x > 0.0:
         return 1.0
@@ -55,32 +67,32 @@ def _sign(x: float) -> float:
     return x  # 0 (or NaN) as np.sign
 
 
-@njit(cache=True, nogil=True)
+@inner
 def containment(
-    i: int,
-    prm: FloatArray,
-    r: int,
-    position: FloatArray,
-    forward: FloatArray,
+    p: Vec,
+    f: Vec,
     speed: float,
     radius: float,
     max_force: float,
-    centre: FloatArray,
-    provenance: FloatArray,
-    corner_turn: IntArray,
+    prm: tuple[float, float, float, float, float],
+    centre: Vec,
+    v0: float,
+    v2: float,
+    turn: int,
     group_escape: bool,
-    debug: bool,
-    dbg_tip: FloatArray,
-    dbg_pen: FloatArray,
-) -> Vec:
-    """Wall feeler push with the corner escape (``behaviours.containment``)."""
-    base = prm[r, 0]
-    length = max(base + prm[r, 1] * speed, 1e-6)
+) -> tuple[float, float, float, int, float, float, float, float]:
+    """Wall feeler push with the corner escape (``behaviours.containment``).
+
+    ``prm``: the row's first five parameters; ``v0, v2``: the fish's provenance x and z;
+    ``turn``: its corner turn. Returns the force, the (new) corner turn, and the feeler
+    tip and penetration for the debug record."""
+    base = prm[0]
+    length = max(base + prm[1] * speed, 1e-6)
     bm = max(base * 0.5, 1e-6)
-    gain = max_force * prm[r, 2]
-    f0, f1, f2 = forward[i, 0], forward[i, 1], forward[i, 2]
+    gain = max_force * prm[2]
+    f0, f1, f2 = f
     h0, h1, h2 = centre[0] - radius, centre[1] - radius, centre[2] - radius
-    q0, q1, q2 = position[i, 0] - centre[0], position[i, 1] - centre[1], position[i, 2] - centre[2]
+    q0, q1, q2 = p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]
     t0, t1, t2 = q0 + f0 * length, q1 + f1 * length, q2 + f2 * length
     tip0 = max(abs(t0) - h0, 0.0) * _sign(t0) / length
     tip1 = max(abs(t1) - h1, 0.0) * _sign(t1) / length
@@ -92,20 +104,17 @@ def containment(
     p1 = (tip1 if abs(tip1) >= abs(body1) else body1) * -gain
     p2 = (tip2 if abs(tip2) >= abs(body2) else body2) * -gain
     if group_escape:
-        zone = prm[r, 3]
+        zone = prm[3]
         in_corner = (abs(q0) - (h0 - zone) > 0.0) and (abs(q2) - (h2 - zone) > 0.0)
-        in_corner = in_corner and prm[r, 4] > 0.5
-        turn = corner_turn[i]
+        in_corner = in_corner and prm[4] > 0.5
         if in_corner or turn != 0:
             side_tip = max(abs(tip0), abs(tip2))
             if not in_corner:
                 turn = 0
             elif turn == 0 and side_tip > 0.0:
-                v0, v2 = provenance[i, 0], provenance[i, 2]
                 if abs(v0) + abs(v2) < 1e-15:
                     v0, v2 = f0, f2
                 turn = 1 if q2 * v0 - q0 * v2 >= 0.0 else -1
-            corner_turn[i] = turn
             if turn != 0:
                 ratio = max(side_tip, max(abs(body0), abs(body2)))
                 l0, _, l2 = normalized(f2, 0.0, -f0)
@@ -125,42 +134,32 @@ def containment(
                         p2 -= s2 * out
                     else:  # off the x wall
                         p0 -= s0 * out
-    if debug:
-        dbg_tip[i, 0] = t0 + centre[0]
-        dbg_tip[i, 1] = t1 + centre[1]
-        dbg_tip[i, 2] = t2 + centre[2]
-        dbg_pen[i] = max(max(abs(tip0) * length, abs(tip1) * length), abs(tip2) * length)
-    return p0, p1, p2
+    pen = max(max(abs(tip0) * length, abs(tip1) * length), abs(tip2) * length)
+    return p0, p1, p2, turn, t0 + centre[0], t1 + centre[1], t2 + centre[2], pen
 
 
-@njit(cache=True, nogil=True)
+@inner
 def avoidance(
     i: int,
-    prm: FloatArray,
-    r: int,
-    position: FloatArray,
-    forward: FloatArray,
+    p: Vec,
+    f: Vec,
     speed: float,
     radius: float,
     max_force: float,
+    prm: tuple[float, float, float, float, float],
     centres: FloatArray,
     radii: FloatArray,
     candidates: IntArray,
-    debug: bool,
-    dbg_length: FloatArray,
-    dbg_threat: IntArray,
-) -> Vec:
-    """Cylinder test against candidate spheres, soft barrier (``behaviours.avoidance``)."""
+) -> tuple[float, float, float, float, int]:
+    """Cylinder test against fish ``i``'s candidate spheres, soft barrier
+    (``behaviours.avoidance``; the caller skips it when there are no spheres or no
+    candidates). Returns the force, the cylinder's length and the threat (-1: none)."""
     m = radii.shape[0]
     kc = candidates.shape[1]
-    if m == 0 or kc == 0:
-        return 0.0, 0.0, 0.0
-    length = prm[r, 0] + prm[r, 1] * speed
-    if debug:
-        dbg_length[i] = length
-    clearance = max(prm[r, 4], 1e-6)
+    length = prm[0] + prm[1] * speed
+    clearance = max(prm[4], 1e-6)
     body = radius + clearance
-    f0, f1, f2 = forward[i, 0], forward[i, 1], forward[i, 2]
+    f0, f1, f2 = f
     best_a = np.inf
     best_j = -1
     b_lat0 = b_lat1 = b_lat2 = b_ld = b_r = b_reach = 0.0
@@ -170,9 +169,9 @@ def avoidance(
         c = candidates[i, j]
         if c >= m:
             continue
-        l0 = centres[c, 0] - position[i, 0]
-        l1 = centres[c, 1] - position[i, 1]
-        l2 = centres[c, 2] - position[i, 2]
+        l0 = centres[c, 0] - p[0]
+        l1 = centres[c, 1] - p[1]
+        l2 = centres[c, 2] - p[2]
         ahead = dot3(l0, l1, l2, f0, f1, f2)
         a0, a1, a2 = l0 - ahead * f0, l1 - ahead * f1, l2 - ahead * f2
         lat_d = norm3(a0, a1, a2)
@@ -187,6 +186,7 @@ def avoidance(
             deep = depth
             d_l0, d_l1, d_l2, d_dist = l0, l1, l2, dist
     o0 = o1 = o2 = 0.0
+    threat = -1
     if best_j >= 0:
         if b_ld > 1e-9:
             s = max(b_ld, 1e-12)
@@ -197,133 +197,89 @@ def avoidance(
         lm = length
         prox = lm / max(best_a - b_r, lm / 10.0)
         overlap = (b_reach - b_ld) / b_reach
-        lat_scale = max_force * prm[r, 2] * overlap * prox
-        brake = max_force * prm[r, 3] * prox
+        lat_scale = max_force * prm[2] * overlap * prox
+        brake = max_force * prm[3] * prox
         o0 = s0 * lat_scale + -f0 * brake
         o1 = s1 * lat_scale + -f1 * brake
         o2 = s2 * lat_scale + -f2 * brake
-        if debug:
-            dbg_threat[i] = candidates[i, best_j]
+        threat = candidates[i, best_j]
     if deep > 0.0:
         s = max(d_dist, 1e-12)
         scale = max_force * 2.0 * deep / clearance
         o0 += -d_l0 / s * scale
         o1 += -d_l1 / s * scale
         o2 += -d_l2 / s * scale
-    return o0, o1, o2
+    return o0, o1, o2, length, threat
 
 
-@njit(cache=True, nogil=True)
-def steer_to(
-    i: int, d0: float, d1: float, d2: float, velocity: FloatArray, mf: float, ms: float
-) -> Vec:
+@inner
+def steer_to(d0: float, d1: float, d2: float, v: Vec, mf: float, ms: float) -> Vec:
     """``(desired - velocity) * max_force / max_speed``."""
     scale = mf / ms
-    return (
-        (d0 - velocity[i, 0]) * scale,
-        (d1 - velocity[i, 1]) * scale,
-        (d2 - velocity[i, 2]) * scale,
-    )
+    return (d0 - v[0]) * scale, (d1 - v[1]) * scale, (d2 - v[2]) * scale
 
 
-@njit(cache=True, nogil=True)
-def seek_point(
-    i: int,
-    t0: float,
-    t1: float,
-    t2: float,
-    slow: float,
-    position: FloatArray,
-    velocity: FloatArray,
-    mf: float,
-    ms: float,
-) -> Vec:
+@inner
+def seek_point(t: Vec, slow: float, p: Vec, v: Vec, mf: float, ms: float) -> Vec:
     """Seek a point (NaN: none) with arrival inside ``slow`` (``targets.seek_points``)."""
-    if np.isnan(t0):
+    if np.isnan(t[0]):
         return 0.0, 0.0, 0.0
-    o0, o1, o2 = t0 - position[i, 0], t1 - position[i, 1], t2 - position[i, 2]
+    o0, o1, o2 = t[0] - p[0], t[1] - p[1], t[2] - p[2]
     speed = ms
     if slow > 0:
         arrive = min(norm3(o0, o1, o2) / max(slow, 1e-12), 1.0)
         speed = speed * arrive
     u0, u1, u2 = normalized(o0, o1, o2)
-    return steer_to(i, u0 * speed, u1 * speed, u2 * speed, velocity, mf, ms)
+    return steer_to(u0 * speed, u1 * speed, u2 * speed, v, mf, ms)
 
 
-@njit(cache=True, nogil=True)
-def flee_point(
-    i: int,
-    t0: float,
-    t1: float,
-    t2: float,
-    panic: float,
-    position: FloatArray,
-    velocity: FloatArray,
-    mf: float,
-    ms: float,
-) -> Vec:
+@inner
+def flee_point(t: Vec, panic: float, p: Vec, v: Vec, mf: float, ms: float) -> Vec:
     """Flee a point (NaN: none), only within ``panic`` when > 0 (``targets.flee_points``)."""
-    if np.isnan(t0):
+    if np.isnan(t[0]):
         return 0.0, 0.0, 0.0
-    a0, a1, a2 = position[i, 0] - t0, position[i, 1] - t1, position[i, 2] - t2
+    a0, a1, a2 = p[0] - t[0], p[1] - t[1], p[2] - t[2]
     if panic > 0 and not norm3(a0, a1, a2) < panic:
         return 0.0, 0.0, 0.0
     u0, u1, u2 = normalized(a0, a1, a2)
-    return steer_to(i, u0 * ms, u1 * ms, u2 * ms, velocity, mf, ms)
+    return steer_to(u0 * ms, u1 * ms, u2 * ms, v, mf, ms)
 
 
-@njit(cache=True, nogil=True)
-def predicted(
-    i: int,
-    t: int,
-    cap: float,
-    position: FloatArray,
-    velocity: FloatArray,
-    speed: FloatArray,
-    ms: float,
-) -> Vec:
-    """Future position of target fish ``t`` (NaN for none; ``targets.predicted_positions``)."""
-    if t < 0 or t >= position.shape[0] or t == i:
-        return np.nan, np.nan, np.nan
-    o0, o1, o2 = (
-        position[t, 0] - position[i, 0],
-        position[t, 1] - position[i, 1],
-        (position[t, 2] - position[i, 2]),
-    )
-    horizon = min(norm3(o0, o1, o2) / (ms + speed[t]), cap)
-    return (
-        position[t, 0] + velocity[t, 0] * horizon,
-        position[t, 1] + velocity[t, 1] * horizon,
-        position[t, 2] + velocity[t, 2] * horizon,
-    )
+@inner
+def predicted(p: Vec, q: Vec, v: Vec, speed: float, cap: float, ms: float) -> Vec:
+    """Future position of a target fish at ``q`` moving at ``v`` (``speed``), seen from
+    ``p`` (``targets.predicted_positions``; the caller gives NaN for no target)."""
+    o0, o1, o2 = q[0] - p[0], q[1] - p[1], (q[2] - p[2])
+    horizon = min(norm3(o0, o1, o2) / (ms + speed), cap)
+    return q[0] + v[0] * horizon, q[1] + v[1] * horizon, q[2] + v[2] * horizon
 
 
-@njit(cache=True, nogil=True)
+@inner
 def flocking(
     code: int,
-    i: int,
-    prm: FloatArray,
-    r: int,
+    p: Vec,
+    f: Vec,
+    prm: tuple[float, float, float, float, float, float],
+    lo: int,
+    hi: int,
     position: FloatArray,
     forward: FloatArray,
-    nb_start: IntArray,
     nb_index: IntArray,
     nb_dist: FloatArray,
     mf: float,
 ) -> tuple[float, float, float, int]:
     """Separation (6), cohesion (7), alignment (8) or swarming (9); also the count seen.
 
-    The neighbours are the radar's list for fish ``i`` and this row's flocking slot
-    (``prm[r, 9]``, :data:`steering.tables.FLOCK_SLOT`): already filtered by radius, field
-    of view and species and capped at ``max_neighbours``, nearest first.
+    The neighbours are entries ``lo .. hi - 1`` of the radar's lists: fish ``p``'s list
+    for this row's flocking slot (:data:`steering.tables.FLOCK_SLOT`), already filtered
+    by radius, field of view and species and capped at ``max_neighbours``, nearest
+    first. ``prm``: the row's radius and its parameters 3 to 7 (swarming's).
     """
-    radius = prm[r, 0]
+    radius = prm[0]
     s0 = s1 = s2 = 0.0
     count = 0
-    p0, p1, p2 = position[i, 0], position[i, 1], position[i, 2]
-    width = (nb_start.shape[0] - 1) // position.shape[0]
-    at = i * width + int(prm[r, 9])
-    for e in range(nb_start[at], nb_start[at + 1]):
+    p0, p1, p2 = p
+    for e in range(lo, hi):
         d = nb_dist[e]
         k = nb_index[e]
         o0 = position[k, 0] - p0
@@ -346,9 +302,9 @@ def flocking(
             s2 += o2
         else:
             dd = max(d, 1e-6)
-            rs = dd / prm[r, 3]
-            n, m = prm[r, 6], prm[r, 7]
-            mag = -n * prm[r, 4] / rs ** (n + 1.0) + m * prm[r, 5] / rs ** (m + 1.0)
+            rs = dd / prm[1]
+            n, m = prm[4], prm[5]
+            mag = -n * prm[2] / rs ** (n + 1.0) + m * prm[3] / rs ** (m + 1.0)
             s0 += mag * (-o0 / dd)
             s1 += mag * (-o1 / dd)
             s2 += mag * (-o2 / dd)
@@ -363,64 +319,51 @@ def flocking(
         if count == 0:
             return 0.0, 0.0, 0.0, 0
         c = float(count)
-        return (
-            (s0 / c - forward[i, 0]) * mf,
-            (s1 / c - forward[i, 1]) * mf,
-            (s2 / c - forward[i, 2]) * mf,
-            count,
-        )
+        return (s0 / c - f[0]) * mf, (s1 / c - f[1]) * mf, (s2 / c - f[2]) * mf, count
     return s0 * mf, s1 * mf, s2 * mf, count
 
 
-@njit(cache=True, nogil=True)
+@inner
 def level(
-    i: int,
-    prm: FloatArray,
-    r: int,
-    position: FloatArray,
-    band_low: FloatArray,
-    band_high: FloatArray,
+    y: float,
+    low: float,
+    high: float,
+    prm: tuple[float, float, float, float],
     height: float,
     mf: float,
 ) -> Vec:
-    """Vertical push back into the depth band (``attitude.level``)."""
-    low = band_low[i] if np.isnan(prm[r, 2]) else prm[r, 2]
-    high = band_high[i] if np.isnan(prm[r, 3]) else prm[r, 3]
-    y = position[i, 1]
+    """Vertical push back into the depth band (``attitude.level``): the row's own band
+    where set (``prm[2:4]``), else the fish's ``low .. high``."""
+    low = low if np.isnan(prm[2]) else prm[2]
+    high = high if np.isnan(prm[3]) else prm[3]
     below = max(low * height - y, 0.0)
     above = max(y - high * height, 0.0)
-    return 0.0, (below - above) * (mf * prm[r, 1] / prm[r, 0]), 0.0
+    return 0.0, (below - above) * (mf * prm[1] / prm[0]), 0.0
 
 
-@njit(cache=True, nogil=True)
+@inner
 def wander(
-    i: int,
-    prm: FloatArray,
-    r: int,
-    u0: float,
-    u1: float,
-    u2: float,
-    forward: FloatArray,
-    provenance: FloatArray,
-    wander_point: FloatArray,
+    u: Vec,
+    prm: tuple[float, float, float, float, float],
+    f: Vec,
+    v: Vec,
+    w: Vec,
     mf: float,
-) -> Vec:
-    """Jitter the wander point by the pre-drawn uniforms ``u`` (``targets.wander``)."""
-    rate = prm[r, 2]
-    w0 = wander_point[i, 0] + (-1.0 + 2.0 * u0) * rate
-    w1 = wander_point[i, 1] + (-1.0 + 2.0 * u1) * rate
-    w2 = wander_point[i, 2] + (-1.0 + 2.0 * u2) * rate
-    bias = prm[r, 4]
+) -> tuple[float, float, float, float, float, float]:
+    """Jitter the wander point ``w`` by the pre-drawn uniforms ``u`` (``targets.wander``;
+    ``v``: the provenance); returns the force and the new wander point."""
+    rate = prm[2]
+    w0 = w[0] + (-1.0 + 2.0 * u[0]) * rate
+    w1 = w[1] + (-1.0 + 2.0 * u[1]) * rate
+    w2 = w[2] + (-1.0 + 2.0 * u[2]) * rate
+    bias = prm[4]
     if bias > 0:
-        v0, v1, v2 = normalized(provenance[i, 0], provenance[i, 1], provenance[i, 2])
+        v0, v1, v2 = normalized(v[0], v[1], v[2])
         br = bias * rate
         w0, w1, w2 = w0 + v0 * br, w1 + v1 * br, w2 + v2 * br
     w0, w1, w2 = normalized(w0, w1, w2)
-    wander_point[i, 0] = w0
-    wander_point[i, 1] = w1
-    wander_point[i, 2] = w2
-    t0 = forward[i, 0] * prm[r, 0] + w0 * prm[r, 1]
-    t1 = (forward[i, 1] * prm[r, 0] + w1 * prm[r, 1]) * prm[r, 3]
-    t2 = forward[i, 2] * prm[r, 0] + w2 * prm[r, 1]
+    t0 = f[0] * prm[0] + w0 * prm[1]
+    t1 = (f[1] * prm[0] + w1 * prm[1]) * prm[3]
+    t2 = f[2] * prm[0] + w2 * prm[1]
     n0, n1, n2 = normalized(t0, t1, t2)
-    return n0 * mf, n1 * mf, n2 * mf
+    return n0 * mf, n1 * mf, n2 * mf, w0, w1, w2

@@ -32,6 +32,7 @@ from btstudio.steering.behaviour_kernels import (
     containment,
     flee_point,
     flocking,
+    inner,
     level,
     norm3,
     predicted,
@@ -45,7 +46,7 @@ SEPARATION, COHESION, ALIGNMENT, SWARMING, LEVEL, WANDER, BALANCE = 6, 7, 8, 9, 
 WEIGHTED, RUNNING, DITHERING = 0, 1, 2
 
 
-@njit(cache=True, nogil=True)
+@inner
 def _group_raw(
     code: int,
     members: IntArray,
@@ -93,56 +94,86 @@ def _group_raw(
     ``raw[:m]``; returns the advanced random cursor.
 
     One call per group, a plain loop per behaviour inside: arrays are handed over once per
-    group, not once per fish (their reference counting per call was most of the cost).
+    group, and each fish's behaviour gets its state and row as numbers (an array argument
+    costs a reference count on each call's entry and exit).
     """
     if code == CONTAINMENT:
+        centre = (tank[0], tank[1], tank[2])
         for g in range(m):
-            i = members[g]
-            raw[g, 0], raw[g, 1], raw[g, 2] = containment(
-                i, params, rows[g], position, forward, speed[i], radius[i], max_force[i], tank,
-                provenance, corner_turn, escape, debug, tip, pen,
+            i, r = members[g], rows[g]
+            prm = (params[r, 0], params[r, 1], params[r, 2], params[r, 3], params[r, 4])
+            x, y, z, turn, t0, t1, t2, depth = containment(
+                (position[i, 0], position[i, 1], position[i, 2]),
+                (forward[i, 0], forward[i, 1], forward[i, 2]),
+                speed[i], radius[i], max_force[i], prm, centre,
+                provenance[i, 0], provenance[i, 2], corner_turn[i], escape,
             )  # fmt: skip
+            raw[g, 0], raw[g, 1], raw[g, 2] = x, y, z
+            corner_turn[i] = turn
+            if debug:
+                tip[i, 0], tip[i, 1], tip[i, 2] = t0, t1, t2
+                pen[i] = depth
     elif code == AVOIDANCE:
+        spheres = radii.shape[0] > 0 and candidates.shape[1] > 0
         for g in range(m):
-            i = members[g]
-            raw[g, 0], raw[g, 1], raw[g, 2] = avoidance(
-                i, params, rows[g], position, forward, speed[i], radius[i], max_force[i],
-                centres, radii, candidates, debug, length, threat,
+            i, r = members[g], rows[g]
+            raw[g, 0], raw[g, 1], raw[g, 2] = 0.0, 0.0, 0.0
+            if not spheres:
+                continue
+            prm = (params[r, 0], params[r, 1], params[r, 2], params[r, 3], params[r, 4])
+            x, y, z, reach, near = avoidance(
+                i,
+                (position[i, 0], position[i, 1], position[i, 2]),
+                (forward[i, 0], forward[i, 1], forward[i, 2]),
+                speed[i], radius[i], max_force[i], prm, centres, radii, candidates,
             )  # fmt: skip
+            raw[g, 0], raw[g, 1], raw[g, 2] = x, y, z
+            if debug:
+                length[i] = reach
+                if near >= 0:
+                    threat[i] = near
     elif code == FLEE or code == SEEK:  # noqa: SIM109 - plain compares in the kernel
         target = flee_target if code == FLEE else seek_target
         for g in range(m):
             i = members[g]
-            t0, t1, t2 = target[i, 0], target[i, 1], target[i, 2]
-            mf, ms, v = max_force[i], max_speed[i], params[rows[g], 0]
+            t = (target[i, 0], target[i, 1], target[i, 2])
+            p = (position[i, 0], position[i, 1], position[i, 2])
+            v = (velocity[i, 0], velocity[i, 1], velocity[i, 2])
+            mf, ms, slow = max_force[i], max_speed[i], params[rows[g], 0]
             if code == FLEE:
-                raw[g, 0], raw[g, 1], raw[g, 2] = flee_point(
-                    i, t0, t1, t2, v, position, velocity, mf, ms
-                )
+                raw[g, 0], raw[g, 1], raw[g, 2] = flee_point(t, slow, p, v, mf, ms)
             else:
-                raw[g, 0], raw[g, 1], raw[g, 2] = seek_point(
-                    i, t0, t1, t2, v, position, velocity, mf, ms
-                )
+                raw[g, 0], raw[g, 1], raw[g, 2] = seek_point(t, slow, p, v, mf, ms)
     elif code == PURSUIT or code == EVADE:  # noqa: SIM109 - plain compares in the kernel
+        n = position.shape[0]
         for g in range(m):
             i = members[g]
-            mf, ms, v = max_force[i], max_speed[i], params[rows[g], 0]
+            mf, ms, slow = max_force[i], max_speed[i], params[rows[g], 0]
+            k = pursue[i] if code == PURSUIT else evade[i]
+            p = (position[i, 0], position[i, 1], position[i, 2])
+            v = (velocity[i, 0], velocity[i, 1], velocity[i, 2])
+            t = (np.nan, np.nan, np.nan)
+            if k >= 0 and k < n and k != i:
+                q = (position[k, 0], position[k, 1], position[k, 2])
+                w = (velocity[k, 0], velocity[k, 1], velocity[k, 2])
+                t = predicted(p, q, w, speed[k], np.inf if code == EVADE else slow, ms)
             if code == PURSUIT:
-                t0, t1, t2 = predicted(i, pursue[i], v, position, velocity, speed, ms)
-                raw[g, 0], raw[g, 1], raw[g, 2] = seek_point(
-                    i, t0, t1, t2, 0.0, position, velocity, mf, ms
-                )
+                raw[g, 0], raw[g, 1], raw[g, 2] = seek_point(t, 0.0, p, v, mf, ms)
             else:
-                t0, t1, t2 = predicted(i, evade[i], np.inf, position, velocity, speed, ms)
-                raw[g, 0], raw[g, 1], raw[g, 2] = flee_point(
-                    i, t0, t1, t2, v, position, velocity, mf, ms
-                )
+                raw[g, 0], raw[g, 1], raw[g, 2] = flee_point(t, slow, p, v, mf, ms)
     elif code >= SEPARATION and code <= SWARMING:
+        width = (nb_start.shape[0] - 1) // position.shape[0]
         for g in range(m):
-            i = members[g]
-            r = rows[g]
+            i, r = members[g], rows[g]
+            at = i * width + int(params[r, 9])
             x, y, z, count = flocking(
-                code, i, params, r, position, forward, nb_start, nb_index, nb_dist, max_force[i],
+                code,
+                (position[i, 0], position[i, 1], position[i, 2]),
+                (forward[i, 0], forward[i, 1], forward[i, 2]),
+                (params[r, 0], params[r, 3], params[r, 4], params[r, 5], params[r, 6],
+                 params[r, 7]),
+                nb_start[at], nb_start[at + 1], position, forward, nb_index, nb_dist,
+                max_force[i],
             )  # fmt: skip
             raw[g, 0], raw[g, 1], raw[g, 2] = x, y, z
             if debug:
@@ -151,18 +182,26 @@ def _group_raw(
                 cone_n[code, i] = count
     elif code == LEVEL:
         for g in range(m):
-            i = members[g]
+            i, r = members[g], rows[g]
+            prm4 = (params[r, 0], params[r, 1], params[r, 2], params[r, 3])
             raw[g, 0], raw[g, 1], raw[g, 2] = level(
-                i, params, rows[g], position, band_low, band_high, tank[3], max_force[i]
+                position[i, 1], band_low[i], band_high[i], prm4, tank[3], max_force[i]
             )
     elif code == WANDER:
         for g in range(m):
-            i = members[g]
-            u0, u1, u2 = rand[cursor], rand[cursor + 1], rand[cursor + 2]
+            i, r = members[g], rows[g]
+            u = (rand[cursor], rand[cursor + 1], rand[cursor + 2])
             cursor += 3
-            raw[g, 0], raw[g, 1], raw[g, 2] = wander(
-                i, params, rows[g], u0, u1, u2, forward, provenance, wander_point, max_force[i]
-            )
+            prm = (params[r, 0], params[r, 1], params[r, 2], params[r, 3], params[r, 4])
+            x, y, z, w0, w1, w2 = wander(
+                u, prm,
+                (forward[i, 0], forward[i, 1], forward[i, 2]),
+                (provenance[i, 0], provenance[i, 1], provenance[i, 2]),
+                (wander_point[i, 0], wander_point[i, 1], wander_point[i, 2]),
+                max_force[i],
+            )  # fmt: skip
+            raw[g, 0], raw[g, 1], raw[g, 2] = x, y, z
+            wander_point[i, 0], wander_point[i, 1], wander_point[i, 2] = w0, w1, w2
     else:  # BALANCE
         for g in range(m):
             i = members[g]
@@ -172,7 +211,7 @@ def _group_raw(
     return cursor
 
 
-@njit(cache=True, nogil=True)
+@inner
 def _truncate(x: float, y: float, z: float, limit: float) -> tuple[float, float, float]:
     n = norm3(x, y, z)
     s = limit / max(n, 1e-12) if n > limit else 1.0
