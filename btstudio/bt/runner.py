@@ -219,10 +219,12 @@ class TreeRunner:
                 self.state.ticks += 1
             else:
                 self.state.ticks[idx] += 1
-            if len(idx):
-                statuses = yield from self.tree.root.tick(ctx, idx)
-            else:
+            if not len(idx):
                 statuses = np.zeros(0, dtype=np.intp)
+            elif listening or debugging:
+                statuses = yield from self.tree.root.tick(ctx, idx)
+            else:  # nobody hears the events: the same tick without generators
+                statuses = self.tree.quiet_tick()(ctx, idx)
         finally:
             self._in_tick = False
             self.ctx.listening = False

@@ -18,6 +18,7 @@ from typing import Any, Protocol
 
 from btstudio.bt.leaves import Leaf, LeafNode, Unavailable
 from btstudio.bt.node import Node
+from btstudio.bt.quiet import QuietFn, compile_quiet
 from btstudio.registry import Registry
 
 
@@ -73,6 +74,13 @@ class Tree:
             self.by_id[node.id] = node
             for child in node.children:
                 child.parent = node
+        self._quiet: QuietFn | None = None
+
+    def quiet_tick(self) -> QuietFn:
+        """The root's quiet tick (:mod:`btstudio.bt.quiet`), compiled at the first call."""
+        if self._quiet is None:
+            self._quiet = compile_quiet(self.root)
+        return self._quiet
 
     def __len__(self) -> int:
         return len(self.nodes)
