@@ -52,12 +52,16 @@ _MIN, _MAX = np.minimum.reduce, np.maximum.reduce  # without ndarray.min's Pytho
 
 
 def _bounds(values: np.ndarray) -> tuple[int, int]:
-    """Smallest and largest entry (the common all-zero case without a reduction)."""
+    """Smallest and largest entry (the common all-zero case without a reduction; small
+    arrays as a list, cheaper than two ufunc reductions)."""
     if len(values) == 1:
         v = int(values[0])
         return v, v
     if not count_true(values):
         return 0, 0
+    if len(values) <= 64:
+        listed = values.tolist()
+        return min(listed), max(listed)
     return int(_MIN(values)), int(_MAX(values))
 
 
@@ -318,6 +322,9 @@ class PrioritySelector(Node):
     def setup(self) -> None:
         self.resume = self.params.get("mode", "reevaluate") == "resume"
         self.every = 0.0 if self.resume else float(self.params.get("every") or 0.0)
+        # by running child (index -1: none, the last entry): whether there is one
+        self._has_child = np.ones(len(self.children) + 1, dtype=bool)
+        self._has_child[-1] = False
 
     def update(self, ctx: TickContext, agents: IntArray, starting: np.ndarray | None) -> TickGen:
         running_child = ctx.state.fields[self.index]["running_child"]
@@ -370,11 +377,15 @@ class PrioritySelector(Node):
         evaluation is recent, else the first child (a full evaluation, stamped now)."""
         planned_at = ctx.state.fields[self.index]["planned_at"]
         due = ctx.time + TIME_EPSILON - self.every  # full evaluation when planned_at <= due
-        keep = (previous >= 0) & (planned_at[agents] > due)
+        keep = self._has_child[previous]  # previous >= 0: a table, not a ufunc on a scalar
+        keep &= planned_at[agents] > due
         if count_true(keep) == len(agents):
             return previous
-        planned_at[agents[~keep]] = ctx.time
-        return np.where(keep, previous, 0)
+        drop = ~keep
+        planned_at[agents[drop]] = ctx.time
+        start_at = previous.copy()
+        start_at[drop] = 0
+        return start_at
 
 
 @builtin(

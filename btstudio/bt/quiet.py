@@ -153,8 +153,32 @@ def book(ctx: TickContext, index: int, agents: IntArray, statuses: StatusArray) 
 
 
 def _leaf(node: Node) -> QuietFn:
+    """A leaf: its hooks (:meth:`LeafNode.run`); a leaf without ``on_start``,
+    ``on_stop`` and fields reset on start (a condition, mostly) starts nothing: only
+    ``update`` and the rows."""
     assert isinstance(node, LeafNode)
-    return booked(node, node.run)
+    if node._has_start or node._has_stop:
+        return booked(node, node.run)
+    if node.resets:  # fields reset on start: the full bookkeeping
+        return booked(node, node.run)
+    index, update = node.index, node._statuses
+
+    def tick(ctx: TickContext, agents: IntArray) -> StatusArray:
+        statuses = update(ctx, agents)
+        n = len(agents)
+        if n == 1:
+            agent, status = agents[0], statuses[0]
+            ctx.state.running[index, agent] = status == RUNNING
+            ctx.node_status[index, agent] = status
+        elif n == ctx.state.count:
+            ctx.state.running[index] = IS_RUNNING[statuses]
+            ctx.node_status[index] = statuses
+        else:
+            ctx.state.running[index][agents] = IS_RUNNING[statuses]
+            ctx.node_status[index][agents] = statuses
+        return statuses
+
+    return tick
 
 
 def _subtree(node: Node) -> QuietFn:
@@ -230,36 +254,66 @@ def in_order(
 
 
 def _sequence(node: Node) -> QuietFn:
+    """Sequence, its bookkeeping written out: a Sequence nobody was running starts for
+    everyone (``current`` reset to 0, so nobody needs reading), and when its first child
+    stops everyone (a failing guard, mostly) it is done at once."""
     index = node.index
     kids = [compile_quiet(c) for c in node.children]
     head, count = kids[0], len(kids)
 
-    def body(ctx: TickContext, agents: IntArray, starting: np.ndarray | None) -> StatusArray:
-        current = ctx.state.fields[index]["current"]
+    def tick(ctx: TickContext, agents: IntArray) -> StatusArray:
+        state = ctx.state
+        current = state.fields[index]["current"]
         n = len(agents)
         if n == 1:
             agent = agents[0]
+            running = state.running
+            if not running[index, agent]:
+                current[agent] = 0  # reset on start
+            st = _SUCCESS_1
             for k in range(int(current[agent]), count):
                 st = kids[k](ctx, agents)
                 status = st[0]
                 if status != SUCCESS:
                     if status == RUNNING:
                         current[agent] = k
-                    return st
-            return _SUCCESS_1
-        cur = current[agents]
-        first = None
-        if not count_true(cur):  # everyone begins at the first child (a guard, mostly)
+                    break
+            status = st[0]
+            running[index, agent] = status == RUNNING
+            ctx.node_status[index, agent] = status
+            return st
+        row = state.running[index]
+        whole = n == state.count
+        was_running = row if whole else row[agents]
+        going = count_true(was_running)
+        if not going:  # everyone starts at the first child
+            current[agents] = 0
+            cur = zeros(n)
+        else:
+            if going != n:
+                current[agents[~was_running]] = 0
+            cur = current[agents]
+        out: StatusArray | None = None
+        if not going or not count_true(cur):
             first = head(ctx, agents)
             if count_true(NOT_SUCCESS[first]) == n:  # everyone stops there: done
-                return first  # (a RUNNING stop at child 0 leaves ``current`` at 0)
-        out = filled(n, SUCCESS)
-        running_at = cur.copy()
-        in_order(kids, ctx, agents, cur, NOT_SUCCESS, out, running_at, first)
-        current[agents] = running_at
+                out = first  # (a RUNNING stop at child 0 leaves ``current`` at 0)
+        else:
+            first = None
+        if out is None:
+            out = filled(n, SUCCESS)
+            running_at = cur.copy()
+            in_order(kids, ctx, agents, cur, NOT_SUCCESS, out, running_at, first)
+            current[agents] = running_at
+        if whole:
+            row[:] = IS_RUNNING[out]
+            ctx.node_status[index] = out
+        else:
+            row[agents] = IS_RUNNING[out]
+            ctx.node_status[index][agents] = out
         return out
 
-    return booked(node, body)
+    return tick
 
 
 def _loop(node: Node) -> QuietFn:
@@ -357,8 +411,9 @@ def _priority(node: Node) -> QuietFn:
         else:
             start_at = zeros(n)
         in_order(kids, ctx, agents, start_at, NOT_FAILED, out, now)
-        drain(_abort_left_behind(node, ctx, agents, previous, now))
-        running_child[agents] = now
+        if count_true(previous != now):  # someone left a running child behind
+            drain(_abort_left_behind(node, ctx, agents, previous, now))
+            running_child[agents] = now
         return out
 
     return booked(node, body)

@@ -178,7 +178,7 @@ def as_statuses(result: Any, count: int) -> StatusArray:
                 raise ValueError("a leaf returned a value that is not a status")
             return arr
         if arr.dtype is _BOOL and arr.shape == (count,):  # a condition's answer
-            return _FROM_BOOL[arr.view(np.uint8)]
+            return _FROM_BOOL[arr.astype(_INTP)]  # (an intp index: uint8 indices cast slowly)
     elif isinstance(result, int | np.integer) and not isinstance(result, bool | np.bool_):
         if not 1 <= int(result) <= 4:
             raise ValueError(f"a leaf returned {result!r}, which is not a status")
@@ -187,7 +187,7 @@ def as_statuses(result: Any, count: int) -> StatusArray:
         arr = np.asarray(result)
     kind = arr.dtype.kind
     if kind == "b":
-        out = _FROM_BOOL[arr.view(np.uint8)] if arr.ndim else _FROM_BOOL[int(arr)]
+        out = _FROM_BOOL[arr.astype(_INTP)] if arr.ndim else _FROM_BOOL[int(arr)]
     elif kind in "iu":
         out = arr.astype(STATUS_DTYPE, copy=False)
         if out.ndim and count_true(_VALID.take(out, mode="clip")) != out.size:
