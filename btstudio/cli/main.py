@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
 import traceback
 from collections.abc import Sequence
@@ -75,8 +76,15 @@ def _command_module(name: str) -> ModuleType | None:
         raise
 
 
+NUMBA_PLAIN_ERRORS = "NUMBA_DISABLE_ERROR_MESSAGE_HIGHLIGHTING"
+"""numba colours each typing failure it formats through colorama, re-wrapping stdout and
+stderr every time; a cold compile formats ~20,000 of them (candidate overloads that do
+not match), ~10 % of its CPU time. The commands leave them plain unless the user set it."""
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``btstudio`` command; returns the exit code."""
+    os.environ.setdefault(NUMBA_PLAIN_ERRORS, "1")  # before any command imports numba
     args_list = list(sys.argv[1:] if argv is None else argv)
     parser = build_parser(only=_chosen_command(args_list))
     args = parser.parse_args(args_list)

@@ -2,14 +2,17 @@
 
 numba compiles a kernel on its first call and keeps the machine code in its on-disk
 cache (``NUMBA_CACHE_DIR``, else ``__pycache__``), so only the first run after an
-install (or an edit of the kernel's module) pays - about 30 s of CPU for
+install (or an edit of the kernel's module) pays - about 25 s of CPU for
 ``btstudio sim``, all in one process. One kernel's compilation cannot be split, but two
 processes can compile different kernels side by side into the same cache. So, when the
 cache is cold, :func:`warm_kernels` starts one child process (``python -m
-btstudio.engine.kernel_warmup``) that compiles the steering and animation kernels,
-compiles the others (radar, motion, metrics, the fish's kernels) itself, then waits for
-the child; the run afterwards loads the child's kernels from the cache. On a warm cache
-it only looks for one cache index file per kernel and returns.
+btstudio.engine.kernel_warmup``) and both work through the same list of compile units
+(:func:`units`: a kernel module, or a package whose kernels call each other's), largest
+first (:data:`ORDER`): each takes the next unit nobody has claimed yet (a claim is a file
+created exclusively in a directory the two share), so whichever is free compiles next and
+the two finish close together. The parent then waits for the child; the run afterwards
+loads the child's kernels from the cache. On a warm cache it only looks for one cache
+index file per kernel and returns.
 
 What is compiled is the manifest (:mod:`.kernel_manifest`): every signature a run
 compiles, recorded from runs on an empty cache by ``python -m
@@ -21,10 +24,13 @@ ahead of time - the same code, the same cache entries.
 
 from __future__ import annotations
 
+import contextlib
 import importlib
 import os
+import shutil
 import subprocess
 import sys
+import tempfile
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 from typing import Any
@@ -36,8 +42,22 @@ Entry = tuple[str, str, str]  # module, function, repr of the argument types
 SWITCH = "BTSTUDIO_KERNEL_WARMUP"
 """Environment variable: ``0`` turns the warm-up off (recording the manifest does)."""
 
-CHILD_MODULES = ("btstudio.steering.", "btstudio.anim.")
-"""Kernels the child compiles (about half of a cold ``sim``); the parent does the rest."""
+JOINED = ("btstudio.steering", "btstudio.anim")
+"""Packages whose kernels call the kernels of their other modules: one compile unit each
+(a process compiling a kernel compiles its callees)."""
+
+ORDER = (
+    "btstudio.sim.radar_kernels",
+    "btstudio.steering",
+    "btstudio.anim",
+    "btstudio.fish.kernels",
+    "btstudio.fish.rivalry_kernels",
+    "btstudio.sim.motion_kernels",
+    "btstudio.engine.metrics_kernels",
+)
+"""Compile units, most CPU first (a cold ``sim --seconds 1`` in one process, measured:
+radar ~8 s, steering ~8, the fish's kernels ~6, rivalry ~3, motion ~2, metrics ~2; the
+animation ~8 with ``--animate``); units not named here come after, in manifest order."""
 
 
 def entries(groups: Iterable[str]) -> list[Entry]:
@@ -120,10 +140,36 @@ def compile_entries(todo: Iterable[Entry]) -> int:
     return done
 
 
-def _split(todo: Sequence[Entry]) -> tuple[list[Entry], list[Entry]]:
-    mine = [e for e in todo if not e[0].startswith(CHILD_MODULES)]
-    child = [e for e in todo if e[0].startswith(CHILD_MODULES)]
-    return mine, child
+def _unit(module: str) -> str:
+    for package in JOINED:
+        if module.startswith(package + "."):
+            return package
+    return module
+
+
+def units(todo: Sequence[Entry]) -> list[tuple[str, list[Entry]]]:
+    """``todo`` as compile units (name, entries in manifest order), in :data:`ORDER`."""
+    groups: dict[str, list[Entry]] = {}
+    for entry in todo:
+        groups.setdefault(_unit(entry[0]), []).append(entry)
+    rank = {name: k for k, name in enumerate(ORDER)}
+    return sorted(groups.items(), key=lambda unit: rank.get(unit[0], len(ORDER)))
+
+
+def compile_claimed(todo: Sequence[Entry], claims: Path) -> list[str]:
+    """Compile each unit of ``todo`` that this process claims first in the directory
+    ``claims`` (the other process skips it); returns the names of the units it took."""
+    taken = []
+    for name, group in units(todo):
+        try:
+            os.close(os.open(claims / name, os.O_CREAT | os.O_EXCL | os.O_WRONLY))
+        except FileExistsError:
+            continue  # the other process has it
+        except OSError:  # the directory is gone: the parent finished without us
+            break
+        compile_entries(group)
+        taken.append(name)
+    return taken
 
 
 def warm_kernels(groups: Sequence[str]) -> bool:
@@ -134,30 +180,29 @@ def warm_kernels(groups: Sequence[str]) -> bool:
     todo = entries(groups)
     if not todo or not is_cold(todo):
         return False
-    mine, theirs = _split(todo)
+    claims = Path(tempfile.mkdtemp(prefix="btstudio-warmup-"))
     child = None
-    if theirs:
-        command = [sys.executable, "-m", "btstudio.engine.kernel_warmup", *groups]
-        try:
-            child = subprocess.Popen(
-                command,
-                stdin=subprocess.DEVNULL,
-                stdout=subprocess.DEVNULL,
-                stderr=subprocess.DEVNULL,
-            )
-        except OSError:  # no child: this process compiles all of it
-            mine = todo
+    command = [sys.executable, "-m", "btstudio.engine.kernel_warmup", str(claims), *groups]
+    with contextlib.suppress(OSError):  # no child: this process claims every unit
+        child = subprocess.Popen(
+            command,
+            stdin=subprocess.DEVNULL,
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+        )
     try:
-        compile_entries(mine)
+        compile_claimed(todo, claims)
     finally:
         if child is not None:
             child.wait()
+        shutil.rmtree(claims, ignore_errors=True)
     return True
 
 
 def main(argv: Sequence[str]) -> int:
-    """The child: compile its share of the groups ``argv``."""
-    compile_entries(_split(entries(argv))[1])
+    """The child: ``argv`` is the claims directory, then the groups."""
+    if argv:
+        compile_claimed(entries(argv[1:]), Path(argv[0]))
     return 0
 
 

@@ -1,4 +1,5 @@
-"""The cold-start warm-up: its manifest parses, its split, compiling into an empty cache.
+"""The cold-start warm-up: its manifest parses, its units and claims, compiling into an
+empty cache.
 
 Whether the manifest is complete (every kernel a run compiles) is not a test: a kernel
 missing from it only compiles in the run, as without the warm-up, and kernels are added
@@ -41,12 +42,33 @@ def test_every_entry_names_a_kernel_and_parses() -> None:
         assert sig is not None and len(sig) == dispatcher.py_func.__code__.co_argcount, text
 
 
-def test_the_child_takes_steering_and_animation_the_parent_the_rest() -> None:
-    mine, child = kw._split(kw.entries(["sim", "anim"]))
-    assert mine and child
-    assert all(m.startswith(("btstudio.steering.", "btstudio.anim.")) for m, _, _ in child)
-    assert not any(m.startswith(("btstudio.steering.", "btstudio.anim.")) for m, _, _ in mine)
-    assert {n for _, n, _ in child} >= {"steer_all", "update_frame"}
+def test_units_keep_packages_whose_kernels_call_each_other_together() -> None:
+    named = kw.units(kw.entries(["sim", "anim"]))
+    names = [name for name, _ in named]
+    assert len(names) == len(set(names))
+    assert names[:3] == ["btstudio.sim.radar_kernels", "btstudio.steering", "btstudio.anim"]
+    by_name = dict(named)
+    assert {n for _, n, _ in by_name["btstudio.steering"]} >= {"steer_all", "containment"}
+    assert {n for _, n, _ in by_name["btstudio.anim"]} >= {"update_frame", "bend"}
+    assert sum(len(group) for group in by_name.values()) == len(kw.entries(["sim", "anim"]))
+
+
+def test_a_unit_claimed_by_the_other_process_is_skipped(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    compiled: list[str] = []
+    monkeypatch.setattr(kw, "compile_entries", lambda group: compiled.extend(e[0] for e in group))
+    todo = kw.entries(["sim"])
+    (tmp_path / "btstudio.steering").touch()  # the child took steering
+    taken = kw.compile_claimed(todo, tmp_path)
+    assert "btstudio.steering" not in taken
+    assert taken[0] == "btstudio.sim.radar_kernels"
+    assert not any(m.startswith("btstudio.steering.") for m in compiled)
+    assert set(compiled) == {m for m, _, _ in todo} - {
+        m for m, _, _ in todo if m.startswith("btstudio.steering.")
+    }
+    assert kw.compile_claimed(todo, tmp_path) == []  # all claimed now: nothing twice
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(n for n, _ in kw.units(todo))
 
 
 def test_compiling_an_entry_fills_an_empty_cache(tmp_path: Path) -> None:
