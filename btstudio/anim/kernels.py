@@ -16,6 +16,7 @@ frames the last segment's). Per-fish scalar parameters are the columns of ``para
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 from numba import njit
@@ -57,6 +58,10 @@ TRIM_MARGIN = 4  # support points kept beyond the tail's section
 _EPS = 1e-12
 _TWO_PI = 2.0 * math.pi
 _STEP_PHASE = 2.0 * math.pi / LATTICE
+_NO_ENTRY_POINTS: dict[str, Any] = {"no_cpython_wrapper": True, "no_cfunc_wrapper": True}
+_inner = njit(cache=True, nogil=True, **_NO_ENTRY_POINTS)
+"""``@njit`` for the kernels only :func:`update_frame` calls: no Python or C entry points
+(their wrappers would be compiled on a cold cache for nothing)."""
 
 
 @njit(cache=True, nogil=True, inline="always")
@@ -65,7 +70,7 @@ def _lerp(params: np.ndarray, i: int, col: int, s: float) -> float:
     return a + (params[i, col + 1] - a) * s
 
 
-@njit(cache=True, nogil=True)
+@_inner
 def _matvec(
     powers: np.ndarray,
     lay: int,
@@ -98,7 +103,7 @@ def _matvec(
         r += 1
 
 
-@njit(cache=True, nogil=True)
+@_inner
 def _advance_spring(
     x: np.ndarray,
     i: int,
@@ -123,7 +128,7 @@ def _advance_spring(
     return lat
 
 
-@njit(cache=True, nogil=True)
+@_inner
 def measure_beat(
     beat: np.ndarray, i: int, lateral: float, dt: float, past: float, dtheta: float
 ) -> None:
