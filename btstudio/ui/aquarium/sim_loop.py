@@ -59,7 +59,6 @@ SPEEDS: tuple[float | None, ...] = (0.25, 1.0, 4.0, 16.0, None)  # None: as fast
 GUI_WAIT_S = 0.05  # longest a step waits for the view to finish drawing a frame
 SWITCH_S = 0.001  # the interpreter's switch interval while the worker runs
 STALE_S = 0.1  # a state not taken by the view is replaced after this long anyway
-WARM_GROUPS = ("sim", "anim")  # the kernel warm-up's groups (the studio animates)
 
 OverlayLines = tuple[LineSet, list[tuple[np.ndarray, str, tuple[float, float, float]]]]
 
@@ -205,12 +204,7 @@ class SimLoop:
         return self._thread is not None and self._thread.is_alive()
 
     def _run(self) -> None:
-        from btstudio.engine import kernel_warmup
-
         try:
-            # a cold kernel cache (first start after an install): compile in two
-            # processes at once before the first step, not one kernel per first call
-            kernel_warmup.warm_kernels(WARM_GROUPS)
             with blas_threads(1):
                 while not self._stop.is_set():
                     wait = self.iterate()

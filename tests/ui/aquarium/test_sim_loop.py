@@ -249,23 +249,3 @@ def test_a_state_carries_the_overlay_lines_of_its_selection() -> None:
     loop.republish()
     plain = loop.latest()[1]
     assert plain is not None and plain.overlays is None and plain.selection is None
-
-
-def test_the_worker_warms_the_kernel_cache_before_its_first_step(monkeypatch) -> None:  # type: ignore[no-untyped-def]
-    from btstudio.engine import kernel_warmup
-
-    clock = FakeClock()
-    source = CostlySource(clock, dt=0.1, cost=0.01)
-    calls: list[tuple[tuple[str, ...], int]] = []
-    monkeypatch.setattr(
-        kernel_warmup, "warm_kernels", lambda groups: calls.append((tuple(groups), source.tick))
-    )
-    loop = SimLoop(source, clock=clock)  # type: ignore[arg-type]
-    loop.set_speed(None)  # as fast as possible: steps while the fake clock moves
-    loop.start()
-    try:
-        assert loop.wait_for(lambda: source.tick > 0 or loop.error is not None, timeout=10.0)
-    finally:
-        loop.stop()
-    assert loop.error is None
-    assert calls == [(("sim", "anim"), 0)]
