@@ -17,7 +17,9 @@ def test_threaded_view_advances_the_run_and_queues_tools(qtbot) -> None:  # type
     qtbot.waitExposed(panel)
     view = panel.view
     qtbot.waitUntil(lambda: view.loop.running, timeout=10000)
-    qtbot.waitUntil(lambda: source.time > 0.2, timeout=20000)  # steps run on the worker
+    qtbot.waitUntil(
+        lambda: source.time > 0.2, timeout=60000
+    )  # steps run on the worker (a cold kernel cache compiles first)
     qtbot.waitUntil(lambda: view._frame is not None, timeout=10000)
     assert view.loop.error is None
     view.pause()
