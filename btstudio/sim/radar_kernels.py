@@ -179,6 +179,29 @@ def _knn(
     return best_d, best_j, found
 
 
+SMALL = 48  # up to this many candidates a fish's are sorted whole, more go through a heap
+
+
+@njit(cache=True, nogil=True)
+def _sift(cd: FloatArray, cj: IntArray, at: int, m: int) -> None:
+    """Move entry ``at`` down the min-heap ``cd[:m], cj[:m]`` (squared distance, then
+    index)."""
+    d, j = cd[at], cj[at]
+    while True:
+        c = 2 * at + 1
+        if c >= m:
+            break
+        if c + 1 < m and (cd[c + 1] < cd[c] or (cd[c + 1] == cd[c] and cj[c + 1] < cj[c])):
+            c += 1
+        if not (cd[c] < d or (cd[c] == d and cj[c] < j)):
+            break
+        cd[at] = cd[c]
+        cj[at] = cj[c]
+        at = c
+    cd[at] = d
+    cj[at] = j
+
+
 @njit(cache=True, nogil=True)
 def filtered_lists(
     position: FloatArray,
@@ -195,12 +218,16 @@ def filtered_lists(
     (exactly equal distances by index).
 
     One grid scan per fish (cells as in :func:`_knn`, bounded by the fish's largest filter
-    radius) feeds every filter's own sorted buffer, so the radius, field-of-view and
-    species tests come before the cap: fish of another species or behind the fish never
-    take the place of those the behaviour counts. With ``o = p_j - p_i``, ``dd =
-    (o_x^2 + o_y^2) + o_z^2`` and ``d = sqrt(dd)``: in the radius when ``dd < r * r``; in
-    view when ``cos_half < -1.5`` (all around), ``d <= 1e-12`` (coincident) or
-    ``(o_x f_x + o_y f_y) + o_z f_z >= cos_half * d``; ranked by ``dd``, then index.
+    radius) collects its candidates in reach once; they are then taken nearest first
+    (sorted whole when there are at most :data:`SMALL`, else popped from a heap, so a
+    dense school costs ``m log m`` at most, and usually far less) and each filter's list
+    takes the ones that pass until it holds ``cap`` or the candidates leave its radius.
+    So the radius, field-of-view and species tests come before the cap: fish of another
+    species or behind the fish never take the place of those the behaviour counts. With
+    ``o = p_j - p_i``, ``dd = (o_x^2 + o_y^2) + o_z^2`` and ``d = sqrt(dd)``: in the radius
+    when ``dd < r * r``; in view when ``cos_half < -1.5`` (all around), ``d <= 1e-12``
+    (coincident) or ``(o_x f_x + o_y f_y) + o_z f_z >= cos_half * d``; ranked by ``dd``,
+    then index.
     """
     n = position.shape[0]
     nf = radius.shape[1]
@@ -218,10 +245,8 @@ def filtered_lists(
             if cap[i, b] > 0:
                 reach[i] = max(reach[i], radius[i, b])
         r_max = max(r_max, reach[i])
-    rr = np.empty(nf)  # fish i's filters, copied out of the 2-d tables once per fish
-    ch = np.empty(nf)
-    kin_i = np.empty(nf, dtype=np.bool_)
-    cap_i = np.empty(nf, dtype=np.int64)
+    cd = np.empty(max(n, 1))  # one fish's candidates in reach: squared distance, index
+    cj = np.empty(max(n, 1), dtype=np.int64)
     if n > 1 and r_max > 0.0:
         lo, dims, cell, count, order, sx, sy, sz = _grid(position, r_max / SUB)
         for t in range(n):  # points in cell order: neighbouring points scan the same memory
@@ -230,12 +255,6 @@ def filtered_lists(
             if not ri > 0.0:
                 continue
             bound = ri * ri
-            for b in range(nf):
-                rb = radius[i, b]
-                rr[b] = rb * rb if cap[i, b] > 0 else -1.0
-                ch[b] = cos_half[i, b]
-                kin_i[b] = kin[i, b] != 0
-                cap_i[b] = cap[i, b]
             x, y, z = position[i, 0], position[i, 1], position[i, 2]
             f0, f1, f2 = forward[i, 0], forward[i, 1], forward[i, 2]
             own = species[i]
@@ -243,6 +262,7 @@ def filtered_lists(
             c1 = _cell(y, lo[1], cell, dims[1])
             c2 = _cell(z, lo[2], cell, dims[2])
             z_lo, z_hi = max(c2 - SUB, 0), min(c2 + SUB, dims[2] - 1)
+            m = 0
             for a in range(max(c0 - SUB, 0), min(c0 + SUB + 1, dims[0])):
                 for c in range(max(c1 - SUB, 0), min(c1 + SUB + 1, dims[1])):
                     row = (a * dims[1] + c) * dims[2]
@@ -251,45 +271,80 @@ def filtered_lists(
                         o1 = sy[e] - y
                         o2 = sz[e] - z
                         dd = (o0 * o0 + o1 * o1) + o2 * o2
-                        if not dd < bound:
+                        if dd < bound and order[e] != i:
+                            cd[m] = dd
+                            cj[m] = order[e]
+                            m += 1
+            if m <= SMALL:
+                for q in range(1, m):  # insertion sort by (dd, index)
+                    dd, j = cd[q], cj[q]
+                    at = q
+                    while at > 0 and (cd[at - 1] > dd or (cd[at - 1] == dd and cj[at - 1] > j)):
+                        cd[at] = cd[at - 1]
+                        cj[at] = cj[at - 1]
+                        at -= 1
+                    cd[at] = dd
+                    cj[at] = j
+                for b in range(nf):  # each list walks the sorted candidates
+                    k = cap[i, b]
+                    r2 = radius[i, b] * radius[i, b]
+                    ch, kb = cos_half[i, b], kin[i, b] != 0
+                    s = i * nf + b
+                    got = 0
+                    for q in range(m if k > 0 else 0):
+                        dd, j = cd[q], cj[q]
+                        if not dd < r2:
+                            break
+                        if kb and species[j] != own:
                             continue
-                        j = order[e]
-                        if j == i:
+                        if ch >= -1.5:  # the view test, inline (a call costs more here)
+                            d = math.sqrt(dd)
+                            o0, o1, o2 = position[j, 0] - x, position[j, 1] - y, position[j, 2] - z
+                            if d > 1e-12 and not (o0 * f0 + o1 * f1) + o2 * f2 >= ch * d:
+                                continue
+                        best_d[s * k_max + got] = dd
+                        best_j[s * k_max + got] = j
+                        got += 1
+                        if got == k:
+                            break
+                    found[s] = got
+                continue
+            for h in range(m // 2 - 1, -1, -1):
+                _sift(cd, cj, h, m)
+            open_lists = 0
+            for b in range(nf):
+                open_lists += cap[i, b] > 0
+            while m > 0 and open_lists > 0:  # pop the nearest; every open list looks at it
+                dd, j = cd[0], cj[0]
+                m -= 1
+                cd[0] = cd[m]
+                cj[0] = cj[m]
+                _sift(cd, cj, 0, m)
+                for b in range(nf):
+                    s = i * nf + b
+                    k = cap[i, b]
+                    if found[s] >= k:
+                        continue
+                    if not dd < radius[i, b] * radius[i, b]:  # nearest first: it is done
+                        found[s] += k + 1  # marked done, taken back below
+                        open_lists -= 1
+                        continue
+                    if kin[i, b] != 0 and species[j] != own:
+                        continue
+                    ch = cos_half[i, b]
+                    if ch >= -1.5:
+                        d = math.sqrt(dd)
+                        o0, o1, o2 = position[j, 0] - x, position[j, 1] - y, position[j, 2] - z
+                        if d > 1e-12 and not (o0 * f0 + o1 * f1) + o2 * f2 >= ch * d:
                             continue
-                        same = species[j] == own
-                        d = -1.0
-                        ahead = 0.0
-                        for b in range(nf):
-                            if not dd < rr[b] or (kin_i[b] and not same):
-                                continue
-                            if ch[b] >= -1.5:
-                                if d < 0.0:
-                                    d = math.sqrt(dd)
-                                    ahead = (o0 * f0 + o1 * f1) + o2 * f2
-                                if d > 1e-12 and not ahead >= ch[b] * d:
-                                    continue
-                            # insert (dd, j) into the list's sorted buffer, inline:
-                            # a call with array arguments costs reference counting
-                            s = i * nf + b
-                            m = found[s]
-                            k = cap_i[b]
-                            base = s * k_max
-                            last = base + k - 1
-                            if m == k and (
-                                dd > best_d[last] or (dd == best_d[last] and j > best_j[last])
-                            ):
-                                continue
-                            at = base + (m if m < k else k - 1)
-                            while at > base and (
-                                best_d[at - 1] > dd or (best_d[at - 1] == dd and best_j[at - 1] > j)
-                            ):
-                                best_d[at] = best_d[at - 1]
-                                best_j[at] = best_j[at - 1]
-                                at -= 1
-                            best_d[at] = dd
-                            best_j[at] = j
-                            if m < k:
-                                found[s] = m + 1
+                    best_d[s * k_max + found[s]] = dd
+                    best_j[s * k_max + found[s]] = j
+                    found[s] += 1
+                    open_lists -= found[s] == k
+            for b in range(nf):
+                s = i * nf + b
+                if found[s] > cap[i, b]:
+                    found[s] -= cap[i, b] + 1
     start = np.zeros(n * nf + 1, dtype=np.int64)
     for s in range(n * nf):
         start[s + 1] = start[s] + found[s]

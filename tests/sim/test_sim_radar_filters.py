@@ -96,3 +96,34 @@ def test_other_species_close_by_do_not_take_the_place_of_school_mates() -> None:
 def _unit(rng: np.random.Generator, m: int) -> np.ndarray:
     v = rng.normal(size=(m, 3))
     return v / np.linalg.norm(v, axis=1, keepdims=True)
+
+
+@pytest.mark.parametrize("reach", [0.03, 0.25])
+def test_equal_distances_rank_by_index_whether_sorted_or_popped_from_the_heap(
+    reach: float,
+) -> None:
+    # a shuffled lattice: many exactly equal distances. Reach 0.03 leaves each fish at most
+    # 18 candidates (sorted whole), 0.25 all 215 others (more than SMALL: the heap)
+    from btstudio.sim.radar_kernels import SMALL
+
+    rng = np.random.default_rng(3)
+    grid = np.stack(np.meshgrid(*[np.arange(6) * 0.02] * 3, indexing="ij"), -1).reshape(-1, 3)
+    pos = grid[rng.permutation(len(grid))]
+    n = len(pos)
+    assert 18 <= SMALL < n - 1
+    fwd = np.tile([1.0, 0.0, 0.0], (n, 1))
+    species = rng.integers(0, 2, n)
+    filters = NeighbourFilters(
+        np.tile([reach, reach * 0.5, 0.0], (n, 1)),
+        np.tile([-2.0, np.cos(np.radians(150.0)), -2.0], (n, 1)),
+        np.tile([0, 1, 0], (n, 1)),
+        np.tile([12, 5, 3], (n, 1)),
+    )
+    kd = Radar(method="kdtree").flock_lists(pos, fwd, species, filters)
+    for a, b in zip(kd, Radar(method="grid").flock_lists(pos, fwd, species, filters), strict=True):
+        assert_array_equal(a, b)
+    start, nb, dist = kd
+    assert np.diff(start).reshape(n, 3)[:, 0].max() == 12 and not np.diff(start)[2::3].any()
+    for s, want in enumerate(_brute(pos, fwd, species, filters)):
+        part = slice(start[s], start[s + 1])
+        assert list(zip(dist[part].tolist(), nb[part].tolist(), strict=True)) == want
