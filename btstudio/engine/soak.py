@@ -14,7 +14,10 @@ from __future__ import annotations
 
 import sys
 from dataclasses import dataclass
-from typing import Any, TextIO
+from typing import TYPE_CHECKING, Any, TextIO
+
+if TYPE_CHECKING:
+    from btstudio.engine.session import Session
 
 MAX_CORNER_S = 3.0  # the longest a fish may stay in a corner zone
 
@@ -42,15 +45,21 @@ FIGURES = (
 )
 
 
-def soak_report(run: SoakRun) -> dict[str, Any]:
-    """The ``btstudio sim`` report of ``run`` (behaviour trees, no animation)."""
+def soak_session(run: SoakRun) -> Session:
+    """The session of ``run``: the default aquarium at ``run.fish`` fish, behaviour trees,
+    no animation."""
     from btstudio.engine.loading import load_session_inputs
     from btstudio.engine.session import Session
-    from btstudio.engine.sim_report import run_session_report
 
     aquarium, species, trees, _ = load_session_inputs()
-    session = Session(aquarium, species, trees, seed=run.seed, fish_count=run.fish, animate=False)
-    return run_session_report(session, run.seconds)
+    return Session(aquarium, species, trees, seed=run.seed, fish_count=run.fish, animate=False)
+
+
+def soak_report(run: SoakRun) -> dict[str, Any]:
+    """The ``btstudio sim`` report of ``run``."""
+    from btstudio.engine.sim_report import run_session_report
+
+    return run_session_report(soak_session(run), run.seconds)
 
 
 def soak_problems(report: dict[str, Any]) -> list[str]:
