@@ -375,7 +375,9 @@ class AquariumView(QWidget):
         t2 = time.perf_counter()
         ratio = self.devicePixelRatioF()
         w, h = int(self.width() * ratio), int(self.height() * ratio)
-        self.renderer.render(geo, self.camera, w, h, framebuffer, present)
+        # flat out, the simulation needs every moment: no cache copies to wait for
+        direct = self.threaded and self.loop.saturated
+        self.renderer.render(geo, self.camera, w, h, framebuffer, present, direct)
         t3 = time.perf_counter()
         self.last_split = (t1 - t0, t2 - t1, t3 - t2)
         self.paints += 1

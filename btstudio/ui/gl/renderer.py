@@ -92,6 +92,7 @@ class AquariumRenderer:
         height: int,
         framebuffer: int = 0,
         present: bool = True,
+        direct: bool = False,
     ) -> None:
         """Upload and draw one frame into ``framebuffer`` (0 = default, or the widget's FBO).
 
@@ -100,12 +101,16 @@ class AquariumRenderer:
         multisampled target, or one the copy fails on, turns the cache off. That copy
         waits for the software rasteriser to finish the frame: ``present=False`` leaves it
         to :meth:`finish`, so the live view can let the simulation step meanwhile.
+        ``direct`` draws this frame without the cache (the live view while the simulation
+        runs flat out: no copies, whose waits would hold back its steps).
         """
         self.upload(geo)
         light = geo.lighting
         view_projection = camera.view_projection(width, height)
-        if self.cache_static and self._draw_cached(
-            geo, camera, view_projection, width, height, framebuffer
+        if (
+            self.cache_static
+            and not direct
+            and self._draw_cached(geo, camera, view_projection, width, height, framebuffer)
         ):
             self._frame_uniforms(self.lit, geo, camera, view_projection)
             self._frame_uniforms(self.plant, geo, camera, view_projection)

@@ -176,6 +176,7 @@ def test_no_step_starts_while_the_view_draws_a_frame(monkeypatch) -> None:  # ty
     from btstudio.ui.aquarium import sim_loop
 
     monkeypatch.setattr(sim_loop, "GUI_WAIT_S", 60.0)  # no timeout: the gate alone decides
+    monkeypatch.setattr(sim_loop, "SATURATED_WAIT_S", 60.0)
     source = CostlySource(FakeClock(), dt=0.01, cost=0.0)
     loop = SimLoop(source)  # type: ignore[arg-type]
     loop.set_speed(None)
@@ -249,3 +250,20 @@ def test_a_state_carries_the_overlay_lines_of_its_selection() -> None:
     loop.republish()
     plain = loop.latest()[1]
     assert plain is not None and plain.overlays is None and plain.selection is None
+
+
+def test_flat_out_a_step_waits_for_the_view_only_briefly() -> None:
+    """As fast as possible, a frame holds the worker back at most ``SATURATED_WAIT_S``
+    per step: steps go on while the GUI thread stays inside ``gui_frame``."""
+    source = CostlySource(FakeClock(), dt=0.01, cost=0.0)
+    loop = SimLoop(source)  # type: ignore[arg-type]
+    loop.set_speed(None)
+    loop.start()
+    try:
+        assert loop.wait_for(lambda: source.tick > 10, timeout=30.0)
+        with loop.gui_frame():
+            held = source.tick
+            time.sleep(0.3)
+            assert source.tick > held + 3 and loop.gui_waits > 3
+    finally:
+        loop.stop()

@@ -57,3 +57,32 @@ def test_the_rasteriser_gets_a_thread_fewer_than_the_cores(monkeypatch) -> None:
     monkeypatch.delenv(RASTER_THREADS)
     leave_a_core_to_the_simulation()
     assert os.environ[RASTER_THREADS] == "1"  # never zero
+
+
+def test_the_view_draws_without_the_scenery_cache_while_the_simulation_runs_flat_out(
+    qtbot,
+) -> None:  # type: ignore[no-untyped-def]
+    source = SessionSource.from_files(seed=7, fish_count=12)
+    panel = AquariumPanel(source, threaded=True)
+    qtbot.addWidget(panel)
+    panel.view.setFixedSize(480, 270)
+    panel.show()
+    qtbot.waitExposed(panel)
+    view = panel.view
+    qtbot.waitUntil(lambda: view.loop.running and view.paints > 0, timeout=60000)
+    renderer = view.renderer
+    assert renderer.cache_static  # Xvfb's window takes the cache's copy
+    frames: list[tuple[bool, bool]] = []  # (drawn direct, a cached frame waits for its copy)
+    render = renderer.render
+
+    def spy(*args, **kwargs) -> None:  # type: ignore[no-untyped-def]
+        render(*args, **kwargs)
+        frames.append((bool(args[6]), renderer._pending is not None))
+
+    renderer.render = spy
+    view.set_speed(None)  # as fast as possible: saturated from now on
+    qtbot.waitUntil(lambda: view.loop.saturated and len(frames) > 2, timeout=20000)
+    count = len(frames)
+    qtbot.waitUntil(lambda: len(frames) > count + 2, timeout=20000)
+    assert frames[-1] == (True, False)  # direct, nothing left to copy
+    view.stop_simulation()
