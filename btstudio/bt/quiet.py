@@ -53,6 +53,7 @@ from btstudio.bt.status import (
     NOT_SUCCESS,
     RUNNING,
     SUCCESS,
+    TEMPLATE_MAX,
     StatusArray,
     all_true,
     count_true,
@@ -96,10 +97,22 @@ def _generator_tick(node: Node) -> QuietFn:
     return tick
 
 
+_EVERYONE: list[np.ndarray] = []
+
+
+def everyone(count: int) -> np.ndarray:
+    """A read-only mask of ``count`` True values (kept): "all of them start"."""
+    while len(_EVERYONE) <= count:
+        mask = np.ones(len(_EVERYONE), dtype=bool)
+        mask.flags.writeable = False
+        _EVERYONE.append(mask)
+    return _EVERYONE[count]
+
+
 def booked(node: Node, body: BodyFn) -> QuietFn:
     """:meth:`Node.tick`'s bookkeeping around ``body`` (the node type's rules)."""
     index = node.index
-    resets = node.resets
+    resets = tuple((f.name, f.fill) for f in node.STATE if f.reset_on_start)
     needs_start = node.resets or node.uses_starting
 
     def tick(ctx: TickContext, agents: IntArray) -> StatusArray:
@@ -122,10 +135,18 @@ def booked(node: Node, body: BodyFn) -> QuietFn:
         whole = n == state.count
         if needs_start:
             was_running = row if whole else row[agents]
-            if count_true(was_running) != n:
-                starting = ~was_running
+            going = count_true(was_running)
+            if going != n:
+                fresh = agents
+                if going:
+                    starting = ~was_running
+                    fresh = agents[starting]
+                else:  # nobody was running this node: everyone starts
+                    starting = everyone(n) if n <= TEMPLATE_MAX else ~was_running
                 if resets:
-                    state.reset_on_start(index, agents[starting])
+                    fields = state.fields[index]
+                    for name, fill in resets:
+                        fields[name][fresh] = fill
         statuses = body(ctx, agents, starting)
         if whole:
             row[:] = IS_RUNNING[statuses]
@@ -209,6 +230,7 @@ def in_order(
     there). Returns the mask of agents that never stopped."""
     n = len(agents)
     low, high = _bounds(start_at)
+    joined = _joined(len(kids))
     pos = positions(n)
     alive: np.ndarray | None = None
     for k in range(low, len(kids)):
@@ -216,7 +238,7 @@ def in_order(
             reach = pos
             sub = agents if alive is None else agents[pos]
         else:
-            reach = pos[start_at[pos] <= k]
+            reach = pos[joined[k][start_at[pos]]]
             if not len(reach):
                 continue
             sub = agents[reach]
@@ -251,6 +273,21 @@ def in_order(
             return alive
         pos = pos[alive[pos]]
     return all_true(n) if alive is None else alive
+
+
+_JOINED: list[list[np.ndarray]] = []
+
+
+def _joined(count: int) -> list[np.ndarray]:
+    """``joined[k][j]``: whether an agent that starts at child ``j`` of ``count`` has
+    joined by child ``k`` (``j <= k``) - a lookup, cheaper than a ufunc on a scalar."""
+    while len(_JOINED) <= count:
+        size = len(_JOINED)
+        tables = [np.arange(size) <= k for k in range(size)]
+        for table in tables:
+            table.flags.writeable = False
+        _JOINED.append(tables)
+    return _JOINED[count]
 
 
 def _sequence(node: Node) -> QuietFn:
@@ -423,6 +460,7 @@ def _random(node: Node) -> QuietFn:
     assert isinstance(node, RandomSelector)
     index, cumulative, count = node.index, node.cumulative, len(node.children)
     kids = [compile_quiet(c) for c in node.children]
+    picks = [np.arange(count) == k for k in range(count)]  # picks[k][pick]: pick == k
 
     def body(ctx: TickContext, agents: IntArray, starting: np.ndarray | None) -> StatusArray:
         pick = ctx.state.fields[index]["pick"]
@@ -437,7 +475,7 @@ def _random(node: Node) -> QuietFn:
             return kids[low](ctx, agents)
         out = np.empty(len(agents), dtype=np.intp)
         for k in range(low, high + 1):
-            sel = picked == k
+            sel = picks[k][picked]  # picked == k
             if count_true(sel):
                 out[sel] = kids[k](ctx, agents[sel])
         return out

@@ -69,7 +69,7 @@ def is_food_interesting(ctx: TickContext, agents: IntArray, params: dict[str, An
     the heights it feeds at and who already eats there (``btstudio.fish.food_choice``).
     Re-checked each tick, it also picks up better food."""
     base, f = world_of(ctx, agents)
-    if not base.sim.food.alive_count:  # no food in the tank (most ticks): nobody is interested
+    if not count_true(base.sim.food.alive):  # no food (most ticks): nobody is interested
         base.food_target[f] = -1
         return np.zeros(len(f), dtype=bool)
     ident, _ = choose_food(base, f, base.interest_radius(f) * params["radius_scale"])

@@ -62,7 +62,7 @@ class _Timed(FishAction):
         return timed_out(ctx, mem["started"][agents], mem["duration"][agents])
 
     def update(self, ctx: TickContext, agents: IntArray) -> Any:
-        return _DONE_STATUS[self.done(ctx, agents).view(np.uint8)]  # where(done, S, R)
+        return _DONE_STATUS[self.done(ctx, agents).astype(np.intp)]  # where(done, S, R)
 
 
 @leaf_spec(
