@@ -8,6 +8,9 @@ with ERROR for that agent, and RUNNING children the agent leaves behind are abor
 The loops keep ``pos`` (positions into ``agents`` still going, in order) and an
 ``alive`` mask; they use the status lookup tables and ``count_nonzero`` rather than
 ufunc comparisons, which keeps small populations (one agent in ``trace``) cheap.
+
+Each ``update`` has a quiet twin in :mod:`btstudio.bt.quiet` (the tick while nobody
+listens): change both; ``tests/bt/test_bt_quiet.py`` holds them equal.
 """
 
 from __future__ import annotations

@@ -2,6 +2,9 @@
 
 ERROR always passes through a built-in decorator unchanged: it is a failure with side
 effects that must be handled explicitly, not retried or masked.
+
+Each ``update`` has a quiet twin in :mod:`btstudio.bt.quiet_decorators` (the tick while
+nobody listens): change both; ``tests/bt/test_bt_quiet.py`` holds them equal.
 """
 
 from __future__ import annotations

@@ -8,8 +8,11 @@ aborted — cheap arrays a recorder can keep to draw a timeline.
 
 ``tick_events(dt, agents)`` is the same tick as a generator of events (entered,
 returned, aborted, breakpoint), returning the summary at the end; :meth:`tick` runs that
-very generator (materialising events only when observers are attached), so there is no
-separate debug code path. Observers are callables taking an :class:`Event`.
+very generator while observers are attached or a debugger drives the runner. While
+nobody listens it runs the quiet tick (:mod:`btstudio.bt.quiet`: the same rules as plain
+closures, no generator frames), which the property tests hold equal to the generator
+tick in every status, row, field, hook call, log record and error
+(``tests/bt/test_bt_quiet.py``). Observers are callables taking an :class:`Event`.
 """
 
 from __future__ import annotations
