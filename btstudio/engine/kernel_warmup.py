@@ -55,9 +55,10 @@ ORDER = (
     "btstudio.sim.motion_kernels",
     "btstudio.engine.metrics_kernels",
 )
-"""Compile units, most CPU first (a cold ``sim --seconds 1`` in one process, measured:
-radar ~8 s, steering ~8, the fish's kernels ~6, rivalry ~3, motion ~2, metrics ~2; the
-animation ~8 with ``--animate``); units not named here come after, in manifest order."""
+"""Compile units, most CPU first (CPU seconds of a cold ``sim --seconds 1`` in one
+process, measured at load ~4: radar ~8, steering ~9, the fish's kernels ~7, rivalry ~4,
+motion ~2, metrics ~2; the animation, compiled for ``--animate`` and the studio, goes
+early as the steering's peer); units not named here come after, in manifest order."""
 
 
 def entries(groups: Iterable[str]) -> list[Entry]:
