@@ -84,25 +84,6 @@ def gl_format() -> QSurfaceFormat:
     return fmt
 
 
-RASTER_THREADS = "LP_NUM_THREADS"  # llvmpipe's rasteriser threads (Mesa reads it once)
-
-
-def leave_a_core_to_the_simulation() -> None:
-    """Ask the software rasteriser (llvmpipe) for one thread fewer than the cores.
-
-    llvmpipe starts a rasteriser thread per core; beside them the simulation thread (which
-    wants one core to itself) gets only a share of one on a 2-core machine. Measured at ×16
-    under load: the simulation ~10-40 % faster with one rasteriser thread than with two,
-    the frame rate about the same. Set before the first GL context; a value already in
-    the environment is left alone; no effect on hardware OpenGL.
-    """
-    try:
-        cores = len(os.sched_getaffinity(0))
-    except AttributeError:  # not on Linux
-        cores = os.cpu_count() or 1
-    os.environ.setdefault(RASTER_THREADS, str(max(1, cores - 1)))
-
-
 def is_software_gl() -> bool:
     """Whether the current context renders in software (llvmpipe, softpipe, swrast)."""
     from OpenGL import GL as gl
@@ -125,7 +106,6 @@ class AquariumView(QWidget):
         super().__init__(parent)
         self.setMinimumSize(320, 200)
         self.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
-        leave_a_core_to_the_simulation()  # before the window makes its GL context
         self.gl_window = GLWindow(self)
         self.gl_window.setFormat(gl_format())
         self.container = QWidget.createWindowContainer(self.gl_window, self)

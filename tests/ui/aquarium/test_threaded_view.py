@@ -41,24 +41,6 @@ def test_threaded_view_advances_the_run_and_queues_tools(qtbot) -> None:  # type
     assert not view.loop.running
 
 
-def test_the_rasteriser_gets_a_thread_fewer_than_the_cores(monkeypatch) -> None:  # type: ignore[no-untyped-def]
-    import os
-
-    from btstudio.ui.aquarium.view import RASTER_THREADS, leave_a_core_to_the_simulation
-
-    monkeypatch.delenv(RASTER_THREADS, raising=False)
-    monkeypatch.setattr(os, "sched_getaffinity", lambda pid: {0, 1}, raising=False)
-    leave_a_core_to_the_simulation()
-    assert os.environ[RASTER_THREADS] == "1"
-    monkeypatch.setenv(RASTER_THREADS, "3")  # the user's choice stands
-    leave_a_core_to_the_simulation()
-    assert os.environ[RASTER_THREADS] == "3"
-    monkeypatch.setattr(os, "sched_getaffinity", lambda pid: {0}, raising=False)
-    monkeypatch.delenv(RASTER_THREADS)
-    leave_a_core_to_the_simulation()
-    assert os.environ[RASTER_THREADS] == "1"  # never zero
-
-
 def test_the_view_draws_without_the_scenery_cache_while_the_simulation_runs_flat_out(
     qtbot,
 ) -> None:  # type: ignore[no-untyped-def]
