@@ -157,6 +157,21 @@ MANIFEST: dict[str, list[tuple[str, str, str]]] = {
         ),
         (
             "btstudio.sim.radar_kernels",
+            "_sift",
+            "(float64[::1], int64[::1], Literal[int](0), int64)",
+        ),
+        (
+            "btstudio.sim.radar_kernels",
+            "_sift",
+            "(float64[::1], int64[::1], int64, Literal[int](0))",
+        ),
+        (
+            "btstudio.sim.radar_kernels",
+            "_sift",
+            "(float64[::1], int64[::1], int64, int64)",
+        ),
+        (
+            "btstudio.sim.radar_kernels",
             "filtered_lists",
             "(float64[:, ::1], float64[:, ::1], int64[::1], float64[:, ::1], float64[:, ::1], "
             "int64[:, ::1], int64[:, ::1])",

@@ -84,9 +84,12 @@ def _signature(text: str) -> tuple[Any, ...] | None:
 
     namespace = dict(vars(types))
     namespace["bool"] = types.boolean
+    # a literal argument (a call site passing a constant): ``Literal[int](0)``
+    namespace["Literal"] = {int: types.literal}
+    namespace["int"] = int
     try:
         sig = eval(text, {"__builtins__": {}}, namespace)  # the manifest's own text
-    except (NameError, SyntaxError, TypeError, AttributeError):
+    except (NameError, SyntaxError, TypeError, AttributeError, KeyError):
         return None
     return sig if isinstance(sig, tuple) else None
 

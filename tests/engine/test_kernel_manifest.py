@@ -116,3 +116,13 @@ def test_the_writer_answers_help_without_rewriting_the_manifest(
         writer.main(["--chek"])
     assert done.value.code == 2
     assert (writer.MANIFEST_PATH.read_bytes(), writer.MANIFEST_PATH.stat().st_mtime_ns) == before
+
+
+def test_a_literal_argument_type_parses_as_numba_writes_it() -> None:
+    from numba.core import types
+
+    sig = kw._signature("(int64[::1], Literal[int](0), int64)")
+    assert sig is not None
+    assert sig[1] == types.literal(0) and sig[2] == types.int64
+    assert kw.describe(sig) == "(int64[::1], Literal[int](0), int64)"
+    assert kw._signature("(Literal[str]('x'),)") is None  # not a kind kernels get
