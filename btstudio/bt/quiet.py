@@ -97,16 +97,16 @@ def _generator_tick(node: Node) -> QuietFn:
     return tick
 
 
-_EVERYONE: list[np.ndarray] = []
-
-
-def everyone(count: int) -> np.ndarray:
-    """A read-only mask of ``count`` True values (kept): "all of them start"."""
-    while len(_EVERYONE) <= count:
-        mask = np.ones(len(_EVERYONE), dtype=bool)
+def _everyone_masks() -> tuple[np.ndarray, ...]:
+    masks = tuple(np.ones(count, dtype=bool) for count in range(TEMPLATE_MAX + 1))
+    for mask in masks:
         mask.flags.writeable = False
-        _EVERYONE.append(mask)
-    return _EVERYONE[count]
+    return masks
+
+
+# read-only masks of ``count`` True values, "all of them start" (made at import: a
+# simulation thread and the GUI thread may tick trees at once)
+_EVERYONE = _everyone_masks()
 
 
 def booked(node: Node, body: BodyFn) -> QuietFn:
@@ -142,7 +142,7 @@ def booked(node: Node, body: BodyFn) -> QuietFn:
                     starting = ~was_running
                     fresh = agents[starting]
                 else:  # nobody was running this node: everyone starts
-                    starting = everyone(n) if n <= TEMPLATE_MAX else ~was_running
+                    starting = _EVERYONE[n] if n <= TEMPLATE_MAX else ~was_running
                 if resets:
                     fields = state.fields[index]
                     for name, fill in resets:
@@ -223,14 +223,15 @@ def in_order(
     stop_table: np.ndarray,
     out: np.ndarray,
     running_at: np.ndarray | None,
+    joined: tuple[np.ndarray, ...],
     first: StatusArray | None = None,
 ) -> np.ndarray:
-    """``composites._run_in_order`` on closures (multi-agent). ``first``: the statuses
-    of child ``start_at``'s minimum for all agents, already ticked (every agent starts
-    there). Returns the mask of agents that never stopped."""
+    """``composites._run_in_order`` on closures (multi-agent). ``joined``: the node's
+    :func:`joined_tables`; ``first``: the statuses of child ``start_at``'s minimum for
+    all agents, already ticked (every agent starts there). Returns the mask of agents
+    that never stopped."""
     n = len(agents)
     low, high = _bounds(start_at)
-    joined = _joined(len(kids))
     pos = positions(n)
     alive: np.ndarray | None = None
     for k in range(low, len(kids)):
@@ -275,19 +276,14 @@ def in_order(
     return all_true(n) if alive is None else alive
 
 
-_JOINED: list[list[np.ndarray]] = []
-
-
-def _joined(count: int) -> list[np.ndarray]:
+def joined_tables(count: int) -> tuple[np.ndarray, ...]:
     """``joined[k][j]``: whether an agent that starts at child ``j`` of ``count`` has
-    joined by child ``k`` (``j <= k``) - a lookup, cheaper than a ufunc on a scalar."""
-    while len(_JOINED) <= count:
-        size = len(_JOINED)
-        tables = [np.arange(size) <= k for k in range(size)]
-        for table in tables:
-            table.flags.writeable = False
-        _JOINED.append(tables)
-    return _JOINED[count]
+    joined by child ``k`` (``j <= k``) - a lookup, cheaper than a ufunc on a scalar.
+    Each composite makes its own when it is compiled."""
+    tables = tuple(np.arange(count) <= k for k in range(count))
+    for table in tables:
+        table.flags.writeable = False
+    return tables
 
 
 def _sequence(node: Node) -> QuietFn:
@@ -296,6 +292,7 @@ def _sequence(node: Node) -> QuietFn:
     stops everyone (a failing guard, mostly) it is done at once."""
     index = node.index
     kids = [compile_quiet(c) for c in node.children]
+    joined = joined_tables(len(kids))
     head, count = kids[0], len(kids)
 
     def tick(ctx: TickContext, agents: IntArray) -> StatusArray:
@@ -340,7 +337,7 @@ def _sequence(node: Node) -> QuietFn:
         if out is None:
             out = filled(n, SUCCESS)
             running_at = cur.copy()
-            in_order(kids, ctx, agents, cur, NOT_SUCCESS, out, running_at, first)
+            in_order(kids, ctx, agents, cur, NOT_SUCCESS, out, running_at, joined, first)
             current[agents] = running_at
         if whole:
             row[:] = IS_RUNNING[out]
@@ -357,6 +354,7 @@ def _loop(node: Node) -> QuietFn:
     assert isinstance(node, Loop)
     index, limit = node.index, node.count
     kids = [compile_quiet(c) for c in node.children]
+    joined = joined_tables(len(kids))
 
     def body(ctx: TickContext, agents: IntArray, starting: np.ndarray | None) -> StatusArray:
         fields = ctx.state.fields[index]
@@ -367,7 +365,7 @@ def _loop(node: Node) -> QuietFn:
         if len(agents) == 1:
             alive = _in_order_one(kids, ctx, agents, cur, NOT_SUCCESS, out, running_at)
         else:
-            alive = in_order(kids, ctx, agents, cur, NOT_SUCCESS, out, running_at)
+            alive = in_order(kids, ctx, agents, cur, NOT_SUCCESS, out, running_at, joined)
         if count_true(alive):
             running_at[alive] = 0
             looped = agents[alive]
@@ -406,6 +404,7 @@ def _priority(node: Node) -> QuietFn:
     assert isinstance(node, PrioritySelector)
     index, resume, every = node.index, node.resume, node.every
     kids = [compile_quiet(c) for c in node.children]
+    joined = joined_tables(len(kids))
 
     def one(ctx: TickContext, agents: IntArray, running_child: np.ndarray) -> StatusArray:
         agent = agents[0]
@@ -447,7 +446,7 @@ def _priority(node: Node) -> QuietFn:
             start_at = node._plan(ctx, agents, previous)
         else:
             start_at = zeros(n)
-        in_order(kids, ctx, agents, start_at, NOT_FAILED, out, now)
+        in_order(kids, ctx, agents, start_at, NOT_FAILED, out, now, joined)
         if count_true(previous != now):  # someone left a running child behind
             drain(_abort_left_behind(node, ctx, agents, previous, now))
             running_child[agents] = now
