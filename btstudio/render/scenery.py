@@ -165,6 +165,22 @@ def build_static(tank: TankView, decorations: list[Decoration]) -> Mesh:
     )
 
 
+def _inside_glass(lean: Array, bx: Array, bz: Array, height: Array, tank: TankView) -> Array:
+    """Blade leans (per blade, x and z, in blade heights) cut so that no blade of a clump
+    in a corner grows through the glass, whatever its sway (at most 0.12 heights along x,
+    0.06 along z): the tips stay 8 mm inside."""
+    w, _, d = tank.size
+    out = lean.copy()
+    for a, base, size, sway in ((0, bx, w, 0.12), (1, bz, d, 0.06)):
+        low = (_GLASS_GAP - base) / height + sway
+        high = (size - _GLASS_GAP - base) / height - sway
+        out[:, a] = np.minimum(np.maximum(out[:, a], low), np.maximum(high, low))
+    return out
+
+
+_GLASS_GAP = 0.008  # the least distance of a blade from the glass (half its width and more)
+
+
 class PlantField:
     """Plant clumps as blades that sway.
 
@@ -188,13 +204,15 @@ class PlantField:
                 ang = rng.uniform(0, 2 * np.pi, n)
                 dist = r * 0.7 * np.sqrt(rng.random(n))
                 bx, bz = c[0] + dist * np.cos(ang), c[2] + dist * np.sin(ang)
+                bx = np.clip(bx, _GLASS_GAP, tank.size[0] - _GLASS_GAP)  # a clump in a corner
+                bz = np.clip(bz, _GLASS_GAP, tank.size[2] - _GLASS_GAP)
                 by = sand_height(bx, bz, tank) - 0.004
                 top = np.maximum(c[1] + r * rng.uniform(0.5, 1.0, n), by + 0.05)
                 bases.append(np.stack([bx, by, bz], 1))
                 heights.append(top - by)
                 widths.append(rng.uniform(0.006, 0.012, n))
                 phases.append(rng.uniform(0, 2 * np.pi, n))
-                leans.append(rng.normal(0, 0.25, (n, 2)))
+                leans.append(_inside_glass(rng.normal(0, 0.25, (n, 2)), bx, bz, top - by, tank))
                 tint = PLANT * rng.uniform(0.7, 1.25, (n, 1)) + rng.uniform(-0.04, 0.04, (n, 3))
                 colours.append(tint)
         self.count = sum(len(b) for b in bases)

@@ -122,11 +122,11 @@ def containment(
                 along = min(dot3(p0, 0.0, p2, f0, f1, f2), 0.0)
                 p0 = l0 * s + f0 * along
                 p2 = l2 * s + f2 * along
-            if in_corner:  # out of the corner where deep in it (``_corner_escape``)
+            if in_corner:  # out of the corner, in full in its inner half (``_corner_escape``)
                 deep = min(abs(q0) - (h0 - zone), abs(q2) - (h2 - zone)) / max(zone, 1e-9)
-                if deep > 0.5:
+                if deep > 0.0:
                     s0, s2 = _sign(q0), _sign(q2)
-                    out = gain * (deep - 0.5) * 2.0
+                    out = gain * min(deep * 2.0, 1.0)
                     if turn == 0:  # along the bisector
                         p0 -= s0 * (out * 0.7071067811865476)
                         p2 -= s2 * (out * 0.7071067811865476)

@@ -98,7 +98,7 @@ _SPECS = (
         "Keeps the fish inside the tank: a feeler ahead (longer with speed) pushes back "
         "along the wall normal by its penetration; in a corner the fish turns once-decided "
         "left or right (from its provenance vector), keeps that turn while in the corner "
-        "zone and is pushed out of its inner half.",
+        "zone and is pushed out of it (in full in its inner half).",
         (
             _p("feeler_length", "feeler length at rest (m)", 0.04, 0.0, 2.0),
             _p("look_ahead", "extra feeler length per m/s of speed (s)", 0.5, 0.0, 10.0),

@@ -31,19 +31,25 @@ decoration:
       - {at: [0.68, 0.15, 0.21], radius: 0.02}
   - id: plants_back_left
     kind: plant
-    spheres:
-      - {at: [0.08, 0.05, 0.06], radius: 0.045}
-      - {at: [0.08, 0.13, 0.06], radius: 0.04}
-      - {at: [0.09, 0.21, 0.07], radius: 0.035}
-      - {at: [0.09, 0.28, 0.07], radius: 0.03}
+    spheres:  # a thicket filling the corner: no pocket between plants and glass
+      - {at: [0.035, 0.035, 0.035], radius: 0.05}
+      - {at: [0.035, 0.080, 0.035], radius: 0.048}
+      - {at: [0.035, 0.125, 0.035], radius: 0.046}
+      - {at: [0.035, 0.170, 0.035], radius: 0.044}
+      - {at: [0.035, 0.215, 0.035], radius: 0.042}
+      - {at: [0.035, 0.260, 0.035], radius: 0.04}
+      - {at: [0.035, 0.305, 0.035], radius: 0.038}
   - id: plants_back_right
     kind: plant
-    spheres:
-      - {at: [1.06, 0.05, 0.07], radius: 0.05}
-      - {at: [1.06, 0.14, 0.07], radius: 0.045}
-      - {at: [1.05, 0.23, 0.08], radius: 0.04}
-      - {at: [1.05, 0.31, 0.08], radius: 0.035}
-      - {at: [1.04, 0.38, 0.08], radius: 0.03}
+    spheres:  # the same in the right corner
+      - {at: [1.165, 0.035, 0.035], radius: 0.05}
+      - {at: [1.165, 0.080, 0.035], radius: 0.048}
+      - {at: [1.165, 0.125, 0.035], radius: 0.046}
+      - {at: [1.165, 0.170, 0.035], radius: 0.044}
+      - {at: [1.165, 0.215, 0.035], radius: 0.042}
+      - {at: [1.165, 0.260, 0.035], radius: 0.04}
+      - {at: [1.165, 0.305, 0.035], radius: 0.038}
+      - {at: [1.165, 0.350, 0.035], radius: 0.036}
   - id: plants_back_middle
     kind: plant
     spheres:
@@ -60,8 +66,8 @@ decoration:
 rest_places:
   - {id: crevice_rock, kind: crevice, at: [0.27, 0.02, 0.045], radius: 0.03}  # behind the rock
   - {id: crevice_root, kind: crevice, at: [0.52, 0.012, 0.20], radius: 0.03}
-  - {id: thicket_left, kind: plants, at: [0.14, 0.18, 0.10], radius: 0.05}
-  - {id: thicket_right, kind: plants, at: [1.00, 0.25, 0.12], radius: 0.05}
+  - {id: thicket_left, kind: plants, at: [0.12, 0.18, 0.10], radius: 0.05}
+  - {id: thicket_right, kind: plants, at: [1.07, 0.25, 0.10], radius: 0.05}
   - {id: sand_front, kind: bottom, at: [0.70, 0.01, 0.36], radius: 0.08}
   - {id: sand_right, kind: bottom, at: [1.00, 0.01, 0.22], radius: 0.06}
   - {id: shade_root, kind: shade, at: [0.62, 0.05, 0.26], radius: 0.05}

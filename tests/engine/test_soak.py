@@ -18,7 +18,7 @@ def test_five_minutes_of_the_default_aquarium_stay_physical() -> None:
     report = soak_report(SoakRun("5 min", 300.0, 35))
     assert report["nan_count"] == report["outside_tank"] == 0
     assert report["obstacle_penetrations"] == 0
-    assert report["max_corner_stuck_s"] <= MAX_CORNER_S  # seed 7: 1.2 s (a dwarf gourami)
+    assert report["max_corner_stuck_s"] <= MAX_CORNER_S  # seed 7: 0 s (no fish gets into one)
     assert soak_problems(report) == []
     assert soak_problems({**report, "max_corner_stuck_s": 3.5}) == [
         "max_corner_stuck_s = 3.5 (must be <= 3)"

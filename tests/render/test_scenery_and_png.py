@@ -53,6 +53,24 @@ def test_plants_sway_over_time_but_stay_rooted() -> None:
     assert per_blade[:, -2:].max() > 0.003  # tips do
 
 
+def test_a_clump_in_a_corner_never_grows_through_the_glass() -> None:
+    # the community tank's corner thickets: sphere centres 3.5 cm from two walls
+    corner = Decoration(
+        "c",
+        "plant",
+        np.array([[0.035, 0.035 + 0.045 * k, 0.035] for k in range(7)] + [[1.165, 0.3, 0.415]]),
+        np.array([0.05 - 0.002 * k for k in range(7)] + [0.04]),
+    )
+    plants = PlantField(TANK, [corner])
+    size = np.array(TANK.size)
+    for t in np.linspace(0.0, 14.0, 57):  # the sway's whole range
+        centre = plants.at(float(t)).positions.reshape(plants.count, -1, 2, 3).mean(axis=2)
+        assert centre[..., 0].min() >= 0.008 - 1e-6 and centre[..., 2].min() >= 0.008 - 1e-6
+        assert np.all(centre[..., [0, 2]] <= size[[0, 2]] - 0.008 + 1e-6)
+    # leans that point into the tank are kept: not every blade stands upright
+    assert np.ptp(plants.leans[:, 0]) > 0.2 and np.ptp(plants.leans[:, 1]) > 0.2
+
+
 def test_food_and_glass() -> None:
     food = food_mesh(np.array([[0.1, 0.2, 0.3], [0.5, 0.5, 0.2]]))
     assert food.vertex_count > 0

@@ -76,8 +76,8 @@ def test_corner_decision_turning_and_braking_force(name, pos, heading, prov, tur
     q = np.array(pos) - np.array([0.6, 0.25, 0.225])
     depth = np.abs(q) - (np.array([0.6, 0.25, 0.225]) - R - 0.08)
     deep = min(depth[0], depth[2]) / 0.08
-    assert deep > 0.5
-    out = MF * 2.0 * (deep - 0.5) * 2.0
+    assert deep > 0.5  # the inner half: the push is in full
+    out = MF * 2.0
     came_along_x = prov[0] != 0
     push_out = -np.sign(q) * (np.array([0.0, 0.0, out]) if came_along_x else [out, 0.0, 0.0])
     force = force - push_out
@@ -197,7 +197,8 @@ def test_two_thousand_fish_ten_thousand_steps_never_leave_the_tank() -> None:
 
 def test_deep_in_a_corner_with_a_free_feeler_the_push_runs_along_the_bisector() -> None:
     # slow, heading out of the left-back corner: the feeler touches nothing, no turn is
-    # decided; the push out of the corner's inner half points along its bisector
+    # decided; the push out of the corner (in full in the zone's inner half) points along
+    # its bisector
     pos = [R + 0.01, 0.25, R + 0.015]
     w = world([pos], [[0.007, 0.0, 0.007]])
     force = containment(context(w), np.arange(1), ENTRY)[0]
@@ -206,5 +207,22 @@ def test_deep_in_a_corner_with_a_free_feeler_the_push_runs_along_the_bisector() 
     no_escape = E("containment", **{**ENTRY.params, "corner_escape": False})
     walls = containment(context(plain), np.arange(1), no_escape)
     deep = (0.08 - 0.015) / 0.08  # the smaller depth into the zone, of 0.08
-    out = MF * 2.0 * (deep - 0.5) * 2.0 * np.sqrt(0.5)
+    assert deep > 0.5
+    out = MF * 2.0 * np.sqrt(0.5)
     assert_allclose(force - walls[0], [out, 0.0, out])
+
+
+def test_in_the_outer_half_of_the_corner_zone_the_push_grows_from_its_edge() -> None:
+    # 6 cm from one inset wall and 5 cm from the other, heading out, feeler free: the push
+    # is 2 depth / corner_zone of the full one, the smaller depth (2 cm of 8) counting
+    for pos, deep in (([R + 0.06, 0.25, R + 0.05], 0.25), ([R + 0.079, 0.25, R + 0.03], 0.0125)):
+        w = world([pos], [[0.007, 0.0, 0.007]])
+        force = containment(context(w), np.arange(1), ENTRY)[0]
+        assert w.fish.corner_turn[0] == 0
+        plain = world([pos], [[0.007, 0.0, 0.007]])
+        no_escape = E("containment", **{**ENTRY.params, "corner_escape": False})
+        walls = containment(context(plain), np.arange(1), no_escape)
+        out = MF * 2.0 * (2.0 * deep) * np.sqrt(0.5)
+        assert_allclose(force - walls[0], [out, 0.0, out], atol=1e-12)
+    outside = world([[R + 0.081, 0.25, R + 0.03]], [[0.007, 0.0, 0.007]])
+    assert_allclose(containment(context(outside), np.arange(1), ENTRY)[0], [0.0, 0.0, 0.0])

@@ -25,14 +25,17 @@ to the heading, with ``ratio`` the larger of the side walls' tip ratio and body 
 plus the braking part of the wall force (its component against the heading), so a fast
 fish slows while it turns instead of hitting the glass. The turn is kept while the fish
 is in the corner zone (a free feeler only pauses it: re-deciding each time the feeler
-touched again let a fish dither in the corner); leaving the zone ends it. In the inner
-half of the zone (``depth``, the smaller of the two walls' depths into it, above half of
-``corner_zone``) a push out of the corner is added whatever the heading and speed,
-``max_force * gain * (2 depth / corner_zone - 1)``, so a slow or hemmed-in fish (a
-crowd at 500 fish, decoration next to the corner) does not stay there: along the
-corner's bisector while no turn is decided, else along the turn's exit (off the wall the
-fish came along, so it keeps circling the tank the way it was going). Bottom and surface
-always act along their normals.
+touched again let a fish dither in the corner); leaving the zone ends it. In the zone
+a push out of the corner is added whatever the heading and speed, ``max_force * gain *
+min(2 depth / corner_zone, 1)`` (``depth``: the smaller of the two walls' depths into
+the zone), so it is in full in the inner half of the zone: a slow or hemmed-in fish (a
+crowd at 500 fish pressing it into the glass, decoration next to the corner) does not
+stay there, whatever its body length (the run report counts a corner from half a body
+length, up to 5.5 cm for a pleco; the push used to start only 4 cm from the walls and
+left a slow pleco or gourami between the two). It acts along the corner's bisector while
+no turn is decided, else along the turn's exit (off the wall the fish came along, so it
+keeps circling the tank the way it was going). Bottom and surface always act along
+their normals.
 """
 
 from __future__ import annotations
@@ -119,11 +122,11 @@ def _corner_escape(
         push[rows, 0] = steer[:, 0] + brake[:, 0]
         push[rows, 2] = steer[:, 2] + brake[:, 2]
     rows = in_corner.nonzero()[0]
-    if rows.size:  # out of the corner where deep in it
+    if rows.size:  # out of the corner, in full in its inner half
         zone = np.maximum(prm["corner_zone"][rows], 1e-9)
         deep = np.minimum(depth[rows, 0], depth[rows, 2]) / zone
-        act = deep > 0.5
-        out = gain[rows] * (deep - 0.5) * 2.0
+        act = deep > 0.0
+        out = gain[rows] * np.minimum(deep * 2.0, 1.0)
         s0, s2 = np.sign(q[rows, 0]), np.sign(q[rows, 2])
         t = turn[rows]
         free = act & (t == 0)  # along the bisector
