@@ -135,3 +135,14 @@ def window(make_window, tree_file: Path) -> Iterator[Any]:  # type: ignore[no-un
     tab = w.open_file(tree_file)
     assert tab is not None
     yield w
+
+
+def pytest_sessionfinish(session: pytest.Session, exitstatus: int) -> None:
+    """Delete the widgets pytest-qt closed with ``deleteLater`` before the interpreter
+    exits: a panel still waiting for its deferred delete when PySide destroys the
+    application crashes in ``QWindowContainer`` (the GL window's wrapper, owned by
+    Python, is gone first), so running only a studio test module ended in SIGSEGV."""
+    from PySide6.QtCore import QCoreApplication, QEvent
+
+    if QCoreApplication.instance() is not None:
+        QCoreApplication.sendPostedEvents(None, QEvent.Type.DeferredDelete)

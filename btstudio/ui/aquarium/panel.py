@@ -141,7 +141,11 @@ class AquariumPanel(QWidget):
     def _build_toolbar(self) -> None:
         tb, view = self.toolbar, self.view
         play = self._action(
-            "play", "Pause", self._toggle_play, shortcut="Space", tip="Play / pause"
+            "play",
+            "Pause" if view.playing else "Play",
+            self._toggle_play,
+            shortcut="Space",
+            tip="Play / pause",
         )
         tb.addAction(play)
         tb.addAction(
@@ -152,6 +156,8 @@ class AquariumPanel(QWidget):
             self.speed.addItem("as fast as possible" if speed is None else f"×{speed:g}", speed)
         self.speed.setCurrentIndex(SPEEDS.index(1.0))
         self.speed.currentIndexChanged.connect(lambda i: view.set_speed(SPEEDS[i]))
+        view.speedChanged.connect(self._show_speed)
+        view.playingChanged.connect(self._show_playing)
         self.speed.setToolTip("Requested simulation speed (the readout shows what is reached)")
         tb.addWidget(self.speed)
         self.hour = QDoubleSpinBox(self)
@@ -283,12 +289,22 @@ class AquariumPanel(QWidget):
         return button
 
     def _toggle_play(self) -> None:
-        if self.view.playing:
+        if self.actions_by_name["play"].text() == "Pause":  # what was last asked
             self.view.pause()
-            self.actions_by_name["play"].setText("Play")
         else:
             self.view.play()
-            self.actions_by_name["play"].setText("Pause")
+
+    def _show_playing(self, playing: bool) -> None:
+        """The play action offers the opposite of what the view was last asked to do."""
+        self.actions_by_name["play"].setText("Pause" if playing else "Play")
+
+    def _show_speed(self, speed: float | None) -> None:
+        """The speed box shows the speed the view was last asked for (without asking
+        again); a speed not in the list leaves it as it is."""
+        if speed in SPEEDS and self.speed.currentIndex() != SPEEDS.index(speed):
+            blocked = self.speed.blockSignals(True)
+            self.speed.setCurrentIndex(SPEEDS.index(speed))
+            self.speed.blockSignals(blocked)
 
     def update_readout(self) -> None:
         """Show the measured speed and frame rate (polled by a timer)."""

@@ -100,6 +100,8 @@ class AquariumView(QWidget):
     feedRefused = Signal(str)  # a Feed click past the live-food limit: why
     glassTapped = Signal(float, float, float, float)
     statsChanged = Signal(str)
+    playingChanged = Signal(bool)  # play()/pause() asked, by the toolbar or anyone else
+    speedChanged = Signal(object)  # set_speed() asked: ×speed, or None (as fast as possible)
 
     def __init__(self, source: AquariumSource, parent: Any = None, threaded: bool = False) -> None:
         """``threaded``: run the simulation on a worker thread (:class:`.sim_loop.SimLoop`)."""
@@ -178,13 +180,17 @@ class AquariumView(QWidget):
     def play(self) -> None:
         self.loop.set_playing(True)
         self.timer.start()
+        self.playingChanged.emit(True)
 
     def pause(self) -> None:
         self.loop.set_playing(False)
+        self.playingChanged.emit(False)
 
     def set_speed(self, speed: float | None) -> None:
-        """×``speed`` real time; ``None``: as fast as possible."""
+        """×``speed`` real time; ``None``: as fast as possible. The toolbar follows
+        (``speedChanged``), whoever asked (the demo tour sets ×1)."""
         self.loop.set_speed(speed)
+        self.speedChanged.emit(speed)
 
     def step_once(self) -> None:
         """Advance exactly one simulation step (while paused, for stepping through)."""

@@ -259,3 +259,24 @@ def test_a_paused_view_draws_nothing_new_until_something_changes(qtbot) -> None:
     view.update()  # input repaints on its own
     qtbot.waitUntil(lambda: view.paints > paints, timeout=5000)
     view.stop_simulation()
+
+
+def test_the_toolbar_shows_the_play_state_and_speed_whoever_asked(panel, qtbot) -> None:  # type: ignore[no-untyped-def]
+    from btstudio.ui.aquarium.sim_loop import SPEEDS
+
+    view, play = panel.view, panel.actions_by_name["play"]
+    assert play.text() == "Play"  # the fixture paused the view (it said "Pause" before)
+    view.set_speed(16.0)  # as the live bench does; the demo tour sets ×1
+    assert panel.speed.currentText() == "×16"
+    view.play()  # as the debugger's Continue and the demo tour do
+    assert play.text() == "Pause"
+    qtbot.waitUntil(lambda: view.loop.playing and view.loop.speed == 16.0, timeout=10000)
+    panel.speed.setCurrentIndex(SPEEDS.index(4.0))  # the user picks ×4: asked once
+    assert view.loop.speed == 4.0 or qtbot.waitUntil(lambda: view.loop.speed == 4.0) is None
+    assert panel.speed.currentText() == "×4"
+    play.trigger()  # pause, then play again, faster than the loop takes requests
+    play.trigger()
+    assert play.text() == "Pause"
+    qtbot.waitUntil(lambda: view.loop.playing, timeout=10000)
+    view.set_speed(None)
+    assert panel.speed.currentText() == "as fast as possible"
