@@ -45,6 +45,8 @@ class ImageAquariumView(QWidget):
     feedRefused = Signal(str)
     glassTapped = Signal(float, float, float, float)
     statsChanged = Signal(str)
+    playingChanged = Signal(bool)  # as the GL view's: the toolbar follows them
+    speedChanged = Signal(object)
 
     def __init__(self, source: AquariumSource, parent: Any = None, threaded: bool = False) -> None:
         super().__init__(parent)
@@ -116,6 +118,7 @@ class ImageAquariumView(QWidget):
     def play(self) -> None:
         self.loop.set_playing(True)
         self.timer.start()
+        self.playingChanged.emit(True)
 
     def resizeEvent(self, event: QResizeEvent) -> None:
         if self.preset_name is not None and not self.following:
