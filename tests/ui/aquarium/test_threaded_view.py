@@ -4,18 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from btstudio.ui.aquarium.panel import AquariumPanel
-from btstudio.ui.aquarium.session_source import SessionSource
 
-
-def test_threaded_view_advances_the_run_and_queues_tools(qtbot) -> None:  # type: ignore[no-untyped-def]
-    source = SessionSource.from_files(seed=7, fish_count=12)
-    panel = AquariumPanel(source, threaded=True)
-    qtbot.addWidget(panel)
-    panel.view.setFixedSize(480, 270)
-    panel.show()
-    qtbot.waitExposed(panel)
-    view = panel.view
+def test_threaded_view_advances_the_run_and_queues_tools(threaded_panel, qtbot) -> None:  # type: ignore[no-untyped-def]
+    view, source = threaded_panel.view, threaded_panel.view.source
     qtbot.waitUntil(lambda: view.loop.running, timeout=10000)
     qtbot.waitUntil(
         lambda: source.time > 0.2, timeout=60000
@@ -42,15 +33,9 @@ def test_threaded_view_advances_the_run_and_queues_tools(qtbot) -> None:  # type
 
 
 def test_the_view_draws_without_the_scenery_cache_while_the_simulation_runs_flat_out(
-    qtbot,
+    threaded_panel, qtbot
 ) -> None:  # type: ignore[no-untyped-def]
-    source = SessionSource.from_files(seed=7, fish_count=12)
-    panel = AquariumPanel(source, threaded=True)
-    qtbot.addWidget(panel)
-    panel.view.setFixedSize(480, 270)
-    panel.show()
-    qtbot.waitExposed(panel)
-    view = panel.view
+    view = threaded_panel.view
     qtbot.waitUntil(lambda: view.loop.running and view.paints > 0, timeout=60000)
     renderer = view.renderer
     assert renderer.cache_static  # Xvfb's window takes the cache's copy

@@ -236,14 +236,8 @@ def test_the_copy_into_the_window_runs_while_steps_may_start(panel, qtbot) -> No
     assert renderer._pending is None
 
 
-def test_a_paused_view_draws_nothing_new_until_something_changes(qtbot) -> None:  # type: ignore[no-untyped-def]
-    source = SessionSource.from_files(seed=7, fish_count=12)
-    panel = AquariumPanel(source, threaded=True)
-    qtbot.addWidget(panel)
-    panel.view.setFixedSize(480, 270)
-    panel.show()
-    qtbot.waitExposed(panel)
-    view = panel.view
+def test_a_paused_view_draws_nothing_new_until_something_changes(threaded_panel, qtbot) -> None:  # type: ignore[no-untyped-def]
+    view = threaded_panel.view
     qtbot.waitUntil(lambda: view.loop.running and view.paints > 2, timeout=20000)
     view.pause()
     qtbot.waitUntil(lambda: not view.loop.playing, timeout=5000)
