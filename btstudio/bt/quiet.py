@@ -43,6 +43,7 @@ from btstudio.bt.composites import (
 from btstudio.bt.context import TIME_EPSILON, TickContext
 from btstudio.bt.leaves import LeafNode
 from btstudio.bt.node import ONE_TRUE, Node
+from btstudio.bt.quiet_decorators import BodyFn, QuietFn
 from btstudio.bt.status import (
     ERROR,
     FAILED,
@@ -63,9 +64,6 @@ from btstudio.bt.status import (
     zeros,
 )
 from btstudio.bt.subtree_node import SubTree
-
-QuietFn = Callable[[TickContext, IntArray], StatusArray]
-BodyFn = Callable[[TickContext, IntArray, "np.ndarray | None"], StatusArray]
 
 
 def compile_quiet(node: Node) -> QuietFn:

@@ -36,7 +36,7 @@ from btstudio.bt.status import (
     status_name,
 )
 
-QuietFn = Callable[[TickContext, IntArray], StatusArray]
+QuietFn = Callable[[TickContext, IntArray], StatusArray]  # a compiled node (bt/quiet.py too)
 BodyFn = Callable[[TickContext, IntArray, "np.ndarray | None"], StatusArray]
 Compile = Callable[[Node], QuietFn]
 Book = Callable[[Node, BodyFn], QuietFn]
