@@ -6,6 +6,12 @@ Breakpoint node (BREAKPOINT) — each optionally for chosen agents only — or a
 event (:meth:`step`). While paused the tick is suspended inside the generator; the world
 is untouched by the rest of the tick until the debugger pulls on. Runner observers still
 receive every event the debugger pulls.
+
+A tick with nothing to stop at (:meth:`Debugger.quiet`: no stop point, no observer, and
+no Breakpoint node that would pause) can run as :meth:`Debugger.tick_quiet`: the runner's
+quiet tick, no events at all, the same statuses, rows and summary (its tick listeners,
+e.g. a timeline, still get it). The choice is made when a tick starts, so a stop point
+added during a tick takes effect from the next one.
 """
 
 from __future__ import annotations
@@ -15,8 +21,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from btstudio.bt.decorators import Breakpoint
 from btstudio.bt.events import Event, EventKind
+from btstudio.bt.node import Node
 from btstudio.bt.runner import TickSummary, TreeRunner
+from btstudio.bt.tree import Tree
 
 
 @dataclass(frozen=True)
@@ -46,6 +55,7 @@ class Debugger:
         self.paused_at: Event | None = None
         self.last_summary: TickSummary | None = None
         self._gen: Generator[Event, None, TickSummary] | None = None
+        self._may_break: tuple[Tree, bool] | None = None  # (tree, may_break(tree)) kept
         runner.debugging = True
 
     def detach(self) -> None:
@@ -110,6 +120,34 @@ class Debugger:
                 self.paused_at = event
                 return event
 
+    def quiet(self) -> bool:
+        """Whether a tick starting now has nothing to stop at or report: no tick in
+        progress, no stop point, no observer, and no Breakpoint node that would pause."""
+        runner = self.runner
+        if self._gen is not None or self.stop_points or runner.observers:
+            return False
+        if not self.break_on_breakpoint_nodes:
+            return True
+        kept = self._may_break
+        if kept is None or kept[0] is not runner.tree:
+            kept = self._may_break = (runner.tree, may_break(runner.tree))
+        return not kept[1]
+
+    def tick_quiet(self, dt: float = 0.1, agents: Sequence[int] | None = None) -> TickSummary:
+        """One whole tick as the runner ticks without a debugger (its quiet tick): for a
+        tick :meth:`quiet` found nothing to stop at. Returns its summary."""
+        if self._gen is not None:
+            raise RuntimeError("a tick is in progress: finish it first")
+        runner = self.runner
+        runner.debugging = False
+        try:
+            summary = runner.tick(dt, agents)
+        finally:
+            runner.debugging = True
+        self.paused_at = None
+        self.last_summary = summary
+        return summary
+
     def finish_tick(self) -> TickSummary | None:
         """Run the current tick to its end, ignoring stop points."""
         while self._gen is not None:
@@ -120,6 +158,17 @@ class Debugger:
         if event.kind is EventKind.BREAKPOINT:
             return self.break_on_breakpoint_nodes
         return any(point.matches(event) for point in self.stop_points)
+
+
+def may_break(tree: Tree) -> bool:
+    """Whether ticking ``tree`` under a debugger may report a BREAKPOINT: it has a
+    Breakpoint node (enabled or not: that is a parameter a reload may change), or a node
+    type from outside btstudio's bt package, whose generator tick may report its own."""
+    return any(_may_break(node) for node in tree.nodes)
+
+
+def _may_break(node: Node) -> bool:
+    return isinstance(node, Breakpoint) or not type(node).__module__.startswith("btstudio.bt.")
 
 
 def _agents(agents: Sequence[int] | None) -> frozenset[int] | None:

@@ -15,7 +15,15 @@ inside a step waits for the end of that step. Because the trees only write
 intents and physics runs once every tree has ticked, the world is consistent while paused.
 
 A debugger that never pauses pulls the same events in the same order as a plain tick, so
-the run is identical to one without a debugger (same seed, same world).
+the run is identical to one without a debugger (same seed, same world). A tree whose tick
+has nothing to stop at - no stop points, no observers, and "break on Breakpoint nodes"
+off or no Breakpoint node in the tree (:meth:`~btstudio.bt.debugger.Debugger.quiet`) -
+ticks as it does without a debugger, the runner's quiet tick (no events; the timeline
+is fed from its summary all the same), so a studio that only watches pays the plain
+step's cost. That choice is made as each tree's tick starts: a stop point set from the
+GUI (on the simulation thread, between steps) takes effect from the next step, and one
+set while paused inside a step from the next tree tick that starts (the paused tick runs
+the event path and sees it at once). Step node always runs the event path.
 
 Between steps the debugger may also *hold* (:meth:`pause`, or the end of a
 :meth:`step_tick`): then ``paused`` is true with no event; ``step()`` refuses to run
@@ -43,7 +51,10 @@ Pull = Callable[[Debugger, float], tuple[Event | None, TickSummary | None]]
 
 
 def _to_stop(dbg: Debugger, dt: float) -> tuple[Event | None, TickSummary | None]:
-    """Run the tree's tick to its next stop (or its end)."""
+    """Run the tree's tick to its next stop (or its end): a tick with nothing to stop at
+    as the runner's quiet tick."""
+    if dbg.quiet():
+        return None, dbg.tick_quiet(dt)
     event = dbg.resume(dt)
     return event, dbg.last_summary
 
@@ -55,8 +66,10 @@ def _one_event(dbg: Debugger, dt: float) -> tuple[Event | None, TickSummary | No
 
 
 def _to_end(dbg: Debugger, dt: float) -> tuple[Event | None, TickSummary | None]:
-    """Finish the tree's tick ignoring stops."""
-    return None, dbg.finish_tick() if dbg.in_tick else dbg.runner.tick(dt)
+    """Finish the tree's tick ignoring stops (a new tick nobody observes: quietly)."""
+    if dbg.in_tick:
+        return None, dbg.finish_tick()
+    return None, dbg.runner.tick(dt) if dbg.runner.observers else dbg.tick_quiet(dt)
 
 
 @dataclass(frozen=True)
