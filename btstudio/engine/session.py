@@ -130,6 +130,7 @@ class Session:
         self.pose: Pose | None = None  # the population's pose of the last step
         self._species_rows: list[np.ndarray] = []
         self._anim_rows = np.zeros(0, dtype=np.int64)
+        self._anim_direct: bool | None = None  # _anim_rows is every fish in order (a cache)
         if animate:
             self._build_locomotion()
 
@@ -179,6 +180,7 @@ class Session:
                 FishBlock(self.animation, start, start + idx.size, sp.spine.segments)
             )
         self._anim_rows = np.concatenate([np.zeros(0, np.int64), *self._species_rows])
+        self._anim_direct = None
 
     # -- user events ------------------------------------------------------------------
 
@@ -317,12 +319,25 @@ class Session:
         if self.animation is None or not self._anim_rows.size:
             return
         f, rows = self.world.fish, self._anim_rows  # a fish's species never changes
+        display = self.fish_world.display  # fins spread in displays and courtship
+        direct = getattr(self, "_anim_direct", None)  # a cache (HASH_SKIP)
+        if direct is None:
+            direct = self._anim_direct = bool(np.array_equal(rows, np.arange(f.n)))
+        if direct and rows.size == f.n:
+            # the usual layout (species in contiguous world rows): no gathers; the snout
+            # is the same sum as snouts() makes
+            snout = f.forward * (0.5 * f.body_length)[:, None]
+            snout += f.position
+            self.pose = self.animation.update(
+                snout, f.velocity, f.forward, self.world.dt, display=display
+            )
+            return
         self.pose = self.animation.update(
             self.snouts(rows),
             f.velocity[rows],
             f.forward[rows],
             self.world.dt,
-            display=self.fish_world.display[rows],  # fins spread in displays and courtship
+            display=display[rows],
         )
 
     # -- what the view reads ----------------------------------------------------------

@@ -8,7 +8,7 @@ when the root failed). Counts of ``food_eaten``, ``flee_events``, ``chases`` and
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 
 import numpy as np
 
@@ -16,6 +16,8 @@ from btstudio.bt.runner import TickSummary
 from btstudio.engine.tree_slot import TreeSlot
 from btstudio.fish.fish_world import FishWorld
 from btstudio.sim.world import World
+
+_branch_counts: Callable[..., None] | None = None  # metrics_kernels.branch_counts, once loaded
 
 
 class SessionStats:
@@ -43,10 +45,12 @@ class SessionStats:
     def record(self, slot: TreeSlot, summary: TickSummary) -> None:
         """Count which branch each of the slot's fish was in this tick (one compiled
         pass, :func:`~btstudio.engine.metrics_kernels.branch_counts`)."""
-        from btstudio.engine.metrics_kernels import branch_counts
+        global _branch_counts
+        if _branch_counts is None:  # numba, imported at the first tick
+            from btstudio.engine.metrics_kernels import branch_counts
 
+            _branch_counts = branch_counts
         names, rows = self._rows[slot.name]
-        agents = summary.agents
         labels = len(names) + 1
         cached = self._slot_species.get(slot.name)
         if cached is None or cached[0] is not slot.fish or cached[2].shape[0] != labels:
@@ -56,12 +60,13 @@ class SessionStats:
             self._slot_species[slot.name] = cached
         counts = cached[2]
         counts.fill(0)
-        branch_counts(summary.node_status, rows, agents, cached[1][agents], labels, counts)
-        for flat in np.flatnonzero(counts).tolist():  # row-major: species, then label
-            s, b = divmod(flat, labels)
-            label = names[b] if b < len(names) else "none"
-            target = self.branch_ticks[s]
-            target[label] = target.get(label, 0) + int(counts[flat])
+        _branch_counts(summary.node_status, rows, summary.agents, cached[1], labels, counts)
+        for flat, count in enumerate(counts.tolist()):  # row-major: species, then label
+            if count:
+                s, b = divmod(flat, labels)
+                label = names[b] if b < len(names) else "none"
+                target = self.branch_ticks[s]
+                target[label] = target.get(label, 0) + count
 
     def branches(self, species: int) -> dict[str, float]:
         """Share of fish-ticks per top-level branch for ``species`` (sums to 1)."""

@@ -40,6 +40,7 @@ HASH_SKIP = WIRING | {
     "_everyone",
     "_slot_species",
     "_last_line",
+    "_anim_direct",
     "includes",
     "overrides",
 }

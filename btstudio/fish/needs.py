@@ -27,6 +27,17 @@ from btstudio.fish.traits import Traits
 START_HUNGER = (0.35, 0.75)
 
 
+_KEEP: list[tuple[np.ndarray, float, np.ndarray]] = []
+
+
+def _stress_keep(decay: np.ndarray, dt: float) -> np.ndarray:
+    """``exp(-decay * dt)``, computed again only for another decay array or step (the
+    traits' arrays are fixed; the last answer is kept, so a step costs no numpy call)."""
+    if not _KEEP or _KEEP[0][0] is not decay or _KEEP[0][1] != dt:
+        _KEEP[:] = [(decay, dt, np.exp(-decay * dt))]
+    return _KEEP[0][2]
+
+
 class Needs:
     """The three need levels of every fish, plus whether each fish is resting now."""
 
@@ -77,7 +88,7 @@ class Needs:
             np.asarray(speed_fraction, dtype=float),
             traits["needs.hunger_rate"],
             traits["needs.stress_gain"],
-            np.exp(-traits["needs.stress_decay"] * dt),
+            _stress_keep(traits["needs.stress_decay"], dt),
             traits["needs.fatigue_rate"],
             traits["needs.sleepiness_rate"],
             traits["needs.recovery_rate"],

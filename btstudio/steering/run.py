@@ -105,7 +105,8 @@ def run_kernels(
     tank = np.array([box.width * 0.5, box.height * 0.5, box.depth * 0.5, box.height], float)
     acc, missing = f.accumulator_block(NAMES)
     fresh = np.zeros(len(NAMES), dtype=np.bool_)
-    fresh[missing] = True
+    if missing:
+        fresh[missing] = True
     drawn = int(draws[profile_of].sum()) if draws.size else 0
     rand, state = _draw(world, drawn)
     out = np.empty((n, 3))
@@ -164,7 +165,8 @@ def run_kernels(
         fresh,
     )
     if missing:
-        new = sorted((int(first[c]), c) for c in missing if first[c] >= 0)
+        order = first.tolist()
+        new = sorted((order[c], c) for c in missing if order[c] >= 0)
         if new:
             f.adopt_accumulators(acc, NAMES, [NAMES[c] for _, c in new])
     _rewind(world, state, drawn, int(used))

@@ -20,6 +20,7 @@ obstacles are looked up once for the longest avoidance cylinder.
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
+from weakref import WeakKeyDictionary
 
 import numpy as np
 
@@ -40,6 +41,11 @@ def neighbour_filters(tables: ProfileTables, profile_of: IntArray) -> NeighbourF
         tables.filter_kin[profile_of],
         tables.filter_cap[profile_of],
     )
+
+
+_FILTERS: WeakKeyDictionary[SteeringSystem, tuple[ProfileTables, bytes, NeighbourFilters]]
+_FILTERS = WeakKeyDictionary()
+"""Per steering system: its last neighbour filters (tables, the profile of each fish)."""
 
 
 class SteeringSystem:
@@ -150,7 +156,7 @@ class SteeringSystem:
         self._refresh(key)
         f = world.fish
         lists = self.radar.flock_lists(
-            f.position, f.forward, f.species, neighbour_filters(tables, profile_of)
+            f.position, f.forward, f.species, self._filters(tables, profile_of)
         )
         velocity = np.ascontiguousarray(f.velocity, dtype=np.float64)
         speed = np.sqrt(einsum("ij,ij->i", velocity, velocity))
@@ -163,6 +169,16 @@ class SteeringSystem:
             record.profile = profile_of.copy()
             record.corner_turn = world.fish.corner_turn.copy()
         return out, record
+
+    def _filters(self, tables: ProfileTables, profile_of: IntArray) -> NeighbourFilters:
+        """:func:`neighbour_filters`, made again only when the tables or a fish's profile
+        changed (kept outside the instance: snapshots and state hashes see none of it)."""
+        key = profile_of.tobytes()
+        cached = _FILTERS.get(self)
+        if cached is None or cached[0] is not tables or cached[1] != key:
+            cached = (tables, key, neighbour_filters(tables, profile_of))
+            _FILTERS[self] = cached
+        return cached[2]
 
     def step(self, world: World, debug: bool = False) -> StepDebug | None:
         """One full step: steering forces, integration, food and clock."""

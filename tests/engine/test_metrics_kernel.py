@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial import cKDTree
 
+from btstudio.bt.runner import TickSummary
 from btstudio.engine.run_metrics import Metrics
 from btstudio.engine.session import Session
 from btstudio.sim.radar import Radar, padded
@@ -96,3 +97,46 @@ def test_compiled_metrics_equal_numpy_through_a_run_with_edge_cases() -> None:
         assert _state(ours) == _state(oracle), f"tick {tick}"
     assert ours.penetrations > 0 and ours.outside > 0 and ours.nan > 0 and ours.longest > 0
     assert ours.species_report() == oracle.species_report()
+
+
+def _oracle_branch_counts(
+    session: Session, slot_name: str, summary: TickSummary
+) -> dict[int, dict[str, int]]:
+    """Per species, the branch of each ticked agent counted one by one in Python."""
+    from btstudio.bt.status import RUNNING, SUCCESS
+
+    slot = session.trees[slot_name]
+    nodes = slot.branch_nodes()
+    out: dict[int, dict[str, int]] = {}
+    for a in summary.agents.tolist():
+        label = "none"
+        for node in nodes:
+            if summary.node_status[node.index, a] in (int(SUCCESS), int(RUNNING)):
+                label = node.id
+                break
+        species = int(session.world.fish.species[slot.fish[a]])
+        out.setdefault(species, {})
+        out[species][label] = out[species].get(label, 0) + 1
+    return out
+
+
+def test_branch_counts_of_some_agents_count_each_agents_own_species() -> None:
+    """``SessionStats.record`` of a tick of only some agents (reversed, every third)
+    books each agent under its own fish's species and branch, as counted by hand."""
+    import dataclasses
+
+    session = Session.from_files(seed=5, fish_count=24, animate=False)
+    for _ in range(40):
+        session.step()
+    stats = session.stats
+    for name, slot in session.trees.items():
+        full = slot.runner.last_summary
+        assert full is not None
+        some = dataclasses.replace(full, agents=full.agents[::-3].copy())
+        before = {s: dict(c) for s, c in stats.branch_ticks.items()}
+        stats.record(slot, some)
+        expected = _oracle_branch_counts(session, name, some)
+        assert expected  # the slot has ticked agents
+        for s, counts in stats.branch_ticks.items():
+            added = {k: v - before[s].get(k, 0) for k, v in counts.items()}
+            assert {k: v for k, v in added.items() if v} == expected.get(s, {})
