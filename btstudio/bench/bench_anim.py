@@ -15,7 +15,8 @@ from __future__ import annotations
 import math
 import statistics
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Iterator
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -25,6 +26,11 @@ from btstudio.anim.locomotion import Locomotion
 from btstudio.anim.reference import ReferenceLocomotion
 from btstudio.anim.spine_params import SpineParams
 from btstudio.bench.harness import BenchContext, Record, benchmark
+
+try:  # involuntary context switches: Unix only
+    import resource
+except ImportError:  # pragma: no cover - Windows
+    resource = None  # type: ignore[assignment]
 
 BASELINE_FISH = 100
 DT = 1.0 / 60.0
@@ -292,10 +298,6 @@ def make_pair(
     return loco, swim
 
 
-def _frame(loco: Any, swim: SwimInputs) -> Callable[[], object]:
-    return lambda: loco.update(*swim.step(), DT)
-
-
 def _settled(n: int, smoothing: bool, reference: bool = False) -> tuple[Any, SwimInputs]:
     loco, swim = make_pair(n, smoothing=smoothing, reference=reference)
     for _ in range(30):  # settle the gait and the paths
@@ -303,17 +305,46 @@ def _settled(n: int, smoothing: bool, reference: bool = False) -> tuple[Any, Swi
     return loco, swim
 
 
-def _median_cpu_seconds(fn: Callable[[], object], repeats: int, number: int) -> float:
-    """Median CPU time (this process) of one call of ``fn``: what a loaded machine
-    distorts least, as the whole frame is single-threaded."""
-    fn()
-    samples = []
+@dataclass
+class FrameTimes:
+    """Wall and CPU seconds per frame (medians over the repeats, from the same samples)
+    and the share of the wall time the process spent on a CPU (all repeats together)."""
+
+    wall: float
+    cpu: float
+    on_cpu: float
+    preempted: int  # involuntary context switches during the timed frames
+
+
+def _preemptions() -> int:
+    """Involuntary context switches of this process so far (0 where unknown)."""
+    return int(resource.getrusage(resource.RUSAGE_SELF).ru_nivcsw) if resource else 0
+
+
+def frame_times(loco: Any, swim: SwimInputs, repeats: int, number: int) -> FrameTimes:
+    """Time ``number`` frames, ``repeats`` times: only ``loco.update``. The swim's inputs
+    for a repeat are made before its clock starts (they are numpy work of the bench, not
+    of the animation). Each repeat reads the wall and the CPU clock together, so the two
+    figures describe the same frames; a wall figure above the CPU figure is time the
+    process waited for a CPU (other processes on the machine, or the host), which
+    ``on_cpu`` and ``preempted`` show."""
+    loco.update(*swim.step(), DT)  # warm-up
+    walls, cpus = [], []
+    before = _preemptions()
     for _ in range(repeats):
-        start = time.process_time()
-        for _ in range(number):
-            fn()
-        samples.append((time.process_time() - start) / number)
-    return statistics.median(samples)
+        inputs = [swim.step() for _ in range(number)]
+        wall, cpu = time.perf_counter(), time.process_time()
+        for pos, vel, fwd in inputs:
+            loco.update(pos, vel, fwd, DT)
+        cpus.append((time.process_time() - cpu) / number)
+        walls.append((time.perf_counter() - wall) / number)
+    preempted = _preemptions() - before
+    return FrameTimes(
+        statistics.median(walls),
+        statistics.median(cpus),
+        sum(cpus) / max(sum(walls), 1e-12),
+        int(preempted),
+    )
 
 
 @benchmark("anim.update")
@@ -322,20 +353,24 @@ def bench_update(ctx: BenchContext) -> Iterator[Record]:
 
     Default species settings (spline smoothing on); ``anim.update.unsmoothed`` repeats
     500 fish with smoothing off (half the path vertices); ``anim.update.numpy`` is the
-    previous vectorised numpy version on the same swim, with the compiled one as ratio;
-    the ``.cpu`` figures at 500 fish are the same frame in CPU time.
+    previous vectorised numpy version on the same swim, with the compiled one as ratio.
+    Only the frame is timed, not the making of its inputs (:func:`frame_times`). At 500
+    fish the ``.cpu`` figure is the CPU time of the same frames as the wall figure, and
+    ``.on_cpu`` the share of their wall time the process ran: where it is well below
+    100 % the machine was busy and the wall figure counts the wait.
     """
     cases = [(50, True), (500, True), (5000, True), (500, False)]
+    repeats = 5 if ctx.quick else 9
     for n, smoothing in cases:
         loco, swim = _settled(n, smoothing)
-        ours = ctx.median_seconds(_frame(loco, swim), number=10 if ctx.quick else 30)
+        ours = frame_times(loco, swim, repeats, 10 if ctx.quick else 30)
         m = min(n, BASELINE_FISH // (4 if ctx.quick else 1))
         base_loco, base_swim = make_pair(m, smoothing=smoothing, reference=True)
         scalar = ScalarLocomotion(base_loco)
         for _ in range(5):
             scalar.update(*base_swim.step(), DT)
-        base = ctx.median_seconds(_frame(scalar, base_swim), repeats=3 if ctx.quick else 5)
-        us, base_us = ours / n * 1e6, base / m * 1e6
+        base = frame_times(scalar, base_swim, 3 if ctx.quick else 5, 1).wall
+        us, base_us = ours.wall / n * 1e6, base / m * 1e6
         name = f"anim.update.{n}_fish" if smoothing else f"anim.update.unsmoothed.{n}_fish"
         yield Record(
             name,
@@ -347,11 +382,15 @@ def bench_update(ctx: BenchContext) -> Iterator[Record]:
             goal="<= 3 us/fish" if n == 500 else None,
         )
         if n == 500:
-            cpu = _median_cpu_seconds(_frame(loco, swim), 5 if ctx.quick else 9, 10)
-            yield Record(f"{name}.cpu", cpu / n * 1e6, "us/fish")
+            yield Record(f"{name}.cpu", ours.cpu / n * 1e6, "us/fish")
+            yield Record(
+                f"{name}.on_cpu",
+                100.0 * ours.on_cpu,
+                f"% of wall ({ours.preempted} preemptions)",
+            )
         if smoothing and n in (50, 500):
             ref_loco, ref_swim = _settled(n, smoothing, reference=True)
-            ref = ctx.median_seconds(_frame(ref_loco, ref_swim), number=3 if ctx.quick else 10)
+            ref = frame_times(ref_loco, ref_swim, ctx.repeats, 3 if ctx.quick else 10).wall
             yield Record(
                 f"anim.update.numpy.{n}_fish",
                 ref / n * 1e6,

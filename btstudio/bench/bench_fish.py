@@ -15,6 +15,8 @@ run up to 500 fish (at 5,000 fish one baseline step takes seconds).
 from __future__ import annotations
 
 import dataclasses
+import statistics
+import time
 from collections.abc import Callable, Iterator
 
 from btstudio.bench.harness import BenchContext, Record, benchmark
@@ -122,19 +124,38 @@ def _us_per_fish(ctx: BenchContext, session: Session, steps: int) -> float:
     return ctx.median_seconds(run) / (steps * session.world.fish.n) * 1e6
 
 
+def _cpu_us_per_fish(session: Session, steps: int, repeats: int) -> float:
+    """Median CPU time of a step per fish (what a busy machine distorts least)."""
+    samples = []
+    for _ in range(repeats):
+        start = time.process_time()
+        for _ in range(steps):
+            session.step()
+        samples.append((time.process_time() - start) / (steps * session.world.fish.n) * 1e6)
+    return statistics.median(samples)
+
+
+GOALS = {500: "<= 20 us/fish-step", 5000: "<= 8 us/fish-step"}  # issue 10
+
+
 @benchmark("fish.step")
 def bench_step(ctx: BenchContext) -> Iterator[Record]:
+    """``fish.step.N``; at 5,000 fish also ``.cpu``, the same step's CPU time."""
     sizes = (50, 500) if ctx.quick else (50, 500, 5000)
     for n in sizes:
         steps = 20 if n <= 50 else (4 if n <= 500 else 1)
-        ours = _us_per_fish(ctx, bench_session(n), steps)
-        record = Record(
-            f"fish.step.{n}", ours, "us/fish-step", goal="<= 20 us/fish-step" if n == 5000 else None
-        )
-        if n <= 500:
-            base = _us_per_fish(ctx, first_generation(bench_session(n)), steps)
-            record.baseline, record.baseline_value = "per-fish trees (1st gen)", base
-            record.ratio = base / ours
+        session = bench_session(n)
+        ours = _us_per_fish(ctx, session, steps)
+        record = Record(f"fish.step.{n}", ours, "us/fish-step", goal=GOALS.get(n))
+        if n == 5000:
+            yield record
+            yield Record(
+                f"fish.step.{n}.cpu", _cpu_us_per_fish(session, 1, ctx.repeats), "us/fish-step"
+            )
+            continue  # no baseline: one per-fish-trees step takes seconds here
+        base = _us_per_fish(ctx, first_generation(bench_session(n)), steps)
+        record.baseline, record.baseline_value = "per-fish trees (1st gen)", base
+        record.ratio = base / ours
         yield record
         if n == 50:
             thesis = ThesisPipeline(bench_session(n))
