@@ -181,41 +181,85 @@ def bench_step(ctx: BenchContext) -> Iterator[Record]:
             )
 
 
+class PartClock:
+    """Times the stages of real steps: the session's stage methods are wrapped on the
+    instances (and unwrapped by :meth:`close`), each wrapper adding its wall time to
+    its part. What no stage covers is the step's own shell."""
+
+    def __init__(self, session: Session) -> None:
+        self.spent: dict[str, float] = {}
+        self._patched: list[tuple[object, str]] = []
+        fw, world = session.fish_world, session.world
+        stages: list[tuple[object, str, str]] = [
+            (fw, "begin_step", "trees"),
+            *((slot, "tick", "trees") for slot in session.trees.values()),
+            (session, "_tree_ticked", "booking"),
+            (session.steering, "forces", "steering"),
+            (world, "integrate", "physics"),
+            (world, "advance", "physics"),
+            (fw, "end_step", "needs"),
+            (session, "_animate", "animation"),
+        ]
+        for obj, attr, part in stages:
+            self.spent.setdefault(part, 0.0)
+            setattr(obj, attr, self._timed(getattr(obj, attr), part))
+            self._patched.append((obj, attr))
+
+    def _timed(self, fn: Callable[..., object], part: str) -> Callable[..., object]:
+        spent = self.spent
+
+        def run(*args: object, **kwargs: object) -> object:
+            start = time.perf_counter()
+            try:
+                return fn(*args, **kwargs)
+            finally:
+                spent[part] += time.perf_counter() - start
+
+        return run
+
+    def reset(self) -> None:
+        for part in self.spent:
+            self.spent[part] = 0.0
+
+    def close(self) -> None:
+        for obj, attr in self._patched:
+            delattr(obj, attr)  # the class's method again
+
+
 @benchmark("fish.parts")
 def bench_parts(ctx: BenchContext) -> Iterator[Record]:
-    """Where a 50-fish step goes: the whole step and each of its stages.
+    """Where a 50-fish step goes: the whole step and each of its stages, timed inside
+    real steps (:class:`PartClock`; medians over the repeats).
 
     ``trees`` includes the step's perception refresh (``begin_step``: threats, and the
-    spatial indices the leaves' first questions rebuild), ``physics`` integration plus
-    food and clock, ``needs`` the needs update. Each part is repeated on its own on a
-    settled session (warm caches, unchanged positions), so the parts sum to a little
-    less than ``step``; timed inside real steps the shares are the same (the remaining
-    bookkeeping - events, errors, branch statistics - is ~0.1 ms).
+    spatial indices the leaves' first questions rebuild), ``booking`` what the session
+    does after each tree's tick (leaf errors, log records, branch statistics),
+    ``steering`` the forces (radar lists, obstacle candidates, the compiled pass),
+    ``physics`` integration plus food and clock, ``needs`` the needs update and
+    ``animation`` the locomotion. ``rest`` is the step minus its parts: the step's own
+    shell (user events, the phases' bookkeeping, the timers themselves).
     """
     session = bench_session(50)
-    fw = session.fish_world
-    dt = session.world.dt
-    force, _ = session.steering.forces(session.world)
-
-    def trees() -> None:
-        fw.begin_step()
-        for slot in session.trees.values():
-            slot.tick(dt)
-
-    def physics() -> None:
-        session.world.integrate(force)
-        session.world.advance()
-
-    parts: dict[str, Callable[[], object]] = {
-        "step": session.step,
-        "trees": trees,
-        "steering": lambda: session.steering.forces(session.world),
-        "physics": physics,
-        "needs": fw.end_step,
-        "animation": session._animate,
-    }
-    for name, fn in parts.items():
-        yield Record(f"fish.parts.50.{name}", ctx.median_seconds(fn, number=5) * 1e3, "ms/step")
+    clock = PartClock(session)
+    steps = 5
+    samples: dict[str, list[float]] = {name: [] for name in ("step", *clock.spent, "rest")}
+    try:
+        for _ in range(3):  # warm-up
+            session.step()
+        for _ in range(ctx.repeats * 3):
+            clock.reset()
+            start = time.perf_counter()
+            for _ in range(steps):
+                session.step()
+            step = (time.perf_counter() - start) / steps
+            samples["step"].append(step)
+            for part, spent in clock.spent.items():
+                samples[part].append(spent / steps)
+            samples["rest"].append(step - sum(clock.spent.values()) / steps)
+    finally:
+        clock.close()
+    for name, values in samples.items():
+        yield Record(f"fish.parts.50.{name}", statistics.median(values) * 1e3, "ms/step")
 
 
 @benchmark("fish.trees")
