@@ -77,6 +77,73 @@ MANIFEST: dict[str, list[tuple[str, str, str]]] = {
             "(float64[:, ::1], float64[:, ::1], int64[::1], float64)",
         ),
         (
+            "btstudio.fish.leaf_kernels",
+            "_corner_speed",
+            "(int64, float64[:, ::1], float64[::1], float64[::1], float64, float64, float64)",
+        ),
+        (
+            "btstudio.fish.leaf_kernels",
+            "_in_corner",
+            "(int64, float64[:, ::1], float64[::1], float64[::1], float64, float64)",
+        ),
+        (
+            "btstudio.fish.leaf_kernels",
+            "_late",
+            "(float64, float64, float64)",
+        ),
+        (
+            "btstudio.fish.leaf_kernels",
+            "above_statuses",
+            "(int64[::1], float64[::1], float64[::1], float64, bool, int64[::1])",
+        ),
+        (
+            "btstudio.fish.leaf_kernels",
+            "avoid_update",
+            "(int64[::1], float64[::1], float64, float64, int64[::1], float64[:, ::1], "
+            "float64[::1], float64, int64[::1], int64[::1])",
+        ),
+        (
+            "btstudio.fish.leaf_kernels",
+            "flag_statuses",
+            "(int64[::1], bool[::1], bool, int64[::1])",
+        ),
+        (
+            "btstudio.fish.leaf_kernels",
+            "lost_school_statuses",
+            "(int64[::1], float64[:, ::1], float64[::1], float64, float64[::1], bool[::1], "
+            "int64[::1])",
+        ),
+        (
+            "btstudio.fish.leaf_kernels",
+            "outside_band_statuses",
+            "(int64[::1], float64[:, ::1], float64, float64[::1], float64[::1], float64, "
+            "int64[::1])",
+        ),
+        (
+            "btstudio.fish.leaf_kernels",
+            "pause_statuses",
+            "(int64[::1], float64[::1], float64[::1], float64, float64[:, ::1], float64[::1], "
+            "float64[::1], float64, float64, int64[::1])",
+        ),
+        (
+            "btstudio.fish.leaf_kernels",
+            "rival_statuses",
+            "(int64[::1], Array(float64, 1, 'C', True, aligned=True), Array(int64, 1, 'C', "
+            "True, aligned=True), float64[::1], float64, int64[::1], int64[::1])",
+        ),
+        (
+            "btstudio.fish.leaf_kernels",
+            "timer_statuses",
+            "(float64[::1], float64[::1], float64, int64[::1])",
+        ),
+        (
+            "btstudio.fish.leaf_kernels",
+            "wait_school_update",
+            "(int64[::1], float64[:, ::1], float64[::1], float64[::1], float64[::1], float64, "
+            "float64, float64[:, ::1], float64[::1], float64[::1], float64, float64, float64, "
+            "float64[::1], int64[::1])",
+        ),
+        (
             "btstudio.fish.rivalry_kernels",
             "_clip",
             "(float64, float64, float64)",

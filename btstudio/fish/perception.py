@@ -233,10 +233,16 @@ class Perception:
             self._intruders = (dist, who)
         return self._intruders
 
-    def mates_within(self, fish: IntArray, radius: np.ndarray, k: int) -> np.ndarray:
-        """How many (up to ``k``) same-species fish lie within ``radius`` of each fish."""
-        dist, _ = self.nearest_mates(fish, k)
-        return np.sum(dist < np.asarray(radius)[:, None], axis=1)
+    def mate_distances(self, fish: IntArray, k: int) -> np.ndarray:
+        """The distances of :meth:`nearest_mates` (a fresh C-contiguous array of shape
+        (len(fish), k)) without gathering the indices: what the leaves that count mates
+        within a radius pass to their kernels."""
+        fish = np.asarray(fish, dtype=np.int64)
+        if self._groups()[2] and (self._all is None or self._all[0] < k):
+            dist = self.nearest_mates(fish, k)[0]  # the few-asked path may answer
+            return np.ascontiguousarray(dist)
+        d, _ = self.nearest_mates_all(k)
+        return np.ascontiguousarray(d[fish])
 
 
 def _nearest_others(points: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:

@@ -19,6 +19,7 @@ from btstudio.fish.leaves.base import timed_out
 from btstudio.fish.leaves.fighting import Chase, Display, FeintAttack, GoHome
 from btstudio.fish.perception import Perception
 from btstudio.fish.rivalry_kernels import circle_targets
+from btstudio.fish.territory import intruders
 
 
 def intruders_oracle(
@@ -203,16 +204,21 @@ def test_rivalry_kernels_equal_numpy(monkeypatch: pytest.MonkeyPatch) -> None:
     checking(Chase, chase_oracle)
     checking(FeintAttack, feint_oracle)
     checking(GoHome, go_home_oracle)
-    real_intruders = conditions.intruders
+    rival_too_close = conditions.is_rival_too_close
+    real_rival_update = rival_too_close.update
 
-    def intruders(perception: Perception, fish: Any, home: Any, partner: Any, radius: Any) -> Any:
-        got = real_intruders(perception, fish, home, partner, radius)
-        want = intruders_oracle(perception, fish, home, partner, radius)
+    def rival_update(self: Any, ctx: Any, agents: np.ndarray) -> Any:
+        """The territory question IsRivalTooClose asks (its kernel equals
+        ``territory.intruders``: tests/fish/test_leaf_kernels.py) against all pairs."""
+        base, f = ctx.world.base, ctx.world.fish[agents]
+        radius = base.traits["rivalry.territory_radius"][f] * self.params["radius_scale"]
+        got = intruders(base.perception, f, base.home, base.partner, radius)
+        want = intruders_oracle(base.perception, f, base.home, base.partner, radius)
         assert got[0].tobytes() == want[0].tobytes() and np.array_equal(got[1], want[1])
-        checked["intruders"] += len(fish)
-        return got
+        checked["intruders"] += len(f)
+        return real_rival_update(self, ctx, agents)
 
-    monkeypatch.setattr(conditions, "intruders", intruders)
+    monkeypatch.setattr(rival_too_close, "update", rival_update)
     session = Session.from_files(seed=5, fish_count=60, animate=False)
     for _ in range(900):
         session.step()

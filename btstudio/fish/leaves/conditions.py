@@ -15,15 +15,22 @@ import numpy as np
 from btstudio.bt.agent_state import IntArray
 from btstudio.bt.context import TickContext
 from btstudio.bt.leaves import condition
-from btstudio.bt.status import count_true
+from btstudio.bt.status import FAILED, count_true, filled
 from btstudio.fish.food_choice import choose_food
-from btstudio.fish.leaves.base import CONDITIONS, world_of
-from btstudio.fish.territory import intruders
+from btstudio.fish.leaves.base import (
+    CONDITIONS,
+    condition_statuses,
+    leaf_kernels,
+    statuses_for,
+    trusted,
+    world_of,
+)
 from btstudio.registry import ParamSpec, ParamType
 
 F = ParamType.FLOAT
 
 
+@trusted
 @condition(
     "IsPanicking",
     CONDITIONS,
@@ -46,12 +53,13 @@ def is_panicking(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> 
     ticks): nobody panics (the threshold is never negative)."""
     base, f = world_of(ctx, agents)
     if not count_true(base.threats.level):
-        return np.zeros(len(f), dtype=bool)
+        return filled(len(f), FAILED)
     t = base.traits
     felt = base.threats.level[f] * (1.0 + t["panic.stress_sensitivity"][f] * base.needs.stress[f])
-    return felt * params["sensitivity"] > t["panic.threshold"][f]
+    return condition_statuses(felt * params["sensitivity"] > t["panic.threshold"][f])
 
 
+@trusted
 @condition(
     "IsFoodInterestingEnough",
     CONDITIONS,
@@ -71,12 +79,13 @@ def is_food_interesting(ctx: TickContext, agents: IntArray, params: dict[str, An
     base, f = world_of(ctx, agents)
     if not count_true(base.sim.food.alive):  # no food (most ticks): nobody is interested
         base.food_target[f] = -1
-        return np.zeros(len(f), dtype=bool)
+        return filled(len(f), FAILED)
     ident, _ = choose_food(base, f, base.interest_radius(f) * params["radius_scale"])
     base.food_target[f] = ident
-    return ident >= 0
+    return condition_statuses(ident >= 0)
 
 
+@trusted
 @condition(
     "IsHungry",
     CONDITIONS,
@@ -86,9 +95,13 @@ def is_food_interesting(ctx: TickContext, agents: IntArray, params: dict[str, An
 )
 def is_hungry(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any:
     base, f = world_of(ctx, agents)
-    return base.needs.hunger[f] > params["threshold"]
+    hunger = base.needs.hunger
+    status = statuses_for(agents)
+    leaf_kernels.above_statuses(f, hunger, hunger, float(params["threshold"]), False, status)
+    return status
 
 
+@trusted
 @condition(
     "IsTired",
     CONDITIONS,
@@ -103,11 +116,17 @@ def is_hungry(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any
 def is_tired(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any:
     base, f = world_of(ctx, agents)
     limit = params["threshold"]
+    fatigue, tired = base.needs.fatigue, base.traits["needs.tired_threshold"]
     if limit is None:
-        limit = base.traits["needs.tired_threshold"][f]
-    return base.needs.fatigue[f] > limit
+        status = statuses_for(agents)
+        leaf_kernels.above_statuses(f, fatigue, tired, 0.0, True, status)
+        return status
+    status = statuses_for(agents)
+    leaf_kernels.above_statuses(f, fatigue, tired, float(limit), False, status)
+    return status
 
 
+@trusted
 @condition(
     "IsRestTime",
     CONDITIONS,
@@ -115,9 +134,12 @@ def is_tired(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any:
 )
 def is_rest_time(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any:
     base, f = world_of(ctx, agents)
-    return ~base.active(f)
+    status = statuses_for(agents)
+    leaf_kernels.flag_statuses(f, base.traits.active_hours(base.hour), False, status)
+    return status
 
 
+@trusted
 @condition(
     "IsRivalTooClose",
     CONDITIONS,
@@ -129,13 +151,24 @@ def is_rest_time(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> 
 def is_rival_too_close(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any:
     """Only territorial species have homes (:mod:`btstudio.fish.territory`); a fish of
     another species is never a rival, nor is one that merely swims by outside."""
+    # territory.intruders' question, answered from the step's nearest intruder of every
+    # home in one compiled call
     base, f = world_of(ctx, agents)
-    radius = base.traits["rivalry.territory_radius"][f] * params["radius_scale"]
-    _, who = intruders(base.perception, f, base.home, base.partner, radius)
-    base.rival[f] = who
-    return who >= 0
+    best, nearest = base.perception.home_intruders(base.home, base.partner)
+    status = statuses_for(agents)
+    leaf_kernels.rival_statuses(
+        f,
+        best,
+        nearest,
+        base.traits["rivalry.territory_radius"],
+        float(params["radius_scale"]),
+        base.rival,
+        status,
+    )
+    return status
 
 
+@trusted
 @condition(
     "IsStrongerThanRival",
     CONDITIONS,
@@ -151,9 +184,10 @@ def is_stronger(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> A
     has = rival >= 0
     r = np.where(has, rival, 0)
     eff = base.strength * (1.0 - 0.5 * base.needs.fatigue)
-    return has & (eff[f] > eff[r] * (1.0 + params["margin"]))
+    return condition_statuses(has & (eff[f] > eff[r] * (1.0 + params["margin"])))
 
 
+@trusted
 @condition(
     "IsFitToFight",
     CONDITIONS,
@@ -164,11 +198,13 @@ def is_stronger(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> A
 def is_fit_to_fight(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any:
     base, f = world_of(ctx, agents)
     needs = base.needs
-    return (needs.fatigue[f] <= base.traits["rivalry.max_fatigue"][f]) & (
-        needs.stress[f] <= params["max_stress"]
+    return condition_statuses(
+        (needs.fatigue[f] <= base.traits["rivalry.max_fatigue"][f])
+        & (needs.stress[f] <= params["max_stress"])
     )
 
 
+@trusted
 @condition(
     "HasLostSchool",
     CONDITIONS,
@@ -180,19 +216,31 @@ def is_fit_to_fight(ctx: TickContext, agents: IntArray, params: dict[str, Any]) 
 def has_lost_school(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any:
     base, f = world_of(ctx, agents)
     t = base.traits
-    need = t["schooling.min_neighbours"][f]
-    k = int(need.max()) if need.size else 1
-    radius = t["schooling.lost_radius"][f] * params["radius_scale"]
-    near = base.perception.mates_within(f, radius, k)
-    return t.flag("schooling.schools")[f] & (near < need)
+    need = t["schooling.min_neighbours"]
+    k = int(need[f].max()) if f.size else 1
+    status = statuses_for(agents)
+    leaf_kernels.lost_school_statuses(
+        f,
+        base.perception.mate_distances(f, k),
+        t["schooling.lost_radius"],
+        float(params["radius_scale"]),
+        need,
+        t.flag("schooling.schools"),
+        status,
+    )
+    return status
 
 
+@trusted
 @condition("IsSchooling", CONDITIONS, "Succeeds for fish of a schooling species.")
 def is_schooling(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any:
     base, f = world_of(ctx, agents)
-    return base.traits.flag("schooling.schools")[f]
+    status = statuses_for(agents)
+    leaf_kernels.flag_statuses(f, base.traits.flag("schooling.schools"), True, status)
+    return status
 
 
+@trusted
 @condition(
     "IsOutsideDepthBand",
     CONDITIONS,
@@ -202,10 +250,18 @@ def is_schooling(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> 
 )
 def is_outside_band(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any:
     base, f = world_of(ctx, agents)
-    h = base.sim.tank.height
-    y = base.sim.fish.position[f, 1] / h
-    m = params["margin"] / 100.0
-    return (y < base.traits["band.low"][f] - m) | (y > base.traits["band.high"][f] + m)
+    t = base.traits
+    status = statuses_for(agents)
+    leaf_kernels.outside_band_statuses(
+        f,
+        base.sim.fish.position,
+        base.sim.tank.height,
+        t["band.low"],
+        t["band.high"],
+        params["margin"] / 100.0,
+        status,
+    )
+    return status
 
 
 CONDITION_LEAVES = (

@@ -15,14 +15,18 @@ import numpy as np
 from btstudio.bt.agent_state import IntArray, StateField
 from btstudio.bt.context import TickContext
 from btstudio.bt.leaves import condition, leaf_spec
-from btstudio.bt.status import FAILED, RUNNING, SUCCESS
 from btstudio.fish.leaves.base import (
     ACTIONS,
     CONDITIONS,
     FishAction,
+    condition_statuses,
+    leaf_kernels,
     profile_param,
+    rivalry_kernels,
+    rows,
     speed_param,
-    timed_out,
+    statuses_for,
+    trusted,
     world_of,
 )
 from btstudio.registry import NodeKind, ParamSpec, ParamType
@@ -33,14 +37,6 @@ if TYPE_CHECKING:  # annotations only: the world (numba kernels) loads when a ru
 D = ParamType.DURATION
 F = ParamType.FLOAT
 _STARTED = (StateField("started", np.float64, 0.0),)
-
-
-def _rival_distance(base: FishWorld, fish: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    rival = base.rival[fish]
-    has = rival >= 0
-    pos = base.sim.fish.position
-    d = np.linalg.norm(pos[fish] - pos[np.where(has, rival, fish)], axis=1)
-    return np.where(has, d, np.inf), has
 
 
 def rival_left(base: FishWorld, fish: np.ndarray, radii: float) -> np.ndarray:
@@ -62,10 +58,8 @@ def circle_target(
     the circle, so on the circle it swims broadside to ``other``
     (:func:`btstudio.fish.rivalry_kernels.circle_point`).
     """
-    from btstudio.fish.rivalry_kernels import circle_targets
-
     f = base.sim.fish
-    return circle_targets(
+    return rivalry_kernels.circle_targets(
         np.asarray(fish, dtype=np.int64),
         np.asarray(other, dtype=np.int64),
         float(radius),
@@ -98,6 +92,7 @@ def circle_target(
 )
 class Display(FishAction):
     STATE = _STARTED
+    TRUSTED_OUTPUT = True  # display_update's statuses
 
     def begin(self, ctx: TickContext, agents: IntArray, base: FishWorld, fish: np.ndarray) -> None:
         self.memory(ctx)["started"][agents] = ctx.time
@@ -105,11 +100,9 @@ class Display(FishAction):
         base.counters["displays"][fish[has]] += 1
 
     def update(self, ctx: TickContext, agents: IntArray) -> Any:
-        from btstudio.fish.rivalry_kernels import display_update
-
         base, f = world_of(ctx, agents)
         fish, intents, p = base.sim.fish, base.sim.intents, self.params
-        return display_update(
+        return rivalry_kernels.display_update(
             f,
             self.memory(ctx)["started"][agents],
             ctx.time,
@@ -138,6 +131,7 @@ class Display(FishAction):
 class _Attack(FishAction):
     STATE: ClassVar[tuple[StateField, ...]] = _STARTED
     COUNTER = "chases"
+    TRUSTED_OUTPUT = True  # attack_update's / feint_update's statuses
 
     def begin(self, ctx: TickContext, agents: IntArray, base: FishWorld, fish: np.ndarray) -> None:
         self.memory(ctx)["started"][agents] = ctx.time
@@ -147,10 +141,8 @@ class _Attack(FishAction):
         base.sim.intents.pursue_index[fish] = base.rival[fish]
 
     def update(self, ctx: TickContext, agents: IntArray) -> Any:
-        from btstudio.fish.rivalry_kernels import attack_update
-
         base, f = world_of(ctx, agents)
-        return attack_update(
+        return rivalry_kernels.attack_update(
             f,
             self.memory(ctx)["started"][agents],
             np.asarray(self.duration(base, f), dtype=float),
@@ -224,12 +216,10 @@ class FeintAttack(_Attack):
     STATE = (*_STARTED, StateField("turned", np.float64, -1.0))
 
     def update(self, ctx: TickContext, agents: IntArray) -> Any:
-        from btstudio.fish.rivalry_kernels import feint_update
-
         base, f = world_of(ctx, agents)
         mem, fish, intents, p = self.memory(ctx), base.sim.fish, base.sim.intents, self.params
         turned = mem["turned"][agents]
-        status = feint_update(
+        status = rivalry_kernels.feint_update(
             f,
             mem["started"][agents],
             turned,
@@ -268,6 +258,7 @@ class FeintAttack(_Attack):
 )
 class AvoidRival(FishAction):
     STATE = _STARTED
+    TRUSTED_OUTPUT = True  # avoid_update's statuses
 
     def begin(self, ctx: TickContext, agents: IntArray, base: FishWorld, fish: np.ndarray) -> None:
         self.memory(ctx)["started"][agents] = ctx.time
@@ -275,13 +266,20 @@ class AvoidRival(FishAction):
 
     def update(self, ctx: TickContext, agents: IntArray) -> Any:
         base, f = world_of(ctx, agents)
-        dist, has = _rival_distance(base, f)
-        base.sim.intents.evade_index[f] = np.where(has, base.rival[f], -1)
-        safe = dist > self.params["distance"] * base.traits["rivalry.rival_radius"][f]
-        late = timed_out(
-            ctx, self.memory(ctx)["started"][agents], np.full(len(agents), self.params["duration"])
+        status = statuses_for(agents)
+        leaf_kernels.avoid_update(
+            f,
+            rows(self.memory(ctx)["started"], agents),
+            float(self.params["duration"]),
+            ctx.time,
+            base.rival,
+            base.sim.fish.position,
+            base.traits["rivalry.rival_radius"],
+            float(self.params["distance"]),
+            base.sim.intents.evade_index,
+            status,
         )
-        return np.where(~has, FAILED, np.where(safe | late, SUCCESS, RUNNING))
+        return status
 
 
 def _from_home(base: FishWorld, fish: np.ndarray) -> np.ndarray:
@@ -291,6 +289,7 @@ def _from_home(base: FishWorld, fish: np.ndarray) -> np.ndarray:
     return np.where(np.isnan(d), np.inf, d)
 
 
+@trusted
 @condition(
     "IsAwayFromHome",
     CONDITIONS,
@@ -302,8 +301,8 @@ def _from_home(base: FishWorld, fish: np.ndarray) -> np.ndarray:
 def is_away_from_home(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any:
     base, f = world_of(ctx, agents)
     d = _from_home(base, f)
-    return np.isfinite(d) & (
-        d > params["radius_scale"] * base.traits["rivalry.territory_radius"][f]
+    return condition_statuses(
+        np.isfinite(d) & (d > params["radius_scale"] * base.traits["rivalry.territory_radius"][f])
     )
 
 
@@ -323,11 +322,11 @@ def is_away_from_home(ctx: TickContext, agents: IntArray, params: dict[str, Any]
     key_params=("profile",),
 )
 class GoHome(FishAction):
-    def update(self, ctx: TickContext, agents: IntArray) -> Any:
-        from btstudio.fish.rivalry_kernels import go_home_update
+    TRUSTED_OUTPUT = True  # go_home_update's statuses
 
+    def update(self, ctx: TickContext, agents: IntArray) -> Any:
         base, f = world_of(ctx, agents)
-        return go_home_update(
+        return rivalry_kernels.go_home_update(
             f,
             base.sim.fish.position,
             base.home,

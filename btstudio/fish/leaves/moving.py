@@ -9,16 +9,19 @@ import numpy as np
 from btstudio.bt.agent_state import IntArray, StateField
 from btstudio.bt.context import TickContext
 from btstudio.bt.leaves import leaf_spec
-from btstudio.bt.status import FAILED, RUNNING, SUCCESS
+from btstudio.bt.status import RUNNING, SUCCESS
 from btstudio.fish.leaves.base import (
     ACTIONS,
     FishAction,
-    cornered,
     draw_duration,
-    out_of_corners,
+    leaf_kernels,
     profile_param,
+    rows,
     speed_param,
+    statuses_for,
+    tank_centre,
     timed_out,
+    trusted,
     world_of,
 )
 from btstudio.registry import NodeKind, ParamSpec, ParamType
@@ -35,9 +38,6 @@ _CLOCK = (
 )
 
 
-_DONE_STATUS = np.array([RUNNING, SUCCESS], dtype=np.intp)  # a timer's statuses by "done"
-
-
 def _durations() -> tuple[ParamSpec, ParamSpec]:
     return (
         ParamSpec("min_duration", D, "shortest run (s)", 4.0),
@@ -45,6 +45,7 @@ def _durations() -> tuple[ParamSpec, ParamSpec]:
     )
 
 
+@trusted
 class _Timed(FishAction):
     """An action that runs for a random duration in [min_duration, max_duration]."""
 
@@ -57,12 +58,14 @@ class _Timed(FishAction):
             ctx, self, agents, self.params["min_duration"], self.params["max_duration"]
         )
 
-    def done(self, ctx: TickContext, agents: IntArray) -> np.ndarray:
-        mem = self.memory(ctx)
-        return timed_out(ctx, mem["started"][agents], mem["duration"][agents])
-
     def update(self, ctx: TickContext, agents: IntArray) -> Any:
-        return _DONE_STATUS[self.done(ctx, agents).astype(np.intp)]  # where(done, S, R)
+        """SUCCESS once the duration passed, else RUNNING (one compiled call)."""
+        mem = self.memory(ctx)
+        status = statuses_for(agents)
+        leaf_kernels.timer_statuses(
+            rows(mem["started"], agents), rows(mem["duration"], agents), ctx.time, status
+        )
+        return status
 
 
 @leaf_spec(
@@ -129,7 +132,22 @@ class Pause(_Timed):
         """The timer's status; a fish in a corner zone is done at once (the pause
         profile has nothing that steers it out: it would hang there the whole pause)."""
         base, f = world_of(ctx, agents)
-        return np.where(cornered(base, f), SUCCESS, super().update(ctx, agents))
+        mem, fish = self.memory(ctx), base.sim.fish
+        cx, cz = tank_centre(base)
+        status = statuses_for(agents)
+        leaf_kernels.pause_statuses(
+            f,
+            rows(mem["started"], agents),
+            rows(mem["duration"], agents),
+            ctx.time,
+            fish.position,
+            fish.radius,
+            fish.body_length,
+            cx,
+            cz,
+            status,
+        )
+        return status
 
 
 @leaf_spec(
@@ -176,20 +194,35 @@ class School(_Timed):
 )
 class WaitForSchool(FishAction):
     STATE = (StateField("started", np.float64, 0.0),)
+    TRUSTED_OUTPUT = True
 
     def begin(self, ctx: TickContext, agents: IntArray, base: FishWorld, fish: np.ndarray) -> None:
         self.memory(ctx)["started"][agents] = ctx.time
 
     def update(self, ctx: TickContext, agents: IntArray) -> Any:
         base, f = world_of(ctx, agents)
-        base.sim.intents.speed_factor[f] = out_of_corners(base, f, self.params["speed"])
-        t = base.traits
-        need = t["schooling.min_neighbours"][f]
-        near = base.perception.mates_within(f, t["schooling.lost_radius"][f], int(need.max()))
-        late = timed_out(
-            ctx, self.memory(ctx)["started"][agents], np.full(len(agents), self.params["timeout"])
+        t, fish = base.traits, base.sim.fish
+        need = t["schooling.min_neighbours"]
+        cx, cz = tank_centre(base)
+        status = statuses_for(agents)
+        leaf_kernels.wait_school_update(
+            f,
+            base.perception.mate_distances(f, int(need[f].max())),
+            t["schooling.lost_radius"],
+            need,
+            rows(self.memory(ctx)["started"], agents),
+            float(self.params["timeout"]),
+            ctx.time,
+            fish.position,
+            fish.radius,
+            fish.body_length,
+            cx,
+            cz,
+            float(self.params["speed"]),
+            base.sim.intents.speed_factor,
+            status,
         )
-        return np.where(near >= need, SUCCESS, np.where(late, FAILED, RUNNING))
+        return status
 
 
 @leaf_spec(
@@ -203,21 +236,30 @@ class WaitForSchool(FishAction):
     key_params=("profile",),
 )
 class KeepDepthBand(FishAction):
+    TRUSTED_OUTPUT = True
+
     def update(self, ctx: TickContext, agents: IntArray) -> Any:
+        """Seek 10 cm ahead at the band's middle, at least a body length from the glass:
+        a fish heading into a corner would otherwise seek the corner itself and sink
+        down it, stuck (the corner zone is half a body length deep)."""
         base, f = world_of(ctx, agents)
-        fish = base.sim.fish
-        h = base.sim.tank.height
-        low, high = base.traits["band.low"][f] * h, base.traits["band.high"][f] * h
-        target = fish.position[f] + fish.forward[f] * 0.1
-        target[:, 1] = 0.5 * (low + high)
-        # at least a body length from the glass: a fish heading into a corner would
-        # otherwise seek the corner itself and sink down it, stuck (the corner zone is
-        # half a body length deep)
-        margin = np.full((len(f), 3), 0.03)
-        margin[:, 0] = margin[:, 2] = np.maximum(0.03, fish.body_length[f])
-        base.sim.intents.seek_target[f] = np.clip(target, margin, base.sim.tank.size - margin)
-        y = fish.position[f, 1]
-        return np.where((y >= low) & (y <= high), SUCCESS, RUNNING)
+        fish, tank = base.sim.fish, base.sim.tank
+        status = statuses_for(agents)
+        leaf_kernels.depth_band_update(
+            f,
+            fish.position,
+            fish.forward,
+            fish.body_length,
+            base.traits["band.low"],
+            base.traits["band.high"],
+            tank.height,
+            tank.width,
+            tank.height,
+            tank.depth,
+            base.sim.intents.seek_target,
+            status,
+        )
+        return status
 
 
 MOVING_LEAVES = (Flee, Pause, Wander, School, WaitForSchool, KeepDepthBand)

@@ -18,9 +18,12 @@ from btstudio.bt.leaves import leaf_spec
 from btstudio.fish.leaves.base import (
     ACTIONS,
     FishAction,
-    out_of_corners,
+    kernels,
+    leaf_kernels,
     profile_param,
     speed_param,
+    statuses_for,
+    tank_centre,
     world_of,
 )
 from btstudio.registry import NodeKind, ParamSpec, ParamType
@@ -109,18 +112,17 @@ def choose_rest_places(
 )
 class GoToRestPlace(FishAction):
     STATE = (StateField("draws", np.int64, 0, reset_on_start=False),)
+    TRUSTED_OUTPUT = True  # go_rest_update's statuses
 
     def begin(self, ctx: TickContext, agents: IntArray, base: FishWorld, fish: np.ndarray) -> None:
         choose_rest_places(ctx, self, agents, base, fish)
 
     def update(self, ctx: TickContext, agents: IntArray) -> Any:
-        from btstudio.fish.kernels import go_rest_update
-
         base, f = world_of(ctx, agents)
         next_cells, cell_size = base.flow_tables()
         cell = base.navigator.cell
         fish, intents = base.sim.fish, base.sim.intents
-        return go_rest_update(
+        return kernels.go_rest_update(
             f,
             fish.position,
             base.rest_point,
@@ -150,33 +152,43 @@ class GoToRestPlace(FishAction):
     key_params=("profile",),
 )
 class Rest(FishAction):
+    TRUSTED_OUTPUT = True  # rest_update's statuses
+
     def begin(self, ctx: TickContext, agents: IntArray, base: FishWorld, fish: np.ndarray) -> None:
         base.needs.resting[fish] = True
         missing = np.isnan(base.rest_point[fish, 0])
         base.rest_point[fish[missing]] = base.sim.fish.position[fish[missing]]
 
     def update(self, ctx: TickContext, agents: IntArray) -> Any:
-        from btstudio.fish.kernels import rest_hold
-
+        """Hold the spot (:func:`btstudio.fish.kernels.rest_hold`), slow but raised in a
+        corner zone; done once rested in the active hours (one compiled call)."""
         base, f = world_of(ctx, agents)
-        fish, traits = base.sim.fish, base.traits
-        aligned = traits.flag("schooling.schools")[f] & traits.flag("schooling.rest_aligned")[f]
-        rested = base.needs.fatigue[f] <= traits["needs.rested_threshold"][f]
-        target, status = rest_hold(
+        fish, traits, intents = base.sim.fish, base.traits, base.sim.intents
+        cx, cz = tank_centre(base)
+        status = statuses_for(agents)
+        leaf_kernels.rest_update(
             f,
-            aligned,
+            traits.flag("schooling.schools"),
+            traits.flag("schooling.rest_aligned"),
+            base.needs.fatigue,
+            traits["needs.rested_threshold"],
+            traits.active_hours(base.hour),
             fish.position,
             fish.forward,
             fish.species,
             base.rest_place,
             base.needs.resting,
-            base.rest_point[f],
+            base.rest_point,
             base.rest_place_radii,
             fish.body_length,
-            rested & base.active(f),
+            fish.radius,
+            cx,
+            cz,
+            float(self.params["speed"]),
+            intents.seek_target,
+            intents.speed_factor,
+            status,
         )
-        base.sim.intents.seek_target[f] = target
-        base.sim.intents.speed_factor[f] = out_of_corners(base, f, self.params["speed"])
         return status
 
     def on_stop(self, ctx: TickContext, agents: IntArray) -> None:
