@@ -21,7 +21,9 @@ slices instead of fancy indexing.
 
 from __future__ import annotations
 
+import threading
 from collections.abc import Callable, Iterator
+from typing import Any
 
 import numpy as np
 
@@ -66,12 +68,34 @@ from btstudio.bt.status import (
 from btstudio.bt.subtree_node import SubTree
 
 
+ACTIVE = threading.local()
+"""``ACTIVE.interp``: the compiled interpreter (:mod:`btstudio.bt.compiled`) ticking a
+tree on this thread, if any; the closures of its compiled node types enter it."""
+
+
 def compile_quiet(node: Node) -> QuietFn:
     """The quiet tick of ``node`` and its subtree (see the module docstring)."""
     maker = _MAKERS.get(type(node))
     if maker is None:
         return _generator_tick(node)
+    if type(node) in _COMPILED:
+        return _entering(node, maker(node))
     return maker(node)
+
+
+def _entering(node: Node, closure: QuietFn) -> QuietFn:
+    """A node type the compiled interpreter walks: below a node it does not compile
+    (a decorator, a Concurrent ...) its tick enters the interpreter again, if one runs."""
+    index = node.index
+
+    def tick(ctx: TickContext, agents: IntArray) -> StatusArray:
+        interp: Any = getattr(ACTIVE, "interp", None)
+        if interp is None:
+            return closure(ctx, agents)
+        statuses: StatusArray = interp.run(ctx, index, agents)
+        return statuses
+
+    return tick
 
 
 def drain(events: Iterator[object]) -> None:
@@ -528,6 +552,8 @@ def _concurrent(node: Node) -> QuietFn:
 
     return booked(node, body)
 
+
+_COMPILED = (Sequence, PrioritySelector, SubTree)  # btstudio.bt.compiled walks these
 
 _MAKERS: dict[type, Callable[[Node], QuietFn]] = {
     LeafNode: _leaf,

@@ -24,6 +24,7 @@ from typing import Any
 import numpy as np
 
 from btstudio.bt.agent_state import AgentState, IntArray
+from btstudio.bt.compiled import Interpreter
 from btstudio.bt.context import LeafError, TickContext
 from btstudio.bt.events import Event
 from btstudio.bt.run_log import LogRecord, RunLog
@@ -69,6 +70,10 @@ class TickSummary:
 
 class TreeRunner:
     """One shared tree ticking a population: per-agent state, clock, observers."""
+
+    # False: the quiet tick runs the closures alone, without the compiled interpreter
+    # (the property tests compare the two; an instance attribute there)
+    compiled: bool = True
 
     def __init__(
         self,
@@ -190,6 +195,18 @@ class TreeRunner:
             raise IndexError(f"agent index out of range 0..{self.state.count - 1}")
         return idx
 
+    def _interpreter(self) -> Interpreter:
+        """This runner's compiled interpreter (its buffers), made at the first quiet
+        tick. Kept in a bound method's closure-free home the snapshots do not walk: an
+        attribute holding a static object (snapshots keep those by reference and the
+        state hash leaves them out), rebuilt when a restore dropped it."""
+        found = self.__dict__.get("_compiled_tick")
+        if found is None or found.__self__.state is not self.state:
+            found = Interpreter(self.tree.program(), self.state).tick
+            self.__dict__["_compiled_tick"] = found
+        interp: Interpreter = found.__self__
+        return interp
+
     def _prepare(self, dt: float, idx: IntArray, advance: bool) -> None:
         ctx = self.ctx
         if advance:
@@ -202,7 +219,9 @@ class TreeRunner:
         shape = (len(self.tree.nodes), self.state.count)
         # small populations: intp rows take intp statuses without a cast; large ones: int8
         # (a quarter of the memory to clear, the cast is amortised over many agents)
-        dtype = np.intp if self.state.count <= SMALL_POPULATION else SUMMARY_DTYPE
+        # (the compiled tick writes intp rows)
+        small = self.state.count <= SMALL_POPULATION or self.compiled
+        dtype = np.intp if small else SUMMARY_DTYPE
         ctx.node_status = np.zeros(shape, dtype=dtype)
         ctx.aborted = np.zeros(shape, dtype=bool)
 
@@ -226,7 +245,9 @@ class TreeRunner:
                 statuses = np.zeros(0, dtype=np.intp)
             elif listening or debugging:
                 statuses = yield from self.tree.root.tick(ctx, idx)
-            else:  # nobody hears the events: the same tick without generators
+            elif self.compiled:  # nobody hears the events: the same tick, compiled
+                statuses = self._interpreter().tick(ctx, idx)
+            else:  # the same tick as plain closures
                 statuses = self.tree.quiet_tick()(ctx, idx)
         finally:
             self._in_tick = False

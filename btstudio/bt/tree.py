@@ -16,6 +16,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any, Protocol
 
+from btstudio.bt.compiled import Program
 from btstudio.bt.leaves import Leaf, LeafNode, Unavailable
 from btstudio.bt.node import Node
 from btstudio.bt.quiet import QuietFn, compile_quiet
@@ -75,12 +76,20 @@ class Tree:
             for child in node.children:
                 child.parent = node
         self._quiet: QuietFn | None = None
+        self._program: Program | None = None
 
     def quiet_tick(self) -> QuietFn:
         """The root's quiet tick (:mod:`btstudio.bt.quiet`), compiled at the first call."""
         if self._quiet is None:
             self._quiet = compile_quiet(self.root)
         return self._quiet
+
+    def program(self) -> Program:
+        """The tables of the compiled tick (:mod:`btstudio.bt.compiled`), built at the
+        first call."""
+        if self._program is None:
+            self._program = Program(self.nodes)
+        return self._program
 
     def __len__(self) -> int:
         return len(self.nodes)

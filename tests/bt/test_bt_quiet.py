@@ -1,13 +1,14 @@
-"""Property: the quiet tick (no listener, :mod:`btstudio.bt.quiet`) is the generator tick.
+"""Property: the quiet ticks (no listener) are the generator tick.
 
 The same random trees as ``test_bt_properties`` (all built-in composites and decorators,
 Limit and Breakpoint included, over scripted, uid-dependent and raising leaves, plus the
-hook-recording Probe), ticked for one population twice on the same random schedules:
-once quietly and once while an observer listens (the generator path, whose events the
-debugger and ``trace`` show). Every tick must give the same root statuses, per-node
-statuses and aborts, and the runs the same RUNNING rows, state fields, hook calls, log
-records and leaf errors - for small populations (intp summaries, whole-population rows)
-and large ones (int8 summaries).
+hook-recording Probe), ticked for one population three times on the same random
+schedules: compiled (:mod:`btstudio.bt.compiled`, the runner's quiet tick), as the
+quiet closures alone (:mod:`btstudio.bt.quiet`) and while an observer listens (the
+generator path, whose events the debugger and ``trace`` show). Every tick must give the
+same root statuses, per-node statuses and aborts, and the runs the same RUNNING rows,
+state fields, hook calls, log records and leaf errors - for small populations (intp
+summaries, whole-population rows) and large ones (int8 summaries).
 """
 
 from __future__ import annotations
@@ -41,13 +42,18 @@ limited = st.recursive(
 )
 
 
+WAYS = ("compiled", "closures", "generators")
+
+
 def _run(
-    root: NodeData, agents: int, seed: int, schedule: np.ndarray, dt: float, listen: bool
+    root: NodeData, agents: int, seed: int, schedule: np.ndarray, dt: float, way: str
 ) -> tuple[Any, ...]:
     hooks: list[Any] = []
     runner = TreeRunner(Tree.build(root, REGISTRY), agents, seed=seed, world=hooks)
-    if listen:
+    if way == "generators":
         runner.observers.append(lambda event: None)
+    elif way == "closures":
+        runner.compiled = False
     ticks = []
     for row in schedule:
         summary = runner.tick(dt, agents=np.flatnonzero(row))
@@ -88,11 +94,12 @@ def test_quiet_tick_equals_generator_tick(
     rng = np.random.default_rng(schedule_seed)
     schedule = rng.random((ticks, agents)) < 0.75
     schedule[rng.random(ticks) < everyone] = True  # whole-population ticks (the slices)
-    quiet = _run(root, agents, seed, schedule, dt, listen=False)
-    heard = _run(root, agents, seed, schedule, dt, listen=True)
-    for t, (mine, theirs) in enumerate(zip(quiet[0], heard[0], strict=True)):
-        assert mine == theirs, t
-    assert quiet[1:] == heard[1:]
+    heard = _run(root, agents, seed, schedule, dt, "generators")
+    for way in WAYS[:2]:
+        quiet = _run(root, agents, seed, schedule, dt, way)
+        for t, (mine, theirs) in enumerate(zip(quiet[0], heard[0], strict=True)):
+            assert mine == theirs, (way, t)
+        assert quiet[1:] == heard[1:], way
 
 
 def test_a_node_type_without_a_quiet_rule_runs_its_generator_tick() -> None:
@@ -172,7 +179,8 @@ def test_every_built_in_ticks_the_same_quietly_on_staggered_schedules() -> None:
             rng = np.random.default_rng(seed)
             schedule = rng.random((40, agents)) < 0.7
             schedule[::5] = True
-            quiet = _run(root, agents, seed, schedule, 0.1, listen=False)
-            heard = _run(root, agents, seed, schedule, 0.1, listen=True)
-            assert quiet == heard, (agents, seed)
-            assert quiet[3] and quiet[2]  # the log and the hooks really ran
+            heard = _run(root, agents, seed, schedule, 0.1, "generators")
+            for way in WAYS[:2]:
+                quiet = _run(root, agents, seed, schedule, 0.1, way)
+                assert quiet == heard, (way, agents, seed)
+            assert heard[3] and heard[2]  # the log and the hooks really ran
