@@ -43,6 +43,7 @@ from btstudio.bt.composites import (
     _bounds,
 )
 from btstudio.bt.context import TIME_EPSILON, TickContext
+from btstudio.bt.decorators import Cooldown
 from btstudio.bt.leaves import LeafNode
 from btstudio.bt.node import ONE_TRUE, Node
 from btstudio.bt.quiet_decorators import BodyFn, QuietFn
@@ -66,7 +67,6 @@ from btstudio.bt.status import (
     zeros,
 )
 from btstudio.bt.subtree_node import SubTree
-
 
 ACTIVE = threading.local()
 """``ACTIVE.interp``: the compiled interpreter (:mod:`btstudio.bt.compiled`) ticking a
@@ -129,6 +129,13 @@ def _everyone_masks() -> tuple[np.ndarray, ...]:
 # read-only masks of ``count`` True values, "all of them start" (made at import: a
 # simulation thread and the GUI thread may tick trees at once)
 _EVERYONE = _everyone_masks()
+
+
+def everyone(count: int) -> np.ndarray:
+    """The ``starting`` mask of ``count`` agents that all start (read-only if kept)."""
+    if count == 1:
+        return ONE_TRUE
+    return _EVERYONE[count] if count <= TEMPLATE_MAX else np.ones(count, dtype=bool)
 
 
 def booked(node: Node, body: BodyFn) -> QuietFn:
@@ -553,7 +560,8 @@ def _concurrent(node: Node) -> QuietFn:
     return booked(node, body)
 
 
-_COMPILED = (Sequence, PrioritySelector, SubTree)  # btstudio.bt.compiled walks these
+# the node types btstudio.bt.compiled walks
+_COMPILED = (Sequence, PrioritySelector, SubTree, RandomSelector, Cooldown)
 
 _MAKERS: dict[type, Callable[[Node], QuietFn]] = {
     LeafNode: _leaf,

@@ -24,7 +24,7 @@ from typing import Any
 import numpy as np
 
 from btstudio.bt.agent_state import AgentState, IntArray
-from btstudio.bt.compiled import Interpreter
+from btstudio.bt.compiled import interpreter
 from btstudio.bt.context import LeafError, TickContext
 from btstudio.bt.events import Event
 from btstudio.bt.run_log import LogRecord, RunLog
@@ -158,8 +158,20 @@ class TreeRunner:
     # -- ticking -----------------------------------------------------------------------
     def tick(self, dt: float = 0.1, agents: Sequence[int] | IntArray | None = None) -> TickSummary:
         """One tick for ``agents`` (default all); observers receive its events."""
-        gen = self._run(dt, agents, listening=bool(self.observers), debugging=self.debugging)
         observers = self.observers
+        if not observers and not self.debugging:  # nobody listens: no generator either
+            idx = self._start(dt, agents, listening=False, debugging=False)
+            try:
+                if not len(idx):
+                    statuses = np.zeros(0, dtype=np.intp)
+                elif self.compiled:  # the quiet tick, compiled
+                    statuses = interpreter(self.tree, self.state).tick(self.ctx, idx)
+                else:  # the quiet tick as plain closures
+                    statuses = self.tree.quiet_tick()(self.ctx, idx)
+            finally:
+                self._in_tick = False
+            return self._finish(dt, idx, statuses)
+        gen = self._run(dt, agents, listening=bool(observers), debugging=self.debugging)
         try:
             while True:
                 event = next(gen)
@@ -195,18 +207,6 @@ class TreeRunner:
             raise IndexError(f"agent index out of range 0..{self.state.count - 1}")
         return idx
 
-    def _interpreter(self) -> Interpreter:
-        """This runner's compiled interpreter (its buffers), made at the first quiet
-        tick. Kept in a bound method's closure-free home the snapshots do not walk: an
-        attribute holding a static object (snapshots keep those by reference and the
-        state hash leaves them out), rebuilt when a restore dropped it."""
-        found = self.__dict__.get("_compiled_tick")
-        if found is None or found.__self__.state is not self.state:
-            found = Interpreter(self.tree.program(), self.state).tick
-            self.__dict__["_compiled_tick"] = found
-        interp: Interpreter = found.__self__
-        return interp
-
     def _prepare(self, dt: float, idx: IntArray, advance: bool) -> None:
         ctx = self.ctx
         if advance:
@@ -225,9 +225,10 @@ class TreeRunner:
         ctx.node_status = np.zeros(shape, dtype=dtype)
         ctx.aborted = np.zeros(shape, dtype=bool)
 
-    def _run(
+    def _start(
         self, dt: float, agents: Sequence[int] | IntArray | None, listening: bool, debugging: bool
-    ) -> Generator[Event, None, TickSummary]:
+    ) -> IntArray:
+        """A tick's beginning: the agents, the clock, the fresh rows (``_in_tick`` set)."""
         self._not_in_tick("start a tick")
         if not dt > 0:
             raise ValueError(f"dt must be positive, got {dt}")
@@ -241,17 +242,13 @@ class TreeRunner:
                 self.state.ticks += 1
             else:
                 self.state.ticks[idx] += 1
-            if not len(idx):
-                statuses = np.zeros(0, dtype=np.intp)
-            elif listening or debugging:
-                statuses = yield from self.tree.root.tick(ctx, idx)
-            elif self.compiled:  # nobody hears the events: the same tick, compiled
-                statuses = self._interpreter().tick(ctx, idx)
-            else:  # the same tick as plain closures
-                statuses = self.tree.quiet_tick()(ctx, idx)
-        finally:
+        except BaseException:
             self._in_tick = False
-            self.ctx.listening = False
+            raise
+        return idx
+
+    def _finish(self, dt: float, idx: IntArray, statuses: StatusArray) -> TickSummary:
+        """A tick's end: its summary, kept and handed to the tick listeners."""
         summary = TickSummary(
             self.tree,
             self.tick_count,
@@ -266,3 +263,21 @@ class TreeRunner:
         for listener in self.tick_listeners:
             listener(summary)
         return summary
+
+    def _run(
+        self, dt: float, agents: Sequence[int] | IntArray | None, listening: bool, debugging: bool
+    ) -> Generator[Event, None, TickSummary]:
+        idx = self._start(dt, agents, listening, debugging)
+        try:
+            if not len(idx):
+                statuses = np.zeros(0, dtype=np.intp)
+            elif listening or debugging:
+                statuses = yield from self.tree.root.tick(self.ctx, idx)
+            elif self.compiled:  # nobody hears the events: the same tick, compiled
+                statuses = interpreter(self.tree, self.state).tick(self.ctx, idx)
+            else:  # the same tick as plain closures
+                statuses = self.tree.quiet_tick()(self.ctx, idx)
+        finally:
+            self._in_tick = False
+            self.ctx.listening = False
+        return self._finish(dt, idx, statuses)

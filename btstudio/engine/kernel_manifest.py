@@ -8,6 +8,22 @@ kernel, repr of the numba argument types)."""
 MANIFEST: dict[str, list[tuple[str, str, str]]] = {
     "sim": [
         (
+            "btstudio.bt.compiled_kernel",
+            "_mix",
+            "(uint64,)",
+        ),
+        (
+            "btstudio.bt.compiled_kernel",
+            "_uniform",
+            "(uint64, uint64, int64, int64)",
+        ),
+        (
+            "btstudio.bt.compiled_kernel",
+            "step",
+            "(Array(int64, 1, 'C', True, aligned=True), int64[:, ::1], float64[:, ::1], "
+            "bool[:, ::1], int64[:, ::1], int64[::1], int64, int64)",
+        ),
+        (
             "btstudio.engine.metrics_kernels",
             "_norm3",
             "(float64, float64, float64)",
