@@ -59,7 +59,8 @@ ORDER = (
 """Compile units, most CPU first (CPU seconds of a cold ``sim --seconds 1`` in one
 process, measured at load ~4: radar ~8, steering ~9, the fish's kernels ~7, rivalry ~4,
 motion ~2, metrics ~2; the trees' interpreter ~4.5 at load ~5); the animation, compiled
-for ``--animate`` and the studio, goes early as the steering's peer); units not named here come after, in manifest order."""
+for ``--animate`` and the studio, goes early as the steering's peer; units not named here
+come after, in manifest order."""
 
 
 def entries(groups: Iterable[str]) -> list[Entry]:
