@@ -122,8 +122,8 @@ def branch_counts(
     """The statistics' branch count of one tick (``SessionStats.record``), added into
     ``counts[species * labels + branch]``: an agent's branch is the first of ``rows``
     whose status is SUCCESS or RUNNING, else ``len(rows)`` (none);
-    ``species[a]`` is the species of agent ``a`` (the slot's agents, not only those
-    ticked: ``agents`` index it)."""
+    ``species[a]`` is the species (a number of the caller's) of agent ``a`` (the slot's
+    agents, not only those ticked: ``agents`` index it)."""
     for i in range(agents.shape[0]):
         a = agents[i]
         branch = rows.shape[0]

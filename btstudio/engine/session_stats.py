@@ -29,8 +29,10 @@ class SessionStats:
         self.n_species = len(world.species)
         self.branch_ticks: dict[int, dict[str, int]] = {s: {} for s in range(self.n_species)}
         self._rows: dict[str, tuple[list[str], np.ndarray]] = {}
-        # per slot: its fish array, their species, and a count buffer (caches, not hashed)
-        self._slot_species: dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
+        # per slot: its fish array, each agent's species among the slot's species, those
+        # species, the label count and a count buffer (caches, not hashed)
+        self._slot_species: dict[str, tuple[np.ndarray, np.ndarray, list[int], int, np.ndarray]]
+        self._slot_species = {}
         for slot in slots:
             self.tree_changed(slot)
 
@@ -53,19 +55,20 @@ class SessionStats:
         names, rows = self._rows[slot.name]
         labels = len(names) + 1
         cached = self._slot_species.get(slot.name)
-        if cached is None or cached[0] is not slot.fish or cached[2].shape[0] != labels:
-            species_of = self.world.fish.species[slot.fish]  # a fish's species never changes
-            size = self.n_species * labels
-            cached = (slot.fish, species_of, np.zeros(size, dtype=np.int64))
+        if cached is None or cached[0] is not slot.fish or cached[3] != labels:
+            # a fish's species never changes: the slot's species, numbered in order
+            present, local = np.unique(self.world.fish.species[slot.fish], return_inverse=True)
+            buffer = np.zeros(present.size * labels, dtype=np.int64)
+            cached = (slot.fish, local.astype(np.int64), present.tolist(), labels, buffer)
             self._slot_species[slot.name] = cached
-        counts = cached[2]
+        _, local_of, kinds, _, counts = cached
         counts.fill(0)
-        _branch_counts(summary.node_status, rows, summary.agents, cached[1], labels, counts)
+        _branch_counts(summary.node_status, rows, summary.agents, local_of, labels, counts)
         for flat, count in enumerate(counts.tolist()):  # row-major: species, then label
             if count:
-                s, b = divmod(flat, labels)
+                k, b = divmod(flat, labels)
                 label = names[b] if b < len(names) else "none"
-                target = self.branch_ticks[s]
+                target = self.branch_ticks[kinds[k]]
                 target[label] = target.get(label, 0) + count
 
     def branches(self, species: int) -> dict[str, float]:
