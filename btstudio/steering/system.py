@@ -43,9 +43,12 @@ def neighbour_filters(tables: ProfileTables, profile_of: IntArray) -> NeighbourF
     )
 
 
-_FILTERS: WeakKeyDictionary[SteeringSystem, tuple[ProfileTables, bytes, NeighbourFilters]]
-_FILTERS = WeakKeyDictionary()
-"""Per steering system: its last neighbour filters (tables, the profile of each fish)."""
+_PROFILES: WeakKeyDictionary[
+    SteeringSystem, tuple[ProfileTables, bytes, IntArray, list[int], NeighbourFilters]
+]
+_PROFILES = WeakKeyDictionary()
+"""Per steering system, for its last tables and profile intents: each fish's profile,
+the profiles in use and the neighbour filters (:meth:`SteeringSystem._profiles_of`)."""
 
 
 class SteeringSystem:
@@ -149,15 +152,12 @@ class SteeringSystem:
         record = StepDebug.empty(n) if debug else None
         if n == 0:
             return np.zeros((0, 3)), record
-        profile_of = self.profile_indices(world)
-        used = np.flatnonzero(np.bincount(profile_of, minlength=len(self.profiles))).tolist()
         key = tuple(map(id, self.profiles))  # the profile objects in use, for both caches
         tables, draws = compiled(self.profiles, key)
         self._refresh(key)
+        profile_of, used, filters = self._profiles_of(world, tables)
         f = world.fish
-        lists = self.radar.flock_lists(
-            f.position, f.forward, f.species, self._filters(tables, profile_of)
-        )
+        lists = self.radar.flock_lists(f.position, f.forward, f.species, filters)
         velocity = np.ascontiguousarray(f.velocity, dtype=np.float64)
         speed = np.sqrt(einsum("ij,ij->i", velocity, velocity))
         candidates = self.obstacle_candidates(world, used, speed)
@@ -170,15 +170,23 @@ class SteeringSystem:
             record.corner_turn = world.fish.corner_turn.copy()
         return out, record
 
-    def _filters(self, tables: ProfileTables, profile_of: IntArray) -> NeighbourFilters:
-        """:func:`neighbour_filters`, made again only when the tables or a fish's profile
-        changed (kept outside the instance: snapshots and state hashes see none of it)."""
-        key = profile_of.tobytes()
-        cached = _FILTERS.get(self)
-        if cached is None or cached[0] is not tables or cached[1] != key:
-            cached = (tables, key, neighbour_filters(tables, profile_of))
-            _FILTERS[self] = cached
-        return cached[2]
+    def _profiles_of(
+        self, world: World, tables: ProfileTables
+    ) -> tuple[IntArray, list[int], NeighbourFilters]:
+        """:meth:`profile_indices`, the profiles in use and :func:`neighbour_filters`,
+        made again only when the tables or a fish's profile intent changed (most steps
+        change neither). Kept outside the instance: snapshots and state hashes see none
+        of it; do not write into the arrays."""
+        intents = np.asarray(world.intents.profile, dtype=np.int64)
+        raw = intents.tobytes()
+        cached = _PROFILES.get(self)
+        if cached is None or cached[0] is not tables or cached[1] != raw:
+            profile_of = self.profile_indices(world)
+            counts = np.bincount(profile_of, minlength=len(self.profiles))
+            used = np.flatnonzero(counts).tolist()
+            cached = (tables, raw, profile_of, used, neighbour_filters(tables, profile_of))
+            _PROFILES[self] = cached
+        return cached[2], cached[3], cached[4]
 
     def step(self, world: World, debug: bool = False) -> StepDebug | None:
         """One full step: steering forces, integration, food and clock."""
