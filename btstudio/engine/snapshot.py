@@ -26,70 +26,32 @@ fresh session built from the same files.
 from __future__ import annotations
 
 import copy
-import enum
-import types
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
-Enc = tuple[Any, ...]
-"""One encoded value: ``(kind, ...)`` - see :func:`capture`'s encoder."""
+from btstudio.engine.snapshot_values import (
+    K_ARRAY,
+    K_DICT,
+    K_GENERATOR,
+    K_LIST,
+    K_SCALAR,
+    K_SET,
+    K_STATIC,
+    K_TUPLE,
+    KINDS,
+    Enc,
+    attributes,
+    kind_of,
+    same_bits,
+    same_enc,
+    same_value,
+    static_types,
+)
 
 MISSING = object()
 _SHARE_BYTES = 8192  # smaller arrays are copied: cheaper than comparing them
-
-
-def _static_types() -> tuple[type, ...]:
-    """Classes whose instances are configuration: kept by reference, never walked."""
-    from btstudio.bt.node import Node
-    from btstudio.bt.tree import Tree
-    from btstudio.doc.tree_data import NodeData, TreeData
-    from btstudio.engine.session_debugger import SessionDebugger
-    from btstudio.fish.navigation import Navigator
-    from btstudio.fish.species import Species
-    from btstudio.fish.traits import Traits
-    from btstudio.registry import Registry
-    from btstudio.sim.aquarium import Aquarium
-    from btstudio.sim.decoration import Decoration, Obstacles, RestPlace
-    from btstudio.sim.species_params import SpeciesPhysics
-    from btstudio.sim.tank import Tank
-    from btstudio.steering.profile import SteeringProfile
-
-    return (
-        Node,
-        Tree,
-        NodeData,
-        TreeData,
-        SessionDebugger,
-        Navigator,
-        Species,
-        Traits,
-        Registry,
-        Aquarium,
-        Decoration,
-        Obstacles,
-        RestPlace,
-        SpeciesPhysics,
-        Tank,
-        SteeringProfile,
-        types.FunctionType,
-        types.MethodType,
-        types.BuiltinFunctionType,
-        types.ModuleType,
-        type,
-    )
-
-
-_STATIC: tuple[type, ...] | None = None
-_SCALARS = (bool, int, float, complex, str, bytes, np.generic, enum.Enum)
-
-
-def static_types() -> tuple[type, ...]:
-    global _STATIC
-    if _STATIC is None:
-        _STATIC = _static_types()
-    return _STATIC
 
 
 @dataclass
@@ -112,6 +74,10 @@ class Snapshot:
     skip: frozenset[str] = frozenset()
     new_bytes: int = 0
     meta: dict[str, Any] = field(default_factory=dict)
+    # each large array by its path (what the next capture may share); None: not known
+    places: dict[str, np.ndarray] | None = field(default=None, repr=False)
+    # the encodings of its tuples of scalars, by id (the tuples kept alive here)
+    tuples: dict[int, tuple[tuple[Any, ...], Enc]] | None = field(default=None, repr=False)
 
     @property
     def nbytes(self) -> int:
@@ -123,7 +89,15 @@ class _Capture:
     def __init__(self, skip: frozenset[str], previous: Snapshot | None) -> None:
         self.static = static_types()
         self.skip = skip
-        self.previous = _arrays_by_place(previous) if previous is not None else {}
+        self.previous = _places(previous) if previous is not None else {}
+        # the previous snapshot's entries by object: an unchanged entry shares its items
+        self.before: dict[int, Entry] = (
+            {id(e.obj): e for e in previous.entries} if previous is not None else {}
+        )
+        # tuples of scalars (immutable: their encoding is that of the same tuple before)
+        self.tuples: dict[int, tuple[tuple[Any, ...], Enc]] = {}
+        self.tuples_before = (previous.tuples if previous is not None else None) or {}
+        self.places: dict[str, np.ndarray] = {}  # where this snapshot's large arrays are
         self.new_bytes = 0
         self.entries: list[Entry] = []
         self.arrays: list[np.ndarray] = []
@@ -132,48 +106,75 @@ class _Capture:
         self._alive: list[Any] = []  # keeps ids valid while walking
 
     def encode(self, value: Any, path: str) -> Enc:
-        if value is None or isinstance(value, _SCALARS):
+        kind = KINDS.get(type(value))
+        if kind is None:
+            kind = kind_of(type(value))
+        if kind == K_SCALAR:
             return ("v", value)
-        if isinstance(value, np.ndarray):
-            if value.dtype.hasobject:
-                return ("s", value)
-            index = self._array_ids.get(id(value))
-            if index is None:
-                index = len(self.arrays)
-                self.arrays.append(self._copy(value, path))
-                self._array_ids[id(value)] = index
-                self._alive.append(value)
-            return ("a", index)
-        if isinstance(value, np.random.Generator):
+        if kind == K_ARRAY:
+            return self._array(value, path)
+        if kind == K_GENERATOR:
             return ("r", value, copy.deepcopy(value.bit_generator.state))
-        if isinstance(value, self.static):
+        if kind == K_STATIC:
             return ("s", value)
-        if isinstance(value, tuple):
-            items = tuple(self.encode(v, f"{path}[{i}]") for i, v in enumerate(value))
-            return ("t", type(value), items)
-        if isinstance(value, set | frozenset):
+        if kind == K_TUPLE:
+            known = self.tuples_before.get(id(value))
+            if known is not None and known[0] is value:
+                self.tuples[id(value)] = known
+                return known[1]
+            items = self._tuple(value, path)
+            enc = ("t", type(value), items)
+            if all(item[0] == "v" for item in items):
+                self.tuples[id(value)] = (value, enc)
+            return enc
+        if kind == K_SET:
             return ("x", type(value), frozenset(value))
-        if isinstance(value, list):
+        if kind == K_LIST:
             return ("o", self._walk(value, path, "list"))
-        if isinstance(value, dict):
+        if kind == K_DICT:
             return ("o", self._walk(value, path, "dict"))
         if hasattr(value, "__dict__") or hasattr(type(value), "__slots__"):
             return ("o", self._walk(value, path, "obj"))
         return ("s", value)  # opaque (C extension objects: spatial indexes, locks)
 
+    def _array(self, value: np.ndarray, path: str) -> Enc:
+        if value.dtype.hasobject:
+            return ("s", value)
+        index = self._array_ids.get(id(value))
+        if index is None:
+            index = len(self.arrays)
+            self.arrays.append(self._copy(value, path))
+            self._array_ids[id(value)] = index
+            self._alive.append(value)
+        elif value.nbytes >= _SHARE_BYTES:
+            self.places[path] = self.arrays[index]
+        return ("a", index)
+
+    def _tuple(self, value: tuple[Any, ...], path: str) -> tuple[Enc, ...]:
+        kinds = KINDS
+        out = []
+        for i, v in enumerate(value):
+            if kinds.get(type(v)) == K_SCALAR:
+                out.append(("v", v))
+            else:
+                out.append(self.encode(v, f"{path}[{i}]"))
+        return tuple(out)
+
     def _copy(self, value: np.ndarray, path: str) -> np.ndarray:
         """A frozen copy of ``value``, or the previous snapshot's equal one (shared)."""
-        before = self.previous.get(path) if value.nbytes >= _SHARE_BYTES else None
-        if (
-            before is not None
-            and before.shape == value.shape
-            and before.dtype == value.dtype
-            and before.tobytes() == value.tobytes()
-        ):
+        if value.nbytes < _SHARE_BYTES:
+            out = value.copy()
+            out.flags.writeable = False
+            self.new_bytes += out.nbytes
+            return out
+        before = self.previous.get(path)
+        if before is not None and same_bits(before, value):
+            self.places[path] = before
             return before
         out = value.copy()
         out.flags.writeable = False
         self.new_bytes += out.nbytes
+        self.places[path] = out
         return out
 
     def _walk(self, obj: Any, path: str, kind: str) -> int:
@@ -185,27 +186,71 @@ class _Capture:
         self.entries.append(entry)
         self._objects[id(obj)] = index
         self._alive.append(obj)
+        pairs: Any
         if kind == "list":
-            entry.items = [(i, self.encode(v, f"{path}[{i}]")) for i, v in enumerate(obj)]
+            pairs, count = enumerate(obj), len(obj)
         elif kind == "dict":
-            entry.items = [(k, self.encode(v, f"{path}[{k!r}]")) for k, v in obj.items()]
+            pairs, count = obj.items(), len(obj)
         else:
-            entry.items = [
-                (name, self.encode(value, f"{path}.{name}" if path else name))
-                for name, value in _attributes(obj)
-                if name not in self.skip
-            ]
+            pairs = attributes(obj, self.skip)
+            count = len(pairs)
+        # An entry equal to the previous snapshot's for this object is that entry (fewer
+        # long-lived objects for the garbage collector to go through, less memory):
+        # ``old`` is compared item by item while walking, and dropped at a difference.
+        before = self.before.get(id(obj))
+        old: list[tuple[Any, Enc]] | None = None
+        if before is not None and before.path == path and before.kind == kind:
+            old = before.items if len(before.items) == count else None
+        # most values are scalars and small arrays: encoded inline, without their paths
+        kinds, array_ids, arrays = KINDS, self._array_ids, self.arrays
+        items: list[tuple[Any, Enc]] = []
+        append = items.append
+        prefix = f"{path}." if path else ""
+        for key, value in pairs:
+            k = kinds.get(type(value))
+            if k == K_SCALAR:
+                if old is not None:
+                    pair = old[len(items)]
+                    enc = pair[1]
+                    if enc[0] == "v" and same_value(enc[1], value) and same_value(pair[0], key):
+                        append(pair)
+                        continue
+                    old = None
+                append((key, ("v", value)))
+                continue
+            if k == K_ARRAY and value.nbytes < _SHARE_BYTES and not value.dtype.hasobject:
+                at = array_ids.get(id(value))
+                if at is None:
+                    at = array_ids[id(value)] = len(arrays)
+                    out = value.copy()
+                    out.flags.writeable = False
+                    self.new_bytes += out.nbytes
+                    arrays.append(out)
+                    self._alive.append(value)
+                enc = ("a", at)
+            elif kind == "obj":
+                enc = self.encode(value, prefix + key)
+            elif kind == "dict":
+                enc = self.encode(value, f"{path}[{key!r}]")
+            else:
+                enc = self.encode(value, f"{path}[{key}]")
+            if old is not None:
+                pair = old[len(items)]
+                if same_enc(pair[1], enc) and same_value(pair[0], key):
+                    append(pair)
+                    continue
+                old = None
+            append((key, enc))
+        if old is not None and before is not None:
+            self.entries[index] = before
+        else:
+            entry.items = items
         return index
 
 
-def _attributes(obj: Any) -> list[tuple[str, Any]]:
-    """An object's instance attributes: ``__dict__`` then any ``__slots__``."""
-    out = list(getattr(obj, "__dict__", {}).items())
-    for klass in type(obj).__mro__:
-        for name in getattr(klass, "__slots__", ()):
-            if name not in ("__dict__", "__weakref__") and hasattr(obj, name):
-                out.append((name, getattr(obj, name)))
-    return out
+def _places(snap: Snapshot) -> dict[str, np.ndarray]:
+    """Where ``snap``'s large arrays are (the candidates to share)."""
+    return snap.places if snap.places is not None else _arrays_by_place(snap)
 
 
 def _arrays_by_place(snap: Snapshot) -> dict[str, np.ndarray]:
@@ -240,7 +285,9 @@ def capture(root: Any, skip: frozenset[str] = WIRING, previous: Snapshot | None 
     walker.encode(root, "")
     tick = getattr(root, "tick", -1)
     tick = tick if isinstance(tick, int) else -1
-    return Snapshot(walker.entries, walker.arrays, tick, skip, walker.new_bytes)
+    snap = Snapshot(walker.entries, walker.arrays, tick, skip, walker.new_bytes)
+    snap.places, snap.tuples = walker.places, walker.tuples
+    return snap
 
 
 class _Restore:

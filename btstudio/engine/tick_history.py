@@ -44,7 +44,8 @@ def take_record(session: Session) -> TickRecord:
     values[0] = needs.hunger
     values[1] = needs.stress
     values[2] = needs.fatigue
-    values[3] = np.linalg.norm(fish.velocity, axis=1) if fish.n else 0.0
+    sq = fish.velocity * fish.velocity  # np.linalg.norm(velocity, axis=1), bit for bit
+    values[3] = np.sqrt((sq[:, 0] + sq[:, 1]) + sq[:, 2]) if fish.n else 0.0
     values[4] = fish.position[:, 1] if fish.n else 0.0
     statuses: dict[str, np.ndarray] = {}
     for name, slot in session.trees.items():
@@ -53,10 +54,20 @@ def take_record(session: Session) -> TickRecord:
             statuses[name] = summary.node_status.copy()
     forces: dict[str, np.ndarray] = {}
     debug = session.last_debug
-    if debug is not None and debug.n == fish.n:
-        for behaviour, force in debug.forces.items():
-            forces[behaviour] = np.linalg.norm(force, axis=1).astype(np.float32)
+    if debug is not None and debug.n == fish.n and debug.forces:
+        forces = _magnitudes(debug.forces, fish.n)
     return TickRecord(session.tick, session.time, statuses, values, forces)
+
+
+def _magnitudes(forces: dict[str, np.ndarray], n: int) -> dict[str, np.ndarray]:
+    """``|F|`` per fish of every behaviour's (n, 3) force, as float32, in one pass over
+    all behaviours - bit for bit ``np.linalg.norm(f, axis=1)``, which sums the squared
+    components in this order, ``(x + y) + z`` (a reduction over a 3-long axis is also
+    the slowest way numpy has to add three numbers)."""
+    stacked = np.concatenate(list(forces.values()))
+    sq = stacked * stacked
+    out = np.sqrt((sq[:, 0] + sq[:, 1]) + sq[:, 2]).astype(np.float32).reshape(len(forces), n)
+    return dict(zip(forces, out, strict=True))
 
 
 class TickHistory:

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Any
 
 from btstudio.doc.tree_data import TreeData
 from btstudio.engine.recording import Recording, Reload, SourceFile
@@ -49,6 +50,14 @@ class Branch:
     history: TickHistory = field(default_factory=TickHistory)
     label: str = "main"
     files: dict[int, bytes] = field(default_factory=dict)  # snapshots of an opened recording
+    # what snapshot_bytes has counted: snapshots by id, arrays by id -> [array, holders]
+    _counted: dict[int, Snapshot] = field(
+        default_factory=dict, init=False, repr=False, compare=False
+    )
+    _arrays: dict[int, list[Any]] = field(
+        default_factory=dict, init=False, repr=False, compare=False
+    )
+    _bytes: int = field(default=0, init=False, repr=False, compare=False)
 
     @property
     def first(self) -> int:
@@ -57,14 +66,30 @@ class Branch:
 
     @property
     def snapshot_bytes(self) -> int:  # in memory (file snapshots are compressed bytes)
-        seen: set[int] = set()
-        total = 0
-        for snap in self.snapshots.values():
-            for array in snap.arrays:
-                if id(array) not in seen:
-                    seen.add(id(array))
-                    total += array.nbytes
-        return total
+        """Bytes of the distinct arrays the snapshots hold (shared ones once). Counted
+        as snapshots come and go, not summed again: the recorder asks after every
+        snapshot, and a long session holds hundreds of them."""
+        live = {id(snap): snap for snap in self.snapshots.values()}
+        counted = self._counted
+        for key in [key for key in counted if key not in live]:
+            self._count(counted.pop(key), -1)
+        for key, snap in live.items():
+            if key not in counted:
+                counted[key] = snap
+                self._count(snap, 1)
+        return self._bytes
+
+    def _count(self, snap: Snapshot, sign: int) -> None:
+        arrays = self._arrays
+        for array in snap.arrays:
+            held = arrays.get(id(array))
+            if held is None:
+                held = arrays[id(array)] = [array, 0]
+                self._bytes += array.nbytes
+            held[1] += sign
+            if held[1] == 0:
+                del arrays[id(array)]
+                self._bytes -= array.nbytes
 
 
 class TimeMachine:
