@@ -16,6 +16,9 @@
   (:mod:`btstudio.ui.aquarium.live_bench`; skipped without ``xvfb-run``); ``.cpu.*``
   = where the processor went, by CPU time: the GUI thread per frame, the rasteriser's
   threads (and Qt's) per frame, the simulation thread per step.
+* ``ui.aquarium.live.studio.<x1.all|x16.off>`` — the same with the session set up as the
+  studio runs it: the step debugger attached and the time machine recording (what a
+  designer meets; the bare records above measure the aquarium widget alone).
 * ``ui.aquarium.skin_us_per_fish.<N>`` — skinning all fish in one batch vs a per-fish
   loop of the same maths (baseline).
 
@@ -92,14 +95,16 @@ def bench_fps(ctx: BenchContext) -> Iterator[Record]:
                 yield Record(f"{single}.share.{part}", 100.0 * r[f"{part}_share"], "% of frame")
 
 
-def _live_bench(speed: float, overlays: str, seconds: float) -> dict[str, float] | None:
+def _live_bench(
+    speed: float, overlays: str, seconds: float, studio: bool = False
+) -> dict[str, float] | None:
     xvfb = shutil.which("xvfb-run")
     if xvfb is None:
         sys.stderr.write("ui.aquarium.live: no xvfb-run, skipped\n")
         return None
     cmd = [xvfb, "-a", "-s", "-screen 0 1600x1000x24", sys.executable, "-m"]
     cmd += ["btstudio.ui.aquarium.live_bench", "--speed", str(speed), "--overlays", overlays]
-    cmd += ["--seconds", str(seconds)]
+    cmd += ["--seconds", str(seconds), *(["--studio"] if studio else [])]
     # the real window on Xvfb: not the offscreen platform the in-process UI benches set
     env = {**os.environ, "QT_QPA_PLATFORM": "xcb"}
     result = subprocess.run(cmd, capture_output=True, text=True, timeout=600, env=env)
@@ -112,9 +117,14 @@ def _live_bench(speed: float, overlays: str, seconds: float) -> dict[str, float]
 @benchmark("ui.aquarium.live")
 def bench_live(ctx: BenchContext) -> Iterator[Record]:
     seconds = 4.0 if ctx.quick else 10.0
-    for speed, overlays, fps_goal, rate_goal in ((1.0, "all", 30, 0.98), (16.0, "off", 20, 15)):
-        name = f"ui.aquarium.live.x{speed:g}.{overlays}"
-        r = _live_bench(speed, overlays, seconds)
+    runs = [
+        (studio, speed, overlays, fps_goal, rate_goal)
+        for studio in (False, True)
+        for speed, overlays, fps_goal, rate_goal in ((1.0, "all", 30, 0.98), (16.0, "off", 20, 15))
+    ]
+    for studio, speed, overlays, fps_goal, rate_goal in runs:
+        name = f"ui.aquarium.live.{'studio.' if studio else ''}x{speed:g}.{overlays}"
+        r = _live_bench(speed, overlays, seconds, studio)
         if r is None:
             continue
         yield Record(f"{name}.fps", r["fps"], "fps", goal=f">= {fps_goal} fps")

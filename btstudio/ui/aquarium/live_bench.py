@@ -8,6 +8,12 @@ its worker thread, overlays on the selected fish. And where the processor went, 
 time (wall times on a shared machine say more about the other processes): the GUI
 thread's per frame presented, the simulation thread's per step, and the rest of the
 process (the software rasteriser's threads, Qt's) per frame.
+
+``--studio`` runs the session as the studio does: with the step debugger attached (the
+debugger dock's :class:`~btstudio.engine.session_debugger.SessionDebugger`, its
+timelines as long as the dock keeps) and the time machine recording (the time-travel
+panel's :class:`~btstudio.engine.time_machine.TimeMachine`), both set up on the
+simulation thread as the studio does. The docks' own poll timers are not part of it.
 """
 
 from __future__ import annotations
@@ -16,6 +22,23 @@ import argparse
 import json
 import sys
 import time
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from btstudio.engine.session import Session
+    from btstudio.engine.time_machine import TimeMachine
+
+
+def attach_as_the_studio(session: Session) -> TimeMachine:
+    """What the studio's docks attach to the aquarium's session: the debugger dock's
+    step debugger (:mod:`btstudio.ui.debugger.dock`) and the time-travel panel's
+    always-on recording (:mod:`btstudio.ui.timetravel.controller`)."""
+    from btstudio.engine.session_debugger import SessionDebugger
+    from btstudio.engine.time_machine import TimeMachine
+    from btstudio.ui.debugger.dock import TIMELINE_TICKS
+
+    SessionDebugger.attach(session, TIMELINE_TICKS * 5)  # as DebuggerDock attaches it
+    return TimeMachine(session)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -24,6 +47,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--speed", type=float, default=1.0)
     parser.add_argument("--overlays", choices=("off", "all"), default="all")
     parser.add_argument("--seconds", type=float, default=10.0)
+    parser.add_argument(
+        "--studio",
+        action="store_true",
+        help="attach the step debugger and the time machine as the studio does",
+    )
     args = parser.parse_args(argv)
     from PySide6.QtCore import QEventLoop, QTimer
     from PySide6.QtGui import QGuiApplication
@@ -43,6 +71,9 @@ def main(argv: list[str] | None = None) -> int:
             f" {type(view).__name__} of platform '{QGuiApplication.platformName()}'\n"
         )
         return 1
+    machines: list[TimeMachine] = []  # the studio's time machine, once attached
+    if args.studio:
+        view.run_on_source(lambda: machines.append(attach_as_the_studio(source.session)))
     view.setFixedSize(1280, 720)
     view.select(0)
     if args.overlays == "all":
@@ -76,6 +107,9 @@ def main(argv: list[str] | None = None) -> int:
         "fish": args.fish,
         "speed": args.speed,
         "overlays": args.overlays,
+        "studio": args.studio,
+        "debugger": source.session.debugger is not None,
+        "snapshots": len(machines[0].branch.snapshots) if machines else 0,
         "fps": shown / wall,
         "realtime": ticks * source.dt / wall,
         "readout": view.readout(),
