@@ -206,13 +206,17 @@ class _Capture:
         items: list[tuple[Any, Enc]] = []
         append = items.append
         prefix = f"{path}." if path else ""
-        for key, value in pairs:
+        for i, (key, value) in enumerate(pairs):
             k = kinds.get(type(value))
             if k == K_SCALAR:
                 if old is not None:
-                    pair = old[len(items)]
+                    pair = old[i]
                     enc = pair[1]
-                    if enc[0] == "v" and same_value(enc[1], value) and same_value(pair[0], key):
+                    if (
+                        enc[0] == "v"
+                        and (enc[1] is value or same_value(enc[1], value))
+                        and (pair[0] is key or same_value(pair[0], key))
+                    ):
                         append(pair)
                         continue
                     old = None
@@ -235,8 +239,8 @@ class _Capture:
             else:
                 enc = self.encode(value, f"{path}[{key}]")
             if old is not None:
-                pair = old[len(items)]
-                if same_enc(pair[1], enc) and same_value(pair[0], key):
+                pair = old[i]
+                if same_enc(pair[1], enc) and (pair[0] is key or same_value(pair[0], key)):
                     append(pair)
                     continue
                 old = None
