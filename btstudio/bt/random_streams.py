@@ -24,10 +24,35 @@ def _mix(x: npt.NDArray[np.uint64]) -> npt.NDArray[np.uint64]:
         return x ^ (x >> np.uint64(31))
 
 
+_M64 = (1 << 64) - 1
+FEW = 16  # up to this many agents, Python ints beat ~20 numpy uint64 calls of 3-5 µs each
+
+
+def _mix_int(x: int) -> int:
+    """:func:`_mix` of one value as a Python int (the same bits)."""
+    x = (x + 0x9E3779B97F4A7C15) & _M64
+    x = ((x ^ (x >> 30)) * 0xBF58476D1CE4E5B9) & _M64
+    x = ((x ^ (x >> 27)) * 0x94D049BB133111EB) & _M64
+    return x ^ (x >> 31)
+
+
 def uniform(
     seed: int, uids: npt.NDArray[np.uint64], node_index: int, draws: npt.ArrayLike
 ) -> npt.NDArray[np.float64]:
     """Uniform numbers in [0, 1), one per agent: a pure function of its arguments."""
+    if uids.ndim == 1 and uids.shape[0] <= FEW:  # the same numbers, one agent at a time
+        base = _mix_int(seed & _M64)
+        index = int(node_index) & _M64
+        counts = np.asarray(draws)
+        if counts.shape != uids.shape:
+            counts = np.broadcast_to(counts, uids.shape)
+        out = []
+        for uid, count in zip(uids.tolist(), counts.tolist(), strict=True):
+            mixed = _mix_int(
+                _mix_int(_mix_int(base ^ (int(uid) & _M64)) ^ index) ^ (int(count) & _M64)
+            )
+            out.append(float(mixed >> 11) * (1.0 / (1 << 53)))
+        return np.array(out, dtype=np.float64)
     with np.errstate(over="ignore"):
         key = _mix(np.full(uids.shape, np.uint64(seed & 0xFFFFFFFFFFFFFFFF)))
         key = _mix(key ^ uids.astype(np.uint64))

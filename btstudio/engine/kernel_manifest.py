@@ -62,12 +62,7 @@ MANIFEST: dict[str, list[tuple[str, str, str]]] = {
             "go_rest_update",
             "(int64[::1], float64[:, ::1], float64[:, ::1], int64[::1], float64[::1], int64[:, "
             ":, :, :, ::1], float64[::1], int64, float64, float64[::1], float64, float64, "
-            "float64[:, ::1], float64[::1])",
-        ),
-        (
-            "btstudio.fish.kernels",
-            "nearest_mates_grouped",
-            "(float64[:, ::1], int64[::1], int64[::1], int64, float64[:, ::1], int64[:, ::1])",
+            "float64[:, ::1], float64[::1], int64[::1])",
         ),
         (
             "btstudio.fish.kernels",
@@ -94,6 +89,11 @@ MANIFEST: dict[str, list[tuple[str, str, str]]] = {
         ),
         (
             "btstudio.fish.leaf_kernels",
+            "_active",
+            "(int64, float64[::1], float64[::1], float64)",
+        ),
+        (
+            "btstudio.fish.leaf_kernels",
             "_corner_speed",
             "(int64, float64[:, ::1], float64[::1], float64[::1], float64, float64, float64)",
         ),
@@ -106,6 +106,17 @@ MANIFEST: dict[str, list[tuple[str, str, str]]] = {
             "btstudio.fish.leaf_kernels",
             "_late",
             "(float64, float64, float64)",
+        ),
+        (
+            "btstudio.fish.leaf_kernels",
+            "_mates_within",
+            "(int64, float64, int64, float64[:, ::1], int64[::1], int64[::1], int64[::1], "
+            "bool[::1])",
+        ),
+        (
+            "btstudio.fish.leaf_kernels",
+            "_most_needed",
+            "(int64[::1], float64[::1])",
         ),
         (
             "btstudio.fish.leaf_kernels",
@@ -126,8 +137,8 @@ MANIFEST: dict[str, list[tuple[str, str, str]]] = {
         (
             "btstudio.fish.leaf_kernels",
             "lost_school_statuses",
-            "(int64[::1], float64[:, ::1], float64[::1], float64, float64[::1], bool[::1], "
-            "int64[::1])",
+            "(int64[::1], float64[:, ::1], int64[::1], int64[::1], int64[::1], bool[::1], "
+            "float64[::1], float64, float64[::1], bool[::1], int64[::1])",
         ),
         (
             "btstudio.fish.leaf_kernels",
@@ -143,9 +154,14 @@ MANIFEST: dict[str, list[tuple[str, str, str]]] = {
         ),
         (
             "btstudio.fish.leaf_kernels",
+            "rest_time_statuses",
+            "(int64[::1], float64[::1], float64[::1], float64, int64[::1])",
+        ),
+        (
+            "btstudio.fish.leaf_kernels",
             "rival_statuses",
-            "(int64[::1], Array(float64, 1, 'C', True, aligned=True), Array(int64, 1, 'C', "
-            "True, aligned=True), float64[::1], float64, int64[::1], int64[::1])",
+            "(int64[::1], float64[:, ::1], float64[:, ::1], int64[::1], int64[::1], "
+            "int64[::1], int64[::1], float64[::1], float64, int64[::1], int64[::1])",
         ),
         (
             "btstudio.fish.leaf_kernels",
@@ -155,9 +171,9 @@ MANIFEST: dict[str, list[tuple[str, str, str]]] = {
         (
             "btstudio.fish.leaf_kernels",
             "wait_school_update",
-            "(int64[::1], float64[:, ::1], float64[::1], float64[::1], float64[::1], float64, "
-            "float64, float64[:, ::1], float64[::1], float64[::1], float64, float64, float64, "
-            "float64[::1], int64[::1])",
+            "(int64[::1], int64[::1], int64[::1], int64[::1], bool[::1], float64[::1], "
+            "float64[::1], float64[::1], float64, float64, float64[:, ::1], float64[::1], "
+            "float64[::1], float64, float64, float64, float64[::1], int64[::1])",
         ),
         (
             "btstudio.fish.rivalry_kernels",
@@ -190,19 +206,14 @@ MANIFEST: dict[str, list[tuple[str, str, str]]] = {
             "display_update",
             "(int64[::1], float64[::1], float64, int64[::1], float64[:, ::1], float64[:, ::1], "
             "float64[::1], float64[:, ::1], float64[::1], float64[::1], float64, float64, "
-            "float64, float64, float64[::1], int64[::1], float64[::1], float64[:, ::1])",
+            "float64, float64, float64[::1], int64[::1], float64[::1], float64[:, ::1], "
+            "int64[::1])",
         ),
         (
             "btstudio.fish.rivalry_kernels",
             "go_home_update",
             "(int64[::1], float64[:, ::1], float64[:, ::1], float64[::1], float64, float64[:, "
-            "::1])",
-        ),
-        (
-            "btstudio.fish.rivalry_kernels",
-            "home_intruders",
-            "(float64[:, ::1], float64[:, ::1], int64[::1], int64[::1], int64[::1], "
-            "float64[::1], int64[::1])",
+            "::1], int64[::1])",
         ),
         (
             "btstudio.sim.motion_kernels",

@@ -309,18 +309,19 @@ def go_rest_update(
     arrive: float,
     seek_target: np.ndarray,
     speed_factor: np.ndarray,
-) -> np.ndarray:
+    status: np.ndarray,
+) -> None:
     """GoToRestPlace's update for the world fish ``fish`` in one pass: the distance left
     (:func:`rest_distances`), the flow-field waypoint of a far fish (:func:`flow_waypoints`
     on ``next_cells[place]``), the clamp, speed and statuses (:func:`rest_approach`); the
-    seek target (fish with a place) and speed factor written in place, statuses returned."""
+    seek target (fish with a place) and speed factor written in place, the statuses into
+    ``status``."""
     n = fish.shape[0]
     one = np.empty((1, 3))
     target = np.empty((1, 3))
     left = np.empty(1)
     place = np.empty(1, dtype=np.int64)
     margin = np.empty(1)
-    status = np.empty(n, dtype=np.intp)
     for r in range(n):
         f = fish[r]
         p = rest_place[f]
@@ -341,4 +342,3 @@ def go_rest_update(
                 seek_target[f, a] = target[0, a]
         speed_factor[f] = factor[0]
         status[r] = st[0]
-    return status

@@ -44,6 +44,58 @@ def _late(time: float, started: float, duration: float) -> bool:
 
 
 @njit(cache=True, nogil=True)
+def _active(f: int, start: np.ndarray, end: np.ndarray, hour: float) -> bool:
+    """``Traits.active_hours`` for fish ``f`` at ``hour`` (0..24): inside its species'
+    active hours, which wrap past midnight when they start after they end."""
+    s, e = start[f], end[f]
+    if s <= e:
+        return s <= hour and hour < e
+    return hour >= s or hour < e
+
+
+@njit(cache=True, nogil=True)
+def _mates_within(
+    f: int,
+    radius: float,
+    k: int,
+    position: np.ndarray,
+    species: np.ndarray,
+    order: np.ndarray,
+    starts: np.ndarray,
+    social: np.ndarray,
+) -> int:
+    """How many of fish ``f``'s ``k`` nearest school mates (``Perception.nearest_mates``)
+    lie within ``radius``: its same-species fish within it, at most ``k`` (none for a
+    species that is not social). Distances as the all-pairs kernel and the kd-tree
+    compute them (``kernels.nearest_others``), so the same fish count."""
+    g = species[f]
+    if not social[g]:
+        return 0
+    count = 0
+    for b in range(starts[g], starts[g + 1]):
+        j = order[b]
+        if j == f:
+            continue
+        dx = position[j, 0] - position[f, 0]
+        dy = position[j, 1] - position[f, 1]
+        dz = position[j, 2] - position[f, 2]
+        if np.sqrt(dx * dx + dy * dy + dz * dz) < radius:
+            count += 1
+    return min(count, k)
+
+
+@njit(cache=True, nogil=True)
+def _most_needed(fish: np.ndarray, need: np.ndarray) -> int:
+    """``int(need[fish].max())``: how many nearest mates the leaf asks for (species
+    files give ``min_neighbours`` as an integer of at least 1)."""
+    most = need[fish[0]] if fish.shape[0] else 1.0
+    for i in range(1, fish.shape[0]):
+        if need[fish[i]] > most:
+            most = need[fish[i]]
+    return int(most)
+
+
+@njit(cache=True, nogil=True)
 def _corner_speed(
     f: int,
     position: np.ndarray,
@@ -57,23 +109,6 @@ def _corner_speed(
     if _in_corner(f, position, radius, body_length, cx, cz):
         return speed if speed > CORNER_SPEED else CORNER_SPEED
     return speed
-
-
-@njit(cache=True, nogil=True)
-def corner_speeds(
-    fish: np.ndarray,
-    position: np.ndarray,
-    radius: np.ndarray,
-    body_length: np.ndarray,
-    cx: float,
-    cz: float,
-    speed: float,
-    speed_factor: np.ndarray,
-) -> None:
-    """``speed_factor[fish] = out_of_corners(fish, speed)``, in place."""
-    for i in range(fish.shape[0]):
-        f = fish[i]
-        speed_factor[f] = _corner_speed(f, position, radius, body_length, cx, cz, speed)
 
 
 @njit(cache=True, nogil=True)
@@ -110,10 +145,20 @@ def pause_statuses(
 
 @njit(cache=True, nogil=True)
 def flag_statuses(fish: np.ndarray, flags: np.ndarray, want: bool, status: np.ndarray) -> None:
-    """SUCCESS where ``flags[fish] == want``, else FAILED (IsRestTime, IsSchooling)."""
+    """SUCCESS where ``flags[fish] == want``, else FAILED (IsSchooling)."""
     n = fish.shape[0]
     for i in range(n):
         status[i] = _SUCCESS if flags[fish[i]] == want else _FAILED
+
+
+@njit(cache=True, nogil=True)
+def rest_time_statuses(
+    fish: np.ndarray, start: np.ndarray, end: np.ndarray, hour: float, status: np.ndarray
+) -> None:
+    """IsRestTime: SUCCESS outside the species' active hours (``start``, ``end`` per
+    fish) at ``hour``, else FAILED."""
+    for i in range(fish.shape[0]):
+        status[i] = _FAILED if _active(fish[i], start, end, hour) else _SUCCESS
 
 
 @njit(cache=True, nogil=True)
@@ -199,30 +244,36 @@ def depth_band_update(
 @njit(cache=True, nogil=True)
 def lost_school_statuses(
     fish: np.ndarray,
-    dist: np.ndarray,
+    position: np.ndarray,
+    species: np.ndarray,
+    order: np.ndarray,
+    starts: np.ndarray,
+    social: np.ndarray,
     lost_radius: np.ndarray,
     scale: float,
     need: np.ndarray,
     schools: np.ndarray,
     status: np.ndarray,
 ) -> None:
-    """HasLostSchool: SUCCESS for a schooling fish with fewer than ``need`` mates among
-    its nearest (row ``i`` of ``dist``) within ``lost_radius * scale``."""
+    """HasLostSchool: SUCCESS for a schooling fish with fewer than ``need`` of its ``k``
+    nearest mates within ``lost_radius * scale``, ``k`` the most any of ``fish`` needs
+    (``species`` … ``social``: the tables of ``Perception.mate_tables``)."""
     n = fish.shape[0]
+    k = _most_needed(fish, need)
     for i in range(n):
         f = fish[i]
         radius = lost_radius[f] * scale
-        near = 0
-        for q in range(dist.shape[1]):
-            if dist[i, q] < radius:
-                near += 1
+        near = _mates_within(f, radius, k, position, species, order, starts, social)
         status[i] = _SUCCESS if schools[f] and near < need[f] else _FAILED
 
 
 @njit(cache=True, nogil=True)
 def wait_school_update(
     fish: np.ndarray,
-    dist: np.ndarray,
+    species: np.ndarray,
+    order: np.ndarray,
+    starts: np.ndarray,
+    social: np.ndarray,
     lost_radius: np.ndarray,
     need: np.ndarray,
     started: np.ndarray,
@@ -238,16 +289,14 @@ def wait_school_update(
     status: np.ndarray,
 ) -> None:
     """WaitForSchool: the crawl's speed factor (raised in a corner zone, in place);
-    SUCCESS with ``need`` mates within ``lost_radius`` (row ``i`` of ``dist``), FAILED
-    after ``timeout``, else RUNNING."""
+    SUCCESS with ``need`` of its ``k`` nearest mates within ``lost_radius`` (``k`` the
+    most any of ``fish`` needs), FAILED after ``timeout``, else RUNNING."""
     n = fish.shape[0]
+    k = _most_needed(fish, need)
     for i in range(n):
         f = fish[i]
         speed_factor[f] = _corner_speed(f, position, radius, body_length, cx, cz, speed)
-        near = 0
-        for q in range(dist.shape[1]):
-            if dist[i, q] < lost_radius[f]:
-                near += 1
+        near = _mates_within(f, lost_radius[f], k, position, species, order, starts, social)
         if near >= need[f]:
             status[i] = _SUCCESS
         elif _late(time, started[i], timeout):
@@ -259,20 +308,38 @@ def wait_school_update(
 @njit(cache=True, nogil=True)
 def rival_statuses(
     fish: np.ndarray,
-    best: np.ndarray,
-    nearest: np.ndarray,
+    position: np.ndarray,
+    home: np.ndarray,
+    partner: np.ndarray,
+    species: np.ndarray,
+    order: np.ndarray,
+    starts: np.ndarray,
     territory_radius: np.ndarray,
     scale: float,
     rival: np.ndarray,
     status: np.ndarray,
 ) -> None:
-    """IsRivalTooClose from the step's nearest intruder of every home (``best``,
-    ``nearest``): ``rival[fish]`` is that fish where it is inside the territory radius
-    x ``scale`` (else -1), in place; SUCCESS where there is one."""
+    """IsRivalTooClose: ``rival[fish]`` (in place) is the fish of its species nearest its
+    home that is neither itself nor its partner (ties: the lower index), where that one
+    is inside the territory radius x ``scale`` of the home, else -1; SUCCESS where there
+    is one. ``rivalry_kernels.home_intruders``' search and distances for just these fish
+    (``order``, ``starts``: the fish by species, ``Perception.mate_tables``)."""
     n = fish.shape[0]
     for i in range(n):
         f = fish[i]
-        who = nearest[f] if best[f] < territory_radius[f] * scale else -1
+        hx, hy, hz = home[f, 0], home[f, 1], home[f, 2]
+        best, pick = np.inf, -1
+        if not np.isnan(hx):
+            g = species[f]
+            for b in range(starts[g], starts[g + 1]):
+                j = order[b]
+                if j == f or j == partner[f]:
+                    continue
+                dx, dy, dz = hx - position[j, 0], hy - position[j, 1], hz - position[j, 2]
+                d = np.sqrt(dx * dx + dy * dy + dz * dz)
+                if d < best:
+                    best, pick = d, j
+        who = pick if best < territory_radius[f] * scale else -1
         rival[f] = who
         status[i] = _SUCCESS if who >= 0 else _FAILED
 
@@ -316,7 +383,9 @@ def rest_update(
     rest_aligned: np.ndarray,
     fatigue: np.ndarray,
     rested_threshold: np.ndarray,
-    active: np.ndarray,
+    start: np.ndarray,
+    end: np.ndarray,
+    hour: float,
     position: np.ndarray,
     forward: np.ndarray,
     species: np.ndarray,
@@ -343,7 +412,7 @@ def rest_update(
     for i in range(n):
         f = fish[i]
         aligned[i] = schools[f] and rest_aligned[f]
-        done[i] = fatigue[f] <= rested_threshold[f] and active[f]
+        done[i] = fatigue[f] <= rested_threshold[f] and _active(f, start, end, hour)
         for a in range(3):
             spot[i, a] = rest_point[f, a]
     target, held = rest_hold(

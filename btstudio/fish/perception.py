@@ -45,7 +45,14 @@ class Perception:
         self._intruders: tuple[np.ndarray, np.ndarray] | None = None  # this step's answer
         order = np.argsort(self.species_index, kind="stable")  # fish by species, then index
         starts = np.searchsorted(self.species_index[order], np.arange(len(self._members) + 1))
-        self._species_order = (order.astype(np.int64), starts.astype(np.int64))
+        count = len(self._members)
+        flags = np.ones(count, dtype=bool)
+        if self.social is not None:
+            flags[:] = False
+            known = min(count, self.social.size)
+            flags[:known] = self.social[:known]
+        # (fish by species, each species' start in it, social flags per species)
+        self._species_order = (order.astype(np.int64), starts.astype(np.int64), flags)
 
     def invalidate(self, positions: np.ndarray) -> None:
         """A new step: forget the indices, remember the positions they will be built from."""
@@ -219,7 +226,7 @@ class Perception:
             n = self.species_index.size
             dist = np.full(n, np.inf)
             who = np.full(n, -1, dtype=np.int64)
-            order, starts = self._species_order
+            order, starts, _ = self._species_order
             home_intruders(
                 np.ascontiguousarray(self._positions, dtype=float),
                 np.ascontiguousarray(home, dtype=float),
@@ -233,16 +240,14 @@ class Perception:
             self._intruders = (dist, who)
         return self._intruders
 
-    def mate_distances(self, fish: IntArray, k: int) -> np.ndarray:
-        """The distances of :meth:`nearest_mates` (a fresh C-contiguous array of shape
-        (len(fish), k)) without gathering the indices: what the leaves that count mates
-        within a radius pass to their kernels."""
-        fish = np.asarray(fish, dtype=np.int64)
-        if self._groups()[2] and (self._all is None or self._all[0] < k):
-            dist = self.nearest_mates(fish, k)[0]  # the few-asked path may answer
-            return np.ascontiguousarray(dist)
-        d, _ = self.nearest_mates_all(k)
-        return np.ascontiguousarray(d[fish])
+    def mate_tables(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """What a kernel needs to look at a fish's school mates itself (the leaves that
+        count mates within a radius, or look for intruders, ask for a few fish only):
+        the species of each fish, the fish ordered by species (then index), each
+        species' start in that order (one more entry than species) and whether each
+        species is social (only those have mates). Read-only, do not write into them."""
+        order, starts, social = self._species_order
+        return self.species_index, order, starts, social
 
 
 def _nearest_others(points: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:

@@ -183,11 +183,12 @@ def display_update(
     evade_index: np.ndarray,
     speed_factor: np.ndarray,
     seek_target: np.ndarray,
-) -> np.ndarray:
+    status: np.ndarray,
+) -> None:
     """Display's update for the world fish ``fish`` (``started``: when each began):
-    the intents written in place, the statuses returned (see ``fighting.Display``)."""
+    the intents written in place, the statuses into ``status`` (see
+    ``fighting.Display``)."""
     n = fish.shape[0]
-    status = np.empty(n, dtype=np.intp)
     for i in range(n):
         f = fish[i]
         r = rival[f]
@@ -201,7 +202,6 @@ def display_update(
         gone = _rival_left(f, r, leave, position, home, territory_radius)
         late = time - started[i] >= duration - 1e-9
         status[i] = _FAILED if not has else (_SUCCESS if gone or late else _RUNNING)
-    return status
 
 
 @njit(cache=True, nogil=True)
@@ -216,11 +216,11 @@ def attack_update(
     territory_radius: np.ndarray,
     chase_off: float,
     pursue_index: np.ndarray,
-) -> np.ndarray:
+    status: np.ndarray,
+) -> None:
     """Chase's update for the world fish ``fish``: pursuit written in place, statuses
-    returned (see ``fighting._Attack``)."""
+    into ``status`` (see ``fighting._Attack``)."""
     n = fish.shape[0]
-    status = np.empty(n, dtype=np.intp)
     for i in range(n):
         f = fish[i]
         r = rival[f]
@@ -228,7 +228,6 @@ def attack_update(
         off = _rival_left(f, r, chase_off, position, home, territory_radius)
         late = time - started[i] >= duration[i] - 1e-9
         status[i] = _FAILED if r < 0 else (_SUCCESS if off or late else _RUNNING)
-    return status
 
 
 @njit(cache=True, nogil=True)
@@ -249,15 +248,15 @@ def feint_update(
     pursue_index: np.ndarray,
     evade_index: np.ndarray,
     chasing: np.ndarray,
-) -> np.ndarray:
+    status: np.ndarray,
+) -> None:
     """FeintAttack's update for the world fish ``fish``: ``turned`` (when each turned
-    away, -1 not yet) and the intents written in place, statuses returned.
+    away, -1 not yet) and the intents written in place, statuses into ``status``.
 
     ``params``: min_distance, duration, retreat, chase_off (see ``fighting.FeintAttack``).
     """
     min_distance, duration, retreat, chase_off = params[0], params[1], params[2], params[3]
     n = fish.shape[0]
-    status = np.empty(n, dtype=np.intp)
     for i in range(n):
         f = fish[i]
         r = rival[f]
@@ -294,7 +293,6 @@ def feint_update(
             status[i] = _SUCCESS
         else:
             status[i] = _RUNNING
-    return status
 
 
 @njit(cache=True, nogil=True)
@@ -305,12 +303,12 @@ def go_home_update(
     territory_radius: np.ndarray,
     arrive: float,
     seek_target: np.ndarray,
-) -> np.ndarray:
+    status: np.ndarray,
+) -> None:
     """GoHome's update for the world fish ``fish``: the home at the fish's own height as
-    the seek target of a fish with a home (in place), statuses returned (FAILED without
-    a home, SUCCESS within ``arrive`` territory radii across the ground)."""
+    the seek target of a fish with a home (in place), statuses into ``status`` (FAILED
+    without a home, SUCCESS within ``arrive`` territory radii across the ground)."""
     n = fish.shape[0]
-    status = np.empty(n, dtype=np.intp)
     for i in range(n):
         f = fish[i]
         d = np.hypot(position[f, 0] - home[f, 0], position[f, 2] - home[f, 2])
@@ -321,4 +319,3 @@ def go_home_update(
         seek_target[f, 1] = position[f, 1]
         seek_target[f, 2] = home[f, 2]
         status[i] = _SUCCESS if d <= arrive * territory_radius[f] else _RUNNING
-    return status

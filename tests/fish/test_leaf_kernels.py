@@ -21,7 +21,7 @@ from btstudio.doc.tree_file import load_tree
 from btstudio.engine.session import Session
 from btstudio.fish.fish_world import FishWorld
 from btstudio.fish.kernels import rest_hold
-from btstudio.fish.leaves import conditions, fighting, moving, resting
+from btstudio.fish.leaves import conditions, courtship, fighting, moving, resting
 from btstudio.fish.leaves.base import CORNER_SPEED, timed_out
 from btstudio.fish.territory import intruders
 
@@ -213,6 +213,19 @@ def away_oracle(leaf: Any, ctx: Any, agents: np.ndarray) -> Any:
     )
 
 
+def courtship_oracle(leaf: Any, ctx: Any, agents: np.ndarray) -> Any:
+    base, f = _world(ctx, agents)
+    start, end, h = leaf.params["from_hour"], leaf.params["to_hour"], base.hour
+    dawn = start <= h < end if start <= end else (h >= start or h < end)
+    if not dawn:
+        return np.zeros(len(f), dtype=bool)
+    partner = base.partner[f]
+    has = partner >= 0
+    pos = base.sim.fish.position
+    d = np.linalg.norm(pos[f] - pos[np.where(has, partner, f)], axis=1)
+    return has & (np.where(has, d, np.inf) <= leaf.params["partner_radius"])
+
+
 ORACLES: dict[type[Leaf], Oracle] = {
     moving.Wander: timed_oracle,
     moving.School: timed_oracle,
@@ -233,6 +246,7 @@ ORACLES: dict[type[Leaf], Oracle] = {
     conditions.is_schooling: schooling_oracle,
     conditions.is_outside_band: band_oracle,
     fighting.is_away_from_home: away_oracle,
+    courtship.is_courtship_time: courtship_oracle,
 }
 
 
@@ -329,19 +343,25 @@ def test_leaf_kernels_equal_numpy_by_day_with_taps_food_and_fights(
 def test_leaf_kernels_equal_numpy_at_night_and_in_a_crowd(
     monkeypatch: pytest.MonkeyPatch,
 ) -> None:
-    """At night most fish rest; 150 fish make the tetras a large species (their nearest
-    mates come from a kd-tree, the few-asked path included)."""
+    """At night most fish rest; at dawn the rams court; 150 fish make the tetras a large
+    species (their nearest mates come from a kd-tree, the few-asked path included)."""
     night = Session.from_files(seed=3, fish_count=40, animate=False)
     night.set_time_of_day(23.0)
+    dawn = Session.from_files(seed=4, fish_count=30, animate=False)
+    dawn.set_time_of_day(7.2)
     crowd = Session.from_files(seed=2, fish_count=150, animate=False)
 
     def run() -> None:
         for _ in range(600):
             night.step()
         for _ in range(300):
+            dawn.step()
+        for _ in range(300):
             crowd.step()
 
-    checked = _check_against_oracles(monkeypatch, run, {"Rest", "IsRestTime", "HasLostSchool"})
+    checked = _check_against_oracles(
+        monkeypatch, run, {"Rest", "IsRestTime", "HasLostSchool", "IsCourtshipTime"}
+    )
     assert checked["Rest"] > 100
 
 

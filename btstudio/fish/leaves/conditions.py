@@ -134,8 +134,11 @@ def is_tired(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any:
 )
 def is_rest_time(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any:
     base, f = world_of(ctx, agents)
+    t = base.traits
     status = statuses_for(agents)
-    leaf_kernels.flag_statuses(f, base.traits.active_hours(base.hour), False, status)
+    leaf_kernels.rest_time_statuses(
+        f, t["schedule.start"], t["schedule.end"], base.hour % 24.0, status
+    )
     return status
 
 
@@ -151,15 +154,18 @@ def is_rest_time(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> 
 def is_rival_too_close(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any:
     """Only territorial species have homes (:mod:`btstudio.fish.territory`); a fish of
     another species is never a rival, nor is one that merely swims by outside."""
-    # territory.intruders' question, answered from the step's nearest intruder of every
-    # home in one compiled call
+    # territory.intruders' question for these fish only, in one compiled call
     base, f = world_of(ctx, agents)
-    best, nearest = base.perception.home_intruders(base.home, base.partner)
+    species, order, starts, _ = base.perception.mate_tables()
     status = statuses_for(agents)
     leaf_kernels.rival_statuses(
         f,
-        best,
-        nearest,
+        base.sim.fish.position,
+        base.home,
+        base.partner,
+        species,
+        order,
+        starts,
         base.traits["rivalry.territory_radius"],
         float(params["radius_scale"]),
         base.rival,
@@ -216,15 +222,18 @@ def is_fit_to_fight(ctx: TickContext, agents: IntArray, params: dict[str, Any]) 
 def has_lost_school(ctx: TickContext, agents: IntArray, params: dict[str, Any]) -> Any:
     base, f = world_of(ctx, agents)
     t = base.traits
-    need = t["schooling.min_neighbours"]
-    k = int(need[f].max()) if f.size else 1
+    species, order, starts, social = base.perception.mate_tables()
     status = statuses_for(agents)
     leaf_kernels.lost_school_statuses(
         f,
-        base.perception.mate_distances(f, k),
+        base.sim.fish.position,
+        species,
+        order,
+        starts,
+        social,
         t["schooling.lost_radius"],
         float(params["radius_scale"]),
-        need,
+        t["schooling.min_neighbours"],
         t.flag("schooling.schools"),
         status,
     )

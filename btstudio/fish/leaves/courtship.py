@@ -16,14 +16,16 @@ import numpy as np
 from btstudio.bt.agent_state import IntArray, StateField
 from btstudio.bt.context import TickContext
 from btstudio.bt.leaves import condition, leaf_spec
-from btstudio.bt.status import FAILED, RUNNING, SUCCESS
+from btstudio.bt.status import FAILED, RUNNING, SUCCESS, filled
 from btstudio.fish.leaves.base import (
     ACTIONS,
     CONDITIONS,
     FishAction,
+    condition_statuses,
     profile_param,
     speed_param,
     timed_out,
+    trusted,
     world_of,
 )
 from btstudio.fish.leaves.fighting import circle_target
@@ -45,6 +47,7 @@ def _partner_distance(base: FishWorld, fish: np.ndarray) -> tuple[np.ndarray, np
     return np.where(has, d, np.inf), has
 
 
+@trusted
 @condition(
     "IsCourtshipTime",
     CONDITIONS,
@@ -63,9 +66,9 @@ def is_courtship_time(ctx: TickContext, agents: IntArray, params: dict[str, Any]
     start, end, h = params["from_hour"], params["to_hour"], base.hour
     dawn = start <= h < end if start <= end else (h >= start or h < end)
     if not dawn:
-        return np.zeros(len(f), dtype=bool)
+        return filled(len(f), FAILED)
     d, has = _partner_distance(base, f)
-    return has & (d <= params["partner_radius"])
+    return condition_statuses(has & (d <= params["partner_radius"]))
 
 
 @leaf_spec(

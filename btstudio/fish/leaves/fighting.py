@@ -102,9 +102,10 @@ class Display(FishAction):
     def update(self, ctx: TickContext, agents: IntArray) -> Any:
         base, f = world_of(ctx, agents)
         fish, intents, p = base.sim.fish, base.sim.intents, self.params
-        return rivalry_kernels.display_update(
+        status = statuses_for(agents)
+        rivalry_kernels.display_update(
             f,
-            self.memory(ctx)["started"][agents],
+            rows(self.memory(ctx)["started"], agents),
             ctx.time,
             base.rival,
             fish.position,
@@ -121,7 +122,9 @@ class Display(FishAction):
             intents.evade_index,
             intents.speed_factor,
             intents.seek_target,
+            status,
         )
+        return status
 
     def on_stop(self, ctx: TickContext, agents: IntArray) -> None:
         base, f = world_of(ctx, agents)
@@ -142,9 +145,10 @@ class _Attack(FishAction):
 
     def update(self, ctx: TickContext, agents: IntArray) -> Any:
         base, f = world_of(ctx, agents)
-        return rivalry_kernels.attack_update(
+        status = statuses_for(agents)
+        rivalry_kernels.attack_update(
             f,
-            self.memory(ctx)["started"][agents],
+            rows(self.memory(ctx)["started"], agents),
             np.asarray(self.duration(base, f), dtype=float),
             ctx.time,
             base.rival,
@@ -153,7 +157,9 @@ class _Attack(FishAction):
             base.traits["rivalry.territory_radius"],
             float(self.params["chase_off"]),
             base.sim.intents.pursue_index,
+            status,
         )
+        return status
 
     def duration(self, base: FishWorld, fish: np.ndarray) -> np.ndarray:
         """How long the attack may last for each fish."""
@@ -219,7 +225,8 @@ class FeintAttack(_Attack):
         base, f = world_of(ctx, agents)
         mem, fish, intents, p = self.memory(ctx), base.sim.fish, base.sim.intents, self.params
         turned = mem["turned"][agents]
-        status = rivalry_kernels.feint_update(
+        status = statuses_for(agents)
+        rivalry_kernels.feint_update(
             f,
             mem["started"][agents],
             turned,
@@ -236,6 +243,7 @@ class FeintAttack(_Attack):
             intents.pursue_index,
             intents.evade_index,
             base.chasing,
+            status,
         )
         mem["turned"][agents] = turned
         return status
@@ -326,14 +334,17 @@ class GoHome(FishAction):
 
     def update(self, ctx: TickContext, agents: IntArray) -> Any:
         base, f = world_of(ctx, agents)
-        return rivalry_kernels.go_home_update(
+        status = statuses_for(agents)
+        rivalry_kernels.go_home_update(
             f,
             base.sim.fish.position,
             base.home,
             base.traits["rivalry.territory_radius"],
             float(self.params["arrive"]),
             base.sim.intents.seek_target,
+            status,
         )
+        return status
 
 
 FIGHTING_LEAVES = (Display, FeintAttack, Chase, AvoidRival, is_away_from_home, GoHome)

@@ -202,14 +202,17 @@ class WaitForSchool(FishAction):
     def update(self, ctx: TickContext, agents: IntArray) -> Any:
         base, f = world_of(ctx, agents)
         t, fish = base.traits, base.sim.fish
-        need = t["schooling.min_neighbours"]
+        species, order, starts, social = base.perception.mate_tables()
         cx, cz = tank_centre(base)
         status = statuses_for(agents)
         leaf_kernels.wait_school_update(
             f,
-            base.perception.mate_distances(f, int(need[f].max())),
+            species,
+            order,
+            starts,
+            social,
             t["schooling.lost_radius"],
-            need,
+            t["schooling.min_neighbours"],
             rows(self.memory(ctx)["started"], agents),
             float(self.params["timeout"]),
             ctx.time,

@@ -122,7 +122,8 @@ class GoToRestPlace(FishAction):
         next_cells, cell_size = base.flow_tables()
         cell = base.navigator.cell
         fish, intents = base.sim.fish, base.sim.intents
-        return kernels.go_rest_update(
+        status = statuses_for(agents)
+        kernels.go_rest_update(
             f,
             fish.position,
             base.rest_point,
@@ -137,7 +138,9 @@ class GoToRestPlace(FishAction):
             float(self.params["arrive"]),
             intents.seek_target,
             intents.speed_factor,
+            status,
         )
+        return status
 
 
 @leaf_spec(
@@ -172,7 +175,9 @@ class Rest(FishAction):
             traits.flag("schooling.rest_aligned"),
             base.needs.fatigue,
             traits["needs.rested_threshold"],
-            traits.active_hours(base.hour),
+            traits["schedule.start"],
+            traits["schedule.end"],
+            base.hour % 24.0,
             fish.position,
             fish.forward,
             fish.species,
