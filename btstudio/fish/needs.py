@@ -33,9 +33,11 @@ _KEEP: list[tuple[np.ndarray, float, np.ndarray]] = []
 def _stress_keep(decay: np.ndarray, dt: float) -> np.ndarray:
     """``exp(-decay * dt)``, computed again only for another decay array or step (the
     traits' arrays are fixed; the last answer is kept, so a step costs no numpy call)."""
-    if not _KEEP or _KEEP[0][0] is not decay or _KEEP[0][1] != dt:
-        _KEEP[:] = [(decay, dt, np.exp(-decay * dt))]
-    return _KEEP[0][2]
+    cached = _KEEP[0] if _KEEP else None  # read once: another thread may replace it
+    if cached is None or cached[0] is not decay or cached[1] != dt:
+        cached = (decay, dt, np.exp(-decay * dt))
+        _KEEP[:] = [cached]
+    return cached[2]
 
 
 class Needs:
