@@ -122,6 +122,13 @@ def bench_step(ctx: BenchContext) -> Iterator[Record]:
             ratio=(base_us / ours_us) if base_us else None,
             goal=goal,
         )
+        if n == 5000:  # the same steps in CPU time: what a busy machine distorts least
+            cpu = []
+            for _ in range(ctx.repeats):
+                start = time.process_time()
+                _run_steps(system, world, steps)
+                cpu.append((time.process_time() - start) / (steps * n) * 1e6)
+            yield Record(f"sim.step.{n}.cpu", float(np.median(cpu)), "us/fish-step")
 
 
 @benchmark("sim.radar")
