@@ -162,12 +162,7 @@ class TreeRunner:
         if not observers and not self.debugging:  # nobody listens: no generator either
             idx = self._start(dt, agents, listening=False, debugging=False)
             try:
-                if not len(idx):
-                    statuses = np.zeros(0, dtype=np.intp)
-                elif self.compiled:  # the quiet tick, compiled
-                    statuses = interpreter(self.tree, self.state).tick(self.ctx, idx)
-                else:  # the quiet tick as plain closures
-                    statuses = self.tree.quiet_tick()(self.ctx, idx)
+                statuses = self._quiet(idx)
             finally:
                 self._in_tick = False
             return self._finish(dt, idx, statuses)
@@ -247,6 +242,14 @@ class TreeRunner:
             raise
         return idx
 
+    def _quiet(self, idx: IntArray) -> StatusArray:
+        """The tick nobody listens to: compiled, or as plain closures (``compiled``)."""
+        if not len(idx):
+            return np.zeros(0, dtype=np.intp)
+        if self.compiled:
+            return interpreter(self.tree, self.state).tick(self.ctx, idx)
+        return self.tree.quiet_tick()(self.ctx, idx)
+
     def _finish(self, dt: float, idx: IntArray, statuses: StatusArray) -> TickSummary:
         """A tick's end: its summary, kept and handed to the tick listeners."""
         summary = TickSummary(
@@ -269,14 +272,10 @@ class TreeRunner:
     ) -> Generator[Event, None, TickSummary]:
         idx = self._start(dt, agents, listening, debugging)
         try:
-            if not len(idx):
-                statuses = np.zeros(0, dtype=np.intp)
-            elif listening or debugging:
+            if len(idx) and (listening or debugging):
                 statuses = yield from self.tree.root.tick(self.ctx, idx)
-            elif self.compiled:  # nobody hears the events: the same tick, compiled
-                statuses = interpreter(self.tree, self.state).tick(self.ctx, idx)
-            else:  # the same tick as plain closures
-                statuses = self.tree.quiet_tick()(self.ctx, idx)
+            else:  # nobody hears the events: the same tick without generators
+                statuses = self._quiet(idx)
         finally:
             self._in_tick = False
             self.ctx.listening = False
